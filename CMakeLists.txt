@@ -15,12 +15,14 @@ option(MMSIM_BUILD_SIM "Build the MuJoCo testbed (mm::sim, mm::scenario, mmsim)"
 option(MMSIM_BUILD_TESTS "Build the unit tests" ON)
 option(MMSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 # The benchmark targets in the README are measured with -march=native, like the reference
-# figures in shared/qp_instances; switch it off to build a portable library.
-option(MMSIM_NATIVE_ARCH "Compile with -march=native" ON)
+# figures in shared/qp_instances; switch it off to build a portable library. AVX-512 is left
+# out: GCC 12 reports false -Wmaybe-uninitialized warnings inside avx512fintrin.h for Eigen's
+# kernels, and 9-variable problems gain nothing from 512-bit vectors.
+option(MMSIM_NATIVE_ARCH "Compile with -march=native (without AVX-512)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MMSIM_NATIVE_ARCH)
-  add_compile_options(-march=native)
+  add_compile_options(-march=native -mno-avx512f)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

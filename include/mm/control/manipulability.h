@@ -1,0 +1,22 @@
+// The manipulability index (9) of the arm and its analytic gradient, for the Objective (11)
+// and Constraint (12) forms of manipulability maximisation.
+#pragma once
+
+#include <array>
+
+#include "mm/control/se3.h"
+
+namespace mm::control {
+
+/// m(q) = sqrt(det(J_a J_a')) of (9), on the 6x6 arm block J_a of the Jacobian (the paper uses
+/// only the arm joints: the base cannot make the arm singular).
+double ManipulabilityIndex(const Matrix69d& J_WE);
+
+/// dm/dq_i = m tr((J_a J_a')^-1 J_a (dJ_a/dq_i)') for all 9 joints (the trace formula under
+/// (10)). Returns m. Since J_a is square, (J_a J_a')^-1 J_a = J_a^-T, which we take from an LU
+/// of J_a rather than from J_a J_a' (whose condition number is squared). At an exact
+/// singularity (m below 1e-12) the gradient of |det| does not exist and we return zeros.
+double ManipulabilityGradient(const Matrix69d& J_WE, const std::array<Matrix69d, kNumJoints>& dJ_dq,
+                              Vector9d* gradient);
+
+}  // namespace mm::control

@@ -1,0 +1,93 @@
+#include "mm/control/kinematics.h"
+
+#include <cmath>
+
+namespace mm::control {
+
+void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsData* data) {
+  Matrix3d R = Matrix3d::Identity();
+  Vector3d p = Vector3d::Zero();
+  for (int i = 0; i < kNumJoints; ++i) {
+    const Transform& f = model.parent_to_joint(i);
+    p += R * f.p;
+    R = R * f.R;
+    data->axis_W[i] = R.col(2);
+    data->origin_W[i] = p;
+    if (model.joints()[i].type == JointType::kRevolute) {
+      // R * Rz(q): only the x and y columns turn.
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      const Vector3d x = R.col(0), y = R.col(1);
+      R.col(0) = c * x + s * y;
+      R.col(1) = c * y - s * x;
+    } else {
+      p += q[i] * R.col(2);
+    }
+  }
+  const Transform& tail = model.joint_to_ee();
+  p += R * tail.p;
+  R = R * tail.R;
+  data->X_WE.p = p;
+  data->X_WE.q = Quaterniond(R);
+
+  for (int i = 0; i < kNumJoints; ++i) {
+    const Vector3d& a = data->axis_W[i];
+    if (model.joints()[i].type == JointType::kRevolute) {
+      data->J_WE.col(i).head<3>() = a.cross(p - data->origin_W[i]);
+      data->J_WE.col(i).tail<3>() = a;
+    } else {
+      data->J_WE.col(i).head<3>() = a;
+      data->J_WE.col(i).tail<3>().setZero();
+    }
+  }
+}
+
+void ComputeJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
+                                std::array<Matrix69d, kNumJoints>* dJ_dq) {
+  const Matrix69d& J = data.J_WE;
+  for (int i = 0; i < kNumJoints; ++i) {
+    Matrix69d& dJ = (*dJ_dq)[i];
+    const bool i_revolute = model.joints()[i].type == JointType::kRevolute;
+    const Vector3d& a_i = data.axis_W[i];
+    for (int j = 0; j < kNumJoints; ++j) {
+      if (i <= j) {
+        // Joint i moves everything distal to it rigidly: a revolute joint turns column j,
+        // a prismatic one only translates it (no change).
+        if (i_revolute) {
+          dJ.col(j).head<3>() = a_i.cross(J.col(j).head<3>());
+          dJ.col(j).tail<3>() = a_i.cross(J.col(j).tail<3>());
+        } else {
+          dJ.col(j).setZero();
+        }
+      } else {
+        // Joint i is distal to j: axis j stays, the EE point moves by J_v,i dq_i.
+        if (model.joints()[j].type == JointType::kRevolute) {
+          dJ.col(j).head<3>() = data.axis_W[j].cross(J.col(i).head<3>());
+        } else {
+          dJ.col(j).head<3>().setZero();
+        }
+        dJ.col(j).tail<3>().setZero();
+      }
+    }
+  }
+}
+
+Matrix9d InputMap(double base_yaw) {
+  Matrix9d B = Matrix9d::Identity();
+  const double c = std::cos(base_yaw), s = std::sin(base_yaw);
+  B(0, 0) = c;
+  B(0, 1) = -s;
+  B(1, 0) = s;
+  B(1, 1) = c;
+  return B;
+}
+
+Matrix69d InputJacobian(const Matrix69d& J_WE, double base_yaw) {
+  // Only the two base translation columns mix: [Jx Jy] R(theta).
+  const double c = std::cos(base_yaw), s = std::sin(base_yaw);
+  Matrix69d JB = J_WE;
+  JB.col(0) = c * J_WE.col(0) + s * J_WE.col(1);
+  JB.col(1) = -s * J_WE.col(0) + c * J_WE.col(1);
+  return JB;
+}
+
+}  // namespace mm::control

@@ -1,0 +1,211 @@
+#include "mm/control/robot_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace mm::control {
+namespace {
+
+// urdfdom reports parse errors through console_bridge; collect them so the exception can say
+// what was wrong instead of leaving it on stderr.
+class CollectingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+class ScopedOutputHandler {
+ public:
+  explicit ScopedOutputHandler(console_bridge::OutputHandler* handler) {
+    console_bridge::useOutputHandler(handler);
+  }
+  ~ScopedOutputHandler() { console_bridge::restorePreviousOutputHandler(); }
+  ScopedOutputHandler(const ScopedOutputHandler&) = delete;
+  ScopedOutputHandler& operator=(const ScopedOutputHandler&) = delete;
+};
+
+Transform ToTransform(const urdf::Pose& pose) {
+  Transform t;
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  t.R = Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.p = Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+Transform Compose(const Transform& a, const Transform& b) {
+  return Transform{a.R * b.R, a.R * b.p + a.p};
+}
+
+// A rotation whose z column is `axis`, so that joint motion about `axis` becomes motion about
+// the local z of the pre-rotated frame.
+Matrix3d AxisToZ(const Vector3d& axis) {
+  return Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+}
+
+std::string ListFrames(const urdf::ModelInterface& model) {
+  std::vector<std::string> names;
+  for (const auto& [name, link] : model.links_) names.push_back(name);
+  std::sort(names.begin(), names.end());
+  std::string out = "[";
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out + "]";
+}
+
+std::string DescribeChain(const std::vector<urdf::JointConstSharedPtr>& movable) {
+  std::string out = "[";
+  for (size_t i = 0; i < movable.size(); ++i) out += (i ? ", " : "") + movable[i]->name;
+  return out + "]";
+}
+
+bool IsRevolute(const urdf::Joint& j) {
+  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
+}
+
+}  // namespace
+
+std::string RobotModel::DefaultUrdfPath() {
+  return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.urdf";
+}
+
+RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& ee_frame) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("robot model '" + path + "': cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return FromUrdfString(text.str(), ee_frame, path);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
+                                      const std::string& source_name) {
+  const std::string where = "robot model '" + source_name + "'";
+  CollectingOutputHandler collector;
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    ScopedOutputHandler scoped(&collector);
+    urdf = urdf::parseURDF(urdf_xml);
+  }
+  if (!urdf) {
+    throw std::runtime_error(where + ": not a valid URDF" +
+                             (collector.messages().empty() ? "" : ": " + collector.messages()));
+  }
+  const urdf::LinkConstSharedPtr ee_link = urdf->getLink(ee_frame);
+  if (!ee_link) {
+    throw std::runtime_error(where + ": frame '" + ee_frame + "' not in model; available: " +
+                             ListFrames(*urdf));
+  }
+
+  // Walk from the EE up to the root, then reverse: the chain in world-to-EE order.
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr link = ee_link; link->parent_joint;
+       link = urdf->getLink(link->parent_joint->parent_link_name)) {
+    chain.push_back(link->parent_joint);
+  }
+  std::reverse(chain.begin(), chain.end());
+
+  std::vector<urdf::JointConstSharedPtr> movable;
+  for (const auto& j : chain) {
+    if (j->type == urdf::Joint::FIXED) continue;
+    if (j->type != urdf::Joint::PRISMATIC && !IsRevolute(*j)) {
+      throw std::runtime_error(where + ": joint '" + j->name +
+                               "' on the chain to '" + ee_frame +
+                               "' is neither fixed, prismatic, revolute nor continuous");
+    }
+    movable.push_back(j);
+  }
+  const std::string expected =
+      "expected 9 movable joints from the root to '" + ee_frame +
+      "': prismatic x, prismatic y, revolute yaw (the planar base), then 6 revolute arm joints";
+  if (movable.size() != kNumJoints) {
+    throw std::runtime_error(where + ": " + expected + "; found " +
+                             std::to_string(movable.size()) + ": " + DescribeChain(movable));
+  }
+  for (int i = 0; i < kNumJoints; ++i) {
+    const bool want_prismatic = i < 2;
+    if ((movable[i]->type == urdf::Joint::PRISMATIC) != want_prismatic) {
+      throw std::runtime_error(where + ": " + expected + "; joint " + std::to_string(i) + " '" +
+                               movable[i]->name + "' has the wrong type in " +
+                               DescribeChain(movable));
+    }
+  }
+
+  RobotModel model;
+  model.source_ = source_name;
+  model.ee_frame_ = ee_frame;
+
+  // Accumulate fixed transforms between movable joints; pre-rotate each joint frame so its
+  // axis is z. R_prev_axis undoes the previous joint's pre-rotation.
+  Transform pending;  // from the previous joint's (pre-rotated) moving frame
+  Transform world_rotation_at_zero;  // orientation of each base joint frame at q = 0
+  int index = 0;
+  for (const auto& j : chain) {
+    pending = Compose(pending, ToTransform(j->parent_to_joint_origin_transform));
+    if (j->type == urdf::Joint::FIXED) continue;
+    const Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+    if (!(axis.norm() > 1e-9)) {
+      throw std::runtime_error(where + ": joint '" + j->name + "' has a zero axis");
+    }
+    const Matrix3d R_axis = AxisToZ(axis);
+    pending.R = pending.R * R_axis;
+    model.parent_to_joint_[index] = pending;
+
+    // The base joints must move along / about the world axes so that B(q) of (1) applies.
+    world_rotation_at_zero = Compose(world_rotation_at_zero, pending);
+    if (index < kNumBaseJoints) {
+      const Vector3d world_axis = world_rotation_at_zero.R.col(2);
+      const Vector3d want = index == 0 ? Vector3d::UnitX() : index == 1 ? Vector3d::UnitY()
+                                                                        : Vector3d::UnitZ();
+      if ((world_axis - want).norm() > 1e-9) {
+        throw std::runtime_error(where + ": " + expected + "; base joint '" + j->name +
+                                 "' does not move along the world " +
+                                 (index == 0 ? "x" : index == 1 ? "y" : "z") + " axis");
+      }
+    }
+
+    JointInfo& info = model.joints_[index];
+    info.name = j->name;
+    info.type = j->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+    const double inf = std::numeric_limits<double>::infinity();
+    info.lower = -inf;
+    info.upper = inf;
+    if (j->limits) {
+      info.velocity = j->limits->velocity;
+      info.effort = j->limits->effort;
+      if (j->type != urdf::Joint::CONTINUOUS) {
+        info.lower = j->limits->lower;
+        info.upper = j->limits->upper;
+      }
+    }
+    pending = Transform{R_axis.transpose(), Vector3d::Zero()};
+    ++index;
+  }
+  model.joint_to_ee_ = pending;
+  return model;
+}
+
+Vector9d RobotModel::lower_limits() const {
+  Vector9d v;
+  for (int i = 0; i < kNumJoints; ++i) v[i] = joints_[i].lower;
+  return v;
+}
+
+Vector9d RobotModel::upper_limits() const {
+  Vector9d v;
+  for (int i = 0; i < kNumJoints; ++i) v[i] = joints_[i].upper;
+  return v;
+}
+
+}  // namespace mm::control

@@ -1,0 +1,80 @@
+#include "mm/control/manipulability.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/random_config.h"
+#include "mm/control/kinematics.h"
+
+namespace mm::control {
+namespace {
+
+const RobotModel& Model() {
+  static const RobotModel model =
+      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
+  return model;
+}
+
+double IndexAt(const Vector9d& q) {
+  KinematicsData data;
+  ComputeKinematics(Model(), q, &data);
+  return ManipulabilityIndex(data.J_WE);
+}
+
+TEST(Manipulability, IndexIsSqrtDetJJt) {
+  std::mt19937_64 rng(10);
+  KinematicsData data;
+  for (int k = 0; k < 200; ++k) {
+    ComputeKinematics(Model(), testing::RandomConfiguration(rng), &data);
+    const Matrix6d J_a = data.J_WE.rightCols<6>();
+    EXPECT_NEAR(ManipulabilityIndex(data.J_WE), std::sqrt((J_a * J_a.transpose()).determinant()),
+                1e-12);
+  }
+}
+
+TEST(Manipulability, ZeroAtTheStretchedOutSingularity) {
+  Vector9d q = Vector9d::Zero();  // arm straight out: elbow singular
+  EXPECT_LT(IndexAt(q), 1e-12);
+  KinematicsData data;
+  ComputeKinematics(Model(), q, &data);
+  std::array<Matrix69d, kNumJoints> dJ;
+  ComputeJacobianDerivatives(Model(), data, &dJ);
+  Vector9d grad;
+  grad.setConstant(1.0);
+  ManipulabilityGradient(data.J_WE, dJ, &grad);
+  EXPECT_TRUE(grad.isZero());
+}
+
+TEST(Manipulability, GradientMatchesFiniteDifferences) {
+  std::mt19937_64 rng(11);
+  constexpr double h = 1e-6;
+  double worst = 0.0;
+  int checked = 0;
+  KinematicsData data;
+  std::array<Matrix69d, kNumJoints> dJ;
+  while (checked < 1000) {
+    const Vector9d q = testing::RandomConfiguration(rng);
+    ComputeKinematics(Model(), q, &data);
+    ComputeJacobianDerivatives(Model(), data, &dJ);
+    Vector9d grad;
+    const double m = ManipulabilityGradient(data.J_WE, dJ, &grad);
+    // |det| has a kink at m = 0: central differences straddling it are meaningless.
+    if (m < 1e-3) continue;
+    EXPECT_NEAR(m, ManipulabilityIndex(data.J_WE), 1e-14);
+    Vector9d fd;
+    for (int i = 0; i < kNumJoints; ++i) {
+      Vector9d dq = Vector9d::Zero();
+      dq[i] = h;
+      fd[i] = (IndexAt(q + dq) - IndexAt(q - dq)) / (2 * h);
+    }
+    worst = std::max(worst, (grad - fd).norm() / std::max(fd.norm(), 1e-3));
+    // The base cannot change the arm's manipulability.
+    EXPECT_LT(grad.head<3>().norm(), 1e-12);
+    ++checked;
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+}  // namespace
+}  // namespace mm::control

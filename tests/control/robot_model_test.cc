@@ -1,0 +1,126 @@
+#include "mm/control/robot_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mm/control/kinematics.h"
+
+namespace mm::control {
+namespace {
+
+using ::testing::HasSubstr;
+
+RobotModel DefaultModel() {
+  return RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
+}
+
+TEST(RobotModel, LoadsTheNineJointChainInOrder) {
+  const RobotModel model = DefaultModel();
+  const char* names[] = {"base_x_joint",  "base_y_joint",        "base_yaw_joint",
+                         "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                         "wrist_1_joint", "wrist_2_joint",       "wrist_3_joint"};
+  for (int i = 0; i < kNumJoints; ++i) EXPECT_EQ(model.joints()[i].name, names[i]);
+  EXPECT_EQ(model.joints()[0].type, JointType::kPrismatic);
+  EXPECT_EQ(model.joints()[1].type, JointType::kPrismatic);
+  for (int i = 2; i < kNumJoints; ++i) EXPECT_EQ(model.joints()[i].type, JointType::kRevolute);
+  EXPECT_TRUE(std::isinf(model.joints()[2].lower));  // continuous yaw
+  EXPECT_DOUBLE_EQ(model.joints()[5].upper, M_PI);    // elbow, noetic URDF
+  EXPECT_DOUBLE_EQ(model.joints()[3].velocity, 2.094);
+  EXPECT_DOUBLE_EQ(model.joints()[8].effort, 56.0);
+}
+
+// FACTS.md section 1: at q = 0 the flange is at (a2 + a3, -(d4 + d6), d1 - d5) in the UR Base
+// frame, and the Base frame sits at (0.27, 0.01, 0.653) in the base frame.
+TEST(RobotModel, FlangeAtZeroMatchesDhParameters) {
+  const RobotModel model = RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "flange");
+  KinematicsData data;
+  ComputeKinematics(model, Vector9d::Zero(), &data);
+  const Vector3d expected = Vector3d(0.27, 0.01, 0.653) +
+                            Vector3d(-0.612 - 0.5723, -(0.163941 + 0.0922), 0.1273 - 0.1157);
+  EXPECT_LT((data.X_WE.p - expected).norm(), 1e-12);
+}
+
+// FACTS.md section 1: tool tip in the base frame at the home configurations, tool z along +x.
+TEST(RobotModel, ToolTipAtHomeConfigurations) {
+  const RobotModel model = DefaultModel();
+  KinematicsData data;
+  Vector9d q = Vector9d::Zero();
+  q.tail<6>() << 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;  // standard
+  ComputeKinematics(model, q, &data);
+  EXPECT_LT((data.X_WE.p - Vector3d(1.4896, -0.1539, 0.6927)).norm(), 2e-4);
+  EXPECT_LT((data.X_WE.q.toRotationMatrix().col(2) - Vector3d::UnitX()).norm(), 1e-4);
+  q.tail<6>() << 0, -2.70526, -1.5708, -2.007128, -1.5708, 1.5708;  // push
+  ComputeKinematics(model, q, &data);
+  EXPECT_LT((data.X_WE.p - Vector3d(1.4487, -0.1539, 0.4046)).norm(), 2e-4);
+}
+
+TEST(RobotModel, MissingFileNamesTheFile) {
+  try {
+    RobotModel::FromUrdfFile("/nonexistent/robot.urdf", "tool_tip");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr("cannot open"));
+  }
+}
+
+TEST(RobotModel, BadXmlNamesTheSource) {
+  try {
+    RobotModel::FromUrdfString("<robot name='x'><link name='a'>", "a", "broken.urdf");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("broken.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr("not a valid URDF"));
+  }
+}
+
+TEST(RobotModel, UnknownFrameListsTheValidFrames) {
+  try {
+    RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "gripper");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("frame 'gripper' not in model"));
+    EXPECT_THAT(e.what(), HasSubstr("ur10_ridgeback.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr("tool_tip"));
+    EXPECT_THAT(e.what(), HasSubstr("ft_sensor"));
+  }
+}
+
+TEST(RobotModel, ChainWithTooFewJointsIsRejected) {
+  try {
+    RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "shoulder_link");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("expected 9 movable joints"));
+    EXPECT_THAT(e.what(), HasSubstr("found 4"));
+    EXPECT_THAT(e.what(), HasSubstr("shoulder_pan_joint"));
+  }
+}
+
+TEST(RobotModel, BaseMustMoveAlongWorldAxes) {
+  // A 9-joint chain whose first prismatic joint slides along z: B(q) would not apply.
+  std::string urdf = "<robot name='r'><link name='world'/>";
+  const char* axes[] = {"0 0 1", "0 1 0", "0 0 1", "0 0 1", "0 1 0", "0 1 0", "0 1 0", "0 0 1", "0 1 0"};
+  std::string parent = "world";
+  for (int i = 0; i < 9; ++i) {
+    const std::string child = "l" + std::to_string(i);
+    urdf += "<link name='" + child + "'/><joint name='j" + std::to_string(i) + "' type='" +
+            (i < 2 ? "prismatic" : "revolute") + "'><parent link='" + parent +
+            "'/><child link='" + child + "'/><origin xyz='0 0 0.1'/><axis xyz='" + axes[i] +
+            "'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>";
+    parent = child;
+  }
+  urdf += "</robot>";
+  try {
+    RobotModel::FromUrdfString(urdf, "l8", "inline.urdf");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("inline.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr("base joint 'j0' does not move along the world x axis"));
+  }
+}
+
+}  // namespace
+}  // namespace mm::control
