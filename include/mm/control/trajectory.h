@@ -1,0 +1,133 @@
+// Desired end-effector trajectories of the paper's pose-tracking experiments (section IV-B):
+// line, sine, figure 8, square, ellipse, spiral and rotate, plus a point that holds the start
+// pose. Each gives P_d, V_d and the feed-forward acceleration that the tracking law (5) takes,
+// as a function of time, relative to the EE pose at t = 0.
+//
+// Geometry and timing follow the authors' code (mm_diff_ik@ab0f355, mm_trajectories; see
+// shared/FACTS.md section 5). Offsets are along the world axes, not the start orientation's,
+// as there: p_d(t) = p0 + offset(s(t)).
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "mm/control/se3.h"
+
+namespace mm::control {
+
+/// The paper's seven trajectories and kPoint, which holds the start pose (for scenarios that
+/// drive the EE by force or pushing alone).
+enum class TrajectoryType { kLine, kSine, kFigure8, kSquare, kEllipse, kSpiral, kRotate, kPoint };
+
+/// Lower-case name: "line", "sine", "figure8", "square", "ellipse", "spiral", "rotate",
+/// "point".
+std::string_view ToString(TrajectoryType type);
+
+/// Inverse of ToString. Throws std::invalid_argument naming the valid choices.
+TrajectoryType ParseTrajectoryType(std::string_view name);
+
+/// Shape and timing of a trajectory. Defaults are the authors' values for the paper's
+/// 30 s runs. Every numeric field must be finite; ranges are given per field.
+struct TrajectoryConfig {
+  TrajectoryType type = TrajectoryType::kPoint;
+  /// Total duration T (s), > 0. The pose is held after T.
+  double duration_s = 30.0;
+
+  /// Line: offset d (m, world frame) of the far end from p0. Default is the paper's Line, 3 m
+  /// along +x (see trajectory.cc for why not line3.py's 0.5 m along +y). The slalom line is
+  /// {4, 0, 0} with duration_s = 15.
+  Vector3d line_offset = Vector3d(3.0, 0.0, 0.0);
+  /// Line: 1 (p0 -> p0+d) or 3 (p0 -> p0+d -> p0 -> p0+d, as line3.py), each segment quintic
+  /// over duration_s / line_segments.
+  int line_segments = 1;
+
+  /// Sine (x-y plane): x = x0 + length s, y = y0 + amplitude sin(2 pi cycles s).
+  double sine_length_m = 3.0;     // finite
+  double sine_amplitude_m = 1.0;  // finite
+  double sine_cycles = 1.0;       // finite
+
+  /// Figure 8 (y-z plane): two circles of this radius (m, > 0) centred at p0 -/+ (0, r, 0):
+  /// 4r wide in y, 2r tall in z.
+  double figure8_radius_m = 0.25;
+
+  /// Square (x-y plane) of this side (m, > 0): p0 -> (0, -S/2) -> (S, -S/2) -> (S, S/2) ->
+  /// (0, S/2) -> p0, segment times T/8, T/4, T/4, T/4, T/8, each quintic.
+  double square_side_m = 1.0;
+
+  /// Ellipse (x-y plane), semi-axes (m, > 0), one loop counter-clockwise seen from +z, starting
+  /// at its -y extreme, so the centre is p0 + (0, ry, 0).
+  double ellipse_rx_m = 0.2;
+  double ellipse_ry_m = 0.4;
+
+  /// Spiral: x = x0 + length s; in y-z a circle of radius R = radius s through p0:
+  /// y = y0 + R cos(2 pi turns s) - R, z = z0 + R sin(2 pi turns s).
+  double spiral_length_m = 3.0;  // finite
+  double spiral_radius_m = 0.5;  // finite
+  double spiral_turns = 2.0;     // finite
+
+  /// Rotate: position fixed; rotate by angle 1 about world axis 1 over T/2, then by angle 2
+  /// about world axis 2 over T/2. Axes are normalised and must be non-zero. Defaults as the
+  /// authors' rotational.py: +90 deg about world z, then +90 deg about world -x.
+  Vector3d rotate_axis1 = Vector3d::UnitZ();
+  double rotate_angle1_rad = 1.5707963267948966;  // pi / 2
+  Vector3d rotate_axis2 = -Vector3d::UnitX();
+  double rotate_angle2_rad = 1.5707963267948966;  // pi / 2
+};
+
+/// Throws std::invalid_argument naming the first bad field and its expected range.
+void ValidateTrajectoryConfig(const TrajectoryConfig& config);
+
+/// One sample of the desired EE motion, all in the world frame.
+struct TrajectorySample {
+  Pose pose;                          // P_d: position (m), orientation
+  Vector6d twist = Vector6d::Zero();  // V_d = [v; omega] (m/s, rad/s)
+  Vector6d accel = Vector6d::Zero();  // dV_d/dt = [a; alpha] (m/s^2, rad/s^2)
+};
+
+/// Quintic time scaling s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 over duration (s), tau = t / T
+/// clamped to [0, 1]: s, ds/dt (1/s) and d2s/dt2 (1/s^2). Zero rates at both ends.
+struct TimeScaling {
+  double s = 0.0;
+  double ds = 0.0;
+  double dds = 0.0;
+};
+TimeScaling QuinticTimeScaling(double t, double duration);
+
+/// A desired EE trajectory: a value type (copyable, no heap), one switch over the closed set of
+/// paper shapes. A virtual interface would buy extension by users, which the experiments do not
+/// need, at the price of heap-held polymorphic objects inside configs and scenarios.
+class Trajectory {
+ public:
+  /// start is the EE pose at t = 0 (world frame); its quaternion must have unit norm (to 1e-6;
+  /// it is then normalised). Throws std::invalid_argument on a bad config or start pose.
+  Trajectory(const TrajectoryConfig& config, const Pose& start);
+
+  /// The desired pose, twist and acceleration at time t (s). t is clamped to [0, T] (NaN
+  /// reads as 0), so the start pose is held before 0 and the final pose after T. Never
+  /// allocates; safe to call at 125 Hz.
+  TrajectorySample Evaluate(double t) const;
+
+  const TrajectoryConfig& config() const { return config_; }
+  const Pose& start() const { return start_; }
+  double duration_s() const { return config_.duration_s; }
+
+ private:
+  static constexpr int kMaxWaypoints = 6;  // the square's 5 segments
+
+  // Piecewise point-to-point motion through waypoints_, each segment quintic (line, square).
+  void EvaluateWaypoints(double t, TrajectorySample* out) const;
+  void EvaluateRotate(double t, TrajectorySample* out) const;
+
+  TrajectoryConfig config_;
+  Pose start_;
+  // Waypoint offsets from p0 and each segment's end time (s), for the line and the square.
+  std::array<Vector3d, kMaxWaypoints> waypoints_{};
+  std::array<double, kMaxWaypoints - 1> segment_end_s_{};
+  int num_segments_ = 0;
+  // Rotate: unit axes and the orientation at the end of the first phase.
+  Vector3d axis1_ = Vector3d::UnitZ();
+  Vector3d axis2_ = Vector3d::UnitX();
+  Quaterniond q_half_ = Quaterniond::Identity();
+};
+
+}  // namespace mm::control
