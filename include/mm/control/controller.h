@@ -1,0 +1,149 @@
+// The whole-body controller: each 8 ms tick it turns measurements and the reference into joint
+// velocities u by solving the QP (4), optionally followed by the hierarchical QP (12).
+//
+//   QP1 (4):  min ||J B u - V_ref||_Q^2 + ||u||_R^2 [- w dt grad_m' B u  (11), Objective form]
+//             s.t. lb <= u <= ub (velocity bounds tightened by the arm's position dampers),
+//                  obstacle velocity dampers (8).
+//   QP2 (12): min -w dt grad_m' B u + ||u||_R^2   (Constraint form)
+//             s.t. J B u = J B u*, the same bounds and rows.
+//
+// In the solver's form 1/2 u'Hu + g'u: H = 2 (A'QA + R), g = -2 A'Q V_ref (+ the linear term),
+// A = J B. Everything is allocated in the constructor; Update() does not allocate.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "mm/control/kinematics.h"
+#include "mm/control/limits.h"
+#include "mm/control/push.h"
+#include "mm/control/qp.h"
+#include "mm/control/robot_model.h"
+#include "mm/control/tasks.h"
+
+namespace mm::control {
+
+/// Where V_ref comes from.
+enum class TaskMode {
+  kPose,        ///< pose tracking (5)
+  kAdmittance,  ///< admittance (7)
+  kPush,        ///< pushing (13)-(15)
+};
+std::string_view ToString(TaskMode mode);
+TaskMode ParseTaskMode(std::string_view name);  ///< throws std::invalid_argument listing names
+
+enum class ManipulabilityMode {
+  kOff,         ///< no manipulability term
+  kObjective,   ///< (11) added to the objective of (4)
+  kConstraint,  ///< the second QP (12)
+};
+std::string_view ToString(ManipulabilityMode mode);
+ManipulabilityMode ParseManipulabilityMode(std::string_view name);
+
+/// What the controller did when a QP had no usable solution. Each step keeps every constraint
+/// it can: the obstacle rows are relaxed only as far as needed, the base is stopped only when
+/// that is not enough, and a zero command is the last resort.
+enum class Fallback {
+  kNone,
+  kRelaxedObstacleRows,  ///< rows raised to what the bounds can satisfy (RelaxRowsToBox)
+  kStopTowardObstacles,  ///< rows raised to 0: the base may not approach any obstacle
+  kZeroCommand,          ///< QP1 failed for another reason: u = 0 (clamped into the bounds)
+};
+std::string_view ToString(Fallback fallback);
+
+/// Defaults are the paper's values: R = I9 (all experiments), Q = 100 I6 and Kp = I6 (full-pose
+/// tracking, Section IV-B), the controller's velocity bounds, the slalom's damper parameters.
+struct ControllerConfig {
+  double dt = 0.008;                                     ///< s, the control period (125 Hz)
+  Vector6d Q_diag = Vector6d::Constant(100.0);           ///< diagonal of Q >= 0
+  Vector9d R_diag = Vector9d::Ones();                    ///< diagonal of R > 0
+  TaskMode task = TaskMode::kPose;
+  PoseTaskConfig pose;
+  AdmittanceTaskConfig admittance;
+  PushTaskConfig push;
+  VelocityBounds bounds;
+  bool avoid_obstacles = true;
+  ObstacleDamperConfig obstacles;
+  int max_obstacle_rows = 16;  ///< QP rows reserved for obstacles (nearest kept)
+  bool limit_joints = true;
+  JointLimitDamperConfig joint_limits;
+  ManipulabilityMode manipulability = ManipulabilityMode::kOff;
+  double manipulability_weight = 0.0;  ///< w >= 0 of (11) and (12)
+  QpSettings qp;
+};
+
+/// Throws std::invalid_argument naming the field when a value is out of range.
+void Validate(const ControllerConfig& config);
+
+/// Measurements and references for one tick. Obstacles are world-frame circles (e.g. from the
+/// lidar); the pointer must stay valid during Update().
+struct ControllerInput {
+  Vector9d q = Vector9d::Zero();       ///< [x_b, y_b, theta_b, q_arm] (m, rad)
+  Pose desired;                        ///< P_d, world frame
+  Vector6d V_d = Vector6d::Zero();     ///< feed-forward twist, world frame
+  Vector6d w_d = Vector6d::Zero();     ///< desired wrench (convention of tasks.h)
+  Vector6d w_ee = Vector6d::Zero();    ///< measured wrench the EE applies, world frame
+  const CircleObstacle* obstacles = nullptr;
+  int num_obstacles = 0;
+};
+
+/// The command and what it took to get it.
+struct ControllerOutput {
+  Vector9d u = Vector9d::Zero();         ///< inputs: base (vx, vy, wz) in the base frame, arm rates
+  Vector6d V_ref = Vector6d::Zero();     ///< the reference twist given to (4)
+  Pose X_WE;                             ///< measured EE pose
+  Vector6d pose_error = Vector6d::Zero();///< dP of (5)
+  double manipulability = 0.0;           ///< m(q) of (9)
+  QpStatus qp1_status = QpStatus::kBadInput;
+  int qp1_iterations = 0;
+  bool qp2_solved = false;               ///< the Constraint form ran this tick
+  QpStatus qp2_status = QpStatus::kBadInput;
+  int qp2_iterations = 0;
+  int num_active = 0;        ///< active bounds and rows at the emitted solution
+  int num_obstacle_rows = 0; ///< damper rows in the QP this tick
+  unsigned joint_dampers_active = 0;  ///< bit j: arm joint j's position damper binds its bounds
+  Fallback fallback = Fallback::kNone;
+  double solve_time_s = 0.0;  ///< wall time of the QP solve(s)
+};
+
+class WholeBodyController {
+ public:
+  /// Validates the config (throws std::invalid_argument) and allocates everything.
+  WholeBodyController(const RobotModel& model, const ControllerConfig& config = {});
+
+  /// One control tick. Never throws, never allocates, never returns NaN or a command outside
+  /// the velocity bounds.
+  const ControllerOutput& Update(const ControllerInput& input);
+
+  /// Forget the QP warm starts and the pushing state.
+  void Reset();
+
+  const ControllerConfig& config() const { return config_; }
+  const RobotModel& model() const { return model_; }
+  /// The push task's state (n_f, n_push, contact) for diagnostics.
+  const PushTask& push_task() const { return push_; }
+
+ private:
+  Vector6d ComputeReference(const ControllerInput& input);
+  void BuildQp1(const Matrix69d& JB, const Vector6d& V_ref, const Vector9d& linear);
+  bool SolveQp1WithFallbacks();
+  void SolveQp2(const Matrix69d& JB, const Vector9d& linear);
+  void EmitSafe(const Vector9d& u);
+
+  RobotModel model_;
+  ControllerConfig config_;
+  PoseTask pose_task_;
+  AdmittanceTask admittance_task_;
+  PushTask push_;
+  VelocityLimit velocity_limit_;
+  ObstacleDamper obstacle_damper_;
+  JointLimitDamper joint_damper_;
+
+  KinematicsData kin_;
+  std::array<Matrix69d, kNumJoints> dJ_dq_;
+  QpProblem qp1_, qp2_;
+  QpSolver solver1_, solver2_;
+  ControllerOutput out_;
+};
+
+}  // namespace mm::control

@@ -1,0 +1,253 @@
+#include "mm/control/controller.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mm/control/manipulability.h"
+
+namespace mm::control {
+namespace {
+
+template <typename Enum, size_t N>
+Enum ParseName(std::string_view name, const std::array<std::pair<std::string_view, Enum>, N>& table,
+               std::string_view what) {
+  std::string valid;
+  for (const auto& [text, value] : table) {
+    if (text == name) return value;
+    valid += (valid.empty() ? "" : ", ") + std::string(text);
+  }
+  throw std::invalid_argument("unknown " + std::string(what) + " '" + std::string(name) +
+                              "'; valid: [" + valid + "]");
+}
+
+constexpr std::array<std::pair<std::string_view, TaskMode>, 3> kTaskModes{
+    {{"pose", TaskMode::kPose}, {"admittance", TaskMode::kAdmittance}, {"push", TaskMode::kPush}}};
+constexpr std::array<std::pair<std::string_view, ManipulabilityMode>, 3> kManipulabilityModes{
+    {{"off", ManipulabilityMode::kOff},
+     {"objective", ManipulabilityMode::kObjective},
+     {"constraint", ManipulabilityMode::kConstraint}}};
+
+void Require(bool ok, const std::string& field, const std::string& expectation) {
+  if (!ok) throw std::invalid_argument("ControllerConfig." + field + ": expected " + expectation);
+}
+
+}  // namespace
+
+std::string_view ToString(TaskMode mode) {
+  for (const auto& [text, value] : kTaskModes) if (value == mode) return text;
+  return "?";
+}
+TaskMode ParseTaskMode(std::string_view name) { return ParseName(name, kTaskModes, "task mode"); }
+
+std::string_view ToString(ManipulabilityMode mode) {
+  for (const auto& [text, value] : kManipulabilityModes) if (value == mode) return text;
+  return "?";
+}
+ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
+  return ParseName(name, kManipulabilityModes, "manipulability mode");
+}
+
+std::string_view ToString(Fallback fallback) {
+  switch (fallback) {
+    case Fallback::kNone: return "none";
+    case Fallback::kRelaxedObstacleRows: return "relaxed_obstacle_rows";
+    case Fallback::kStopTowardObstacles: return "stop_toward_obstacles";
+    case Fallback::kZeroCommand: return "zero_command";
+  }
+  return "?";
+}
+
+void Validate(const ControllerConfig& c) {
+  Require(std::isfinite(c.dt) && c.dt > 0.0, "dt", "a finite period > 0 s, got " + std::to_string(c.dt));
+  for (int i = 0; i < 6; ++i) {
+    Require(std::isfinite(c.Q_diag[i]) && c.Q_diag[i] >= 0.0, "Q_diag[" + std::to_string(i) + "]",
+            "finite and >= 0 (Q >= 0 in (4)), got " + std::to_string(c.Q_diag[i]));
+  }
+  for (int i = 0; i < kNumJoints; ++i) {
+    Require(std::isfinite(c.R_diag[i]) && c.R_diag[i] > 0.0, "R_diag[" + std::to_string(i) + "]",
+            "finite and > 0 (R > 0 in (4)), got " + std::to_string(c.R_diag[i]));
+  }
+  Require(std::isfinite(c.manipulability_weight) && c.manipulability_weight >= 0.0,
+          "manipulability_weight", "finite and >= 0, got " + std::to_string(c.manipulability_weight));
+  Require(c.max_obstacle_rows >= 0 && c.max_obstacle_rows <= 256, "max_obstacle_rows",
+          "in [0, 256], got " + std::to_string(c.max_obstacle_rows));
+  Require(c.qp.max_iterations > 0, "qp.max_iterations", "> 0");
+  Validate(c.bounds);  // the sub-configs validate themselves in their constructors
+}
+
+WholeBodyController::WholeBodyController(const RobotModel& model, const ControllerConfig& config)
+    : model_(model),
+      config_((Validate(config), config)),
+      pose_task_(config.pose),
+      admittance_task_(config.admittance),
+      push_(config.push),
+      velocity_limit_(config.bounds),
+      obstacle_damper_(config.obstacles),
+      joint_damper_(config.joint_limits),
+      qp1_(kNumJoints, config.max_obstacle_rows, 0),
+      qp2_(kNumJoints, config.max_obstacle_rows, 6),
+      solver1_(kNumJoints, config.max_obstacle_rows, 0, config.qp),
+      solver2_(kNumJoints, config.max_obstacle_rows, 6, config.qp) {
+  for (auto& m : dJ_dq_) m.setZero();
+  qp2_.H = 2.0 * config_.R_diag.asDiagonal();  // constant: (12) keeps only ||u||_R^2
+}
+
+void WholeBodyController::Reset() {
+  solver1_.ResetWarmStart();
+  solver2_.ResetWarmStart();
+  push_.Reset();
+}
+
+Vector6d WholeBodyController::ComputeReference(const ControllerInput& in) {
+  switch (config_.task) {
+    case TaskMode::kPose:
+      return pose_task_.Reference(out_.pose_error, in.V_d);
+    case TaskMode::kAdmittance:
+      return admittance_task_.Reference(out_.pose_error, in.V_d, in.w_d, in.w_ee).V_ref;
+    case TaskMode::kPush:
+      return push_.Update(out_.X_WE.p, out_.pose_error, in.w_ee.head<3>());
+  }
+  return Vector6d::Zero();
+}
+
+void WholeBodyController::BuildQp1(const Matrix69d& JB, const Vector6d& V_ref,
+                                   const Vector9d& linear) {
+  // (4) expanded: ||A u - V||_Q^2 + ||u||_R^2 = u'(A'QA + R)u - 2 V'QA u + const.
+  const Eigen::Matrix<double, kNumJoints, 6> AtQ = JB.transpose() * config_.Q_diag.asDiagonal();
+  Matrix9d H = AtQ * JB;
+  H.diagonal() += config_.R_diag;
+  qp1_.H = 2.0 * H;
+  qp1_.g = -2.0 * AtQ * V_ref + linear;
+}
+
+bool WholeBodyController::SolveQp1WithFallbacks() {
+  const QpSolution* s = &solver1_.Solve(qp1_);
+  int iterations = s->iterations;
+  if (s->status == QpStatus::kInfeasible && qp1_.num_in > 0) {
+    // Obstacle rows contradict the bounds (e.g. a noisy distance below d_s): let the base back
+    // away as fast as the bounds allow, then, if rows still contradict each other, stop it.
+    RelaxRowsToBox(qp1_.lb, qp1_.ub, qp1_.A_in.topRows(qp1_.num_in), qp1_.b_in, qp1_.num_in);
+    out_.fallback = Fallback::kRelaxedObstacleRows;
+    s = &solver1_.Solve(qp1_);
+    iterations += s->iterations;
+    if (s->status == QpStatus::kInfeasible) {
+      RelaxRowsToStop(qp1_.b_in, qp1_.num_in);
+      out_.fallback = Fallback::kStopTowardObstacles;
+      s = &solver1_.Solve(qp1_);
+      iterations += s->iterations;
+    }
+  }
+  out_.qp1_status = s->status;
+  out_.qp1_iterations = iterations;
+  if (s->status != QpStatus::kOptimal || !s->x.allFinite()) return false;
+  out_.u = s->x;
+  out_.num_active = static_cast<int>(s->active_set.size());
+  return true;
+}
+
+void WholeBodyController::SolveQp2(const Matrix69d& JB, const Vector9d& linear) {
+  // (12): the task-space velocity of QP1's solution stays exact; only the null space moves.
+  qp2_.g = linear;
+  qp2_.lb = qp1_.lb;
+  qp2_.ub = qp1_.ub;
+  qp2_.num_in = qp1_.num_in;
+  qp2_.A_in.topRows(qp1_.num_in) = qp1_.A_in.topRows(qp1_.num_in);
+  qp2_.b_in.head(qp1_.num_in) = qp1_.b_in.head(qp1_.num_in);
+  qp2_.num_eq = 6;
+  qp2_.A_eq.topRows<6>() = JB;
+  qp2_.b_eq.head<6>() = JB * out_.u;
+  const QpSolution& s = solver2_.Solve(qp2_);
+  out_.qp2_solved = true;
+  out_.qp2_status = s.status;
+  out_.qp2_iterations = s.iterations;
+  // If (12) fails (e.g. round-off makes J B u = J B u* and the bounds look inconsistent), u*
+  // is still an optimal answer to the primary task: keep it.
+  if (s.status == QpStatus::kOptimal && s.x.allFinite()) {
+    out_.u = s.x;
+    out_.num_active = static_cast<int>(s.active_set.size());
+  }
+}
+
+void WholeBodyController::EmitSafe(const Vector9d& u) {
+  out_.u = u.cwiseMax(qp1_.lb).cwiseMin(qp1_.ub);
+}
+
+const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
+  using Clock = std::chrono::steady_clock;
+  out_.fallback = Fallback::kNone;
+  out_.qp2_solved = false;
+  out_.qp2_iterations = 0;
+  out_.num_active = 0;
+  out_.num_obstacle_rows = 0;
+  out_.joint_dampers_active = 0;
+
+  // Bounds first: every exit below must respect them.
+  velocity_limit_.Write(qp1_.lb, qp1_.ub);
+  if (!in.q.allFinite()) {
+    out_.qp1_status = QpStatus::kBadInput;
+    out_.qp1_iterations = 0;
+    out_.fallback = Fallback::kZeroCommand;
+    EmitSafe(Vector9d::Zero());
+    return out_;
+  }
+  if (config_.limit_joints) {
+    const JointDamperInfo info = joint_damper_.Tighten(in.q, qp1_.lb, qp1_.ub);
+    out_.joint_dampers_active = info.lower_active | info.upper_active;
+  }
+
+  ComputeKinematics(model_, in.q, &kin_);
+  out_.X_WE = kin_.X_WE;
+  out_.pose_error = PoseError(in.desired, kin_.X_WE);
+  const double yaw = in.q[2];
+  const Matrix69d JB = InputJacobian(kin_.J_WE, yaw);
+
+  // Manipulability (9) and the linear term -w dt B' grad_m of (11) / (12).
+  Vector9d linear = Vector9d::Zero();
+  const bool want_gradient = config_.manipulability != ManipulabilityMode::kOff &&
+                             config_.manipulability_weight > 0.0;
+  if (want_gradient) {
+    ComputeJacobianDerivatives(model_, kin_, &dJ_dq_);
+    Vector9d grad;
+    out_.manipulability = ManipulabilityGradient(kin_.J_WE, dJ_dq_, &grad);
+    // B' grad: B is block-diagonal with a rotation in the base-translation block.
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    Vector9d Bt_grad = grad;
+    Bt_grad[0] = c * grad[0] + s * grad[1];
+    Bt_grad[1] = -s * grad[0] + c * grad[1];
+    linear = -config_.manipulability_weight * config_.dt * Bt_grad;
+  } else {
+    out_.manipulability = ManipulabilityIndex(kin_.J_WE);
+  }
+
+  out_.V_ref = ComputeReference(in);
+  if (!out_.V_ref.allFinite()) out_.V_ref.setZero();  // a bad reference must not poison u
+
+  qp1_.num_in = 0;
+  if (config_.avoid_obstacles && in.obstacles != nullptr && in.num_obstacles > 0) {
+    const ObstacleRowsInfo info = obstacle_damper_.Write(
+        in.q.head<3>(), in.obstacles, in.num_obstacles, qp1_.A_in, qp1_.b_in);
+    qp1_.num_in = info.num_rows;
+  }
+  out_.num_obstacle_rows = qp1_.num_in;
+
+  const Vector9d qp1_linear =
+      config_.manipulability == ManipulabilityMode::kObjective ? linear : Vector9d::Zero();
+  BuildQp1(JB, out_.V_ref, qp1_linear);
+
+  const auto start = Clock::now();
+  if (!SolveQp1WithFallbacks()) {
+    out_.fallback = Fallback::kZeroCommand;
+    EmitSafe(Vector9d::Zero());
+  } else if (config_.manipulability == ManipulabilityMode::kConstraint && want_gradient) {
+    SolveQp2(JB, linear);
+  }
+  out_.solve_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+
+  // The solver meets the bounds to round-off; clamp so the command is inside them exactly.
+  EmitSafe(out_.u);
+  return out_;
+}
+
+}  // namespace mm::control
