@@ -90,7 +90,7 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const Controll
       qp2_(kNumJoints, config.max_obstacle_rows, 6),
       solver1_(kNumJoints, config.max_obstacle_rows, 0, config.qp),
       solver2_(kNumJoints, config.max_obstacle_rows, 6, config.qp) {
-  for (auto& m : dJ_dq_) m.setZero();
+  for (auto& m : dJa_dqa_) m.setZero();
   qp2_.H = 2.0 * config_.R_diag.asDiagonal();  // constant: (12) keeps only ||u||_R^2
 }
 
@@ -208,9 +208,9 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
   const bool want_gradient = config_.manipulability != ManipulabilityMode::kOff &&
                              config_.manipulability_weight > 0.0;
   if (want_gradient) {
-    ComputeJacobianDerivatives(model_, kin_, &dJ_dq_);
+    ComputeArmJacobianDerivatives(model_, kin_, &dJa_dqa_);
     Vector9d grad;
-    out_.manipulability = ManipulabilityGradient(kin_.J_WE, dJ_dq_, &grad);
+    out_.manipulability = ManipulabilityGradient(kin_.J_WE, dJa_dqa_, &grad);
     // B' grad: B is block-diagonal with a rotation in the base-translation block.
     const double c = std::cos(yaw), s = std::sin(yaw);
     Vector9d Bt_grad = grad;

@@ -41,32 +41,48 @@ void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsDat
   }
 }
 
+namespace {
+
+// d(column j of J)/dq_i.
+template <typename Column>
+void ColumnDerivative(const RobotModel& model, const KinematicsData& data, int i, int j,
+                      Column&& out) {
+  const Matrix69d& J = data.J_WE;
+  if (i <= j) {
+    // Joint i moves everything distal to it rigidly: a revolute joint turns column j,
+    // a prismatic one only translates it (no change).
+    if (model.joints()[i].type == JointType::kRevolute) {
+      const Vector3d& a_i = data.axis_W[i];
+      out.template head<3>() = a_i.cross(J.col(j).template head<3>());
+      out.template tail<3>() = a_i.cross(J.col(j).template tail<3>());
+    } else {
+      out.setZero();
+    }
+  } else {
+    // Joint i is distal to j: axis j stays, the EE point moves by J_v,i dq_i.
+    if (model.joints()[j].type == JointType::kRevolute) {
+      out.template head<3>() = data.axis_W[j].cross(J.col(i).template head<3>());
+    } else {
+      out.template head<3>().setZero();
+    }
+    out.template tail<3>().setZero();
+  }
+}
+
+}  // namespace
+
 void ComputeJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
                                 std::array<Matrix69d, kNumJoints>* dJ_dq) {
-  const Matrix69d& J = data.J_WE;
   for (int i = 0; i < kNumJoints; ++i) {
-    Matrix69d& dJ = (*dJ_dq)[i];
-    const bool i_revolute = model.joints()[i].type == JointType::kRevolute;
-    const Vector3d& a_i = data.axis_W[i];
-    for (int j = 0; j < kNumJoints; ++j) {
-      if (i <= j) {
-        // Joint i moves everything distal to it rigidly: a revolute joint turns column j,
-        // a prismatic one only translates it (no change).
-        if (i_revolute) {
-          dJ.col(j).head<3>() = a_i.cross(J.col(j).head<3>());
-          dJ.col(j).tail<3>() = a_i.cross(J.col(j).tail<3>());
-        } else {
-          dJ.col(j).setZero();
-        }
-      } else {
-        // Joint i is distal to j: axis j stays, the EE point moves by J_v,i dq_i.
-        if (model.joints()[j].type == JointType::kRevolute) {
-          dJ.col(j).head<3>() = data.axis_W[j].cross(J.col(i).head<3>());
-        } else {
-          dJ.col(j).head<3>().setZero();
-        }
-        dJ.col(j).tail<3>().setZero();
-      }
+    for (int j = 0; j < kNumJoints; ++j) ColumnDerivative(model, data, i, j, (*dJ_dq)[i].col(j));
+  }
+}
+
+void ComputeArmJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
+                                   std::array<Matrix6d, kNumArmJoints>* dJa_dqa) {
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    for (int j = 0; j < kNumArmJoints; ++j) {
+      ColumnDerivative(model, data, kNumBaseJoints + i, kNumBaseJoints + j, (*dJa_dqa)[i].col(j));
     }
   }
 }

@@ -76,5 +76,24 @@ TEST(Manipulability, GradientMatchesFiniteDifferences) {
   EXPECT_LT(worst, 1e-6);
 }
 
+TEST(Manipulability, ArmBlockGradientEqualsTheFullOne) {
+  std::mt19937_64 rng(12);
+  KinematicsData data;
+  std::array<Matrix69d, kNumJoints> dJ;
+  std::array<Matrix6d, kNumArmJoints> dJa;
+  for (int k = 0; k < 1000; ++k) {
+    ComputeKinematics(Model(), testing::RandomConfiguration(rng), &data);
+    ComputeJacobianDerivatives(Model(), data, &dJ);
+    ComputeArmJacobianDerivatives(Model(), data, &dJa);
+    for (int i = 0; i < kNumArmJoints; ++i) {
+      EXPECT_EQ(dJa[i], dJ[kNumBaseJoints + i].rightCols<kNumArmJoints>());
+    }
+    Vector9d full, arm;
+    EXPECT_EQ(ManipulabilityGradient(data.J_WE, dJ, &full),
+              ManipulabilityGradient(data.J_WE, dJa, &arm));
+    EXPECT_LT((full - arm).norm(), 1e-12 * std::max(1.0, full.norm()));
+  }
+}
+
 }  // namespace
 }  // namespace mm::control

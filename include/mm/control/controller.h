@@ -140,7 +140,7 @@ class WholeBodyController {
   JointLimitDamper joint_damper_;
 
   KinematicsData kin_;
-  std::array<Matrix69d, kNumJoints> dJ_dq_;
+  std::array<Matrix6d, kNumArmJoints> dJa_dqa_;
   QpProblem qp1_, qp2_;
   QpSolver solver1_, solver2_;
   ControllerOutput out_;

@@ -25,6 +25,11 @@ void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsDat
 void ComputeJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
                                 std::array<Matrix69d, kNumJoints>* dJ_dq);
 
+/// d(J_a)/dq_i of the 6x6 arm block J_a (columns 3..8) for the arm joints i = 3..8 only: all
+/// that the manipulability gradient needs (36 columns instead of 81).
+void ComputeArmJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
+                                   std::array<Matrix6d, kNumArmJoints>* dJa_dqa);
+
 /// B(q) of (1): qdot = B u, with the base inputs (vx, vy, wz) in the base frame.
 Matrix9d InputMap(double base_yaw);
 

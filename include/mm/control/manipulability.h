@@ -13,10 +13,18 @@ namespace mm::control {
 double ManipulabilityIndex(const Matrix69d& J_WE);
 
 /// dm/dq_i = m tr((J_a J_a')^-1 J_a (dJ_a/dq_i)') for all 9 joints (the trace formula under
-/// (10)). Returns m. Since J_a is square, (J_a J_a')^-1 J_a = J_a^-T, which we take from an LU
-/// of J_a rather than from J_a J_a' (whose condition number is squared). At an exact
-/// singularity (m below 1e-12) the gradient of |det| does not exist and we return zeros.
+/// (10)), from the full dJ/dq of ComputeJacobianDerivatives. Returns m. Since J_a is square,
+/// (J_a J_a')^-1 J_a = J_a^-T, which we take from an LU of J_a rather than from J_a J_a'
+/// (whose condition number is squared). At an exact singularity (m below 1e-12) the gradient
+/// of |det| does not exist and we return zeros.
 double ManipulabilityGradient(const Matrix69d& J_WE, const std::array<Matrix69d, kNumJoints>& dJ_dq,
+                              Vector9d* gradient);
+
+/// The same gradient from the arm block's derivatives only (ComputeArmJacobianDerivatives),
+/// as the controller's 125 Hz loop uses it. The base entries are exactly 0: translating the
+/// base leaves J unchanged and turning it by R maps J_a to diag(R, R) J_a, of the same |det|.
+double ManipulabilityGradient(const Matrix69d& J_WE,
+                              const std::array<Matrix6d, kNumArmJoints>& dJa_dqa,
                               Vector9d* gradient);
 
 }  // namespace mm::control

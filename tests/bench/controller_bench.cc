@@ -1,0 +1,63 @@
+// One full controller tick (kinematics, reference, QP1, and with the Constraint form the
+// manipulability gradient and QP2), closed around the paper's kinematic model
+// q += dt B(q) u while the EE tracks the Figure 8 trajectory, so the warm starts and active
+// sets are those of a real run.
+#include <benchmark/benchmark.h>
+
+#include "mm/control/controller.h"
+#include "mm/control/trajectory.h"
+
+namespace mm::control {
+namespace {
+
+void RunTicks(benchmark::State& state, ManipulabilityMode mode) {
+  const RobotModel model =
+      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
+  ControllerConfig config;
+  config.manipulability = mode;
+  config.manipulability_weight = mode == ManipulabilityMode::kOff ? 0.0 : 10.0;
+  Vector9d q0;
+  q0 << 0.0, 0.0, 0.0, 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
+  KinematicsData kin;
+  ComputeKinematics(model, q0, &kin);
+  TrajectoryConfig traj_config;
+  traj_config.type = TrajectoryType::kFigure8;
+  const Trajectory trajectory(traj_config, kin.X_WE);
+  constexpr int kTicks = 30 * 125;
+
+  WholeBodyController controller(model, config);
+  ControllerInput in;
+  in.q = q0;
+  int tick = 0;
+  long failures = 0;
+  for (auto _ : state) {
+    if (tick == kTicks) {  // start the lap again
+      tick = 0;
+      in.q = q0;
+      controller.Reset();
+    }
+    const TrajectorySample ref = trajectory.Evaluate(tick * config.dt);
+    in.desired = ref.pose;
+    in.V_d = ref.twist;
+    const ControllerOutput& out = controller.Update(in);
+    failures += out.qp1_status != QpStatus::kOptimal;
+    in.q += config.dt * InputMap(in.q[2]) * out.u;
+    ++tick;
+    benchmark::DoNotOptimize(in.q.data());
+  }
+  state.counters["qp_failures"] = static_cast<double>(failures);
+}
+
+void BM_ControllerTick(benchmark::State& state) { RunTicks(state, ManipulabilityMode::kOff); }
+void BM_ControllerTickConstraintQp2(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kConstraint);
+}
+void BM_ControllerTickObjective(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kObjective);
+}
+BENCHMARK(BM_ControllerTick);
+BENCHMARK(BM_ControllerTickObjective);
+BENCHMARK(BM_ControllerTickConstraintQp2);
+
+}  // namespace
+}  // namespace mm::control
