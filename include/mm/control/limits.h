@@ -1,0 +1,195 @@
+// Limits: they produce bounds and constraint rows for the QP (4), in the layout of qp.h.
+//
+// The decision variable is u = [u_b; u_a] (9): u_b = (vx, vy, wz) in the BASE frame (m/s,
+// rad/s), u_a the six arm joint rates (rad/s). Rows are written as a' u <= b, ready to copy
+// into QpProblem::A_in / b_in; bounds as lb <= u <= ub into QpProblem::lb / ub.
+//
+// Per-tick functions never allocate and never throw; construction validates and throws
+// std::invalid_argument naming the field.
+#pragma once
+
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mm/control/se3.h"
+
+namespace mm::control {
+
+/// Name of input i (0..8) for messages: "base vx", ..., "wrist_3".
+std::string_view InputName(int i);
+
+// ---- Velocity bounds -------------------------------------------------------------------
+
+/// u_min <= u <= u_max. Defaults are the paper's controller limits (FACTS 1):
+/// base 0.5 m/s, 0.5 m/s, 0.25 rad/s; arm 0.25 rad/s per joint; u_min = -u_max.
+struct VelocityBounds {
+  VelocityBounds();
+  Vector9d u_min;
+  Vector9d u_max;
+};
+
+/// Throws std::invalid_argument naming the field ("VelocityBounds.u_min[2] (base wz)") unless
+/// every entry is finite and u_min <= 0 <= u_max. Zero must be admissible: the controller's
+/// safe command is u = 0, and RelaxObstacleRowsToStop relies on it.
+void Validate(const VelocityBounds& bounds);
+
+class VelocityLimit {
+ public:
+  explicit VelocityLimit(const VelocityBounds& bounds = {});  ///< validates
+  static constexpr std::string_view name() { return "velocity"; }
+  const VelocityBounds& bounds() const { return bounds_; }
+  /// Writes lb = u_min, ub = u_max (size 9 each).
+  void Write(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) const;
+
+ private:
+  VelocityBounds bounds_;
+};
+
+// ---- Obstacle velocity dampers (8) -----------------------------------------------------
+
+/// A world-frame circle: centre (m) and radius (m, >= 0).
+struct CircleObstacle {
+  Vector2d p_W = Vector2d::Zero();
+  double r = 0.0;
+};
+
+/// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS.
+struct ObstacleDamperConfig {
+  double influence_distance = 1.0;  ///< d_i, m: obstacles nearer than this get a row
+  double safety_distance = 0.1;     ///< d_s, m, 0 < d_s < d_i: the base may not approach past it
+  double xi = 1.0;                  ///< m/s, > 0: the approach speed allowed at d_o = d_i
+  double base_radius = 0.5;         ///< r_b, m, >= 0
+};
+
+/// What ObstacleDamper::Write produced this tick.
+struct ObstacleRowsInfo {
+  int num_rows = 0;         ///< rows written (nearest first)
+  int num_in_influence = 0; ///< valid obstacles with d_o < d_i (> num_rows if capacity ran out)
+  int num_invalid = 0;      ///< skipped: NaN/Inf data, negative radius, or centre on the base
+                            ///< centre (no direction n_o)
+  double min_distance = std::numeric_limits<double>::infinity();  ///< nearest d_o, m
+};
+
+/// Velocity dampers (8) that keep the base circle away from circular obstacles.
+///
+/// Distance: d_o = |p_o - p_b| - r_o - r_b, the gap between the base circle and the obstacle
+/// circle. The paper's text prints d_o = |p_o - p_b| - r_o, but it models the base as a circle
+/// of radius r_b = 0.5 m and d_s is a distance "that cannot be crossed"; without r_b the bound
+/// reaches 0 only when the base CENTRE is d_s from the obstacle's edge, by which time the base
+/// circle overlaps the obstacle by r_b - d_s = 0.4 m. The authors' code subtracts BASE_RADIUS
+/// too.
+///
+/// Row: n_o' [I2 0] B(q) u <= xi (d_o - d_s) / (d_i - d_s), with B_b(theta) rotating the
+/// base-frame (vx, vy) into the world frame, so a = [R(theta)' n_o; 0 (wz); 0 (arm)]. (The
+/// authors' code drops B, which is only right at yaw 0.)
+class ObstacleDamper {
+ public:
+  explicit ObstacleDamper(const ObstacleDamperConfig& config = {});  ///< validates
+  static constexpr std::string_view name() { return "obstacle_velocity_damper"; }
+  const ObstacleDamperConfig& config() const { return config_; }
+
+  /// q_b = (x_b, y_b, theta_b) (m, m, rad, world). Writes up to capacity = min(A.rows(),
+  /// b.size()) rows into A (which must have 9 columns) and b, nearest obstacle first; rows
+  /// past num_rows are left untouched. If more obstacles are within d_i than fit, the nearest
+  /// are kept: they have the tightest bounds (b grows with d_o), and the farther ones are the
+  /// least likely to bind. No allocation.
+  ObstacleRowsInfo Write(const Vector3d& q_b, const CircleObstacle* obstacles, int num_obstacles,
+                         Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> b) const;
+  ObstacleRowsInfo Write(const Vector3d& q_b, const std::vector<CircleObstacle>& obstacles,
+                         Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> b) const {
+    return Write(q_b, obstacles.data(), static_cast<int>(obstacles.size()), A, b);
+  }
+
+ private:
+  ObstacleDamperConfig config_;
+};
+
+// ---- Arm joint position limits as velocity dampers -------------------------------------
+
+/// Defaults: the paper's controller position limits (FACTS 1): pan +-0.75 pi, lift
+/// [-1.25 pi, -0.25 pi], elbow +-pi, wrists +-2 pi.
+///
+/// Damper parameters (no paper value; the authors' code uses the same damper shape):
+/// - influence 0.3 rad, safety 0.05 rad, xi = 0.25 rad/s = the arm's u_max. With xi = u_max
+///   the damped bound meets the box bound exactly at the influence edge, so the admissible
+///   set shrinks continuously. The bound falls at xi / (influence - safety) = 1 /s times the
+///   speed, so a joint arriving at 0.25 rad/s is asked to decelerate at 0.25 rad/s^2, far
+///   below the arm's 8 rad/s^2, and one tick of latency at 0.25 rad/s costs 2 mrad of the
+///   50 mrad safety margin.
+/// - Invariance (kinematic model q += dt u): with e = q - q_min - s, any admissible u gives
+///   e' >= e (1 - dt xi / (i - s)); dt xi / (i - s) = 0.008 <= 1, so a joint that starts
+///   outside the safety margin never enters it, and one inside it is pushed out.
+struct JointLimitDamperConfig {
+  JointLimitDamperConfig();
+  Vector6d q_min;  ///< rad
+  Vector6d q_max;  ///< rad; q_max - q_min > 2 * safety
+  double influence = 0.3;  ///< rad, > safety: the damper acts within this of a limit
+  double safety = 0.05;    ///< rad, >= 0: margin the joint may not enter
+  double xi = 0.25;        ///< rad/s, > 0: allowed approach speed at the influence edge
+};
+
+/// What JointLimitDamper::Tighten did, per arm joint (bit j = joint j).
+struct JointDamperInfo {
+  unsigned lower_active = 0;  ///< lower damper within influence
+  unsigned upper_active = 0;  ///< upper damper within influence
+  unsigned clamped = 0;       ///< the damper bound left [lb, ub] and was clamped into it
+};
+
+class JointLimitDamper {
+ public:
+  explicit JointLimitDamper(const JointLimitDamperConfig& config = {});  ///< validates
+  static constexpr std::string_view name() { return "joint_position_damper"; }
+  const JointLimitDamperConfig& config() const { return config_; }
+
+  /// Tightens the arm entries (3..8) of lb and ub (size 9, in/out) given the generalized
+  /// configuration q = [x_b, y_b, theta_b, q_a] (9):
+  ///   within influence of q_min: lb_j = max(lb_j, -xi (q_j - q_min - s) / (i - s)),
+  ///   within influence of q_max: ub_j = min(ub_j,  xi (q_max - q_j - s) / (i - s)),
+  /// each damper bound first clamped into the incoming [lb_j, ub_j] so lb <= ub holds on exit
+  /// whenever it held on entry. Clamping only happens inside the safety margin (or past the
+  /// limit), where the damper asks to move out faster than ub (lb) allows: then lb = ub (the
+  /// joint moves out at full admissible speed), never an infeasible box. The two dampers of
+  /// one joint cannot contradict each other because q_max - q_min > 2 s (validated).
+  JointDamperInfo Tighten(const Vector9d& q, Eigen::Ref<Eigen::VectorXd> lb,
+                          Eigen::Ref<Eigen::VectorXd> ub) const;
+
+ private:
+  JointLimitDamperConfig config_;
+};
+
+// ---- Fallbacks for an infeasible QP -----------------------------------------------------
+
+/// min over the box lb <= u <= ub of a' u = sum_i min(a_i lb_i, a_i ub_i). a, lb, ub: size n.
+/// (a may be a row of a column-major matrix: A.row(k).)
+double MinOverBox(const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& a,
+                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                  const Eigen::Ref<const Eigen::VectorXd>& ub);
+
+/// First fallback when the QP is infeasible because inequality rows contradict the bounds
+/// (e.g. a noisy distance below d_s asks the base to back away faster than u_max allows).
+/// For each of the first num_rows rows of A / b: if b_k < MinOverBox(a_k) it raises b_k to
+/// MinOverBox(a_k) + 1e-9 (a hair of slack so round-off cannot leave it infeasible), the
+/// smallest change that the box can satisfy: the base then backs away as fast as it can
+/// along that row. Rows that were already satisfiable are untouched, so a feasible problem
+/// is unchanged. Returns the number of rows raised.
+///
+/// Each row becomes satisfiable on its own, but rows can still contradict EACH OTHER (two
+/// obstacles on opposite sides both closer than d_s). If the QP is still infeasible, use
+/// RelaxRowsToStop.
+int RelaxRowsToBox(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                   const Eigen::Ref<const Eigen::VectorXd>& ub,
+                   const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::VectorXd> b,
+                   int num_rows);
+
+/// Second fallback: b_k = max(b_k, 0) for the first num_rows rows. The obstacle rows touch
+/// only the base columns (vx, vy), so any u with u_b = 0 then satisfies all of them; u_b = 0
+/// is inside the box (Validate requires u_min <= 0 <= u_max and the joint dampers touch only
+/// the arm), and the arm part can be any point of its (non-empty) box. So the problem is
+/// feasible: the base may at worst not approach any obstacle. (For general rows this holds
+/// whenever u = 0 is inside the box.) Returns the number of rows raised.
+int RelaxRowsToStop(Eigen::Ref<Eigen::VectorXd> b, int num_rows);
+
+}  // namespace mm::control

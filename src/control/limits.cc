@@ -1,0 +1,309 @@
+#include "mm/control/limits.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace mm::control {
+namespace {
+
+constexpr std::string_view kInputNames[kNumJoints] = {
+    "base vx", "base vy", "base wz", "shoulder_pan", "shoulder_lift",
+    "elbow",   "wrist_1", "wrist_2", "wrist_3"};
+
+[[noreturn]] void Throw(const std::ostringstream& os) { throw std::invalid_argument(os.str()); }
+
+void RequireFinite(double v, std::string_view field) {
+  if (!std::isfinite(v)) {
+    std::ostringstream os;
+    os << field << ": expected a finite number, found " << v;
+    Throw(os);
+  }
+}
+
+}  // namespace
+
+std::string_view InputName(int i) {
+  return (i >= 0 && i < kNumJoints) ? kInputNames[i] : std::string_view("?");
+}
+
+// ---- Velocity bounds ---------------------------------------------------------------------
+
+VelocityBounds::VelocityBounds() {
+  u_max << 0.5, 0.5, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25;
+  u_min = -u_max;
+}
+
+void Validate(const VelocityBounds& bounds) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double lo = bounds.u_min[i], hi = bounds.u_max[i];
+    std::ostringstream os;
+    if (!std::isfinite(lo)) {
+      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << "): expected finite, found "
+         << lo;
+      Throw(os);
+    }
+    if (!std::isfinite(hi)) {
+      os << "VelocityBounds.u_max[" << i << "] (" << InputName(i) << "): expected finite, found "
+         << hi;
+      Throw(os);
+    }
+    if (lo > hi) {
+      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo
+         << " > u_max[" << i << "] = " << hi << ": expected u_min <= u_max";
+      Throw(os);
+    }
+    if (lo > 0.0) {
+      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo
+         << ": expected <= 0 (u = 0, the safe stop command, must be admissible)";
+      Throw(os);
+    }
+    if (hi < 0.0) {
+      os << "VelocityBounds.u_max[" << i << "] (" << InputName(i) << ") = " << hi
+         << ": expected >= 0 (u = 0, the safe stop command, must be admissible)";
+      Throw(os);
+    }
+  }
+}
+
+VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
+
+void VelocityLimit::Write(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) const {
+  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
+  lb = bounds_.u_min;
+  ub = bounds_.u_max;
+}
+
+// ---- Obstacle velocity dampers (8) -------------------------------------------------------
+
+ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
+  const ObstacleDamperConfig& c = config_;
+  RequireFinite(c.influence_distance, "ObstacleDamperConfig.influence_distance");
+  RequireFinite(c.safety_distance, "ObstacleDamperConfig.safety_distance");
+  RequireFinite(c.xi, "ObstacleDamperConfig.xi");
+  RequireFinite(c.base_radius, "ObstacleDamperConfig.base_radius");
+  std::ostringstream os;
+  if (!(c.safety_distance > 0.0)) {
+    os << "ObstacleDamperConfig.safety_distance: expected > 0 m, found " << c.safety_distance;
+    Throw(os);
+  }
+  if (!(c.influence_distance > c.safety_distance)) {
+    os << "ObstacleDamperConfig.influence_distance: expected > safety_distance = "
+       << c.safety_distance << " m, found " << c.influence_distance;
+    Throw(os);
+  }
+  if (!(c.xi > 0.0)) {
+    os << "ObstacleDamperConfig.xi: expected > 0 m/s, found " << c.xi;
+    Throw(os);
+  }
+  if (!(c.base_radius >= 0.0)) {
+    os << "ObstacleDamperConfig.base_radius: expected >= 0 m, found " << c.base_radius;
+    Throw(os);
+  }
+}
+
+ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle* obstacles,
+                                       int num_obstacles, Eigen::Ref<Eigen::MatrixXd> A,
+                                       Eigen::Ref<Eigen::VectorXd> b) const {
+  assert(A.cols() == kNumJoints);
+  const ObstacleDamperConfig& c = config_;
+  const int capacity = static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size()));
+  ObstacleRowsInfo info;
+  if (!q_b.allFinite()) {
+    info.num_invalid = num_obstacles;
+    return info;
+  }
+  const Vector2d p_b = q_b.head<2>();
+  const double cos_t = std::cos(q_b.z()), sin_t = std::sin(q_b.z());
+  const double scale = c.xi / (c.influence_distance - c.safety_distance);
+
+  for (int o = 0; o < num_obstacles; ++o) {
+    const CircleObstacle& obs = obstacles[o];
+    if (!obs.p_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
+      ++info.num_invalid;
+      continue;
+    }
+    const Vector2d diff = obs.p_W - p_b;
+    const double centre_dist = diff.norm();
+    if (!(centre_dist > 0.0)) {  // n_o undefined
+      ++info.num_invalid;
+      continue;
+    }
+    const double d_o = centre_dist - obs.r - c.base_radius;  // gap between the circles
+    if (!(d_o < c.influence_distance)) continue;
+    ++info.num_in_influence;
+    info.min_distance = std::min(info.min_distance, d_o);
+
+    const Vector2d n = diff / centre_dist;            // n_o, world frame
+    const double bound = scale * (d_o - c.safety_distance);  // right side of (8)
+    // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
+    const double a_vx = cos_t * n.x() + sin_t * n.y();
+    const double a_vy = -sin_t * n.x() + cos_t * n.y();
+
+    // Insert keeping rows sorted by bound (= by distance), nearest first; stable for ties.
+    int k;
+    if (info.num_rows < capacity) {
+      k = info.num_rows++;
+    } else if (capacity > 0 && bound < b[capacity - 1]) {
+      k = capacity - 1;  // drop the farthest kept obstacle
+    } else {
+      continue;
+    }
+    for (; k > 0 && b[k - 1] > bound; --k) {
+      A.row(k) = A.row(k - 1);
+      b[k] = b[k - 1];
+    }
+    A.row(k).setZero();
+    A(k, 0) = a_vx;
+    A(k, 1) = a_vy;
+    b[k] = bound;
+  }
+  return info;
+}
+
+// ---- Arm joint position dampers ----------------------------------------------------------
+
+JointLimitDamperConfig::JointLimitDamperConfig() {
+  constexpr double kPi = 3.14159265358979323846;
+  q_min << -0.75 * kPi, -1.25 * kPi, -kPi, -2 * kPi, -2 * kPi, -2 * kPi;
+  q_max << 0.75 * kPi, -0.25 * kPi, kPi, 2 * kPi, 2 * kPi, 2 * kPi;
+}
+
+JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : config_(config) {
+  const JointLimitDamperConfig& c = config_;
+  RequireFinite(c.influence, "JointLimitDamperConfig.influence");
+  RequireFinite(c.safety, "JointLimitDamperConfig.safety");
+  RequireFinite(c.xi, "JointLimitDamperConfig.xi");
+  std::ostringstream os;
+  if (!(c.safety >= 0.0)) {
+    os << "JointLimitDamperConfig.safety: expected >= 0 rad, found " << c.safety;
+    Throw(os);
+  }
+  if (!(c.influence > c.safety)) {
+    os << "JointLimitDamperConfig.influence: expected > safety = " << c.safety
+       << " rad, found " << c.influence;
+    Throw(os);
+  }
+  if (!(c.xi > 0.0)) {
+    os << "JointLimitDamperConfig.xi: expected > 0 rad/s, found " << c.xi;
+    Throw(os);
+  }
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    const std::string name(InputName(kNumBaseJoints + j));
+    RequireFinite(c.q_min[j], "JointLimitDamperConfig.q_min[" + std::to_string(j) + "] (" +
+                                  name + ")");
+    RequireFinite(c.q_max[j], "JointLimitDamperConfig.q_max[" + std::to_string(j) + "] (" +
+                                  name + ")");
+    if (!(c.q_max[j] - c.q_min[j] > 2.0 * c.safety)) {
+      os << "JointLimitDamperConfig.q_max[" << j << "] (" << name << ") = " << c.q_max[j]
+         << ": expected > q_min[" << j << "] + 2 * safety = " << c.q_min[j] + 2.0 * c.safety;
+      Throw(os);
+    }
+  }
+}
+
+JointDamperInfo JointLimitDamper::Tighten(const Vector9d& q, Eigen::Ref<Eigen::VectorXd> lb,
+                                          Eigen::Ref<Eigen::VectorXd> ub) const {
+  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
+  const JointLimitDamperConfig& c = config_;
+  const double scale = c.xi / (c.influence - c.safety);
+  JointDamperInfo info;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    const int i = kNumBaseJoints + j;
+    const unsigned bit = 1u << j;
+    const double lo = lb[i], hi = ub[i];
+    const double qj = q[i];
+    if (!std::isfinite(qj)) {
+      // No position, no damper: hold the joint (at the admissible rate nearest 0).
+      lb[i] = ub[i] = std::clamp(0.0, lo, hi);
+      info.clamped |= bit;
+      continue;
+    }
+    double new_lo = lo, new_hi = hi;
+    const double from_min = qj - c.q_min[j];
+    if (from_min < c.influence) {
+      info.lower_active |= bit;
+      double d = -scale * (from_min - c.safety);
+      if (d > hi) {  // inside the margin: asks for more than ub allows; move out at ub
+        d = hi;
+        info.clamped |= bit;
+      }
+      new_lo = std::max(lo, d);
+    }
+    const double to_max = c.q_max[j] - qj;
+    if (to_max < c.influence) {
+      info.upper_active |= bit;
+      double d = scale * (to_max - c.safety);
+      if (d < lo) {
+        d = lo;
+        info.clamped |= bit;
+      }
+      new_hi = std::min(hi, d);
+    }
+    lb[i] = new_lo;
+    ub[i] = new_hi;
+  }
+  return info;
+}
+
+// ---- Fallbacks -----------------------------------------------------------------------------
+
+namespace {
+
+template <typename Row>
+double MinOverBoxImpl(const Row& a, const Eigen::Ref<const Eigen::VectorXd>& lb,
+                      const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    // Skipping a_i = 0 keeps 0 * inf (an unbounded variable the row ignores) out of the sum.
+    if (a[i] > 0.0) {
+      m += a[i] * lb[i];
+    } else if (a[i] < 0.0) {
+      m += a[i] * ub[i];
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+double MinOverBox(const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& a,
+                  const Eigen::Ref<const Eigen::VectorXd>& lb,
+                  const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  assert(a.size() == lb.size() && a.size() == ub.size());
+  return MinOverBoxImpl(a, lb, ub);
+}
+
+int RelaxRowsToBox(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                   const Eigen::Ref<const Eigen::VectorXd>& ub,
+                   const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::VectorXd> b,
+                   int num_rows) {
+  assert(A.cols() == lb.size() && A.cols() == ub.size());
+  assert(num_rows <= A.rows() && num_rows <= b.size());
+  int raised = 0;
+  for (int k = 0; k < num_rows; ++k) {
+    const double m = MinOverBoxImpl(A.row(k), lb, ub);
+    if (b[k] < m) {  // false for NaN: such a row is not ours to repair
+      b[k] = m + 1e-9 * (1.0 + std::abs(m));
+      ++raised;
+    }
+  }
+  return raised;
+}
+
+int RelaxRowsToStop(Eigen::Ref<Eigen::VectorXd> b, int num_rows) {
+  assert(num_rows <= b.size());
+  int raised = 0;
+  for (int k = 0; k < num_rows; ++k) {
+    if (b[k] < 0.0) {
+      b[k] = 0.0;
+      ++raised;
+    }
+  }
+  return raised;
+}
+
+}  // namespace mm::control

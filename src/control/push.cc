@@ -1,0 +1,105 @@
+#include "mm/control/push.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "mm/control/tasks.h"
+
+namespace mm::control {
+namespace {
+
+[[noreturn]] void Fail(std::string_view field, std::string_view expected, double found) {
+  std::ostringstream os;
+  os << "PushTaskConfig." << field << ": expected " << expected << ", found " << found;
+  throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+PushTask::PushTask(const PushTaskConfig& config) : config_(config) {
+  const PushTaskConfig& c = config_;
+  if (!(std::isfinite(c.v_push) && c.v_push >= 0.0)) Fail("v_push", "finite >= 0 m/s", c.v_push);
+  if (!(c.alpha_push >= -1.0 && c.alpha_push <= 0.0)) {
+    Fail("alpha_push",
+         "a value in [-1, 0] (the paper prints 0.5 but uses -0.5; a positive value turns "
+         "toward the goal and loses the object)",
+         c.alpha_push);
+  }
+  if (!(c.alpha_f >= 0.0 && c.alpha_f <= 1.0)) Fail("alpha_f", "a value in [0, 1]", c.alpha_f);
+  if (!(std::isfinite(c.f_threshold) && c.f_threshold >= 0.0)) {
+    Fail("f_threshold", "finite >= 0 N", c.f_threshold);
+  }
+  if (!(std::isfinite(c.goal_tolerance) && c.goal_tolerance > 0.0)) {
+    Fail("goal_tolerance", "finite > 0 m", c.goal_tolerance);
+  }
+  ValidateGainMatrix(c.Kp, "PushTaskConfig.Kp");
+  set_goal(c.goal_xy);
+}
+
+void PushTask::set_goal(const Vector2d& goal_xy) {
+  if (!goal_xy.allFinite()) {
+    std::ostringstream os;
+    os << "PushTaskConfig.goal_xy: expected finite, found (" << goal_xy.x() << ", "
+       << goal_xy.y() << ")";
+    throw std::invalid_argument(os.str());
+  }
+  config_.goal_xy = goal_xy;
+}
+
+void PushTask::Reset() {
+  initialized_ = false;
+  in_contact_ = false;
+  goal_reached_ = false;
+}
+
+void PushTask::Reset(const Vector3d& p_ee) {
+  Reset();
+  const Vector2d dp = config_.goal_xy - p_ee.head<2>();
+  const double dist = dp.norm();
+  if (std::isfinite(dist) && dist >= config_.goal_tolerance) {
+    n_p_ = dp / dist;
+    n_f_ = n_p_;
+    n_push_ = n_p_;
+    initialized_ = true;
+  }
+}
+
+Vector6d PushTask::Update(const Vector3d& p_ee, const Vector6d& dP, const Vector3d& f_ee) {
+  const PushTaskConfig& c = config_;
+
+  // n_p, or none at (or with no idea of) the goal.
+  const Vector2d dp = c.goal_xy - p_ee.head<2>();  // dp_xy = S_xy dp
+  const double dist = dp.norm();
+  const bool have_n_p = std::isfinite(dist) && dist >= c.goal_tolerance;
+  goal_reached_ = std::isfinite(dist) && dist < c.goal_tolerance;
+  if (have_n_p) n_p_ = dp / dist;
+
+  // Modified (13). A NaN force fails the comparison and counts as no force.
+  const Vector2d f_xy = f_ee.head<2>();  // S_xy f_ee
+  const double f_norm = f_xy.norm();
+  in_contact_ = f_norm >= c.f_threshold && std::isfinite(f_norm) && f_norm > 0.0;
+  if (in_contact_) {
+    n_f_ = f_xy / f_norm;  // points from the EE into the object (f_ee is applied by the EE)
+    initialized_ = true;
+  } else if (have_n_p) {
+    n_f_ = initialized_ ? Vector2d(Slerp(n_f_, n_p_, c.alpha_f)) : n_p_;
+    initialized_ = true;
+  }
+  // else: no force and no goal direction: keep n_f as it was.
+
+  Vector6d V_ref = Vector6d::Zero();
+  V_ref.tail<4>() = (c.Kp * dP).tail<4>();  // [0 0; 0 I4] Kp dP of (15)
+  if (have_n_p) {
+    n_push_ = Slerp(n_f_, n_p_, c.alpha_push);  // (14)
+    V_ref.head<2>() = c.v_push * n_push_;       // [I2; 0] v_push n_push of (15)
+  }
+  // Without n_p the x-y rows stay 0: the EE holds still in x-y (stop pushing at the goal).
+  return V_ref;
+}
+
+Vector6d PushTask::Update(const Pose& actual, const Pose& desired, const Vector3d& f_ee) {
+  return Update(actual.p, PoseError(desired, actual), f_ee);
+}
+
+}  // namespace mm::control

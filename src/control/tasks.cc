@@ -1,0 +1,89 @@
+#include "mm/control/tasks.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
+
+namespace mm::control {
+
+void ValidateGainMatrix(const Matrix6d& K, std::string_view field) {
+  auto fail = [&](const std::string& what) {
+    std::ostringstream os;
+    os << field << ": expected a finite symmetric positive semidefinite 6x6 matrix, " << what;
+    throw std::invalid_argument(os.str());
+  };
+  if (!K.allFinite()) fail("found a NaN or Inf entry");
+  const double scale = 1.0 + K.cwiseAbs().maxCoeff();
+  if ((K - K.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) fail("found a non-symmetric one");
+  // PSD test without an eigen-solver: K + tol I must have a Cholesky factor. (A plain LLT
+  // of K would reject singular PSD gains such as diag(1, 1, 0, 1, 1, 1).)
+  const Matrix6d shifted = K + 1e-12 * scale * Matrix6d::Identity();
+  if (Eigen::LLT<Matrix6d>(shifted).info() != Eigen::Success) fail("found an indefinite one");
+}
+
+namespace {
+
+void ValidatePositive(double value, std::string_view field) {
+  // +inf is allowed ("no saturation"); NaN, zero and negatives are not.
+  if (!(value > 0.0)) {
+    std::ostringstream os;
+    os << field << ": expected > 0 (or +inf for no limit), found " << value;
+    throw std::invalid_argument(os.str());
+  }
+}
+
+// Scales v to norm `limit` if it is longer; returns whether it did.
+bool ClipNorm(Eigen::Ref<Vector3d> v, double limit) {
+  const double n = v.norm();
+  if (n > limit) {
+    v *= limit / n;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+PoseTask::PoseTask(const PoseTaskConfig& config) : config_(config) {
+  ValidateGainMatrix(config_.Kp, "PoseTaskConfig.Kp");
+}
+
+Vector6d PoseTask::Reference(const Vector6d& dP, const Vector6d& V_d) const {
+  return config_.Kp * dP + V_d;  // (5)
+}
+
+Vector6d PoseTask::Reference(const Pose& desired, const Pose& actual, const Vector6d& V_d) const {
+  return Reference(PoseError(desired, actual), V_d);
+}
+
+AdmittanceTask::AdmittanceTask(const AdmittanceTaskConfig& config) : config_(config) {
+  ValidateGainMatrix(config_.Kp, "AdmittanceTaskConfig.Kp");
+  ValidateGainMatrix(config_.Kf, "AdmittanceTaskConfig.Kf");
+  ValidatePositive(config_.max_force_error, "AdmittanceTaskConfig.max_force_error");
+  ValidatePositive(config_.max_torque_error, "AdmittanceTaskConfig.max_torque_error");
+}
+
+AdmittanceReference AdmittanceTask::Reference(const Vector6d& dP, const Vector6d& V_d,
+                                              const Vector6d& w_d, const Vector6d& w_ee) const {
+  AdmittanceReference out;
+  out.dw = w_d - w_ee;  // dw of (6); w_ee is applied BY the EE, world frame (see tasks.h)
+  if (!out.dw.allFinite()) {
+    out.wrench_valid = false;
+    out.dw.setZero();
+  }
+  out.force_saturated = ClipNorm(out.dw.head<3>(), config_.max_force_error);
+  out.torque_saturated = ClipNorm(out.dw.tail<3>(), config_.max_torque_error);
+  out.V_ref = V_d + config_.Kp * dP + config_.Kf * out.dw;  // (7)
+  return out;
+}
+
+AdmittanceReference AdmittanceTask::Reference(const Pose& desired, const Pose& actual,
+                                              const Vector6d& V_d, const Vector6d& w_d,
+                                              const Vector6d& w_ee) const {
+  return Reference(PoseError(desired, actual), V_d, w_d, w_ee);
+}
+
+}  // namespace mm::control

@@ -1,0 +1,485 @@
+#include "mm/control/limits.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+// Counts heap allocations so the per-tick functions can be checked to make none.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+// noinline: GCC 12 otherwise inlines these next to `new` and warns (-Wmismatched-new-delete).
+__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
+__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mm::control {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr double kPi = M_PI;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+template <typename F>
+std::string ThrownMessage(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "<nothing thrown>";
+}
+
+// World-frame base velocity (x, y) that input u produces: [I2 0] B(q) u.
+Vector2d BaseVelocityWorld(double theta, const Vector9d& u) {
+  return Eigen::Rotation2Dd(theta) * Vector2d(u[0], u[1]);
+}
+
+// ---- Velocity bounds -------------------------------------------------------------------
+
+TEST(VelocityBoundsTest, DefaultsAreThePapers) {
+  const VelocityBounds b;
+  Vector9d u_max;
+  u_max << 0.5, 0.5, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25;
+  EXPECT_EQ(b.u_max, u_max);
+  EXPECT_EQ(b.u_min, -u_max);
+  const VelocityLimit limit;
+  Eigen::VectorXd lb(9), ub(9);
+  limit.Write(lb, ub);
+  EXPECT_EQ(lb, -u_max);
+  EXPECT_EQ(ub, u_max);
+  EXPECT_EQ(VelocityLimit::name(), "velocity");
+}
+
+TEST(VelocityBoundsTest, ValidationNamesTheField) {
+  VelocityBounds b;
+  b.u_min[4] = 0.3;
+  EXPECT_THAT(ThrownMessage([&] { Validate(b); }),
+              HasSubstr("VelocityBounds.u_min[4] (shoulder_lift) = 0.3 > u_max[4] = 0.25"));
+  b = {};
+  b.u_max[2] = kNaN;
+  EXPECT_THAT(ThrownMessage([&] { VelocityLimit l(b); }),
+              HasSubstr("VelocityBounds.u_max[2] (base wz): expected finite"));
+  b = {};
+  b.u_min[0] = -kInf;
+  EXPECT_THAT(ThrownMessage([&] { Validate(b); }), HasSubstr("u_min[0] (base vx)"));
+  b = {};
+  b.u_min[8] = 0.1;
+  b.u_max[8] = 0.2;  // min <= max but 0 not admissible
+  EXPECT_THAT(ThrownMessage([&] { Validate(b); }), HasSubstr("u_min[8] (wrist_3) = 0.1"));
+  b = {};
+  b.u_min[5] = b.u_max[5] = 0.0;  // a locked joint is fine
+  EXPECT_NO_THROW(Validate(b));
+}
+
+// ---- Obstacle dampers ------------------------------------------------------------------
+
+class ObstacleDamperTest : public ::testing::Test {
+ protected:
+  ObstacleDamper damper_;
+  Eigen::MatrixXd A_ = Eigen::MatrixXd::Constant(8, 9, 7.0);  // 7: "not written"
+  Eigen::VectorXd b_ = Eigen::VectorXd::Constant(8, 7.0);
+};
+
+TEST_F(ObstacleDamperTest, SingleObstacleGivesTheExactRow) {
+  // Base at the origin, yaw 0; obstacle centre 1.2 m ahead, r_o 0.1:
+  // d_o = 1.2 - 0.1 - 0.5 = 0.6; b = 1 * (0.6 - 0.1) / (1 - 0.1) = 5/9; n_o = +x.
+  const std::vector<CircleObstacle> obs = {{Vector2d(1.2, 0.0), 0.1}};
+  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  ASSERT_EQ(info.num_rows, 1);
+  EXPECT_EQ(info.num_in_influence, 1);
+  EXPECT_NEAR(info.min_distance, 0.6, 1e-15);
+  Eigen::RowVectorXd a = Eigen::RowVectorXd::Zero(9);
+  a[0] = 1.0;
+  EXPECT_EQ(Eigen::RowVectorXd(A_.row(0)), a);  // exact: n_o = (1.2, 0) / 1.2
+  EXPECT_NEAR(b_[0], 5.0 / 9.0, 1e-15);
+  EXPECT_EQ(A_.row(1), Eigen::RowVectorXd::Constant(9, 7.0));  // untouched
+  EXPECT_EQ(b_[1], 7.0);
+}
+
+TEST_F(ObstacleDamperTest, RotatedBaseRowActsOnWorldVelocity) {
+  // Base at (1, 1) facing world +y (theta = 90 deg); obstacle centre 1.2 m to its world +y,
+  // which is straight ahead in the base frame: the row must limit base-frame vx.
+  const Vector3d q_b(1.0, 1.0, kPi / 2);
+  const std::vector<CircleObstacle> obs = {{Vector2d(1.0, 2.2), 0.1}};
+  ASSERT_EQ(damper_.Write(q_b, obs, A_, b_).num_rows, 1);
+  EXPECT_NEAR(A_(0, 0), 1.0, 1e-15);
+  EXPECT_NEAR(A_(0, 1), 0.0, 1e-15);
+  EXPECT_NEAR(b_[0], 5.0 / 9.0, 1e-15);
+  // Base-frame vy = +1 moves the base to world -x: no approach.
+  Vector9d u = Vector9d::Zero();
+  u[1] = 1.0;
+  EXPECT_TRUE(BaseVelocityWorld(q_b.z(), u).isApprox(Vector2d(-1.0, 0.0)));
+  EXPECT_NEAR(A_.row(0) * u, 0.0, 1e-15);
+
+  // General case: a' u equals n_o' (world velocity) for random u at an odd yaw.
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const Vector3d q_b2(0.3, -0.2, 0.7);
+  const Vector2d p_o(1.0, 0.4);
+  const std::vector<CircleObstacle> obs2 = {{p_o, 0.05}};
+  ASSERT_EQ(damper_.Write(q_b2, obs2, A_, b_).num_rows, 1);
+  const Vector2d n = (p_o - q_b2.head<2>()).normalized();
+  for (int trial = 0; trial < 20; ++trial) {
+    Vector9d ur;
+    for (int i = 0; i < 9; ++i) ur[i] = U(rng);
+    EXPECT_NEAR(A_.row(0) * ur, n.dot(BaseVelocityWorld(q_b2.z(), ur)), 1e-14);
+  }
+  EXPECT_EQ(A_.row(0).tail<7>(), Eigen::RowVectorXd::Zero(7));  // no wz, no arm
+}
+
+TEST_F(ObstacleDamperTest, ObstacleBeyondInfluenceGivesNoRow) {
+  // d_o = 2 - 0.1 - 0.5 = 1.4 > 1; and exactly d_o = d_i (strict <) also gives none.
+  const std::vector<CircleObstacle> obs = {{Vector2d(2.0, 0.0), 0.1}, {Vector2d(0.0, -1.5), 0.0}};
+  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  EXPECT_EQ(info.num_rows, 0);
+  EXPECT_EQ(info.num_in_influence, 0);
+  EXPECT_EQ(b_[0], 7.0);
+}
+
+TEST_F(ObstacleDamperTest, AtSafetyDistanceTheBoundIsZeroAndBelowItNegative) {
+  // d_o = 0.7 - 0.1 - 0.5 = 0.1 = d_s.
+  std::vector<CircleObstacle> obs = {{Vector2d(0.0, 0.7), 0.1}};
+  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  EXPECT_NEAR(b_[0], 0.0, 1e-15);
+  EXPECT_NEAR(A_(0, 1), 1.0, 1e-15);
+  obs[0].p_W.y() = 0.6;  // d_o = 0: must back away at xi / 9 m/s
+  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  EXPECT_NEAR(b_[0], -1.0 / 9.0, 1e-15);
+}
+
+TEST_F(ObstacleDamperTest, BaseRadiusIsPartOfTheDistance) {
+  // Centre 0.9 m away, r_o = 0.1: gap d_o = 0.9 - 0.1 - 0.5 = 0.3, b = 0.2 / 0.9.
+  const std::vector<CircleObstacle> obs = {{Vector2d(0.9, 0.0), 0.1}};
+  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  EXPECT_NEAR(b_[0], 0.2 / 0.9, 1e-15);
+  // The paper's printed formula (no r_b) would allow 0.7 / 0.9 m/s toward it.
+  ObstacleDamperConfig c;
+  c.base_radius = 0.0;
+  ASSERT_EQ(ObstacleDamper(c).Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  EXPECT_NEAR(b_[0], 0.7 / 0.9, 1e-15);
+}
+
+TEST_F(ObstacleDamperTest, KeepsTheNearestWhenCapacityRunsOutSortedNearestFirst) {
+  // Five obstacles in influence at d_o = 0.5, 0.2, 0.8, 0.3, 0.6 (r_o = 0), capacity 3.
+  const double d[] = {0.5, 0.2, 0.8, 0.3, 0.6};
+  std::vector<CircleObstacle> obs;
+  for (int i = 0; i < 5; ++i) {
+    obs.push_back({(0.5 + d[i]) * Vector2d(std::cos(i), std::sin(i)), 0.0});
+  }
+  obs.push_back({Vector2d(5.0, 5.0), 0.1});  // out of influence
+  auto A3 = A_.topRows(3);
+  auto b3 = b_.head(3);
+  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A3, b3);
+  EXPECT_EQ(info.num_rows, 3);
+  EXPECT_EQ(info.num_in_influence, 5);
+  EXPECT_NEAR(info.min_distance, 0.2, 1e-15);
+  const int expected_obstacle[] = {1, 3, 0};  // d = 0.2, 0.3, 0.5
+  for (int k = 0; k < 3; ++k) {
+    const int o = expected_obstacle[k];
+    EXPECT_NEAR(b_[k], (d[o] - 0.1) / 0.9, 1e-14) << k;
+    EXPECT_NEAR(A_(k, 0), std::cos(o), 1e-14) << k;
+    EXPECT_NEAR(A_(k, 1), std::sin(o), 1e-14) << k;
+  }
+  EXPECT_EQ(b_[3], 7.0);
+}
+
+TEST_F(ObstacleDamperTest, WritesIntoABlockOfQpStorageWithoutAllocating) {
+  Eigen::MatrixXd A_in = Eigen::MatrixXd::Constant(20, 9, 7.0);
+  Eigen::VectorXd b_in = Eigen::VectorXd::Constant(20, 7.0);
+  std::vector<CircleObstacle> obs;
+  for (int i = 0; i < 10; ++i) obs.push_back({Vector2d(0.6 + 0.05 * i, 0.1 * i), 0.05});
+  Eigen::VectorXd lb(9), ub(9);
+  const VelocityLimit velocity;
+  const JointLimitDamper joints;
+  Vector9d q = Vector9d::Zero();
+  q[3] = 0.75 * kPi - 0.1;  // a joint damper active too
+  {  // the counter works
+    const long start = g_allocations.load();
+    std::vector<int> v(3);
+    ASSERT_GT(g_allocations.load(), start);
+  }
+  const long before = g_allocations.load();
+  const ObstacleRowsInfo info = damper_.Write(Vector3d(0.0, 0.0, 0.3), obs.data(), 10,
+                                              A_in.middleRows(4, 6), b_in.segment(4, 6));
+  velocity.Write(lb, ub);
+  joints.Tighten(q, lb, ub);
+  const double m = MinOverBox(A_in.row(4), lb, ub);
+  RelaxRowsToBox(lb, ub, A_in.middleRows(4, 6), b_in.segment(4, 6), info.num_rows);
+  RelaxRowsToStop(b_in.segment(4, 6), info.num_rows);
+  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_TRUE(std::isfinite(m));
+  EXPECT_EQ(info.num_rows, 6);
+  EXPECT_EQ(A_in.topRows(4), Eigen::MatrixXd::Constant(4, 9, 7.0));
+  EXPECT_EQ(A_in.bottomRows(10), Eigen::MatrixXd::Constant(10, 9, 7.0));
+  for (int k = 4; k < 9; ++k) EXPECT_LE(b_in[k], b_in[k + 1]);
+  EXPECT_LT(ub[3], 0.25);
+}
+
+TEST_F(ObstacleDamperTest, InvalidObstaclesAreSkippedAndCounted) {
+  const std::vector<CircleObstacle> obs = {{Vector2d(kNaN, 0.0), 0.1},
+                                           {Vector2d(0.0, 0.0), 0.1},  // on the base centre
+                                           {Vector2d(1.0, 0.0), -0.1},
+                                           {Vector2d(1.0, 0.0), 0.1}};
+  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  EXPECT_EQ(info.num_invalid, 3);
+  EXPECT_EQ(info.num_rows, 1);
+  EXPECT_TRUE(b_.head(1).allFinite());
+  EXPECT_EQ(damper_.Write(Vector3d(kNaN, 0, 0), obs, A_, b_).num_rows, 0);
+}
+
+TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
+  const ObstacleDamperConfig c;
+  EXPECT_EQ(c.influence_distance, 1.0);
+  EXPECT_EQ(c.safety_distance, 0.1);
+  EXPECT_EQ(c.xi, 1.0);
+  EXPECT_EQ(c.base_radius, 0.5);
+  ObstacleDamperConfig bad;
+  bad.influence_distance = 0.05;
+  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
+              HasSubstr("ObstacleDamperConfig.influence_distance: expected > safety_distance"));
+  bad = {};
+  bad.safety_distance = 0.0;
+  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
+              HasSubstr("ObstacleDamperConfig.safety_distance"));
+  bad = {};
+  bad.xi = kNaN;
+  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }), HasSubstr("ObstacleDamperConfig.xi"));
+}
+
+// ---- Joint position dampers ------------------------------------------------------------
+
+Vector9d ArmAt(const Vector6d& q_a) {
+  Vector9d q = Vector9d::Zero();
+  q.tail<6>() = q_a;
+  return q;
+}
+
+Vector6d Home() {  // FACTS 0 `standard`, well inside all limits
+  Vector6d q;
+  q << 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
+  return q;
+}
+
+TEST(JointLimitDamperTest, DefaultsAndFarFromLimitsNothingChanges) {
+  const JointLimitDamperConfig c;
+  EXPECT_NEAR(c.q_min[0], -0.75 * kPi, 1e-15);
+  EXPECT_NEAR(c.q_max[1], -0.25 * kPi, 1e-15);
+  EXPECT_NEAR(c.q_min[2], -kPi, 1e-15);
+  EXPECT_NEAR(c.q_max[5], 2 * kPi, 1e-15);
+  const JointLimitDamper damper;
+  const VelocityBounds vb;
+  Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+  const JointDamperInfo info = damper.Tighten(ArmAt(Home()), lb, ub);
+  EXPECT_EQ(info.lower_active | info.upper_active | info.clamped, 0u);
+  EXPECT_EQ(lb, Eigen::VectorXd(vb.u_min));
+  EXPECT_EQ(ub, Eigen::VectorXd(vb.u_max));
+}
+
+TEST(JointLimitDamperTest, HandComputedBounds) {
+  const JointLimitDamper damper;  // i = 0.3, s = 0.05, xi = 0.25: bound = (gap - 0.05)
+  const VelocityBounds vb;
+  Vector6d q_a = Home();
+  q_a[0] = 0.75 * kPi - 0.2;   // pan 0.2 from q_max: ub = 0.15
+  q_a[1] = -1.25 * kPi + 0.1;  // lift 0.1 from q_min: lb = -0.05
+  q_a[2] = kPi - 0.05;         // elbow exactly at the safety margin: ub = 0
+  q_a[3] = -2 * kPi + 0.02;    // wrist_1 inside the margin: lb = +0.03 (move out)
+  q_a[4] = 2 * kPi + 0.5;      // wrist_2 past the limit: ub = -0.55 < u_min: clamped, lb = ub
+  Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+  const JointDamperInfo info = damper.Tighten(ArmAt(q_a), lb, ub);
+  EXPECT_NEAR(ub[3], 0.15, 1e-12);
+  EXPECT_EQ(lb[3], -0.25);
+  EXPECT_NEAR(lb[4], -0.05, 1e-12);
+  EXPECT_EQ(ub[4], 0.25);
+  EXPECT_NEAR(ub[5], 0.0, 1e-12);
+  EXPECT_NEAR(lb[6], 0.03, 1e-12);
+  EXPECT_EQ(lb[7], -0.25);
+  EXPECT_EQ(ub[7], -0.25);
+  EXPECT_EQ(lb[8], -0.25);  // wrist_3 untouched
+  EXPECT_EQ(ub[8], 0.25);
+  EXPECT_EQ(lb.head<3>(), Eigen::VectorXd(vb.u_min.head<3>()));  // base untouched
+  EXPECT_EQ(info.upper_active, 0b010101u);
+  EXPECT_EQ(info.lower_active, 0b001010u);
+  EXPECT_EQ(info.clamped, 0b010000u);
+}
+
+TEST(JointLimitDamperTest, LowerNeverExceedsUpperAnywhere) {
+  const JointLimitDamper damper;
+  const VelocityBounds vb;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-8.0, 8.0);
+  for (int trial = 0; trial < 20000; ++trial) {
+    Vector6d q_a;
+    for (int j = 0; j < 6; ++j) q_a[j] = U(rng);
+    if (trial % 100 == 0) q_a[trial % 6] = kNaN;
+    Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+    damper.Tighten(ArmAt(q_a), lb, ub);
+    for (int i = 0; i < 9; ++i) {
+      ASSERT_LE(lb[i], ub[i]) << "joint " << i << " q = " << q_a.transpose();
+      ASSERT_GE(lb[i], vb.u_min[i]);
+      ASSERT_LE(ub[i], vb.u_max[i]);
+    }
+  }
+}
+
+// The invariance claim: under q += dt u, with u the most adverse admissible input every tick,
+// a joint that starts outside the safety margin never enters it; one that starts inside it
+// (or past the limit) moves out monotonically and never gets worse.
+TEST(JointLimitDamperTest, AdverseInputsNeverLeaveTheLimitsAt125Hz) {
+  const JointLimitDamper damper;
+  const JointLimitDamperConfig& c = damper.config();
+  const VelocityBounds vb;
+  const double dt = 0.008;
+  std::mt19937 rng(3);
+  std::bernoulli_distribution coin(0.5);
+  for (int j = 0; j < 6; ++j) {
+    const double lo = c.q_min[j], hi = c.q_max[j];
+    for (double start : {lo + c.safety, lo + 0.051, lo + 0.2, lo + 0.31, 0.5 * (lo + hi),
+                         hi - 0.2, hi - c.safety}) {
+      for (int policy = 0; policy < 3; ++policy) {  // always down, always up, random
+        Vector6d q_a = Home();
+        q_a[j] = start;
+        for (int tick = 0; tick < 125 * 60; ++tick) {
+          Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+          damper.Tighten(ArmAt(q_a), lb, ub);
+          const bool down = policy == 0 || (policy == 2 && coin(rng));
+          q_a[j] += dt * (down ? lb[3 + j] : ub[3 + j]);
+          ASSERT_GE(q_a[j], lo + c.safety - 1e-12) << "joint " << j << " tick " << tick;
+          ASSERT_LE(q_a[j], hi - c.safety + 1e-12) << "joint " << j << " tick " << tick;
+        }
+      }
+    }
+    // Starting inside the margin or past the limit: the gap to the limit never shrinks.
+    for (double start : {lo + 0.01, lo - 0.3, hi - 0.01, hi + 0.3}) {
+      Vector6d q_a = Home();
+      q_a[j] = start;
+      const bool near_lower = start < 0.5 * (lo + hi);
+      double prev = start;
+      for (int tick = 0; tick < 125 * 10; ++tick) {
+        Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+        damper.Tighten(ArmAt(q_a), lb, ub);
+        q_a[j] += dt * (near_lower ? lb[3 + j] : ub[3 + j]);  // adverse: toward the limit
+        if (near_lower) {
+          ASSERT_GE(q_a[j], prev - 1e-15);
+        } else {
+          ASSERT_LE(q_a[j], prev + 1e-15);
+        }
+        prev = q_a[j];
+      }
+      // ... and after 10 s it is back outside the margin (to within the exponential tail).
+      if (near_lower) {
+        EXPECT_GT(q_a[j], lo + c.safety - 1e-3) << j << " " << start;
+      } else {
+        EXPECT_LT(q_a[j], hi - c.safety + 1e-3) << j << " " << start;
+      }
+    }
+  }
+}
+
+TEST(JointLimitDamperTest, ValidationNamesTheField) {
+  JointLimitDamperConfig c;
+  c.influence = 0.04;
+  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
+              HasSubstr("JointLimitDamperConfig.influence: expected > safety"));
+  c = {};
+  c.q_max[2] = c.q_min[2] + 0.05;
+  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
+              HasSubstr("JointLimitDamperConfig.q_max[2] (elbow)"));
+  c = {};
+  c.q_min[1] = kInf;
+  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
+              HasSubstr("JointLimitDamperConfig.q_min[1] (shoulder_lift)"));
+  c = {};
+  c.xi = 0.0;
+  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }), HasSubstr("JointLimitDamperConfig.xi"));
+}
+
+// ---- Relaxation --------------------------------------------------------------------------
+
+bool Feasible1D(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int rows,
+                const Eigen::VectorXd& u) {
+  for (int k = 0; k < rows; ++k) {
+    if (A.row(k).dot(u) > b[k]) return false;
+  }
+  return true;
+}
+
+TEST(RelaxTest, MinOverBox) {
+  Eigen::RowVectorXd a(3);
+  a << 2.0, -1.0, 0.0;
+  Eigen::VectorXd lb(3), ub(3);
+  lb << -1.0, -2.0, -kInf;
+  ub << 3.0, 4.0, kInf;
+  EXPECT_EQ(MinOverBox(a, lb, ub), 2.0 * -1.0 + -1.0 * 4.0);  // the unbounded a_i = 0 is skipped
+}
+
+TEST(RelaxTest, MakesAnInfeasibleRowFeasibleAndLeavesFeasibleOnesAlone) {
+  // Noisy obstacle 0.05 m inside the base circle with xi = 10: b = 10 (-0.05 - 0.1) / 0.9
+  // = -1.67 m/s, but vx >= -0.5: infeasible. A second, farther obstacle is fine.
+  ObstacleDamperConfig c;
+  c.xi = 10.0;
+  const ObstacleDamper damper(c);
+  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05},
+                                           {Vector2d(0.0, -1.2), 0.1}};
+  Eigen::MatrixXd A(4, 9);
+  Eigen::VectorXd b(4);
+  const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;
+  ASSERT_EQ(rows, 2);
+  const VelocityBounds vb;
+  const Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+  ASSERT_LT(b[0], MinOverBox(A.row(0), lb, ub));
+  const double b1 = b[1];
+
+  EXPECT_EQ(RelaxRowsToBox(lb, ub, A, b, rows), 1);
+  EXPECT_NEAR(b[0], -0.5, 1e-8);
+  EXPECT_GE(b[0], -0.5);
+  EXPECT_EQ(b[1], b1);  // bitwise unchanged
+  // The vertex u = (-0.5, 0, ...) (back away at full speed) satisfies both rows.
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(9);
+  u[0] = -0.5;
+  EXPECT_TRUE(Feasible1D(A, b, rows, u));
+
+  // Already feasible: nothing changes.
+  const Eigen::VectorXd before = b;
+  EXPECT_EQ(RelaxRowsToBox(lb, ub, A, b, rows), 0);
+  EXPECT_EQ(b, before);
+  EXPECT_EQ(RelaxRowsToStop(b.head(0), 0), 0);
+}
+
+TEST(RelaxTest, OppositeObstaclesNeedTheStopFallback) {
+  // Obstacles on both sides, each at d_o = -0.05: each row alone is satisfiable, together
+  // (vx <= -0.167 and -vx <= -0.167) they are not. RelaxRowsToBox cannot help; RelaxRowsToStop
+  // makes u_b = 0 feasible.
+  const ObstacleDamper damper;
+  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05},
+                                           {Vector2d(-0.5, 0.0), 0.05}};
+  Eigen::MatrixXd A(4, 9);
+  Eigen::VectorXd b(4);
+  const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;
+  ASSERT_EQ(rows, 2);
+  const VelocityBounds vb;
+  const Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
+  EXPECT_EQ(RelaxRowsToBox(lb, ub, A, b, rows), 0);
+  EXPECT_LT(b[0] + b[1], 0.0);  // sum of rows: 0 <= b0 + b1 < 0, still infeasible
+  EXPECT_EQ(RelaxRowsToStop(b, rows), 2);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(9);
+  u.tail(6).setConstant(0.2);  // any arm input
+  EXPECT_TRUE(Feasible1D(A, b, rows, u));
+}
+
+}  // namespace
+}  // namespace mm::control
