@@ -5,7 +5,7 @@ set -euo pipefail
 
 MMSIM_PACKAGES=(
   build-essential cmake
-  libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
+  libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev libmujoco-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -1,0 +1,159 @@
+// The MuJoCo testbed: the simulated robot behind the same interface as the real one. It takes
+// velocity commands u (9) once per control period, follows them like the real robot (latency,
+// acceleration limits, a stiff joint servo with gravity compensation), and returns measurements
+// (encoders, motion capture, FT 300) with the sensors' noise and rates.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "mm/control/se3.h"
+#include "mm/sim/config.h"
+
+namespace mm::sim {
+
+/// What the controller sees at one control tick.
+struct Measurement {
+  double t = 0.0;  ///< s, simulated time of the tick
+  /// Joint positions [x_b, y_b, theta_b (m, m, rad, world frame, from motion capture, noisy);
+  /// 6 arm joints (rad, encoders, exact)].
+  control::Vector9d q = control::Vector9d::Zero();
+  /// Wrench [f; tau] (N, N m) that the end effector applies to the environment, world frame
+  /// (the convention of mm/control/tasks.h): the FT 300 reading, bias-zeroed at Reset, rotated to
+  /// the world frame and negated. tau is about the FT frame origin (0.02 m past the flange), not
+  /// the tool tip. Sampled at WorldConfig::ft_rate_hz and held between samples.
+  control::Vector6d w_ee = control::Vector6d::Zero();
+  double t_ft = 0.0;  ///< s, time stamp of the FT sample held in w_ee
+};
+
+/// One simulated robot in one MuJoCo world. Not copyable (owns the mjModel and mjData).
+///
+/// Typical loop: Reset(q0); then every control period Measure(), SetCommand(u), Step().
+/// Step, Measure and SetCommand never allocate.
+class World {
+ public:
+  /// Loads the MJCF (config.model_path, or models/ur10_ridgeback.xml) plus config.scene_xml and
+  /// resets to q = 0. Throws std::runtime_error naming the file and MuJoCo's message when the
+  /// model does not load, listing the joints/sites/sensors/actuators it misses, and
+  /// std::invalid_argument for a bad config (e.g. a timestep that does not divide the control
+  /// period). Installs process-wide MuJoCo error/warning handlers on first use.
+  explicit World(const WorldConfig& config);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Puts the robot at rest at q0 (foam at its static deflection), time 0, no pending commands,
+  /// RNG streams reseeded from config.seed (so a reset episode repeats exactly), servo gains
+  /// recomputed from the mass matrix at q0, and the FT sensor zeroed there (its bias estimated
+  /// from 100 samples at rest, like the authors' wrench.py).
+  void Reset(const control::Vector9d& q0);
+
+  /// u = [vx, vy (m/s), wz (rad/s) in the BASE frame; 6 arm joint rates (rad/s)], clamped to the
+  /// hardware velocity limits. Held (zero-order hold) until the next call; takes effect
+  /// actuation.latency_ticks control periods after the tick at which it is set.
+  void SetCommand(const control::Vector9d& u);
+
+  /// Advances exactly one control period (control_period_s / timestep_s physics steps).
+  void Step();
+
+  /// The sensors at the current tick. Noise is drawn once per tick: calling again at the same
+  /// tick returns the same values.
+  const Measurement& Measure();
+
+  // ---- ground truth, for metrics and later layers -------------------------------------------
+  control::Pose TrueEePose() const;  ///< site tool_tip (the foam's surface, moves as it deflects)
+  control::Pose TrueFtPose() const;  ///< site ft_sensor (the FT 300 measurement frame)
+  control::Vector9d TrueQ() const;   ///< exact [x_b, y_b, theta_b, q_arm]
+  control::Vector9d TrueQdot() const;
+  /// The velocity the actuation currently follows (input space: base frame for the base), after
+  /// latency and acceleration limits.
+  const control::Vector9d& FollowedVelocity() const { return v_follow_; }
+  double foam_deflection() const;    ///< m, foam slide position (< 0: compressed)
+  double time() const { return data_->time; }
+  long tick() const { return tick_; }
+  int substeps() const { return substeps_; }
+
+  const WorldConfig& config() const { return config_; }
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  int ee_site_id() const { return site_tool_tip_; }
+  int ft_site_id() const { return site_ft_; }
+  int lidar_site_id() const { return site_lidar_; }
+
+  /// MuJoCo warnings reported (through mju_user_warning) in this process since start-up.
+  static long warning_count();
+
+  /// Servo gains of joint i computed at the last Reset (N/m or N m/rad, N s/m or N m s/rad).
+  double servo_kp(int i) const { return kp_[i]; }
+  double servo_kd(int i) const { return kd_[i]; }
+
+  static constexpr int kMaxLatencyTicks = 16;
+  static constexpr int kBiasSamples = 100;  ///< FT zeroing at Reset (wrench.py)
+
+ private:
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+
+  void ResolveIds(const std::string& source);
+  void ValidateStability() const;
+  void SampleFt(double t);
+  control::Vector6d RawFtReading() const;  // sensor frame, sign of the real FT 300
+
+  WorldConfig config_;
+  std::unique_ptr<mjModel, ModelDeleter> model_;
+  std::unique_ptr<mjData, DataDeleter> data_;
+  int substeps_ = 0;
+
+  // MuJoCo ids and addresses, robot joints in the controller's order.
+  std::array<int, control::kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
+  std::array<double, control::kNumJoints> model_damping_{};  // the MJCF's own joint damping
+  int foam_qpos_adr_ = -1, foam_dof_adr_ = -1;
+  int site_tool_tip_ = -1, site_ft_ = -1, site_lidar_ = -1;
+  int force_adr_ = -1, torque_adr_ = -1;
+  control::Vector9d velocity_limit_ = control::Vector9d::Zero();
+
+  // Actuation state.
+  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};  // ring, indexed by tick
+  control::Vector9d command_ = control::Vector9d::Zero();   // the latest SetCommand
+  control::Vector9d v_follow_ = control::Vector9d::Zero();  // followed input velocity
+  control::Vector9d q_target_ = control::Vector9d::Zero();  // servo reference position
+  control::Vector9d qdot_ref_ = control::Vector9d::Zero();  // servo reference velocity
+  std::vector<double> accel_scratch_, inertial_scratch_, qvel_scratch_;  // nv, sized once
+  control::Vector9d accel_limit_ = control::Vector9d::Zero();
+  control::Vector9d kp_ = control::Vector9d::Zero(), kd_ = control::Vector9d::Zero();
+  control::Vector9d effort_ = control::Vector9d::Zero();     // N, N m (the MJCF's ctrlrange)
+  control::Vector9d max_error_ = control::Vector9d::Zero();  // anti-windup, effort / kp
+  long tick_ = 0;
+
+  // Sensors. One RNG stream per sensor, so that enabling one leaves the others unchanged.
+  // Each has its own distribution too: std::normal_distribution caches a second variate.
+  struct NoiseStream {
+    std::mt19937_64 engine;
+    std::normal_distribution<double> normal{0.0, 1.0};
+    void Seed(std::uint64_t seed, std::uint64_t stream);
+    double operator()() { return normal(engine); }
+  };
+  NoiseStream mocap_noise_, ft_noise_, ft_bias_noise_;
+  control::Vector6d ft_bias_ = control::Vector6d::Zero();       // true sensor bias
+  control::Vector6d ft_zero_ = control::Vector6d::Zero();       // offset removed by zeroing
+  long ft_next_sample_ = 0;  // index k of the next FT sample, due at k / ft_rate_hz
+  control::Vector6d ft_held_ = control::Vector6d::Zero();  // latest sample, as w_ee
+  double ft_held_t_ = 0.0;
+  Measurement measurement_;
+  long measured_tick_ = -1;
+};
+
+}  // namespace mm::sim

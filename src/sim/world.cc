@@ -1,0 +1,533 @@
+#include "mm/sim/world.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mm::sim {
+namespace {
+
+using control::kNumJoints;
+using control::Vector6d;
+using control::Vector9d;
+
+// The robot's joints in the controller's order; the MJCF's actuators carry the same names.
+constexpr std::array<const char*, kNumJoints> kJointNames = {
+    "base_x_joint",        "base_y_joint",  "base_yaw_joint",
+    "shoulder_pan_joint",  "shoulder_lift_joint", "elbow_joint",
+    "wrist_1_joint",       "wrist_2_joint", "wrist_3_joint"};
+constexpr const char* kFoamJoint = "foam_joint";  // optional: a rigid tool has none
+constexpr const char* kEeSite = "tool_tip";
+constexpr const char* kFtSite = "ft_sensor";
+constexpr const char* kLidarSite = "lidar";
+constexpr const char* kForceSensor = "ft_force";
+constexpr const char* kTorqueSensor = "ft_torque";
+constexpr const char* kVelocityLimit = "mm_velocity_limit";
+
+// Stability bounds checked at construction (see ValidateStability).
+constexpr double kMaxServoOmegaH = 0.3;
+constexpr double kMaxFoamOmegaH = 1.0;
+
+// MuJoCo's handlers take a message only, no user pointer, so the count is process-wide.
+std::atomic<long> g_warning_count{0};
+
+// MuJoCo 2.2's default error handler waits for Enter; a batch run must fail instead. Throwing
+// through MuJoCo's C frames is undefined, so report and exit.
+void ErrorHandler(const char* message) {
+  std::fprintf(stderr, "mujoco error: %s\n", message);
+  std::fflush(stderr);
+  std::exit(2);
+}
+
+void WarningHandler(const char* message) {
+  g_warning_count.fetch_add(1, std::memory_order_relaxed);
+  std::fprintf(stderr, "mujoco warning: %s\n", message);
+}
+
+// Once per process, and only where the application has not installed its own.
+void InstallHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (mju_user_error == nullptr) mju_user_error = ErrorHandler;
+    if (mju_user_warning == nullptr) mju_user_warning = WarningHandler;
+  });
+}
+
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string DefaultModelPath() { return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.xml"; }
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("mujoco model '" + path + "': cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The model file, with `scene_xml` inserted before its last </worldbody>. The combined text is
+// loaded from a virtual file of the same name, so that relative asset paths still resolve from
+// the model's folder.
+mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
+  std::string text = ReadFile(path);  // also gives a clear message for a missing file
+  char error[1024] = "";
+  mjModel* model = nullptr;
+  if (scene_xml.empty()) {
+    model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  } else {
+    const size_t at = text.rfind("</worldbody>");
+    if (at == std::string::npos) {
+      throw std::runtime_error("mujoco model '" + path +
+                               "': no </worldbody> to insert WorldConfig::scene_xml before");
+    }
+    text.insert(at, scene_xml + "\n");
+    // mjVFS holds 2000 file names of 1000 chars: too big for the stack.
+    auto vfs = std::make_unique<mjVFS>();
+    mj_defaultVFS(vfs.get());
+    if (mj_makeEmptyFileVFS(vfs.get(), path.c_str(), static_cast<int>(text.size())) != 0) {
+      throw std::runtime_error("mujoco model '" + path + "': cannot create a virtual file");
+    }
+    const int index = mj_findFileVFS(vfs.get(), path.c_str());
+    std::memcpy(vfs->filedata[index], text.data(), text.size());
+    model = mj_loadXML(path.c_str(), vfs.get(), error, sizeof error);
+    mj_deleteVFS(vfs.get());
+  }
+  if (model == nullptr) {
+    throw std::runtime_error("mujoco model '" + path + "'" +
+                             (scene_xml.empty() ? "" : " (with WorldConfig::scene_xml inserted)") +
+                             ": " + error);
+  }
+  return model;
+}
+
+void ValidateConfig(const WorldConfig& c) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("WorldConfig: " + what); };
+  if (!(c.timestep_s > 0.0) || !std::isfinite(c.timestep_s))
+    fail("timestep_s must be > 0, got " + Num(c.timestep_s));
+  if (!(c.control_period_s > 0.0) || !std::isfinite(c.control_period_s))
+    fail("control_period_s must be > 0, got " + Num(c.control_period_s));
+  const double ratio = c.control_period_s / c.timestep_s;
+  const double n = std::round(ratio);
+  if (n < 1.0 || std::abs(n * c.timestep_s - c.control_period_s) > 1e-9 * c.control_period_s) {
+    fail("timestep_s = " + Num(c.timestep_s) + " s does not divide control_period_s = " +
+         Num(c.control_period_s) + " s (ratio " + Num(ratio) +
+         "); use control_period_s / n, e.g. " + Num(c.control_period_s / 4) + " or " +
+         Num(c.control_period_s / 8));
+  }
+  if (!(c.ft_rate_hz > 0.0)) fail("ft_rate_hz must be > 0, got " + Num(c.ft_rate_hz));
+  const ActuationConfig& a = c.actuation;
+  if (a.latency_ticks < 0 || a.latency_ticks > World::kMaxLatencyTicks) {
+    fail("actuation.latency_ticks must be in [0, " + std::to_string(World::kMaxLatencyTicks) +
+         "], got " + std::to_string(a.latency_ticks));
+  }
+  if (!(a.base_accel_limit.minCoeff() > 0.0) || !(a.arm_accel_limit > 0.0))
+    fail("actuation acceleration limits must be > 0");
+  if (!(a.servo_frequency_hz > 0.0)) fail("actuation.servo_frequency_hz must be > 0");
+  if (!(a.servo_damping_ratio >= 0.0)) fail("actuation.servo_damping_ratio must be >= 0");
+  const NoiseConfig& z = c.noise;
+  if (z.mocap_position_m < 0 || z.mocap_yaw_rad < 0 || z.ft_force_N.minCoeff() < 0 ||
+      z.ft_torque_Nm.minCoeff() < 0 || z.ft_bias_force_N < 0 || z.ft_bias_torque_Nm < 0) {
+    fail("noise standard deviations must be >= 0");
+  }
+}
+
+Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+}
+
+control::Pose SitePose(const mjData* d, int site) {
+  control::Pose X;
+  X.p = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  X.q = control::Quaterniond(SiteRotation(d, site)).normalized();
+  return X;
+}
+
+}  // namespace
+
+void World::NoiseStream::Seed(std::uint64_t seed, std::uint64_t stream) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(stream)};
+  engine.seed(seq);
+  normal.reset();
+}
+
+World::World(const WorldConfig& config) : config_(config) {
+  InstallHandlers();
+  ValidateConfig(config_);
+  const std::string path = config_.model_path.empty() ? DefaultModelPath() : config_.model_path;
+  model_.reset(LoadModel(path, config_.scene_xml));
+  model_->opt.timestep = config_.timestep_s;
+  substeps_ = static_cast<int>(std::lround(config_.control_period_s / config_.timestep_s));
+  ResolveIds(path);
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw std::runtime_error("mujoco model '" + path + "': mj_makeData failed");
+  accel_scratch_.assign(model_->nv, 0.0);
+  inertial_scratch_.assign(model_->nv, 0.0);
+  qvel_scratch_.assign(model_->nv, 0.0);
+
+  const ActuationConfig& a = config_.actuation;
+  accel_limit_.head<3>() = a.base_accel_limit;
+  accel_limit_.tail<6>().setConstant(a.arm_accel_limit);
+  Reset(Vector9d::Zero());
+  ValidateStability();
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::ResolveIds(const std::string& source) {
+  const mjModel* m = model_.get();
+  std::vector<std::string> missing;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, kJointNames[i]);
+    if (j < 0) {
+      missing.push_back(std::string("joint '") + kJointNames[i] + "'");
+      continue;
+    }
+    if (m->jnt_type[j] != mjJNT_SLIDE && m->jnt_type[j] != mjJNT_HINGE) {
+      throw std::runtime_error("mujoco model '" + source + "': joint '" + kJointNames[i] +
+                               "' must be a slide or hinge joint");
+    }
+    qpos_adr_[i] = m->jnt_qposadr[j];
+    dof_adr_[i] = m->jnt_dofadr[j];
+    model_damping_[i] = m->dof_damping[dof_adr_[i]];
+    const int act = mj_name2id(m, mjOBJ_ACTUATOR, kJointNames[i]);
+    if (act < 0) {
+      missing.push_back(std::string("actuator '") + kJointNames[i] + "'");
+      continue;
+    }
+    // World writes joint torques into ctrl: a unit-gear motor on this joint.
+    if (m->actuator_trntype[act] != mjTRN_JOINT || m->actuator_trnid[2 * act] != j ||
+        m->actuator_gear[6 * act] != 1.0 || m->actuator_dyntype[act] != mjDYN_NONE ||
+        m->actuator_gaintype[act] != mjGAIN_FIXED || m->actuator_gainprm[mjNGAIN * act] != 1.0 ||
+        m->actuator_biastype[act] != mjBIAS_NONE) {
+      throw std::runtime_error("mujoco model '" + source + "': actuator '" + kJointNames[i] +
+                               "' must be <motor joint=\"" + kJointNames[i] + "\"/> with gear 1");
+    }
+    actuator_[i] = act;
+    // The MJCF's ctrlrange is the joint's effort. World saturates the servo torque itself (see
+    // Step: ctrl also carries the kd v term that cancels the implicit damping), so MuJoCo must
+    // not clamp ctrl.
+    effort_[i] = m->actuator_ctrllimited[act]
+                     ? std::min(-m->actuator_ctrlrange[2 * act], m->actuator_ctrlrange[2 * act + 1])
+                     : std::numeric_limits<double>::infinity();
+    model_->actuator_ctrllimited[act] = 0;
+  }
+  auto find = [&](int type, const char* name, const char* kind) {
+    const int id = mj_name2id(m, type, name);
+    if (id < 0) missing.push_back(std::string(kind) + " '" + name + "'");
+    return id;
+  };
+  site_tool_tip_ = find(mjOBJ_SITE, kEeSite, "site");
+  site_ft_ = find(mjOBJ_SITE, kFtSite, "site");
+  site_lidar_ = find(mjOBJ_SITE, kLidarSite, "site");
+  const int force = find(mjOBJ_SENSOR, kForceSensor, "force sensor");
+  const int torque = find(mjOBJ_SENSOR, kTorqueSensor, "torque sensor");
+  const int limit = find(mjOBJ_NUMERIC, kVelocityLimit, "custom numeric");
+  if (!missing.empty()) {
+    std::string list;
+    for (size_t i = 0; i < missing.size(); ++i) list += (i ? ", " : "") + missing[i];
+    throw std::runtime_error(
+        "mujoco model '" + source + "': missing " + list +
+        "; mm::sim needs the 9 joints of the URDF, a unit-gear <motor> named like each joint, "
+        "sites tool_tip, ft_sensor and lidar, sensors ft_force (force) and ft_torque (torque) "
+        "at site ft_sensor, and <numeric name=\"mm_velocity_limit\"> with 9 values");
+  }
+  if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
+      m->sensor_objid[force] != site_ft_ || m->sensor_objid[torque] != site_ft_) {
+    throw std::runtime_error("mujoco model '" + source +
+                             "': ft_force / ft_torque must be force / torque sensors at site "
+                             "ft_sensor");
+  }
+  force_adr_ = m->sensor_adr[force];
+  torque_adr_ = m->sensor_adr[torque];
+  if (m->numeric_size[limit] != kNumJoints) {
+    throw std::runtime_error("mujoco model '" + source + "': mm_velocity_limit has " +
+                             std::to_string(m->numeric_size[limit]) + " values, expected 9");
+  }
+  for (int i = 0; i < kNumJoints; ++i) velocity_limit_[i] = m->numeric_data[m->numeric_adr[limit] + i];
+
+  const int foam = mj_name2id(m, mjOBJ_JOINT, kFoamJoint);
+  if (foam >= 0) {
+    if (m->jnt_type[foam] != mjJNT_SLIDE) {
+      throw std::runtime_error("mujoco model '" + source + "': foam_joint must be a slide joint");
+    }
+    foam_qpos_adr_ = m->jnt_qposadr[foam];
+    foam_dof_adr_ = m->jnt_dofadr[foam];
+  }
+}
+
+// Explicit integration of the servo's stiffness: each mode of the coupled arm obeys
+// e'' = -lambda w^2 e with lambda an eigenvalue of M^-1 diag(M) (at most ~18 over 2000 random
+// arm configurations of this robot, 3.9 at the standard home), so the effective w h is up to
+// sqrt(18) w h; semi-implicit Euler is stable below 2. The bound w h <= 0.3 (10 Hz: h <= 4.8 ms)
+// keeps that at <= 1.3. The damping is implicit (see Reset) and needs no bound. The foam's spring
+// is explicit too: w_f = sqrt(k / m_axial) must satisfy w_f h <= 1.
+void World::ValidateStability() const {
+  const mjModel* m = model_.get();
+  const double h = m->opt.timestep;
+  const double wh = 2.0 * M_PI * config_.actuation.servo_frequency_hz * h;
+  if (wh > kMaxServoOmegaH) {
+    throw std::invalid_argument(
+        "WorldConfig: servo_frequency_hz = " + Num(config_.actuation.servo_frequency_hz) +
+        " Hz with timestep_s = " + Num(h) + " s gives omega h = " + Num(wh) + " > " +
+        Num(kMaxServoOmegaH) + ": the explicit servo may go unstable; lower the timestep");
+  }
+  if (foam_dof_adr_ >= 0) {
+    const int joint = m->dof_jntid[foam_dof_adr_];
+    const double mass = data_->qM[m->dof_Madr[foam_dof_adr_]];
+    const double wf = std::sqrt(m->jnt_stiffness[joint] / mass) * h;
+    if (wf > kMaxFoamOmegaH) {
+      throw std::invalid_argument("WorldConfig: timestep_s = " + Num(h) +
+                                  " s is too long for the foam spring (omega h = " + Num(wf) +
+                                  " > " + Num(kMaxFoamOmegaH) + "); use 0.002 or 0.001");
+    }
+  }
+}
+
+void World::Reset(const Vector9d& q0) {
+  const mjModel* m = model_.get();
+  mjModel* mutable_model = model_.get();  // World owns it: gains live in dof_damping
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  for (int i = 0; i < kNumJoints; ++i) d->qpos[qpos_adr_[i]] = q0[i];
+  mj_forward(m, d);
+
+  // Foam at its static deflection under its own weight: gravity on a slide is independent of
+  // its position, so one step of -k (x - x_spring) = bias is exact.
+  if (foam_qpos_adr_ >= 0) {
+    const int joint = m->dof_jntid[foam_dof_adr_];
+    const double k = m->jnt_stiffness[joint];
+    if (k > 0.0) {
+      d->qpos[foam_qpos_adr_] = m->qpos_spring[foam_qpos_adr_] - d->qfrc_bias[foam_dof_adr_] / k;
+      mj_forward(m, d);
+    }
+  }
+
+  // Decentralised servo gains, like an industrial joint controller tuned per axis: each joint is
+  // a critically damped (by default) second-order system of the configured bandwidth about its
+  // own inertia M_ii at q0. The derivative gain is installed as joint damping, which MuJoCo's
+  // Euler integrator treats implicitly: the stiff damping of the light wrist joints (coupled to
+  // the heavy ones, see ValidateStability) then cannot destabilise the step. Step adds the rest
+  // of the servo torque (stiffness, velocity error, feed-forward) through ctrl.
+  const double w = 2.0 * M_PI * config_.actuation.servo_frequency_hz;
+  const double zeta = config_.actuation.servo_damping_ratio;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const int dof = dof_adr_[i];
+    const double inertia = d->qM[m->dof_Madr[dof]];
+    kp_[i] = inertia * w * w;
+    kd_[i] = 2.0 * zeta * w * inertia;
+    mutable_model->dof_damping[dof] = model_damping_[i] + kd_[i];
+    max_error_[i] = effort_[i] / kp_[i];  // anti-windup bound, see Step
+    d->ctrl[actuator_[i]] = d->qfrc_bias[dof];  // gravity held from the start: at rest, qacc = 0
+  }
+  mj_forward(m, d);  // static state: the FT reading below is the tool's weight alone
+
+  tick_ = 0;
+  for (auto& u : pending_) u.setZero();
+  command_.setZero();
+  v_follow_.setZero();
+  qdot_ref_.setZero();
+  for (int i = 0; i < kNumJoints; ++i) q_target_[i] = d->qpos[qpos_adr_[i]];
+  measured_tick_ = -1;
+
+  mocap_noise_.Seed(config_.seed, 1);
+  ft_noise_.Seed(config_.seed, 2);
+  ft_bias_noise_.Seed(config_.seed, 3);
+
+  // FT zeroing, as on the real robot: the sensor has an unknown constant bias; at rest, the mean
+  // of kBiasSamples readings (weight + bias + noise) is subtracted from every later reading.
+  const NoiseConfig& z = config_.noise;
+  ft_zero_ = RawFtReading();
+  ft_bias_.setZero();
+  if (z.enabled) {
+    Vector6d sigma_bias, sigma;
+    sigma_bias << Eigen::Vector3d::Constant(z.ft_bias_force_N),
+        Eigen::Vector3d::Constant(z.ft_bias_torque_Nm);
+    sigma << z.ft_force_N, z.ft_torque_Nm;
+    for (int k = 0; k < 6; ++k) ft_bias_[k] = sigma_bias[k] * ft_bias_noise_();
+    Vector6d mean_noise = Vector6d::Zero();
+    for (int s = 0; s < kBiasSamples; ++s) {
+      for (int k = 0; k < 6; ++k) mean_noise[k] += sigma[k] * ft_bias_noise_();
+    }
+    ft_zero_ += ft_bias_ + mean_noise / kBiasSamples;
+  }
+  ft_next_sample_ = 0;
+  SampleFt(0.0);
+}
+
+void World::SetCommand(const Vector9d& u) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    // A non-finite command would poison the physics state for good; the real drivers reject it
+    // too. Treat it as a stop on that axis.
+    const double v = std::isfinite(u[i]) ? u[i] : 0.0;
+    command_[i] = std::clamp(v, -velocity_limit_[i], velocity_limit_[i]);
+  }
+}
+
+void World::Step() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  constexpr int kRing = kMaxLatencyTicks + 1;
+  const int latency = config_.actuation.latency_ticks;
+  pending_[tick_ % kRing] = command_;
+  const Vector9d u = tick_ >= latency ? pending_[(tick_ - latency) % kRing] : Vector9d::Zero();
+
+  const double h = m->opt.timestep;
+  const double ft_period = 1.0 / config_.ft_rate_hz;
+  for (int s = 0; s < substeps_; ++s) {
+    const double t0 = d->time;
+    mj_step1(m, d);  // positions, velocities, qfrc_bias at t0
+
+    // Followed velocity: toward the delayed command, at most at the acceleration limits (the
+    // base's in its own frame).
+    for (int i = 0; i < kNumJoints; ++i) {
+      const double dv_max = accel_limit_[i] * h;
+      v_follow_[i] += std::clamp(u[i] - v_follow_[i], -dv_max, dv_max);
+    }
+    // qdot_ref(t0 + h) = B(yaw) v, (1), with the yaw the base really has, and the reference
+    // acceleration that takes qdot_ref(t0) there in this step.
+    const double yaw = d->qpos[qpos_adr_[2]];
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    Vector9d qdot_next = v_follow_;
+    qdot_next[0] = c * v_follow_[0] - sn * v_follow_[1];
+    qdot_next[1] = sn * v_follow_[0] + c * v_follow_[1];
+    const Vector9d qddot_ref = (qdot_next - qdot_ref_) / h;
+
+    // Inertial feed-forward M(q) qddot_ref (robot dofs only; the passive foam and any free
+    // objects get zero): like the model-based feed-forward of the UR controller, it cancels
+    // the coupling between joints (a heavy joint's acceleration would otherwise shake the light
+    // wrists, whose own diag(M) gains are small), so in free motion the joints follow the
+    // acceleration-limited command exactly and the PD only rejects disturbances (contact,
+    // foam, saturation).
+    for (int i = 0; i < kNumJoints; ++i) accel_scratch_[dof_adr_[i]] = qddot_ref[i];
+    mj_mulM(m, d, inertial_scratch_.data(), accel_scratch_.data());
+
+    for (int i = 0; i < kNumJoints; ++i) {
+      const int dof = dof_adr_[i];
+      const double q = d->qpos[qpos_adr_[i]], v = d->qvel[dof];
+      // Stiff PD on the reference at t0, feed-forward, bias compensation; saturated at the
+      // joint's effort as a drive would.
+      const double tau =
+          std::clamp(kp_[i] * (q_target_[i] - q) + kd_[i] * (qdot_ref_[i] - v) +
+                         inertial_scratch_[dof] + d->qfrc_bias[dof],
+                     -effort_[i], effort_[i]);
+      // The joint damping kd applies -kd v(t0 + h), implicitly; adding kd (v + h qddot_ref)
+      // makes the net force tau - kd (v(t0 + h) - v - h qddot_ref): the servo torque, plus an
+      // implicit damping of only the deviation from the predicted velocity. That is what keeps
+      // the stiff damping of the light joints stable, and it vanishes while tracking exactly.
+      d->ctrl[actuator_[i]] = tau + kd_[i] * (v + h * qddot_ref[i]);
+      // Reference at t0 + h, semi-implicit like MuJoCo's Euler. Anti-windup: while blocked
+      // (contact), the target stops where the servo saturates instead of integrating on (FACTS
+      // 4, intvelocity pitfall), so the arm does not jump when released.
+      q_target_[i] += h * qdot_next[i];
+      q_target_[i] = q + std::clamp(q_target_[i] - q, -max_error_[i], max_error_[i]);
+    }
+    qdot_ref_ = qdot_next;
+    const bool sample_ft = t0 >= ft_next_sample_ * ft_period - 1e-9;
+    if (sample_ft) std::copy(d->qvel, d->qvel + m->nv, qvel_scratch_.begin());
+    mj_step2(m, d);  // integrate to t0 + h
+    if (sample_ft) {
+      // mj_step2 computed the acceleration-stage sensors with the explicit qacc, before Euler's
+      // implicit damping correction; with the servo's stiff damping they would see a wrong
+      // acceleration of the tool (up to several times the real one in the coupled modes).
+      // Recompute them at t0 with the acceleration actually integrated.
+      for (int k = 0; k < m->nv; ++k) d->qacc[k] = (d->qvel[k] - qvel_scratch_[k]) / h;
+      mj_sensorAcc(m, d);
+      SampleFt(t0);
+    }
+  }
+  ++tick_;
+  // Exact tick times (summing h drifts by rounding), and positions consistent with qpos for
+  // the ground-truth accessors and later layers (mj_step2 leaves them at t0 of the last step).
+  d->time = tick_ * config_.control_period_s;
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+}
+
+Vector6d World::RawFtReading() const {
+  // MuJoCo reads the wrench the parent applies to the tool; the FT 300 (and the convention the
+  // authors' wrench.py negates) reports the wrench the tool side receives from outside, i.e.
+  // the opposite. At rest both include the tool's weight.
+  const mjData* d = data_.get();
+  Vector6d w;
+  for (int k = 0; k < 3; ++k) {
+    w[k] = -d->sensordata[force_adr_ + k];
+    w[3 + k] = -d->sensordata[torque_adr_ + k];
+  }
+  return w;
+}
+
+void World::SampleFt(double t) {
+  Vector6d w_S = RawFtReading() + ft_bias_ - ft_zero_;
+  const NoiseConfig& z = config_.noise;
+  if (z.enabled) {
+    for (int k = 0; k < 3; ++k) {
+      w_S[k] += z.ft_force_N[k] * ft_noise_();
+      w_S[3 + k] += z.ft_torque_Nm[k] * ft_noise_();
+    }
+  }
+  // Rotate to the world and negate: the wrench the EE applies to the environment (tasks.h).
+  const Eigen::Matrix3d R_WS = SiteRotation(data_.get(), site_ft_);
+  ft_held_.head<3>() = -(R_WS * w_S.head<3>());
+  ft_held_.tail<3>() = -(R_WS * w_S.tail<3>());
+  ft_held_t_ = t;
+  // Next due sample after t (skips any that a rate above 1 / timestep would ask for).
+  const double period = 1.0 / config_.ft_rate_hz;
+  ft_next_sample_ = std::max(ft_next_sample_ + 1,
+                             static_cast<long>(std::floor((t + 1e-9) / period)) + 1);
+}
+
+const Measurement& World::Measure() {
+  if (measured_tick_ == tick_) return measurement_;
+  measured_tick_ = tick_;
+  measurement_.t = time();
+  measurement_.q = TrueQ();
+  const NoiseConfig& z = config_.noise;
+  if (z.enabled) {
+    measurement_.q[0] += z.mocap_position_m * mocap_noise_();
+    measurement_.q[1] += z.mocap_position_m * mocap_noise_();
+    measurement_.q[2] += z.mocap_yaw_rad * mocap_noise_();
+  }
+  measurement_.w_ee = ft_held_;
+  measurement_.t_ft = ft_held_t_;
+  return measurement_;
+}
+
+control::Pose World::TrueEePose() const { return SitePose(data_.get(), site_tool_tip_); }
+control::Pose World::TrueFtPose() const { return SitePose(data_.get(), site_ft_); }
+
+Vector9d World::TrueQ() const {
+  Vector9d q;
+  for (int i = 0; i < kNumJoints; ++i) q[i] = data_->qpos[qpos_adr_[i]];
+  return q;
+}
+
+Vector9d World::TrueQdot() const {
+  Vector9d v;
+  for (int i = 0; i < kNumJoints; ++i) v[i] = data_->qvel[dof_adr_[i]];
+  return v;
+}
+
+double World::foam_deflection() const {
+  return foam_qpos_adr_ >= 0 ? data_->qpos[foam_qpos_adr_] : 0.0;
+}
+
+long World::warning_count() { return g_warning_count.load(std::memory_order_relaxed); }
+
+}  // namespace mm::sim
