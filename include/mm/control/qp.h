@@ -4,7 +4,10 @@
 //   subject to  lb <= x <= ub,   A_in x <= b_in,   A_eq x = b_eq.
 //
 // Setup() allocates every buffer for the largest problem it will see; Solve() never allocates.
-// Running out of solutions is a status, never an exception.
+// Running out of solutions is a status, never an exception. The method is Goldfarb-Idnani's
+// dual active set, so a tick whose unconstrained minimiser is feasible costs one Cholesky
+// factorisation; degenerate data (duplicate or zero rows, lb == ub, bounds or rows spanned by
+// the equalities, redundant consistent equalities) is handled, not rejected.
 #pragma once
 
 #include <string_view>
@@ -20,11 +23,14 @@ enum class QpStatus {
   kIterationLimit,  ///< QpSettings::max_iterations reached (x is the last iterate)
   kBadInput,        ///< NaN/Inf in the data, lb > ub, H not positive definite, sizes too big
 };
+/// "optimal", "infeasible", "iteration_limit", "bad_input".
 std::string_view ToString(QpStatus status);
 
 /// The data of one QP. Constructed once with the largest sizes; a tick fills the first
 /// num_in / num_eq rows of A_in, b_in, A_eq, b_eq, so the row counts change without allocating.
-/// Infinite bounds (+-inf) mean "no bound".
+/// Infinite bounds (lb = -inf, ub = +inf) mean "no bound"; lb = +inf or ub = -inf is bad input,
+/// as is any non-finite entry of H, g or the used rows. Only the lower triangle of H is
+/// factored (H is assumed symmetric), but all of H must be finite.
 struct QpProblem {
   QpProblem() = default;
   QpProblem(int n, int max_in, int max_eq);
@@ -58,7 +64,11 @@ struct QpSolution {
   Eigen::VectorXd y_in;      ///< max_in (first num_in meaningful)
   Eigen::VectorXd y_eq;      ///< max_eq (first num_eq meaningful)
   double objective = 0.0;    ///< 1/2 x'Hx + g'x
-  int iterations = 0;        ///< active-set changes (additions + removals)
+  /// Working-set changes of inequalities (additions + removals) made by this Solve, counted
+  /// from its starting set: empty when cold, the previous optimal set when warm (loading the
+  /// equalities or the warm set is not a change; releasing a stale warm constraint is). If a
+  /// warm attempt fails and the cold retry (with its own budget) answers, both are counted.
+  int iterations = 0;
   /// Active inequality constraints at x, encoded as: i in [0, n) the bound on x[i] (the sign of
   /// y_bounds[i] tells which side), n + j the row j of A_in. Capacity reserved in Setup.
   std::vector<int> active_set;
@@ -70,10 +80,17 @@ class QpSolver {
   QpSolver(int n, int max_in, int max_eq, QpSettings settings = {});
 
   /// Allocates for problems of n variables with up to max_in inequality rows and max_eq
-  /// equality rows. Clears the warm start.
+  /// equality rows. Clears the warm start. Problems must have exactly n variables (x keeps
+  /// its size n so that Solve never reallocates); the row counts may be anything up to the
+  /// maxima, and QpProblem's matrices may have more rows than those.
   void Setup(int n, int max_in, int max_eq, QpSettings settings = {});
 
-  /// Solves; never allocates, never throws. The reference stays valid until the next call.
+  /// Solves; never allocates, never throws, never returns NaN in x. The reference stays valid
+  /// until the next call. With settings().warm_start, starts from the previous kOptimal
+  /// Solve's working set if the row counts are unchanged; a warm set that no longer fits is
+  /// repaired (stale constraints released, dependent ones skipped), and if the warm attempt
+  /// ends in anything but kOptimal the problem is re-solved cold, so statuses and answers do
+  /// not depend on the warm start. Any status other than kOptimal clears the warm start.
   const QpSolution& Solve(const QpProblem& problem);
 
   /// Forget the previous active set: the next Solve starts cold.
@@ -83,11 +100,72 @@ class QpSolver {
   QpSettings& mutable_settings() { return settings_; }
 
  private:
-  // Workspace, sized in Setup (the implementer may reshape this private part freely).
+  // Goldfarb-Idnani dual active set (Math. Programming 27, 1983). All constraints are held in
+  // the form n_c' x >= b_c; internal ids: [0, n) lower bounds, [n, 2n) upper bounds,
+  // 2n + j the general row j of normals_ (inequality rows first, then equalities).
+  // Active constraints' normals N (n x q) are factored as L^-1 N = Q [R; 0] with H = L L', and
+  // J = L^-T Q is kept explicitly, so the primal step is z = J2 J2' n_p and the dual step
+  // r = R^-1 J1' n_p. All buffers below are raw arrays sized in Setup, so Solve never
+  // allocates; column-major n x n unless stated.
+  enum class Outcome { kOptimal, kInfeasible, kIterationLimit };
+
+  // Each step is a template on the problem size N, instantiated for N = 9 (the controller's
+  // size: loops of known length unroll and vectorise) and N = 0 (any n, read from n_).
+  template <int N> QpStatus SolveImpl(const QpProblem& problem);
+  template <int N> QpStatus Prepare(const QpProblem& problem);  // checks, copies, factors H
+  template <int N> void EnsureJ0();       // J0 = L^-T, once per factorisation of H
+  template <int N> void FormJ();          // J = J0 P_0.. (lazily: most ticks never need it)
+  template <int N> void ResetActive();    // x = x0, empty working set
+  template <int N> Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
+  template <int N> bool AddEqualities();  // false: inconsistent equalities
+  template <int N> bool LoadWarmSet();    // previous working set, repaired; false: limit hit
+  template <int N> Outcome Iterate();     // the dual active-set loop
+  template <int N> void ComputeD(int c);  // d = J' n_c
+  template <int N> double NormalDot(int c, const double* v) const;  // n_c' v
+  template <int N> double Rhs(int c) const;                        // b_c
+  template <int N> double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
+  template <int N> void AddToFactor(int c);  // appends c; d_ must hold J' n_c
+  template <int N> double MakeReflector(int q, double* tau);  // on d_[q..n): returns beta
+  template <int N> void ApplyReflectorToJ(int q, const double* v, double tau);
+  template <int N> void DropFromFactor(int k);  // removes working-set position k
+  template <int N> void SolveOnWorkingSet();  // x, u from the current factors directly
+  template <int N> void WriteSolution(QpStatus status);
+
   QpSettings settings_;
   int n_ = 0, max_in_ = 0, max_eq_ = 0;
+  int num_in_ = 0, num_eq_ = 0;  // of the problem being solved
   QpSolution solution_;
-  std::vector<int> warm_active_;
+
+  std::vector<double> h_cache_;    // n x n: the H whose factor L_ / J0_ hold
+  bool h_cache_valid_ = false;
+  std::vector<double> L_;          // n x n lower Cholesky factor of H (column-major)
+  std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
+  std::vector<double> J0_;         // n x n, L^-T (upper triangular), valid if j0_valid_
+  bool j0_valid_ = false;
+  std::vector<double> J_;          // n x n, L^-T Q for the current working set
+  bool j_ready_ = false;           // J_ formed in this Solve
+  std::vector<double> R_;          // n x n upper triangular (column j: working-set entry j)
+  std::vector<double> V_;          // n x n: column j the equality phase's reflector j (rows j..)
+  std::vector<double> tau_;        // n: its scale
+  int refl_count_ = 0;             // reflectors not yet applied to J (J not formed)
+  std::vector<double> normals_;    // (max_in + max_eq) x n, row-major, n' x >= b form
+  std::vector<double> rhs_;        // max_in + max_eq
+  std::vector<double> sq_norm_;    // max_in + max_eq: ||n_c||^2 (0: a zero row, skipped)
+  std::vector<double> g_, lb_, ub_;  // n
+  std::vector<double> x0_, x_;     // n: unconstrained minimiser, current iterate
+  std::vector<double> d_, z_, r_, w_;  // n: J' n_p, primal step, dual step, scratch
+  std::vector<double> u_;          // n: multipliers of the working set (n' x >= b form)
+  std::vector<int> work_;          // n: constraint id at each working-set position
+  std::vector<unsigned char> in_work_;  // 2n + max_in + max_eq: 1 in the working set,
+                                        // 2 set aside as redundant with it
+  bool set_aside_ = false;              // some in_work_ entry is 2
+  int q_ = 0;                      // working-set size
+  int q_eq_ = 0;                   // the first q_eq_ entries are equalities (never dropped)
+  int changes_ = 0;                // working-set additions + removals of inequalities
+
+  std::vector<int> warm_active_;   // previous optimal inequality working set (internal ids)
+  int warm_count_ = 0;
+  int warm_num_in_ = -1, warm_num_eq_ = -1;  // the row counts it belongs to
 };
 
 }  // namespace mm::control
