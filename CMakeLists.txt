@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.22)
 project(mmsim VERSION 0.1.0 LANGUAGES CXX)
 
 # Release by default: the controller's timing targets are for optimised code.
@@ -67,6 +67,7 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   find_package(Threads REQUIRED)
   add_executable(mmsim ${MM_CLI_SOURCES})
   target_link_libraries(mmsim PRIVATE mm::scenario CLI11::CLI11 Threads::Threads)
+  target_compile_definitions(mmsim PRIVATE MMSIM_VERSION="${PROJECT_VERSION}")
   set(MMSIM_HAVE_CLI ON)
 endif()
 
@@ -101,8 +102,10 @@ if(MMSIM_BUILD_TESTS)
       add_executable(${test_name} ${test_src})
       target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_link_libraries(${test_name} PRIVATE ${library} GTest::gtest GTest::gtest_main GTest::gmock)
+      # One ENVIRONMENT entry per variable: a ';' inside the value would split the property.
       gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
-        PROPERTIES ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MMSIM_BINARY_DIR=${CMAKE_BINARY_DIR}")
+        PROPERTIES ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+                   ENVIRONMENT_MODIFICATION "MMSIM_BINARY_DIR=set:${CMAKE_BINARY_DIR}")
     endforeach()
   endfunction()
   mm_add_tests(control mm::control)

@@ -1,0 +1,106 @@
+// Scenario files: a strict YAML description of one experiment, turned into typed configs.
+//
+// Every key is optional; an absent key keeps the default of the config struct it maps to
+// (ControllerConfig, TrajectoryConfig, WorldConfig, ...), which are the paper's values, so the
+// scenario layer restates no numbers. Unknown keys, wrong types, wrong list lengths and
+// out-of-range values are errors (ScenarioError) that name the file, line, column and key
+// path, say what was expected and what was found, and list the valid choices:
+//
+//   paper/fig8.yaml:7:5: controller.Qx: unknown key 'Qx' in controller; did you mean 'Q'?
+//   [valid: Q, R, Kp, ...]
+//
+// The schema, section by section, is the one ToYaml() writes (see scenario.cc and
+// scenarios/README or the tests for an example).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mm/control/controller.h"
+#include "mm/control/trajectory.h"
+#include "mm/sim/config.h"
+
+namespace mm::scenario {
+
+/// Names of the arm home configurations (FACTS 1): "standard", "push", "push_low".
+const std::vector<std::string>& HomeNames();
+/// The arm joint angles (rad, DH convention) of a named home. Throws std::invalid_argument
+/// listing HomeNames() for an unknown name.
+control::Vector6d HomeArm(std::string_view name);
+
+/// Where the robot starts.
+struct RobotStart {
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  ///< x (m), y (m), yaw (rad), world frame
+  control::Vector6d arm = HomeArm("standard");     ///< arm joint angles (rad)
+  /// The home `arm` came from, or "" when the file gave explicit angles.
+  std::string arm_name = "standard";
+};
+
+/// What the end effector does. `mode` is copied into ControllerConfig::task on load.
+struct TaskSettings {
+  control::TaskMode mode = control::TaskMode::kPose;
+  control::TrajectoryConfig trajectory;
+  /// Desired wrench (N, N m), world frame, in the convention of control/tasks.h.
+  control::Vector6d wrench_d = control::Vector6d::Zero();
+};
+
+struct OutputSettings {
+  bool timeseries = true;    ///< write the per-tick CSV
+  bool metrics = true;       ///< write metrics.csv
+  int timeseries_every = 1;  ///< write every Nth control tick (>= 1)
+};
+
+struct Scenario {
+  std::string name;  ///< also the run folder's name; default: the file stem
+  std::string description;
+  std::string source;        ///< file path, or the source name given to LoadScenarioString
+  double duration_s = 30.0;  ///< simulated time (s), > 0
+  std::uint64_t seed = 1;    ///< the sim's noise seed; copied into world.seed on load
+  RobotStart robot;
+  control::ControllerConfig controller;
+  TaskSettings task;
+  sim::WorldConfig world;  ///< timestep, actuation, noise
+  OutputSettings outputs;
+};
+
+/// A bad scenario file or override. what() is the whole one-line message, ready to print:
+/// "FILE:LINE:COL: key.path: expected ..., found ... [valid: ...]", or "--set TEXT: ..." when
+/// the bad value came from an override.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(const std::string& message, std::string file, int line, int column,
+                std::string key_path);
+  const std::string& file() const { return file_; }          ///< the scenario file or "--set ..."
+  int line() const { return line_; }                         ///< 1-based; 0 when unknown
+  int column() const { return column_; }                     ///< 1-based; 0 when unknown
+  const std::string& key_path() const { return key_path_; }  ///< e.g. "controller.Q[2]"
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_path_;
+};
+
+/// Loads and validates a scenario file. `overrides` are "key.path=value" strings (the value is
+/// parsed as YAML, so "controller.Q=[1,1,1,0,0,0]" works), applied in order on top of the file
+/// before validation; a map value is merged into the file's map. A relative sim.model_path is
+/// resolved against the file's folder. Throws ScenarioError.
+Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text; `source_name` stands for the file in messages and gives the default
+/// name (its stem). Relative model paths are resolved against the current directory.
+Scenario LoadScenarioString(const std::string& yaml, const std::string& source_name,
+                            const std::vector<std::string>& overrides = {});
+
+/// The effective scenario (defaults + file + overrides) as YAML that loads back to the same
+/// Scenario: every key is written, numbers in shortest round-trip form. Throws
+/// std::invalid_argument if the Scenario holds something the schema cannot express (gains that
+/// are not diagonal, pose/admittance/push Kp that differ, u_min != -u_max).
+std::string ToYaml(const Scenario& scenario);
+
+}  // namespace mm::scenario

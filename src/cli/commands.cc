@@ -1,0 +1,351 @@
+#include "commands.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "mm/scenario/csv.h"
+#include "mm/scenario/runner.h"
+#include "mm/scenario/scenario.h"
+#include "progress.h"
+
+namespace mm::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::RunSummary;
+using scenario::Scenario;
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// "412x real time"; sim/wall are both seconds.
+std::string RealTimeFactor(double sim_s, double wall_s) {
+  return wall_s > 0.0 && sim_s > 0.0 ? Format("%.0fx", sim_s / wall_s) : "-";
+}
+
+// Creates OUT/<name>/ and writes the effective scenario there before the run, so even a run
+// that fails leaves the exact input that produced it.
+std::string PrepareRunDir(const std::string& out_dir, const Scenario& s) {
+  const fs::path dir = fs::path(out_dir) / s.name;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create output folder '" + dir.string() + "': " + ec.message());
+  }
+  scenario::WriteFileAtomically((dir / "scenario.yaml").string(), scenario::ToYaml(s));
+  return dir.string();
+}
+
+void PrintSummary(const RunSummary& r) {
+  std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, %ld QP failures\n",
+              r.name.c_str(), r.sim_time_s, r.wall_time_s,
+              RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.qp_failures);
+  if (!r.metrics.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [name, value] : r.metrics) rows.push_back({name, FormatValue(value)});
+    std::printf("\n%s\n", Table({"metric", "value"}, rows, "  ").c_str());
+  }
+  if (!r.out_dir.empty()) std::printf("Outputs: %s/\n", r.out_dir.c_str());
+}
+
+// ---- suite ------------------------------------------------------------------------------------
+
+enum class JobState { kPending, kRunning, kOk, kBadFile, kFailed };
+
+struct Job {
+  std::string file;
+  std::optional<Scenario> scenario;
+  std::string error;  // load or run failure, one line
+  RunSummary summary;
+  std::atomic<JobState> state{JobState::kPending};
+  std::atomic<double> progress{0.0};  // fraction of the duration simulated
+  bool reported = false;              // its result line was printed (main thread only)
+};
+
+std::vector<std::string> FindScenarioFiles(const std::string& dir, bool recursive) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw scenario::ScenarioError(dir + ": expected a folder of *.yaml scenario files", dir, 0, 0,
+                                  "");
+  }
+  std::vector<std::string> files;
+  auto add = [&](const fs::directory_entry& e) {
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  };
+  if (recursive) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) add(e);
+  } else {
+    for (const auto& e : fs::directory_iterator(dir)) add(e);
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    throw scenario::ScenarioError(
+        dir + ": no *.yaml scenario files" + (recursive ? "" : " (try --recursive)"), dir, 0, 0,
+        "");
+  }
+  return files;
+}
+
+// The metrics shown in the suite table: the paper's headline numbers when present.
+std::vector<std::string> KeyMetrics(const std::vector<std::unique_ptr<Job>>& jobs) {
+  const std::vector<std::string> preferred = {"rms_pos_err_mm", "rms_ori_err_rad", "mean_effort",
+                                              "qp_failures"};
+  std::vector<std::string> available;
+  for (const auto& job : jobs) {
+    if (job->state != JobState::kOk) continue;
+    for (const auto& m : job->summary.metrics) {
+      if (std::find(available.begin(), available.end(), m.first) == available.end()) {
+        available.push_back(m.first);
+      }
+    }
+  }
+  std::vector<std::string> out;
+  for (const std::string& name : preferred) {
+    if (std::find(available.begin(), available.end(), name) != available.end()) {
+      out.push_back(name);
+    }
+  }
+  for (std::size_t i = 0; out.empty() && i < available.size() && i < 4; ++i) {
+    out.push_back(available[i]);
+  }
+  return out;
+}
+
+std::optional<double> FindMetric(const scenario::Metrics& metrics, const std::string& name) {
+  for (const auto& m : metrics) {
+    if (m.first == name) return m.second;
+  }
+  return std::nullopt;
+}
+
+const char* StateName(JobState s) {
+  switch (s) {
+    case JobState::kPending:
+      return "pending";
+    case JobState::kRunning:
+      return "running";
+    case JobState::kOk:
+      return "ok";
+    case JobState::kBadFile:
+      return "bad file";
+    case JobState::kFailed:
+      return "FAILED";
+  }
+  return "?";
+}
+
+// suite_summary.csv: one row per scenario, every metric any run produced (blank if absent).
+void WriteSuiteCsv(const std::string& path, const std::vector<std::unique_ptr<Job>>& jobs) {
+  std::vector<std::string> names;
+  for (const auto& job : jobs) {
+    for (const auto& m : job->summary.metrics) {
+      if (std::find(names.begin(), names.end(), m.first) == names.end()) names.push_back(m.first);
+    }
+  }
+  std::string text = "name,file,status,wall_time_s,sim_time_s";
+  for (const std::string& n : names) text += "," + n;
+  text += "\n";
+  char buf[scenario::kMaxNumberChars];
+  auto number = [&](double v) { return std::string(buf, scenario::FormatCsvNumber(v, buf)); };
+  auto quoted = [](std::string s) {  // RFC 4180: double the quotes
+    for (std::size_t i = s.find('"'); i != std::string::npos; i = s.find('"', i + 2)) {
+      s.insert(i, 1, '"');
+    }
+    return "\"" + s + "\"";
+  };
+  for (const auto& job : jobs) {
+    const std::string name = job->scenario ? job->scenario->name : "";
+    text += quoted(name) + "," + quoted(job->file) + "," + StateName(job->state) + ",";
+    const bool ran = job->state == JobState::kOk;
+    text += (ran ? number(job->summary.wall_time_s) : "") + "," +
+            (ran ? number(job->summary.sim_time_s) : "");
+    for (const std::string& n : names) {
+      const auto v = FindMetric(job->summary.metrics, n);
+      text += "," + (v ? number(*v) : "");
+    }
+    text += "\n";
+  }
+  scenario::WriteFileAtomically(path, text);
+}
+
+}  // namespace
+
+int RunCommand(const RunArgs& args) {
+  const Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
+  scenario::RunOptions options;
+  options.out_dir = PrepareRunDir(args.out_dir, s);
+
+  ProgressLine line(args.progress && IsTerminal(stderr));
+  const auto start = Clock::now();
+  if (line.enabled()) {
+    options.progress = [&](double t, double duration) {
+      const double wall = SecondsSince(start);
+      line.Update(Format("%s  %.1f/%.1f s  [%.0f%%]  %s real time", s.name.c_str(), t, duration,
+                         duration > 0 ? 100.0 * t / duration : 100.0,
+                         RealTimeFactor(t, wall).c_str()));
+    };
+  }
+  const RunSummary summary = scenario::RunScenario(s, options);
+  line.Clear();
+  PrintSummary(summary);
+  return kExitOk;
+}
+
+int SuiteCommand(const SuiteArgs& args) {
+  const std::vector<std::string> files = FindScenarioFiles(args.dir, args.recursive);
+
+  // Load everything first: a bad file is reported at once, before minutes of running.
+  std::vector<std::unique_ptr<Job>> jobs;
+  std::map<std::string, std::string> name_to_file;
+  for (const std::string& file : files) {
+    auto job = std::make_unique<Job>();
+    job->file = file;
+    try {
+      job->scenario = scenario::LoadScenarioFile(file, args.overrides);
+      const auto [it, inserted] = name_to_file.emplace(job->scenario->name, file);
+      if (!inserted) {
+        throw scenario::ScenarioError(file + ": name: '" + job->scenario->name +
+                                          "' is also the name of " + it->second +
+                                          " (each run needs its own output folder)",
+                                      file, 0, 0, "name");
+      }
+    } catch (const scenario::ScenarioError& e) {
+      job->error = e.what();
+      job->state = JobState::kBadFile;
+      std::fprintf(stderr, "%s\n", e.what());
+    }
+    jobs.push_back(std::move(job));
+  }
+
+  std::vector<Job*> runnable;
+  for (auto& job : jobs) {
+    if (job->state == JobState::kPending) runnable.push_back(job.get());
+  }
+  int jobs_n = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs_n = std::max(1, std::min<int>(jobs_n, static_cast<int>(runnable.size())));
+
+  const auto suite_start = Clock::now();
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < runnable.size(); i = next++) {
+      Job& job = *runnable[i];
+      job.state = JobState::kRunning;
+      // Each run owns its World and controller, so runs share nothing but this Job slot.
+      try {
+        scenario::RunOptions options;
+        options.out_dir = PrepareRunDir(args.out_dir, *job.scenario);
+        options.progress = [&job](double t, double duration) {
+          job.progress = duration > 0 ? t / duration : 1.0;
+        };
+        job.summary = scenario::RunScenario(*job.scenario, options);
+        job.state = JobState::kOk;
+      } catch (const std::exception& e) {
+        job.error = e.what();
+        job.state = JobState::kFailed;
+      } catch (...) {
+        job.error = "unknown exception";
+        job.state = JobState::kFailed;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  if (!runnable.empty()) {
+    std::printf("Running %zu scenarios on %d threads into %s/\n", runnable.size(), jobs_n,
+                args.out_dir.c_str());
+    std::fflush(stdout);
+  }
+  for (int i = 0; i < jobs_n && !runnable.empty(); ++i) threads.emplace_back(worker);
+
+  // The main thread owns the terminal: it prints each result once and redraws the status.
+  ProgressLine line(args.progress && IsTerminal(stderr));
+  std::size_t finished = 0;
+  const std::size_t total = runnable.size();
+  auto report_finished = [&] {
+    for (Job* job : runnable) {
+      const JobState st = job->state;
+      if (job->reported || (st != JobState::kOk && st != JobState::kFailed)) continue;
+      job->reported = true;
+      ++finished;
+      line.Clear();
+      if (st == JobState::kOk) {
+        std::printf("[%zu/%zu] ok      %s  (%.1f s wall)\n", finished, total,
+                    job->scenario->name.c_str(), job->summary.wall_time_s);
+        std::fflush(stdout);
+      } else {
+        std::fprintf(stderr, "[%zu/%zu] FAILED  %s: %s\n", finished, total,
+                     job->scenario->name.c_str(), job->error.c_str());
+      }
+    }
+  };
+  while (finished < total) {
+    report_finished();
+    if (line.enabled() && finished < total) {
+      std::string status =
+          Format("suite  %zu/%zu done  %.0f s", finished, total, SecondsSince(suite_start));
+      int shown = 0;
+      for (Job* job : runnable) {
+        if (job->state != JobState::kRunning) continue;
+        if (++shown > 4) {
+          status += "  ...";
+          break;
+        }
+        status += Format("  | %s %.0f%%", job->scenario->name.c_str(), 100.0 * job->progress);
+      }
+      line.Update(status, true);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (std::thread& t : threads) t.join();
+  report_finished();
+  line.Clear();
+
+  // Summary table.
+  const std::vector<std::string> metrics = KeyMetrics(jobs);
+  std::vector<std::string> header = {"scenario", "status", "wall_s", "real_time"};
+  header.insert(header.end(), metrics.begin(), metrics.end());
+  std::vector<std::vector<std::string>> rows;
+  int bad_files = 0, failed = 0;
+  for (const auto& job : jobs) {
+    const JobState st = job->state;
+    bad_files += st == JobState::kBadFile;
+    failed += st == JobState::kFailed;
+    const std::string name =
+        job->scenario ? job->scenario->name : fs::path(job->file).stem().string();
+    std::vector<std::string> row = {name, StateName(st)};
+    if (st == JobState::kOk) {
+      row.push_back(Format("%.2f", job->summary.wall_time_s));
+      row.push_back(RealTimeFactor(job->summary.sim_time_s, job->summary.wall_time_s));
+      for (const std::string& m : metrics) {
+        const auto v = FindMetric(job->summary.metrics, m);
+        row.push_back(v ? FormatValue(*v) : "-");
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  std::printf("\n%s\n", Table(header, rows).c_str());
+  std::printf("%zu scenarios: %zu ok, %d failed, %d bad files; %.1f s wall\n", jobs.size(),
+              jobs.size() - failed - bad_files, failed, bad_files, SecondsSince(suite_start));
+  if (!runnable.empty()) {
+    std::error_code ec;
+    fs::create_directories(args.out_dir, ec);
+    const std::string csv = (fs::path(args.out_dir) / "suite_summary.csv").string();
+    WriteSuiteCsv(csv, jobs);
+    std::printf("Outputs: %s/ (summary: %s)\n", args.out_dir.c_str(), csv.c_str());
+  }
+  if (failed > 0) return kExitRunFailed;
+  if (bad_files > 0) return kExitUsage;
+  return kExitOk;
+}
+
+}  // namespace mm::cli

@@ -1,0 +1,47 @@
+#include "mm/scenario/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mm::scenario {
+
+void TrackingMetrics::Add(double pos_err_m, double ori_err_rad, const control::ControllerOutput& out) {
+  ++ticks_;
+  sum_pos_sq_ += pos_err_m * pos_err_m;
+  max_pos_ = std::max(max_pos_, pos_err_m);
+  sum_ori_sq_ += ori_err_rad * ori_err_rad;
+  max_ori_ = std::max(max_ori_, ori_err_rad);
+  sum_effort_ += out.u.norm();
+  sum_manipulability_ += out.manipulability;
+  qp_failures_ += out.qp1_status != control::QpStatus::kOptimal;
+  fallbacks_ += out.fallback != control::Fallback::kNone;
+  const long iterations = out.qp1_iterations + out.qp2_iterations;
+  qp_iterations_ += iterations;
+  max_qp_iterations_ = std::max(max_qp_iterations_, iterations);
+  obstacle_row_ticks_ += out.num_obstacle_rows > 0;
+}
+
+Metrics TrackingMetrics::Finish() const {
+  const double n = std::max<long>(ticks_, 1);
+  return {
+      {"rms_pos_err_mm", 1e3 * std::sqrt(sum_pos_sq_ / n)},
+      {"max_pos_err_mm", 1e3 * max_pos_},
+      {"rms_ori_err_rad", std::sqrt(sum_ori_sq_ / n)},
+      {"max_ori_err_rad", max_ori_},
+      {"mean_effort", sum_effort_ / n},
+      {"mean_manipulability", sum_manipulability_ / n},
+      {"qp_failures", static_cast<double>(qp_failures_)},
+      {"fallback_ticks", static_cast<double>(fallbacks_)},
+      {"obstacle_row_ticks", static_cast<double>(obstacle_row_ticks_)},
+      {"mean_qp_iterations", qp_iterations_ / n},
+      {"max_qp_iterations", static_cast<double>(max_qp_iterations_)},
+      {"ticks", static_cast<double>(ticks_)},
+  };
+}
+
+double RotationAngle(const control::Quaterniond& q_a, const control::Quaterniond& q_b) {
+  const control::Quaterniond d = q_a * q_b.conjugate();
+  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+}
+
+}  // namespace mm::scenario

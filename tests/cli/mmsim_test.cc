@@ -1,0 +1,207 @@
+// Runs the built mmsim binary ($MMSIM_BINARY_DIR/mmsim) and checks exit codes and messages.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "mm/scenario/scenario.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+class MmsimTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* bin = std::getenv("MMSIM_BINARY_DIR");
+    ASSERT_NE(bin, nullptr) << "MMSIM_BINARY_DIR is not set (CMake sets it for ctest)";
+    binary_ = fs::path(bin) / "mmsim";
+    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " was not built";
+    dir_ = fs::temp_directory_path() /
+           ("mm_cli_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  // Runs mmsim with `args` (already shell-quoted where needed) from the test's folder.
+  Result Mmsim(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + binary_.string() + "' " + args +
+                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadFile(out);
+    r.err = ReadFile(err);
+    return r;
+  }
+
+  fs::path binary_;
+  fs::path dir_;
+};
+
+TEST_F(MmsimTest, TopLevelHelp) {
+  const Result r = Mmsim("--help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, AllOf(HasSubstr("run"), HasSubstr("suite"), HasSubstr("--version"),
+                           HasSubstr("Exit codes")));
+}
+
+TEST_F(MmsimTest, RunHelp) {
+  const Result r = Mmsim("run --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, AllOf(HasSubstr("FILE"), HasSubstr("--out"), HasSubstr("--set"),
+                           HasSubstr("key.path=value"), HasSubstr("--no-progress")));
+}
+
+TEST_F(MmsimTest, SuiteHelp) {
+  const Result r = Mmsim("suite --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, AllOf(HasSubstr("DIR"), HasSubstr("--out"), HasSubstr("--jobs"),
+                           HasSubstr("--set"), HasSubstr("--recursive")));
+}
+
+TEST_F(MmsimTest, Version) {
+  const Result r = Mmsim("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("mmsim "));
+}
+
+TEST_F(MmsimTest, BadCommandLineExits2) {
+  EXPECT_EQ(Mmsim("").code, 2);
+  EXPECT_EQ(Mmsim("run").code, 2);  // FILE missing
+  EXPECT_EQ(Mmsim("frobnicate").code, 2);
+  EXPECT_EQ(Mmsim("run x.yaml --bogus").code, 2);
+  EXPECT_EQ(Mmsim("suite . --jobs 0").code, 2);
+}
+
+TEST_F(MmsimTest, BadScenarioFileExits2WithTheMessageAlone) {
+  Write("bad.yaml", "name: bad\ncontroller:\n  Qx: [1, 1, 1, 1, 1, 1]\n");
+  const Result r = Mmsim("run bad.yaml --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:3:3: controller.Qx: unknown key 'Qx' in controller; did "
+                               "you mean 'Q'? [valid: Q, R,"));
+  // One line, nothing else (no stack, no "terminate called").
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));  // nothing is written for a bad file
+}
+
+TEST_F(MmsimTest, OtherScenarioMistakesExit2) {
+  Write("range.yaml", "duration_s: -1\n");
+  Result r = Mmsim("run range.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err,
+              HasSubstr("range.yaml:1:13: duration_s: expected a finite number > 0, found -1"));
+  Write("syntax.yaml", "controller: {Q: [1, 2\n");
+  r = Mmsim("run syntax.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("syntax.yaml:"));
+  EXPECT_THAT(r.err, HasSubstr("YAML syntax error"));
+  r = Mmsim("run missing.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("missing.yaml: cannot open scenario file"));
+}
+
+TEST_F(MmsimTest, UnknownSetKeyExits2) {
+  Write("ok.yaml", "name: ok\nduration_s: 0.1\n");
+  const Result r = Mmsim("run ok.yaml --set controller.Qx=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--set controller.Qx=1: unknown key 'Qx' in controller; did you "
+                               "mean 'Q'?"));
+}
+
+TEST_F(MmsimTest, BadSetSyntaxExits2) {
+  Write("ok.yaml", "name: ok\nduration_s: 0.1\n");
+  const Result r = Mmsim("run ok.yaml --set duration_s");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--set duration_s: expected key.path=value, found no '='"));
+}
+
+TEST_F(MmsimTest, SuiteWithOnlyBadFilesExits2) {
+  Write("suite/a.yaml", "name: a\nduraton_s: 1\n");
+  const Result r = Mmsim("suite suite --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("a.yaml:2:1: duraton_s: unknown key 'duraton_s' at the top level; "
+                               "did you mean 'duration_s'?"));
+  EXPECT_THAT(r.out, HasSubstr("bad file"));
+}
+
+TEST_F(MmsimTest, SuiteWithoutScenariosExits2) {
+  fs::create_directories(dir_ / "empty");
+  Result r = Mmsim("suite empty");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("empty: no *.yaml scenario files"));
+  r = Mmsim("suite no_such_dir");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("no_such_dir: expected a folder of *.yaml scenario files"));
+}
+
+// End to end through the lead's runner and the MuJoCo world: a 0.1 s scenario.
+TEST_F(MmsimTest, RunWritesTheOutputFolder) {
+  Write("short.yaml", "name: short_run\nduration_s: 0.1\ntask: {trajectory: {type: figure8}}\n");
+  const Result r = Mmsim("run short.yaml --out results --set seed=5 --no-progress");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path run_dir = dir_ / "results" / "short_run";
+  EXPECT_TRUE(fs::exists(run_dir / "scenario.yaml"));
+  EXPECT_TRUE(fs::exists(run_dir / "metrics.csv"));
+  EXPECT_THAT(r.out, AllOf(HasSubstr("short_run"), HasSubstr("metric"),
+                           HasSubstr("Outputs: results/short_run/")));
+  // No temporary files left behind.
+  for (const auto& e : fs::directory_iterator(run_dir)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
+  // The effective scenario reproduces the run: it holds the override.
+  const mm::scenario::Scenario s =
+      mm::scenario::LoadScenarioFile((run_dir / "scenario.yaml").string());
+  EXPECT_EQ(s.name, "short_run");
+  EXPECT_EQ(s.seed, 5u);
+  EXPECT_EQ(s.duration_s, 0.1);
+  EXPECT_EQ(s.task.trajectory.type, mm::control::TrajectoryType::kFigure8);
+}
+
+TEST_F(MmsimTest, SuiteRunsEveryScenarioAndReportsFailures) {
+  Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
+  Write("suite/b.yaml", "name: b\nduration_s: 0.1\n");
+  Write("suite/c.yaml", "name: c\nfoo: 1\n");  // bad: the others still run
+  const Result r = Mmsim("suite suite --out out --jobs 2 --no-progress");
+  EXPECT_EQ(r.code, 2) << r.err;  // no run failed, one file was bad
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "metrics.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "b" / "metrics.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "c"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "suite_summary.csv"));
+  EXPECT_THAT(r.out, AllOf(HasSubstr("3 scenarios: 2 ok, 0 failed, 1 bad files")));
+  EXPECT_THAT(r.err, HasSubstr("c.yaml:2:1: foo: unknown key 'foo'"));
+  EXPECT_THAT(r.err, Not(HasSubstr("FAILED")));
+}
+
+}  // namespace
