@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Prints Tables I and II of the paper beside ours, from the metrics.csv files of mmsim runs.
 
-Usage: tools/paper_tables.py RESULTS_DIR [RESULTS_DIR ...]
+Usage: tools/paper_tables.py [--csv OUT.csv] RESULTS_DIR [RESULTS_DIR ...]
 Each RESULTS_DIR holds one folder per scenario (as `mmsim suite` writes them); a scenario found
 in several RESULTS_DIRs (one per noise seed) is averaged over them, as the paper averages three
-runs. Only the standard library is used.
+runs. With --csv, the averaged Table metrics of every scenario are also written to OUT.csv
+(how tests/scenario/golden/paper_tables.csv is recorded). Only the standard library is used.
 """
 import csv
 import math
@@ -65,10 +66,28 @@ def get(metrics, name, key):
     return metrics.get(name, {}).get(key)
 
 
+GOLDEN_COLUMNS = ["rms_pos_err_mm", "rms_ori_err_rad", "mean_effort"]
+
+
+def write_csv(path, metrics):
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["scenario"] + GOLDEN_COLUMNS)
+        for name in sorted(metrics):
+            w.writerow([name] + [f"{metrics[name][c]:.6g}" for c in GOLDEN_COLUMNS])
+    os.replace(path + ".tmp", path)
+
+
 def main():
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    csv_out = None
+    if len(args) >= 2 and args[0] == "--csv":
+        csv_out, args = args[1], args[2:]
+    if not args:
         sys.exit(__doc__)
-    metrics, counts = read_metrics(sys.argv[1:])
+    metrics, counts = read_metrics(args)
+    if csv_out:
+        write_csv(csv_out, metrics)
     runs = sorted(set(counts.values()))
     print(f"Table I: RMS EE position error (mm) and orientation error (rad); "
           f"ours = mean of {'/'.join(map(str, runs))} run(s), paper = hardware.")

@@ -1,0 +1,139 @@
+#include "mm/scenario/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include "mm/scenario/scenario.h"
+
+// Counts heap allocations, to show that the loop allocates nothing after start-up.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+// GCC 12 flags free() on memory from "operator new" once these are inlined into gtest, not
+// seeing that this operator new is malloc.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace mm::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kFigure8 = R"(
+controller: {Q: 100}
+task:
+  trajectory: {type: figure8}
+)";
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mmsim_runner_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+double Get(const Metrics& metrics, const std::string& key) {
+  for (const auto& [name, value] : metrics) {
+    if (name == key) return value;
+  }
+  ADD_FAILURE() << key;
+  return 0.0;
+}
+
+TEST(Runner, WritesTheOutputsAndNoTemporaryFiles) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  const fs::path dir = TempDir("outputs");
+  const RunSummary summary = RunScenario(scenario, {dir.string(), {}});
+  EXPECT_EQ(summary.ticks, 125);
+  EXPECT_DOUBLE_EQ(summary.sim_time_s, 1.0);
+  EXPECT_EQ(summary.qp_failures, 0);
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(dir / "metrics.csv"));
+  EXPECT_TRUE(fs::exists(dir / "timing.csv"));
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
+  // Header + one row per tick.
+  const std::string csv = ReadFile(dir / "timeseries.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 126);
+  EXPECT_EQ(csv.rfind("t_s,q_base_x_m,", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Runner, SameScenarioAndSeedGiveByteIdenticalCsvs) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=2"});
+  const fs::path a = TempDir("det_a"), b = TempDir("det_b");
+  RunScenario(scenario, {a.string(), {}});
+  RunScenario(scenario, {b.string(), {}});
+  EXPECT_EQ(ReadFile(a / "timeseries.csv"), ReadFile(b / "timeseries.csv"));
+  EXPECT_EQ(ReadFile(a / "metrics.csv"), ReadFile(b / "metrics.csv"));
+  // And the seed matters: the mocap noise differs.
+  const Scenario other = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=2", "seed=2"});
+  const fs::path c = TempDir("det_c");
+  RunScenario(other, {c.string(), {}});
+  EXPECT_NE(ReadFile(a / "timeseries.csv"), ReadFile(c / "timeseries.csv"));
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+TEST(Runner, NoiseOffTracksBetterThanNoiseOn) {
+  const Scenario noisy = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=5"});
+  const Scenario clean =
+      LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=5", "noise.enabled=false"});
+  const double e_noisy = Get(RunScenario(noisy, {}).metrics, "rms_pos_err_mm");
+  const double e_clean = Get(RunScenario(clean, {}).metrics, "rms_pos_err_mm");
+  EXPECT_LT(e_clean, e_noisy);
+}
+
+TEST(Runner, TheLoopAllocatesNothingAfterStartUp) {
+  // Same set-up, different lengths: any allocation per tick would show as a difference. The
+  // CSV writers flush a preallocated buffer, so outputs are on.
+  const fs::path dir = TempDir("alloc");
+  auto count = [&](const char* duration) {
+    const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {duration});
+    const long before = g_allocations.load();
+    RunScenario(scenario, {dir.string(), {}});
+    return g_allocations.load() - before;
+  };
+  count("duration_s=1");  // warm-up: first-use statics, the output folder
+  const long short_run = count("duration_s=1");
+  const long long_run = count("duration_s=4");
+  EXPECT_EQ(long_run, short_run);
+  fs::remove_all(dir);
+}
+
+TEST(Runner, ReportsProgressUpToTheEnd) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  int calls = 0;
+  double last = -1.0;
+  RunScenario(scenario, {"", [&](double t, double duration) {
+                           ++calls;
+                           EXPECT_GE(t, last);
+                           EXPECT_DOUBLE_EQ(duration, 1.0);
+                           last = t;
+                         }});
+  EXPECT_GE(calls, 10);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+}
+
+}  // namespace
+}  // namespace mm::scenario
