@@ -11,23 +11,7 @@
 #include "common/random_config.h"
 #include "mm/control/manipulability.h"
 
-// Counts heap allocations while armed, to prove Update() allocates nothing.
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-// GCC 12 inlines these into gtest and flags free() on memory from "operator new", not seeing
-// that this operator new is malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (g_count_allocations) ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "common/allocation_counter.h"
 
 namespace mm::control {
 namespace {
@@ -284,14 +268,12 @@ TEST(Controller, UpdateDoesNotAllocate) {
   in.obstacles = obstacles;
   in.num_obstacles = 2;
   controller.Update(in);  // first call may touch lazily initialised state
-  g_allocations = 0;
-  g_count_allocations = true;
+  const long before = ::mm::test::AllocationCount();
   for (int k = 0; k < 100; ++k) {
     const ControllerOutput& out = controller.Update(in);
     in.q += 0.008 * InputMap(in.q[2]) * out.u;
   }
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(::mm::test::AllocationCount() - before, 0);
 }
 
 TEST(Controller, ConfigErrorsNameTheField) {

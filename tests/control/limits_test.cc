@@ -12,18 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-// Counts heap allocations so the per-tick functions can be checked to make none.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// noinline: GCC 12 otherwise inlines these next to `new` and warns (-Wmismatched-new-delete).
-__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "common/allocation_counter.h"
 
 namespace mm::control {
 namespace {
@@ -209,11 +198,11 @@ TEST_F(ObstacleDamperTest, WritesIntoABlockOfQpStorageWithoutAllocating) {
   Vector9d q = Vector9d::Zero();
   q[3] = 0.75 * kPi - 0.1;  // a joint damper active too
   {  // the counter works
-    const long start = g_allocations.load();
+    const long start = ::mm::test::AllocationCount();
     std::vector<int> v(3);
-    ASSERT_GT(g_allocations.load(), start);
+    ASSERT_GT(::mm::test::AllocationCount(), start);
   }
-  const long before = g_allocations.load();
+  const long before = ::mm::test::AllocationCount();
   const ObstacleRowsInfo info = damper_.Write(Vector3d(0.0, 0.0, 0.3), obs.data(), 10,
                                               A_in.middleRows(4, 6), b_in.segment(4, 6));
   velocity.Write(lb, ub);
@@ -221,7 +210,7 @@ TEST_F(ObstacleDamperTest, WritesIntoABlockOfQpStorageWithoutAllocating) {
   const double m = MinOverBox(A_in.row(4), lb, ub);
   RelaxRowsToBox(lb, ub, A_in.middleRows(4, 6), b_in.segment(4, 6), info.num_rows);
   RelaxRowsToStop(b_in.segment(4, 6), info.num_rows);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(::mm::test::AllocationCount(), before);
   EXPECT_TRUE(std::isfinite(m));
   EXPECT_EQ(info.num_rows, 6);
   EXPECT_EQ(A_in.topRows(4), Eigen::MatrixXd::Constant(4, 9, 7.0));

@@ -22,69 +22,7 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-// ---- allocation counter ------------------------------------------------------------------
-// Every operator new (what std::vector and the standard library use) and, on glibc, every
-// malloc/calloc/realloc (what Eigen's dynamic matrices use) is counted while armed.
-namespace {
-bool g_armed = false;
-long g_allocations = 0;
-inline void CountAllocation() {
-  if (g_armed) ++g_allocations;
-}
-}  // namespace
-
-// The replacements pair malloc with free; g++ sees the free through the inlined delete and
-// would call it a mismatch with operator new.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  CountAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  CountAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  CountAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  CountAllocation();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-
-#if defined(__GLIBC__)
-// glibc lets a program interpose malloc; forward to its implementation and count.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  CountAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  CountAllocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) {
-  CountAllocation();
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "common/allocation_counter.h"
 
 namespace mm::control {
 namespace {
@@ -834,14 +772,13 @@ TEST(QpSolverTest, ChangedRowCountsStartCold) {
 // ---- no allocation in Solve --------------------------------------------------------------------
 
 TEST(QpSolverTest, AllocationCounterWorks) {
-  g_allocations = 0;
-  g_armed = true;
+  const long before = ::mm::test::AllocationCount();
   VectorXd v(100);  // Eigen: malloc
   std::vector<int>* w = new std::vector<int>(10);
-  g_armed = false;
+  const long after = ::mm::test::AllocationCount();
   delete w;
   v.setZero();
-  EXPECT_GE(g_allocations, 2);
+  EXPECT_GE(after - before, 2);
 }
 
 TEST(QpSolverTest, SolveDoesNotAllocate) {
@@ -861,11 +798,9 @@ TEST(QpSolverTest, SolveDoesNotAllocate) {
   for (bool warm : {true, false}) {
     solver.mutable_settings().warm_start = warm;
     for (const QpProblem& p : problems) {
-      g_allocations = 0;
-      g_armed = true;
+      const long before = ::mm::test::AllocationCount();
       const QpSolution& s = solver.Solve(p);
-      g_armed = false;
-      allocations += g_allocations;
+      allocations += ::mm::test::AllocationCount() - before;
       EXPECT_TRUE(s.x.allFinite());
     }
   }

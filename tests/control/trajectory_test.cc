@@ -13,24 +13,7 @@
 #include <string>
 #include <vector>
 
-// Counts heap allocations so that a test can show Evaluate makes none. This binary holds only
-// this file's tests, so replacing the global operator new here touches nothing else.
-namespace {
-std::atomic<long> g_num_allocations{0};
-}  // namespace
-
-// GCC 12 inlines these into gtest's code and then flags free() on memory from "operator new",
-// not seeing that this operator new is malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  ++g_num_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "common/allocation_counter.h"
 
 namespace mm::control {
 namespace {
@@ -157,10 +140,10 @@ TEST_P(TrajectoryAllTypesTest, TwistAndAccelerationMatchFiniteDifferences) {
 }
 
 TEST_P(TrajectoryAllTypesTest, EvaluateDoesNotAllocate) {
-  const long before = g_num_allocations.load();
+  const long before = ::mm::test::AllocationCount();
   double sum = 0.0;
   for (double t = -1.0; t <= kT + 1.0; t += 0.008) sum += traj_.Evaluate(t).pose.p.sum();
-  EXPECT_EQ(g_num_allocations.load(), before);
+  EXPECT_EQ(::mm::test::AllocationCount(), before);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

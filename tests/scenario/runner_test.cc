@@ -11,22 +11,7 @@
 
 #include "mm/scenario/scenario.h"
 
-// Counts heap allocations, to show that the loop allocates nothing after start-up.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-// GCC 12 flags free() on memory from "operator new" once these are inlined into gtest, not
-// seeing that this operator new is malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "common/allocation_counter.h"
 
 namespace mm::scenario {
 namespace {
@@ -110,9 +95,9 @@ TEST(Runner, TheLoopAllocatesNothingAfterStartUp) {
   const fs::path dir = TempDir("alloc");
   auto count = [&](const char* duration) {
     const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {duration});
-    const long before = g_allocations.load();
+    const long before = ::mm::test::AllocationCount();
     RunScenario(scenario, {dir.string(), {}});
-    return g_allocations.load() - before;
+    return ::mm::test::AllocationCount() - before;
   };
   count("duration_s=1");  // warm-up: first-use statics, the output folder
   const long short_run = count("duration_s=1");
