@@ -94,6 +94,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   control::ControllerInput in;
   in.w_d = scenario.task.wrench_d;
 
+  if (options.observer) options.observer->OnStart(scenario, world);
   for (long k = 0; k < ticks; ++k) {
     const double t = k * dt;
     const sim::Measurement& m = world.Measure();
@@ -138,10 +139,14 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       timeseries->AppendRow(row.data(), c);
       timing->AppendRow({t, 1e6 * out.solve_time_s});
     }
+    if (options.observer) {
+      options.observer->OnTick(TickView{t, &world, &ref, &m, &in, &out});
+    }
     world.Step();
     if (options.progress && k % progress_every == 0) options.progress(t, scenario.duration_s);
   }
 
+  if (options.observer) options.observer->OnFinish();
   summary.metrics = metrics.Finish();
   // MuJoCo counts its warnings per mjData: this run's own, even when a suite runs in parallel.
   long warnings = 0;

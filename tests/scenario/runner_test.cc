@@ -106,6 +106,35 @@ TEST(Runner, TheLoopAllocatesNothingAfterStartUp) {
   fs::remove_all(dir);
 }
 
+// An observer sees every tick and cannot change the run.
+class CountingObserver : public RunObserver {
+ public:
+  void OnStart(const Scenario&, const sim::World&) override { ++starts; }
+  void OnTick(const TickView& view) override {
+    ++ticks;
+    sum_z += view.world->TrueEePose().p.z() + view.output->u.norm() + view.reference->pose.p.x();
+  }
+  void OnFinish() override { ++finishes; }
+  int starts = 0, ticks = 0, finishes = 0;
+  double sum_z = 0.0;
+};
+
+TEST(Runner, ObserversSeeEveryTickAndChangeNothing) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  const fs::path a = TempDir("obs_a"), b = TempDir("obs_b");
+  CountingObserver observer;
+  RunOptions with_observer{a.string(), {}};
+  with_observer.observer = &observer;
+  RunScenario(scenario, with_observer);
+  RunScenario(scenario, {b.string(), {}});
+  EXPECT_EQ(observer.starts, 1);
+  EXPECT_EQ(observer.ticks, 125);
+  EXPECT_EQ(observer.finishes, 1);
+  EXPECT_EQ(ReadFile(a / "timeseries.csv"), ReadFile(b / "timeseries.csv"));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(Runner, ReportsProgressUpToTheEnd) {
   const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
   int calls = 0;

@@ -6,9 +6,32 @@
 #include <utility>
 #include <vector>
 
+#include "mm/control/controller.h"
+#include "mm/control/trajectory.h"
 #include "mm/scenario/scenario.h"
+#include "mm/sim/world.h"
 
 namespace mm::scenario {
+
+/// What one control tick saw and did, for observers (video, live plots). Valid during OnTick.
+struct TickView {
+  double t = 0.0;                                      ///< s
+  const sim::World* world = nullptr;                   ///< state at t, before the step
+  const control::TrajectorySample* reference = nullptr;  ///< desired pose and twist at t
+  const sim::Measurement* measurement = nullptr;
+  const control::ControllerInput* input = nullptr;     ///< incl. the obstacles the controller used
+  const control::ControllerOutput* output = nullptr;
+};
+
+/// Watches a run without changing it: observers get const views only, so a run's CSVs are the
+/// same with and without them.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void OnStart(const Scenario& /*scenario*/, const sim::World& /*world*/) {}
+  virtual void OnTick(const TickView& view) = 0;
+  virtual void OnFinish() {}
+};
 
 struct RunOptions {
   /// Folder for this run's outputs (created; written via temporary names then renamed).
@@ -16,6 +39,8 @@ struct RunOptions {
   std::string out_dir;
   /// Called about 10 times per simulated second with (t, duration), for a progress line.
   std::function<void(double, double)> progress;
+  /// Optional, not owned; called every tick.
+  RunObserver* observer = nullptr;
 };
 
 /// One row of named metrics, in a stable order (the order of metrics.csv's columns).
