@@ -116,7 +116,9 @@ void WholeBodyController::BuildQp1(const Matrix69d& JB, const Vector6d& V_ref,
                                    const Vector9d& linear) {
   // (4) expanded: ||A u - V||_Q^2 + ||u||_R^2 = u'(A'QA + R)u - 2 V'QA u + const.
   const Eigen::Matrix<double, kNumJoints, 6> AtQ = JB.transpose() * config_.Q_diag.asDiagonal();
-  Matrix9d H = AtQ * JB;
+  // lazyProduct: at 9x6x9 Eigen would otherwise pick its blocked GEMM kernel (packing and all),
+  // several times slower than the plain loops for this size.
+  Matrix9d H = AtQ.lazyProduct(JB);
   H.diagonal() += config_.R_diag;
   qp1_.H = 2.0 * H;
   qp1_.g = -2.0 * AtQ * V_ref + linear;
