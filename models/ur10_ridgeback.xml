@@ -30,7 +30,12 @@
   <!-- The timestep is overwritten by mm::sim::World from WorldConfig::timestep_s. Euler is
        MuJoCo's semi-implicit Euler, implicit in joint damping: the foam's, and the servo's
        derivative gain, which World installs as joint damping (see world.cc). -->
-  <option timestep="0.002" integrator="Euler"/>
+  <!-- cone="elliptic": isotropic Coulomb friction. MuJoCo's default pyramidal cone has four
+       edges along each contact frame's tangent axes, so a sliding object meets up to sqrt(2)
+       less friction along some directions than others: a barrel pushed across the floor (Fig.
+       11) then drifts sideways toward the "easy" axes of its rim contacts (measured here: 1 m
+       off the line over 3 m with the pyramidal cone, 3 cm with the elliptic one). -->
+  <option timestep="0.002" integrator="Euler" cone="elliptic"/>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

@@ -91,6 +91,13 @@ void ValidateTrajectoryConfig(const TrajectoryConfig& c) {
   if (!known) ThrowField("type", "one of " + ValidNames(), static_cast<double>(c.type));
 
   CheckPositive("duration_s", c.duration_s);
+  if (c.laps < 1) ThrowField("laps", "an integer >= 1", c.laps);
+  const bool closed = c.type == TrajectoryType::kEllipse || c.type == TrajectoryType::kFigure8 ||
+                      c.type == TrajectoryType::kSquare || c.type == TrajectoryType::kPoint;
+  if (c.laps > 1 && !closed) {
+    ThrowField("laps", "1 for a shape that does not end where it starts (laps > 1 needs "
+               "ellipse, figure8, square or point)", c.laps);
+  }
   CheckFiniteVector("line_offset", c.line_offset);
   if (c.line_segments != 1 && c.line_segments != 3) {
     ThrowField("line_segments", "1 or 3", c.line_segments);
@@ -217,6 +224,12 @@ void Trajectory::EvaluateRotate(double t, TrajectorySample* out) const {
 TrajectorySample Trajectory::Evaluate(double t) const {
   const double T = config_.duration_s;
   if (!(t > 0.0)) t = 0.0;  // also catches NaN
+  if (config_.laps > 1) {
+    // Closed shapes only (validated): lap k replays the first lap, and the held end pose after
+    // the last lap is the start pose, which the first lap's s = 1 also gives.
+    const double total = config_.laps * T;
+    t = t >= total ? T : std::fmod(t, T);
+  }
   if (t > T) t = T;
 
   TrajectorySample out;

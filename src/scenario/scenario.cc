@@ -505,6 +505,10 @@ class Loader {
   void LoadSim(const YAML::Node& n, const fs::path& base_dir, sim::WorldConfig* w);
   void LoadNoise(const YAML::Node& n, sim::NoiseConfig* noise);
   void LoadOutputs(const YAML::Node& n, OutputSettings* o);
+  void LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e);
+  void LoadHuman(const YAML::Node& n, sim::HumanConfig* h);
+  void LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
+                          std::vector<WrenchStep>* schedule);
 
   std::string source_;
   std::vector<Override> overrides_;
@@ -534,8 +538,8 @@ std::vector<std::pair<std::string, E>> EnumChoices() {
   return out;
 }
 
-const Keys kTopKeys = {"name",       "description", "duration_s", "seed",  "robot",
-                       "controller", "task",        "sim",        "noise", "outputs"};
+const Keys kTopKeys = {"name", "description", "duration_s", "seed",        "robot", "controller",
+                       "task", "sim",         "noise",      "environment", "human", "outputs"};
 
 Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
                       const fs::path& base_dir) {
@@ -566,6 +570,10 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
       LoadNoise(v, &s.world.noise);
     } else if (key == "outputs") {
       LoadOutputs(v, &s.outputs);
+    } else if (key == "environment") {
+      LoadEnvironment(v, &s.environment);
+    } else if (key == "human") {
+      LoadHuman(v, &s.human);
     }
   });
 
@@ -600,6 +608,8 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
   Validate("controller.obstacles", [&] { control::ObstacleDamper damper(c.obstacles); });
   Validate("controller.joint_limits", [&] { control::JointLimitDamper damper(c.joint_limits); });
   Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
+  Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
+  Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
   CheckArm(s);
   return s;
 }
@@ -770,7 +780,7 @@ void Loader::LoadController(const YAML::Node& n, control::ControllerConfig* c) {
 }
 
 void Loader::LoadTask(const YAML::Node& n, TaskSettings* t) {
-  CheckMap(n, "task", {"mode", "trajectory", "wrench_d"});
+  CheckMap(n, "task", {"mode", "trajectory", "wrench_d", "wrench_schedule"});
   ForEach(n, "task", [&](const std::string& key, const YAML::Node& v, const std::string& path) {
     if (key == "mode") {
       t->mode = Enum(v, path, "a task mode", EnumChoices<control::TaskMode, 3>());
@@ -778,6 +788,120 @@ void Loader::LoadTask(const YAML::Node& n, TaskSettings* t) {
       LoadTrajectory(v, path, &t->trajectory);
     } else if (key == "wrench_d") {
       t->wrench_d = Vector<6>(v, path, kAny);
+    } else if (key == "wrench_schedule") {
+      LoadWrenchSchedule(v, path, &t->wrench_schedule);
+    }
+  });
+}
+
+void Loader::LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
+                                std::vector<WrenchStep>* schedule) {
+  if (!n.IsSequence()) {
+    Expected(n, path, "a list of steps {t_s: seconds, wrench: [fx, fy, fz, tx, ty, tz]}");
+  }
+  schedule->clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = IndexPath(path, static_cast<int>(i));
+    key_marks_[p] = n[i].Mark();
+    CheckMap(n[i], p, {"t_s", "wrench"});
+    WrenchStep step;
+    bool has_t = false, has_wrench = false;
+    ForEach(n[i], p, [&](const std::string& k, const YAML::Node& v, const std::string& kp) {
+      if (k == "t_s") {
+        step.t_s = Number(v, kp, kNonNegative);
+        has_t = true;
+      } else {
+        step.wrench = Vector<6>(v, kp, kAny);
+        has_wrench = true;
+      }
+    });
+    if (!has_t || !has_wrench) {
+      Fail(n[i], p, std::string("expected both t_s and wrench, found no ") +
+                        (has_t ? "wrench" : "t_s"));
+    }
+    if (!schedule->empty() && !(step.t_s > schedule->back().t_s)) {
+      const std::string tp = ChildPath(p, "t_s");
+      FailAt(KeyMark(tp), tp,
+             "expected t_s > " + FormatNumber(schedule->back().t_s) +
+                 " (steps in increasing time), found " + FormatNumber(step.t_s));
+    }
+    schedule->push_back(step);
+  }
+}
+
+void Loader::LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e) {
+  CheckMap(n, "environment", {"table", "barrel", "perturbation"});
+  ForEach(n, "environment", [&](const std::string& key, const YAML::Node& v,
+                                const std::string& path) {
+    if (key == "table") {
+      sim::TableConfig& t = e->table;
+      CheckMap(v, path, {"enabled", "center_m", "size_m", "height_m", "thickness_m", "friction"});
+      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+        if (k == "enabled") t.enabled = Bool(x, p);
+        if (k == "center_m") t.center_m = Vector<2>(x, p, kAny);
+        if (k == "size_m") t.size_m = Vector<2>(x, p, kPositive);
+        if (k == "height_m") t.height_m = Number(x, p, kPositive);
+        if (k == "thickness_m") t.thickness_m = Number(x, p, kPositive);
+        if (k == "friction") t.friction = Number(x, p, kNonNegative);
+      });
+      if (!(t.height_m > t.thickness_m)) {
+        const std::string p = ChildPath(path, "height_m");
+        FailAt(KeyMark(p), p,
+               "expected height_m > thickness_m = " + FormatNumber(t.thickness_m) + ", found " +
+                   FormatNumber(t.height_m));
+      }
+    } else if (key == "barrel") {
+      sim::BarrelConfig& b = e->barrel;
+      CheckMap(v, path, {"enabled", "position_m", "radius_m", "height_m", "mass_kg", "friction",
+                         "contact_friction"});
+      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+        if (k == "enabled") b.enabled = Bool(x, p);
+        if (k == "position_m") b.position_m = Vector<2>(x, p, kAny);
+        if (k == "radius_m") b.radius_m = Number(x, p, kPositive);
+        if (k == "height_m") b.height_m = Number(x, p, kPositive);
+        if (k == "mass_kg") b.mass_kg = Number(x, p, kPositive);
+        if (k == "friction") b.friction = Number(x, p, kNonNegative);
+        if (k == "contact_friction") b.contact_friction = Number(x, p, kNonNegative);
+      });
+    } else if (key == "perturbation") {
+      sim::PerturbationConfig& q = e->perturbation;
+      CheckMap(v, path, {"enabled", "time_s", "duration_s", "force_N"});
+      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+        if (k == "enabled") q.enabled = Bool(x, p);
+        if (k == "time_s") q.time_s = Number(x, p, kNonNegative);
+        if (k == "duration_s") q.duration_s = Number(x, p, kPositive);
+        if (k == "force_N") q.force_N = Vector<3>(x, p, kAny);
+      });
+    }
+  });
+  if (e->perturbation.enabled && !e->barrel.enabled) {
+    const std::string p = "environment.perturbation.enabled";
+    FailAt(KeyMark(p), p,
+           "expected a barrel to perturb (environment.barrel.enabled: true), found no barrel");
+  }
+}
+
+void Loader::LoadHuman(const YAML::Node& n, sim::HumanConfig* h) {
+  CheckMap(n, "human",
+           {"enabled", "stiffness_N_per_m", "damping_Ns_per_m", "max_force_N", "path_m",
+            "speed_mps", "start_time_s", "noise_N", "noise_time_constant_s"});
+  ForEach(n, "human", [&](const std::string& k, const YAML::Node& v, const std::string& p) {
+    if (k == "enabled") h->enabled = Bool(v, p);
+    if (k == "stiffness_N_per_m") h->stiffness_N_per_m = Number(v, p, kNonNegative);
+    if (k == "damping_Ns_per_m") h->damping_Ns_per_m = Number(v, p, kNonNegative);
+    if (k == "max_force_N") h->max_force_N = Number(v, p, kPositive);
+    if (k == "speed_mps") h->speed_mps = Number(v, p, kPositive);
+    if (k == "start_time_s") h->start_time_s = Number(v, p, kNonNegative);
+    if (k == "noise_N") h->noise_N = Number(v, p, kNonNegative);
+    if (k == "noise_time_constant_s") h->noise_time_constant_s = Number(v, p, kPositive);
+    if (k == "path_m") {
+      if (!v.IsSequence()) Expected(v, p, "a list of [x, y, z] offsets (m)");
+      h->path_m.clear();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string ip = IndexPath(p, static_cast<int>(i));
+        key_marks_[ip] = v[i].Mark();
+        h->path_m.push_back(Vector<3>(v[i], ip, kAny));
+      }
     }
   });
 }
@@ -785,7 +909,7 @@ void Loader::LoadTask(const YAML::Node& n, TaskSettings* t) {
 void Loader::LoadTrajectory(const YAML::Node& n, const std::string& path,
                             control::TrajectoryConfig* t) {
   CheckMap(n, path,
-           {"type", "duration_s", "line_offset_m", "line_segments", "sine_length_m",
+           {"type", "duration_s", "laps", "line_offset_m", "line_segments", "sine_length_m",
             "sine_amplitude_m", "sine_cycles", "figure8_radius_m", "square_side_m", "ellipse_rx_m",
             "ellipse_ry_m", "spiral_length_m", "spiral_radius_m", "spiral_turns", "rotate_axis1",
             "rotate_angle1_rad", "rotate_axis2", "rotate_angle2_rad"});
@@ -799,6 +923,7 @@ void Loader::LoadTrajectory(const YAML::Node& n, const std::string& path,
       t->type = Enum(v, p, "a trajectory type", EnumChoices<control::TrajectoryType, 8>());
     }
     if (k == "duration_s") t->duration_s = Number(v, p, kPositive);
+    if (k == "laps") t->laps = static_cast<int>(Integer(v, p, 1, 1000));
     if (k == "line_offset_m") t->line_offset = Vector<3>(v, p, kAny);
     if (k == "line_segments") {
       const long long segments = Integer(v, p, 1, 3);
@@ -941,6 +1066,15 @@ control::Vector6d HomeArm(std::string_view name) {
                               "'; valid: " + Join(HomeNames()));
 }
 
+control::Vector6d DesiredWrench(const TaskSettings& task, double t) {
+  const WrenchStep* current = nullptr;
+  for (const WrenchStep& step : task.wrench_schedule) {
+    if (step.t_s > t) break;
+    current = &step;
+  }
+  return current ? current->wrench : task.wrench_d;
+}
+
 ScenarioError::ScenarioError(const std::string& message, std::string file, int line, int column,
                              std::string key_path)
     : std::runtime_error(message),
@@ -975,6 +1109,7 @@ std::string ToYaml(const Scenario& s) {
   const control::TrajectoryConfig& t = s.task.trajectory;
   const sim::WorldConfig& w = s.world;
   const sim::NoiseConfig& noise = w.noise;
+  const sim::SceneConfig& env = s.environment;
 
   // Refuse what the schema cannot say rather than write a file that runs something else.
   auto require = [](bool ok, const std::string& what) {
@@ -1064,6 +1199,7 @@ std::string ToYaml(const Scenario& s) {
      << "  trajectory:\n"
      << "    type: " << control::ToString(t.type) << "\n"
      << "    duration_s: " << num(t.duration_s) << "\n"
+     << "    laps: " << t.laps << "\n"
      << "    line_offset_m: " << FormatList<3>(t.line_offset) << "\n"
      << "    line_segments: " << t.line_segments << "\n"
      << "    sine_length_m: " << num(t.sine_length_m) << "\n"
@@ -1080,7 +1216,14 @@ std::string ToYaml(const Scenario& s) {
      << "    rotate_angle1_rad: " << num(t.rotate_angle1_rad) << "\n"
      << "    rotate_axis2: " << FormatList<3>(t.rotate_axis2) << "\n"
      << "    rotate_angle2_rad: " << num(t.rotate_angle2_rad) << "\n"
-     << "  wrench_d: " << FormatList<6>(s.task.wrench_d) << "\n"
+     << "  wrench_d: " << FormatList<6>(s.task.wrench_d) << "\n";
+  os << "  wrench_schedule: [";
+  for (std::size_t i = 0; i < s.task.wrench_schedule.size(); ++i) {
+    const WrenchStep& step = s.task.wrench_schedule[i];
+    os << (i ? ", " : "") << "{t_s: " << num(step.t_s) << ", wrench: " << FormatList<6>(step.wrench)
+       << "}";
+  }
+  os << "]\n"
      << "sim:\n"
      << "  model_path: " << Quote(w.model_path) << "\n"
      << "  scene_xml: " << Quote(w.scene_xml) << "\n"
@@ -1099,6 +1242,41 @@ std::string ToYaml(const Scenario& s) {
      << "  ft_torque_Nm: " << FormatList<3>(noise.ft_torque_Nm) << "\n"
      << "  ft_bias_force_N: " << num(noise.ft_bias_force_N) << "\n"
      << "  ft_bias_torque_Nm: " << num(noise.ft_bias_torque_Nm) << "\n"
+     << "environment:\n"
+     << "  table:\n"
+     << "    enabled: " << b(env.table.enabled) << "\n"
+     << "    center_m: " << FormatList<2>(env.table.center_m) << "\n"
+     << "    size_m: " << FormatList<2>(env.table.size_m) << "\n"
+     << "    height_m: " << num(env.table.height_m) << "\n"
+     << "    thickness_m: " << num(env.table.thickness_m) << "\n"
+     << "    friction: " << num(env.table.friction) << "\n"
+     << "  barrel:\n"
+     << "    enabled: " << b(env.barrel.enabled) << "\n"
+     << "    position_m: " << FormatList<2>(env.barrel.position_m) << "\n"
+     << "    radius_m: " << num(env.barrel.radius_m) << "\n"
+     << "    height_m: " << num(env.barrel.height_m) << "\n"
+     << "    mass_kg: " << num(env.barrel.mass_kg) << "\n"
+     << "    friction: " << num(env.barrel.friction) << "\n"
+     << "    contact_friction: " << num(env.barrel.contact_friction) << "\n"
+     << "  perturbation:\n"
+     << "    enabled: " << b(env.perturbation.enabled) << "\n"
+     << "    time_s: " << num(env.perturbation.time_s) << "\n"
+     << "    duration_s: " << num(env.perturbation.duration_s) << "\n"
+     << "    force_N: " << FormatList<3>(env.perturbation.force_N) << "\n"
+     << "human:\n"
+     << "  enabled: " << b(s.human.enabled) << "\n"
+     << "  stiffness_N_per_m: " << num(s.human.stiffness_N_per_m) << "\n"
+     << "  damping_Ns_per_m: " << num(s.human.damping_Ns_per_m) << "\n"
+     << "  max_force_N: " << num(s.human.max_force_N) << "\n"
+     << "  path_m: [";
+  for (std::size_t i = 0; i < s.human.path_m.size(); ++i) {
+    os << (i ? ", " : "") << FormatList<3>(s.human.path_m[i]);
+  }
+  os << "]\n"
+     << "  speed_mps: " << num(s.human.speed_mps) << "\n"
+     << "  start_time_s: " << num(s.human.start_time_s) << "\n"
+     << "  noise_N: " << num(s.human.noise_N) << "\n"
+     << "  noise_time_constant_s: " << num(s.human.noise_time_constant_s) << "\n"
      << "outputs:\n"
      << "  timeseries: " << b(s.outputs.timeseries) << "\n"
      << "  metrics: " << b(s.outputs.metrics) << "\n"

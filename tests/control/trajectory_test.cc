@@ -454,5 +454,50 @@ TEST(TrajectoryConfigTest, RotateAxesAreNormalised) {
   EXPECT_LT(AngleBetween(scaled.Evaluate(kT).pose.q, unit.Evaluate(kT).pose.q), 1e-12);
 }
 
+// ---- Laps ------------------------------------------------------------------------------------
+
+TEST(TrajectoryLaps, EachLapReplaysTheFirstAndTheStartIsHeldAfterTheLast) {
+  TrajectoryConfig c;
+  c.type = TrajectoryType::kEllipse;
+  c.duration_s = 60.0;
+  c.laps = 3;
+  const Trajectory laps(c, StartPose());
+  c.laps = 1;
+  const Trajectory one(c, StartPose());
+  EXPECT_DOUBLE_EQ(laps.total_duration_s(), 180.0);
+  for (double t : {0.0, 7.5, 30.0, 59.9}) {
+    for (int k = 0; k < 3; ++k) {
+      const TrajectorySample a = laps.Evaluate(t + 60.0 * k), b = one.Evaluate(t);
+      EXPECT_TRUE(a.pose.p.isApprox(b.pose.p, 1e-12)) << t << " lap " << k;
+      EXPECT_TRUE(a.twist.isApprox(b.twist, 1e-9) || a.twist.norm() < 1e-12) << t;
+    }
+  }
+  EXPECT_TRUE(laps.Evaluate(500.0).pose.p.isApprox(StartPose().p, 1e-12));
+  EXPECT_LT(laps.Evaluate(500.0).twist.norm(), 1e-12);
+  EXPECT_TRUE(laps.Evaluate(120.0).pose.p.isApprox(StartPose().p, 1e-12));
+}
+
+TEST(TrajectoryLaps, OnlyClosedShapesRepeat) {
+  TrajectoryConfig c;
+  c.laps = 0;
+  EXPECT_THROW(ValidateTrajectoryConfig(c), std::invalid_argument);
+  c.laps = 2;
+  for (TrajectoryType type : {TrajectoryType::kEllipse, TrajectoryType::kFigure8,
+                              TrajectoryType::kSquare, TrajectoryType::kPoint}) {
+    c.type = type;
+    EXPECT_NO_THROW(ValidateTrajectoryConfig(c)) << ToString(type);
+  }
+  for (TrajectoryType type : {TrajectoryType::kLine, TrajectoryType::kSine,
+                              TrajectoryType::kSpiral, TrajectoryType::kRotate}) {
+    c.type = type;
+    try {
+      ValidateTrajectoryConfig(c);
+      ADD_FAILURE() << ToString(type);
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("laps"));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mm::control

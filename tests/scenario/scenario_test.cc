@@ -82,7 +82,41 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(t.rotate_angle1_rad, u.rotate_angle1_rad);
   EXPECT_EQ(t.rotate_axis2, u.rotate_axis2);
   EXPECT_EQ(t.rotate_angle2_rad, u.rotate_angle2_rad);
+  EXPECT_EQ(t.laps, u.laps);
   EXPECT_EQ(a.task.wrench_d, b.task.wrench_d);
+  ASSERT_EQ(a.task.wrench_schedule.size(), b.task.wrench_schedule.size());
+  for (std::size_t i = 0; i < a.task.wrench_schedule.size(); ++i) {
+    EXPECT_EQ(a.task.wrench_schedule[i].t_s, b.task.wrench_schedule[i].t_s);
+    EXPECT_EQ(a.task.wrench_schedule[i].wrench, b.task.wrench_schedule[i].wrench);
+  }
+  const sim::SceneConfig &e = a.environment, &f = b.environment;
+  EXPECT_EQ(e.table.enabled, f.table.enabled);
+  EXPECT_EQ(e.table.center_m, f.table.center_m);
+  EXPECT_EQ(e.table.size_m, f.table.size_m);
+  EXPECT_EQ(e.table.height_m, f.table.height_m);
+  EXPECT_EQ(e.table.thickness_m, f.table.thickness_m);
+  EXPECT_EQ(e.table.friction, f.table.friction);
+  EXPECT_EQ(e.barrel.enabled, f.barrel.enabled);
+  EXPECT_EQ(e.barrel.position_m, f.barrel.position_m);
+  EXPECT_EQ(e.barrel.radius_m, f.barrel.radius_m);
+  EXPECT_EQ(e.barrel.height_m, f.barrel.height_m);
+  EXPECT_EQ(e.barrel.mass_kg, f.barrel.mass_kg);
+  EXPECT_EQ(e.barrel.friction, f.barrel.friction);
+  EXPECT_EQ(e.barrel.contact_friction, f.barrel.contact_friction);
+  EXPECT_EQ(e.perturbation.enabled, f.perturbation.enabled);
+  EXPECT_EQ(e.perturbation.time_s, f.perturbation.time_s);
+  EXPECT_EQ(e.perturbation.duration_s, f.perturbation.duration_s);
+  EXPECT_EQ(e.perturbation.force_N, f.perturbation.force_N);
+  const sim::HumanConfig &h = a.human, &g = b.human;
+  EXPECT_EQ(h.enabled, g.enabled);
+  EXPECT_EQ(h.stiffness_N_per_m, g.stiffness_N_per_m);
+  EXPECT_EQ(h.damping_Ns_per_m, g.damping_Ns_per_m);
+  EXPECT_EQ(h.max_force_N, g.max_force_N);
+  EXPECT_EQ(h.path_m, g.path_m);
+  EXPECT_EQ(h.speed_mps, g.speed_mps);
+  EXPECT_EQ(h.start_time_s, g.start_time_s);
+  EXPECT_EQ(h.noise_N, g.noise_N);
+  EXPECT_EQ(h.noise_time_constant_s, g.noise_time_constant_s);
   const sim::WorldConfig &w = a.world, &x = b.world;
   EXPECT_EQ(w.model_path, x.model_path);
   EXPECT_EQ(w.scene_xml, x.scene_xml);
@@ -495,6 +529,75 @@ outputs: {timeseries_every: 10}
   EXPECT_THAT(written, HasSubstr("# Loaded from: test.yaml"));
 }
 
+TEST(ScenarioToYaml, ContactSectionsRoundTrip) {
+  const std::string yaml = R"(
+task:
+  mode: admittance
+  trajectory: {type: ellipse, duration_s: 60, laps: 3}
+  wrench_schedule:
+    - {t_s: 0, wrench: [0, 0, -5, 0, 0, 0]}
+    - {t_s: 8.5, wrench: [0, 0, -10, 0, 0, 0.25]}
+environment:
+  table: {enabled: true, center_m: [1.1, 0.15], size_m: [0.8, 1.2], height_m: 0.59,
+          thickness_m: 0.05, friction: 0.3}
+  barrel: {enabled: true, position_m: [0.3, -0.1], radius_m: 0.3, height_m: 0.9, mass_kg: 9,
+           friction: 0.35, contact_friction: 0.2}
+  perturbation: {enabled: true, time_s: 8, duration_s: 0.25, force_N: [0, 25, 1]}
+human:
+  enabled: true
+  stiffness_N_per_m: 150
+  damping_Ns_per_m: 12
+  max_force_N: 35
+  path_m: [[1, 0, 0], [1, 0.5, 0.1]]
+  speed_mps: 0.3
+  start_time_s: 2
+  noise_N: 1.5
+  noise_time_constant_s: 0.1
+)";
+  const Scenario a = Load(yaml);
+  EXPECT_EQ(a.task.trajectory.laps, 3);
+  ASSERT_EQ(a.task.wrench_schedule.size(), 2u);
+  EXPECT_EQ(a.task.wrench_schedule[1].t_s, 8.5);
+  EXPECT_EQ(DesiredWrench(a.task, 0.0)[2], -5.0);
+  EXPECT_EQ(DesiredWrench(a.task, 8.49)[2], -5.0);
+  EXPECT_EQ(DesiredWrench(a.task, 8.5)[2], -10.0);
+  EXPECT_EQ(a.environment.barrel.contact_friction, 0.2);
+  ASSERT_EQ(a.human.path_m.size(), 2u);
+  EXPECT_EQ(a.human.path_m[1], Eigen::Vector3d(1, 0.5, 0.1));
+  const std::string written = ToYaml(a);
+  const Scenario b = LoadScenarioString(written, "effective.yaml");
+  ExpectSame(a, b);
+  EXPECT_EQ(StripComments(ToYaml(b)), StripComments(written));
+  // No schedule: wrench_d throughout.
+  const Scenario c = Load("task: {wrench_d: [0, 0, -3, 0, 0, 0]}");
+  EXPECT_EQ(DesiredWrench(c.task, 100.0)[2], -3.0);
+}
+
+TEST(ScenarioErrors, ContactSections) {
+  EXPECT_THAT(Error("environment:\n  table: {heigth_m: 1}\n"),
+              AllOf(HasSubstr("test.yaml:2:11: environment.table.heigth_m: unknown key"),
+                    HasSubstr("did you mean 'height_m'?")));
+  EXPECT_THAT(Error("environment:\n  table: {height_m: 0.01}\n"),
+              HasSubstr("environment.table.height_m: expected height_m > thickness_m = 0.04"));
+  EXPECT_THAT(Error("environment:\n  perturbation: {enabled: true}\n"),
+              HasSubstr("test.yaml:2:18: environment.perturbation.enabled: expected a barrel"));
+  EXPECT_THAT(Error("environment:\n  barrel: {mass_kg: 0}\n"),
+              HasSubstr("environment.barrel.mass_kg: expected a finite number > 0, found 0"));
+  EXPECT_THAT(Error("task:\n  wrench_schedule:\n    - {t_s: 1, wrench: [0, 0, -5, 0, 0, 0]}\n"
+                    "    - {t_s: 1, wrench: [0, 0, -9, 0, 0, 0]}\n"),
+              HasSubstr("test.yaml:4:8: task.wrench_schedule[1].t_s: expected t_s > 1"));
+  EXPECT_THAT(Error("task:\n  wrench_schedule: [{t_s: 1}]\n"),
+              HasSubstr("task.wrench_schedule[0]: expected both t_s and wrench, found no wrench"));
+  EXPECT_THAT(Error("task:\n  wrench_schedule: [{t_s: 1, wrench: [1, 2]}]\n"),
+              HasSubstr("task.wrench_schedule[0].wrench: expected a list of 6 numbers"));
+  EXPECT_THAT(Error("task:\n  trajectory: {type: line, laps: 2}\n"),
+              HasSubstr("task.trajectory: TrajectoryConfig.laps: expected 1 for a shape"));
+  EXPECT_THAT(Error("human: {max_force_N: -1}\n"),
+              HasSubstr("test.yaml:1:22: human.max_force_N: expected a finite number > 0"));
+  EXPECT_THAT(Error("human: {path_m: [[1, 2]]}\n"),
+              HasSubstr("human.path_m[0]: expected a list of 3 numbers"));
+}
+
 TEST(ScenarioToYaml, NamedHomeStaysNamed) {
   const std::string written = ToYaml(Load("robot: {arm: push}"));
   EXPECT_THAT(written, HasSubstr("  arm: push\n"));
@@ -512,7 +615,7 @@ TEST(ScenarioErrors, UnknownKey) {
   const std::string e = Error("duration_s: 1\nfoo: 2\n");
   EXPECT_THAT(e, AllOf(HasSubstr("test.yaml:2:1: foo: unknown key 'foo' at the top level"),
                        HasSubstr("[valid: name, description, duration_s, seed, robot, "
-                                 "controller, task, sim, noise, outputs]")));
+                                 "controller, task, sim, noise, environment, human, outputs]")));
   EXPECT_THAT(e, Not(HasSubstr("did you mean")));
 }
 

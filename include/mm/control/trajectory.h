@@ -30,8 +30,12 @@ TrajectoryType ParseTrajectoryType(std::string_view name);
 /// 30 s runs. Every numeric field must be finite; ranges are given per field.
 struct TrajectoryConfig {
   TrajectoryType type = TrajectoryType::kPoint;
-  /// Total duration T (s), > 0. The pose is held after T.
+  /// Total duration T (s) of one lap, > 0. The pose is held after the last lap.
   double duration_s = 30.0;
+  /// Laps (>= 1): the shape is traversed `laps` times back to back, each over duration_s (the
+  /// surface-tracking experiment of Fig. 7 repeats its 60 s ellipse three times). More than one
+  /// lap needs a closed shape (ellipse, figure8, square, point), whose end pose is its start.
+  int laps = 1;
 
   /// Line: offset d (m, world frame) of the far end from p0. Default is the paper's Line, 3 m
   /// along +x (see trajectory.cc for why not line3.py's 0.5 m along +y). The slalom line is
@@ -102,14 +106,16 @@ class Trajectory {
   /// it is then normalised). Throws std::invalid_argument on a bad config or start pose.
   Trajectory(const TrajectoryConfig& config, const Pose& start);
 
-  /// The desired pose, twist and acceleration at time t (s). t is clamped to [0, T] (NaN
-  /// reads as 0), so the start pose is held before 0 and the final pose after T. Never
+  /// The desired pose, twist and acceleration at time t (s). t is clamped to [0, laps T] (NaN
+  /// reads as 0), so the start pose is held before 0 and the final pose after the last lap;
+  /// lap k (0-based) evaluates the shape at t - k T. Never
   /// allocates; safe to call at 125 Hz.
   TrajectorySample Evaluate(double t) const;
 
   const TrajectoryConfig& config() const { return config_; }
   const Pose& start() const { return start_; }
-  double duration_s() const { return config_.duration_s; }
+  double duration_s() const { return config_.duration_s; }  ///< one lap
+  double total_duration_s() const { return config_.laps * config_.duration_s; }
 
  private:
   static constexpr int kMaxWaypoints = 6;  // the square's 5 segments

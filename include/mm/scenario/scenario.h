@@ -23,6 +23,8 @@
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
 #include "mm/sim/config.h"
+#include "mm/sim/human.h"
+#include "mm/sim/scene.h"
 
 namespace mm::scenario {
 
@@ -40,13 +42,25 @@ struct RobotStart {
   std::string arm_name = "standard";
 };
 
+/// One step of a piecewise-constant desired-wrench schedule.
+struct WrenchStep {
+  double t_s = 0.0;                                      ///< s, start of the step (>= 0)
+  control::Vector6d wrench = control::Vector6d::Zero();  ///< N, N m (convention of tasks.h)
+};
+
 /// What the end effector does. `mode` is copied into ControllerConfig::task on load.
 struct TaskSettings {
   control::TaskMode mode = control::TaskMode::kPose;
   control::TrajectoryConfig trajectory;
   /// Desired wrench (N, N m), world frame, in the convention of control/tasks.h.
   control::Vector6d wrench_d = control::Vector6d::Zero();
+  /// Optional schedule (strictly increasing t_s): w_d(t) is the wrench of the last step with
+  /// t_s <= t, and wrench_d before the first one. Empty: wrench_d throughout.
+  std::vector<WrenchStep> wrench_schedule;
 };
+
+/// w_d at time t (s) from the task's wrench_d and schedule. Never allocates.
+control::Vector6d DesiredWrench(const TaskSettings& task, double t);
 
 struct OutputSettings {
   bool timeseries = true;    ///< write the per-tick CSV
@@ -64,6 +78,8 @@ struct Scenario {
   control::ControllerConfig controller;
   TaskSettings task;
   sim::WorldConfig world;  ///< timestep, actuation, noise
+  sim::SceneConfig environment;  ///< table, barrel, perturbation (added to world.scene_xml)
+  sim::HumanConfig human;        ///< a virtual human pulling the EE
   OutputSettings outputs;
 };
 

@@ -1,0 +1,105 @@
+// Scene parts around the robot for the contact experiments (paper Sections IV-D and IV-G): a
+// table to press on and wipe (Fig. 6, 7), a free barrel to push (Fig. 11), and a scripted
+// force pulse that perturbs the barrel. SceneXml() turns the config into the MJCF that
+// WorldConfig::scene_xml inserts; Scene resolves the parts in a loaded World and gives the
+// ground truth (barrel pose, contact forces) and applies the perturbation.
+//
+// Friction: MuJoCo combines two geoms' friction by the element-wise maximum, so the robot's foam
+// (default mu = 1) would override any table or barrel value. The table and barrel geoms get
+// priority 1: a contact takes the higher-priority geom's friction, so the scenario's number is
+// the one that acts. The barrel has one number for the floor and one for the tool.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "mm/control/se3.h"
+#include "mm/sim/world.h"
+
+namespace mm::sim {
+
+/// A table: a top slab of thickness_m whose upper surface is at height_m, on four legs.
+struct TableConfig {
+  bool enabled = false;
+  Eigen::Vector2d center_m = Eigen::Vector2d(1.0, 0.0);  ///< world x, y of the top's centre
+  Eigen::Vector2d size_m = Eigen::Vector2d(0.8, 1.2);    ///< full extent in x, y (> 0)
+  double height_m = 0.6;      ///< top surface above the floor (> thickness_m)
+  double thickness_m = 0.04;  ///< top slab (> 0)
+  double friction = 0.3;      ///< sliding friction against the foam (>= 0)
+};
+
+/// A free upright cylinder (FACTS 0: a plastic drum; no source gives its numbers).
+struct BarrelConfig {
+  bool enabled = false;
+  Eigen::Vector2d position_m = Eigen::Vector2d(2.0, 0.0);  ///< world x, y of the axis
+  double radius_m = 0.28;  ///< > 0
+  double height_m = 0.85;  ///< > 0
+  double mass_kg = 8.0;    ///< > 0, uniform solid cylinder
+  double friction = 0.4;   ///< sliding friction against the floor (>= 0)
+  /// Sliding friction against the robot's tool (>= 0): the foam on the drum's plastic. No
+  /// source gives it; see scenarios/paper/fig11_pushing.yaml for the value used and why.
+  double contact_friction = 0.4;
+};
+
+/// A constant world-frame force on the barrel's centre of mass during [time_s, time_s +
+/// duration_s) (xfrc_applied), like a person shoving it.
+struct PerturbationConfig {
+  bool enabled = false;
+  double time_s = 8.0;      ///< >= 0
+  double duration_s = 0.5;  ///< > 0
+  Eigen::Vector3d force_N = Eigen::Vector3d(0.0, 60.0, 0.0);  ///< world frame, finite
+};
+
+struct SceneConfig {
+  TableConfig table;
+  BarrelConfig barrel;
+  PerturbationConfig perturbation;  ///< needs the barrel
+};
+
+/// Throws std::invalid_argument("<field>: expected ..., found ...") for a bad value.
+void ValidateSceneConfig(const SceneConfig& config);
+
+/// The MJCF of the enabled parts (bodies "table" and "barrel", geoms "table_top", "barrel"
+/// (the shell the tool touches) and "barrel_base" (the disc on the floor)), to go before </worldbody>; "" when nothing is enabled. Validates first.
+std::string SceneXml(const SceneConfig& config);
+
+/// The scene's parts inside one World. Holds ids only; the World must outlive it. Never
+/// allocates after construction.
+class Scene {
+ public:
+  /// Throws std::runtime_error if an enabled part is missing from the world's model (built
+  /// without SceneXml(config) in its scene_xml).
+  Scene(const SceneConfig& config, const World& world);
+
+  const SceneConfig& config() const { return config_; }
+  bool has_table() const { return table_geom_ >= 0; }
+  bool has_barrel() const { return barrel_body_ >= 0; }
+
+  /// Writes this tick's perturbation into xfrc_applied (the force during the pulse, zero
+  /// otherwise). Call every control tick before World::Step(); t is the tick's time (s).
+  void ApplyDisturbances(double t, World* world) const;
+  /// Whether the pulse acts at time t.
+  bool PerturbationActive(double t) const;
+
+  /// Barrel pose (world frame); identity at the origin without a barrel.
+  control::Pose BarrelPose(const World& world) const;
+  /// Barrel yaw about world z (rad), from its pose.
+  double BarrelYaw(const World& world) const;
+  /// Sum of the normal forces (N, >= 0) of the contacts between the table and the robot: the
+  /// true pressing force, without sensor noise or bias.
+  double TableContactForce(const World& world) const;
+  /// Same between the barrel and the robot.
+  double BarrelContactForce(const World& world) const;
+
+ private:
+  double ContactForceWith(const World& world, int geom) const;
+
+  SceneConfig config_;
+  int table_geom_ = -1;
+  int barrel_body_ = -1;
+  int barrel_geom_ = -1;
+  int robot_root_ = -1;  // base_link: robot geoms are in its subtree
+};
+
+}  // namespace mm::sim

@@ -1,0 +1,27 @@
+# Fig. 7 (Section IV-D): surface tracking ("wiping"). The same admittance law and gains as
+# Fig. 6 (Kp = diag(1,1,0,1,1,1), Kf = diag(0,0,0.005,0,0,0), Q = I6) while the EE follows the
+# paper's ellipse (rx 0.2 m, ry 0.4 m, x-y plane, starting at its -y extreme) on the table, 60 s
+# per lap, three laps with increasing desired force (10, 20, 30 N; the paper does not give the
+# values). The first 5 s press at 10 N before the EE starts moving... no: the trajectory starts
+# at t = 0, as in the paper, and the first lap includes the approach to the table (1.1 cm).
+#
+# Placement as Fig. 6: the tool points down, the tip at (1.075, -0.154, 0.601) m; the ellipse
+# spans x 0.875..1.275 m and y -0.154..0.646 m, inside the table top (x 0.7..1.5, y -0.45..0.75).
+description: "Fig. 7: surface tracking on a table, 3 laps of a 60 s ellipse, 10/20/30 N"
+duration_s: 180
+robot:
+  base: [0, 0, 0]
+  arm: [0, -2.3, -1.3, -4.253982, -1.5708, 1.5708]
+controller:
+  Q: 1
+  Kp: [1, 1, 0, 1, 1, 1]
+  Kf: [0, 0, 0.005, 0, 0, 0]
+task:
+  mode: admittance
+  trajectory: {type: ellipse, duration_s: 60, laps: 3}
+  wrench_schedule:
+    - {t_s: 0, wrench: [0, 0, -10, 0, 0, 0]}
+    - {t_s: 60, wrench: [0, 0, -20, 0, 0, 0]}
+    - {t_s: 120, wrench: [0, 0, -30, 0, 0, 0]}
+environment:
+  table: {enabled: true, center_m: [1.1, 0.15], size_m: [0.8, 1.2], height_m: 0.59, friction: 0.3}
