@@ -29,15 +29,14 @@ def load(path):
     return pick("ee_des_x_m", "ee_des_y_m", "ee_des_z_m"), pick("ee_x_m", "ee_y_m", "ee_z_m")
 
 
-def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    results, out = sys.argv[1], sys.argv[2]
+def plot(results, out):
+    """Draws Fig. 5 from RESULTS/<trajectory>_position/timeseries.csv into OUT (PNG)."""
     fig = plt.figure(figsize=(10, 6.2), dpi=80)
     for k, (name, title) in enumerate(PANELS):
         path = os.path.join(results, name + "_position", "timeseries.csv")
         if not os.path.isfile(path):
-            sys.exit(f"plot_paths: missing {path} (run tools/run.sh first)")
+            plt.close(fig)
+            raise FileNotFoundError(f"plot_paths: missing {path} (run tools/run.sh first)")
         desired, actual = load(path)
         ax = fig.add_subplot(2, 3, k + 1, projection="3d")
         ax.plot(*desired.T, color="0.6", lw=3, label="desired")
@@ -57,7 +56,18 @@ def main():
     fig.tight_layout()
     tmp = out + ".tmp.png"
     fig.savefig(tmp)
+    plt.close(fig)
     os.replace(tmp, out)
+    return out
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    try:
+        plot(sys.argv[1], sys.argv[2])
+    except FileNotFoundError as e:
+        sys.exit(str(e))
 
 
 if __name__ == "__main__":

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds mmsim, runs the paper's Table I and Table II
-# experiments (Sections IV-B and IV-C) for three noise seeds each, as the paper averages three
-# runs, and prints both tables beside the paper's numbers.
-#   tools/run.sh                 results in ./results/seed{1,2,3}/<scenario>/
+# The main job: installs what is missing, builds mmsim, and runs `mmsim reproduce`: every paper
+# scenario (Tables I and II for three noise seeds, as the paper averages three runs; each
+# figure experiment in scenarios/paper/fig*.yaml once), in parallel on the cores. It writes
+# OUT/report.md (both tables beside the paper's numbers, the figure metrics beside the paper's
+# statements, plots in OUT/plots/, the run time and the machine) and prints the two tables.
+#   tools/run.sh                 results in ./results/{seed1,seed2,seed3,figures}/<scenario>/
 #   OUT=/tmp/r tools/run.sh
+#   tools/run.sh --video         also renders an MP4 of every figure run and of seed 1's Table runs
+# Extra arguments go to `mmsim reproduce` (see `mmsim reproduce --help`). The plots use Debian's
+# /usr/bin/python3 with python3-matplotlib (a pyenv python3 on PATH may lack it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,11 +18,8 @@ OUT=${OUT:-results}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD_DIR" -j 2 --target mmsim
 
-dirs=()
-for seed in 1 2 3; do
-  echo "== Tables I and II, seed $seed"
-  "$BUILD_DIR/mmsim" suite scenarios/paper --recursive --out "$OUT/seed$seed" --set "seed=$seed"
-  dirs+=("$OUT/seed$seed")
-done
+"$BUILD_DIR/mmsim" reproduce --out "$OUT" --seeds 1,2,3 "$@"
 echo
-python3 tools/paper_tables.py "${dirs[@]}"
+/usr/bin/python3 tools/paper_tables.py "$OUT/seed1" "$OUT/seed2" "$OUT/seed3"
+echo
+echo "Report: $OUT/report.md"

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -12,10 +13,17 @@
 #include <stdexcept>
 #include <thread>
 
+#include <mujoco/mujoco.h>
+
 #include "mm/scenario/csv.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
 #include "progress.h"
+
+#ifndef MMSIM_VERSION
+#define MMSIM_VERSION "0.1.0"
+#endif
+#define MMSIM_VERSION_STRING MMSIM_VERSION
 
 namespace mm::cli {
 namespace {
@@ -65,12 +73,18 @@ enum class JobState { kPending, kRunning, kOk, kBadFile, kFailed };
 
 struct Job {
   std::string file;
+  std::string out_root;  // the run goes to out_root/<name>/
+  std::string label;     // how progress lines name it ("" : the scenario's name)
+  bool video = false;    // record out_root/<name>/video.mp4
   std::optional<Scenario> scenario;
   std::string error;  // load or run failure, one line
   RunSummary summary;
   std::atomic<JobState> state{JobState::kPending};
   std::atomic<double> progress{0.0};  // fraction of the duration simulated
   bool reported = false;              // its result line was printed (main thread only)
+  long video_frames = 0;
+  double video_render_s = 0.0;
+  const std::string& Label() const { return label.empty() ? scenario->name : label; }
 };
 
 std::vector<std::string> FindScenarioFiles(const std::string& dir, bool recursive) {
@@ -179,60 +193,42 @@ void WriteSuiteCsv(const std::string& path, const std::vector<std::unique_ptr<Jo
   scenario::WriteFileAtomically(path, text);
 }
 
-}  // namespace
-
-int RunCommand(const RunArgs& args) {
-  const Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
-  scenario::RunOptions options;
-  options.out_dir = PrepareRunDir(args.out_dir, s);
-
-  ProgressLine line(args.progress && IsTerminal(stderr));
-  const auto start = Clock::now();
-  if (line.enabled()) {
-    options.progress = [&](double t, double duration) {
-      const double wall = SecondsSince(start);
-      line.Update(Format("%s  %.1f/%.1f s  [%.0f%%]  %s real time", s.name.c_str(), t, duration,
-                         duration > 0 ? 100.0 * t / duration : 100.0,
-                         RealTimeFactor(t, wall).c_str()));
-    };
+// Loads `file` into a new job (a bad file is reported at once and marked kBadFile). Names must
+// be unique within one out_root (each run needs its own folder).
+std::unique_ptr<Job> LoadJob(const std::string& file, const std::vector<std::string>& overrides,
+                             const std::string& out_root,
+                             std::map<std::string, std::string>* name_to_file) {
+  auto job = std::make_unique<Job>();
+  job->file = file;
+  job->out_root = out_root;
+  try {
+    job->scenario = scenario::LoadScenarioFile(file, overrides);
+    const auto [it, inserted] =
+        name_to_file->emplace(out_root + "/" + job->scenario->name, file);
+    if (!inserted) {
+      throw scenario::ScenarioError(file + ": name: '" + job->scenario->name +
+                                        "' is also the name of " + it->second +
+                                        " (each run needs its own output folder)",
+                                    file, 0, 0, "name");
+    }
+  } catch (const scenario::ScenarioError& e) {
+    job->error = e.what();
+    job->state = JobState::kBadFile;
+    std::fprintf(stderr, "%s\n", e.what());
   }
-  const RunSummary summary = scenario::RunScenario(s, options);
-  line.Clear();
-  PrintSummary(summary);
-  return kExitOk;
+  return job;
 }
 
-int SuiteCommand(const SuiteArgs& args) {
-  const std::vector<std::string> files = FindScenarioFiles(args.dir, args.recursive);
-
-  // Load everything first: a bad file is reported at once, before minutes of running.
-  std::vector<std::unique_ptr<Job>> jobs;
-  std::map<std::string, std::string> name_to_file;
-  for (const std::string& file : files) {
-    auto job = std::make_unique<Job>();
-    job->file = file;
-    try {
-      job->scenario = scenario::LoadScenarioFile(file, args.overrides);
-      const auto [it, inserted] = name_to_file.emplace(job->scenario->name, file);
-      if (!inserted) {
-        throw scenario::ScenarioError(file + ": name: '" + job->scenario->name +
-                                          "' is also the name of " + it->second +
-                                          " (each run needs its own output folder)",
-                                      file, 0, 0, "name");
-      }
-    } catch (const scenario::ScenarioError& e) {
-      job->error = e.what();
-      job->state = JobState::kBadFile;
-      std::fprintf(stderr, "%s\n", e.what());
-    }
-    jobs.push_back(std::move(job));
-  }
-
+// Runs the loaded jobs on `jobs` threads (0: the hardware's). The main thread prints one line
+// per finished run and redraws the status line; workers share nothing but their Job.
+void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, bool progress,
+             const VideoOptions& video_options, const std::string& out_dir) {
   std::vector<Job*> runnable;
   for (auto& job : jobs) {
     if (job->state == JobState::kPending) runnable.push_back(job.get());
   }
-  int jobs_n = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs_n =
+      jobs_wanted > 0 ? jobs_wanted : static_cast<int>(std::thread::hardware_concurrency());
   jobs_n = std::max(1, std::min<int>(jobs_n, static_cast<int>(runnable.size())));
 
   const auto suite_start = Clock::now();
@@ -244,11 +240,23 @@ int SuiteCommand(const SuiteArgs& args) {
       // Each run owns its World and controller, so runs share nothing but this Job slot.
       try {
         scenario::RunOptions options;
-        options.out_dir = PrepareRunDir(args.out_dir, *job.scenario);
+        options.out_dir = PrepareRunDir(job.out_root, *job.scenario);
         options.progress = [&job](double t, double duration) {
           job.progress = duration > 0 ? t / duration : 1.0;
         };
+        // The renderer's GL context lives in this worker thread, as the run does.
+        std::unique_ptr<VideoObserver> video;
+        if (job.video) {
+          VideoOptions v = video_options;
+          v.path = (fs::path(options.out_dir) / "video.mp4").string();
+          video = std::make_unique<VideoObserver>(v);
+          options.observer = video.get();
+        }
         job.summary = scenario::RunScenario(*job.scenario, options);
+        if (video) {
+          job.video_frames = video->frames();
+          job.video_render_s = video->render_seconds();
+        }
         job.state = JobState::kOk;
       } catch (const std::exception& e) {
         job.error = e.what();
@@ -262,13 +270,13 @@ int SuiteCommand(const SuiteArgs& args) {
   std::vector<std::thread> threads;
   if (!runnable.empty()) {
     std::printf("Running %zu scenarios on %d threads into %s/\n", runnable.size(), jobs_n,
-                args.out_dir.c_str());
+                out_dir.c_str());
     std::fflush(stdout);
   }
   for (int i = 0; i < jobs_n && !runnable.empty(); ++i) threads.emplace_back(worker);
 
   // The main thread owns the terminal: it prints each result once and redraws the status.
-  ProgressLine line(args.progress && IsTerminal(stderr));
+  ProgressLine line(progress && IsTerminal(stderr));
   std::size_t finished = 0;
   const std::size_t total = runnable.size();
   auto report_finished = [&] {
@@ -279,12 +287,13 @@ int SuiteCommand(const SuiteArgs& args) {
       ++finished;
       line.Clear();
       if (st == JobState::kOk) {
-        std::printf("[%zu/%zu] ok      %s  (%.1f s wall)\n", finished, total,
-                    job->scenario->name.c_str(), job->summary.wall_time_s);
+        std::printf("[%zu/%zu] ok      %s  (%.1f s wall%s)\n", finished, total,
+                    job->Label().c_str(), job->summary.wall_time_s,
+                    job->video ? Format(", video %ld frames", job->video_frames).c_str() : "");
         std::fflush(stdout);
       } else {
         std::fprintf(stderr, "[%zu/%zu] FAILED  %s: %s\n", finished, total,
-                     job->scenario->name.c_str(), job->error.c_str());
+                     job->Label().c_str(), job->error.c_str());
       }
     }
   };
@@ -300,7 +309,7 @@ int SuiteCommand(const SuiteArgs& args) {
           status += "  ...";
           break;
         }
-        status += Format("  | %s %.0f%%", job->scenario->name.c_str(), 100.0 * job->progress);
+        status += Format("  | %s %.0f%%", job->Label().c_str(), 100.0 * job->progress);
       }
       line.Update(status, true);
     }
@@ -309,6 +318,59 @@ int SuiteCommand(const SuiteArgs& args) {
   for (std::thread& t : threads) t.join();
   report_finished();
   line.Clear();
+
+}
+
+}  // namespace
+
+int RunCommand(const RunArgs& args) {
+  const Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
+  if (!args.video.path.empty()) CheckVideoSupport();
+  scenario::RunOptions options;
+  options.out_dir = PrepareRunDir(args.out_dir, s);
+
+  ProgressLine line(args.progress && IsTerminal(stderr));
+  const auto start = Clock::now();
+  if (line.enabled()) {
+    options.progress = [&](double t, double duration) {
+      const double wall = SecondsSince(start);
+      line.Update(Format("%s  %.1f/%.1f s  [%.0f%%]  %s real time", s.name.c_str(), t, duration,
+                         duration > 0 ? 100.0 * t / duration : 100.0,
+                         RealTimeFactor(t, wall).c_str()));
+    };
+  }
+  std::unique_ptr<VideoObserver> video;
+  if (!args.video.path.empty()) {
+    video = std::make_unique<VideoObserver>(args.video);
+    options.observer = video.get();
+  }
+  const RunSummary summary = scenario::RunScenario(s, options);
+  line.Clear();
+  PrintSummary(summary);
+  if (video) {
+    const double fps = video->render_seconds() > 0 ? video->frames() / video->render_seconds() : 0;
+    std::printf("Video: %s (%ld frames at %g fps, %dx%d, camera %s; rendering %.1f frames/s)\n",
+                args.video.path.c_str(), video->frames(), args.video.fps, args.video.width,
+                args.video.height, args.video.camera.c_str(), fps);
+  }
+  return kExitOk;
+}
+
+int SuiteCommand(const SuiteArgs& args) {
+  if (args.video) CheckVideoSupport();
+  const std::vector<std::string> files = FindScenarioFiles(args.dir, args.recursive);
+
+  // Load everything first: a bad file is reported at once, before minutes of running.
+  std::vector<std::unique_ptr<Job>> jobs;
+  std::map<std::string, std::string> name_to_file;
+  for (const std::string& file : files) {
+    jobs.push_back(LoadJob(file, args.overrides, args.out_dir, &name_to_file));
+    jobs.back()->video = args.video;
+  }
+  const auto suite_start = Clock::now();
+  RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
+  std::size_t runnable = 0;
+  for (const auto& job : jobs) runnable += job->state != JobState::kBadFile;
 
   // Summary table.
   const std::vector<std::string> metrics = KeyMetrics(jobs);
@@ -336,13 +398,165 @@ int SuiteCommand(const SuiteArgs& args) {
   std::printf("\n%s\n", Table(header, rows).c_str());
   std::printf("%zu scenarios: %zu ok, %d failed, %d bad files; %.1f s wall\n", jobs.size(),
               jobs.size() - failed - bad_files, failed, bad_files, SecondsSince(suite_start));
-  if (!runnable.empty()) {
+  if (runnable > 0) {
     std::error_code ec;
     fs::create_directories(args.out_dir, ec);
     const std::string csv = (fs::path(args.out_dir) / "suite_summary.csv").string();
     WriteSuiteCsv(csv, jobs);
     std::printf("Outputs: %s/ (summary: %s)\n", args.out_dir.c_str(), csv.c_str());
   }
+  if (failed > 0) return kExitRunFailed;
+  if (bad_files > 0) return kExitUsage;
+  return kExitOk;
+}
+
+// ---- reproduce ---------------------------------------------------------------------------------
+
+namespace {
+
+// One line of /proc/cpuinfo-style "key : value" text, or "".
+std::string CpuModel() {
+  std::FILE* f = std::fopen("/proc/cpuinfo", "r");
+  if (f == nullptr) return "";
+  char buf[512];
+  std::string model;
+  while (model.empty() && std::fgets(buf, sizeof buf, f)) {
+    const std::string l(buf);
+    if (l.rfind("model name", 0) == 0) {
+      const auto colon = l.find(':');
+      if (colon != std::string::npos) model = l.substr(colon + 2);
+    }
+  }
+  std::fclose(f);
+  while (!model.empty() && (model.back() == '\n' || model.back() == ' ')) model.pop_back();
+  return model;
+}
+
+std::string Quoted(std::string s) {  // RFC 4180
+  for (std::size_t i = s.find('"'); i != std::string::npos; i = s.find('"', i + 2)) {
+    s.insert(i, 1, '"');
+  }
+  return "\"" + s + "\"";
+}
+
+// Shell-quotes one argument for std::system.
+std::string ShellQuoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string DefaultPython() {
+  if (const char* env = std::getenv("MMSIM_PYTHON"); env != nullptr && *env != '\0') return env;
+  // Debian's interpreter has python3-matplotlib; a pyenv python3 on PATH may not.
+  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+}  // namespace
+
+int ReproduceCommand(const ReproduceArgs& args) {
+  if (args.video) CheckVideoSupport();
+  const std::string source = MMSIM_SOURCE_DIR;
+  const std::string scen_dir =
+      args.scenarios_dir.empty() ? source + "/scenarios/paper" : args.scenarios_dir;
+  const std::string tools_dir = args.tools_dir.empty() ? source + "/tools" : args.tools_dir;
+  const std::string python = args.python.empty() ? DefaultPython() : args.python;
+  const std::string report_script = (fs::path(tools_dir) / "report.py").string();
+  if (!fs::exists(report_script)) {
+    throw std::runtime_error("reproduce: no report script " + report_script);
+  }
+  if (args.seeds.empty()) throw std::invalid_argument("reproduce: --seeds needs at least one seed");
+  const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
+
+  // Table scenarios (under a folder table*) once per seed, the paper averaging three runs;
+  // every other scenario (the figures) once, with its own seed.
+  std::vector<std::unique_ptr<Job>> jobs;
+  std::vector<std::string> rel_files, groups;
+  std::vector<long> job_seed;
+  std::map<std::string, std::string> name_to_file;
+  for (const std::string& file : files) {
+    const std::string rel = fs::relative(file, scen_dir).generic_string();
+    const bool table = rel.rfind("table", 0) == 0;
+    if (table) {
+      for (std::size_t k = 0; k < args.seeds.size(); ++k) {
+        const std::uint64_t seed = args.seeds[k];
+        std::vector<std::string> overrides = args.overrides;
+        overrides.push_back("seed=" + std::to_string(seed));
+        const std::string root = (fs::path(args.out_dir) / ("seed" + std::to_string(seed))).string();
+        jobs.push_back(LoadJob(file, overrides, root, &name_to_file));
+        Job& job = *jobs.back();
+        job.video = args.video && k == 0;
+        if (job.scenario) job.label = "seed" + std::to_string(seed) + "/" + job.scenario->name;
+        rel_files.push_back(rel);
+        groups.push_back("table");
+        job_seed.push_back(static_cast<long>(seed));
+      }
+    } else {
+      const std::string root = (fs::path(args.out_dir) / "figures").string();
+      jobs.push_back(LoadJob(file, args.overrides, root, &name_to_file));
+      Job& job = *jobs.back();
+      job.video = args.video;
+      if (job.scenario) job.label = "figures/" + job.scenario->name;
+      rel_files.push_back(rel);
+      groups.push_back("figure");
+      job_seed.push_back(job.scenario ? static_cast<long>(job.scenario->seed) : -1);
+    }
+  }
+
+  const auto start = Clock::now();
+  RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
+  const double wall = SecondsSince(start);
+
+  // runs.csv: what ran where, for the report (paths relative to OUT).
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec) {
+    throw std::runtime_error("cannot create output folder '" + args.out_dir + "': " + ec.message());
+  }
+  char buf[scenario::kMaxNumberChars];
+  auto number = [&](double v) { return std::string(buf, scenario::FormatCsvNumber(v, buf)); };
+  std::string manifest =
+      "name,group,seed,scenario,run_dir,status,wall_time_s,sim_time_s,video,error\n";
+  int failed = 0, bad_files = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = *jobs[i];
+    failed += job.state == JobState::kFailed;
+    bad_files += job.state == JobState::kBadFile;
+    const bool ok = job.state == JobState::kOk;
+    const std::string name = job.scenario ? job.scenario->name : fs::path(job.file).stem().string();
+    const std::string run_dir =
+        job.scenario ? fs::relative(fs::path(job.out_root) / name, args.out_dir).generic_string()
+                     : "";
+    const bool has_video = ok && job.video && fs::exists(fs::path(job.out_root) / name / "video.mp4");
+    manifest += Quoted(name) + "," + groups[i] + "," + std::to_string(job_seed[i]) + "," +
+                Quoted(rel_files[i]) + "," + Quoted(run_dir) + "," + StateName(job.state) + "," +
+                (ok ? number(job.summary.wall_time_s) : "") + "," +
+                (ok ? number(job.summary.sim_time_s) : "") + "," +
+                (has_video ? Quoted(run_dir + "/video.mp4") : "") + "," + Quoted(job.error) + "\n";
+  }
+  const std::string manifest_path = (fs::path(args.out_dir) / "runs.csv").string();
+  scenario::WriteFileAtomically(manifest_path, manifest);
+  std::printf("%zu runs: %zu ok, %d failed, %d bad files; %.1f s wall\n", jobs.size(),
+              jobs.size() - failed - bad_files, failed, bad_files, wall);
+
+  // The report: tables, figures, plots (tools/report.py; matplotlib for the plots).
+  std::string seeds;
+  for (std::uint64_t seed : args.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(seed);
+  const int jobs_n =
+      args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  const std::string cmd =
+      ShellQuoted(python) + " " + ShellQuoted(report_script) + " " + ShellQuoted(args.out_dir) +
+      " --scenarios " + ShellQuoted(scen_dir) + " --wall-time " + Format("%.1f", wall) +
+      " --jobs " + std::to_string(jobs_n) + " --seeds " + seeds + " --version " +
+      ShellQuoted(MMSIM_VERSION_STRING) + " --mujoco " + ShellQuoted(mj_versionString()) +
+      " --cpu " + ShellQuoted(CpuModel()) + " --command " + ShellQuoted(args.command_line);
+  std::fflush(stdout);
+  const int status = std::system(cmd.c_str());
+  if (status != 0) {
+    std::fprintf(stderr, "mmsim: error: the report script failed (%s)\n", cmd.c_str());
+    return kExitRunFailed;
+  }
+  std::printf("Report: %s\n", (fs::path(args.out_dir) / "report.md").string().c_str());
   if (failed > 0) return kExitRunFailed;
   if (bad_files > 0) return kExitUsage;
   return kExitOk;

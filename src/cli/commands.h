@@ -3,8 +3,11 @@
 // place that catches) turns into exit codes 2 and 1.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "video_observer.h"
 
 namespace mm::cli {
 
@@ -17,6 +20,7 @@ struct RunArgs {
   std::string out_dir = "results";
   std::vector<std::string> overrides;  ///< --set key.path=value
   bool progress = true;                ///< draw the progress line (on a terminal only)
+  VideoOptions video;                  ///< video.path non-empty: record an MP4 (--video)
 };
 
 /// mmsim run: loads FILE, writes OUT/<name>/scenario.yaml, runs it, prints a summary.
@@ -29,11 +33,33 @@ struct SuiteArgs {
   std::vector<std::string> overrides;
   bool recursive = false;
   bool progress = true;
+  bool video = false;  ///< record OUT/<name>/video.mp4 for every run
+  VideoOptions video_options;  ///< fps, size, camera (path unused)
 };
 
 /// mmsim suite: every *.yaml in DIR (sorted), run in parallel. A scenario that fails to load
 /// or run is reported and the others still run. Exit code: 1 if any run failed, else 2 if
 /// any file was bad, else 0.
 int SuiteCommand(const SuiteArgs& args);
+
+struct ReproduceArgs {
+  std::string out_dir = "results";
+  std::string scenarios_dir;  ///< default: <source>/scenarios/paper
+  std::vector<std::uint64_t> seeds = {1, 2, 3};  ///< the Table runs, averaged as in the paper
+  int jobs = 0;
+  std::vector<std::string> overrides;  ///< applied to every run (e.g. duration_s=0.5 for tests)
+  bool progress = true;
+  bool video = false;      ///< an MP4 for every figure run and the first seed's Table runs
+  VideoOptions video_options;
+  std::string python;      ///< interpreter for tools/report.py; default $MMSIM_PYTHON or /usr/bin/python3
+  std::string tools_dir;   ///< default: <source>/tools
+  std::string command_line;  ///< for the report
+};
+
+/// mmsim reproduce: every scenario under scenarios/paper, the Table ones (folders table*)
+/// once per seed into OUT/seed<N>/<name>/, the others (fig*) once into OUT/figures/<name>/, all
+/// in one parallel pool; then OUT/runs.csv and, through tools/report.py, OUT/report.md with
+/// the plots in OUT/plots/. Exit code as for suite; 1 also if the report could not be made.
+int ReproduceCommand(const ReproduceArgs& args);
 
 }  // namespace mm::cli

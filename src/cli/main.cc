@@ -1,7 +1,9 @@
 // mmsim: run the paper's experiments from scenario files.
 //
-//   mmsim run FILE [--out DIR] [--set key.path=value]...
-//   mmsim suite DIR [--out DIR] [--jobs N] [--recursive] [--set key.path=value]...
+//   mmsim run FILE [--out DIR] [--set key.path=value]... [--video OUT.mp4 [--fps F]
+//             [--size WxH] [--camera NAME]]
+//   mmsim suite DIR [--out DIR] [--jobs N] [--recursive] [--set key.path=value]... [--video]
+//   mmsim reproduce [--out DIR] [--video] [--scenarios DIR] [--seeds 1,2,3] [--jobs N]
 //
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line or bad scenario file. This is the only
 // place that catches exceptions (DESIGN.md): a ScenarioError is printed alone (it already
@@ -19,6 +21,31 @@
 #endif
 
 namespace {
+
+// --fps, --size, --camera for every subcommand that records videos.
+struct VideoFlags {
+  double fps = 30.0;
+  std::string size;
+  std::string camera = "follow";
+  void Add(CLI::App* app, const std::string& default_size) {
+    size = default_size;
+    app->add_option("--fps", fps, "Video frames per second (the video clock)")
+        ->check(CLI::Range(1.0, 240.0))
+        ->capture_default_str();
+    app->add_option("--size", size, "Video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+    app->add_option("--camera", camera,
+                    "Video camera: fixed (overview), follow (moves with the base), top (from "
+                    "above), or a camera of the MJCF (side, overview)")
+        ->capture_default_str();
+  }
+  mm::cli::VideoOptions Options() const {
+    mm::cli::VideoOptions v;
+    v.fps = fps;
+    v.camera = camera;
+    mm::cli::ParseSize(size, &v.width, &v.height);
+    return v;
+  }
+};
 
 constexpr const char* kSetHelp =
     "Override a scenario key, applied on top of the file: key.path=value, the value in YAML "
@@ -41,6 +68,12 @@ int Main(int argc, char** argv) {
   run->add_option("--set,-s", run_args.overrides, kSetHelp)->allow_extra_args(false);
   bool run_quiet = false;
   run->add_flag("--no-progress", run_quiet, "Do not draw the progress line");
+  std::string run_video;
+  run->add_option("--video", run_video,
+                  "Also render the run off-screen (OSMesa) into this H.264 MP4 (needs ffmpeg); "
+                  "the CSVs are the same with and without it");
+  VideoFlags run_video_flags;
+  run_video_flags.Add(run, "1280x720");
 
   mm::cli::SuiteArgs suite_args;
   CLI::App* suite =
@@ -55,6 +88,34 @@ int Main(int argc, char** argv) {
       ->allow_extra_args(false);
   bool suite_quiet = false;
   suite->add_flag("--no-progress", suite_quiet, "Do not draw the progress line");
+  suite->add_flag("--video", suite_args.video, "Also record OUT/<name>/video.mp4 for every run");
+  VideoFlags suite_video_flags;
+  suite_video_flags.Add(suite, "640x360");
+
+  mm::cli::ReproduceArgs repro_args;
+  CLI::App* repro = app.add_subcommand(
+      "reproduce",
+      "Run every paper scenario (Tables I and II for each seed, the figures once) in parallel, "
+      "then write OUT/report.md with the paper's numbers beside ours, plots and videos");
+  repro->add_option("--out,-o", repro_args.out_dir, "Output folder")->capture_default_str();
+  repro->add_option("--scenarios", repro_args.scenarios_dir,
+                    "Folder of the paper's scenarios (default: the source tree's scenarios/paper)");
+  repro->add_option("--seeds", repro_args.seeds, "Noise seeds of the Table runs (averaged)")
+      ->delimiter(',')
+      ->capture_default_str();
+  repro->add_option("--jobs,-j", repro_args.jobs, "Worker threads (default: hardware cores)")
+      ->check(CLI::Range(1, 1024));
+  repro->add_option("--set,-s", repro_args.overrides, kSetHelp + std::string(" (every run)"))
+      ->allow_extra_args(false);
+  repro->add_flag("--video", repro_args.video,
+                  "Also record video.mp4 for every figure run and the first seed's Table runs");
+  VideoFlags repro_video_flags;
+  repro_video_flags.Add(repro, "640x360");
+  repro->add_option("--python", repro_args.python,
+                    "Python 3 with matplotlib for tools/report.py (default: $MMSIM_PYTHON, else "
+                    "/usr/bin/python3)");
+  bool repro_quiet = false;
+  repro->add_flag("--no-progress", repro_quiet, "Do not draw the progress line");
 
   try {
     app.parse(argc, argv);
@@ -69,12 +130,34 @@ int Main(int argc, char** argv) {
     return mm::cli::kExitUsage;
   }
 
+  try {  // option values CLI11 cannot check alone
+    run_video_flags.Options();
+    suite_video_flags.Options();
+    repro_video_flags.Options();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mmsim: error: %s\n", e.what());
+    return mm::cli::kExitUsage;
+  }
+
   try {
     if (*run) {
       run_args.progress = !run_quiet;
+      if (!run_video.empty()) {
+        run_args.video = run_video_flags.Options();
+        run_args.video.path = run_video;
+      }
       return mm::cli::RunCommand(run_args);
     }
+    if (*repro) {
+      repro_args.progress = !repro_quiet;
+      repro_args.video_options = repro_video_flags.Options();
+      for (int i = 0; i < argc; ++i) {
+        repro_args.command_line += (i ? " " : "") + std::string(i ? argv[i] : "mmsim");
+      }
+      return mm::cli::ReproduceCommand(repro_args);
+    }
     suite_args.progress = !suite_quiet;
+    suite_args.video_options = suite_video_flags.Options();
     return mm::cli::SuiteCommand(suite_args);
   } catch (const mm::scenario::ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());

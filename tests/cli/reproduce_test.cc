@@ -1,0 +1,235 @@
+// mmsim reproduce on a shortened suite, and mmsim run --video: the report's tables are filled
+// from the runs' metrics.csv files, figure sections follow the scenarios that exist, and a
+// video changes nothing in the CSVs.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, sep);) out.push_back(item);
+  return out;
+}
+
+std::string Trim(std::string s) {
+  while (!s.empty() && s.front() == ' ') s.erase(s.begin());
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+// metrics.csv: a header row and one value row.
+std::map<std::string, double> ReadMetrics(const fs::path& path) {
+  const std::vector<std::string> lines = Split(ReadFile(path), '\n');
+  std::map<std::string, double> out;
+  if (lines.size() < 2) return out;
+  const auto names = Split(lines[0], ','), values = Split(lines[1], ',');
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    out[names[i]] = std::stod(values[i]);
+  }
+  return out;
+}
+
+// The cells of the markdown table row that starts with "| <first> |".
+std::vector<std::string> Row(const std::string& text, const std::string& section,
+                             const std::string& first) {
+  const auto start = text.find(section);
+  if (start == std::string::npos) return {};
+  for (const std::string& line : Split(text.substr(start), '\n')) {
+    if (line.rfind("| " + first + " |", 0) == 0) {
+      std::vector<std::string> cells;
+      for (const std::string& c : Split(line.substr(1), '|')) cells.push_back(Trim(c));
+      return cells;
+    }
+  }
+  return {};
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* bin = std::getenv("MMSIM_BINARY_DIR");
+    const char* src = std::getenv("MMSIM_SOURCE_DIR");
+    ASSERT_NE(bin, nullptr) << "MMSIM_BINARY_DIR is not set (CMake sets it for ctest)";
+    ASSERT_NE(src, nullptr) << "MMSIM_SOURCE_DIR is not set (CMake sets it for ctest)";
+    binary_ = fs::path(bin) / "mmsim";
+    source_ = src;
+    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " was not built";
+    dir_ = fs::temp_directory_path() /
+           ("mm_cli_repro_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result Mmsim(const std::string& args, const std::string& env = "") const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && " + env + " '" + binary_.string() +
+                            "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                            "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadFile(out);
+    r.err = ReadFile(err);
+    return r;
+  }
+
+  static bool Have(const std::string& program) {
+    return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+  }
+
+  fs::path binary_, source_, dir_;
+};
+
+TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
+  // The paper's Table scenarios, and one stand-in figure scenario (Fig. 8) of our own.
+  const fs::path scen = dir_ / "scenarios";
+  fs::create_directories(scen);
+  fs::copy(source_ / "scenarios/paper/table1", scen / "table1", fs::copy_options::recursive);
+  fs::copy(source_ / "scenarios/paper/table2", scen / "table2", fs::copy_options::recursive);
+  std::ofstream(scen / "fig8_test_line.yaml")
+      << "name: fig8_test_line\ntask: {mode: pose, trajectory: {type: line}}\n";
+
+  const Result r = Mmsim(
+      "reproduce --scenarios scenarios --out out --seeds 1,2 --jobs 2 --set duration_s=0.5 "
+      "--no-progress");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Report: out/report.md"));
+  const fs::path out = dir_ / "out";
+  ASSERT_TRUE(fs::exists(out / "runs.csv"));
+  const std::string report = ReadFile(out / "report.md");
+  ASSERT_FALSE(report.empty());
+
+  // Table I: every cell of ours is the mean of the seeds' metrics.csv, as printed.
+  auto mean = [&](const std::string& name, const std::string& key) {
+    return 0.5 * (ReadMetrics(out / "seed1" / name / "metrics.csv").at(key) +
+                  ReadMetrics(out / "seed2" / name / "metrics.csv").at(key));
+  };
+  auto expect_cell = [](const std::string& cell, double value, int digits) {
+    ASSERT_FALSE(cell.empty());
+    EXPECT_NEAR(std::stod(cell), value, 0.5 * std::pow(10.0, -digits) + 1e-12) << cell;
+  };
+  for (const std::string t : {"line", "sine", "figure8", "square", "ellipse", "spiral"}) {
+    SCOPED_TRACE(t);
+    const auto row = Row(report, "## Table I", t);
+    ASSERT_EQ(row.size(), 9u);
+    expect_cell(row[1], mean(t + "_position", "rms_pos_err_mm"), 2);
+    expect_cell(row[3], mean(t + "_position", "rms_ori_err_rad"), 3);
+    expect_cell(row[5], mean(t + "_pose", "rms_pos_err_mm"), 2);
+    expect_cell(row[7], mean(t + "_pose", "rms_ori_err_rad"), 5);
+  }
+  EXPECT_EQ(Row(report, "## Table I", "line")[2], "1.91");  // the paper's number beside ours
+  const auto t2 = Row(report, "## Table II", "ellipse");
+  ASSERT_EQ(t2.size(), 7u);
+  expect_cell(t2[1], mean("ellipse_position", "mean_effort"), 3);
+  expect_cell(t2[3], mean("ellipse_arm_only", "mean_effort"), 3);
+  expect_cell(t2[5], mean("ellipse_base_only", "mean_effort"), 3);
+  EXPECT_EQ(t2[2], "0.039");
+
+  // Figure sections: present when a fig<N> scenario exists, a note when not.
+  EXPECT_THAT(report, HasSubstr("### Fig. 8:"));
+  EXPECT_THAT(report, HasSubstr("`fig8_test_line`"));
+  const auto fig8 = Row(report, "### Fig. 8:", "rms_pos_err_mm");
+  ASSERT_EQ(fig8.size(), 2u);
+  const double fig8_err =
+      ReadMetrics(out / "figures" / "fig8_test_line" / "metrics.csv").at("rms_pos_err_mm");
+  EXPECT_NEAR(std::stod(fig8[1]), fig8_err, 5e-4 * std::abs(fig8_err) + 1e-9);
+  for (const std::string n : {"6", "7", "9", "10", "11"}) {
+    EXPECT_THAT(report, HasSubstr("Not reproduced yet: no `fig" + n + "*` scenario"));
+  }
+  EXPECT_THAT(report, HasSubstr("run time"));
+  EXPECT_THAT(report, HasSubstr("Machine:"));
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+    EXPECT_TRUE(fs::exists(out / "plots" / "fig5_paths.png"));
+    EXPECT_TRUE(fs::exists(out / "plots" / "fig8_slalom.png"));
+  }
+}
+
+TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
+  if (!Have("ffmpeg") || !Have("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const std::string scenario = (source_ / "scenarios/paper/table1/figure8_pose.yaml").string();
+  Result r = Mmsim("run '" + scenario + "' --out plain --set duration_s=1 --no-progress");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = Mmsim("run '" + scenario +
+            "' --out video --set duration_s=1 --no-progress --video v.mp4 --fps 20 --size 320x240 "
+            "--camera fixed");
+  if (r.err.find("built without OSMesa") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Video: v.mp4 (20 frames at 20 fps, 320x240, camera fixed"));
+  for (const char* file : {"timeseries.csv", "metrics.csv"}) {
+    const std::string a = ReadFile(dir_ / "plain" / "figure8_pose" / file);
+    const std::string b = ReadFile(dir_ / "video" / "figure8_pose" / file);
+    EXPECT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << file << " differs with --video";
+  }
+  // ffprobe: H.264, the size asked for, 1 s.
+  const fs::path probe = dir_ / "probe.txt";
+  std::system(("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,width,height "
+               "-show_entries format=duration -of default=nw=1 '" + (dir_ / "v.mp4").string() +
+               "' > '" + probe.string() + "'").c_str());
+  const std::string info = ReadFile(probe);
+  EXPECT_THAT(info, HasSubstr("codec_name=h264"));
+  EXPECT_THAT(info, HasSubstr("width=320"));
+  EXPECT_THAT(info, HasSubstr("height=240"));
+  const auto pos = info.find("duration=");
+  ASSERT_NE(pos, std::string::npos) << info;
+  EXPECT_NEAR(std::stod(info.substr(pos + 9)), 1.0, 0.05 + 1e-9);
+}
+
+TEST_F(CliTest, VideoErrors) {
+  const std::string scenario = (source_ / "scenarios/paper/table1/line_pose.yaml").string();
+  // No ffmpeg: a clear message before anything runs.
+  Result r = Mmsim("run '" + scenario + "' --out o --set duration_s=0.1 --video v.mp4",
+                   "PATH=/nonexistent");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("ffmpeg not found on PATH"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  r = Mmsim("run '" + scenario + "' --video v.mp4 --size 1280by720");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--size 1280by720: expected WIDTHxHEIGHT"));
+  r = Mmsim("run '" + scenario + "' --video v.mp4 --size 641x480");
+  EXPECT_EQ(r.code, 2);
+  if (!Have("ffmpeg")) return;
+  r = Mmsim("run '" + scenario + "' --out o --set duration_s=0.1 --video v.mp4 --camera nope");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("camera 'nope' not found; available: [fixed, follow, top"));
+}
+
+TEST_F(CliTest, ReproduceHelp) {
+  const Result r = Mmsim("reproduce --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("--out"));
+  EXPECT_THAT(r.out, HasSubstr("--video"));
+  EXPECT_THAT(r.out, HasSubstr("--seeds"));
+  EXPECT_THAT(r.out, HasSubstr("--scenarios"));
+}
+
+}  // namespace
