@@ -174,14 +174,13 @@ TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
 }
 
 TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
-  if (!Have("ffmpeg") || !Have("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  ASSERT_TRUE(Have("ffmpeg") && Have("ffprobe")) << "ffmpeg/ffprobe not installed; run tools/setup.sh";
   const std::string scenario = (source_ / "scenarios/paper/table1/figure8_pose.yaml").string();
   Result r = Mmsim("run '" + scenario + "' --out plain --set duration_s=1 --no-progress");
   ASSERT_EQ(r.code, 0) << r.err;
   r = Mmsim("run '" + scenario +
             "' --out video --set duration_s=1 --no-progress --video v.mp4 --fps 20 --size 320x240 "
             "--camera fixed");
-  if (r.err.find("built without OSMesa") != std::string::npos) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Video: v.mp4 (20 frames at 20 fps, 320x240, camera fixed"));
   for (const char* file : {"timeseries.csv", "metrics.csv"}) {

@@ -205,6 +205,8 @@ TEST_F(RendererTest, ModelCamerasAndErrors) {
 
 #else
 
-TEST(RendererTest, BuiltWithoutOsMesa) { GTEST_SKIP() << "built without OSMesa"; }
+// tools/setup.sh installs libosmesa6-dev; a build without it has no renderer to test, and
+// that is a set-up failure, not a pass.
+TEST(RendererTest, BuiltWithOsMesa) { FAIL() << "built without OSMesa; run tools/setup.sh"; }
 
 #endif  // MMSIM_HAVE_RENDERER

@@ -54,9 +54,9 @@ std::vector<std::uint8_t> Frame(int w, int h, int k) {
 }
 
 TEST_F(VideoTest, WritesAnMp4OfTheRightSizeAndDuration) {
-  if (FindExecutable("ffmpeg").empty() || FindExecutable("ffprobe").empty()) {
-    GTEST_SKIP() << "ffmpeg/ffprobe not installed";
-  }
+  // tools/setup.sh installs ffmpeg (with ffprobe): its absence is a set-up failure.
+  ASSERT_FALSE(FindExecutable("ffmpeg").empty() || FindExecutable("ffprobe").empty())
+      << "ffmpeg/ffprobe not installed; run tools/setup.sh";
   VideoConfig config;
   config.path = (dir_ / "out.mp4").string();
   config.width = 320;
@@ -87,7 +87,7 @@ TEST_F(VideoTest, WritesAnMp4OfTheRightSizeAndDuration) {
 }
 
 TEST_F(VideoTest, AbandonedVideoLeavesNoFile) {
-  if (FindExecutable("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg not installed";
+  ASSERT_FALSE(FindExecutable("ffmpeg").empty()) << "ffmpeg not installed; run tools/setup.sh";
   VideoConfig config;
   config.path = (dir_ / "out.mp4").string();
   config.width = 64;
