@@ -10,7 +10,8 @@ Columns used (timeseries.csv, as src/scenario/runner.cc writes them):
   t_s, q_base_x_m, q_base_y_m, ee_x_m, ee_y_m, ee_des_x_m, ee_des_y_m, fx_N, fz_N (the FT 300
   wrench the EE applies, world frame); with a table fd_press_N, f_table_true_N (pressing force,
   > 0 down); with a barrel barrel_x_m, barrel_y_m, perturbation_on; with a virtual human
-  human_fx_N. A plot whose columns are missing raises PlotError naming them.
+  human_fx_N; with obstacle posts clearance_m (ground truth, base circle to the nearest post)
+  and obstacles_seen. A plot whose columns are missing raises PlotError naming them.
 """
 import csv
 import math

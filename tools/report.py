@@ -282,7 +282,12 @@ class Report:
                 self.w(f"Not reproduced yet: no `fig{n}*` scenario in the scenarios folder.")
                 self.w()
                 continue
-            self.figure_metrics(runs)
+            if n == 10:
+                self.figure10_table(runs)
+            else:
+                self.figure_metrics(runs)
+            if n in (8, 9):
+                self.slalom_note(runs, n)
             ok = [r for r in runs if r["status"] == "ok"]
             if ok:
                 dirs = [os.path.join(self.out, r["run_dir"]) for r in ok]
@@ -311,6 +316,55 @@ class Report:
         self.w()
         results = os.path.join(self.out, seed_dir)
         self.plot(plot_name, lambda out: plot_paths.plot(results, out))
+
+    def slalom_note(self, runs, n):
+        """The slalom's headline numbers beside the paper's (hardware) statement."""
+        for r in runs:
+            m = r["metrics"] or {}
+            if "min_clearance_m" not in m:
+                continue
+            text = (f"`{r['name']}`: minimum ground-truth clearance of the base circle "
+                    f"{m['min_clearance_m']:.3f} m (d_s = 0.1 m), the base moved "
+                    f"{m.get('base_dx_m', math.nan):.2f} m in x")
+            if n == 8:
+                text += (f"; EE RMS position error {m.get('rms_pos_err_mm', math.nan) / 10:.2f} cm "
+                         f"(paper: 4.22 cm on hardware)")
+            else:
+                text += f"; mean hand force {m.get('mean_human_force_N', math.nan):.1f} N"
+            self.w(text + ".")
+            self.w()
+
+    def figure10_table(self, runs):
+        """Fig. 10's sweep: per formulation and weight, the MI and RMS errors divided by the
+        formulation's w = 0 value (the paper's normalisation), and the raw values."""
+        rows = {}
+        for r in runs:
+            m = re.search(r"_mode-([a-z]+)_weight-([0-9.eE+-]+)$", r["name"])
+            if m and r["metrics"]:
+                rows.setdefault(m.group(1), []).append((float(m.group(2)), r["metrics"]))
+        if not rows:
+            self.figure_metrics(runs)
+            return
+        keys = [("mean_manipulability", "MI"), ("rms_pos_err_mm", "RMS pos."),
+                ("rms_ori_err_rad", "RMS ori.")]
+        self.w("Normalised by the value at w = 0 (= 1), as in the paper; raw values in brackets "
+               "(MI, mm, rad).")
+        self.w()
+        self.w("| Formulation | w | " + " | ".join(label for _, label in keys) + " | QP failures |")
+        self.w("|---|---:|" + "---:|" * (len(keys) + 1))
+        for mode in ("objective", "constraint"):
+            series = sorted(rows.get(mode, []), key=lambda x: x[0])
+            base = next((mt for w, mt in series if w == 0.0), None)
+            for w, mt in series:
+                cells = []
+                for key, _ in keys:
+                    v = mt.get(key)
+                    b = base.get(key) if base else None
+                    norm = v / b if v is not None and b else None
+                    cells.append(f"{cell(norm, 3)} ({metric_value(v) if v is not None else '—'})")
+                self.w(f"| {mode} | {w:g} | " + " | ".join(cells) +
+                       f" | {metric_value(mt.get('qp_failures'))} |")
+        self.w()
 
     def figure_metrics(self, runs):
         """A metric x run table: the experiment's own metrics first, then the generic ones."""

@@ -42,6 +42,30 @@ struct SuiteArgs {
 /// any file was bad, else 0.
 int SuiteCommand(const SuiteArgs& args);
 
+struct SweepArgs {
+  std::string file;
+  std::vector<std::string> params;     ///< "key.path=v1,v2,..." (commas inside [] kept)
+  std::string out_dir = "results";
+  int jobs = 0;
+  std::vector<std::string> overrides;  ///< --set, applied before the grid values
+  bool progress = true;
+};
+
+/// One point of a sweep grid: its run name suffix and its overrides, in --param order.
+struct SweepPoint {
+  std::vector<std::string> keys, values;
+  std::string suffix;  ///< "_weight-5_mode-objective": last key component and value
+};
+
+/// The Cartesian product of the --param values (the first parameter varies slowest). Throws
+/// std::invalid_argument for a parameter without '=' or without values.
+std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params);
+
+/// mmsim sweep: the grid's runs in parallel into OUT/<name>/<name><suffix>/, then
+/// OUT/<name>/sweep.csv (one row per grid point: the parameter values, status, then every
+/// metric) and a table on stdout. Exit code as for suite.
+int SweepCommand(const SweepArgs& args);
+
 struct ReproduceArgs {
   std::string out_dir = "results";
   std::string scenarios_dir;  ///< default: <source>/scenarios/paper

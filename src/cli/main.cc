@@ -3,6 +3,7 @@
 //   mmsim run FILE [--out DIR] [--set key.path=value]... [--video OUT.mp4 [--fps F]
 //             [--size WxH] [--camera NAME]]
 //   mmsim suite DIR [--out DIR] [--jobs N] [--recursive] [--set key.path=value]... [--video]
+//   mmsim sweep FILE --param key.path=v1,v2,... [--param ...] [--out DIR] [--jobs N] [--set ...]
 //   mmsim reproduce [--out DIR] [--video] [--scenarios DIR] [--seeds 1,2,3] [--jobs N]
 //
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line or bad scenario file. This is the only
@@ -92,6 +93,26 @@ int Main(int argc, char** argv) {
   VideoFlags suite_video_flags;
   suite_video_flags.Add(suite, "640x360");
 
+  mm::cli::SweepArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a scenario over a grid of parameter values, in parallel, into one table");
+  sweep->add_option("FILE", sweep_args.file, "Scenario YAML file")->required();
+  sweep->add_option("--param,-p", sweep_args.params,
+                    "KEY=v1,v2,... : a scenario key path and its values (repeat for a grid; "
+                    "commas inside [] stay in one value)")
+      ->required()
+      ->allow_extra_args(false);
+  sweep->add_option("--out,-o", sweep_args.out_dir,
+                    "Output folder; runs go to OUT/<name>/<name>_<key>-<value>.../, the table to "
+                    "OUT/<name>/sweep.csv")
+      ->capture_default_str();
+  sweep->add_option("--jobs,-j", sweep_args.jobs, "Worker threads (default: hardware cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_option("--set,-s", sweep_args.overrides, kSetHelp + std::string(" (every run)"))
+      ->allow_extra_args(false);
+  bool sweep_quiet = false;
+  sweep->add_flag("--no-progress", sweep_quiet, "Do not draw the progress line");
+
   mm::cli::ReproduceArgs repro_args;
   CLI::App* repro = app.add_subcommand(
       "reproduce",
@@ -147,6 +168,16 @@ int Main(int argc, char** argv) {
         run_args.video.path = run_video;
       }
       return mm::cli::RunCommand(run_args);
+    }
+    if (*sweep) {
+      sweep_args.progress = !sweep_quiet;
+      try {
+        mm::cli::SweepGrid(sweep_args.params);
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "mmsim: error: %s\n", e.what());
+        return mm::cli::kExitUsage;
+      }
+      return mm::cli::SweepCommand(sweep_args);
     }
     if (*repro) {
       repro_args.progress = !repro_quiet;

@@ -129,6 +129,19 @@ void VideoObserver::OnTick(const scenario::TickView& view) {
     const control::CircleObstacle& o = view.input->obstacles[i];
     obstacles_.emplace_back(o.p_W.x(), o.p_W.y(), o.r);
   }
+  // The latest scan's returns (every 4th beam), at the laser's height, for the overlay.
+  scan_points_.clear();
+  if (view.scan != nullptr && view.scan->sequence >= 0) {
+    const sim::LidarScan& scan = *view.scan;
+    const double z = view.world->data()->site_xpos[3 * view.world->lidar_site_id() + 2];
+    for (int i = 0; i < scan.num_beams; i += 4) {
+      const double r = scan.ranges[static_cast<std::size_t>(i)];
+      if (!std::isfinite(r)) continue;
+      const double a = scan.sensor_pose_W.z() + scan.angle_min + i * scan.angle_increment;
+      scan_points_.emplace_back(scan.sensor_pose_W.x() + r * std::cos(a),
+                                scan.sensor_pose_W.y() + r * std::sin(a), z);
+    }
+  }
   // Frame k at t_k = k / fps, from the tick nearest to it.
   while (frames_ < total_frames_ && frames_ / options_.fps < view.t + 0.5 * dt_) {
     RenderFrame(frames_ / options_.fps);
@@ -156,6 +169,7 @@ void VideoObserver::RenderFrame(double t) {
   overlay.actual_path.push_back(ee);
   overlay.base_path = base_trail_;
   overlay.obstacles = obstacles_;
+  overlay.points = scan_points_;
   overlay.has_target = have_tick_;
   overlay.target = target_;
   overlay.has_force = have_tick_;

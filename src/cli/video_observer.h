@@ -59,7 +59,7 @@ class VideoObserver : public scenario::RunObserver {
   long total_frames_ = 0, frames_ = 0;
   double render_s_ = 0.0, encode_s_ = 0.0;
   // What the overlay shows, updated every tick.
-  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_, obstacles_;
+  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_, obstacles_, scan_points_;
   Eigen::Vector3d bounds_lo_, bounds_hi_;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero(), force_ = Eigen::Vector3d::Zero();
   bool have_tick_ = false;

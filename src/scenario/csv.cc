@@ -122,7 +122,13 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
 }
 
 void WriteMetricsCsv(const std::string& path, const Metrics& metrics) {
+  // Reserved up front so that the number of allocations does not depend on the values' lengths
+  // (the allocation tests compare runs of different durations).
+  std::size_t names = 0;
+  for (const auto& m : metrics) names += m.first.size() + 1;
   std::string header, values;
+  header.reserve(names + 1);
+  values.reserve(metrics.size() * (kMaxNumberChars + 1) + 1);
   char buf[kMaxNumberChars];
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     CheckColumnName(metrics[i].first);
@@ -133,7 +139,13 @@ void WriteMetricsCsv(const std::string& path, const Metrics& metrics) {
     header += metrics[i].first;
     values.append(buf, FormatCsvNumber(metrics[i].second, buf));
   }
-  WriteFileAtomically(path, header + "\n" + values + "\n");
+  header += '\n';
+  values += '\n';
+  std::string text;
+  text.reserve(header.capacity() + values.capacity());
+  text += header;
+  text += values;
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace mm::scenario

@@ -1,6 +1,8 @@
 #include "mm/scenario/runner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -15,6 +17,7 @@
 #include "mm/scenario/metrics.h"
 #include "mm/scenario/push_metrics.h"
 #include "mm/sim/human.h"
+#include "mm/sim/lidar.h"
 #include "mm/sim/scene.h"
 #include "mm/sim/world.h"
 
@@ -29,7 +32,7 @@ using control::Vector9d;
 // Which optional column groups a run writes (only for the parts its scenario has, so the
 // pose-tracking runs keep their columns).
 struct ColumnGroups {
-  bool table = false, barrel = false, human = false;
+  bool table = false, barrel = false, human = false, obstacles = false;
 };
 
 std::vector<std::string> TimeseriesColumns(const ColumnGroups& groups) {
@@ -59,6 +62,11 @@ std::vector<std::string> TimeseriesColumns(const ColumnGroups& groups) {
                              "push_contact", "n_push_x", "n_push_y", "perturbation_on"}) {
       c.emplace_back(name);
     }
+  }
+  // Obstacle posts: the ground-truth clearance of the base circle to the nearest post and how
+  // many obstacles the controller was given (from the lidar) this tick.
+  if (groups.obstacles) {
+    for (const char* name : {"clearance_m", "obstacles_seen"}) c.emplace_back(name);
   }
   if (groups.human) {
     for (const char* name : {"human_fx_N", "human_fy_N", "human_fz_N", "leader_x_m",
@@ -98,6 +106,61 @@ bool AllFinite(const mjModel* m, const mjData* d) {
 double Code(control::QpStatus s) { return static_cast<double>(static_cast<int>(s)); }
 double Code(control::Fallback f) { return static_cast<double>(static_cast<int>(f)); }
 
+// A short-term memory of static obstacles for a single front laser, which cannot see what the
+// base is passing. Fixed capacity; no allocation after construction.
+struct ObstacleMemory {
+  explicit ObstacleMemory(int capacity_)
+      : capacity(capacity_), obstacles(static_cast<std::size_t>(capacity_)),
+        seen_t(static_cast<std::size_t>(capacity_)) {}
+  int capacity;
+  int size = 0;
+  std::vector<control::CircleObstacle> obstacles;
+  std::vector<double> seen_t;  // when last seen (s)
+};
+
+// Updates the memory with one scan's obstacles and returns its size (the obstacles to use):
+// (1) remembered obstacles whose centre lies at a bearing beyond +-half_angle from the sensor's
+// x axis and that were seen within memory_s are kept, the others dropped (the scan sees them,
+// or they are gone); (2) each fresh obstacle that overlaps a kept one (centres closer than the
+// larger radius) refreshes it, replacing it unless it is smaller (a partial view); the others
+// are added. memory_s <= 0: the fresh obstacles only.
+int UpdateObstacleMemory(const control::CircleObstacle* fresh, int num_fresh,
+                         const control::Vector3d& sensor_W, double t, double half_angle,
+                         double memory_s, ObstacleMemory* mem) {
+  const double c = std::cos(sensor_W.z()), s = std::sin(sensor_W.z());
+  int kept = 0;
+  if (memory_s > 0.0) {
+    for (int i = 0; i < mem->size; ++i) {
+      const Eigen::Vector2d d = mem->obstacles[i].p_W - sensor_W.head<2>();
+      const double bearing = std::atan2(-s * d.x() + c * d.y(), c * d.x() + s * d.y());
+      if (std::abs(bearing) > half_angle && t - mem->seen_t[i] <= memory_s) {
+        mem->obstacles[kept] = mem->obstacles[i];
+        mem->seen_t[kept] = mem->seen_t[i];
+        ++kept;
+      }
+    }
+  }
+  const int num_kept = kept;
+  for (int j = 0; j < num_fresh; ++j) {
+    const control::CircleObstacle& f = fresh[j];
+    int match = -1;
+    for (int i = 0; i < num_kept && match < 0; ++i) {
+      const control::CircleObstacle& m = mem->obstacles[i];
+      if ((m.p_W - f.p_W).norm() < m.r + f.r) match = i;
+    }
+    if (match >= 0) {
+      if (f.r >= mem->obstacles[match].r) mem->obstacles[match] = f;
+      mem->seen_t[match] = t;
+    } else if (kept < mem->capacity) {
+      mem->obstacles[kept] = f;
+      mem->seen_t[kept] = t;
+      ++kept;
+    }
+  }
+  mem->size = kept;
+  return kept;
+}
+
 control::Pose StartPose(const control::RobotModel& model, const Vector9d& q0) {
   control::KinematicsData kin;
   control::ComputeKinematics(model, q0, &kin);
@@ -133,7 +196,51 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // Experiment metrics, enabled by what the scenario holds: a table and a desired force give
   // the force-step figures (EE holding a point, Fig. 6) or the per-lap surface figures (EE on
   // a path, Fig. 7); a barrel gives the pushing figures (Fig. 11).
-  const ColumnGroups groups{scene.has_table(), scene.has_barrel(), human.has_value()};
+  const ColumnGroups groups{scene.has_table(), scene.has_barrel(), human.has_value(),
+                            !scenario.environment.obstacles.empty()};
+
+  // The lidar and the extraction (FACTS 3): a scan every 25 ms, its obstacles held until the
+  // next one. The sensor pose comes from the measured base pose, as on the robot.
+  std::optional<sim::Lidar> lidar;
+  std::optional<control::ObstacleExtractor> extractor;
+  const int capacity = scenario.lidar.capacity;
+  // The extraction's output, the short-term obstacle memory, and what the controller gets.
+  std::vector<control::CircleObstacle> fresh_buf(static_cast<std::size_t>(capacity));
+  ObstacleMemory memory(2 * capacity);
+  std::vector<control::CircleObstacle> seen(2 * static_cast<std::size_t>(capacity));
+  int num_seen = 0;
+  // Remembered obstacles are kept where the scan cannot see them whole: beyond the field of
+  // view, or within 30 deg of its edge (a post cut by the edge gives a small circle at the
+  // wrong place).
+  const double memory_half_angle = 0.5 * scenario.lidar.sensor.fov_rad - 30.0 * sim::kDeg;
+  long last_scan = -1, scans = 0;
+  double sum_seen = 0.0;
+  if (scenario.lidar.enabled) {
+    sim::LidarConfig lidar_config = scenario.lidar.sensor;
+    lidar_config.seed = scenario.seed;
+    lidar_config.noise_enabled = scenario.lidar.noise;
+    lidar.emplace(world.model(), world.lidar_site_id(), lidar_config);
+    lidar->Reset();
+    extractor.emplace(scenario.lidar.extraction);
+  }
+  // Ground-truth clearance d_o = |p_o - p_b| - r_o - r_b of every post (the sim's, not the
+  // lidar's), its minimum over the run, and the ticks below d_s.
+  const std::vector<sim::ObstacleConfig>& posts = scenario.environment.obstacles;
+  const double r_base = controller_config.obstacles.base_radius;
+  const double d_safe = controller_config.obstacles.safety_distance;
+  std::vector<double> min_clearance(posts.size(), std::numeric_limits<double>::infinity());
+  long violation_ticks = 0;
+  // The same for the chassis box itself (geom "chassis", its x-y half extents about the base
+  // frame's origin), which reaches farther than r_b at its corners: < 0 means it touched a post.
+  const int chassis = mj_name2id(world.model(), mjOBJ_GEOM, "chassis");
+  const Eigen::Vector2d chassis_half =
+      chassis >= 0 ? Eigen::Vector2d(world.model()->geom_size[3 * chassis],
+                                     world.model()->geom_size[3 * chassis + 1])
+                   : Eigen::Vector2d::Zero();
+  double min_chassis_clearance = std::numeric_limits<double>::infinity();
+  // Base travel and the human's force (Fig. 9).
+  double base_distance = 0.0, sum_human_force = 0.0;
+  Eigen::Vector2d base_start = q0.head<2>(), base_prev = base_start;
   std::optional<ForceStepMetrics> force_metrics;
   std::optional<SurfaceMetrics> surface_metrics;
   std::optional<PushMetrics> push_metrics;
@@ -184,6 +291,23 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   for (long k = 0; k < ticks; ++k) {
     const double t = k * dt;
     const sim::Measurement& m = world.Measure();
+    if (lidar) {
+      const sim::LidarScan& scan = lidar->Update(world.model(), world.data(), t);
+      if (scan.sequence != last_scan) {
+        last_scan = scan.sequence;
+        ++scans;
+        control::ScanView view = sim::ToScanView(scan);
+        view.sensor_pose_W = control::SensorPoseFromBase(m.q.head<3>());
+        const int fresh = extractor->Extract(view, fresh_buf.data(), capacity);
+        for (int i = 0; i < fresh; ++i) fresh_buf[i].r += scenario.lidar.inflation_m;
+        num_seen = UpdateObstacleMemory(fresh_buf.data(), fresh, view.sensor_pose_W, t,
+                                        memory_half_angle, scenario.lidar.memory_s, &memory);
+        for (int i = 0; i < num_seen; ++i) seen[i] = memory.obstacles[i];
+      }
+      in.obstacles = seen.data();
+      in.num_obstacles = num_seen;
+      sum_seen += num_seen;
+    }
     const control::TrajectorySample ref = trajectory.Evaluate(t);
     in.q = m.q;
     in.w_ee = m.w_ee;
@@ -195,7 +319,28 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     // Scripted forces for the coming step; the controller knows nothing of them.
     scene.ApplyDisturbances(t, &world);
     const Eigen::Vector3d f_human = human ? human->Apply(t, dt, &world) : Eigen::Vector3d::Zero();
-    non_finite_ticks += !AllFinite(world.model(), world.data());
+    non_finite_ticks += !AllFinite(world.model(), world.data()) || !out.u.allFinite();
+
+    // Ground truth at the tick's time: clearance to the posts, base travel.
+    const Vector9d q_now = world.TrueQ();
+    const Eigen::Vector2d p_base = q_now.head<2>();
+    const double cos_b = std::cos(q_now[2]), sin_b = std::sin(q_now[2]);
+    double clearance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < posts.size(); ++i) {
+      const Eigen::Vector2d d_W = posts[i].position_m - p_base;
+      const double d = d_W.norm() - posts[i].radius_m - r_base;
+      min_clearance[i] = std::min(min_clearance[i], d);
+      clearance = std::min(clearance, d);
+      // The post's centre in the base frame, its distance to the box, minus its radius.
+      const Eigen::Vector2d d_B(cos_b * d_W.x() + sin_b * d_W.y(),
+                                -sin_b * d_W.x() + cos_b * d_W.y());
+      const Eigen::Vector2d outside = (d_B.cwiseAbs() - chassis_half).cwiseMax(0.0);
+      min_chassis_clearance = std::min(min_chassis_clearance, outside.norm() - posts[i].radius_m);
+    }
+    violation_ticks += clearance < d_safe;
+    base_distance += (p_base - base_prev).norm();
+    base_prev = p_base;
+    sum_human_force += f_human.norm();
 
     // Errors from the ground truth at the tick's time (the paper used Vicon and encoders).
     const control::Pose X_WE = world.TrueEePose();
@@ -252,6 +397,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
         row[c++] = controller.push_task().n_push().y();
         row[c++] = scene.PerturbationActive(t) ? 1.0 : 0.0;
       }
+      if (groups.obstacles) {
+        row[c++] = clearance;
+        row[c++] = num_seen;
+      }
       if (groups.human) {
         const Eigen::Vector3d leader = human->Leader(t);
         for (int i = 0; i < 3; ++i) row[c++] = f_human[i];
@@ -261,7 +410,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       timing->AppendRow({t, 1e6 * out.solve_time_s});
     }
     if (options.observer) {
-      options.observer->OnTick(TickView{t, &world, &ref, &m, &in, &out});
+      options.observer->OnTick(TickView{t, &world, &ref, &m, &in, &out, lidar ? &lidar->scan() : nullptr});
     }
     world.Step();
     if (options.progress && k % progress_every == 0) options.progress(t, scenario.duration_s);
@@ -277,6 +426,33 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   if (push_metrics) {
     for (auto& kv : push_metrics->Finish()) summary.metrics.push_back(std::move(kv));
+  }
+  if (!posts.empty()) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (double d : min_clearance) worst = std::min(worst, d);
+    summary.metrics.emplace_back("min_clearance_m", worst);
+    for (std::size_t i = 0; i < posts.size(); ++i) {
+      summary.metrics.emplace_back("min_clearance_" + std::to_string(i) + "_m", min_clearance[i]);
+    }
+    summary.metrics.emplace_back("clearance_violation_ticks", static_cast<double>(violation_ticks));
+    summary.metrics.emplace_back("min_chassis_clearance_m", min_chassis_clearance);
+  }
+  if (lidar) {
+    summary.metrics.emplace_back("lidar_scans", static_cast<double>(scans));
+    summary.metrics.emplace_back("mean_obstacles_seen", ticks > 0 ? sum_seen / ticks : 0.0);
+  }
+  if (!posts.empty() || human) {
+    // Where the EE ended relative to the reference's end, and how far the base went.
+    const control::Pose X_end = world.TrueEePose();
+    const control::Pose ref_end = trajectory.Evaluate(ticks * dt).pose;
+    summary.metrics.emplace_back("final_pos_err_mm", 1e3 * (ref_end.p - X_end.p).norm());
+    summary.metrics.emplace_back("final_ee_x_m", X_end.p.x());
+    const Eigen::Vector2d p_end = world.TrueQ().head<2>();
+    summary.metrics.emplace_back("base_distance_m", base_distance);
+    summary.metrics.emplace_back("base_dx_m", p_end.x() - base_start.x());
+  }
+  if (human) {
+    summary.metrics.emplace_back("mean_human_force_N", ticks > 0 ? sum_human_force / ticks : 0.0);
   }
   summary.metrics.emplace_back("non_finite_ticks", static_cast<double>(non_finite_ticks));
   // MuJoCo counts its warnings per mjData: this run's own, even when a suite runs in parallel.

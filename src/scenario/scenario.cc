@@ -507,6 +507,8 @@ class Loader {
   void LoadOutputs(const YAML::Node& n, OutputSettings* o);
   void LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e);
   void LoadHuman(const YAML::Node& n, sim::HumanConfig* h);
+  void LoadLidar(const YAML::Node& n, LidarSettings* l);
+  bool lidar_enabled_given_ = false, lidar_noise_given_ = false;
   void LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
                           std::vector<WrenchStep>* schedule);
 
@@ -539,7 +541,8 @@ std::vector<std::pair<std::string, E>> EnumChoices() {
 }
 
 const Keys kTopKeys = {"name", "description", "duration_s", "seed",        "robot", "controller",
-                       "task", "sim",         "noise",      "environment", "human", "outputs"};
+                       "task", "sim",         "noise",      "environment", "human", "outputs",
+                       "lidar"};
 
 Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
                       const fs::path& base_dir) {
@@ -574,8 +577,15 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
       LoadEnvironment(v, &s.environment);
     } else if (key == "human") {
       LoadHuman(v, &s.human);
+    } else if (key == "lidar") {
+      LoadLidar(v, &s.lidar);
     }
   });
+  // The lidar's defaults follow the scene and the world's noise switch.
+  if (!lidar_enabled_given_) s.lidar.enabled = !s.environment.obstacles.empty();
+  if (!lidar_noise_given_) s.lidar.noise = s.world.noise.enabled;
+  s.lidar.sensor.noise_enabled = s.lidar.noise;
+  s.lidar.sensor.seed = s.seed;
 
   // The name becomes a folder under --out: keep it to one portable path component.
   const bool name_ok =
@@ -610,6 +620,7 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
   Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
   Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
   Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
+  Validate("lidar", [&] { control::Validate(s.lidar.extraction); });
   CheckArm(s);
   return s;
 }
@@ -830,7 +841,7 @@ void Loader::LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
 }
 
 void Loader::LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e) {
-  CheckMap(n, "environment", {"table", "barrel", "perturbation"});
+  CheckMap(n, "environment", {"table", "barrel", "obstacles", "perturbation"});
   ForEach(n, "environment", [&](const std::string& key, const YAML::Node& v,
                                 const std::string& path) {
     if (key == "table") {
@@ -863,6 +874,23 @@ void Loader::LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e) {
         if (k == "friction") b.friction = Number(x, p, kNonNegative);
         if (k == "contact_friction") b.contact_friction = Number(x, p, kNonNegative);
       });
+    } else if (key == "obstacles") {
+      if (!v.IsSequence()) {
+        Expected(v, path, "a list of {position_m: [x, y], radius_m: r, height_m: h} posts");
+      }
+      e->obstacles.clear();
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string ip = IndexPath(path, static_cast<int>(i));
+        key_marks_[ip] = v[i].Mark();
+        sim::ObstacleConfig o;
+        CheckMap(v[i], ip, {"position_m", "radius_m", "height_m"});
+        ForEach(v[i], ip, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+          if (k == "position_m") o.position_m = Vector<2>(x, p, kAny);
+          if (k == "radius_m") o.radius_m = Number(x, p, kPositive);
+          if (k == "height_m") o.height_m = Number(x, p, kPositive);
+        });
+        e->obstacles.push_back(o);
+      }
     } else if (key == "perturbation") {
       sim::PerturbationConfig& q = e->perturbation;
       CheckMap(v, path, {"enabled", "time_s", "duration_s", "force_N"});
@@ -903,6 +931,54 @@ void Loader::LoadHuman(const YAML::Node& n, sim::HumanConfig* h) {
         h->path_m.push_back(Vector<3>(v[i], ip, kAny));
       }
     }
+  });
+}
+
+void Loader::LoadLidar(const YAML::Node& n, LidarSettings* l) {
+  CheckMap(n, "lidar",
+           {"enabled", "noise", "rate_hz", "noise_std_m", "range_max_m", "method",
+            "max_distance_m", "gap_m", "max_object_size_m", "num_buckets", "bucket_radius_m",
+            "capacity", "memory_s", "inflation_m"});
+  ForEach(n, "lidar", [&](const std::string& k, const YAML::Node& v, const std::string& p) {
+    if (k == "enabled") {
+      l->enabled = Bool(v, p);
+      lidar_enabled_given_ = true;
+    }
+    if (k == "noise") {
+      l->noise = Bool(v, p);
+      lidar_noise_given_ = true;
+    }
+    if (k == "rate_hz") l->sensor.rate_hz = Number(v, p, kPositive);
+    if (k == "noise_std_m") l->sensor.noise_std_m = Number(v, p, kNonNegative);
+    if (k == "range_max_m") {
+      l->sensor.range_max_m = Number(v, p, kPositive);
+      if (!(l->sensor.range_max_m > l->sensor.range_min_m)) {
+        Expected(v, p, "a range > range_min_m = " + FormatNumber(l->sensor.range_min_m));
+      }
+    }
+    if (k == "method") {
+      l->extraction.method =
+          Enum(v, p, "an extraction method",
+               std::vector<std::pair<std::string, control::ExtractionMethod>>{
+                   {"buckets", control::ExtractionMethod::kBuckets},
+                   {"clusters", control::ExtractionMethod::kClusters}});
+    }
+    if (k == "max_distance_m") {
+      const double d = Number(v, p, kPositive);
+      l->extraction.clusters.max_distance_m = d;
+      l->extraction.buckets.max_distance_m = d;
+    }
+    if (k == "gap_m") l->extraction.clusters.gap_m = Number(v, p, kPositive);
+    if (k == "max_object_size_m") {
+      l->extraction.clusters.max_object_size_m = Number(v, p, kPositive);
+    }
+    if (k == "num_buckets") l->extraction.buckets.num_buckets = static_cast<int>(Integer(v, p, 1, 1081));
+    if (k == "bucket_radius_m") {
+      l->extraction.buckets.obstacle_radius_m = Number(v, p, kNonNegative);
+    }
+    if (k == "capacity") l->capacity = static_cast<int>(Integer(v, p, 1, 256));
+    if (k == "memory_s") l->memory_s = Number(v, p, kNonNegative);
+    if (k == "inflation_m") l->inflation_m = Number(v, p, kNonNegative);
   });
 }
 
@@ -1258,6 +1334,18 @@ std::string ToYaml(const Scenario& s) {
      << "    mass_kg: " << num(env.barrel.mass_kg) << "\n"
      << "    friction: " << num(env.barrel.friction) << "\n"
      << "    contact_friction: " << num(env.barrel.contact_friction) << "\n"
+     << "  obstacles: [";
+  for (std::size_t i = 0; i < env.obstacles.size(); ++i) {
+    const sim::ObstacleConfig& o = env.obstacles[i];
+    os << (i ? ", " : "") << "{position_m: " << FormatList<2>(o.position_m)
+       << ", radius_m: " << num(o.radius_m) << ", height_m: " << num(o.height_m) << "}";
+  }
+  const LidarSettings& lidar = s.lidar;
+  if (lidar.extraction.clusters.max_distance_m != lidar.extraction.buckets.max_distance_m) {
+    throw std::invalid_argument(
+        "ToYaml: lidar max_distance_m differs between the cluster and bucket methods");
+  }
+  os << "]\n"
      << "  perturbation:\n"
      << "    enabled: " << b(env.perturbation.enabled) << "\n"
      << "    time_s: " << num(env.perturbation.time_s) << "\n"
@@ -1277,6 +1365,23 @@ std::string ToYaml(const Scenario& s) {
      << "  start_time_s: " << num(s.human.start_time_s) << "\n"
      << "  noise_N: " << num(s.human.noise_N) << "\n"
      << "  noise_time_constant_s: " << num(s.human.noise_time_constant_s) << "\n"
+     << "lidar:\n"
+     << "  enabled: " << b(lidar.enabled) << "\n"
+     << "  noise: " << b(lidar.noise) << "\n"
+     << "  rate_hz: " << num(lidar.sensor.rate_hz) << "\n"
+     << "  noise_std_m: " << num(lidar.sensor.noise_std_m) << "\n"
+     << "  range_max_m: " << num(lidar.sensor.range_max_m) << "\n"
+     << "  method: "
+     << (lidar.extraction.method == control::ExtractionMethod::kBuckets ? "buckets" : "clusters")
+     << "\n"
+     << "  max_distance_m: " << num(lidar.extraction.clusters.max_distance_m) << "\n"
+     << "  gap_m: " << num(lidar.extraction.clusters.gap_m) << "\n"
+     << "  max_object_size_m: " << num(lidar.extraction.clusters.max_object_size_m) << "\n"
+     << "  num_buckets: " << lidar.extraction.buckets.num_buckets << "\n"
+     << "  bucket_radius_m: " << num(lidar.extraction.buckets.obstacle_radius_m) << "\n"
+     << "  capacity: " << lidar.capacity << "\n"
+     << "  memory_s: " << num(lidar.memory_s) << "\n"
+     << "  inflation_m: " << num(lidar.inflation_m) << "\n"
      << "outputs:\n"
      << "  timeseries: " << b(s.outputs.timeseries) << "\n"
      << "  metrics: " << b(s.outputs.metrics) << "\n"

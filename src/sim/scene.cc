@@ -46,6 +46,15 @@ void ValidateSceneConfig(const SceneConfig& c) {
           "a finite number >= 0", b.friction);
   Require(std::isfinite(b.contact_friction) && b.contact_friction >= 0.0,
           "barrel.contact_friction", "a finite number >= 0", b.contact_friction);
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const ObstacleConfig& o = c.obstacles[i];
+    const std::string f = "obstacles[" + std::to_string(i) + "].";
+    Require(Finite2(o.position_m), f + "position_m", "finite numbers", o.position_m.sum());
+    Require(std::isfinite(o.radius_m) && o.radius_m > 0.0, f + "radius_m", "a finite number > 0",
+            o.radius_m);
+    Require(std::isfinite(o.height_m) && o.height_m > 0.0, f + "height_m", "a finite number > 0",
+            o.height_m);
+  }
   const PerturbationConfig& p = c.perturbation;
   Require(std::isfinite(p.time_s) && p.time_s >= 0.0, "perturbation.time_s",
           "a finite number >= 0", p.time_s);
@@ -81,6 +90,13 @@ std::string SceneXml(const SceneConfig& c) {
       }
     }
     xml += "</body>\n";
+  }
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const ObstacleConfig& o = c.obstacles[i];
+    xml += "<geom name=\"obstacle" + std::to_string(i) + "\" type=\"cylinder\" pos=\"" +
+           Num(o.position_m.x()) + " " + Num(o.position_m.y()) + " " + Num(0.5 * o.height_m) +
+           "\" size=\"" + Num(o.radius_m) + " " + Num(0.5 * o.height_m) +
+           "\" rgba=\"0.85 0.45 0.1 1\"" + "/>\n";
   }
   if (c.barrel.enabled) {
     const BarrelConfig& b = c.barrel;

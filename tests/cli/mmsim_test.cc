@@ -189,6 +189,50 @@ TEST_F(MmsimTest, RunWritesTheOutputFolder) {
   EXPECT_EQ(s.task.trajectory.type, mm::control::TrajectoryType::kFigure8);
 }
 
+TEST_F(MmsimTest, SweepRunsTheGridAndWritesOneTable) {
+  Write("base.yaml", "name: grid\nduration_s: 0.1\ntask: {trajectory: {type: figure8}}\n");
+  const Result r = Mmsim(
+      "sweep base.yaml --param controller.manipulability.mode=objective,constraint "
+      "--param controller.manipulability.weight=0,5,50 --param 'controller.Q=[1,1,1,0,0,0],1' "
+      "--out results --jobs 2 --set seed=3 --no-progress");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path root = dir_ / "results" / "grid";
+  const std::string csv = ReadFile(root / "sweep.csv");
+  // A header and 2 x 3 x 2 rows, the first parameter varying slowest.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13) << csv;
+  EXPECT_THAT(csv, AllOf(HasSubstr("\"controller.manipulability.mode\",\"controller.manipulability"
+                                   ".weight\",\"controller.Q\",name,status,wall_time_s,"
+                                   "rms_pos_err_mm"),
+                         HasSubstr("\n\"objective\",\"0\",\"[1,1,1,0,0,0]\",\"grid_mode-objective_"
+                                   "weight-0_Q-_1_1_1_0_0_0_\",ok,"),
+                         HasSubstr("\n\"constraint\",\"50\",\"1\",\"grid_mode-constraint_"
+                                   "weight-50_Q-1\",ok,")));
+  EXPECT_THAT(r.out, AllOf(HasSubstr("12 grid points: 12 ok"), HasSubstr("mean_manipulability"),
+                           HasSubstr("Sweep table: results/grid/sweep.csv")));
+  // Each point is a run folder whose effective scenario holds its values and the --set.
+  const mm::scenario::Scenario s = mm::scenario::LoadScenarioFile(
+      (root / "grid_mode-constraint_weight-5_Q-_1_1_1_0_0_0_" / "scenario.yaml").string());
+  EXPECT_EQ(s.controller.manipulability, mm::control::ManipulabilityMode::kConstraint);
+  EXPECT_EQ(s.controller.manipulability_weight, 5.0);
+  EXPECT_EQ(s.controller.Q_diag[3], 0.0);
+  EXPECT_EQ(s.seed, 3u);
+  for (const auto& e : fs::directory_iterator(root)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  }
+}
+
+TEST_F(MmsimTest, SweepMistakesExit2) {
+  Write("base.yaml", "duration_s: 0.1\n");
+  EXPECT_EQ(Mmsim("sweep base.yaml --out results").code, 2);  // no --param
+  const Result no_eq = Mmsim("sweep base.yaml --param seed --out results");
+  EXPECT_EQ(no_eq.code, 2);
+  EXPECT_THAT(no_eq.err, HasSubstr("--param seed: expected KEY=v1,v2,..."));
+  const Result bad_key = Mmsim("sweep base.yaml --param controller.Qx=1,2 --out results");
+  EXPECT_EQ(bad_key.code, 2);
+  EXPECT_THAT(bad_key.err, HasSubstr("controller.Qx"));
+  EXPECT_FALSE(fs::exists(dir_ / "results" / "base" / "sweep.csv"));
+}
+
 TEST_F(MmsimTest, SuiteRunsEveryScenarioAndReportsFailures) {
   Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
   Write("suite/b.yaml", "name: b\nduration_s: 0.1\n");

@@ -615,7 +615,8 @@ TEST(ScenarioErrors, UnknownKey) {
   const std::string e = Error("duration_s: 1\nfoo: 2\n");
   EXPECT_THAT(e, AllOf(HasSubstr("test.yaml:2:1: foo: unknown key 'foo' at the top level"),
                        HasSubstr("[valid: name, description, duration_s, seed, robot, "
-                                 "controller, task, sim, noise, environment, human, outputs]")));
+                                 "controller, task, sim, noise, environment, human, outputs, "
+                                 "lidar]")));
   EXPECT_THAT(e, Not(HasSubstr("did you mean")));
 }
 
@@ -803,6 +804,73 @@ TEST(ScenarioErrors, BadName) {
     EXPECT_THAT(e.what(), HasSubstr("my file.yaml: name: the default name (the file stem) is "
                                     "not usable; set 'name:' to a name of letters"));
   }
+}
+
+// ---- Obstacles and the lidar ------------------------------------------------------------------
+
+TEST(ScenarioObstacles, PostsAndLidarLoadAndRoundTrip) {
+  const std::string yaml = R"(
+environment:
+  obstacles:
+    - {position_m: [-1, -0.5], radius_m: 0.1, height_m: 1}
+    - {position_m: [0, 0.5], radius_m: 0.2}
+lidar: {noise: false, rate_hz: 20, noise_std_m: 0.01, range_max_m: 8, method: buckets,
+        max_distance_m: 1.5, gap_m: 0.3, max_object_size_m: 0.5, num_buckets: 12,
+        bucket_radius_m: 0.04, capacity: 20, memory_s: 2, inflation_m: 0.02}
+)";
+  const Scenario a = Load(yaml);
+  ASSERT_EQ(a.environment.obstacles.size(), 2u);
+  EXPECT_EQ(a.environment.obstacles[0].position_m, Eigen::Vector2d(-1, -0.5));
+  EXPECT_EQ(a.environment.obstacles[1].radius_m, 0.2);
+  EXPECT_EQ(a.environment.obstacles[1].height_m, 1.0);  // the default
+  EXPECT_TRUE(a.lidar.enabled);  // obstacles exist
+  EXPECT_FALSE(a.lidar.noise);
+  EXPECT_EQ(a.lidar.sensor.rate_hz, 20.0);
+  EXPECT_EQ(a.lidar.extraction.method, control::ExtractionMethod::kBuckets);
+  EXPECT_EQ(a.lidar.extraction.buckets.max_distance_m, 1.5);
+  EXPECT_EQ(a.lidar.extraction.clusters.max_distance_m, 1.5);
+  EXPECT_EQ(a.lidar.extraction.buckets.num_buckets, 12);
+  EXPECT_EQ(a.lidar.capacity, 20);
+  EXPECT_EQ(a.lidar.inflation_m, 0.02);
+  const std::string written = ToYaml(a);
+  const Scenario b = LoadScenarioString(written, "effective.yaml");
+  ASSERT_EQ(b.environment.obstacles.size(), 2u);
+  EXPECT_EQ(b.environment.obstacles[1].position_m, a.environment.obstacles[1].position_m);
+  EXPECT_EQ(b.lidar.noise, a.lidar.noise);
+  EXPECT_EQ(b.lidar.extraction.clusters.gap_m, 0.3);
+  EXPECT_EQ(b.lidar.memory_s, 2.0);
+  EXPECT_EQ(StripComments(ToYaml(b)), StripComments(written));
+}
+
+TEST(ScenarioObstacles, LidarDefaultsFollowTheSceneAndTheNoiseSwitch) {
+  EXPECT_FALSE(Load("").lidar.enabled);
+  EXPECT_TRUE(Load("").lidar.noise);
+  EXPECT_FALSE(Load("noise: {enabled: false}").lidar.noise);
+  EXPECT_TRUE(Load("lidar: {enabled: true}").lidar.enabled);
+  EXPECT_FALSE(Load("environment: {obstacles: [{position_m: [1, 1]}]}\nlidar: {enabled: false}")
+                   .lidar.enabled);
+  EXPECT_TRUE(Load("environment: {obstacles: [{position_m: [1, 1]}]}").lidar.enabled);
+  // Overrides give courses without a file.
+  const Scenario s = Load("", {"environment.obstacles=[{position_m: [2, 0], radius_m: 0.3}]"});
+  ASSERT_EQ(s.environment.obstacles.size(), 1u);
+  EXPECT_TRUE(s.lidar.enabled);
+}
+
+TEST(ScenarioErrors, ObstaclesAndLidar) {
+  EXPECT_THAT(Error("environment:\n  obstacles: {position_m: [1, 1]}\n"),
+              HasSubstr("environment.obstacles: expected a list of {position_m"));
+  EXPECT_THAT(Error("environment:\n  obstacles: [{position_m: [1, 1], radius: 1}]\n"),
+              AllOf(HasSubstr("test.yaml:2:36: environment.obstacles[0].radius: unknown key"),
+                    HasSubstr("did you mean 'radius_m'?")));
+  EXPECT_THAT(Error("environment:\n  obstacles: [{radius_m: 0}]\n"),
+              HasSubstr("environment.obstacles[0].radius_m: expected a finite number > 0"));
+  EXPECT_THAT(Error("lidar: {method: kmeans}\n"),
+              AllOf(HasSubstr("test.yaml:1:17: lidar.method: expected an extraction method"),
+                    HasSubstr("[valid: buckets, clusters]")));
+  EXPECT_THAT(Error("lidar: {capacity: 0}\n"), HasSubstr("lidar.capacity"));
+  EXPECT_THAT(Error("lidar: {rate: 40}\n"),
+              AllOf(HasSubstr("test.yaml:1:9: lidar.rate: unknown key"), HasSubstr("rate_hz")));
+  EXPECT_THAT(Error("lidar: {inflation_m: -0.1}\n"), HasSubstr("lidar.inflation_m: expected"));
 }
 
 }  // namespace

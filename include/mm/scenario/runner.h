@@ -9,6 +9,7 @@
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
 #include "mm/scenario/scenario.h"
+#include "mm/sim/lidar.h"
 #include "mm/sim/world.h"
 
 namespace mm::scenario {
@@ -21,6 +22,8 @@ struct TickView {
   const sim::Measurement* measurement = nullptr;
   const control::ControllerInput* input = nullptr;     ///< incl. the obstacles the controller used
   const control::ControllerOutput* output = nullptr;
+  /// The latest lidar scan (true sensor pose), or null when the run has no lidar.
+  const sim::LidarScan* scan = nullptr;
 };
 
 /// Watches a run without changing it: observers get const views only, so a run's CSVs are the

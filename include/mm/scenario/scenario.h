@@ -24,6 +24,7 @@
 #include "mm/control/trajectory.h"
 #include "mm/sim/config.h"
 #include "mm/sim/human.h"
+#include "mm/sim/lidar.h"
 #include "mm/sim/scene.h"
 
 namespace mm::scenario {
@@ -68,6 +69,29 @@ struct OutputSettings {
   int timeseries_every = 1;  ///< write every Nth control tick (>= 1)
 };
 
+/// The front UST-10LX and the scan-to-obstacle extraction feeding the dampers (8). A run with
+/// the lidar enabled scans at rate_hz, extracts circles from each new scan (sensor pose from the
+/// MEASURED base pose) and holds them as ControllerInput::obstacles until the next scan.
+struct LidarSettings {
+  /// Default (key absent): true exactly when environment.obstacles is not empty.
+  bool enabled = false;
+  /// Range noise on; default (key absent): the world's noise.enabled.
+  bool noise = true;
+  sim::LidarConfig sensor;  ///< rate_hz, noise_std_m, range_max_m are in the schema
+  /// method, max_distance_m (both methods), clusters.gap_m, clusters.max_object_size_m,
+  /// buckets.num_buckets, buckets.obstacle_radius_m are in the schema.
+  control::ObstacleExtractionConfig extraction;
+  int capacity = 32;  ///< obstacles kept per scan (the nearest), 1 .. 256
+  /// s, >= 0: an obstacle seen in an earlier scan whose centre is now in the sensor's blind
+  /// sector behind the base (outside the field of view, 5 deg margin) is kept for this long
+  /// after it was last seen (a post cut by the edge of the view refreshes it): the front laser cannot see a post the base is passing, while the
+  /// base can still swerve into it. 0: only the latest scan.
+  double memory_s = 30.0;
+  /// m, >= 0: added to every extracted radius, a margin for the fit's error under range noise
+  /// (the dampers keep the ESTIMATED circles d_s apart; the metrics measure the true ones).
+  double inflation_m = 0.0;
+};
+
 struct Scenario {
   std::string name;  ///< also the run folder's name; default: the file stem
   std::string description;
@@ -80,6 +104,7 @@ struct Scenario {
   sim::WorldConfig world;  ///< timestep, actuation, noise
   sim::SceneConfig environment;  ///< table, barrel, perturbation (added to world.scene_xml)
   sim::HumanConfig human;        ///< a virtual human pulling the EE
+  LidarSettings lidar;           ///< obstacle sensing (environment.obstacles)
   OutputSettings outputs;
 };
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -51,8 +52,18 @@ struct PerturbationConfig {
   Eigen::Vector3d force_N = Eigen::Vector3d(0.0, 60.0, 0.0);  ///< world frame, finite
 };
 
+/// A fixed upright post (the slalom's obstacles, Fig. 8): a static cylinder standing on the
+/// floor, a plain default-group geom (visible to the lidar, colliding with the robot).
+struct ObstacleConfig {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< world x, y of the axis
+  double radius_m = 0.1;  ///< > 0
+  double height_m = 1.0;  ///< > 0
+};
+
 struct SceneConfig {
   TableConfig table;
+  /// Posts, geoms "obstacle0", "obstacle1", ... in list order (static, in the worldbody).
+  std::vector<ObstacleConfig> obstacles;
   BarrelConfig barrel;
   PerturbationConfig perturbation;  ///< needs the barrel
 };
