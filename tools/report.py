@@ -46,7 +46,7 @@ README_FIGURE_LIMIT = 300 * 1024  # bytes
 
 # What the paper says about each figure (quoted from Section IV), and its file names here.
 FIGURES = {
-    5: ("Pose tracking paths (Section IV-C)",
+    5: ("Pose tracking paths (Section IV-B)",
         "Six end effector paths used to test pose tracking. Each trajectory has a duration of "
         "30 seconds and a maximum linear speed between 0.13 m/s and 0.44 m/s.",
         "fig5_paths.png"),
