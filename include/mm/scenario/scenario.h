@@ -9,8 +9,8 @@
 //   paper/fig8.yaml:7:5: controller.Qx: unknown key 'Qx' in controller; did you mean 'Q'?
 //   [valid: Q, R, Kp, ...]
 //
-// The schema, section by section, is the one ToYaml() writes (see scenario.cc and
-// scenarios/README or the tests for an example).
+// The schema, section by section, is the one ToYaml() writes (src/scenario/
+// scenario_yaml_writer.cc); every run folder holds the full scenario.yaml it ran.
 #pragma once
 
 #include <Eigen/Core>
@@ -84,8 +84,9 @@ struct LidarSettings {
   int capacity = 32;  ///< obstacles kept per scan (the nearest), 1 .. 256
   /// s, >= 0: an obstacle seen in an earlier scan whose centre is now in the sensor's blind
   /// sector behind the base (outside the field of view, 5 deg margin) is kept for this long
-  /// after it was last seen (a post cut by the edge of the view refreshes it): the front laser cannot see a post the base is passing, while the
-  /// base can still swerve into it. 0: only the latest scan.
+  /// after it was last seen (a post cut by the edge of the view refreshes it): the front laser
+  /// cannot see a post the base is passing, while the base can still swerve into it. 0: only
+  /// the latest scan.
   double memory_s = 30.0;
   /// m, >= 0: added to every extracted radius, a margin for the fit's error under range noise
   /// (the dampers keep the ESTIMATED circles d_s apart; the metrics measure the true ones).

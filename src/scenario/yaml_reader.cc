@@ -1,0 +1,210 @@
+#include "yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+
+#include "mm/scenario/scenario.h"
+
+namespace mm::scenario::detail {
+
+std::string Range::Describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  std::string s = allow_inf ? "a number" : "a finite number";
+  if (has_lo && has_hi) {
+    s += std::string(" in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
+         FormatNumber(hi) + (hi_open ? ")" : "]");
+  } else if (has_lo) {
+    s += std::string(lo_open ? " > " : " >= ") + FormatNumber(lo);
+  } else if (has_hi) {
+    s += std::string(hi_open ? " < " : " <= ") + FormatNumber(hi);
+  }
+  if (allow_inf) s += " or .inf";
+  return s;
+}
+
+// ---- Overrides and where they wrote -------------------------------------------------------------
+
+void YamlReader::ApplyOverrides(YAML::Node root) {
+  for (std::size_t i = 0; i < overrides_.size(); ++i) {
+    const Override& o = overrides_[i];
+    YAML::Node cur = root;
+    std::string path;
+    for (std::size_t k = 0; k + 1 < o.keys.size(); ++k) {
+      const std::string& key = o.keys[k];
+      path = ChildPath(path, key);
+      if (!cur[key] || cur[key].IsNull()) {
+        cur[key] = YAML::Node(YAML::NodeType::Map);
+        written_.emplace_back(path, i);
+      } else if (!cur[key].IsMap()) {
+        FailOverride(o.text,
+                     path + ": expected a map to set '" + o.keys[k + 1] + "' in, found " +
+                         Describe(cur[key]),
+                     source_, path);
+      }
+      YAML::Node next = cur[key];
+      cur.reset(next);
+    }
+    Merge(cur, o.keys.back(), o.value, o.path, i);
+  }
+}
+
+void YamlReader::Merge(YAML::Node parent, const std::string& key, const YAML::Node& value,
+                       const std::string& path, std::size_t index) {
+  if (value.IsMap() && parent[key] && parent[key].IsMap()) {
+    YAML::Node target = parent[key];
+    for (const auto& kv : value) {  // *it is a temporary pair of node handles
+      const std::string child = kv.first.Scalar();
+      Merge(target, child, kv.second, ChildPath(path, child), index);
+    }
+    return;
+  }
+  parent[key] = value;
+  written_.emplace_back(path, index);
+}
+
+const Override* YamlReader::OverrideFor(const std::string& path) const {
+  for (auto it = written_.rbegin(); it != written_.rend(); ++it) {
+    const std::string& w = it->first;
+    if (path == w || (path.size() > w.size() && path.compare(0, w.size(), w) == 0 &&
+                      (path[w.size()] == '.' || path[w.size()] == '['))) {
+      return &overrides_[it->second];
+    }
+  }
+  return nullptr;
+}
+
+// ---- Errors -------------------------------------------------------------------------------------
+
+YAML::Mark YamlReader::MarkOf(const YAML::Node& n, const std::string& path) const {
+  // A null value's mark points at the next token; its key's mark is where the reader looks.
+  if (n.IsDefined() && !n.IsNull() && !n.Mark().is_null()) return n.Mark();
+  return KeyMark(path);
+}
+
+YAML::Mark YamlReader::KeyMark(std::string path) const {
+  while (!path.empty()) {
+    if (auto it = key_marks_.find(path); it != key_marks_.end()) return it->second;
+    const auto cut = path.find_last_of(".[");
+    path = cut == std::string::npos ? "" : path.substr(0, cut);
+  }
+  return YAML::Mark::null_mark();
+}
+
+void YamlReader::FailAt(const YAML::Mark& mark, const std::string& path,
+                        const std::string& message) const {
+  if (const Override* o = OverrideFor(path)) {
+    const std::string where = path == o->path ? "" : path + ": ";
+    throw ScenarioError("--set " + o->text + ": " + where + message, source_, 0, 0, path);
+  }
+  std::string msg = source_;
+  int line = 0, column = 0;
+  if (!mark.is_null()) {
+    line = mark.line + 1;
+    column = mark.column + 1;
+    msg += ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
+  msg += ": " + (path.empty() ? "" : path + ": ") + message;
+  throw ScenarioError(msg, source_, line, column, path);
+}
+
+void YamlReader::Fail(const YAML::Node& n, const std::string& path,
+                      const std::string& message) const {
+  FailAt(MarkOf(n, path), path, message);
+}
+
+void YamlReader::Expected(const YAML::Node& n, const std::string& path,
+                          const std::string& expected) const {
+  Fail(n, path, "expected " + expected + ", found " + Describe(n));
+}
+
+void YamlReader::Validate(const std::string& path, const std::function<void()>& check) const {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    FailAt(KeyMark(path), path, e.what());
+  }
+}
+
+void YamlReader::CheckMap(const YAML::Node& n, const std::string& path, const Keys& valid) {
+  if (!n.IsMap()) {
+    Expected(n, path, "a map with keys " + Join(valid));
+  }
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : n) {  // *it is a temporary: copy the handles, never bind references
+    const YAML::Node k = kv.first;
+    if (!k.IsScalar()) Fail(k, path, "expected a key name, found " + Describe(k));
+    const std::string key = k.Scalar();
+    const std::string child = ChildPath(path, key);
+    if (auto s = seen.find(key); s != seen.end()) {
+      FailAt(k.Mark(), child,
+             "duplicate key '" + key + "' (first at line " + std::to_string(s->second.line + 1) +
+                 ")");
+    }
+    seen.emplace(key, k.Mark());
+    key_marks_[child] = k.Mark();
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      std::string msg = "unknown key '" + key + "' " +
+                        (path.empty() ? std::string("at the top level") : "in " + path);
+      const std::string hint = Suggest(key, valid);
+      if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
+      msg += " [valid: " + Join(valid) + "]";
+      FailAt(k.Mark(), child, msg);
+    }
+  }
+}
+
+// ---- Typed readers ------------------------------------------------------------------------------
+
+double YamlReader::Number(const YAML::Node& n, const std::string& path, const Range& r) const {
+  double v = 0.0;
+  if (!n.IsScalar() || IsQuoted(n) || !ParseDouble(n.Scalar(), &v) || !r.Contains(v)) {
+    Expected(n, path, r.Describe());
+  }
+  return v;
+}
+
+long long YamlReader::Integer(const YAML::Node& n, const std::string& path, long long lo,
+                              long long hi) const {
+  std::string what = "an integer";
+  if (hi == std::numeric_limits<long long>::max()) {
+    what += " >= " + std::to_string(lo);
+  } else {
+    what += " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  }
+  long long v = 0;
+  if (!n.IsScalar() || IsQuoted(n)) Expected(n, path, what);
+  const std::string& s = n.Scalar();
+  const char* first = s.c_str() + (s.size() > 1 && s[0] == '+' ? 1 : 0);
+  const auto res = std::from_chars(first, s.c_str() + s.size(), v);
+  if (res.ec != std::errc() || res.ptr != s.c_str() + s.size() || v < lo || v > hi) {
+    Expected(n, path, what);
+  }
+  return v;
+}
+
+std::uint64_t YamlReader::Unsigned(const YAML::Node& n, const std::string& path) const {
+  const std::string what = "an integer in [0, 18446744073709551615]";
+  std::uint64_t v = 0;
+  if (!n.IsScalar() || IsQuoted(n)) Expected(n, path, what);
+  const std::string& s = n.Scalar();
+  const auto res = std::from_chars(s.c_str(), s.c_str() + s.size(), v);
+  if (res.ec != std::errc() || res.ptr != s.c_str() + s.size()) Expected(n, path, what);
+  return v;
+}
+
+bool YamlReader::Bool(const YAML::Node& n, const std::string& path) const {
+  if (n.IsScalar() && !IsQuoted(n)) {
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+  }
+  Expected(n, path, "true or false");
+}
+
+std::string YamlReader::String(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsScalar()) Expected(n, path, "a string");
+  return n.Scalar();
+}
+
+}  // namespace mm::scenario::detail

@@ -1,0 +1,174 @@
+// The strict YAML reader under the scenario loader (internal to mm::scenario): typed reads
+// with range checks, unknown and duplicate keys, and errors (ScenarioError) that name the file,
+// line, column and key path, or the --set override that wrote the bad value. It knows nothing of
+// the scenario schema; Loader (scenario_loader.h) does.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scenario_overrides.h"
+#include "yaml_text.h"
+
+namespace mm::scenario::detail {
+
+// ---- Value ranges -------------------------------------------------------------------------------
+
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  bool allow_inf = false;  // +inf allowed (e.g. "no saturation")
+
+  bool Contains(double v) const {
+    if (std::isnan(v)) return false;
+    if (std::isinf(v)) return allow_inf && v > 0 && hi == std::numeric_limits<double>::infinity();
+    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+    return true;
+  }
+  // "a finite number >= 0", "a number > 0 or .inf", ...: the "expected" half of a message.
+  std::string Describe() const;
+};
+
+inline constexpr Range kAny{};
+inline constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true, false, false};
+inline constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false, false,
+                                    false};
+inline constexpr Range kPositiveOrInf{0.0, std::numeric_limits<double>::infinity(), true, false,
+                                      true};
+constexpr Range Between(double lo, double hi) { return Range{lo, hi, false, false, false}; }
+
+// ---- The reader ---------------------------------------------------------------------------------
+
+class YamlReader {
+ public:
+  // `source` names the file in messages; `overrides` are applied by ApplyOverrides.
+  YamlReader(std::string source, std::vector<Override> overrides)
+      : source_(std::move(source)), overrides_(std::move(overrides)) {}
+
+  const std::string& source() const { return source_; }
+
+  // Applies the overrides to `root` (a map), recording which paths each one wrote.
+  void ApplyOverrides(YAML::Node root);
+
+  // ---- Errors ----
+
+  // The mark of the key at `path`, or of its nearest ancestor present in the file.
+  YAML::Mark KeyMark(std::string path) const;
+
+  // Throws the ScenarioError for `path`: "FILE:LINE:COL: path: message", or
+  // "--set TEXT: ..." when an override wrote `path`.
+  [[noreturn]] void FailAt(const YAML::Mark& mark, const std::string& path,
+                           const std::string& message) const;
+  // Same, at the node `n` (or at its key, for a null value).
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& path,
+                         const std::string& message) const;
+  // "expected EXPECTED, found <what n is>".
+  [[noreturn]] void Expected(const YAML::Node& n, const std::string& path,
+                             const std::string& expected) const;
+
+  // Runs a mm::control validator and turns its std::invalid_argument into a ScenarioError at
+  // the nearest key.
+  void Validate(const std::string& path, const std::function<void()>& check) const;
+
+  // Checks that `n` is a map with only `valid` keys, no duplicates; records the key marks.
+  void CheckMap(const YAML::Node& n, const std::string& path, const Keys& valid);
+
+  // Records where the list element (or key) at `path` is, for messages about it later.
+  void RecordMark(const std::string& path, const YAML::Mark& mark) const {
+    key_marks_[path] = mark;
+  }
+
+  // ---- Typed readers ----
+
+  double Number(const YAML::Node& n, const std::string& path, const Range& r) const;
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& n, const std::string& path, const Range& r,
+                                     bool scalar_ok = false) const {
+    Eigen::Matrix<double, N, 1> v;
+    const std::string what = "a list of " + std::to_string(N) + " numbers" +
+                             (scalar_ok ? " or one number for all" : "") + " (each " +
+                             r.Describe() + ")";
+    if (scalar_ok && n.IsScalar()) {
+      double x = 0.0;
+      if (IsQuoted(n) || !ParseDouble(n.Scalar(), &x)) Expected(n, path, what);
+      v.setConstant(Number(n, path, r));
+      return v;
+    }
+    if (!n.IsSequence() || n.size() != static_cast<std::size_t>(N)) Expected(n, path, what);
+    for (int i = 0; i < N; ++i) {
+      const std::string element = IndexPath(path, i);
+      key_marks_[element] = n[i].Mark();
+      v[i] = Number(n[i], element, r);
+    }
+    return v;
+  }
+
+  long long Integer(const YAML::Node& n, const std::string& path, long long lo,
+                    long long hi) const;
+  std::uint64_t Unsigned(const YAML::Node& n, const std::string& path) const;
+  bool Bool(const YAML::Node& n, const std::string& path) const;
+  std::string String(const YAML::Node& n, const std::string& path) const;
+
+  // One of `choices` (name, value), with a suggestion for a near miss.
+  template <typename E>
+  E Enum(const YAML::Node& n, const std::string& path, const std::string& what,
+         const std::vector<std::pair<std::string, E>>& choices) const {
+    Keys names;
+    for (const auto& c : choices) names.push_back(c.first);
+    if (n.IsScalar()) {
+      for (const auto& c : choices) {
+        if (c.first == n.Scalar()) return c.second;
+      }
+    }
+    std::string msg = "expected " + what + ", found " + Describe(n);
+    if (n.IsScalar()) {
+      const std::string hint = Suggest(n.Scalar(), names);
+      if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
+    }
+    Fail(n, path, msg + " [valid: " + Join(names) + "]");
+  }
+
+ private:
+  // A map value is merged key by key into an existing map (so --set controller={Q: 1} keeps
+  // the file's other controller keys); anything else replaces.
+  void Merge(YAML::Node parent, const std::string& key, const YAML::Node& value,
+             const std::string& path, std::size_t index);
+
+  // The override that wrote `path` (or a map containing it), if any; the last one wins.
+  const Override* OverrideFor(const std::string& path) const;
+
+  YAML::Mark MarkOf(const YAML::Node& n, const std::string& path) const;
+
+  std::string source_;
+  std::vector<Override> overrides_;
+  std::vector<std::pair<std::string, std::size_t>> written_;  // (path, override index)
+  // Marks of every key (and list element) read, by key path, for messages about values that
+  // are checked after reading (cross-field ranges, the validators).
+  mutable std::map<std::string, YAML::Mark> key_marks_;
+};
+
+// Calls fn(key, value, path) for each key of `n` present in the file.
+template <typename Fn>
+void ForEach(const YAML::Node& n, const std::string& path, Fn fn) {
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node value = kv.second;
+    fn(key, value, ChildPath(path, key));
+  }
+}
+
+}  // namespace mm::scenario::detail
