@@ -2,8 +2,12 @@
 # Fig. 6 (Kp = diag(1,1,0,1,1,1), Kf = diag(0,0,0.005,0,0,0), Q = I6) while the EE follows the
 # paper's ellipse (rx 0.2 m, ry 0.4 m, x-y plane, starting at its -y extreme) on the table, 60 s
 # per lap, three laps with increasing desired force (10, 20, 30 N; the paper does not give the
-# values). The first 5 s press at 10 N before the EE starts moving... no: the trajectory starts
-# at t = 0, as in the paper, and the first lap includes the approach to the table (1.1 cm).
+# values). The trajectory starts at t = 0, as in the paper, so the first lap includes the
+# approach to the table (1.1 cm).
+#
+# With these weights (Q = I6 against R = I9) the QP realises only part of the reference twist:
+# the EE lags the set-point by ~25 mm and cuts the ellipse's tight ends, 6 mm RMS off the path.
+# `--set controller.Q=100` (Table I's weight) gives about 1 mm; see the README.
 #
 # Placement as Fig. 6: the tool points down, the tip at (1.075, -0.154, 0.601) m; the ellipse
 # spans x 0.875..1.275 m and y -0.154..0.646 m, inside the table top (x 0.7..1.5, y -0.45..0.75).

@@ -318,14 +318,32 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
   for (std::thread& t : threads) t.join();
   report_finished();
   line.Clear();
+}
 
+void CheckCameraOrThrowUsage(const std::string& camera, const Scenario& s) {
+  try {
+    CheckCamera(camera, s);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--camera: ") + e.what());
+  }
+}
+
+// Every run shares the robot's MJCF, whose cameras are the choices; the scene adds none.
+void CheckCameraOfFirstScenario(const std::string& camera,
+                                const std::vector<std::unique_ptr<Job>>& jobs) {
+  for (const auto& job : jobs) {
+    if (job->scenario) return CheckCameraOrThrowUsage(camera, *job->scenario);
+  }
 }
 
 }  // namespace
 
 int RunCommand(const RunArgs& args) {
   const Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
-  if (!args.video.path.empty()) CheckVideoSupport();
+  if (!args.video.path.empty()) {
+    CheckVideoSupport();
+    CheckCameraOrThrowUsage(args.video.camera, s);
+  }
   scenario::RunOptions options;
   options.out_dir = PrepareRunDir(args.out_dir, s);
 
@@ -367,6 +385,7 @@ int SuiteCommand(const SuiteArgs& args) {
     jobs.push_back(LoadJob(file, args.overrides, args.out_dir, &name_to_file));
     jobs.back()->video = args.video;
   }
+  if (args.video) CheckCameraOfFirstScenario(args.video_options.camera, jobs);
   const auto suite_start = Clock::now();
   RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
   std::size_t runnable = 0;
@@ -688,6 +707,7 @@ int ReproduceCommand(const ReproduceArgs& args) {
     }
   }
 
+  if (args.video) CheckCameraOfFirstScenario(args.video_options.camera, jobs);
   const auto start = Clock::now();
   RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
   const double wall = SecondsSince(start);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@ namespace mm::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitRunFailed = 1;  ///< a run threw (model, output folder, ...)
 constexpr int kExitUsage = 2;      ///< bad command line or bad scenario file
+
+/// A command-line mistake found only after parsing (e.g. a --camera the model does not have):
+/// main() reports it with exit code 2, like CLI11's own errors.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct RunArgs {
   std::string file;

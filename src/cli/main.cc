@@ -193,6 +193,9 @@ int Main(int argc, char** argv) {
   } catch (const mm::scenario::ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return mm::cli::kExitUsage;
+  } catch (const mm::cli::UsageError& e) {
+    std::fprintf(stderr, "mmsim: error: %s\n", e.what());
+    return mm::cli::kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mmsim: error: %s\n", e.what());
     return mm::cli::kExitRunFailed;

@@ -9,6 +9,7 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/sim/scene.h"
 #include "mm/sim/video.h"
 #include "mm/sim/world.h"
 #include "progress.h"
@@ -64,6 +65,13 @@ VideoObserver::VideoObserver(VideoOptions options) : options_(std::move(options)
 VideoObserver::~VideoObserver() = default;
 
 #ifdef MMSIM_HAVE_RENDERER
+
+void CheckCamera(const std::string& camera, const scenario::Scenario& scenario) {
+  sim::WorldConfig config = scenario.world;  // the model as the runner builds it
+  config.scene_xml += sim::SceneXml(scenario.environment);
+  const sim::World world(config);
+  sim::CheckCameraName(camera, world.model());
+}
 
 void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World& world) {
   world_ = &world;
@@ -195,6 +203,7 @@ void VideoObserver::RenderFrame(double t) {
 
 #else  // no renderer in this build: CheckVideoSupport() refuses --video before any run
 
+void CheckCamera(const std::string&, const scenario::Scenario&) { CheckVideoSupport(); }
 void VideoObserver::OnStart(const scenario::Scenario&, const sim::World&) { CheckVideoSupport(); }
 void VideoObserver::OnTick(const scenario::TickView&) {}
 void VideoObserver::OnFinish() {}

@@ -33,6 +33,11 @@ void ParseSize(const std::string& text, int* width, int* height);
 /// ffmpeg on PATH), so that a long run does not fail at its start.
 void CheckVideoSupport();
 
+/// Throws std::invalid_argument naming the choices if `camera` is neither a preset nor a
+/// camera of the scenario's MJCF model. Called before a run writes anything, so that a typo
+/// costs neither a half-made output folder nor a run.
+void CheckCamera(const std::string& camera, const scenario::Scenario& scenario);
+
 class VideoObserver : public scenario::RunObserver {
  public:
   explicit VideoObserver(VideoOptions options);

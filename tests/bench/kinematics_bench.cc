@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "common/default_robot.h"
 #include "common/random_config.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/manipulability.h"
@@ -13,11 +14,7 @@
 namespace mm::control {
 namespace {
 
-const RobotModel& Model() {
-  static const RobotModel model =
-      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
-  return model;
-}
+const RobotModel& Model() { return ::mm::test::DefaultRobot(); }
 
 std::vector<Vector9d> Configurations() {
   std::mt19937_64 rng(42);

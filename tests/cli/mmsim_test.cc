@@ -12,63 +12,19 @@
 
 #include "mm/scenario/scenario.h"
 
+#include "common/files.h"
+#include "common/mmsim_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using ::mm::test::ReadFile;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-class MmsimTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const char* bin = std::getenv("MMSIM_BINARY_DIR");
-    ASSERT_NE(bin, nullptr) << "MMSIM_BINARY_DIR is not set (CMake sets it for ctest)";
-    binary_ = fs::path(bin) / "mmsim";
-    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " was not built";
-    dir_ = fs::temp_directory_path() /
-           ("mm_cli_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-
-  // Runs mmsim with `args` (already shell-quoted where needed) from the test's folder.
-  Result Mmsim(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + binary_.string() + "' " + args +
-                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadFile(out);
-    r.err = ReadFile(err);
-    return r;
-  }
-
-  fs::path binary_;
-  fs::path dir_;
-};
+using Result = ::mm::test::ProcessResult;
+using MmsimTest = ::mm::test::MmsimProcessTest;
 
 TEST_F(MmsimTest, TopLevelHelp) {
   const Result r = Mmsim("--help");

@@ -14,17 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "common/files.h"
+#include "common/mmsim_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using ::mm::test::ReadFile;
 using ::testing::HasSubstr;
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -66,48 +63,8 @@ std::vector<std::string> Row(const std::string& text, const std::string& section
   return {};
 }
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const char* bin = std::getenv("MMSIM_BINARY_DIR");
-    const char* src = std::getenv("MMSIM_SOURCE_DIR");
-    ASSERT_NE(bin, nullptr) << "MMSIM_BINARY_DIR is not set (CMake sets it for ctest)";
-    ASSERT_NE(src, nullptr) << "MMSIM_SOURCE_DIR is not set (CMake sets it for ctest)";
-    binary_ = fs::path(bin) / "mmsim";
-    source_ = src;
-    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " was not built";
-    dir_ = fs::temp_directory_path() /
-           ("mm_cli_repro_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result Mmsim(const std::string& args, const std::string& env = "") const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && " + env + " '" + binary_.string() +
-                            "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                            "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadFile(out);
-    r.err = ReadFile(err);
-    return r;
-  }
-
-  static bool Have(const std::string& program) {
-    return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
-  }
-
-  fs::path binary_, source_, dir_;
-};
+using Result = ::mm::test::ProcessResult;
+using CliTest = ::mm::test::MmsimProcessTest;
 
 TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
   // The paper's Table scenarios, and one stand-in figure scenario (Fig. 8) of our own.
@@ -216,10 +173,20 @@ TEST_F(CliTest, VideoErrors) {
   EXPECT_THAT(r.err, HasSubstr("--size 1280by720: expected WIDTHxHEIGHT"));
   r = Mmsim("run '" + scenario + "' --video v.mp4 --size 641x480");
   EXPECT_EQ(r.code, 2);
-  if (!Have("ffmpeg")) return;
+  // An unknown camera is a command-line mistake: exit 2 before the output folder is made.
+  ASSERT_TRUE(Have("ffmpeg")) << "tools/setup.sh installs ffmpeg";
   r = Mmsim("run '" + scenario + "' --out o --set duration_s=0.1 --video v.mp4 --camera nope");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.err, HasSubstr("camera 'nope' not found; available: [fixed, follow, top"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--camera: camera 'nope' not found; available: [fixed, follow, top"));
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  const fs::path suite = dir_ / "suite";
+  fs::create_directories(suite);
+  fs::copy(scenario, suite / "line_pose.yaml");
+  r = Mmsim("suite suite --out s --set duration_s=0.1 --video --camera nope --no-progress");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--camera: camera 'nope' not found"));
+  EXPECT_FALSE(fs::exists(dir_ / "s" / "line_pose" / "timeseries.csv"));
 }
 
 TEST_F(CliTest, ReproduceHelp) {

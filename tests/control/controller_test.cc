@@ -12,17 +12,14 @@
 #include "mm/control/manipulability.h"
 
 #include "common/allocation_counter.h"
+#include "common/default_robot.h"
 
 namespace mm::control {
 namespace {
 
 using ::testing::HasSubstr;
 
-const RobotModel& Model() {
-  static const RobotModel model =
-      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
-  return model;
-}
+const RobotModel& Model() { return ::mm::test::DefaultRobot(); }
 
 Vector9d StandardHome() {
   Vector9d q;

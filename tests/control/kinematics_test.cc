@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "common/default_robot.h"
 #include "common/random_config.h"
 
 namespace mm::control {
@@ -12,11 +13,7 @@ namespace {
 constexpr int kSamples = 1000;
 constexpr double kStep = 1e-6;  // central differences: truncation ~h^2, rounding ~eps/h
 
-const RobotModel& Model() {
-  static const RobotModel model =
-      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
-  return model;
-}
+const RobotModel& Model() { return ::mm::test::DefaultRobot(); }
 
 // Relative error with a floor of 1 on the scale: entries of J and dJ/dq are O(1) (metres,
 // unitless), so this is a relative error for the large entries and an absolute one near zero.

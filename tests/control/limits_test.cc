@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "common/allocation_counter.h"
+#include "common/thrown_message.h"
 
 namespace mm::control {
 namespace {
@@ -23,15 +24,7 @@ constexpr double kPi = M_PI;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename F>
-std::string ThrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<nothing thrown>";
-}
+using ::mm::test::ThrownMessage;
 
 // World-frame base velocity (x, y) that input u produces: [I2 0] B(q) u.
 Vector2d BaseVelocityWorld(double theta, const Vector9d& u) {

@@ -4,17 +4,14 @@
 
 #include <random>
 
+#include "common/default_robot.h"
 #include "common/random_config.h"
 #include "mm/control/kinematics.h"
 
 namespace mm::control {
 namespace {
 
-const RobotModel& Model() {
-  static const RobotModel model =
-      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
-  return model;
-}
+const RobotModel& Model() { return ::mm::test::DefaultRobot(); }
 
 double IndexAt(const Vector9d& q) {
   KinematicsData data;

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/thrown_message.h"
+
 namespace mm::control {
 namespace {
 
@@ -22,15 +24,7 @@ Matrix6d Diag(double a, double b, double c, double d, double e, double f) {
   return Vec6(a, b, c, d, e, f).asDiagonal();
 }
 
-template <typename F>
-std::string ThrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "<nothing thrown>";
-}
+using ::mm::test::ThrownMessage;
 
 TEST(PoseTaskTest, DefaultsAreThePapers) {
   EXPECT_EQ(PoseTask().config().Kp, Matrix6d::Identity());

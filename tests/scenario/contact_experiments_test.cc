@@ -16,43 +16,21 @@
 #include "mm/scenario/scenario.h"
 
 #include "common/allocation_counter.h"
+#include "common/files.h"
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
 
+using ::mm::test::Get;
+using ::mm::test::Has;
+using ::mm::test::PaperScenario;
+using ::mm::test::ReadFile;
+
 namespace fs = std::filesystem;
 
-std::string PaperScenario(const std::string& name) {
-  const char* root = std::getenv("MMSIM_SOURCE_DIR");
-  return std::string(root ? root : MMSIM_SOURCE_DIR) + "/scenarios/paper/" + name;
-}
-
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << "no metric " << key;
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-bool Has(const Metrics& metrics, const std::string& key) {
-  for (const auto& kv : metrics) {
-    if (kv.first == key) return true;
-  }
-  return false;
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mmsim_contact_test_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return ::mm::test::CleanTempPath("mmsim_contact_test_", name);
 }
 
 void ExpectHealthy(const Metrics& m) {

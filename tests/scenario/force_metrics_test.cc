@@ -1,4 +1,5 @@
 #include "mm/scenario/force_metrics.h"
+#include "common/metrics_lookup.h"
 
 #include <gtest/gtest.h>
 
@@ -9,13 +10,7 @@
 namespace mm::scenario {
 namespace {
 
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << key;
-  return 0.0;
-}
+using ::mm::test::Get;
 
 TEST(ForceStepMetrics, SteadyStateSettlingAndOvershootOfASyntheticResponse) {
   // Steps 0 -> 10 N at t = 0 and 10 -> 20 N at t = 5; first-order response with time constant

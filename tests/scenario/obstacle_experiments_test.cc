@@ -18,22 +18,13 @@
 #include "mm/scenario/scenario.h"
 
 #include "common/allocation_counter.h"
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
 
-std::string PaperScenario(const std::string& name) {
-  const char* root = std::getenv("MMSIM_SOURCE_DIR");
-  return std::string(root ? root : MMSIM_SOURCE_DIR) + "/scenarios/paper/" + name;
-}
-
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << "no metric " << key;
-  return std::numeric_limits<double>::quiet_NaN();
-}
+using ::mm::test::Get;
+using ::mm::test::PaperScenario;
 
 Metrics RunPaper(const std::string& file, const std::vector<std::string>& overrides = {}) {
   const Scenario s = LoadScenarioFile(PaperScenario(file), overrides);

@@ -20,26 +20,17 @@
 
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
 
+using ::mm::test::Get;
+using ::mm::test::SourceDir;
+
 struct TableMetrics {
   double rms_pos_err_mm = 0.0, rms_ori_err_rad = 0.0, mean_effort = 0.0;
 };
-
-std::string SourceDir() {
-  const char* env = std::getenv("MMSIM_SOURCE_DIR");
-  return env ? env : MMSIM_SOURCE_DIR;
-}
-
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << "metric " << key << " missing";
-  return 0.0;
-}
 
 // The mean over seeds 1, 2, 3 of one scenario file, e.g. "table1/line_pose".
 TableMetrics RunThreeSeeds(const std::string& file) {

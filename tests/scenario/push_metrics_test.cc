@@ -1,4 +1,5 @@
 #include "mm/scenario/push_metrics.h"
+#include "common/metrics_lookup.h"
 
 #include <gtest/gtest.h>
 
@@ -8,13 +9,7 @@
 namespace mm::scenario {
 namespace {
 
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << key;
-  return 0.0;
-}
+using ::mm::test::Get;
 
 // A scripted push along x toward (3, 0): the barrel strays to y = 0.2 after t = 8 s, the contact
 // drops for 0.5 s, then the barrel comes back across y = 0.

@@ -12,9 +12,14 @@
 #include "mm/scenario/scenario.h"
 
 #include "common/allocation_counter.h"
+#include "common/files.h"
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
+
+using ::mm::test::Get;
+using ::mm::test::ReadFile;
 
 namespace fs = std::filesystem;
 
@@ -24,25 +29,8 @@ task:
   trajectory: {type: figure8}
 )";
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mmsim_runner_test_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-double Get(const Metrics& metrics, const std::string& key) {
-  for (const auto& [name, value] : metrics) {
-    if (name == key) return value;
-  }
-  ADD_FAILURE() << key;
-  return 0.0;
+  return ::mm::test::CleanTempPath("mmsim_runner_test_", name);
 }
 
 TEST(Runner, WritesTheOutputsAndNoTemporaryFiles) {

@@ -1,0 +1,27 @@
+// File helpers shared by the test programs: read a whole file, and name a scratch folder.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace mm::test {
+
+/// The whole file as bytes; empty when it cannot be read (the caller's EXPECT says why).
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// <tmp>/<prefix><name>, removed if a previous run left it (not created: the code under test
+/// creates its output folder, and some tests check that it does).
+inline std::filesystem::path CleanTempPath(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+}  // namespace mm::test
