@@ -50,7 +50,8 @@ struct VideoFlags {
 
 constexpr const char* kSetHelp =
     "Override a scenario key, applied on top of the file: key.path=value, the value in YAML "
-    "(e.g. --set duration_s=5 --set controller.Q=[1,1,1,0,0,0]); repeatable";
+    "(e.g. --set duration_s=5 --set controller.Q=[1,1,1,0,0,0] --set controller.Q[2]=5); "
+    "repeatable";
 
 int Main(int argc, char** argv) {
   CLI::App app{"mmsim " MMSIM_VERSION

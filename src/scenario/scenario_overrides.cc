@@ -1,7 +1,5 @@
 #include "scenario_overrides.h"
 
-#include <algorithm>
-#include <sstream>
 #include <utility>
 
 #include "mm/scenario/scenario.h"
@@ -14,6 +12,31 @@ std::string Trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t");
   return s.substr(b, e - b + 1);
+}
+
+bool IsKeyChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+// "a.b[2][0].c" -> a, b, [2], [0], c. False for anything else (empty keys, "[x]", "a[", ...).
+bool ParseKeyPath(const std::string& path, std::vector<PathStep>* steps) {
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t start = i;
+    while (i < path.size() && IsKeyChar(path[i])) ++i;
+    if (i == start) return false;
+    steps->push_back({path.substr(start, i - start), -1});
+    while (i < path.size() && path[i] == '[') {
+      const std::size_t digits = ++i;
+      while (i < path.size() && path[i] >= '0' && path[i] <= '9') ++i;
+      if (i == digits || i - digits > 6 || i == path.size() || path[i] != ']') return false;
+      steps->push_back({"", std::stoi(path.substr(digits, i - digits))});
+      ++i;
+    }
+    if (i == path.size()) return true;
+    if (path[i] != '.') return false;
+    ++i;
+  }
 }
 
 }  // namespace
@@ -36,18 +59,10 @@ std::vector<Override> ParseOverrides(const std::vector<std::string>& texts,
     o.path = Trim(text.substr(0, eq));
     if (o.path.empty())
       FailOverride(text, "expected key.path=value, found an empty key path", source);
-    std::stringstream ss(o.path);
-    for (std::string key; std::getline(ss, key, '.');) o.keys.push_back(key);
-    const bool bad_key =
-        o.path.back() == '.' || std::any_of(o.keys.begin(), o.keys.end(), [](const std::string& k) {
-          return k.empty() || k.find_first_not_of(
-                                  "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLM"
-                                  "NOPQRSTUVWXYZ0123456789_") != std::string::npos;
-        });
-    if (bad_key) {
+    if (!ParseKeyPath(o.path, &o.steps)) {
       FailOverride(text,
                    "expected key.path=value with keys of letters, digits and '_' separated by "
-                   "'.', found key path '" +
+                   "'.', each optionally followed by list indices like [0], found key path '" +
                        o.path + "'",
                    source);
     }

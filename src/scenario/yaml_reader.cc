@@ -30,36 +30,69 @@ void YamlReader::ApplyOverrides(YAML::Node root) {
     const Override& o = overrides_[i];
     YAML::Node cur = root;
     std::string path;
-    for (std::size_t k = 0; k + 1 < o.keys.size(); ++k) {
-      const std::string& key = o.keys[k];
-      path = ChildPath(path, key);
-      if (!cur[key] || cur[key].IsNull()) {
-        cur[key] = YAML::Node(YAML::NodeType::Map);
-        written_.emplace_back(path, i);
-      } else if (!cur[key].IsMap()) {
-        FailOverride(o.text,
-                     path + ": expected a map to set '" + o.keys[k + 1] + "' in, found " +
-                         Describe(cur[key]),
-                     source_, path);
+    for (std::size_t k = 0; k < o.steps.size(); ++k) {
+      const PathStep& step = o.steps[k];
+      if (step.index >= 0) CheckItem(o, cur, path, step.index);
+      const std::string here =
+          step.index >= 0 ? IndexPath(path, step.index) : ChildPath(path, step.key);
+      if (k + 1 == o.steps.size()) {
+        Merge(cur, step, o.value, here, i);
+        break;
       }
-      YAML::Node next = cur[key];
-      cur.reset(next);
+      // A missing map on the way to a key is made; a list is never made (which item is it?).
+      const PathStep& next = o.steps[k + 1];
+      if (next.index < 0) {
+        const YAML::Node child = At(cur, step);
+        if (!child || child.IsNull()) {
+          At(cur, step) = YAML::Node(YAML::NodeType::Map);
+          written_.emplace_back(here, i);
+        } else if (!child.IsMap()) {
+          FailOverride(o.text,
+                       here + ": expected a map to set '" + next.key + "' in, found " +
+                           Describe(child),
+                       source_, here);
+        }
+      }
+      YAML::Node child = At(cur, step);
+      cur.reset(child);
+      path = here;
     }
-    Merge(cur, o.keys.back(), o.value, o.path, i);
   }
 }
 
-void YamlReader::Merge(YAML::Node parent, const std::string& key, const YAML::Node& value,
+YAML::Node YamlReader::At(YAML::Node parent, const PathStep& step) {
+  // An index is only used after CheckItem: yaml-cpp turns a list indexed past its end into a
+  // map.
+  return step.index >= 0 ? parent[static_cast<std::size_t>(step.index)] : parent[step.key];
+}
+
+void YamlReader::CheckItem(const Override& o, const YAML::Node& list, const std::string& path,
+                           int index) const {
+  const std::string item = "[" + std::to_string(index) + "]";
+  if (!list.IsSequence()) {
+    FailOverride(o.text, path + ": expected a list to take item " + item + " of, found " +
+                             Describe(list), source_, path);
+  }
+  if (static_cast<std::size_t>(index) >= list.size()) {
+    FailOverride(o.text,
+                 path + ": no item " + item + ", the list has " + std::to_string(list.size()) +
+                     (list.size() == 1 ? " item" : " items") + " (--set changes items, it does not add them)",
+                 source_, path);
+  }
+}
+
+void YamlReader::Merge(YAML::Node parent, const PathStep& step, const YAML::Node& value,
                        const std::string& path, std::size_t index) {
-  if (value.IsMap() && parent[key] && parent[key].IsMap()) {
-    YAML::Node target = parent[key];
+  const YAML::Node existing = At(parent, step);
+  if (value.IsMap() && existing && existing.IsMap()) {
+    YAML::Node target = At(parent, step);
     for (const auto& kv : value) {  // *it is a temporary pair of node handles
       const std::string child = kv.first.Scalar();
-      Merge(target, child, kv.second, ChildPath(path, child), index);
+      Merge(target, PathStep{child, -1}, kv.second, ChildPath(path, child), index);
     }
     return;
   }
-  parent[key] = value;
+  At(parent, step) = value;
   written_.emplace_back(path, index);
 }
 

@@ -145,8 +145,14 @@ class YamlReader {
  private:
   // A map value is merged key by key into an existing map (so --set controller={Q: 1} keeps
   // the file's other controller keys); anything else replaces.
-  void Merge(YAML::Node parent, const std::string& key, const YAML::Node& value,
+  void Merge(YAML::Node parent, const PathStep& step, const YAML::Node& value,
              const std::string& path, std::size_t index);
+  // parent[key] or parent[index]: the node one step down (a handle that assignment writes
+  // through).
+  static YAML::Node At(YAML::Node parent, const PathStep& step);
+  // Fails unless `list` (at `path`) is a list with an item `index`.
+  void CheckItem(const Override& o, const YAML::Node& list, const std::string& path,
+                 int index) const;
 
   // The override that wrote `path` (or a map containing it), if any; the last one wins.
   const Override* OverrideFor(const std::string& path) const;

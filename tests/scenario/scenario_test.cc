@@ -466,6 +466,44 @@ TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
   EXPECT_EQ(s.world.seed, 4u);
 }
 
+TEST(ScenarioOverrides, IndicesChangeOneItemOfAList) {
+  const char* file =
+      "controller: {Q: [10, 10, 10, 0, 0, 0]}\n"
+      "environment:\n"
+      "  obstacles:\n"
+      "    - {position_m: [-1, -0.5], radius_m: 0.1}\n"
+      "    - {position_m: [0, 0.5], radius_m: 0.1}\n";
+  const Scenario s = Load(file, {"controller.Q[2]=5", "environment.obstacles[1]={radius_m: 0.2}",
+                                 "environment.obstacles[0].position_m[1]=-0.6"});
+  control::Vector6d q;
+  q << 10, 10, 5, 0, 0, 0;
+  EXPECT_EQ(s.controller.Q_diag, q);
+  ASSERT_EQ(s.environment.obstacles.size(), 2u);
+  EXPECT_EQ(s.environment.obstacles[0].position_m, Eigen::Vector2d(-1, -0.6));
+  EXPECT_EQ(s.environment.obstacles[0].radius_m, 0.1);
+  EXPECT_EQ(s.environment.obstacles[1].position_m, Eigen::Vector2d(0, 0.5));  // merged, kept
+  EXPECT_EQ(s.environment.obstacles[1].radius_m, 0.2);
+}
+
+TEST(ScenarioErrors, BadSetIndex) {
+  const char* file = "controller: {Q: 1}\nenvironment: {obstacles: [{position_m: [1, 0]}]}\n";
+  EXPECT_THAT(Error(file, {"environment.obstacles[1].radius_m=0.2"}),
+              HasSubstr("--set environment.obstacles[1].radius_m=0.2: environment.obstacles: no "
+                        "item [1], the list has 1 item"));
+  EXPECT_THAT(Error(file, {"controller.Q[0]=1"}),
+              HasSubstr("--set controller.Q[0]=1: controller.Q: expected a list to take item [0] "
+                        "of, found 1"));
+  EXPECT_THAT(Error(file, {"controller[0]=1"}),
+              HasSubstr("controller: expected a list to take item [0] of, found a map"));
+  EXPECT_THAT(Error(file, {"environment.obstacles[0]={radius_m: -1}"}),
+              HasSubstr("--set environment.obstacles[0]={radius_m: -1}: "
+                        "environment.obstacles[0].radius_m: expected a finite number > 0"));
+  for (const char* bad : {"controller.Q[x]=1", "controller.Q[]=1", "controller.Q[1=1",
+                          "controller.Q[1]x=1", "[0]=1", "controller.Q[1234567]=1"}) {
+    EXPECT_THAT(Error(file, {bad}), HasSubstr("expected key.path=value with keys")) << bad;
+  }
+}
+
 TEST(ScenarioOverrides, AppliedBeforeValidation) {
   // The file alone is invalid (safety >= influence); the override makes it valid.
   EXPECT_NO_THROW(
