@@ -114,7 +114,9 @@ if(MMSIM_BUILD_TESTS)
     foreach(test_src ${test_sources})
       get_filename_component(test_name ${test_src} NAME_WE)
       add_executable(${test_name} ${test_src})
-      target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+      # tests/common/*.h, and src/ for the unit tests of internal headers (scenario/yaml_text.h).
+      target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
+                                                      ${CMAKE_CURRENT_SOURCE_DIR}/src)
       target_link_libraries(${test_name} PRIVATE ${library} GTest::gtest GTest::gtest_main GTest::gmock)
       # One ENVIRONMENT entry per variable: a ';' inside the value would split the property.
       gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60

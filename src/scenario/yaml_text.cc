@@ -40,9 +40,10 @@ std::string Quote(const std::string& s) {
 
 int EditDistance(std::string_view a, std::string_view b) {
   std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  // In half edits: an insertion or deletion costs 2, at the ends as anywhere.
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = 2 * static_cast<int>(j);
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = static_cast<int>(i);
+    cur[0] = 2 * static_cast<int>(i);
     for (std::size_t j = 1; j <= b.size(); ++j) {
       // Case differences count half as much as other edits ("kp" for "Kp" is the likeliest).
       const bool same = a[i - 1] == b[j - 1];
