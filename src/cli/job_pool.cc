@@ -64,8 +64,12 @@ std::vector<std::string> FindScenarioFiles(const std::string& dir, bool recursiv
                                   "");
   }
   std::vector<std::string> files;
+  // A *.yaml entry whose status cannot be read (a symlink loop, no permission) is kept: its
+  // load then fails with a message of its own, and the other scenarios still run.
   auto add = [&](const fs::directory_entry& e) {
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+    if (e.path().extension() != ".yaml") return;
+    std::error_code status_ec;
+    if (e.is_regular_file(status_ec) || status_ec) files.push_back(e.path().string());
   };
   if (recursive) {
     for (const auto& e : fs::recursive_directory_iterator(dir)) add(e);

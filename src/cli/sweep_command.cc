@@ -63,8 +63,12 @@ std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params) {
     }
     const std::string key = param.substr(0, eq);
     std::vector<std::string> values = SplitValues(param.substr(eq + 1));
-    for (const std::string& v : values) {
-      if (v.empty()) throw std::invalid_argument("--param " + param + ": empty value");
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (values[i].empty()) throw std::invalid_argument("--param " + param + ": empty value");
+      if (std::find(values.begin(), values.begin() + i, values[i]) != values.begin() + i) {
+        throw std::invalid_argument("--param " + param + ": the value '" + values[i] +
+                                    "' is given twice");
+      }
     }
     const auto dot = key.rfind('.');
     const std::string short_key = dot == std::string::npos ? key : key.substr(dot + 1);

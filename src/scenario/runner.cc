@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <cmath>
 #include <filesystem>
@@ -102,6 +103,35 @@ bool AllFinite(const mjModel* m, const mjData* d) {
   return true;
 }
 
+// The scenario's world; a model MuJoCo refuses (sim.model_path, sim.scene_xml, or scene parts
+// such as a barrel too small to have a mass) is the scenario's error, not the program's.
+sim::World MakeWorld(const Scenario& scenario, const sim::WorldConfig& config) {
+  try {
+    return sim::World(config);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(scenario.source + ": sim: " + e.what(), scenario.source, 0, 0, "sim");
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(scenario.source +
+                            ": the MuJoCo model of this scenario did not load (sim.model_path, "
+                            "sim.scene_xml, environment): " + e.what(),
+                        scenario.source, 0, 0, "sim");
+  }
+}
+
+// A blown-up simulation is no result: MuJoCo resets a state it finds non-finite or huge (and
+// warns), so the run would go on from the reset pose. Stop it with what happened instead.
+void CheckStable(const sim::World& world, double t) {
+  const mjData* d = world.data();
+  const bool bad = d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+                   d->warning[mjWARN_BADQACC].number > 0 || !AllFinite(world.model(), d);
+  if (!bad) return;
+  char when[64];
+  std::snprintf(when, sizeof when, "%.3f", t);
+  throw std::runtime_error(std::string("the simulation became unstable at t = ") + when +
+                           " s (MuJoCo found a non-finite or huge state); check the scenario's "
+                           "sim section, scene sizes and the robot's start");
+}
+
 // Status codes in the CSV: the enums' values (0 = optimal / none).
 double Code(control::QpStatus s) { return static_cast<double>(static_cast<int>(s)); }
 double Code(control::Fallback f) { return static_cast<double>(static_cast<int>(f)); }
@@ -177,7 +207,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       control::RobotModel::DefaultUrdfPath(), control::RobotModel::kDefaultEeFrame);
   sim::WorldConfig world_config = scenario.world;
   world_config.scene_xml += sim::SceneXml(scenario.environment);
-  sim::World world(world_config);
+  sim::World world = MakeWorld(scenario, world_config);
   Vector9d q0;
   q0 << scenario.robot.base, scenario.robot.arm;
   world.Reset(q0);
@@ -413,6 +443,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       options.observer->OnTick(TickView{t, &world, &ref, &m, &in, &out, lidar ? &lidar->scan() : nullptr});
     }
     world.Step();
+    CheckStable(world, t + dt);
     if (options.progress && k % progress_every == 0) options.progress(t, scenario.duration_s);
   }
 

@@ -69,6 +69,17 @@ Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string
   if (fs::is_directory(path, ec)) {
     throw ScenarioError(path + ": expected a scenario file, found a directory", path, 0, 0, "");
   }
+  // A scenario is a few kB; a device (/dev/zero) or a huge file would be read until memory ran out.
+  const fs::file_status status = fs::status(path, ec);
+  if (!ec && fs::exists(status) && !fs::is_regular_file(status)) {
+    throw ScenarioError(path + ": expected a scenario file, found a special file", path, 0, 0, "");
+  }
+  constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxScenarioBytes) {
+    throw ScenarioError(path + ": " + std::to_string(size) +
+                            " bytes is too large for a scenario file (at most 16 MiB)",
+                        path, 0, 0, "");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw ScenarioError(

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "mm/control/limits.h"
+#include "mm/sim/world.h"
 #include "mm/control/push.h"
 #include "mm/control/tasks.h"
 
@@ -102,6 +103,8 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
   Validate("controller.obstacles", [&] { control::ObstacleDamper damper(c.obstacles); });
   Validate("controller.joint_limits", [&] { control::JointLimitDamper damper(c.joint_limits); });
   Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
+  // The loader's ranges leave one cross-field check to the world: the servo's omega h.
+  Validate("sim.timestep_s", [&] { sim::ValidateWorldConfig(s.world); });
   Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
   Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
   Validate("lidar", [&] { control::Validate(s.lidar.extraction); });

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "mm/sim/world.h"
+
 namespace mm::scenario::detail {
 
 namespace fs = std::filesystem;
@@ -47,7 +49,7 @@ void Loader::LoadSim(const YAML::Node& n, const fs::path& base_dir, sim::WorldCo
       w->timestep_s = ts;
     }
     if (k == "latency_ticks") {
-      w->actuation.latency_ticks = static_cast<int>(Integer(v, p, 1, 1000));
+      w->actuation.latency_ticks = static_cast<int>(Integer(v, p, 1, sim::World::kMaxLatencyTicks));
     }
     if (k == "base_accel_limit") w->actuation.base_accel_limit = Vector<3>(v, p, kPositive);
     if (k == "arm_accel_limit") w->actuation.arm_accel_limit = Number(v, p, kPositive);

@@ -70,13 +70,18 @@ void YamlReader::CheckItem(const Override& o, const YAML::Node& list, const std:
                            int index) const {
   const std::string item = "[" + std::to_string(index) + "]";
   if (!list.IsSequence()) {
-    FailOverride(o.text, path + ": expected a list to take item " + item + " of, found " +
-                             Describe(list), source_, path);
+    // Defaults are not in the file's tree: an index can only change a list the file wrote.
+    FailOverride(o.text,
+                 path + ": expected a list to take item " + item + " of, found " + Describe(list) +
+                     " (an index changes an item of a list written in the file or an earlier "
+                     "--set; give the whole value instead: --set " + path + "=[...])",
+                 source_, path);
   }
   if (static_cast<std::size_t>(index) >= list.size()) {
     FailOverride(o.text,
                  path + ": no item " + item + ", the list has " + std::to_string(list.size()) +
-                     (list.size() == 1 ? " item" : " items") + " (--set changes items, it does not add them)",
+                     (list.size() == 1 ? " item" : " items") +
+                     " (--set changes items, it does not add them)",
                  source_, path);
   }
 }
@@ -87,6 +92,11 @@ void YamlReader::Merge(YAML::Node parent, const PathStep& step, const YAML::Node
   if (value.IsMap() && existing && existing.IsMap()) {
     YAML::Node target = At(parent, step);
     for (const auto& kv : value) {  // *it is a temporary pair of node handles
+      if (!kv.first.IsScalar()) {
+        FailOverride(overrides_[index].text,
+                     path + ": expected key names in the map, found " + Describe(kv.first),
+                     source_, path);
+      }
       const std::string child = kv.first.Scalar();
       Merge(target, PathStep{child, -1}, kv.second, ChildPath(path, child), index);
     }
@@ -130,6 +140,11 @@ void YamlReader::FailAt(const YAML::Mark& mark, const std::string& path,
     const std::string where = path == o->path ? "" : path + ": ";
     throw ScenarioError("--set " + o->text + ": " + where + message, source_, 0, 0, path);
   }
+  FailInFile(mark, path, message);
+}
+
+void YamlReader::FailInFile(const YAML::Mark& mark, const std::string& path,
+                            const std::string& message) const {
   std::string msg = source_;
   int line = 0, column = 0;
   if (!mark.is_null()) {
@@ -170,9 +185,10 @@ void YamlReader::CheckMap(const YAML::Node& n, const std::string& path, const Ke
     const std::string key = k.Scalar();
     const std::string child = ChildPath(path, key);
     if (auto s = seen.find(key); s != seen.end()) {
-      FailAt(k.Mark(), child,
-             "duplicate key '" + key + "' (first at line " + std::to_string(s->second.line + 1) +
-                 ")");
+      // Always the file's mistake, even where a --set later wrote the same key.
+      FailInFile(k.Mark(), child,
+                 "duplicate key '" + key + "' (first at line " +
+                     std::to_string(s->second.line + 1) + ")");
     }
     seen.emplace(key, k.Mark());
     key_marks_[child] = k.Mark();

@@ -158,6 +158,9 @@ class YamlReader {
   const Override* OverrideFor(const std::string& path) const;
 
   YAML::Mark MarkOf(const YAML::Node& n, const std::string& path) const;
+  // The file's position and key, never an override's.
+  [[noreturn]] void FailInFile(const YAML::Mark& mark, const std::string& path,
+                               const std::string& message) const;
 
   std::string source_;
   std::vector<Override> overrides_;

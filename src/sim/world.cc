@@ -114,7 +114,28 @@ mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
   return model;
 }
 
-void ValidateConfig(const WorldConfig& c) {
+
+Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+}
+
+control::Pose SitePose(const mjData* d, int site) {
+  control::Pose X;
+  X.p = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  X.q = control::Quaterniond(SiteRotation(d, site)).normalized();
+  return X;
+}
+
+}  // namespace
+
+void World::NoiseStream::Seed(std::uint64_t seed, std::uint64_t stream) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(stream)};
+  engine.seed(seq);
+  normal.reset();
+}
+
+void ValidateWorldConfig(const WorldConfig& c) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("WorldConfig: " + what); };
   if (!(c.timestep_s > 0.0) || !std::isfinite(c.timestep_s))
     fail("timestep_s must be > 0, got " + Num(c.timestep_s));
@@ -138,6 +159,12 @@ void ValidateConfig(const WorldConfig& c) {
     fail("actuation acceleration limits must be > 0");
   if (!(a.servo_frequency_hz > 0.0)) fail("actuation.servo_frequency_hz must be > 0");
   if (!(a.servo_damping_ratio >= 0.0)) fail("actuation.servo_damping_ratio must be >= 0");
+  const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;  // see ValidateStability
+  if (!(wh <= kMaxServoOmegaH)) {
+    fail("servo_frequency_hz = " + Num(a.servo_frequency_hz) + " Hz with timestep_s = " +
+         Num(c.timestep_s) + " s gives omega h = " + Num(wh) + " > " + Num(kMaxServoOmegaH) +
+         ": the explicit servo may go unstable; lower the timestep");
+  }
   const NoiseConfig& z = c.noise;
   if (z.mocap_position_m < 0 || z.mocap_yaw_rad < 0 || z.ft_force_N.minCoeff() < 0 ||
       z.ft_torque_Nm.minCoeff() < 0 || z.ft_bias_force_N < 0 || z.ft_bias_torque_Nm < 0) {
@@ -145,29 +172,9 @@ void ValidateConfig(const WorldConfig& c) {
   }
 }
 
-Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
-}
-
-control::Pose SitePose(const mjData* d, int site) {
-  control::Pose X;
-  X.p = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-  X.q = control::Quaterniond(SiteRotation(d, site)).normalized();
-  return X;
-}
-
-}  // namespace
-
-void World::NoiseStream::Seed(std::uint64_t seed, std::uint64_t stream) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(stream)};
-  engine.seed(seq);
-  normal.reset();
-}
-
 World::World(const WorldConfig& config) : config_(config) {
   InstallHandlers();
-  ValidateConfig(config_);
+  ValidateWorldConfig(config_);
   const std::string path = config_.model_path.empty() ? DefaultModelPath() : config_.model_path;
   model_.reset(LoadModel(path, config_.scene_xml));
   model_->opt.timestep = config_.timestep_s;

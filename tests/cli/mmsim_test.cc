@@ -186,7 +186,20 @@ TEST_F(MmsimTest, SweepMistakesExit2) {
   const Result bad_key = Mmsim("sweep base.yaml --param controller.Qx=1,2 --out results");
   EXPECT_EQ(bad_key.code, 2);
   EXPECT_THAT(bad_key.err, HasSubstr("controller.Qx"));
+  const Result twice = Mmsim("sweep base.yaml --param seed=1,2,1 --out results");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_THAT(twice.err, HasSubstr("--param seed=1,2,1: the value '1' is given twice"));
   EXPECT_FALSE(fs::exists(dir_ / "results" / "base" / "sweep.csv"));
+}
+
+TEST_F(MmsimTest, SuiteReportsAnUnreadableEntryAndRunsTheRest) {
+  Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
+  fs::create_symlink("loop2.yaml", dir_ / "suite" / "loop1.yaml");
+  fs::create_symlink("loop1.yaml", dir_ / "suite" / "loop2.yaml");
+  const Result r = Mmsim("suite suite --out out --no-progress");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("loop1.yaml: cannot open scenario file"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "metrics.csv"));
 }
 
 TEST_F(MmsimTest, SuiteRunsEveryScenarioAndReportsFailures) {

@@ -137,5 +137,34 @@ TEST(Runner, ReportsProgressUpToTheEnd) {
   EXPECT_DOUBLE_EQ(last, 1.0);
 }
 
+TEST(Runner, AnUnstableSimulationStopsTheRunWithAClearError) {
+  // Passes the loader's ranges but makes the servo's implicit damping overflow.
+  const Scenario scenario =
+      LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=0.5", "sim.servo_damping_ratio=1e308"});
+  try {
+    RunScenario(scenario, {});
+    ADD_FAILURE() << "the run went on";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the simulation became unstable at t = 0.008 s"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Runner, AModelMuJoCoRefusesIsTheScenariosError) {
+  const Scenario scenario = LoadScenarioString(
+      kFigure8, "fig8.yaml",
+      {"duration_s=0.1", "environment.barrel.enabled=true", "environment.barrel.radius_m=1e-12"});
+  try {
+    RunScenario(scenario, {});
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), "fig8.yaml");
+    EXPECT_NE(std::string(e.what()).find("the MuJoCo model of this scenario did not load"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mm::scenario

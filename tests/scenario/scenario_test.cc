@@ -679,7 +679,7 @@ TEST(ScenarioErrors, WrongType) {
   EXPECT_THAT(Error("noise: {enabled: yes}\n"),
               HasSubstr("noise.enabled: expected true or false, found 'yes'"));
   EXPECT_THAT(Error("sim: {latency_ticks: 1.5}\n"),
-              HasSubstr("sim.latency_ticks: expected an integer in [1, 1000], found 1.5"));
+              HasSubstr("sim.latency_ticks: expected an integer in [1, 16], found 1.5"));
   EXPECT_THAT(
       Error("duration_s:\n"),
       HasSubstr("test.yaml:1:1: duration_s: expected a finite number > 0, found nothing (null)"));
@@ -704,7 +704,7 @@ TEST(ScenarioErrors, OutOfRange) {
   EXPECT_THAT(Error("controller: {Q: [1, 1, .nan, 1, 1, 1]}"),
               HasSubstr("controller.Q[2]: expected a finite number >= 0, found .nan"));
   EXPECT_THAT(Error("sim: {latency_ticks: 0}"),
-              HasSubstr("sim.latency_ticks: expected an integer in [1, 1000], found 0"));
+              HasSubstr("sim.latency_ticks: expected an integer in [1, 16], found 0"));
   EXPECT_THAT(
       Error("controller: {push: {alpha_push: 0.5}}"),
       HasSubstr("controller.push.alpha_push: expected a finite number in [-1, 0], found 0.5"));
@@ -743,7 +743,7 @@ TEST(ScenarioErrors, BadTimestep) {
                         "the control period 0.008 s (e.g. 0.001, 0.002, 0.004), found 0.003"));
   EXPECT_THAT(Error("sim: {timestep_s: 0.016}"),
               HasSubstr("sim.timestep_s: expected a physics step"));
-  EXPECT_NO_THROW(Load("sim: {timestep_s: 0.008}"));
+  EXPECT_NO_THROW(Load("sim: {timestep_s: 0.004}"));
 }
 
 TEST(ScenarioErrors, YamlSyntaxError) {
@@ -790,6 +790,38 @@ TEST(ScenarioErrors, BadSetKeyOrValueNamesTheOverride) {
 TEST(ScenarioErrors, DuplicateKey) {
   EXPECT_THAT(Error("seed: 1\nduration_s: 2\nseed: 3\n"),
               HasSubstr("test.yaml:3:1: seed: duplicate key 'seed' (first at line 1)"));
+  // The file's mistake even when a --set writes the same key.
+  EXPECT_THAT(Error("seed: 1\nduration_s: 2\nseed: 3\n", {"seed=4"}),
+              HasSubstr("test.yaml:3:1: seed: duplicate key 'seed' (first at line 1)"));
+}
+
+TEST(ScenarioErrors, SimSectionTheWorldWouldRefuse) {
+  EXPECT_THAT(Error("", {"sim.latency_ticks=17"}),
+              HasSubstr("--set sim.latency_ticks=17: expected an integer in [1, 16], found 17"));
+  // 10 Hz servo, 8 ms step: omega h = 0.50 > 0.3.
+  EXPECT_THAT(Error("sim:\n  timestep_s: 0.008\n"),
+              HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig: servo_frequency_hz = 10 Hz with "
+                        "timestep_s = 0.008 s gives omega h = 0.502655 > 0.3"));
+}
+
+TEST(ScenarioErrors, IndexIntoADefaultSaysToGiveTheWholeValue) {
+  EXPECT_THAT(Error("", {"controller.R[2]=5"}),
+              HasSubstr("--set controller.R[2]=5: controller.R: expected a list to take item [2] "
+                        "of, found nothing (null) (an index changes an item of a list written in "
+                        "the file or an earlier --set; give the whole value instead: --set "
+                        "controller.R=[...])"));
+  EXPECT_THAT(Error("controller: {R: 1}\n", {"controller={[1]: 2}"}),
+              HasSubstr("--set controller={[1]: 2}: controller: expected key names in the map, "
+                        "found a list of 1"));
+}
+
+TEST(ScenarioErrors, SpecialFilesAreRefusedBeforeReading) {
+  try {
+    LoadScenarioFile("/dev/zero");
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/dev/zero: expected a scenario file, found a special file"));
+  }
 }
 
 TEST(ScenarioErrors, CrossFieldChecks) {

@@ -32,6 +32,12 @@ struct Measurement {
   double t_ft = 0.0;  ///< s, time stamp of the FT sample held in w_ee
 };
 
+/// Throws std::invalid_argument ("WorldConfig: ...") for a configuration World would refuse
+/// before loading the model: step sizes, latency, limits, noise, and the servo's stability
+/// bound (omega h <= 0.3). The scenario loader calls it so that a bad `sim` section is a file
+/// error; World's constructor checks the model-dependent bounds (the foam spring) as well.
+void ValidateWorldConfig(const WorldConfig& config);
+
 /// One simulated robot in one MuJoCo world. Not copyable (owns the mjModel and mjData).
 ///
 /// Typical loop: Reset(q0); then every control period Measure(), SetCommand(u), Step().
