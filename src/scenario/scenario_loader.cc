@@ -116,7 +116,9 @@ void Loader::LoadRobot(const YAML::Node& n, RobotStart* robot) {
   CheckMap(n, "robot", {"base", "arm"});
   ForEach(n, "robot", [&](const std::string& key, const YAML::Node& v, const std::string& path) {
     if (key == "base") {
-      robot->base = Vector<3>(v, path, kAny);
+      // x, y (m) and yaw (rad): 10 km is far beyond any scene; at 1e12 m MuJoCo found the
+      // inertia singular and the simulation blew up at the first step.
+      robot->base = Vector<3>(v, path, Between(-1e4, 1e4));
     } else if (key == "arm") {
       if (v.IsSequence()) {
         robot->arm = Vector<6>(v, path, kAny);
