@@ -690,8 +690,8 @@ TEST(ScenarioErrors, WrongListLength) {
               HasSubstr("test.yaml:2:6: controller.R: expected a list of 9 numbers or one number "
                         "for all (each a finite number > 0), found a list of 3"));
   EXPECT_THAT(Error("robot: {base: [0, 0]}"),
-              HasSubstr("robot.base: expected a list of 3 numbers (each a finite number), found a "
-                        "list of 2"));
+              HasSubstr("robot.base: expected a list of 3 numbers (each a finite number in "
+                        "[-10000, 10000]), found a list of 2"));
 }
 
 TEST(ScenarioErrors, OutOfRange) {
