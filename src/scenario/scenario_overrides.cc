@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "mm/scenario/scenario.h"
+#include "yaml_text.h"
 
 namespace mm::scenario::detail {
 namespace {
@@ -43,7 +44,7 @@ bool ParseKeyPath(const std::string& path, std::vector<PathStep>* steps) {
 
 void FailOverride(const std::string& text, const std::string& message, const std::string& source,
                   const std::string& path) {
-  throw ScenarioError("--set " + text + ": " + message, source, 0, 0, path);
+  throw ScenarioError("--set " + Abbreviate(text) + ": " + message, source, 0, 0, path);
 }
 
 std::vector<Override> ParseOverrides(const std::vector<std::string>& texts,

@@ -138,7 +138,8 @@ void YamlReader::FailAt(const YAML::Mark& mark, const std::string& path,
                         const std::string& message) const {
   if (const Override* o = OverrideFor(path)) {
     const std::string where = path == o->path ? "" : path + ": ";
-    throw ScenarioError("--set " + o->text + ": " + where + message, source_, 0, 0, path);
+    throw ScenarioError("--set " + Abbreviate(o->text) + ": " + where + message, source_, 0, 0,
+                        path);
   }
   FailInFile(mark, path, message);
 }

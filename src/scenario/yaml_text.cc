@@ -102,14 +102,19 @@ bool ParseDouble(const std::string& s, double* out) {
   return end == s.c_str() + s.size();
 }
 
+std::string Abbreviate(const std::string& s) {
+  if (s.size() <= 80) return s;
+  return s.substr(0, 60) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 std::string Describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing (null)";
   if (n.IsSequence()) return "a list of " + std::to_string(n.size());
   if (n.IsMap()) return "a map";
-  if (IsQuoted(n)) return "the string " + Quote(n.Scalar());
+  if (IsQuoted(n)) return "the string " + Abbreviate(Quote(n.Scalar()));
   double number = 0.0;
-  if (ParseDouble(n.Scalar(), &number)) return n.Scalar();
-  return "'" + n.Scalar() + "'";
+  if (ParseDouble(n.Scalar(), &number)) return Abbreviate(n.Scalar());
+  return "'" + Abbreviate(n.Scalar()) + "'";
 }
 
 }  // namespace mm::scenario::detail

@@ -51,6 +51,10 @@ bool IsQuoted(const YAML::Node& n);
 // YAML 1.2 core-schema floats: decimal or exponent notation, and .inf / .nan spellings.
 bool ParseDouble(const std::string& s, double* out);
 
+// `s` itself, or its first 60 characters and "... (N characters)" when it is longer than 80:
+// a message about a multi-kB value should still be one readable line.
+std::string Abbreviate(const std::string& s);
+
 // "found ..." text for a node of the wrong kind or value.
 std::string Describe(const YAML::Node& n);
 

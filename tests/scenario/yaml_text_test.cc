@@ -72,6 +72,9 @@ TEST(YamlText, PathsQuotesListsAndDescriptions) {
   EXPECT_EQ(Describe(YAML::Load("fast")), "'fast'");
   EXPECT_EQ(Describe(YAML::Load("\"5\"")), "the string \"5\"");
   EXPECT_TRUE(IsQuoted(YAML::Load("\"5\"")));
+  const std::string long_word(5000, 'x');
+  EXPECT_EQ(Describe(YAML::Load(long_word)), "'" + std::string(60, 'x') + "... (5000 characters)'");
+  EXPECT_EQ(Abbreviate("short"), "short");
   EXPECT_FALSE(IsQuoted(YAML::Load("5")));
 }
 
