@@ -14,6 +14,7 @@ namespace mm::cli {
 
 namespace fs = std::filesystem;
 using scenario::RunSummary;
+using scenario::CsvQuoted;
 using scenario::Scenario;
 
 double SecondsSince(Clock::time_point start) {
@@ -48,13 +49,6 @@ void PrintSummary(const RunSummary& r) {
     std::printf("\n%s\n", Table({"metric", "value"}, rows, "  ").c_str());
   }
   if (!r.out_dir.empty()) std::printf("Outputs: %s/\n", r.out_dir.c_str());
-}
-
-std::string CsvQuoted(std::string s) {
-  for (std::size_t i = s.find('"'); i != std::string::npos; i = s.find('"', i + 2)) {
-    s.insert(i, 1, '"');
-  }
-  return "\"" + s + "\"";
 }
 
 std::vector<std::string> FindScenarioFiles(const std::string& dir, bool recursive) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mm/scenario/csv.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
 #include "video_observer.h"
@@ -29,9 +30,6 @@ std::string PrepareRunDir(const std::string& out_dir, const scenario::Scenario& 
 
 /// The one-line summary and the metrics table of a finished run, on stdout.
 void PrintSummary(const scenario::RunSummary& r);
-
-/// `s` as an RFC 4180 CSV field: in double quotes, inner quotes doubled.
-std::string CsvQuoted(std::string s);
 
 enum class JobState { kPending, kRunning, kOk, kBadFile, kFailed };
 

@@ -18,6 +18,7 @@ namespace mm::cli {
 
 namespace fs = std::filesystem;
 using scenario::RunSummary;
+using scenario::CsvQuoted;
 using scenario::Scenario;
 
 namespace {

@@ -9,7 +9,6 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
-#include "mm/sim/scene.h"
 #include "mm/sim/video.h"
 #include "mm/sim/world.h"
 #include "progress.h"
@@ -67,9 +66,7 @@ VideoObserver::~VideoObserver() = default;
 #ifdef MMSIM_HAVE_RENDERER
 
 void CheckCamera(const std::string& camera, const scenario::Scenario& scenario) {
-  sim::WorldConfig config = scenario.world;  // the model as the runner builds it
-  config.scene_xml += sim::SceneXml(scenario.environment);
-  const sim::World world(config);
+  const sim::World world = scenario::MakeWorld(scenario);  // the run's model and its cameras
   sim::CheckCameraName(camera, world.model());
 }
 
@@ -78,7 +75,6 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
   name_ = scenario.name;
   dt_ = scenario.world.control_period_s;
   total_frames_ = static_cast<long>(std::ceil(scenario.duration_s * options_.fps - 1e-9));
-  sim::CheckCameraName(options_.camera, world.model());
 
   // The whole desired path, as the runner builds it: relative to the EE's start pose.
   const control::RobotModel model = control::RobotModel::FromUrdfFile(

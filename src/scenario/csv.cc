@@ -29,6 +29,13 @@ void CheckColumnName(const std::string& name) {
 
 }  // namespace
 
+std::string CsvQuoted(std::string s) {
+  for (std::size_t i = s.find('"'); i != std::string::npos; i = s.find('"', i + 2)) {
+    s.insert(i, 1, '"');
+  }
+  return "\"" + s + "\"";
+}
+
 std::size_t FormatCsvNumber(double value, char* out) {
   if (std::isnan(value)) return std::memcpy(out, "nan", 3), 3;
   if (std::isinf(value)) {

@@ -103,21 +103,6 @@ bool AllFinite(const mjModel* m, const mjData* d) {
   return true;
 }
 
-// The scenario's world; a model MuJoCo refuses (sim.model_path, sim.scene_xml, or scene parts
-// such as a barrel too small to have a mass) is the scenario's error, not the program's.
-sim::World MakeWorld(const Scenario& scenario, const sim::WorldConfig& config) {
-  try {
-    return sim::World(config);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(scenario.source + ": sim: " + e.what(), scenario.source, 0, 0, "sim");
-  } catch (const std::runtime_error& e) {
-    throw ScenarioError(scenario.source +
-                            ": the MuJoCo model of this scenario did not load (sim.model_path, "
-                            "sim.scene_xml, environment): " + e.what(),
-                        scenario.source, 0, 0, "sim");
-  }
-}
-
 // A blown-up simulation is no result: MuJoCo resets a state it finds non-finite or huge (and
 // warns), so the run would go on from the reset pose. Stop it with what happened instead.
 void CheckStable(const sim::World& world, double t) {
@@ -199,15 +184,28 @@ control::Pose StartPose(const control::RobotModel& model, const Vector9d& q0) {
 
 }  // namespace
 
+sim::World MakeWorld(const Scenario& scenario) {
+  sim::WorldConfig config = scenario.world;
+  config.scene_xml += sim::SceneXml(scenario.environment);
+  try {
+    return sim::World(config);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(scenario.source + ": sim: " + e.what(), scenario.source, 0, 0, "sim");
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(scenario.source +
+                            ": the MuJoCo model of this scenario did not load (sim.model_path, "
+                            "sim.scene_xml, environment): " + e.what(),
+                        scenario.source, 0, 0, "sim");
+  }
+}
+
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
 
   const control::RobotModel model = control::RobotModel::FromUrdfFile(
       control::RobotModel::DefaultUrdfPath(), control::RobotModel::kDefaultEeFrame);
-  sim::WorldConfig world_config = scenario.world;
-  world_config.scene_xml += sim::SceneXml(scenario.environment);
-  sim::World world = MakeWorld(scenario, world_config);
+  sim::World world = MakeWorld(scenario);
   Vector9d q0;
   q0 << scenario.robot.base, scenario.robot.arm;
   world.Reset(q0);
@@ -349,7 +347,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     // Scripted forces for the coming step; the controller knows nothing of them.
     scene.ApplyDisturbances(t, &world);
     const Eigen::Vector3d f_human = human ? human->Apply(t, dt, &world) : Eigen::Vector3d::Zero();
-    non_finite_ticks += !AllFinite(world.model(), world.data()) || !out.u.allFinite();
+    non_finite_ticks += !out.u.allFinite();  // a non-finite state stops the run (CheckStable)
 
     // Ground truth at the tick's time: clearance to the posts, base travel.
     const Vector9d q_now = world.TrueQ();

@@ -65,13 +65,14 @@ ScenarioError::ScenarioError(const std::string& message, std::string file, int l
       key_path_(std::move(key_path)) {}
 
 Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+  // A scenario is a few kB; a device (/dev/zero) or a huge file would be read until memory
+  // ran out. A path whose status cannot be read falls through to the open's message.
   std::error_code ec;
-  if (fs::is_directory(path, ec)) {
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) {
     throw ScenarioError(path + ": expected a scenario file, found a directory", path, 0, 0, "");
   }
-  // A scenario is a few kB; a device (/dev/zero) or a huge file would be read until memory ran out.
-  const fs::file_status status = fs::status(path, ec);
-  if (!ec && fs::exists(status) && !fs::is_regular_file(status)) {
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
     throw ScenarioError(path + ": expected a scenario file, found a special file", path, 0, 0, "");
   }
   constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;

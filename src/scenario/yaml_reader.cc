@@ -41,19 +41,16 @@ void YamlReader::ApplyOverrides(YAML::Node root) {
       }
       // A missing map on the way to a key is made; a list is never made (which item is it?).
       const PathStep& next = o.steps[k + 1];
-      if (next.index < 0) {
-        const YAML::Node child = At(cur, step);
-        if (!child || child.IsNull()) {
-          At(cur, step) = YAML::Node(YAML::NodeType::Map);
-          written_.emplace_back(here, i);
-        } else if (!child.IsMap()) {
-          FailOverride(o.text,
-                       here + ": expected a map to set '" + next.key + "' in, found " +
-                           Describe(child),
-                       source_, here);
-        }
-      }
       YAML::Node child = At(cur, step);
+      if (next.index < 0 && (!child || child.IsNull())) {
+        child = YAML::Node(YAML::NodeType::Map);  // assigns through to cur's entry
+        written_.emplace_back(here, i);
+      } else if (next.index < 0 && !child.IsMap()) {
+        FailOverride(o.text,
+                     here + ": expected a map to set '" + next.key + "' in, found " +
+                         Describe(child),
+                     source_, here);
+      }
       cur.reset(child);
       path = here;
     }
@@ -88,9 +85,8 @@ void YamlReader::CheckItem(const Override& o, const YAML::Node& list, const std:
 
 void YamlReader::Merge(YAML::Node parent, const PathStep& step, const YAML::Node& value,
                        const std::string& path, std::size_t index) {
-  const YAML::Node existing = At(parent, step);
-  if (value.IsMap() && existing && existing.IsMap()) {
-    YAML::Node target = At(parent, step);
+  YAML::Node target = At(parent, step);
+  if (value.IsMap() && target && target.IsMap()) {
     for (const auto& kv : value) {  // *it is a temporary pair of node handles
       if (!kv.first.IsScalar()) {
         FailOverride(overrides_[index].text,
@@ -102,7 +98,7 @@ void YamlReader::Merge(YAML::Node parent, const PathStep& step, const YAML::Node
     }
     return;
   }
-  At(parent, step) = value;
+  target = value;  // assigns through to parent's entry
   written_.emplace_back(path, index);
 }
 

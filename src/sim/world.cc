@@ -159,7 +159,8 @@ void ValidateWorldConfig(const WorldConfig& c) {
     fail("actuation acceleration limits must be > 0");
   if (!(a.servo_frequency_hz > 0.0)) fail("actuation.servo_frequency_hz must be > 0");
   if (!(a.servo_damping_ratio >= 0.0)) fail("actuation.servo_damping_ratio must be >= 0");
-  const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;  // see ValidateStability
+  // The servo's bound; the reason is at ValidateStability, which checks the model-dependent rest.
+  const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;
   if (!(wh <= kMaxServoOmegaH)) {
     fail("servo_frequency_hz = " + Num(a.servo_frequency_hz) + " Hz with timestep_s = " +
          Num(c.timestep_s) + " s gives omega h = " + Num(wh) + " > " + Num(kMaxServoOmegaH) +
@@ -288,13 +289,6 @@ void World::ResolveIds(const std::string& source) {
 void World::ValidateStability() const {
   const mjModel* m = model_.get();
   const double h = m->opt.timestep;
-  const double wh = 2.0 * M_PI * config_.actuation.servo_frequency_hz * h;
-  if (wh > kMaxServoOmegaH) {
-    throw std::invalid_argument(
-        "WorldConfig: servo_frequency_hz = " + Num(config_.actuation.servo_frequency_hz) +
-        " Hz with timestep_s = " + Num(h) + " s gives omega h = " + Num(wh) + " > " +
-        Num(kMaxServoOmegaH) + ": the explicit servo may go unstable; lower the timestep");
-  }
   if (foam_dof_adr_ >= 0) {
     const int joint = m->dof_jntid[foam_dof_adr_];
     const double mass = data_->qM[m->dof_Madr[foam_dof_adr_]];

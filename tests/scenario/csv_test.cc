@@ -137,5 +137,11 @@ TEST_F(CsvTest, MetricsCsvOneHeaderOneRow) {
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }
 
+TEST(CsvQuoted, QuotesAndDoublesInnerQuotes) {
+  EXPECT_EQ(CsvQuoted("plain"), "\"plain\"");
+  EXPECT_EQ(CsvQuoted(""), "\"\"");
+  EXPECT_EQ(CsvQuoted("a,\"b\"\"c"), "\"a,\"\"b\"\"\"\"c\"");
+}
+
 }  // namespace
 }  // namespace mm::scenario

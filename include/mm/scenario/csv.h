@@ -20,6 +20,10 @@ namespace mm::scenario {
 constexpr std::size_t kMaxNumberChars = 32;
 std::size_t FormatCsvNumber(double value, char* out);
 
+/// `s` as an RFC 4180 CSV field: in double quotes, inner quotes doubled (for text columns of
+/// the summary tables; CsvWriter's own columns are numbers).
+std::string CsvQuoted(std::string s);
+
 /// A CSV file for the 125 Hz loop: a header of column names (units in the names: "t_s",
 /// "ee_pos_err_m"), then rows of doubles. Rows go into a preallocated buffer that is flushed
 /// to "<path>.tmp" when full; AppendRow never allocates. Commit() renames the file to `path`;

@@ -59,6 +59,12 @@ struct RunSummary {
   long qp_failures = 0;    ///< ticks whose QP1 was not optimal (fallbacks included)
 };
 
+/// The scenario's simulated world: its sim section with the scene's MJCF inserted, not yet
+/// reset to the robot's start (RunScenario does that). A model MuJoCo refuses
+/// (sim.model_path, sim.scene_xml, a scene part such as a barrel too small to have a mass)
+/// or a sim section World refuses is the scenario's ScenarioError, not the program's.
+sim::World MakeWorld(const Scenario& scenario);
+
 /// Runs the scenario to its end. Throws std::runtime_error on a set-up problem (model file,
 /// output folder); per-tick problems are counted, never thrown.
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);
