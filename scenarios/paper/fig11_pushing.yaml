@@ -1,10 +1,14 @@
 # Fig. 11 (Section IV-G): pushing a barrel toward (x, y) = (3, 0) with the pushing law
 # (13)-(15): v_push = 0.2 m/s, alpha_push = -0.5 (the paper prints 0.5 but uses -1..0, and its
 # code -0.5; FACTS 0), alpha_f = 0.01, f_T = 5 N; the other gains are the defaults (the paper
-# gives none for this experiment). At t = 8 s a person shoves the barrel in +y: here a 25 N
-# force pulse on the barrel for 0.5 s (12.5 N s; its size is not in the paper; it is chosen so
-# the EE slips off the barrel, as in the paper's run, and the barrel strays about 0.3 m). The
-# controller knows nothing about the barrel, only the FT reading.
+# gives none for this experiment). At t = 8 s a person shoves the barrel in +y: here a 30 N
+# force pulse on the barrel for 0.5 s (15 N s; its size is not in the paper). It is chosen so
+# the EE slips off the barrel, as in the paper's run: over an ensemble of 1e-9 perturbed starts
+# and seeds a shove of 30 N makes it slip every time, while 25 N (this file's value until
+# 2026-12) is the knife edge where the slip happens in about 1 run in 4 and so turns on the
+# last bits of the state (README, "What is reproducible"; tests/scenario/
+# contact_experiments_test.cc). The controller knows nothing about the barrel, only the FT
+# reading.
 #
 # Placement (not in the paper): the `push` home puts the tip at (1.449, -0.154, 0.405) m in the
 # base frame, tool axis +x; the base at y = 0.154 puts the tip on the target line y = 0, 5 cm
@@ -26,4 +30,4 @@ controller:
 environment:
   barrel: {enabled: true, position_m: [-1.721, 0], radius_m: 0.28, height_m: 0.85, mass_kg: 8,
            friction: 0.4, contact_friction: 0.4}
-  perturbation: {enabled: true, time_s: 8, duration_s: 0.5, force_N: [0, 25, 0]}
+  perturbation: {enabled: true, time_s: 8, duration_s: 0.5, force_N: [0, 30, 0]}
