@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "mm/control/controller.h"
 #include "mm/control/kinematics.h"
@@ -183,6 +184,23 @@ control::Pose StartPose(const control::RobotModel& model, const Vector9d& q0) {
 }
 
 }  // namespace
+
+RunInterrupted::RunInterrupted(std::string scenario, double t_s, double duration_s)
+    : std::runtime_error([&] {
+        char text[128];
+        std::snprintf(text, sizeof text, "interrupted at t = %.3f s of %g s", t_s, duration_s);
+        return scenario + ": " + text;
+      }()),
+      scenario_(std::move(scenario)), t_s_(t_s), duration_s_(duration_s) {}
+
+// The groups from the configuration; RunScenario takes them from the built scene, which has
+// a table or barrel exactly when the configuration enables one.
+std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
+  return TimeseriesColumns(ColumnGroups{scenario.environment.table.enabled,
+                                        scenario.environment.barrel.enabled,
+                                        scenario.human.enabled,
+                                        !scenario.environment.obstacles.empty()});
+}
 
 sim::World MakeWorld(const Scenario& scenario) {
   sim::WorldConfig config = scenario.world;
@@ -443,6 +461,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     world.Step();
     CheckStable(world, t + dt);
     if (options.progress && k % progress_every == 0) options.progress(t, scenario.duration_s);
+    // At the end of the tick, so the run stops in a consistent state. Throwing unwinds the
+    // CSV writers, which remove their temporary files.
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      throw RunInterrupted(scenario.name, (k + 1) * dt, scenario.duration_s);
+    }
   }
 
   if (options.observer) options.observer->OnFinish();

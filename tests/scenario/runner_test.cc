@@ -166,5 +166,45 @@ TEST(Runner, AModelMuJoCoRefusesIsTheScenariosError) {
   }
 }
 
+// RunOptions::stop: read at the end of every tick; the run throws RunInterrupted there and
+// its temporary files are gone.
+TEST(Runner, StopsAtTheEndOfTheTickWhenAsked) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=10"});
+  const fs::path dir = TempDir("stop");
+  std::atomic<bool> stop{false};
+  RunOptions options{dir.string(), {}};
+  options.stop = &stop;
+  // Set from inside the run (as a signal handler would): progress comes every 13 ticks
+  // (0.104 s), the first at t >= 0.5 s is at t = 0.52 s, and that tick ends at 0.528 s.
+  options.progress = [&](double t, double) {
+    if (t >= 0.5) stop = true;
+  };
+  try {
+    RunScenario(scenario, options);
+    FAIL() << "the run went on to its end";
+  } catch (const RunInterrupted& e) {
+    EXPECT_EQ(e.scenario(), scenario.name);
+    EXPECT_NEAR(e.t_s(), 0.528, 1e-9);
+    EXPECT_EQ(e.duration_s(), 10.0);
+    EXPECT_STREQ(e.what(), (scenario.name + ": interrupted at t = 0.528 s of 10 s").c_str());
+  }
+  ASSERT_TRUE(fs::exists(dir));
+  EXPECT_TRUE(fs::is_empty(dir));  // no timeseries.csv(.tmp), timing.csv(.tmp), metrics.csv
+  fs::remove_all(dir);
+}
+
+TEST(Runner, AStopFlagSetBeforeTheRunStopsAfterOneTick) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=10"});
+  std::atomic<bool> stop{true};
+  RunOptions options;
+  options.stop = &stop;
+  try {
+    RunScenario(scenario, options);
+    FAIL() << "the run went on to its end";
+  } catch (const RunInterrupted& e) {
+    EXPECT_NEAR(e.t_s(), 0.008, 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace mm::scenario

@@ -1,7 +1,9 @@
 // The lock-step experiment loop: each 8 ms, measure, call mm::control, apply, step.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +46,26 @@ struct RunOptions {
   std::function<void(double, double)> progress;
   /// Optional, not owned; called every tick.
   RunObserver* observer = nullptr;
+  /// Optional, not owned: when it reads true at the end of a tick, the run stops there and
+  /// RunScenario throws RunInterrupted. The library only reads it (once per tick, relaxed, no
+  /// allocation); whoever owns it sets it, e.g. the CLI's SIGINT/SIGTERM handler. mm::scenario
+  /// installs no signal handlers.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// RunScenario stopped early because RunOptions::stop was set. Not a failure of the run: the
+/// caller decides what an interruption means (the CLI discards the run's outputs). The
+/// output files under way (*.tmp) are removed before this propagates.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(std::string scenario, double t_s, double duration_s);
+  const std::string& scenario() const { return scenario_; }
+  double t_s() const { return t_s_; }                ///< simulated time reached (s)
+  double duration_s() const { return duration_s_; }  ///< the scenario's duration (s)
+
+ private:
+  std::string scenario_;
+  double t_s_, duration_s_;
 };
 
 /// One row of named metrics, in a stable order (the order of metrics.csv's columns).
@@ -65,7 +87,11 @@ struct RunSummary {
 /// or a sim section World refuses is the scenario's ScenarioError, not the program's.
 sim::World MakeWorld(const Scenario& scenario);
 
-/// Runs the scenario to its end. Throws std::runtime_error on a set-up problem (model file,
+/// The names of the timeseries.csv columns a run of `scenario` writes (its optional groups
+/// follow the parts the scenario enables: table, barrel, human, obstacles).
+std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario);
+
+/// Runs the scenario to its end (or until options.stop: RunInterrupted). Throws std::runtime_error on a set-up problem (model file,
 /// output folder); per-tick problems are counted, never thrown.
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);
 
