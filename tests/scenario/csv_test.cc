@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -141,6 +142,25 @@ TEST(CsvQuoted, QuotesAndDoublesInnerQuotes) {
   EXPECT_EQ(CsvQuoted("plain"), "\"plain\"");
   EXPECT_EQ(CsvQuoted(""), "\"\"");
   EXPECT_EQ(CsvQuoted("a,\"b\"\"c"), "\"a,\"\"b\"\"\"\"c\"");
+}
+
+// The output-size estimate relies on kLongestNumberChars: the longest texts are reached and
+// never passed, here and over a sweep of magnitudes and digit patterns.
+TEST(FormatCsvNumber, LongestTextIsKLongestNumberChars) {
+  char buf[kMaxNumberChars];
+  EXPECT_EQ(FormatCsvNumber(-1.23456789e-100, buf), kLongestNumberChars);
+  EXPECT_EQ(FormatCsvNumber(-std::numeric_limits<double>::denorm_min(), buf), 16u);  // -4.94065646e-324
+  EXPECT_EQ(FormatCsvNumber(-0.000123456789, buf), 15u);
+  EXPECT_EQ(FormatCsvNumber(-1.23456789e-05, buf), 15u);
+  std::size_t longest = 0;
+  for (int e = -320; e <= 308; ++e) {
+    for (double m : {1.0, 1.23456789, 9.87654321, 9.99999999, 1.00000001}) {
+      for (double sign : {1.0, -1.0}) {
+        longest = std::max(longest, FormatCsvNumber(sign * m * std::pow(10.0, e), buf));
+      }
+    }
+  }
+  EXPECT_EQ(longest, kLongestNumberChars);
 }
 
 }  // namespace

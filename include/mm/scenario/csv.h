@@ -20,6 +20,11 @@ namespace mm::scenario {
 constexpr std::size_t kMaxNumberChars = 32;
 std::size_t FormatCsvNumber(double value, char* out);
 
+/// The longest text FormatCsvNumber writes: 16 chars, "-1.23456789e-100" (sign, 9 digits,
+/// '.', a 3-digit exponent). Any value of magnitude >= 1e-99 takes at most 15 ("-0.000123456789",
+/// "-1.23456789e-05"). The output-size estimate (output_estimate.h) builds on it.
+constexpr std::size_t kLongestNumberChars = 16;
+
 /// `s` as an RFC 4180 CSV field: in double quotes, inner quotes doubled (for text columns of
 /// the summary tables; CsvWriter's own columns are numbers).
 std::string CsvQuoted(std::string s);
