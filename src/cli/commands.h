@@ -15,6 +15,7 @@ namespace mm::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitRunFailed = 1;  ///< a run threw (model, output folder, ...)
 constexpr int kExitUsage = 2;      ///< bad command line or bad scenario file
+// 130 / 143 (128 + SIGINT / SIGTERM): interrupted; see interrupt.h.
 
 /// A command-line mistake found only after parsing (e.g. a --camera the model does not have):
 /// main() reports it with exit code 2, like CLI11's own errors.
@@ -65,14 +66,22 @@ struct SweepPoint {
   std::string suffix;  ///< "_weight-5_mode-objective": last key component and value
 };
 
+/// A sweep grid has at most this many points, each a run (and a folder): 10000 runs of the
+/// paper's 17-30 s scenarios are about a day of a 2-core machine.
+constexpr long kMaxSweepPoints = 10000;
+
 /// The Cartesian product of the --param values (the first parameter varies slowest). Throws
-/// std::invalid_argument for a parameter without '=' or without values.
+/// std::invalid_argument for a parameter without '=' or without values, or a grid of more
+/// than kMaxSweepPoints points.
 std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params);
 
 /// mmsim sweep: the grid's runs in parallel into OUT/<name>/<name><suffix>/, then
 /// OUT/<name>/sweep.csv (one row per grid point: the parameter values, status, then every
 /// metric) and a table on stdout. Exit code as for suite.
 int SweepCommand(const SweepArgs& args);
+
+/// reproduce --seeds: at most this many (each seed repeats all 21 Table runs).
+constexpr std::size_t kMaxSeeds = 100;
 
 struct ReproduceArgs {
   std::string out_dir = "results";

@@ -7,8 +7,11 @@
 #include <thread>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "mm/scenario/csv.h"
+#include "output_space.h"
 #include "progress.h"
+#include "run_dir.h"
 
 namespace mm::cli {
 
@@ -24,19 +27,6 @@ double SecondsSince(Clock::time_point start) {
 // "412x real time"; sim/wall are both seconds.
 std::string RealTimeFactor(double sim_s, double wall_s) {
   return wall_s > 0.0 && sim_s > 0.0 ? Format("%.0fx", sim_s / wall_s) : "-";
-}
-
-// Creates OUT/<name>/ and writes the effective scenario there before the run, so even a run
-// that fails leaves the exact input that produced it.
-std::string PrepareRunDir(const std::string& out_dir, const Scenario& s) {
-  const fs::path dir = fs::path(out_dir) / s.name;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) {
-    throw std::runtime_error("cannot create output folder '" + dir.string() + "': " + ec.message());
-  }
-  scenario::WriteFileAtomically((dir / "scenario.yaml").string(), scenario::ToYaml(s));
-  return dir.string();
 }
 
 void PrintSummary(const RunSummary& r) {
@@ -114,7 +104,7 @@ std::optional<double> FindMetric(const scenario::Metrics& metrics, const std::st
 const char* StateName(JobState s) {
   switch (s) {
     case JobState::kPending:
-      return "pending";
+      return "not started";
     case JobState::kRunning:
       return "running";
     case JobState::kOk:
@@ -123,6 +113,8 @@ const char* StateName(JobState s) {
       return "bad file";
     case JobState::kFailed:
       return "FAILED";
+    case JobState::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -133,17 +125,54 @@ JobCounts CountJobs(const std::vector<std::unique_ptr<Job>>& jobs) {
     c.ok += job->state == JobState::kOk;
     c.failed += job->state == JobState::kFailed;
     c.bad_files += job->state == JobState::kBadFile;
+    c.interrupted += job->state == JobState::kInterrupted;
+    c.not_started += job->state == JobState::kPending;
   }
   return c;
 }
 
 int ExitCode(const JobCounts& counts) {
+  if (Interrupted()) return InterruptExitCode();
   if (counts.failed > 0) return kExitRunFailed;
   if (counts.bad_files > 0) return kExitUsage;
   return kExitOk;
 }
 
-// suite_summary.csv: one row per scenario, every metric any run produced (blank if absent).
+bool Finished(const Job& job) {
+  return job.state != JobState::kInterrupted && job.state != JobState::kPending &&
+         job.state != JobState::kRunning;
+}
+
+void ReportInterruptedBatch(const std::vector<std::unique_ptr<Job>>& jobs) {
+  const JobCounts c = CountJobs(jobs);
+  std::string stopped;
+  for (const auto& job : jobs) {
+    if (job->state != JobState::kInterrupted) continue;
+    stopped += Format("%s%s at t = %.3f s of %g s", stopped.empty() ? "" : ", ",
+                      job->Label().c_str(), job->stopped_at_s, job->scenario->duration_s);
+  }
+  const int finished = c.ok + c.failed;
+  std::fprintf(stderr,
+               "mmsim: interrupted by %s: %d run%s finished, %d stopped%s, %d not started; "
+               "nothing written for those\n",
+               StopSignalName(), finished, finished == 1 ? "" : "s", c.interrupted,
+               stopped.empty() ? "" : (" (" + stopped + ")").c_str(), c.not_started);
+}
+
+void CheckBatchSpace(const std::string& what, const std::vector<std::unique_ptr<Job>>& jobs,
+                     const VideoOptions& video_options, const std::string& out_dir) {
+  std::uint64_t need = 0;
+  int runs = 0;
+  for (const auto& job : jobs) {
+    if (!job->scenario) continue;
+    need += RunBytesBound(*job->scenario, job->video ? &video_options : nullptr);
+    ++runs;
+  }
+  if (runs > 0) CheckOutputSpace(Format("%s (%d runs)", what.c_str(), runs), need, out_dir);
+}
+
+// suite_summary.csv: one row per finished scenario, every metric any run produced (blank if
+// absent).
 void WriteSuiteCsv(const std::string& path, const std::vector<std::unique_ptr<Job>>& jobs) {
   std::vector<std::string> names;
   for (const auto& job : jobs) {
@@ -157,6 +186,7 @@ void WriteSuiteCsv(const std::string& path, const std::vector<std::unique_ptr<Jo
   char buf[scenario::kMaxNumberChars];
   auto number = [&](double v) { return std::string(buf, scenario::FormatCsvNumber(v, buf)); };
   for (const auto& job : jobs) {
+    if (!Finished(*job)) continue;
     const std::string name = job->scenario ? job->scenario->name : "";
     text += CsvQuoted(name) + "," + CsvQuoted(job->file) + "," + StateName(job->state) + ",";
     const bool ran = job->state == JobState::kOk;
@@ -211,16 +241,22 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
 
   const auto suite_start = Clock::now();
   std::atomic<std::size_t> next{0};
+  std::atomic<int> workers_done{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < runnable.size(); i = next++) {
+    // After SIGINT/SIGTERM no new run starts.
+    for (std::size_t i = next++; i < runnable.size() && !Interrupted(); i = next++) {
       Job& job = *runnable[i];
       job.state = JobState::kRunning;
       // Each run owns its World and controller, so runs share nothing but this Job slot.
+      std::optional<RunDir> dir;
       try {
+        dir.emplace(job.out_root, *job.scenario);
         scenario::RunOptions options;
-        options.out_dir = PrepareRunDir(job.out_root, *job.scenario);
+        options.out_dir = dir->temp_dir();
+        options.stop = StopFlag();
         options.progress = [&job](double t, double duration) {
           job.progress = duration > 0 ? t / duration : 1.0;
+          job.stopped_at_s = t;
         };
         // The renderer's GL context lives in this worker thread, as the run does.
         std::unique_ptr<VideoObserver> video;
@@ -235,15 +271,32 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
           job.video_frames = video->frames();
           job.video_render_s = video->render_seconds();
         }
+        dir->Commit();
+        job.summary.out_dir = dir->final_dir();
         job.state = JobState::kOk;
+      } catch (const scenario::RunInterrupted& e) {
+        job.stopped_at_s = e.t_s();
+        job.state = JobState::kInterrupted;  // ~RunDir removes its folder
       } catch (const std::exception& e) {
+        // A signal also reaches ffmpeg (same process group) and ends the video with an error:
+        // that is the interrupt, not a failure.
+        if (Interrupted()) {
+          job.state = JobState::kInterrupted;
+          continue;
+        }
         job.error = e.what();
+        try {
+          if (dir) dir->CommitFailed(job.error);
+        } catch (const std::exception& commit_error) {
+          job.error += std::string(" (and ") + commit_error.what() + ")";
+        }
         job.state = JobState::kFailed;
       } catch (...) {
         job.error = "unknown exception";
         job.state = JobState::kFailed;
       }
     }
+    ++workers_done;
   };
   std::vector<std::thread> threads;
   if (!runnable.empty()) {
@@ -275,7 +328,7 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
       }
     }
   };
-  while (finished < total) {
+  while (workers_done < static_cast<int>(threads.size())) {
     report_finished();
     if (line.enabled() && finished < total) {
       std::string status =
@@ -294,7 +347,7 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (std::thread& t : threads) t.join();
-  report_finished();
+  report_finished();  // (the interrupted runs are summarised by ReportInterruptedBatch)
   line.Clear();
 }
 

@@ -24,14 +24,12 @@ double SecondsSince(Clock::time_point start);
 /// "412x" (sim time over wall time), or "-" when either is zero.
 std::string RealTimeFactor(double sim_s, double wall_s);
 
-/// Creates OUT/<name>/ and writes the effective scenario there before the run, so even a run
-/// that fails leaves the exact input that produced it. Returns the folder.
-std::string PrepareRunDir(const std::string& out_dir, const scenario::Scenario& s);
-
 /// The one-line summary and the metrics table of a finished run, on stdout.
 void PrintSummary(const scenario::RunSummary& r);
 
-enum class JobState { kPending, kRunning, kOk, kBadFile, kFailed };
+/// kPending after the pool returns: not started because of an interrupt. kInterrupted: stopped
+/// by SIGINT/SIGTERM while running; it wrote nothing.
+enum class JobState { kPending, kRunning, kOk, kBadFile, kFailed, kInterrupted };
 
 /// One scenario run of a suite, sweep or reproduce. Workers write only their own Job.
 struct Job {
@@ -45,6 +43,7 @@ struct Job {
   std::atomic<JobState> state{JobState::kPending};
   std::atomic<double> progress{0.0};  // fraction of the duration simulated
   bool reported = false;              // its result line was printed (main thread only)
+  double stopped_at_s = 0.0;          // simulated time reached when interrupted
   long video_frames = 0;
   double video_render_s = 0.0;
   const std::string& Label() const { return label.empty() ? scenario->name : label; }
@@ -62,13 +61,28 @@ std::optional<double> FindMetric(const scenario::Metrics& metrics, const std::st
 const char* StateName(JobState s);
 
 struct JobCounts {
-  int ok = 0, failed = 0, bad_files = 0;
+  int ok = 0, failed = 0, bad_files = 0, interrupted = 0, not_started = 0;
 };
 JobCounts CountJobs(const std::vector<std::unique_ptr<Job>>& jobs);
-/// The exit code of a batch: 1 if any run failed, else 2 if any file was bad, else 0.
+/// The exit code of a batch: 128 + the signal after SIGINT/SIGTERM, else 1 if any run failed,
+/// else 2 if any file was bad, else 0.
 int ExitCode(const JobCounts& counts);
 
-/// suite_summary.csv: one row per scenario, every metric any run produced (blank if absent).
+/// Whether a job belongs in a summary CSV: every job unless an interrupt stopped it or kept it
+/// from starting (the CSVs of an interrupted batch cover the runs that finished).
+bool Finished(const Job& job);
+
+/// After an interrupt: one line on stderr, e.g. "mmsim: interrupted by SIGINT: 1 run finished,
+/// 1 stopped (b at t = 3.200 s of 10000 s), 1 not started; nothing written for those".
+void ReportInterruptedBatch(const std::vector<std::unique_ptr<Job>>& jobs);
+
+/// Exit 2 before any run when the outputs of all loaded jobs (videos included, for the jobs
+/// that record one) will not fit in `out_dir`'s file system; see CheckOutputSpace.
+void CheckBatchSpace(const std::string& what, const std::vector<std::unique_ptr<Job>>& jobs,
+                     const VideoOptions& video_options, const std::string& out_dir);
+
+/// suite_summary.csv: one row per finished scenario, every metric any run produced (blank if
+/// absent).
 void WriteSuiteCsv(const std::string& path, const std::vector<std::unique_ptr<Job>>& jobs);
 
 /// Loads `file` into a new job (a bad file is reported at once and marked kBadFile). Names
@@ -78,7 +92,9 @@ std::unique_ptr<Job> LoadJob(const std::string& file, const std::vector<std::str
                              std::map<std::string, std::string>* name_to_file);
 
 /// Runs the loaded jobs on `jobs_wanted` threads (0: the hardware's). The main thread prints
-/// one line per finished run and redraws the status line.
+/// one line per finished run and redraws the status line. Each run is built in a hidden folder
+/// and renamed into place (run_dir.h). After SIGINT/SIGTERM no job starts, the running ones
+/// stop at the end of their tick and leave nothing, and RunPool returns once they have.
 void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, bool progress,
              const VideoOptions& video_options, const std::string& out_dir);
 

@@ -6,7 +6,9 @@
 //   mmsim sweep FILE --param key.path=v1,v2,... [--param ...] [--out DIR] [--jobs N] [--set ...]
 //   mmsim reproduce [--out DIR] [--video] [--scenarios DIR] [--seeds 1,2,3] [--jobs N]
 //
-// Exit codes: 0 ok; 1 a run failed; 2 bad command line or bad scenario file. This is the only
+// Exit codes: 0 ok; 1 a run failed; 2 bad command line or bad scenario file, or outputs that
+// will not fit on the disk; 130 / 143 interrupted by SIGINT / SIGTERM (the runs that were under
+// way leave nothing; see interrupt.h and run_dir.h). This is the only
 // place that catches exceptions (DESIGN.md): a ScenarioError is printed alone (it already
 // says file, line, key and what was expected), anything else as "mmsim: error: ...".
 #include <CLI/CLI.hpp>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "mm/scenario/scenario.h"
 
 #ifndef MMSIM_VERSION
@@ -54,13 +57,16 @@ constexpr const char* kSetHelp =
     "repeatable";
 
 int Main(int argc, char** argv) {
+  mm::cli::InstallInterruptHandlers();  // before any output folder exists
   CLI::App app{"mmsim " MMSIM_VERSION
                ": whole-body differential-IK control of a mobile manipulator (UR10 on a "
                "Ridgeback) in MuJoCo, after Heins, Jakob and Schoellig.",
                "mmsim"};
   app.set_version_flag("--version", "mmsim " MMSIM_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok, 1 a run failed, 2 bad command line or scenario file.");
+  app.footer(
+      "Exit codes: 0 ok, 1 a run failed, 2 bad command line or scenario file (or outputs that "
+      "will not fit on the disk), 130/143 interrupted by SIGINT/SIGTERM.");
 
   mm::cli::RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "Run one scenario file into OUT/<name>/");

@@ -14,6 +14,7 @@
 
 #include "mm/scenario/csv.h"
 
+#include "interrupt.h"
 #include "job_pool.h"
 #include "progress.h"
 
@@ -83,7 +84,20 @@ int ReproduceCommand(const ReproduceArgs& args) {
   if (!fs::exists(report_script)) {
     throw std::runtime_error("reproduce: no report script " + report_script);
   }
-  if (args.seeds.empty()) throw std::invalid_argument("reproduce: --seeds needs at least one seed");
+  if (args.seeds.empty()) throw UsageError("--seeds: expected at least one seed");
+  if (args.seeds.size() > kMaxSeeds) {
+    throw UsageError("--seeds: " + std::to_string(args.seeds.size()) +
+                     " seeds; expected at most " + std::to_string(kMaxSeeds) +
+                     " (each seed repeats every Table run)");
+  }
+  for (std::size_t i = 0; i < args.seeds.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (args.seeds[i] == args.seeds[j]) {
+        throw UsageError("--seeds: the seed " + std::to_string(args.seeds[i]) +
+                         " is given twice (each seed's runs go to their own folder)");
+      }
+    }
+  }
   const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
 
   // Table scenarios (under a folder table*) once per seed, the paper averaging three runs;
@@ -140,6 +154,7 @@ int ReproduceCommand(const ReproduceArgs& args) {
   }
 
   if (args.video) CheckCameraOfFirstScenario(args.video_options.camera, jobs);
+  CheckBatchSpace("reproduce", jobs, args.video_options, args.out_dir);
   const auto start = Clock::now();
   RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
   const double wall = SecondsSince(start);
@@ -157,6 +172,7 @@ int ReproduceCommand(const ReproduceArgs& args) {
   const JobCounts counts = CountJobs(jobs);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const Job& job = *jobs[i];
+    if (!Finished(job)) continue;  // runs.csv: the runs that ran to their end
     const bool ok = job.state == JobState::kOk;
     const std::string name = job.scenario ? job.scenario->name : fs::path(job.file).stem().string();
     const std::string run_dir =
@@ -171,8 +187,19 @@ int ReproduceCommand(const ReproduceArgs& args) {
   }
   const std::string manifest_path = (fs::path(args.out_dir) / "runs.csv").string();
   scenario::WriteFileAtomically(manifest_path, manifest);
-  std::printf("%zu runs: %d ok, %d failed, %d bad files; %.1f s wall\n", jobs.size(),
-              counts.ok, counts.failed, counts.bad_files, wall);
+  std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
+              counts.ok, counts.failed, counts.bad_files,
+              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
+                                     StopSignalName(), counts.interrupted, counts.not_started)
+                                  .c_str()
+                            : "",
+              wall);
+  if (Interrupted()) {
+    // No report from a part of the runs: report.md (if any) is still the last complete one's.
+    ReportInterruptedBatch(jobs);
+    std::printf("report.md not updated (interrupted); runs.csv lists the finished runs\n");
+    return ExitCode(counts);
+  }
 
   // The report: tables, figures, plots (tools/report.py; matplotlib for the plots).
   std::string seeds;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "interrupt.h"
 #include "job_pool.h"
 #include "progress.h"
 
@@ -29,6 +30,7 @@ int SuiteCommand(const SuiteArgs& args) {
     jobs.back()->video = args.video;
   }
   if (args.video) CheckCameraOfFirstScenario(args.video_options.camera, jobs);
+  CheckBatchSpace("suite", jobs, args.video_options, args.out_dir);
   const auto suite_start = Clock::now();
   RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
   std::size_t runnable = 0;
@@ -56,8 +58,14 @@ int SuiteCommand(const SuiteArgs& args) {
     rows.push_back(std::move(row));
   }
   std::printf("\n%s\n", Table(header, rows).c_str());
-  std::printf("%zu scenarios: %d ok, %d failed, %d bad files; %.1f s wall\n", jobs.size(),
-              counts.ok, counts.failed, counts.bad_files, SecondsSince(suite_start));
+  std::printf("%zu scenarios: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
+              counts.ok, counts.failed, counts.bad_files,
+              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
+                                     StopSignalName(), counts.interrupted, counts.not_started)
+                                  .c_str()
+                            : "",
+              SecondsSince(suite_start));
+  if (Interrupted()) ReportInterruptedBatch(jobs);
   if (runnable > 0) {
     std::error_code ec;
     fs::create_directories(args.out_dir, ec);

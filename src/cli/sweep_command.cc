@@ -11,6 +11,7 @@
 
 #include "mm/scenario/csv.h"
 
+#include "interrupt.h"
 #include "job_pool.h"
 #include "progress.h"
 
@@ -56,6 +57,24 @@ std::string NamePart(const std::string& text) {
 }  // namespace
 
 std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params) {
+  // The size first, before any point is built: a grid of 20 parameters of 10 values would
+  // otherwise allocate 1e20 points.
+  double points = 1.0;
+  std::string sizes;
+  for (const std::string& param : params) {
+    const auto eq = param.find('=');
+    const double n =
+        eq == std::string::npos ? 1.0 : static_cast<double>(SplitValues(param.substr(eq + 1)).size());
+    points *= n;
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(static_cast<long>(n));
+  }
+  if (points > static_cast<double>(kMaxSweepPoints)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.4g", points);
+    throw std::invalid_argument("--param: the grid has " + sizes + " = " + count +
+                                " points; expected at most " + std::to_string(kMaxSweepPoints) +
+                                " (one run each)");
+  }
   std::vector<SweepPoint> grid(1);
   for (const std::string& param : params) {
     const auto eq = param.find('=');
@@ -109,6 +128,7 @@ int SweepCommand(const SweepArgs& args) {
   for (const auto& job : jobs) {
     if (job->state == JobState::kBadFile) return kExitUsage;
   }
+  CheckBatchSpace("sweep " + base.name, jobs, VideoOptions{}, args.out_dir);
   const auto start = Clock::now();
   RunPool(jobs, args.jobs, args.progress, VideoOptions{}, root);
 
@@ -143,17 +163,17 @@ int SweepCommand(const SweepArgs& args) {
     const Job& job = *jobs[i];
     const bool ok = job.state == JobState::kOk;
     std::vector<std::string> row;
-    for (const std::string& v : grid[i].values) {
-      csv += CsvQuoted(v) + ",";
-      row.push_back(v);
+    for (const std::string& v : grid[i].values) row.push_back(v);
+    if (Finished(job)) {  // sweep.csv: the points that ran to their end
+      for (const std::string& v : grid[i].values) csv += CsvQuoted(v) + ",";
+      csv += CsvQuoted(base.name + grid[i].suffix) + "," + StateName(job.state) + "," +
+             (ok ? number(job.summary.wall_time_s) : "");
+      for (const std::string& n : names) {
+        const auto v = FindMetric(job.summary.metrics, n);
+        csv += "," + (v ? number(*v) : "");
+      }
+      csv += "\n";
     }
-    csv += CsvQuoted(base.name + grid[i].suffix) + "," + StateName(job.state) + "," +
-           (ok ? number(job.summary.wall_time_s) : "");
-    for (const std::string& n : names) {
-      const auto v = FindMetric(job.summary.metrics, n);
-      csv += "," + (v ? number(*v) : "");
-    }
-    csv += "\n";
     row.push_back(StateName(job.state));
     for (const std::string& n : shown) {
       const auto v = ok ? FindMetric(job.summary.metrics, n) : std::nullopt;
@@ -167,9 +187,14 @@ int SweepCommand(const SweepArgs& args) {
   const std::string csv_path = (fs::path(root) / "sweep.csv").string();
   scenario::WriteFileAtomically(csv_path, csv);
   std::printf("\n%s\n", Table(header, rows).c_str());
-  std::printf("%zu grid points: %d ok, %d failed, %d bad; %.1f s wall\nSweep table: %s\n",
+  std::printf("%zu grid points: %d ok, %d failed, %d bad%s; %.1f s wall\nSweep table: %s\n",
               jobs.size(), counts.ok, counts.failed, counts.bad_files,
+              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
+                                     StopSignalName(), counts.interrupted, counts.not_started)
+                                  .c_str()
+                            : "",
               SecondsSince(start), csv_path.c_str());
+  if (Interrupted()) ReportInterruptedBatch(jobs);
   return ExitCode(counts);
 }
 

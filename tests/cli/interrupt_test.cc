@@ -1,0 +1,196 @@
+// SIGTERM and SIGINT sent to a real mmsim process while it runs: the run stops at the end of a
+// tick, exits 130 / 143 with one line saying where it stopped, leaves no temporary file, and
+// leaves an earlier complete run of the same name as it was.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <iterator>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mm/scenario/scenario.h"
+
+#include "common/files.h"
+#include "common/mmsim_process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::mm::test::ReadFile;
+using ::mm::test::WaitFor;
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+using ::testing::StartsWith;
+
+using InterruptTest = ::mm::test::MmsimProcessTest;
+
+// Generous: the machine may be busy with other builds and tests.
+constexpr double kStartTimeoutS = 180.0;
+constexpr double kExitTimeoutS = 60.0;
+// Long runs report an output estimate far above the test machine's disk; the tests kill them
+// after a few seconds, so the free space is declared (output_space.h).
+const std::string kPlentyOfSpace = "MMSIM_TEST_FREE_BYTES=1e15";
+
+// Every path under `root` whose name holds ".tmp" (temporary files and hidden run folders).
+std::vector<std::string> Temporaries(const fs::path& root) {
+  std::vector<std::string> found;
+  if (!fs::exists(root)) return found;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().filename().string().find(".tmp") != std::string::npos) {
+      found.push_back(e.path().string());
+    }
+  }
+  return found;
+}
+
+// Whether the run named `name` is in its loop: its hidden folder holds the timeseries under
+// way (created just before the first tick, after the handlers are installed).
+bool RunIsUnderWay(const fs::path& out, const std::string& name) {
+  std::error_code ec;
+  for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename().string().rfind("." + name + ".tmp-", 0) == 0 &&
+        fs::exists(it->path() / "timeseries.csv.tmp")) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string::size_type start = 0;
+  for (auto nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
+    lines.push_back(text.substr(start, nl - start));
+    start = nl + 1;
+  }
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
+}
+
+TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
+  Write("long.yaml", "name: long_run\nduration_s: 0.2\n");
+  // An earlier complete run of the same name.
+  const ::mm::test::ProcessResult first = Mmsim("run long.yaml --out out --no-progress");
+  ASSERT_EQ(first.code, 0) << first.err;
+  const fs::path run = dir_ / "out" / "long_run";
+  const std::string yaml_before = ReadFile(run / "scenario.yaml");
+  const std::string metrics_before = ReadFile(run / "metrics.csv");
+  const std::string timeseries_before = ReadFile(run / "timeseries.csv");
+  ASSERT_FALSE(metrics_before.empty());
+
+  auto child = Start({"run", "long.yaml", "--out", "out", "--no-progress", "--set",
+                      "duration_s=100000"},
+                     {kPlentyOfSpace});
+  ASSERT_TRUE(child->started());
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "long_run") || child->Exited(); },
+                      kStartTimeoutS))
+      << child->Err();
+  ASSERT_FALSE(child->Exited()) << child->Err();
+  const auto signalled = std::chrono::steady_clock::now();
+  ASSERT_TRUE(child->Signal(SIGTERM));
+  ASSERT_TRUE(child->Wait(kExitTimeoutS)) << "no exit " << kExitTimeoutS << " s after SIGTERM";
+  const double exit_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  RecordProperty("signal_to_exit_ms", static_cast<int>(1000 * exit_s));
+  EXPECT_LT(exit_s, 10.0);
+
+  EXPECT_EQ(child->code(), 143) << child->Err();
+  // Two lines: the >1 GB estimate at the start, then where the run stopped.
+  const std::vector<std::string> lines = Lines(child->Err());
+  ASSERT_EQ(lines.size(), 2u) << child->Err();
+  EXPECT_THAT(lines[0], HasSubstr("mmsim: long_run: the outputs will take up to "));
+  EXPECT_THAT(lines[0], HasSubstr(" GB in 'out'"));
+  EXPECT_THAT(lines[1], MatchesRegex("mmsim: interrupted by SIGTERM at t = [0-9]+\\.[0-9]{3} s of "
+                                     "100000 s in long_run; nothing written to out/long_run \\(it "
+                                     "still holds the earlier run\\)"));
+  EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
+  // The earlier run is whole and of one run: the same bytes, its scenario the 0.2 s one.
+  EXPECT_EQ(ReadFile(run / "scenario.yaml"), yaml_before);
+  EXPECT_EQ(ReadFile(run / "metrics.csv"), metrics_before);
+  EXPECT_EQ(ReadFile(run / "timeseries.csv"), timeseries_before);
+  EXPECT_EQ(mm::scenario::LoadScenarioFile((run / "scenario.yaml").string()).duration_s, 0.2);
+  // Nothing else next to it (no hidden folder of the stopped run).
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "out"), fs::directory_iterator()), 1);
+}
+
+TEST_F(InterruptTest, SigintExits130AndLeavesNothing) {
+  Write("long.yaml", "name: long_run\nduration_s: 10000\n");
+  auto child = Start({"run", "long.yaml", "--out", "out", "--no-progress"}, {kPlentyOfSpace});
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "long_run") || child->Exited(); },
+                      kStartTimeoutS))
+      << child->Err();
+  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(child->Signal(SIGINT));
+  ASSERT_TRUE(child->Wait(kExitTimeoutS));
+  EXPECT_EQ(child->code(), 130) << child->Err();
+  // One line on stderr (the estimate is below 1 GB, so there is no notice).
+  EXPECT_THAT(child->Err(), MatchesRegex("mmsim: interrupted by SIGINT at t = [0-9]+\\.[0-9]{3} s "
+                                         "of 10000 s in long_run; nothing written to "
+                                         "out/long_run\n"));
+  EXPECT_THAT(child->Out(), ::testing::IsEmpty());
+  EXPECT_TRUE(fs::is_empty(dir_ / "out"));
+}
+
+// A suite of three on one worker: a finishes, b is stopped, c never starts.
+TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
+  Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
+  Write("suite/b.yaml", "name: b\nduration_s: 100000\n");
+  Write("suite/c.yaml", "name: c\nduration_s: 0.1\n");
+  auto child = Start({"suite", "suite", "--out", "out", "--jobs", "1", "--no-progress"},
+                     {kPlentyOfSpace});
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "b") || child->Exited(); },
+                      kStartTimeoutS))
+      << child->Err();
+  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(fs::exists(dir_ / "out" / "a" / "metrics.csv"));  // a ran before b started
+  ASSERT_TRUE(child->Signal(SIGTERM));
+  ASSERT_TRUE(child->Wait(kExitTimeoutS));
+  EXPECT_EQ(child->code(), 143) << child->Err();
+  EXPECT_THAT(child->Out(),
+              HasSubstr("3 scenarios: 1 ok, 0 failed, 0 bad files; interrupted by SIGTERM: 1 "
+                        "stopped, 1 not started;"));
+  EXPECT_THAT(child->Err(), MatchesRegex("(.*\n)?mmsim: interrupted by SIGTERM: 1 run finished, 1 "
+                                         "stopped \\(b at t = [0-9.]+ s of 100000 s\\), 1 not "
+                                         "started; nothing written for those\n"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "scenario.yaml"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "b"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "c"));
+  EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
+  // The summary covers the finished run only.
+  const std::string csv = ReadFile(dir_ / "out" / "suite_summary.csv");
+  const std::vector<std::string> rows = Lines(csv);
+  ASSERT_EQ(rows.size(), 2u) << csv;
+  EXPECT_THAT(rows[1], StartsWith("\"a\","));
+  EXPECT_THAT(rows[1], HasSubstr(",ok,"));
+}
+
+// The same for a sweep, by SIGINT: the point that finished stays, sweep.csv lists it alone.
+TEST_F(InterruptTest, SweepStopsAtTheSignal) {
+  Write("base.yaml", "name: grid\nduration_s: 0.1\n");
+  auto child = Start({"sweep", "base.yaml", "--param", "duration_s=0.1,100000,0.2", "--out", "out",
+                      "--jobs", "1", "--no-progress"},
+                     {kPlentyOfSpace});
+  const fs::path root = dir_ / "out" / "grid";
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(root, "grid_duration_s-100000") ||
+                                   child->Exited(); },
+                      kStartTimeoutS))
+      << child->Err();
+  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(child->Signal(SIGINT));
+  ASSERT_TRUE(child->Wait(kExitTimeoutS));
+  EXPECT_EQ(child->code(), 130) << child->Err();
+  EXPECT_THAT(child->Out(), HasSubstr("interrupted by SIGINT: 1 stopped, 1 not started"));
+  EXPECT_TRUE(fs::exists(root / "grid_duration_s-0.1" / "metrics.csv"));
+  EXPECT_FALSE(fs::exists(root / "grid_duration_s-100000"));
+  EXPECT_FALSE(fs::exists(root / "grid_duration_s-0.2"));
+  EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
+  const std::vector<std::string> rows = Lines(ReadFile(root / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_THAT(rows[1], StartsWith("\"0.1\",\"grid_duration_s-0.1\",ok,"));
+}
+
+}  // namespace
