@@ -193,4 +193,34 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
   EXPECT_THAT(rows[1], StartsWith("\"0.1\",\"grid_duration_s-0.1\",ok,"));
 }
 
+// reproduce: the finished figure run stays and runs.csv lists it alone; no report is made.
+TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
+  Write("scenarios/fig8_a.yaml", "name: a\nduration_s: 0.1\n");
+  Write("scenarios/fig9_b.yaml", "name: b\nduration_s: 100000\n");
+  auto child = Start({"reproduce", "--scenarios", "scenarios", "--out", "out", "--jobs", "1",
+                      "--no-progress"},
+                     {kPlentyOfSpace});
+  const fs::path figures = dir_ / "out" / "figures";
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(figures, "b") || child->Exited(); },
+                      kStartTimeoutS))
+      << child->Err();
+  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(child->Signal(SIGTERM));
+  ASSERT_TRUE(child->Wait(kExitTimeoutS));
+  EXPECT_EQ(child->code(), 143) << child->Err();
+  EXPECT_THAT(child->Out(), HasSubstr("2 runs: 1 ok, 0 failed, 0 bad files; interrupted by "
+                                      "SIGTERM: 1 stopped, 0 not started;"));
+  EXPECT_THAT(child->Out(), HasSubstr("report.md not updated (interrupted)"));
+  EXPECT_THAT(child->Err(), HasSubstr("mmsim: interrupted by SIGTERM: 1 run finished, 1 stopped "
+                                      "(figures/b at t = "));
+  EXPECT_TRUE(fs::exists(figures / "a" / "metrics.csv"));
+  EXPECT_FALSE(fs::exists(figures / "b"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "report.md"));
+  EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
+  const std::vector<std::string> rows = Lines(ReadFile(dir_ / "out" / "runs.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_THAT(rows[1], StartsWith("\"a\",figure,"));
+  EXPECT_THAT(rows[1], HasSubstr(",ok,"));
+}
+
 }  // namespace
