@@ -17,10 +17,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // x264 at the encoder's settings (CRF 23, preset veryfast, yuv420p; src/sim/video.cc) spends
-// far less than this on the rendered scenes: measured 0.02-0.05 bits per pixel and frame at
-// 640x360 and 1280x720. The bound allows 10x that for busier views (the lidar overlay, a
-// moving follow camera), so the estimate holds without being a raw-frame (24 bpp) figure.
-constexpr double kVideoBitsPerPixel = 0.5;
+// little on the rendered scenes. Measured over 10 s of the paper's runs: 0.008-0.028 bits per
+// pixel and frame at 640x360 and 1280x720 (fixed and follow cameras, fig8_slalom), up to 0.055
+// at 320x240 (fig9 with the follow camera). The bound takes 0.2, 3.6x the worst of those, for
+// busier views, plus per-frame headers and the MP4's sample tables, and the container itself.
+// An encoder has no hard upper bound short of raw frames (24 bpp); this one is stated, not
+// proven, and the CSVs (which do have a hard bound) are most of the bytes.
+constexpr double kVideoBitsPerPixel = 0.2;
+constexpr std::uint64_t kVideoFrameOverheadBytes = 200;
 constexpr std::uint64_t kVideoContainerBytes = 64 * 1024;
 
 constexpr std::uint64_t kNoticeBytes = 1000000000;  // 1 GB: print the estimate above this
@@ -39,7 +43,8 @@ long VideoFrames(double duration_s, double fps, const std::string& scenario_name
 
 std::uint64_t VideoBytesBound(long frames, int width, int height) {
   const double per_frame = kVideoBitsPerPixel * width * height / 8.0;
-  return kVideoContainerBytes + static_cast<std::uint64_t>(std::ceil(frames * per_frame));
+  return kVideoContainerBytes +
+         static_cast<std::uint64_t>(std::ceil(frames * (per_frame + kVideoFrameOverheadBytes)));
 }
 
 std::uint64_t RunBytesBound(const scenario::Scenario& s, const VideoOptions* video) {

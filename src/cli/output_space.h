@@ -19,8 +19,8 @@ constexpr long kMaxVideoFrames = 1000000;
 /// UsageError naming --fps and the bound above kMaxVideoFrames.
 long VideoFrames(double duration_s, double fps, const std::string& scenario_name);
 
-/// An upper bound of the MP4's bytes: frames x kVideoBitsPerPixel x width x height / 8, plus
-/// the container. See output_space.cc for the measurement behind the bound.
+/// An upper bound of the MP4's bytes: frames x (0.2 bit x width x height + 200 bytes), plus
+/// 64 kB of container. See output_space.cc for the measurements behind the bound.
 std::uint64_t VideoBytesBound(long frames, int width, int height);
 
 /// The bytes a run of `s` writes into its folder, its video included when `video` is set.
