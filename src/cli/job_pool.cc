@@ -293,7 +293,11 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
         job.state = JobState::kFailed;
       } catch (...) {
         job.error = "unknown exception";
-        job.state = JobState::kFailed;
+        try {
+          if (dir && !Interrupted()) dir->CommitFailed(job.error);
+        } catch (const std::exception&) {  // the run's failure is what gets reported
+        }
+        job.state = Interrupted() ? JobState::kInterrupted : JobState::kFailed;
       }
     }
     ++workers_done;

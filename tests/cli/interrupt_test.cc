@@ -82,7 +82,7 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
   ASSERT_FALSE(metrics_before.empty());
 
   auto child = Start({"run", "long.yaml", "--out", "out", "--no-progress", "--set",
-                      "duration_s=100000"},
+                      "duration_s=50000"},
                      {kPlentyOfSpace});
   ASSERT_TRUE(child->started());
   ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "long_run") || child->Exited(); },
@@ -104,7 +104,7 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
   EXPECT_THAT(lines[0], HasSubstr("mmsim: long_run: the outputs will take up to "));
   EXPECT_THAT(lines[0], HasSubstr(" GB in 'out'"));
   EXPECT_THAT(lines[1], MatchesRegex("mmsim: interrupted by SIGTERM at t = [0-9]+\\.[0-9]{3} s of "
-                                     "100000 s in long_run; nothing written to out/long_run \\(it "
+                                     "50000 s in long_run; nothing written to out/long_run \\(it "
                                      "still holds the earlier run\\)"));
   EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
   // The earlier run is whole and of one run: the same bytes, its scenario the 0.2 s one.
@@ -137,7 +137,7 @@ TEST_F(InterruptTest, SigintExits130AndLeavesNothing) {
 // A suite of three on one worker: a finishes, b is stopped, c never starts.
 TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
   Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
-  Write("suite/b.yaml", "name: b\nduration_s: 100000\n");
+  Write("suite/b.yaml", "name: b\nduration_s: 50000\n");
   Write("suite/c.yaml", "name: c\nduration_s: 0.1\n");
   auto child = Start({"suite", "suite", "--out", "out", "--jobs", "1", "--no-progress"},
                      {kPlentyOfSpace});
@@ -153,7 +153,7 @@ TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
               HasSubstr("3 scenarios: 1 ok, 0 failed, 0 bad files; interrupted by SIGTERM: 1 "
                         "stopped, 1 not started;"));
   EXPECT_THAT(child->Err(), MatchesRegex("(.*\n)?mmsim: interrupted by SIGTERM: 1 run finished, 1 "
-                                         "stopped \\(b at t = [0-9.]+ s of 100000 s\\), 1 not "
+                                         "stopped \\(b at t = [0-9.]+ s of 50000 s\\), 1 not "
                                          "started; nothing written for those\n"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "scenario.yaml"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "timeseries.csv"));
@@ -171,11 +171,11 @@ TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
 // The same for a sweep, by SIGINT: the point that finished stays, sweep.csv lists it alone.
 TEST_F(InterruptTest, SweepStopsAtTheSignal) {
   Write("base.yaml", "name: grid\nduration_s: 0.1\n");
-  auto child = Start({"sweep", "base.yaml", "--param", "duration_s=0.1,100000,0.2", "--out", "out",
+  auto child = Start({"sweep", "base.yaml", "--param", "duration_s=0.1,50000,0.2", "--out", "out",
                       "--jobs", "1", "--no-progress"},
                      {kPlentyOfSpace});
   const fs::path root = dir_ / "out" / "grid";
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(root, "grid_duration_s-100000") ||
+  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(root, "grid_duration_s-50000") ||
                                    child->Exited(); },
                       kStartTimeoutS))
       << child->Err();
@@ -185,7 +185,7 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
   EXPECT_EQ(child->code(), 130) << child->Err();
   EXPECT_THAT(child->Out(), HasSubstr("interrupted by SIGINT: 1 stopped, 1 not started"));
   EXPECT_TRUE(fs::exists(root / "grid_duration_s-0.1" / "metrics.csv"));
-  EXPECT_FALSE(fs::exists(root / "grid_duration_s-100000"));
+  EXPECT_FALSE(fs::exists(root / "grid_duration_s-50000"));
   EXPECT_FALSE(fs::exists(root / "grid_duration_s-0.2"));
   EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
   const std::vector<std::string> rows = Lines(ReadFile(root / "sweep.csv"));
@@ -196,7 +196,7 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
 // reproduce: the finished figure run stays and runs.csv lists it alone; no report is made.
 TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
   Write("scenarios/fig8_a.yaml", "name: a\nduration_s: 0.1\n");
-  Write("scenarios/fig9_b.yaml", "name: b\nduration_s: 100000\n");
+  Write("scenarios/fig9_b.yaml", "name: b\nduration_s: 50000\n");
   auto child = Start({"reproduce", "--scenarios", "scenarios", "--out", "out", "--jobs", "1",
                       "--no-progress"},
                      {kPlentyOfSpace});

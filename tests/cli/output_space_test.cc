@@ -23,10 +23,10 @@ using ::testing::HasSubstr;
 using OutputSpaceTest = ::mm::test::MmsimProcessTest;
 
 TEST_F(OutputSpaceTest, ARunThatWillNotFitIsRefused) {
-  const std::string file = Write("long.yaml", "name: long\nduration_s: 100000\n");
+  const std::string file = Write("long.yaml", "name: long\nduration_s: 50000\n");
   const std::uint64_t need =
       EstimateOutputBytes(mm::scenario::LoadScenarioFile(file)).Total();
-  ASSERT_GT(need, 5e9);  // 12.5 M rows of the default scenario's 45 columns: 9 GB
+  ASSERT_GT(need, 4e9);  // 6.25 M rows of the default scenario's 45 columns: 4.5 GB
   const auto r = Mmsim("run long.yaml --out out --no-progress", "MMSIM_TEST_FREE_BYTES=3.2e9");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "mmsim: error: long: the outputs need about " + FormatBytes(need) +

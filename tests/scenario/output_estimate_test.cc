@@ -67,18 +67,18 @@ INSTANTIATE_TEST_SUITE_P(PaperScenarios, OutputEstimateTest,
                                            "table1/figure8_pose.yaml"));
 
 TEST(OutputEstimate, GrowsWithTheRowsWritten) {
-  const Scenario s = LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=100000"});
+  const Scenario s = LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=50000"});
   const OutputEstimate e = EstimateOutputBytes(s);
-  EXPECT_EQ(e.timeseries_rows, 12500000u);
-  // 12.5 M rows of 56 columns, at most 714 bytes each: 8.9 GB (6.7 GB written, 1.33x).
-  EXPECT_GT(e.timeseries_csv, 8e9);
-  EXPECT_LT(e.timeseries_csv, 10e9);
+  EXPECT_EQ(e.timeseries_rows, 6250000u);
+  // 6.25 M rows of 56 columns, at most 714 bytes each: 4.46 GB (3.35 GB written, 1.33x).
+  EXPECT_GT(e.timeseries_csv, 4e9);
+  EXPECT_LT(e.timeseries_csv, 5e9);
   const OutputEstimate every10 = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=100000", "outputs.timeseries_every=10"}));
-  EXPECT_EQ(every10.timeseries_rows, 1250000u);
+      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries_every=10"}));
+  EXPECT_EQ(every10.timeseries_rows, 625000u);
   EXPECT_NEAR(static_cast<double>(every10.timeseries_csv), e.timeseries_csv / 10.0, 1000.0);
   const OutputEstimate none = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=100000", "outputs.timeseries=false"}));
+      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries=false"}));
   EXPECT_EQ(none.timeseries_csv, 0u);
   EXPECT_EQ(none.timing_csv, 0u);
   EXPECT_LT(none.Total(), 100000u);
