@@ -138,6 +138,12 @@ int ExitCode(const JobCounts& counts) {
   return kExitOk;
 }
 
+std::string InterruptedNote(const JobCounts& counts) {
+  if (!Interrupted()) return "";
+  return Format("; interrupted by %s: %d stopped, %d not started", StopSignalName(),
+                counts.interrupted, counts.not_started);
+}
+
 bool Finished(const Job& job) {
   return job.state != JobState::kInterrupted && job.state != JobState::kPending &&
          job.state != JobState::kRunning;

@@ -68,6 +68,10 @@ JobCounts CountJobs(const std::vector<std::unique_ptr<Job>>& jobs);
 /// else 2 if any file was bad, else 0.
 int ExitCode(const JobCounts& counts);
 
+/// After SIGINT/SIGTERM "; interrupted by SIGTERM: 1 stopped, 2 not started", for the batch's
+/// summary line; "" otherwise.
+std::string InterruptedNote(const JobCounts& counts);
+
 /// Whether a job belongs in a summary CSV: every job unless an interrupt stopped it or kept it
 /// from starting (the CSVs of an interrupted batch cover the runs that finished).
 bool Finished(const Job& job);

@@ -189,10 +189,7 @@ int ReproduceCommand(const ReproduceArgs& args) {
   scenario::WriteFileAtomically(manifest_path, manifest);
   std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
               counts.ok, counts.failed, counts.bad_files,
-              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
-                                     StopSignalName(), counts.interrupted, counts.not_started)
-                                  .c_str()
-                            : "",
+              InterruptedNote(counts).c_str(),
               wall);
   if (Interrupted()) {
     // No report from a part of the runs: report.md (if any) is still the last complete one's.

@@ -60,10 +60,7 @@ int SuiteCommand(const SuiteArgs& args) {
   std::printf("\n%s\n", Table(header, rows).c_str());
   std::printf("%zu scenarios: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
               counts.ok, counts.failed, counts.bad_files,
-              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
-                                     StopSignalName(), counts.interrupted, counts.not_started)
-                                  .c_str()
-                            : "",
+              InterruptedNote(counts).c_str(),
               SecondsSince(suite_start));
   if (Interrupted()) ReportInterruptedBatch(jobs);
   if (runnable > 0) {

@@ -189,10 +189,7 @@ int SweepCommand(const SweepArgs& args) {
   std::printf("\n%s\n", Table(header, rows).c_str());
   std::printf("%zu grid points: %d ok, %d failed, %d bad%s; %.1f s wall\nSweep table: %s\n",
               jobs.size(), counts.ok, counts.failed, counts.bad_files,
-              Interrupted() ? Format("; interrupted by %s: %d stopped, %d not started",
-                                     StopSignalName(), counts.interrupted, counts.not_started)
-                                  .c_str()
-                            : "",
+              InterruptedNote(counts).c_str(),
               SecondsSince(start), csv_path.c_str());
   if (Interrupted()) ReportInterruptedBatch(jobs);
   return ExitCode(counts);
