@@ -64,6 +64,7 @@ std::string Sibling(const fs::path& root, const std::string& name, const char* k
 // old folder is first renamed aside (.<name>.old-<pid>-<n>): a crash between the two renames
 // leaves `to` absent but both runs whole under hidden names, never one folder mixing them.
 void ReplaceDir(const fs::path& from, const fs::path& to) {
+#ifdef RENAME_EXCHANGE  // glibc >= 2.28 on Linux >= 3.15
   if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) {
     std::error_code ec;
     fs::remove_all(from, ec);
@@ -71,13 +72,16 @@ void ReplaceDir(const fs::path& from, const fs::path& to) {
     return;
   }
   const int swap_errno = errno;
+#else
+  const int swap_errno = ENOSYS;
+#endif
   if (swap_errno != ENOENT && swap_errno != EINVAL && swap_errno != ENOSYS) {
     throw std::runtime_error("cannot move '" + from.string() + "' to '" + to.string() +
                              "': " + std::strerror(swap_errno));
   }
   std::error_code ec;
   std::string aside;
-  if (swap_errno != ENOENT || fs::exists(to, ec)) {  // EINVAL, ENOSYS: no swap here
+  if (fs::exists(to, ec)) {  // EINVAL, ENOSYS: this file system cannot swap
     aside = Sibling(to.parent_path(), to.filename().string(), ".old-");
     fs::rename(to, aside, ec);
     if (ec) ThrowFs("cannot move the earlier run's folder '" + to.string() + "' aside", ec);
