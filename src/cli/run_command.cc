@@ -31,6 +31,16 @@ int ReportInterrupted(const Scenario& s, double t_s, const RunDir& dir) {
   return InterruptExitCode();
 }
 
+// A video asked for inside the run's own folder (--video OUT/<name>/video.mp4) is written into
+// the hidden folder being built, so that it moves into place with the run instead of being
+// removed with the earlier run's folder.
+VideoOptions VideoInRunDir(VideoOptions video, const RunDir& dir) {
+  const fs::path rel = fs::absolute(video.path).lexically_normal().lexically_relative(
+      fs::absolute(dir.final_dir()).lexically_normal());
+  if (!rel.empty() && *rel.begin() != "..") video.path = (fs::path(dir.temp_dir()) / rel).string();
+  return video;
+}
+
 }  // namespace
 
 int RunCommand(const RunArgs& args) {
@@ -61,7 +71,7 @@ int RunCommand(const RunArgs& args) {
   };
   std::unique_ptr<VideoObserver> video;
   if (video_on) {
-    video = std::make_unique<VideoObserver>(args.video);
+    video = std::make_unique<VideoObserver>(VideoInRunDir(args.video, dir));
     options.observer = video.get();
   }
   RunSummary summary;
