@@ -32,7 +32,9 @@ struct RunArgs {
   VideoOptions video;                  ///< video.path non-empty: record an MP4 (--video)
 };
 
-/// mmsim run: loads FILE, writes OUT/<name>/scenario.yaml, runs it, prints a summary.
+/// mmsim run: loads FILE, checks the outputs fit on the disk, runs it in a hidden folder with
+/// its scenario.yaml, renames that to OUT/<name>/ (run_dir.h), prints a summary. 130 / 143
+/// after SIGINT / SIGTERM, with nothing written.
 int RunCommand(const RunArgs& args);
 
 struct SuiteArgs {

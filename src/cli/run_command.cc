@@ -25,7 +25,8 @@ namespace {
 // The one line an interrupted run prints (stderr), e.g. "mmsim: interrupted by SIGTERM at
 // t = 12.344 s of 100000 s in fig8_slalom; nothing written to results/fig8_slalom".
 int ReportInterrupted(const Scenario& s, double t_s, const RunDir& dir) {
-  std::fprintf(stderr, "mmsim: interrupted by %s at t = %.3f s of %g s in %s; nothing written to %s%s\n",
+  std::fprintf(stderr,
+               "mmsim: interrupted by %s at t = %.3f s of %g s in %s; nothing written to %s%s\n",
                StopSignalName(), t_s, s.duration_s, s.name.c_str(), dir.final_dir().c_str(),
                dir.had_previous() ? " (it still holds the earlier run)" : "");
   return InterruptExitCode();

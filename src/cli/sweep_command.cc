@@ -63,8 +63,9 @@ std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params) {
   std::string sizes;
   for (const std::string& param : params) {
     const auto eq = param.find('=');
-    const double n =
-        eq == std::string::npos ? 1.0 : static_cast<double>(SplitValues(param.substr(eq + 1)).size());
+    const double n = eq == std::string::npos
+                         ? 1.0
+                         : static_cast<double>(SplitValues(param.substr(eq + 1)).size());
     points *= n;
     sizes += (sizes.empty() ? "" : " x ") + std::to_string(static_cast<long>(n));
   }

@@ -36,7 +36,8 @@ TEST_F(RunDirTest, ARunReplacesTheEarlierRunWhole) {
   ASSERT_EQ(Mmsim("run s.yaml --out out --no-progress --set seed=1").code, 0);
   // A file the earlier run's folder held that the new run does not write.
   std::ofstream(dir_ / "out" / "s" / "notes.txt") << "from the first run\n";
-  const auto r = Mmsim("run s.yaml --out out --no-progress --set seed=2 --set outputs.metrics=false");
+  const auto r =
+      Mmsim("run s.yaml --out out --no-progress --set seed=2 --set outputs.metrics=false");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("Outputs: out/s/"));
   EXPECT_THAT(Names(dir_ / "out" / "s"),
@@ -53,8 +54,9 @@ TEST_F(RunDirTest, AFailedRunLeavesItsScenarioAndTheError) {
   // fails in its first ticks. Needs a build with OSMesa, as every --video test.
   Write("fakebin/ffmpeg", "#!/bin/sh\nexit 3\n");
   ASSERT_EQ(::chmod((dir_ / "fakebin" / "ffmpeg").c_str(), 0755), 0);
-  const auto r = Mmsim("run s.yaml --out out --no-progress --set seed=7 --video v.mp4 --size 320x240",
-                       "PATH='" + (dir_ / "fakebin").string() + ":'\"$PATH\"");
+  const auto r =
+      Mmsim("run s.yaml --out out --no-progress --set seed=7 --video v.mp4 --size 320x240",
+            "PATH='" + (dir_ / "fakebin").string() + ":'\"$PATH\"");
   ASSERT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_THAT(r.err, HasSubstr("ffmpeg"));
   const fs::path run = dir_ / "out" / "s";

@@ -74,11 +74,13 @@ TEST(OutputEstimate, GrowsWithTheRowsWritten) {
   EXPECT_GT(e.timeseries_csv, 4e9);
   EXPECT_LT(e.timeseries_csv, 5e9);
   const OutputEstimate every10 = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries_every=10"}));
+      LoadScenarioFile(Paper("fig8_slalom.yaml"),
+                       {"duration_s=50000", "outputs.timeseries_every=10"}));
   EXPECT_EQ(every10.timeseries_rows, 625000u);
   EXPECT_NEAR(static_cast<double>(every10.timeseries_csv), e.timeseries_csv / 10.0, 1000.0);
   const OutputEstimate none = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries=false"}));
+      LoadScenarioFile(Paper("fig8_slalom.yaml"),
+                       {"duration_s=50000", "outputs.timeseries=false"}));
   EXPECT_EQ(none.timeseries_csv, 0u);
   EXPECT_EQ(none.timing_csv, 0u);
   EXPECT_LT(none.Total(), 100000u);
