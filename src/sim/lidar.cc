@@ -43,6 +43,10 @@ void ValidateConfig(const LidarConfig& c) {
          Num(c.range_max_m));
   if (!(c.rate_hz > 0.0) || !std::isfinite(c.rate_hz))
     fail("rate_hz must be finite and > 0, got " + Num(c.rate_hz));
+  // The scan index floor(t * rate_hz) must stay exact and within a long (Update).
+  if (c.rate_hz < kMinSensorRateHz || c.rate_hz > kMaxSensorRateHz)
+    fail("rate_hz must be in [" + Num(kMinSensorRateHz) + ", " + Num(kMaxSensorRateHz) +
+         "] Hz, got " + Num(c.rate_hz));
   if (!(c.noise_std_m >= 0.0) || !std::isfinite(c.noise_std_m))
     fail("noise_std_m must be finite and >= 0, got " + Num(c.noise_std_m));
   if (c.robot_geom_group < -1 || c.robot_geom_group >= mjNGROUP)

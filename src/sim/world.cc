@@ -139,6 +139,9 @@ void ValidateWorldConfig(const WorldConfig& c) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("WorldConfig: " + what); };
   if (!(c.timestep_s > 0.0) || !std::isfinite(c.timestep_s))
     fail("timestep_s must be > 0, got " + Num(c.timestep_s));
+  // Below it the substep count would leave an int (1e-300 "divides" the period exactly).
+  if (c.timestep_s < kMinTimestepS)
+    fail("timestep_s must be >= " + Num(kMinTimestepS) + " s, got " + Num(c.timestep_s));
   if (!(c.control_period_s > 0.0) || !std::isfinite(c.control_period_s))
     fail("control_period_s must be > 0, got " + Num(c.control_period_s));
   const double ratio = c.control_period_s / c.timestep_s;
@@ -149,22 +152,30 @@ void ValidateWorldConfig(const WorldConfig& c) {
          "); use control_period_s / n, e.g. " + Num(c.control_period_s / 4) + " or " +
          Num(c.control_period_s / 8));
   }
-  if (!(c.ft_rate_hz > 0.0)) fail("ft_rate_hz must be > 0, got " + Num(c.ft_rate_hz));
+  // The sample index floor(t * rate) must stay exact and within a long (SampleFt).
+  if (!(c.ft_rate_hz >= kMinSensorRateHz && c.ft_rate_hz <= kMaxSensorRateHz))
+    fail("ft_rate_hz must be in [" + Num(kMinSensorRateHz) + ", " + Num(kMaxSensorRateHz) +
+         "] Hz, got " + Num(c.ft_rate_hz));
   const ActuationConfig& a = c.actuation;
-  if (a.latency_ticks < 0 || a.latency_ticks > World::kMaxLatencyTicks) {
-    fail("actuation.latency_ticks must be in [0, " + std::to_string(World::kMaxLatencyTicks) +
+  if (a.latency_ticks < 1 || a.latency_ticks > World::kMaxLatencyTicks) {
+    fail("actuation.latency_ticks must be in [1, " + std::to_string(World::kMaxLatencyTicks) +
          "], got " + std::to_string(a.latency_ticks));
   }
-  if (!(a.base_accel_limit.minCoeff() > 0.0) || !(a.arm_accel_limit > 0.0))
-    fail("actuation acceleration limits must be > 0");
-  if (!(a.servo_frequency_hz > 0.0)) fail("actuation.servo_frequency_hz must be > 0");
-  if (!(a.servo_damping_ratio >= 0.0)) fail("actuation.servo_damping_ratio must be >= 0");
+  if (!(a.base_accel_limit.minCoeff() > 0.0) || !(a.arm_accel_limit > 0.0) ||
+      !a.base_accel_limit.allFinite() || !std::isfinite(a.arm_accel_limit))
+    fail("actuation acceleration limits must be finite and > 0");
+  if (!(a.servo_frequency_hz >= kMinServoFrequencyHz))
+    fail("actuation.servo_frequency_hz must be >= " + Num(kMinServoFrequencyHz) + " Hz, got " +
+         Num(a.servo_frequency_hz));
+  if (!(a.servo_damping_ratio > 0.0) || !std::isfinite(a.servo_damping_ratio))
+    fail("actuation.servo_damping_ratio must be finite and > 0, got " +
+         Num(a.servo_damping_ratio));
   // The servo's bound; the reason is at ValidateStability, which checks the model-dependent rest.
   const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;
   if (!(wh <= kMaxServoOmegaH)) {
     fail("servo_frequency_hz = " + Num(a.servo_frequency_hz) + " Hz with timestep_s = " +
          Num(c.timestep_s) + " s gives omega h = " + Num(wh) + " > " + Num(kMaxServoOmegaH) +
-         ": the explicit servo may go unstable; lower the timestep");
+         ": the explicit servo may go unstable; lower the timestep or the servo frequency");
   }
   const NoiseConfig& z = c.noise;
   if (z.mocap_position_m < 0 || z.mocap_yaw_rad < 0 || z.ft_force_N.minCoeff() < 0 ||

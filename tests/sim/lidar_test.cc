@@ -455,5 +455,24 @@ TEST(LidarErrors, BadSiteAndConfigAreNamed) {
   EXPECT_EQ(message(rig.site, {}), "no error");
 }
 
+// The sensor-rate limits of config.h, shared with the scenario loader's lidar.rate_hz.
+TEST(LidarErrors, RateWithinTheSensorLimits) {
+  Rig rig("");
+  auto message = [&](double rate_hz) {
+    LidarConfig c;
+    c.rate_hz = rate_hz;
+    try {
+      Lidar lidar(rig.model.get(), rig.site, c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(kMinSensorRateHz), "no error");
+  EXPECT_EQ(message(kMaxSensorRateHz), "no error");
+  EXPECT_THAT(message(0.099), HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 0.099"));
+  EXPECT_THAT(message(10001), HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 10001"));
+}
+
 }  // namespace
 }  // namespace mm::sim

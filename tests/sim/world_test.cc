@@ -466,6 +466,53 @@ TEST(WorldErrors, TimestepTooLongForTheServo) {
   EXPECT_THROW(World world(config), std::invalid_argument);
 }
 
+// The limits of config.h, shared with the scenario loader: at each bound the config is valid,
+// just beyond it ValidateWorldConfig names the field and the bound.
+TEST(WorldErrors, ConfigLimitsHoldAtTheirBoundsAndFailBeyond) {
+  auto message = [](const WorldConfig& c) {
+    try {
+      ValidateWorldConfig(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("valid");
+  };
+  struct Case {
+    void (*at)(WorldConfig*);
+    void (*beyond)(WorldConfig*);
+    const char* says;
+  };
+  const Case cases[] = {
+      {[](WorldConfig* c) { c->timestep_s = kMinTimestepS; },
+       [](WorldConfig* c) { c->timestep_s = 1e-300; }, "timestep_s must be >= 1e-05 s, got 1e-300"},
+      {[](WorldConfig* c) { c->ft_rate_hz = kMinSensorRateHz; },
+       [](WorldConfig* c) { c->ft_rate_hz = 0.099; },
+       "ft_rate_hz must be in [0.1, 10000] Hz, got 0.099"},
+      {[](WorldConfig* c) { c->ft_rate_hz = kMaxSensorRateHz; },
+       [](WorldConfig* c) { c->ft_rate_hz = 10001; },
+       "ft_rate_hz must be in [0.1, 10000] Hz, got 10001"},
+      {[](WorldConfig* c) { c->actuation.latency_ticks = 1; },
+       [](WorldConfig* c) { c->actuation.latency_ticks = 0; },
+       "actuation.latency_ticks must be in [1, 16], got 0"},
+      {[](WorldConfig* c) { c->actuation.latency_ticks = World::kMaxLatencyTicks; },
+       [](WorldConfig* c) { c->actuation.latency_ticks = World::kMaxLatencyTicks + 1; },
+       "actuation.latency_ticks must be in [1, 16], got 17"},
+      {[](WorldConfig* c) { c->actuation.servo_frequency_hz = kMinServoFrequencyHz; },
+       [](WorldConfig* c) { c->actuation.servo_frequency_hz = 0.099; },
+       "actuation.servo_frequency_hz must be >= 0.1 Hz, got 0.099"},
+      {[](WorldConfig* c) { c->actuation.servo_damping_ratio = 1e-9; },
+       [](WorldConfig* c) { c->actuation.servo_damping_ratio = 0.0; },
+       "actuation.servo_damping_ratio must be finite and > 0, got 0"},
+  };
+  for (const Case& k : cases) {
+    WorldConfig at, beyond;
+    k.at(&at);
+    k.beyond(&beyond);
+    EXPECT_EQ(message(at), "valid") << k.says;
+    EXPECT_THAT(message(beyond), HasSubstr(k.says));
+  }
+}
+
 TEST(WorldErrors, MissingModelFileIsNamed) {
   WorldConfig config;
   config.model_path = "/nonexistent/robot.xml";

@@ -9,15 +9,36 @@
 
 namespace mm::sim {
 
+// Limits of the fields below, checked by ValidateWorldConfig, LidarConfig's check and the
+// scenario loader (one set of numbers). They lie far beyond any real robot or sensor; they exist
+// so that the counts derived from a value (physics substeps, sample indices t * rate) stay exact
+// and in range, and so that a typo (1e300, 1e-300) is refused instead of running as nonsense.
+
+/// s: at most 800 physics substeps per 8 ms control period.
+inline constexpr double kMinTimestepS = 1e-5;
+/// Hz, for the FT sensor and the lidar: a sample at least every 10 s (a slower sensor is of no
+/// use to a 125 Hz controller) and at most every 0.1 ms (faster than any physics step a
+/// scenario uses, so higher rates change nothing; t * rate <= 1e10 over the longest run).
+inline constexpr double kMinSensorRateHz = 0.1;
+inline constexpr double kMaxSensorRateHz = 1e4;
+/// Hz: a servo slower than this (a 10 s response) is no velocity interface. The upper bound is
+/// omega h <= 0.3 with the timestep (ValidateWorldConfig).
+inline constexpr double kMinServoFrequencyHz = 0.1;
+
 /// How the simulated robot follows velocity commands, like the real position/velocity
 /// controlled UR10 and Ridgeback: a command takes effect after `latency_ticks` control periods,
 /// the followed velocity changes at most at the acceleration limits, and a stiff joint servo
 /// (with gravity and bias compensation) tracks the integrated velocity.
 struct ActuationConfig {
-  int latency_ticks = 1;  ///< >= 1 control periods between a command and its effect
+  /// Control periods between a command and its effect, in [1, World::kMaxLatencyTicks = 16]
+  /// (the real robot's drivers take at least one period; 16 bounds the command ring).
+  int latency_ticks = 1;
   Eigen::Vector3d base_accel_limit = Eigen::Vector3d(1.0, 1.0, 1.0);  ///< m/s^2, m/s^2, rad/s^2
-  double arm_accel_limit = 8.0;      ///< rad/s^2 per joint
-  double servo_frequency_hz = 10.0;  ///< bandwidth of the joint servo behind the velocity interface
+  double arm_accel_limit = 8.0;      ///< rad/s^2 per joint, > 0
+  /// Hz, bandwidth of the joint servo behind the velocity interface: >= kMinServoFrequencyHz
+  /// and 2 pi f timestep_s <= 0.3 (24 Hz at the default 2 ms step; see ValidateWorldConfig).
+  double servo_frequency_hz = 10.0;
+  /// > 0 (1: critically damped); no upper bound: the damping is integrated implicitly.
   double servo_damping_ratio = 1.0;
 };
 
@@ -38,9 +59,11 @@ struct WorldConfig {
   /// barrels); empty: the robot alone. Default-class geoms (contype = conaffinity = 1) collide
   /// with the robot and the floor.
   std::string scene_xml;
-  double timestep_s = 0.002;       ///< physics step; must divide control_period_s
+  /// s, physics step: in [kMinTimestepS, control_period_s] and divides control_period_s.
+  double timestep_s = 0.002;
   double control_period_s = 0.008; ///< 125 Hz
-  double ft_rate_hz = 100.0;       ///< FT 300 output rate (held between samples)
+  /// Hz, FT 300 output rate (held between samples), in [kMinSensorRateHz, kMaxSensorRateHz].
+  double ft_rate_hz = 100.0;
   ActuationConfig actuation;
   NoiseConfig noise;
   std::uint64_t seed = 1;

@@ -13,6 +13,7 @@
 
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/se3.h"
+#include "mm/sim/config.h"
 
 namespace mm::sim {
 
@@ -21,10 +22,14 @@ inline constexpr double kDeg = 3.14159265358979323846 / 180.0;  ///< rad per deg
 /// Defaults: the UST-10LX datasheet (FACTS 3, mmc docs/manuals/hokuyo/hokuyo-ust-10LX.pdf).
 struct LidarConfig {
   double fov_rad = 270.0 * kDeg;         ///< (0, 2 pi]: 270 deg, centred on the site's +x
-  double resolution_rad = 0.25 * kDeg;   ///< > 0: beam spacing, 0.25 deg (1081 beams)
+  /// (0, fov_rad]: beam spacing, 0.25 deg (1081 beams); fov_rad / resolution_rad <= 1e6 beams
+  /// (the scan's arrays are allocated once, 24 MB at most).
+  double resolution_rad = 0.25 * kDeg;
   double range_min_m = 0.06;                    ///< >= 0: nearer surfaces give no return
   double range_max_m = 10.0;                    ///< > range_min_m: farther surfaces give none
-  double rate_hz = 40.0;                        ///< > 0: scan period 25 ms
+  /// Hz, in [kMinSensorRateHz, kMaxSensorRateHz] = [0.1, 1e4] (config.h): scan period 25 ms.
+  /// Update scans at most once per call, so above the caller's rate (125 Hz) scans are skipped.
+  double rate_hz = 40.0;
   double noise_std_m = 0.03;                    ///< >= 0: repeatability sigma < 30 mm
   bool noise_enabled = true;
   std::uint64_t seed = 1;  ///< the noise stream; use the World's seed for a repeatable episode
