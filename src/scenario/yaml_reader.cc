@@ -23,6 +23,15 @@ std::string Range::Describe() const {
   return s;
 }
 
+std::string Limit::Describe() const {
+  const std::string u = *unit ? std::string(" ") + unit : "";
+  if (std::isfinite(lo) && std::isfinite(hi)) {
+    return "a value in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]" + u;
+  }
+  if (std::isfinite(lo)) return "at least " + FormatNumber(lo) + u;
+  return "at most " + FormatNumber(hi) + u;
+}
+
 // ---- Overrides and where they wrote -------------------------------------------------------------
 
 void YamlReader::ApplyOverrides(YAML::Node root) {
@@ -207,7 +216,30 @@ double YamlReader::Number(const YAML::Node& n, const std::string& path, const Ra
   if (!n.IsScalar() || IsQuoted(n) || !ParseDouble(n.Scalar(), &v) || !r.Contains(v)) {
     Expected(n, path, r.Describe());
   }
+  // 1e400 parses as inf: where .inf is allowed it must be written so, not overflow into it.
+  if (std::isinf(v) && n.Scalar().find_first_of("iI") == std::string::npos) {
+    Expected(n, path, r.Describe() + " (" + n.Scalar() + " overflows a double)");
+  }
   return v;
+}
+
+double YamlReader::Number(const YAML::Node& n, const std::string& path, const Range& r,
+                          const Limit& limit) const {
+  const double v = Number(n, path, r);
+  if (v < limit.lo || v > limit.hi) {
+    Fail(n, path,
+         "expected " + limit.Describe() + " (" + limit.why + "), found " + Abbreviate(n.Scalar()));
+  }
+  return v;
+}
+
+void YamlReader::CheckListLength(const YAML::Node& n, const std::string& path,
+                                 std::size_t max_items, const std::string& what,
+                                 const std::string& why) const {
+  if (n.size() <= max_items) return;
+  Fail(n, path,
+       "expected at most " + std::to_string(max_items) + " " + what + " (" + why +
+           "), found a list of " + std::to_string(n.size()));
 }
 
 long long YamlReader::Integer(const YAML::Node& n, const std::string& path, long long lo,

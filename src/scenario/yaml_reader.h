@@ -50,6 +50,19 @@ inline constexpr Range kPositiveOrInf{0.0, std::numeric_limits<double>::infinity
                                       true};
 constexpr Range Between(double lo, double hi) { return Range{lo, hi, false, false, false}; }
 
+// A scenario limit inside a key's Range: values no experiment needs, refused because a count or
+// a period derived from them (ticks, substeps, sample indices) would leave its type or make no
+// sense. Checked after the Range, so a wrong sign still reads "expected a finite number > 0";
+// the message names the limit and why: "expected at most 1000000 s (...), found 1e300".
+struct Limit {
+  double lo = -std::numeric_limits<double>::infinity();  // inclusive
+  double hi = std::numeric_limits<double>::infinity();   // inclusive
+  const char* unit = "";  // "s", "Hz", ...
+  const char* why = "";   // a few words for the message
+  // "at least 0.008 s", "at most 1e+06 s", "in [0.1, 10000] Hz".
+  std::string Describe() const;
+};
+
 // ---- The reader ---------------------------------------------------------------------------------
 
 class YamlReader {
@@ -86,6 +99,9 @@ class YamlReader {
   // Checks that `n` is a map with only `valid` keys, no duplicates; records the key marks.
   void CheckMap(const YAML::Node& n, const std::string& path, const Keys& valid);
 
+  // Whether a --set override wrote `path` (or a map holding it).
+  bool SetByOverride(const std::string& path) const { return OverrideFor(path) != nullptr; }
+
   // Records where the list element (or key) at `path` is, for messages about it later.
   void RecordMark(const std::string& path, const YAML::Mark& mark) const {
     key_marks_[path] = mark;
@@ -94,6 +110,12 @@ class YamlReader {
   // ---- Typed readers ----
 
   double Number(const YAML::Node& n, const std::string& path, const Range& r) const;
+  // Same, then within `limit`.
+  double Number(const YAML::Node& n, const std::string& path, const Range& r,
+                const Limit& limit) const;
+  // Fails unless the list `n` (at `path`, of `what`: "steps") has at most `max_items` items.
+  void CheckListLength(const YAML::Node& n, const std::string& path, std::size_t max_items,
+                       const std::string& what, const std::string& why) const;
 
   template <int N>
   Eigen::Matrix<double, N, 1> Vector(const YAML::Node& n, const std::string& path, const Range& r,
