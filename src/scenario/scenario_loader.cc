@@ -9,6 +9,7 @@
 #include "mm/sim/world.h"
 #include "mm/control/push.h"
 #include "mm/control/tasks.h"
+#include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
 
@@ -43,7 +44,7 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
     } else if (key == "description") {
       s.description = String(v, path);
     } else if (key == "duration_s") {
-      s.duration_s = Number(v, path, kPositive);
+      s.duration_s = Number(v, path, kPositive, kRunDuration);
     } else if (key == "seed") {
       s.seed = Unsigned(v, path);
     } else if (key == "robot") {
@@ -104,7 +105,7 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
   Validate("controller.joint_limits", [&] { control::JointLimitDamper damper(c.joint_limits); });
   Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
   // The loader's ranges leave one cross-field check to the world: the servo's omega h.
-  Validate("sim.timestep_s", [&] { sim::ValidateWorldConfig(s.world); });
+  Validate(ServoBoundKey(), [&] { sim::ValidateWorldConfig(s.world); });
   Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
   Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
   Validate("lidar", [&] { control::Validate(s.lidar.extraction); });

@@ -52,6 +52,10 @@ class Loader : private YamlReader {
   // Whether the file set lidar.enabled / lidar.noise: if not, Load derives them from the
   // environment's obstacles and the world's noise switch.
   bool lidar_enabled_given_ = false, lidar_noise_given_ = false;
+  // Whether the file or an override set sim.timestep_s / sim.servo_frequency_hz: the servo's
+  // omega h bound (a cross-field check) is reported at the key the user changed.
+  bool timestep_given_ = false, servo_frequency_given_ = false;
+  std::string ServoBoundKey() const;
 };
 
 // Parses `yaml` (from `source`, which names it in messages) and `override_texts`, applies the

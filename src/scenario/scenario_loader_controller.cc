@@ -1,5 +1,7 @@
 #include "scenario_loader.h"
 
+#include "scenario_loader_limits.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -154,6 +156,7 @@ void Loader::LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
   if (!n.IsSequence()) {
     Expected(n, path, "a list of steps {t_s: seconds, wrench: [fx, fy, fz, tx, ty, tz]}");
   }
+  CheckListLength(n, path, kMaxListItems, "steps", kListWhy);
   schedule->clear();
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = IndexPath(path, static_cast<int>(i));
@@ -163,7 +166,7 @@ void Loader::LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
     bool has_t = false, has_wrench = false;
     ForEach(n[i], p, [&](const std::string& k, const YAML::Node& v, const std::string& kp) {
       if (k == "t_s") {
-        step.t_s = Number(v, kp, kNonNegative);
+        step.t_s = Number(v, kp, kNonNegative, kScheduleTime);
         has_t = true;
       } else {
         step.wrench = Vector<6>(v, kp, kAny);
@@ -200,7 +203,7 @@ void Loader::LoadTrajectory(const YAML::Node& n, const std::string& path,
     if (k == "type") {
       t->type = Enum(v, p, "a trajectory type", EnumChoices<control::TrajectoryType, 8>());
     }
-    if (k == "duration_s") t->duration_s = Number(v, p, kPositive);
+    if (k == "duration_s") t->duration_s = Number(v, p, kPositive, kLapDuration);
     if (k == "laps") t->laps = static_cast<int>(Integer(v, p, 1, 1000));
     if (k == "line_offset_m") t->line_offset = Vector<3>(v, p, kAny);
     if (k == "line_segments") {

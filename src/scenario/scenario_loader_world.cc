@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mm/sim/world.h"
+#include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
 
@@ -37,7 +38,7 @@ void Loader::LoadSim(const YAML::Node& n, const fs::path& base_dir, sim::WorldCo
     }
     if (k == "scene_xml") w->scene_xml = String(v, p);
     if (k == "timestep_s") {
-      const double ts = Number(v, p, kPositive);
+      const double ts = Number(v, p, kPositive, kTimestep);
       const double ratio = w->control_period_s / ts;
       const double substeps = std::round(ratio);
       if (substeps < 1.0 || std::abs(ratio - substeps) > 1e-9 * ratio) {
@@ -47,16 +48,25 @@ void Loader::LoadSim(const YAML::Node& n, const fs::path& base_dir, sim::WorldCo
                  v.Scalar());
       }
       w->timestep_s = ts;
+      timestep_given_ = true;
     }
     if (k == "latency_ticks") {
       w->actuation.latency_ticks = static_cast<int>(Integer(v, p, 1, sim::World::kMaxLatencyTicks));
     }
     if (k == "base_accel_limit") w->actuation.base_accel_limit = Vector<3>(v, p, kPositive);
     if (k == "arm_accel_limit") w->actuation.arm_accel_limit = Number(v, p, kPositive);
-    if (k == "servo_frequency_hz") w->actuation.servo_frequency_hz = Number(v, p, kPositive);
+    if (k == "servo_frequency_hz") {
+      w->actuation.servo_frequency_hz = Number(v, p, kPositive, kServoFrequency);
+      servo_frequency_given_ = true;
+    }
     if (k == "servo_damping_ratio") w->actuation.servo_damping_ratio = Number(v, p, kPositive);
-    if (k == "ft_rate_hz") w->ft_rate_hz = Number(v, p, kPositive);
+    if (k == "ft_rate_hz") w->ft_rate_hz = Number(v, p, kPositive, kSensorRate);
   });
+}
+
+std::string Loader::ServoBoundKey() const {
+  const std::string timestep = "sim.timestep_s", servo = "sim.servo_frequency_hz";
+  return servo_frequency_given_ && (SetByOverride(servo) || !timestep_given_) ? servo : timestep;
 }
 
 void Loader::LoadNoise(const YAML::Node& n, sim::NoiseConfig* noise) {
@@ -112,6 +122,7 @@ void Loader::LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e) {
       if (!v.IsSequence()) {
         Expected(v, path, "a list of {position_m: [x, y], radius_m: r, height_m: h} posts");
       }
+      CheckListLength(v, path, kMaxListItems, "posts", kListWhy);
       e->obstacles.clear();
       for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string ip = IndexPath(path, static_cast<int>(i));
@@ -158,6 +169,7 @@ void Loader::LoadHuman(const YAML::Node& n, sim::HumanConfig* h) {
     if (k == "noise_time_constant_s") h->noise_time_constant_s = Number(v, p, kPositive);
     if (k == "path_m") {
       if (!v.IsSequence()) Expected(v, p, "a list of [x, y, z] offsets (m)");
+      CheckListLength(v, p, kMaxListItems, "points", kListWhy);
       h->path_m.clear();
       for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string ip = IndexPath(p, static_cast<int>(i));
@@ -182,7 +194,7 @@ void Loader::LoadLidar(const YAML::Node& n, LidarSettings* l) {
       l->noise = Bool(v, p);
       lidar_noise_given_ = true;
     }
-    if (k == "rate_hz") l->sensor.rate_hz = Number(v, p, kPositive);
+    if (k == "rate_hz") l->sensor.rate_hz = Number(v, p, kPositive, kSensorRate);
     if (k == "noise_std_m") l->sensor.noise_std_m = Number(v, p, kNonNegative);
     if (k == "range_max_m") {
       l->sensor.range_max_m = Number(v, p, kPositive);
