@@ -64,7 +64,7 @@ struct ControllerConfig {
   VelocityBounds bounds;
   bool avoid_obstacles = true;
   ObstacleDamperConfig obstacles;
-  int max_obstacle_rows = 16;  ///< QP rows reserved for obstacles (nearest kept)
+  int max_obstacle_rows = 16;  ///< QP rows reserved for obstacles (nearest kept), in [0, 256]
   bool limit_joints = true;
   JointLimitDamperConfig joint_limits;
   ManipulabilityMode manipulability = ManipulabilityMode::kOff;

@@ -50,7 +50,8 @@ struct QpProblem {
 };
 
 struct QpSettings {
-  int max_iterations = 100;  ///< active-set changes before kIterationLimit
+  /// Active-set changes before kIterationLimit, >= 1 (scenario files: at most 1e6).
+  int max_iterations = 100;
   bool warm_start = true;    ///< start from the previous Solve's active set
 };
 

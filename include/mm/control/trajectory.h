@@ -30,9 +30,10 @@ TrajectoryType ParseTrajectoryType(std::string_view name);
 /// 30 s runs. Every numeric field must be finite; ranges are given per field.
 struct TrajectoryConfig {
   TrajectoryType type = TrajectoryType::kPoint;
-  /// Total duration T (s) of one lap, > 0. The pose is held after the last lap.
+  /// Total duration T (s) of one lap, > 0 (scenario files: [0.008, 1e6], one control period
+  /// to the longest run). The pose is held after the last lap.
   double duration_s = 30.0;
-  /// Laps (>= 1): the shape is traversed `laps` times back to back, each over duration_s (the
+  /// Laps (>= 1; scenario files: at most 1000): the shape is traversed `laps` times back to back, each over duration_s (the
   /// surface-tracking experiment of Fig. 7 repeats its 60 s ellipse three times). More than one
   /// lap needs a closed shape (ellipse, figure8, square, point), whose end pose is its start.
   int laps = 1;

@@ -11,6 +11,11 @@
 //
 // The schema, section by section, is the one ToYaml() writes (src/scenario/
 // scenario_yaml_writer.cc); every run folder holds the full scenario.yaml it ran.
+//
+// Values that become a count, a period or an allocation have scenario limits far beyond any
+// experiment (README "Scenario limits"; stated at each field below and in the config structs):
+//
+//   fig8.yaml: --set duration_s=1e300: expected a value in [0.008, 1000000] s (...), found 1e300
 #pragma once
 
 #include <Eigen/Core>
@@ -45,7 +50,7 @@ struct RobotStart {
 
 /// One step of a piecewise-constant desired-wrench schedule.
 struct WrenchStep {
-  double t_s = 0.0;                                      ///< s, start of the step (>= 0)
+  double t_s = 0.0;  ///< s, start of the step, in [0, 1e6] (the longest run)
   control::Vector6d wrench = control::Vector6d::Zero();  ///< N, N m (convention of tasks.h)
 };
 
@@ -55,8 +60,9 @@ struct TaskSettings {
   control::TrajectoryConfig trajectory;
   /// Desired wrench (N, N m), world frame, in the convention of control/tasks.h.
   control::Vector6d wrench_d = control::Vector6d::Zero();
-  /// Optional schedule (strictly increasing t_s): w_d(t) is the wrench of the last step with
-  /// t_s <= t, and wrench_d before the first one. Empty: wrench_d throughout.
+  /// Optional schedule (strictly increasing t_s, at most 1000 steps: it is scanned every tick):
+  /// w_d(t) is the wrench of the last step with t_s <= t, and wrench_d before the first one.
+  /// Empty: wrench_d throughout.
   std::vector<WrenchStep> wrench_schedule;
 };
 
@@ -66,7 +72,7 @@ control::Vector6d DesiredWrench(const TaskSettings& task, double t);
 struct OutputSettings {
   bool timeseries = true;    ///< write the per-tick CSV
   bool metrics = true;       ///< write metrics.csv
-  int timeseries_every = 1;  ///< write every Nth control tick (>= 1)
+  int timeseries_every = 1;  ///< write every Nth control tick, in [1, 1e6]
 };
 
 /// The front UST-10LX and the scan-to-obstacle extraction feeding the dampers (8). A run with
@@ -77,11 +83,16 @@ struct LidarSettings {
   bool enabled = false;
   /// Range noise on; default (key absent): the world's noise.enabled.
   bool noise = true;
-  sim::LidarConfig sensor;  ///< rate_hz, noise_std_m, range_max_m are in the schema
+  /// rate_hz ([0.1, 1e4] Hz), noise_std_m, range_max_m are in the schema; the beams are the
+  /// UST-10LX's 1081 (fov_rad and resolution_rad are not in the schema).
+  sim::LidarConfig sensor;
   /// method, max_distance_m (both methods), clusters.gap_m, clusters.max_object_size_m,
-  /// buckets.num_buckets, buckets.obstacle_radius_m are in the schema.
+  /// buckets.num_buckets (in [1, 1081]: at most one bucket per beam), buckets.obstacle_radius_m
+  /// are in the schema.
   control::ObstacleExtractionConfig extraction;
-  int capacity = 32;  ///< obstacles kept per scan (the nearest), 1 .. 256
+  /// Obstacles kept per scan (the nearest), in [1, 256] (as ControllerConfig::max_obstacle_rows);
+  /// the runner allocates 2 capacity for the memory below.
+  int capacity = 32;
   /// s, >= 0: an obstacle seen in an earlier scan whose centre is now in the sensor's blind
   /// sector behind the base (outside the field of view, 5 deg margin) is kept for this long
   /// after it was last seen (a post cut by the edge of the view refreshes it): the front laser
@@ -97,14 +108,17 @@ struct Scenario {
   std::string name;  ///< also the run folder's name; default: the file stem
   std::string description;
   std::string source;        ///< file path, or the source name given to LoadScenarioString
-  double duration_s = 30.0;  ///< simulated time (s), > 0
+  /// Simulated time (s), in [0.008, 1e6]: at least one 8 ms control tick, at most 1.25e8
+  /// ticks, over which t stays resolved to 1.2e-10 s (the sensor schedules' slack is 1e-9 s).
+  double duration_s = 30.0;
   std::uint64_t seed = 1;    ///< the sim's noise seed; copied into world.seed on load
   RobotStart robot;
   control::ControllerConfig controller;
   TaskSettings task;
-  sim::WorldConfig world;  ///< timestep, actuation, noise
-  sim::SceneConfig environment;  ///< table, barrel, perturbation (added to world.scene_xml)
-  sim::HumanConfig human;        ///< a virtual human pulling the EE
+  sim::WorldConfig world;  ///< timestep, actuation, noise (limits in mm/sim/config.h)
+  /// Table, barrel, perturbation, at most 1000 obstacle posts (added to world.scene_xml).
+  sim::SceneConfig environment;
+  sim::HumanConfig human;  ///< a virtual human pulling the EE; path_m: at most 1000 points
   LidarSettings lidar;           ///< obstacle sensing (environment.obstacles)
   OutputSettings outputs;
 };
