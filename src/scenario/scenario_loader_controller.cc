@@ -226,6 +226,15 @@ void Loader::LoadTrajectory(const YAML::Node& n, const std::string& path,
     if (k == "rotate_axis2") t->rotate_axis2 = axis(v, p);
     if (k == "rotate_angle2_rad") t->rotate_angle2_rad = Number(v, p, kAny);
   });
+  // The whole trajectory within the longest run: its length is sampled in counts too (the
+  // video's desired path, in 20 ms steps, as an int).
+  if (t->laps * t->duration_s > kMaxDurationS) {
+    const std::string p = ChildPath(path, "laps");
+    FailAt(KeyMark(p), p,
+           "expected laps * duration_s <= " + FormatNumber(kMaxDurationS) +
+               " s (scenario limit: the whole trajectory within the longest run), found " +
+               std::to_string(t->laps) + " * " + FormatNumber(t->duration_s) + " s");
+  }
 }
 
 }  // namespace mm::scenario::detail

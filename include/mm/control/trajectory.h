@@ -33,9 +33,10 @@ struct TrajectoryConfig {
   /// Total duration T (s) of one lap, > 0 (scenario files: [0.008, 1e6], one control period
   /// to the longest run). The pose is held after the last lap.
   double duration_s = 30.0;
-  /// Laps (>= 1; scenario files: at most 1000): the shape is traversed `laps` times back to back, each over duration_s (the
-  /// surface-tracking experiment of Fig. 7 repeats its 60 s ellipse three times). More than one
-  /// lap needs a closed shape (ellipse, figure8, square, point), whose end pose is its start.
+  /// Laps (>= 1; scenario files: at most 1000, and laps * duration_s <= 1e6 s): the shape is
+  /// traversed `laps` times back to back, each over duration_s (the surface-tracking experiment
+  /// of Fig. 7 repeats its 60 s ellipse three times). More than one lap needs a closed shape
+  /// (ellipse, figure8, square, point), whose end pose is its start.
   int laps = 1;
 
   /// Line: offset d (m, world frame) of the far end from p0. Default is the paper's Line, 3 m
