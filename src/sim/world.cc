@@ -178,9 +178,11 @@ void ValidateWorldConfig(const WorldConfig& c) {
          ": the explicit servo may go unstable; lower the timestep or the servo frequency");
   }
   const NoiseConfig& z = c.noise;
-  if (z.mocap_position_m < 0 || z.mocap_yaw_rad < 0 || z.ft_force_N.minCoeff() < 0 ||
-      z.ft_torque_Nm.minCoeff() < 0 || z.ft_bias_force_N < 0 || z.ft_bias_torque_Nm < 0) {
-    fail("noise standard deviations must be >= 0");
+  Eigen::Matrix<double, 10, 1> sigma;
+  sigma << z.mocap_position_m, z.mocap_yaw_rad, z.ft_force_N, z.ft_torque_Nm, z.ft_bias_force_N,
+      z.ft_bias_torque_Nm;
+  if (!sigma.allFinite() || sigma.minCoeff() < 0) {  // NaN fails allFinite
+    fail("noise standard deviations must be finite and >= 0");
   }
 }
 

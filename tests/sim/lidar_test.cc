@@ -470,8 +470,10 @@ TEST(LidarErrors, RateWithinTheSensorLimits) {
   };
   EXPECT_EQ(message(kMinSensorRateHz), "no error");
   EXPECT_EQ(message(kMaxSensorRateHz), "no error");
-  EXPECT_THAT(message(0.099), HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 0.099"));
-  EXPECT_THAT(message(10001), HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 10001"));
+  EXPECT_THAT(message(0.099),
+              HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 0.099"));
+  EXPECT_THAT(message(10001),
+              HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 10001"));
 }
 
 }  // namespace
