@@ -1,10 +1,10 @@
 #include "scenario_loader.h"
 
-#include "scenario_loader_limits.h"
-
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
 namespace {

@@ -53,13 +53,13 @@ constexpr Range Between(double lo, double hi) { return Range{lo, hi, false, fals
 // A scenario limit inside a key's Range: values no experiment needs, refused because a count or
 // a period derived from them (ticks, substeps, sample indices) would leave its type or make no
 // sense. Checked after the Range, so a wrong sign still reads "expected a finite number > 0";
-// the message names the limit and why: "expected at most 1000000 s (...), found 1e300".
+// the message names the limit and why: "expected a value in [0.008, 1e+06] s (...), found 1e300".
 struct Limit {
   double lo = -std::numeric_limits<double>::infinity();  // inclusive
   double hi = std::numeric_limits<double>::infinity();   // inclusive
   const char* unit = "";  // "s", "Hz", ...
   const char* why = "";   // a few words for the message
-  // "at least 0.008 s", "at most 1e+06 s", "in [0.1, 10000] Hz".
+  // "at least 1e-05 s", "at most 1e+06 s", "a value in [0.1, 10000] Hz".
   std::string Describe() const;
 };
 
