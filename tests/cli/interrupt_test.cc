@@ -59,6 +59,17 @@ bool RunIsUnderWay(const fs::path& out, const std::string& name) {
   return false;
 }
 
+// Waits until the run `name` under `out` is in its loop, then sends `sig` to the child.
+::testing::AssertionResult SignalWhenUnderWay(::mm::test::ChildProcess& child, const fs::path& out,
+                                              const std::string& name, int sig) {
+  if (!WaitFor([&] { return RunIsUnderWay(out, name) || child.Exited(); }, kStartTimeoutS)) {
+    return ::testing::AssertionFailure() << "the run never started: " << child.Err();
+  }
+  if (child.Exited()) return ::testing::AssertionFailure() << "exited early: " << child.Err();
+  if (!child.Signal(sig)) return ::testing::AssertionFailure() << "kill failed";
+  return ::testing::AssertionSuccess();
+}
+
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::string::size_type start = 0;
@@ -85,12 +96,8 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
                       "duration_s=50000"},
                      {kPlentyOfSpace});
   ASSERT_TRUE(child->started());
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "long_run") || child->Exited(); },
-                      kStartTimeoutS))
-      << child->Err();
-  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(SignalWhenUnderWay(*child, dir_ / "out", "long_run", SIGTERM));
   const auto signalled = std::chrono::steady_clock::now();
-  ASSERT_TRUE(child->Signal(SIGTERM));
   ASSERT_TRUE(child->Wait(kExitTimeoutS)) << "no exit " << kExitTimeoutS << " s after SIGTERM";
   const double exit_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
@@ -119,11 +126,7 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
 TEST_F(InterruptTest, SigintExits130AndLeavesNothing) {
   Write("long.yaml", "name: long_run\nduration_s: 10000\n");
   auto child = Start({"run", "long.yaml", "--out", "out", "--no-progress"}, {kPlentyOfSpace});
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "long_run") || child->Exited(); },
-                      kStartTimeoutS))
-      << child->Err();
-  ASSERT_FALSE(child->Exited()) << child->Err();
-  ASSERT_TRUE(child->Signal(SIGINT));
+  ASSERT_TRUE(SignalWhenUnderWay(*child, dir_ / "out", "long_run", SIGINT));
   ASSERT_TRUE(child->Wait(kExitTimeoutS));
   EXPECT_EQ(child->code(), 130) << child->Err();
   // One line on stderr (the estimate is below 1 GB, so there is no notice).
@@ -141,12 +144,8 @@ TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
   Write("suite/c.yaml", "name: c\nduration_s: 0.1\n");
   auto child = Start({"suite", "suite", "--out", "out", "--jobs", "1", "--no-progress"},
                      {kPlentyOfSpace});
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(dir_ / "out", "b") || child->Exited(); },
-                      kStartTimeoutS))
-      << child->Err();
-  ASSERT_FALSE(child->Exited()) << child->Err();
+  ASSERT_TRUE(SignalWhenUnderWay(*child, dir_ / "out", "b", SIGTERM));
   ASSERT_TRUE(fs::exists(dir_ / "out" / "a" / "metrics.csv"));  // a ran before b started
-  ASSERT_TRUE(child->Signal(SIGTERM));
   ASSERT_TRUE(child->Wait(kExitTimeoutS));
   EXPECT_EQ(child->code(), 143) << child->Err();
   EXPECT_THAT(child->Out(),
@@ -175,12 +174,7 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
                       "--jobs", "1", "--no-progress"},
                      {kPlentyOfSpace});
   const fs::path root = dir_ / "out" / "grid";
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(root, "grid_duration_s-50000") ||
-                                   child->Exited(); },
-                      kStartTimeoutS))
-      << child->Err();
-  ASSERT_FALSE(child->Exited()) << child->Err();
-  ASSERT_TRUE(child->Signal(SIGINT));
+  ASSERT_TRUE(SignalWhenUnderWay(*child, root, "grid_duration_s-50000", SIGINT));
   ASSERT_TRUE(child->Wait(kExitTimeoutS));
   EXPECT_EQ(child->code(), 130) << child->Err();
   EXPECT_THAT(child->Out(), HasSubstr("interrupted by SIGINT: 1 stopped, 1 not started"));
@@ -201,11 +195,7 @@ TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
                       "--no-progress"},
                      {kPlentyOfSpace});
   const fs::path figures = dir_ / "out" / "figures";
-  ASSERT_TRUE(WaitFor([&] { return RunIsUnderWay(figures, "b") || child->Exited(); },
-                      kStartTimeoutS))
-      << child->Err();
-  ASSERT_FALSE(child->Exited()) << child->Err();
-  ASSERT_TRUE(child->Signal(SIGTERM));
+  ASSERT_TRUE(SignalWhenUnderWay(*child, figures, "b", SIGTERM));
   ASSERT_TRUE(child->Wait(kExitTimeoutS));
   EXPECT_EQ(child->code(), 143) << child->Err();
   EXPECT_THAT(child->Out(), HasSubstr("2 runs: 1 ok, 0 failed, 0 bad files; interrupted by "
