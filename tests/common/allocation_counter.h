@@ -18,6 +18,38 @@ inline std::atomic<long> g_allocation_count{0};
 inline long AllocationCount() { return g_allocation_count.load(); }
 }  // namespace mm::test
 
+// Under AddressSanitizer (tools/test.sh --sanitize) the allocator belongs to the sanitizer:
+// replacing malloc with glibc's would hand ASan memory it never allocated (its free reports
+// "attempting free on address which was not malloc()-ed"), and replacing operator new would
+// hide new/delete mismatches from it. There the count comes from the sanitizer's own hook,
+// which sees every allocation of the process (operator new, malloc, calloc, realloc, in any
+// library), so the same differences hold.
+#if defined(__SANITIZE_ADDRESS__)
+#define MM_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MM_TEST_ASAN 1
+#endif
+#endif
+
+#if defined(MM_TEST_ASAN)
+// Declared here: GCC 12 ships no <sanitizer/allocator_interface.h>, though libasan exports it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, std::size_t),
+    void (*free_hook)(const volatile void*));
+
+namespace mm::test {
+inline void CountAllocationHook(const volatile void*, std::size_t) { ++g_allocation_count; }
+inline void IgnoreFreeHook(const volatile void*) {}
+/// Installed before main; a counter that silently counts nothing would pass every test.
+inline const bool g_allocation_hook_installed = [] {
+  if (__sanitizer_install_malloc_and_free_hooks(&CountAllocationHook, &IgnoreFreeHook) == 0)
+    std::abort();
+  return true;
+}();
+}  // namespace mm::test
+#else  // !MM_TEST_ASAN
+
 // The replacements pair malloc with free; g++ 12 sees the free through the inlined delete and
 // calls it a mismatch with operator new.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -72,3 +104,4 @@ void* realloc(void* p, std::size_t size) {
 }
 }
 #endif
+#endif  // MM_TEST_ASAN
