@@ -25,6 +25,37 @@ if(MMSIM_NATIVE_ARCH)
   add_compile_options(-march=native -mno-avx512f)
 endif()
 
+# ---- sanitizers (tools/test.sh --sanitize) ------------------------------------------------
+# AddressSanitizer (with LeakSanitizer, its default on x86-64 Linux) and UndefinedBehavior-
+# Sanitizer on every target, stopping at the first report: a test run is clean or it fails.
+# -g1 gives the reports file:line; frame pointers give them whole stacks.
+option(MMSIM_SANITIZE "Build with -fsanitize=address,undefined (no recovery)" OFF)
+if(MMSIM_SANITIZE)
+  set(MMSIM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                            -fno-omit-frame-pointer -g1)
+  add_compile_options(${MMSIM_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- libFuzzer targets (tools/fuzz.sh) ----------------------------------------------------
+# -DMMSIM_BUILD_FUZZERS=ON, with clang: every library is instrumented for coverage
+# (fuzzer-no-link) and sanitized, and each tests/fuzz/*_fuzz.cc links libFuzzer's main. The
+# same sources are replayed over their corpus by the normal build's ctest (see tests below).
+option(MMSIM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(MMSIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MMSIM_BUILD_FUZZERS needs clang (libFuzzer), but the C++ compiler is "
+      "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a separate build folder with "
+      "-DCMAKE_CXX_COMPILER=clang++ (tools/fuzz.sh does)")
+  endif()
+  if(MMSIM_SANITIZE)
+    message(FATAL_ERROR "MMSIM_BUILD_FUZZERS already sanitizes; leave MMSIM_SANITIZE off")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 
@@ -155,4 +186,38 @@ if(MMSIM_BUILD_BENCHMARKS)
       set_target_properties(${bench_name} PROPERTIES EXCLUDE_FROM_ALL ON)
     endif()
   endforeach()
+endif()
+
+# ---- fuzz targets (tests/fuzz): libFuzzer programs, and their corpus replayed by ctest --------
+# Each tests/fuzz/<name>_fuzz.cc defines LLVMFuzzerTestOneInput; its seeds and regression
+# inputs are in tests/fuzz/corpus/<name>_fuzz/. With MMSIM_BUILD_FUZZERS (clang) it becomes a
+# libFuzzer program (tools/fuzz.sh runs them); in every build with tests it is also linked with
+# tests/fuzz/replay_main.cc into <name>_fuzz_replay, which ctest runs once over the corpus.
+file(GLOB MM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/*_fuzz.cc)
+foreach(fuzz_src ${MM_FUZZ_SOURCES})
+  get_filename_component(fuzz_name ${fuzz_src} NAME_WE)
+  if(fuzz_name MATCHES "^scenario_")
+    if(NOT MMSIM_HAVE_SCENARIO)
+      continue()
+    endif()
+    set(fuzz_library mm::scenario)
+  else()
+    set(fuzz_library mm::control)
+  endif()
+  if(MMSIM_BUILD_FUZZERS)
+    add_executable(${fuzz_name} ${fuzz_src})
+    target_link_libraries(${fuzz_name} PRIVATE ${fuzz_library})
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
+    list(APPEND MMSIM_FUZZERS ${fuzz_name})
+  endif()
+  if(MMSIM_BUILD_TESTS)
+    add_executable(${fuzz_name}_replay ${fuzz_src} tests/fuzz/replay_main.cc)
+    target_link_libraries(${fuzz_name}_replay PRIVATE ${fuzz_library})
+    add_test(NAME fuzz_replay.${fuzz_name}
+             COMMAND ${fuzz_name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/corpus/${fuzz_name})
+    set_tests_properties(fuzz_replay.${fuzz_name} PROPERTIES LABELS fuzz_replay)
+  endif()
+endforeach()
+if(MMSIM_BUILD_FUZZERS)
+  add_custom_target(fuzzers DEPENDS ${MMSIM_FUZZERS})
 endif()
