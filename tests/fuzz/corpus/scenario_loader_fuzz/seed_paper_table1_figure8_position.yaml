@@ -1,0 +1,7 @@
+# Table I (Section IV-B): Figure 8, position-only tracking. Q = 100 diag(1,1,1,0,0,0),
+# Kp = I6, R = I9, 30 s; everything else is the paper's default.
+description: "Table I: Figure 8, position only"
+controller:
+  Q: [100, 100, 100, 0, 0, 0]
+task:
+  trajectory: {type: figure8}

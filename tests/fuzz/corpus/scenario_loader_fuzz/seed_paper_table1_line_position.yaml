@@ -1,0 +1,7 @@
+# Table I (Section IV-B): Line, position-only tracking. Q = 100 diag(1,1,1,0,0,0),
+# Kp = I6, R = I9, 30 s; everything else is the paper's default.
+description: "Table I: Line, position only"
+controller:
+  Q: [100, 100, 100, 0, 0, 0]
+task:
+  trajectory: {type: line}

@@ -1,0 +1,6 @@
+# Table I (Section IV-B): Square, full-pose tracking. Q = 100 I6, Kp = I6, R = I9, 30 s.
+description: "Table I: Square, full pose"
+controller:
+  Q: 100
+task:
+  trajectory: {type: square}

@@ -1,0 +1,8 @@
+# Table II (Section IV-C): Line with the base only (the arm's velocity bounds are zero),
+# position-only tracking as in Table I.
+description: "Table II: Line, base only"
+controller:
+  Q: [100, 100, 100, 0, 0, 0]
+  bounds: {arm: [0, 0, 0, 0, 0, 0]}
+task:
+  trajectory: {type: line}
