@@ -4,10 +4,14 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -71,6 +75,60 @@ std::string DescribeChain(const std::vector<urdf::JointConstSharedPtr>& movable)
   return out + "]";
 }
 
+// urdfdom 1.0 accepts joints that close a loop (a link that is its own ancestor): its links
+// then own each other through shared_ptr and are never freed, even when it goes on to reject
+// the model, and the walk to the root below would never end. So loops are rejected before
+// urdfdom builds its tree, on the TinyXML document its API is built on; any other fault is
+// left to urdfdom's messages.
+void RejectJointLoops(const std::string& urdf_xml, const std::string& where) {
+  TiXmlDocument doc;
+  doc.Parse(urdf_xml.c_str());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (doc.Error() || robot == nullptr) return;
+  struct Edge {
+    std::string child, joint;
+  };
+  std::map<std::string, std::vector<Edge>> children;  // parent link -> its joints
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+    const char* name = j->Attribute("name");
+    if (parent_link == nullptr || child_link == nullptr) continue;
+    children[parent_link].push_back({child_link, name != nullptr ? name : ""});
+  }
+  // Depth-first from every link, without recursion (a fuzzed chain can be long): meeting a
+  // link that is on the current path closes a loop.
+  enum Mark { kUnseen, kOnPath, kDone };
+  std::map<std::string, Mark> mark;
+  for (const auto& [start, unused] : children) {
+    if (mark[start] != kUnseen) continue;
+    mark[start] = kOnPath;
+    std::vector<std::pair<std::string, size_t>> path = {{start, 0}};
+    while (!path.empty()) {
+      const std::string link = path.back().first;
+      const auto it = children.find(link);
+      if (it == children.end() || path.back().second == it->second.size()) {
+        mark[link] = kDone;
+        path.pop_back();
+        continue;
+      }
+      const Edge& edge = it->second[path.back().second++];
+      Mark& m = mark[edge.child];
+      if (m == kOnPath) {
+        throw std::runtime_error(where + ": joint '" + edge.joint + "' closes a loop: link '" +
+                                 edge.child + "' would be its own ancestor");
+      }
+      if (m == kUnseen) {
+        m = kOnPath;
+        path.push_back({edge.child, 0});
+      }
+    }
+  }
+}
+
 bool IsRevolute(const urdf::Joint& j) {
   return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
 }
@@ -92,6 +150,7 @@ RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
                                       const std::string& source_name) {
   const std::string where = "robot model '" + source_name + "'";
+  RejectJointLoops(urdf_xml, where);
   CollectingOutputHandler collector;
   urdf::ModelInterfaceSharedPtr urdf;
   {

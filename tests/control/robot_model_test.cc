@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/files.h"
 #include "mm/control/kinematics.h"
 
 namespace mm::control {
@@ -120,6 +121,54 @@ TEST(RobotModel, BaseMustMoveAlongWorldAxes) {
     EXPECT_THAT(e.what(), HasSubstr("inline.urdf"));
     EXPECT_THAT(e.what(), HasSubstr("base joint 'j0' does not move along the world x axis"));
   }
+}
+
+// Found by urdf_loader_fuzz (tests/fuzz/corpus/urdf_loader_fuzz/regress_*): urdfdom accepts
+// a joint whose parent link is its child. The walk to the root looped forever, and, when
+// urdfdom rejected the model for another fault, its links (a shared_ptr cycle) leaked, which
+// LeakSanitizer reports in tools/test.sh --sanitize.
+std::string DefaultUrdfWith(const std::string& from, const std::string& to) {
+  std::string urdf = mm::test::ReadFile(RobotModel::DefaultUrdfPath());
+  const std::size_t at = urdf.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) urdf.replace(at, from.size(), to);
+  return urdf;
+}
+
+std::string RuntimeErrorOf(const std::string& urdf) {
+  try {
+    RobotModel::FromUrdfString(urdf, RobotModel::kDefaultEeFrame, "loop.urdf");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "<nothing thrown>";
+}
+
+const char kWrist3Parent[] = "<parent link=\"wrist_2_link\"/><child link=\"wrist_3_link\"/>";
+const char kWrist3Self[] = "<parent link=\"wrist_3_link\"/><child link=\"wrist_3_link\"/>";
+
+TEST(RobotModel, JointThatIsItsOwnParentIsRejected) {
+  const std::string message = RuntimeErrorOf(DefaultUrdfWith(kWrist3Parent, kWrist3Self));
+  EXPECT_THAT(message, HasSubstr("loop.urdf"));
+  EXPECT_THAT(message,
+              HasSubstr("joint 'wrist_3_joint' closes a loop: link 'wrist_3_link' would be its "
+                        "own ancestor"));
+}
+
+TEST(RobotModel, LoopOfTwoJointsIsRejected) {
+  // flange's fixed joint made the parent of wrist_3_link: wrist_3 -> flange -> wrist_3.
+  const std::string message = RuntimeErrorOf(DefaultUrdfWith(
+      kWrist3Parent, "<parent link=\"flange\"/><child link=\"wrist_3_link\"/>"));
+  EXPECT_THAT(message, HasSubstr("closes a loop"));
+}
+
+TEST(RobotModel, LoopInAModelUrdfdomRejectsIsReportedWithoutLeaking) {
+  // Two roots as well (base_x_joint removed): urdfdom would build the cyclic tree, then fail.
+  std::string urdf = DefaultUrdfWith(kWrist3Parent, kWrist3Self);
+  const std::size_t begin = urdf.find("<joint name=\"base_x_joint\"");
+  ASSERT_NE(begin, std::string::npos);
+  urdf.erase(begin, urdf.find("</joint>", begin) + 8 - begin);
+  EXPECT_THAT(RuntimeErrorOf(urdf), HasSubstr("joint 'wrist_3_joint' closes a loop"));
 }
 
 }  // namespace
