@@ -37,8 +37,7 @@ class RobotModel {
  public:
   /// Loads `path` and extracts the chain to `ee_frame`. Throws std::runtime_error naming the
   /// file when it is missing or not valid URDF, when the frame is unknown (listing the valid
-  /// frames), when joints close a loop, or when the chain does not have the 9 expected joints
-  /// (listing what it found).
+  /// frames), or when the chain does not have the 9 expected joints (listing what it found).
   static RobotModel FromUrdfFile(const std::string& path, const std::string& ee_frame);
   /// Same, from URDF text; `source_name` stands for the file name in messages.
   static RobotModel FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
