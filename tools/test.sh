@@ -23,6 +23,8 @@ if ((sanitize)); then
   # Any report fails its test: halt on the first one, leaks included, with a stack.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # Leaks in system libraries that cannot be fixed here, each explained in the file.
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/lsan.supp:print_suppressions=0}
   # Benchmarks are not tests: leaving them out saves build time.
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_SANITIZE=ON \
     -DMMSIM_BUILD_BENCHMARKS=OFF
