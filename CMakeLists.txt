@@ -215,7 +215,9 @@ foreach(fuzz_src ${MM_FUZZ_SOURCES})
     target_link_libraries(${fuzz_name}_replay PRIVATE ${fuzz_library})
     add_test(NAME fuzz_replay.${fuzz_name}
              COMMAND ${fuzz_name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/corpus/${fuzz_name})
-    set_tests_properties(fuzz_replay.${fuzz_name} PROPERTIES LABELS fuzz_replay)
+    # A regression that hangs (as the URDF joint loop did) fails in a minute, not at ctest's
+    # default 1500 s; the whole corpus replays in well under a second.
+    set_tests_properties(fuzz_replay.${fuzz_name} PROPERTIES LABELS fuzz_replay TIMEOUT 60)
   endif()
 endforeach()
 if(MMSIM_BUILD_FUZZERS)
