@@ -149,9 +149,16 @@ if(MMSIM_BUILD_TESTS)
       target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/src)
       target_link_libraries(${test_name} PRIVATE ${library} GTest::gtest GTest::gtest_main GTest::gmock)
+      # The figure experiments run ensembles (tens to a hundred simulations per test): label
+      # them, so that `ctest -LE figures` is the quick loop and `ctest -L figures` the rest.
+      set(test_label unit)
+      if(test_name MATCHES "_experiments_test$")
+        set(test_label figures)
+      endif()
       # One ENVIRONMENT entry per variable: a ';' inside the value would split the property.
       gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
-        PROPERTIES ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+        PROPERTIES LABELS ${test_label}
+                   ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
                    ENVIRONMENT_MODIFICATION "MMSIM_BINARY_DIR=set:${CMAKE_BINARY_DIR}")
     endforeach()
   endfunction()
