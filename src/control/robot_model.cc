@@ -75,11 +75,11 @@ std::string DescribeChain(const std::vector<urdf::JointConstSharedPtr>& movable)
   return out + "]";
 }
 
-// urdfdom 1.0 accepts joints that close a loop (a link that is its own ancestor): its links
-// then own each other through shared_ptr and are never freed, even when it goes on to reject
-// the model, and the walk to the root below would never end. So loops are rejected before
-// urdfdom builds its tree, on the TinyXML document its API is built on; any other fault is
-// left to urdfdom's messages.
+// urdfdom 3.0 (Debian 12) accepts joints that close a loop (a link that is its own
+// ancestor): its links then own each other through shared_ptr and are never freed, even when
+// it goes on to reject the model, and the walk to the root below would never end. So loops
+// are rejected before urdfdom builds its tree, on the TinyXML document its API is built on;
+// any other fault is left to urdfdom's messages.
 void RejectJointLoops(const std::string& urdf_xml, const std::string& where) {
   TiXmlDocument doc;
   doc.Parse(urdf_xml.c_str());
