@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <utility>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -235,6 +238,27 @@ std::unique_ptr<Job> LoadJob(const std::string& file, const std::vector<std::str
 
 // Runs the loaded jobs on `jobs` threads (0: the hardware's). The main thread prints one line
 // per finished run and redraws the status line; workers share nothing but their Job.
+namespace {
+
+// A run that threw: failed, with its scenario.yaml and error.txt put in place, unless a signal
+// came first. A signal also reaches ffmpeg (same process group) and ends the video with an
+// error: that is the interrupt, not a failure.
+void Fail(std::string error, std::optional<RunDir>& dir, Job* job) {
+  if (Interrupted()) {
+    job->state = JobState::kInterrupted;  // ~RunDir removes its folder
+    return;
+  }
+  job->error = std::move(error);
+  try {
+    if (dir) dir->CommitFailed(job->error);
+  } catch (const std::exception& commit_error) {
+    job->error += std::string(" (and ") + commit_error.what() + ")";
+  }
+  job->state = JobState::kFailed;
+}
+
+}  // namespace
+
 void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, bool progress,
              const VideoOptions& video_options, const std::string& out_dir) {
   std::vector<Job*> runnable;
@@ -284,26 +308,9 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
         job.stopped_at_s = e.t_s();
         job.state = JobState::kInterrupted;  // ~RunDir removes its folder
       } catch (const std::exception& e) {
-        // A signal also reaches ffmpeg (same process group) and ends the video with an error:
-        // that is the interrupt, not a failure.
-        if (Interrupted()) {
-          job.state = JobState::kInterrupted;
-          continue;
-        }
-        job.error = e.what();
-        try {
-          if (dir) dir->CommitFailed(job.error);
-        } catch (const std::exception& commit_error) {
-          job.error += std::string(" (and ") + commit_error.what() + ")";
-        }
-        job.state = JobState::kFailed;
+        Fail(e.what(), dir, &job);
       } catch (...) {
-        job.error = "unknown exception";
-        try {
-          if (dir && !Interrupted()) dir->CommitFailed(job.error);
-        } catch (const std::exception&) {  // the run's failure is what gets reported
-        }
-        job.state = Interrupted() ? JobState::kInterrupted : JobState::kFailed;
+        Fail("unknown exception", dir, &job);
       }
     }
     ++workers_done;

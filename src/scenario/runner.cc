@@ -37,6 +37,13 @@ struct ColumnGroups {
   bool table = false, barrel = false, human = false, obstacles = false;
 };
 
+// The groups of a scenario, from its configuration: the scene builds a table or a barrel
+// exactly when the configuration enables one. The runner and the output estimate share it.
+ColumnGroups GroupsOf(const Scenario& scenario) {
+  return ColumnGroups{scenario.environment.table.enabled, scenario.environment.barrel.enabled,
+                      scenario.human.enabled, !scenario.environment.obstacles.empty()};
+}
+
 std::vector<std::string> TimeseriesColumns(const ColumnGroups& groups) {
   std::vector<std::string> c = {"t_s"};
   const char* q[] = {"q_base_x_m", "q_base_y_m", "q_base_yaw_rad", "q_pan_rad", "q_lift_rad",
@@ -193,13 +200,8 @@ RunInterrupted::RunInterrupted(std::string scenario, double t_s, double duration
       }()),
       scenario_(std::move(scenario)), t_s_(t_s), duration_s_(duration_s) {}
 
-// The groups from the configuration; RunScenario takes them from the built scene, which has
-// a table or barrel exactly when the configuration enables one.
 std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
-  return TimeseriesColumns(ColumnGroups{scenario.environment.table.enabled,
-                                        scenario.environment.barrel.enabled,
-                                        scenario.human.enabled,
-                                        !scenario.environment.obstacles.empty()});
+  return TimeseriesColumns(GroupsOf(scenario));
 }
 
 sim::World MakeWorld(const Scenario& scenario) {
@@ -242,8 +244,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // Experiment metrics, enabled by what the scenario holds: a table and a desired force give
   // the force-step figures (EE holding a point, Fig. 6) or the per-lap surface figures (EE on
   // a path, Fig. 7); a barrel gives the pushing figures (Fig. 11).
-  const ColumnGroups groups{scene.has_table(), scene.has_barrel(), human.has_value(),
-                            !scenario.environment.obstacles.empty()};
+  const ColumnGroups groups = GroupsOf(scenario);
+  const std::vector<std::string> columns = TimeseriesColumns(groups);
 
   // The lidar and the extraction (FACTS 3): a scan every 25 ms, its obstacles held until the
   // next one. The sensor pose comes from the measured base pose, as on the robot.
@@ -320,13 +322,12 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     fs::create_directories(options.out_dir);
     summary.out_dir = options.out_dir;
     if (scenario.outputs.timeseries) {
-      timeseries.emplace((fs::path(options.out_dir) / "timeseries.csv").string(),
-                         TimeseriesColumns(groups));
+      timeseries.emplace((fs::path(options.out_dir) / "timeseries.csv").string(), columns);
       timing.emplace((fs::path(options.out_dir) / "timing.csv").string(),
                      std::vector<std::string>{"t_s", "solve_time_us"});
     }
   }
-  std::vector<double> row(TimeseriesColumns(groups).size());
+  std::vector<double> row(columns.size());
 
   const long ticks = std::lround(scenario.duration_s / dt);
   const long progress_every = std::max<long>(1, std::lround(0.1 / dt));

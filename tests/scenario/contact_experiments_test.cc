@@ -62,7 +62,7 @@ EnsembleSpec SixRuns() {
 double Worst(const std::vector<EnsembleRun>& runs, const std::string& key, bool abs = false) {
   double worst = -std::numeric_limits<double>::infinity();
   for (const EnsembleRun& r : runs) {
-    const double v = MetricOf(r, key).value_or(kNaN);
+    const double v = Get(r.metrics, key);
     worst = std::max(worst, abs ? std::abs(v) : v);
     if (std::isnan(v)) return kNaN;  // a missing value fails every comparison
   }
@@ -197,10 +197,9 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
   ASSERT_EQ(runs.size(), 90u);
   const std::size_t per_force = runs.size() / forces.size();
   auto force_of = [&](const EnsembleRun& r) { return forces[r.variant / times.size()]; };
-  auto value = [](const EnsembleRun& r, const char* key) { return MetricOf(r, key).value_or(kNaN); };
-  auto lost = [&](const EnsembleRun& r) { return value(r, "contact_lost_after_s") > 0.0; };
+  auto lost = [&](const EnsembleRun& r) { return Get(r.metrics, "contact_lost_after_s") > 0.0; };
   auto at_goal = [&](const EnsembleRun& r) {
-    return value(r, "barrel_goal_dist_at_arrival_m") < 0.3;
+    return Get(r.metrics, "barrel_goal_dist_at_arrival_m") < 0.3;
   };
   std::vector<EnsembleRun> lost_runs;
   for (const EnsembleRun& r : runs) {
@@ -222,7 +221,7 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
     std::printf("[fig11 ensemble] runs that lost contact: %s\n",
                 FormatSpread(key, SpreadOf(lost_runs, key)).c_str());
   }
-  auto regained = [&](const EnsembleRun& r) { return value(r, "regain_contact_s") < 2.0; };
+  auto regained = [&](const EnsembleRun& r) { return Get(r.metrics, "regain_contact_s") < 2.0; };
   for (const EnsembleRun& r : lost_runs) {
     if (!regained(r)) std::printf("[fig11 ensemble] no contact within 2 s: %s\n", r.label.c_str());
   }
@@ -248,7 +247,7 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
   EXPECT_GE(FractionOf(lost_runs, regained), 2.0 / 3.0);
   // The barrel strays to +y and the EE pushes it back over y = 0 (at least 80 %, measured 84
   // of 90); the stray grows with the shove (medians of each shove size, in order).
-  EXPECT_GE(FractionOf(runs, [&](const EnsembleRun& r) { return value(r, "recrossed_y0") == 1.0; }),
+  EXPECT_GE(FractionOf(runs, [&](const EnsembleRun& r) { return Get(r.metrics, "recrossed_y0") == 1.0; }),
             0.8);
   for (std::size_t i = 1; i < forces.size(); ++i) {
     const std::vector<EnsembleRun> lower(runs.begin() + (i - 1) * per_force,

@@ -71,10 +71,6 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
   return RunEnsemble(PaperScenario(file), overrides, spec);
 }
 
-double Value(const EnsembleRun& r, const char* key) {
-  return MetricOf(r, key).value_or(std::numeric_limits<double>::quiet_NaN());
-}
-
 void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs,
                   const std::vector<const char*>& keys) {
   for (const char* key : keys) {
@@ -85,10 +81,10 @@ void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs,
 // No run lets the base circle inside d_s, none gives a NaN command or a MuJoCo warning.
 void ExpectSafeInEveryRun(const std::vector<EnsembleRun>& runs) {
   for (const EnsembleRun& r : runs) {
-    EXPECT_GE(Value(r, "min_clearance_m"), kSafety) << r.label;
-    EXPECT_EQ(Value(r, "clearance_violation_ticks"), 0.0) << r.label;
-    EXPECT_EQ(Value(r, "non_finite_ticks"), 0.0) << r.label;
-    EXPECT_EQ(Value(r, "mujoco_warnings"), 0.0) << r.label;
+    EXPECT_GE(Get(r.metrics, "min_clearance_m"), kSafety) << r.label;
+    EXPECT_EQ(Get(r.metrics, "clearance_violation_ticks"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "non_finite_ticks"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "mujoco_warnings"), 0.0) << r.label;
   }
 }
 
@@ -102,18 +98,18 @@ void ExpectSafeInEveryRun(const std::vector<EnsembleRun>& runs) {
 // holds: the circle stays more than 9 cm from every post, the chassis touches by less than
 // 5 mm (a guard on how deep the known violation goes), and the EE never gets past the gate.
 void ExpectStoppedAtTheGate(const std::vector<EnsembleRun>& runs) {
-  auto holds_d_s = [](const EnsembleRun& r) { return Value(r, "min_clearance_m") >= kSafety; };
+  auto holds_d_s = [](const EnsembleRun& r) { return Get(r.metrics, "min_clearance_m") >= kSafety; };
   auto chassis_clear = [](const EnsembleRun& r) {
-    return Value(r, "min_chassis_clearance_m") > 0.0;
+    return Get(r.metrics, "min_chassis_clearance_m") > 0.0;
   };
   std::printf("[slalom] d_s held in %.0f%% of the runs, chassis clear in %.0f%%\n",
               100 * FractionOf(runs, holds_d_s), 100 * FractionOf(runs, chassis_clear));
   for (const EnsembleRun& r : runs) {
-    EXPECT_GT(Value(r, "min_clearance_m"), 0.09) << r.label;
-    EXPECT_GT(Value(r, "min_chassis_clearance_m"), -0.005) << r.label;
-    EXPECT_EQ(Value(r, "non_finite_ticks"), 0.0) << r.label;
-    EXPECT_EQ(Value(r, "mujoco_warnings"), 0.0) << r.label;
-    EXPECT_LT(Value(r, "final_ee_x_m"), 3.0) << r.label;  // short of the line's end (3.4 m)
+    EXPECT_GT(Get(r.metrics, "min_clearance_m"), 0.09) << r.label;
+    EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), -0.005) << r.label;
+    EXPECT_EQ(Get(r.metrics, "non_finite_ticks"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "mujoco_warnings"), 0.0) << r.label;
+    EXPECT_LT(Get(r.metrics, "final_ee_x_m"), 3.0) << r.label;  // short of the line's end (3.4 m)
   }
 }
 
@@ -126,9 +122,9 @@ TEST(Slalom, StopsAtTheFirstGateOfThePapersCourse) {
               kSafety);
   ExpectStoppedAtTheGate(runs);
   for (const EnsembleRun& r : runs) {
-    EXPECT_GT(Value(r, "obstacle_row_ticks"), 0.0) << r.label;
-    EXPECT_GT(Value(r, "lidar_scans"), 600.0) << r.label;  // 40 Hz over 17 s
-    EXPECT_GT(Value(r, "base_dx_m"), 1.0) << r.label;      // it went up to the first gate
+    EXPECT_GT(Get(r.metrics, "obstacle_row_ticks"), 0.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "lidar_scans"), 600.0) << r.label;  // 40 Hz over 17 s
+    EXPECT_GT(Get(r.metrics, "base_dx_m"), 1.0) << r.label;      // it went up to the first gate
   }
 }
 
@@ -138,15 +134,15 @@ TEST(Slalom, WithoutTheSensingMarginTheBaseSqueezesInAndTouches) {
   const std::vector<EnsembleRun> runs = TenRuns("fig8_slalom.yaml", {"lidar.inflation_m=0"});
   PrintSpreads("slalom, no margin", runs,
                {"min_clearance_m", "min_chassis_clearance_m", "base_dx_m", "final_ee_x_m"});
-  auto inside = [](const EnsembleRun& r) { return Value(r, "min_clearance_m") < kSafety; };
-  auto touched = [](const EnsembleRun& r) { return Value(r, "min_chassis_clearance_m") < 0.0; };
+  auto inside = [](const EnsembleRun& r) { return Get(r.metrics, "min_clearance_m") < kSafety; };
+  auto touched = [](const EnsembleRun& r) { return Get(r.metrics, "min_chassis_clearance_m") < 0.0; };
   std::printf("[slalom, no margin] inside d_s in %.0f%%, chassis touched in %.0f%%\n",
               100 * FractionOf(runs, inside), 100 * FractionOf(runs, touched));
   // Measured 10 of 10 for both.
   EXPECT_GE(FractionOf(runs, inside), 0.9);
   EXPECT_GE(FractionOf(runs, touched), 0.9);
   for (const EnsembleRun& r : runs) {
-    EXPECT_LT(Value(r, "final_ee_x_m"), 3.0) << r.label;  // stuck short of the line's end (3.4 m)
+    EXPECT_LT(Get(r.metrics, "final_ee_x_m"), 3.0) << r.label;  // stuck short of the line's end (3.4 m)
   }
 }
 
@@ -160,10 +156,10 @@ TEST(Slalom, CompletesWhenTheGatesArePassable) {
                 "obstacle_row_ticks", "fallback_ticks", "final_pos_err_mm"});
   ExpectSafeInEveryRun(runs);
   for (const EnsembleRun& r : runs) {
-    EXPECT_LT(Value(r, "final_pos_err_mm"), 20.0) << r.label;
-    EXPECT_GT(Value(r, "min_chassis_clearance_m"), 0.0) << r.label;
-    EXPECT_LT(Value(r, "rms_pos_err_mm"), 50.0) << r.label;  // the paper's 42.2 mm is of this order
-    EXPECT_GT(Value(r, "base_dx_m"), 3.5) << r.label;
+    EXPECT_LT(Get(r.metrics, "final_pos_err_mm"), 20.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+    EXPECT_LT(Get(r.metrics, "rms_pos_err_mm"), 50.0) << r.label;  // the paper's 42.2 mm is of this order
+    EXPECT_GT(Get(r.metrics, "base_dx_m"), 3.5) << r.label;
   }
 }
 
@@ -172,7 +168,7 @@ TEST(Slalom, CompletesWhenTheGatesArePassable) {
 TEST(Slalom, WithoutObstacleAvoidanceTheBaseHitsThePosts) {
   const std::vector<EnsembleRun> runs =
       TenRuns("fig8_slalom.yaml", {"controller.obstacles.enabled=false"});
-  for (const EnsembleRun& r : runs) EXPECT_LT(Value(r, "min_clearance_m"), 0.0) << r.label;
+  for (const EnsembleRun& r : runs) EXPECT_LT(Get(r.metrics, "min_clearance_m"), 0.0) << r.label;
 }
 
 // The lidar, the extraction and the obstacle memory run in the loop without allocating, and the
@@ -201,8 +197,8 @@ TEST(AdmittanceSlalom, TheHumanPullsTheRobotUpToTheFirstGate) {
                 "mean_human_force_N", "final_ee_x_m"});
   ExpectStoppedAtTheGate(runs);
   for (const EnsembleRun& r : runs) {
-    EXPECT_GT(Value(r, "base_dx_m"), 1.0) << r.label;  // moved by the force alone (Kp = 0)
-    EXPECT_GT(Value(r, "mean_human_force_N"), 1.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "base_dx_m"), 1.0) << r.label;  // moved by the force alone (Kp = 0)
+    EXPECT_GT(Get(r.metrics, "mean_human_force_N"), 1.0) << r.label;
   }
 }
 
@@ -213,9 +209,9 @@ TEST(AdmittanceSlalom, OnPassableGatesTheHumanLeadsItThroughTheCourse) {
                 "mean_human_force_N", "final_ee_x_m"});
   ExpectSafeInEveryRun(runs);
   for (const EnsembleRun& r : runs) {
-    EXPECT_GT(Value(r, "min_chassis_clearance_m"), 0.0) << r.label;
-    EXPECT_GT(Value(r, "base_dx_m"), 4.0) << r.label;  // past the last post at x = 2 m (start -2)
-    EXPECT_GT(Value(r, "final_ee_x_m"), 3.5) << r.label;
+    EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "base_dx_m"), 4.0) << r.label;  // past the last post at x = 2 m (start -2)
+    EXPECT_GT(Get(r.metrics, "final_ee_x_m"), 3.5) << r.label;
   }
 }
 
@@ -241,11 +237,11 @@ TEST(ManipulabilitySweep, ConstraintFormKeepsTrackingObjectiveFormTradesIt) {
       RunEnsemble(PaperScenario("fig10_manipulability.yaml"), {"outputs.timeseries=false"}, spec);
   const std::size_t members = 4, nw = weights.size();
   ASSERT_EQ(runs.size(), modes.size() * nw * members);
-  for (const EnsembleRun& r : runs) EXPECT_EQ(Value(r, "qp_failures"), 0.0) << r.label;
+  for (const EnsembleRun& r : runs) EXPECT_EQ(Get(r.metrics, "qp_failures"), 0.0) << r.label;
   // Member m's metric at weight i of `mode` over its own value at w = 0.
   auto norm = [&](std::size_t mode, std::size_t i, std::size_t m, const char* key) {
-    return Value(runs[(mode * nw + i) * members + m], key) /
-           Value(runs[(mode * nw) * members + m], key);
+    return Get(runs[(mode * nw + i) * members + m].metrics, key) /
+           Get(runs[(mode * nw) * members + m].metrics, key);
   };
   const std::size_t objective = 0, constraint = 1, last = nw - 1;
   for (std::size_t mode = 0; mode < modes.size(); ++mode) {
@@ -337,15 +333,15 @@ CourseResult RunCourses(int first, int count) {
                      "outputs.metrics=false"},
                     spec);
     for (const EnsembleRun& run : runs) {
-      const double clearance = Value(run, "min_clearance_m");
+      const double clearance = Get(run.metrics, "min_clearance_m");
       r.worst = std::min(r.worst, clearance);
-      const double chassis = Value(run, "min_chassis_clearance_m");
+      const double chassis = Get(run.metrics, "min_chassis_clearance_m");
       r.worst_chassis = std::min(r.worst_chassis, chassis);
       r.chassis_contacts += chassis <= 0.0;
       r.violations += !(clearance >= kSafety);
-      r.non_finite += Value(run, "non_finite_ticks") != 0.0;
+      r.non_finite += Get(run.metrics, "non_finite_ticks") != 0.0;
       // Completed: the EE ended within 0.1 m of the line's end.
-      r.completed += Value(run, "final_pos_err_mm") < 100.0;
+      r.completed += Get(run.metrics, "final_pos_err_mm") < 100.0;
       EXPECT_GE(clearance, kSafety) << "course " << k << ", " << run.label << ": "
                                     << CourseOverride(k);
     }
