@@ -44,7 +44,7 @@ struct SuiteArgs {
   std::vector<std::string> overrides;
   bool recursive = false;
   bool progress = true;
-  bool video = false;  ///< record OUT/<name>/video.mp4 for every run
+  bool video = false;          ///< record OUT/<name>/video.mp4 for every run
   VideoOptions video_options;  ///< fps, size, camera (path unused)
 };
 
@@ -55,7 +55,7 @@ int SuiteCommand(const SuiteArgs& args);
 
 struct SweepArgs {
   std::string file;
-  std::vector<std::string> params;     ///< "key.path=v1,v2,..." (commas inside [] kept)
+  std::vector<std::string> params;  ///< "key.path=v1,v2,..." (commas inside [] kept)
   std::string out_dir = "results";
   int jobs = 0;
   std::vector<std::string> overrides;  ///< --set, applied before the grid values
@@ -87,15 +87,16 @@ constexpr std::size_t kMaxSeeds = 100;
 
 struct ReproduceArgs {
   std::string out_dir = "results";
-  std::string scenarios_dir;  ///< default: <source>/scenarios/paper
+  std::string scenarios_dir;                     ///< default: <source>/scenarios/paper
   std::vector<std::uint64_t> seeds = {1, 2, 3};  ///< the Table runs, averaged as in the paper
   int jobs = 0;
   std::vector<std::string> overrides;  ///< applied to every run (e.g. duration_s=0.5 for tests)
   bool progress = true;
-  bool video = false;      ///< an MP4 for every figure run and the first seed's Table runs
+  bool video = false;  ///< an MP4 for every figure run and the first seed's Table runs
   VideoOptions video_options;
-  std::string python;      ///< interpreter for tools/report.py; default $MMSIM_PYTHON or /usr/bin/python3
-  std::string tools_dir;   ///< default: <source>/tools
+  std::string
+      python;  ///< interpreter for tools/report.py; default $MMSIM_PYTHON or /usr/bin/python3
+  std::string tools_dir;     ///< default: <source>/tools
   std::string command_line;  ///< for the report
 };
 

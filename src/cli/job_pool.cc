@@ -19,8 +19,8 @@
 namespace mm::cli {
 
 namespace fs = std::filesystem;
-using scenario::RunSummary;
 using scenario::CsvQuoted;
+using scenario::RunSummary;
 using scenario::Scenario;
 
 double SecondsSince(Clock::time_point start) {
@@ -220,8 +220,7 @@ std::unique_ptr<Job> LoadJob(const std::string& file, const std::vector<std::str
   job->out_root = out_root;
   try {
     job->scenario = scenario::LoadScenarioFile(file, overrides);
-    const auto [it, inserted] =
-        name_to_file->emplace(out_root + "/" + job->scenario->name, file);
+    const auto [it, inserted] = name_to_file->emplace(out_root + "/" + job->scenario->name, file);
     if (!inserted) {
       throw scenario::ScenarioError(file + ": name: '" + job->scenario->name +
                                         "' is also the name of " + it->second +
@@ -340,8 +339,8 @@ void RunPool(const std::vector<std::unique_ptr<Job>>& jobs, int jobs_wanted, boo
                     job->video ? Format(", video %ld frames", job->video_frames).c_str() : "");
         std::fflush(stdout);
       } else {
-        std::fprintf(stderr, "[%zu/%zu] FAILED  %s: %s\n", finished, total,
-                     job->Label().c_str(), job->error.c_str());
+        std::fprintf(stderr, "[%zu/%zu] FAILED  %s: %s\n", finished, total, job->Label().c_str(),
+                     job->error.c_str());
       }
     }
   };

@@ -36,7 +36,8 @@ struct VideoFlags {
     app->add_option("--fps", fps, "Video frames per second (the video clock)")
         ->check(CLI::Range(1.0, 240.0))
         ->capture_default_str();
-    app->add_option("--size", size, "Video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+    app->add_option("--size", size, "Video size WIDTHxHEIGHT (even numbers)")
+        ->capture_default_str();
     app->add_option("--camera", camera,
                     "Video camera: fixed (overview), follow (moves with the base), top (from "
                     "above), or a camera of the MJCF (side, overview)")
@@ -104,14 +105,16 @@ int Main(int argc, char** argv) {
   CLI::App* sweep = app.add_subcommand(
       "sweep", "Run a scenario over a grid of parameter values, in parallel, into one table");
   sweep->add_option("FILE", sweep_args.file, "Scenario YAML file")->required();
-  sweep->add_option("--param,-p", sweep_args.params,
-                    "KEY=v1,v2,... : a scenario key path and its values (repeat for a grid; "
-                    "commas inside [] stay in one value)")
+  sweep
+      ->add_option("--param,-p", sweep_args.params,
+                   "KEY=v1,v2,... : a scenario key path and its values (repeat for a grid; "
+                   "commas inside [] stay in one value)")
       ->required()
       ->allow_extra_args(false);
-  sweep->add_option("--out,-o", sweep_args.out_dir,
-                    "Output folder; runs go to OUT/<name>/<name>_<key>-<value>.../, the table to "
-                    "OUT/<name>/sweep.csv")
+  sweep
+      ->add_option("--out,-o", sweep_args.out_dir,
+                   "Output folder; runs go to OUT/<name>/<name>_<key>-<value>.../, the table to "
+                   "OUT/<name>/sweep.csv")
       ->capture_default_str();
   sweep->add_option("--jobs,-j", sweep_args.jobs, "Worker threads (default: hardware cores)")
       ->check(CLI::Range(1, 1024));

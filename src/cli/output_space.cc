@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,9 +34,10 @@ constexpr std::uint64_t kNoticeBytes = 1000000000;  // 1 GB: print the estimate 
 long VideoFrames(double duration_s, double fps, const std::string& scenario_name) {
   const double frames = std::ceil(duration_s * fps - 1e-9);
   if (!(frames <= static_cast<double>(kMaxVideoFrames))) {
-    throw UsageError(Format("%s: --fps %g x duration_s %g s = %.4g video frames; expected at "
-                            "most %ld (lower --fps or duration_s, or leave out --video)",
-                            scenario_name.c_str(), fps, duration_s, frames, kMaxVideoFrames));
+    throw UsageError(
+        Format("%s: --fps %g x duration_s %g s = %.4g video frames; expected at "
+               "most %ld (lower --fps or duration_s, or leave out --video)",
+               scenario_name.c_str(), fps, duration_s, frames, kMaxVideoFrames));
   }
   return static_cast<long>(frames);
 }
@@ -50,8 +51,8 @@ std::uint64_t VideoBytesBound(long frames, int width, int height) {
 std::uint64_t RunBytesBound(const scenario::Scenario& s, const VideoOptions* video) {
   std::uint64_t bytes = scenario::EstimateOutputBytes(s).Total();
   if (video != nullptr) {
-    bytes += VideoBytesBound(VideoFrames(s.duration_s, video->fps, s.name), video->width,
-                             video->height);
+    bytes +=
+        VideoBytesBound(VideoFrames(s.duration_s, video->fps, s.name), video->width, video->height);
   }
   return bytes;
 }

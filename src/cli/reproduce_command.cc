@@ -1,5 +1,5 @@
 // mmsim reproduce: every paper scenario (Tables for each seed, figures once), then report.md.
-#include "commands.h"
+#include <mujoco/mujoco.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,12 +10,10 @@
 #include <thread>
 #include <vector>
 
-#include <mujoco/mujoco.h>
-
-#include "mm/scenario/csv.h"
-
+#include "commands.h"
 #include "interrupt.h"
 #include "job_pool.h"
+#include "mm/scenario/csv.h"
 #include "progress.h"
 
 #ifndef MMSIM_VERSION
@@ -26,10 +24,9 @@
 namespace mm::cli {
 
 namespace fs = std::filesystem;
-using scenario::RunSummary;
 using scenario::CsvQuoted;
+using scenario::RunSummary;
 using scenario::Scenario;
-
 
 namespace {
 
@@ -86,9 +83,8 @@ int ReproduceCommand(const ReproduceArgs& args) {
   }
   if (args.seeds.empty()) throw UsageError("--seeds: expected at least one seed");
   if (args.seeds.size() > kMaxSeeds) {
-    throw UsageError("--seeds: " + std::to_string(args.seeds.size()) +
-                     " seeds; expected at most " + std::to_string(kMaxSeeds) +
-                     " (each seed repeats every Table run)");
+    throw UsageError("--seeds: " + std::to_string(args.seeds.size()) + " seeds; expected at most " +
+                     std::to_string(kMaxSeeds) + " (each seed repeats every Table run)");
   }
   for (std::size_t i = 0; i < args.seeds.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -114,7 +110,8 @@ int ReproduceCommand(const ReproduceArgs& args) {
         const std::uint64_t seed = args.seeds[k];
         std::vector<std::string> overrides = args.overrides;
         overrides.push_back("seed=" + std::to_string(seed));
-        const std::string root = (fs::path(args.out_dir) / ("seed" + std::to_string(seed))).string();
+        const std::string root =
+            (fs::path(args.out_dir) / ("seed" + std::to_string(seed))).string();
         jobs.push_back(LoadJob(file, overrides, root, &name_to_file));
         Job& job = *jobs.back();
         job.video = args.video && k == 0;
@@ -178,19 +175,19 @@ int ReproduceCommand(const ReproduceArgs& args) {
     const std::string run_dir =
         job.scenario ? fs::relative(fs::path(job.out_root) / name, args.out_dir).generic_string()
                      : "";
-    const bool has_video = ok && job.video && fs::exists(fs::path(job.out_root) / name / "video.mp4");
+    const bool has_video =
+        ok && job.video && fs::exists(fs::path(job.out_root) / name / "video.mp4");
     manifest += CsvQuoted(name) + "," + groups[i] + "," + std::to_string(job_seed[i]) + "," +
-                CsvQuoted(rel_files[i]) + "," + CsvQuoted(run_dir) + "," + StateName(job.state) + "," +
-                (ok ? number(job.summary.wall_time_s) : "") + "," +
+                CsvQuoted(rel_files[i]) + "," + CsvQuoted(run_dir) + "," + StateName(job.state) +
+                "," + (ok ? number(job.summary.wall_time_s) : "") + "," +
                 (ok ? number(job.summary.sim_time_s) : "") + "," +
-                (has_video ? CsvQuoted(run_dir + "/video.mp4") : "") + "," + CsvQuoted(job.error) + "\n";
+                (has_video ? CsvQuoted(run_dir + "/video.mp4") : "") + "," + CsvQuoted(job.error) +
+                "\n";
   }
   const std::string manifest_path = (fs::path(args.out_dir) / "runs.csv").string();
   scenario::WriteFileAtomically(manifest_path, manifest);
-  std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
-              counts.ok, counts.failed, counts.bad_files,
-              InterruptedNote(counts).c_str(),
-              wall);
+  std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(), counts.ok,
+              counts.failed, counts.bad_files, InterruptedNote(counts).c_str(), wall);
   if (Interrupted()) {
     // No report from a part of the runs: report.md (if any) is still the last complete one's.
     ReportInterruptedBatch(jobs);

@@ -1,6 +1,4 @@
 // mmsim run: one scenario, an optional video, a summary on stdout.
-#include "commands.h"
-
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -8,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "commands.h"
 #include "interrupt.h"
 #include "job_pool.h"
 #include "output_space.h"
@@ -36,8 +35,9 @@ int ReportInterrupted(const Scenario& s, double t_s, const RunDir& dir) {
 // the hidden folder being built, so that it moves into place with the run instead of being
 // removed with the earlier run's folder.
 VideoOptions VideoInRunDir(VideoOptions video, const RunDir& dir) {
-  const fs::path rel = fs::absolute(video.path).lexically_normal().lexically_relative(
-      fs::absolute(dir.final_dir()).lexically_normal());
+  const fs::path rel = fs::absolute(video.path)
+                           .lexically_normal()
+                           .lexically_relative(fs::absolute(dir.final_dir()).lexically_normal());
   if (!rel.empty() && *rel.begin() != "..") video.path = (fs::path(dir.temp_dir()) / rel).string();
   return video;
 }

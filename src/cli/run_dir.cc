@@ -52,8 +52,8 @@ void RemoveStale(const fs::path& root, const std::string& name) {
 }
 
 std::string Sibling(const fs::path& root, const std::string& name, const char* kind) {
-  return (root / ("." + name + kind + std::to_string(::getpid()) + "-" +
-                  std::to_string(g_next_dir++)))
+  return (root /
+          ("." + name + kind + std::to_string(::getpid()) + "-" + std::to_string(g_next_dir++)))
       .string();
 }
 
@@ -108,8 +108,7 @@ RunDir::RunDir(const std::string& out_root, const scenario::Scenario& s) {
   fs::create_directory(temp_, ec);
   if (ec) ThrowFs("cannot create output folder '" + temp_ + "'", ec);
   // The exact input of the run, first: even a failing run keeps it (CommitFailed).
-  scenario::WriteFileAtomically((fs::path(temp_) / "scenario.yaml").string(),
-                                scenario::ToYaml(s));
+  scenario::WriteFileAtomically((fs::path(temp_) / "scenario.yaml").string(), scenario::ToYaml(s));
 }
 
 RunDir::~RunDir() {
@@ -131,10 +130,10 @@ void RunDir::CommitFailed(const std::string& error) {
       fs::remove_all(it->path(), rm_ec);
     }
   }
-  scenario::WriteFileAtomically(
-      (fs::path(temp_) / "error.txt").string(),
-      "This run failed; its outputs were not written.\n" + error +
-          "\nRepeat it with: mmsim run " + (fs::path(final_) / "scenario.yaml").string() + "\n");
+  scenario::WriteFileAtomically((fs::path(temp_) / "error.txt").string(),
+                                "This run failed; its outputs were not written.\n" + error +
+                                    "\nRepeat it with: mmsim run " +
+                                    (fs::path(final_) / "scenario.yaml").string() + "\n");
   Commit();
 }
 

@@ -1,6 +1,4 @@
 // mmsim suite: every scenario of a folder in parallel, a table and suite_summary.csv.
-#include "commands.h"
-
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -8,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "commands.h"
 #include "interrupt.h"
 #include "job_pool.h"
 #include "progress.h"
@@ -59,8 +58,7 @@ int SuiteCommand(const SuiteArgs& args) {
   }
   std::printf("\n%s\n", Table(header, rows).c_str());
   std::printf("%zu scenarios: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(),
-              counts.ok, counts.failed, counts.bad_files,
-              InterruptedNote(counts).c_str(),
+              counts.ok, counts.failed, counts.bad_files, InterruptedNote(counts).c_str(),
               SecondsSince(suite_start));
   if (Interrupted()) ReportInterruptedBatch(jobs);
   if (runnable > 0) {

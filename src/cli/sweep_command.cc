@@ -1,6 +1,4 @@
 // mmsim sweep: a grid of --param values over one scenario, one table (sweep.csv).
-#include "commands.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -9,17 +7,17 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/csv.h"
-
+#include "commands.h"
 #include "interrupt.h"
 #include "job_pool.h"
+#include "mm/scenario/csv.h"
 #include "progress.h"
 
 namespace mm::cli {
 
 namespace fs = std::filesystem;
-using scenario::RunSummary;
 using scenario::CsvQuoted;
+using scenario::RunSummary;
 using scenario::Scenario;
 
 namespace {
@@ -190,8 +188,7 @@ int SweepCommand(const SweepArgs& args) {
   std::printf("\n%s\n", Table(header, rows).c_str());
   std::printf("%zu grid points: %d ok, %d failed, %d bad%s; %.1f s wall\nSweep table: %s\n",
               jobs.size(), counts.ok, counts.failed, counts.bad_files,
-              InterruptedNote(counts).c_str(),
-              SecondsSince(start), csv_path.c_str());
+              InterruptedNote(counts).c_str(), SecondsSince(start), csv_path.c_str());
   if (Interrupted()) ReportInterruptedBatch(jobs);
   return ExitCode(counts);
 }

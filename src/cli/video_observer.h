@@ -3,11 +3,10 @@
 // It only reads the run (const views, its own copy of mjData), so the CSVs do not change.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mm/scenario/runner.h"
 
@@ -19,7 +18,7 @@ class VideoWriter;
 namespace mm::cli {
 
 struct VideoOptions {
-  std::string path;          ///< output .mp4; empty: no video
+  std::string path;  ///< output .mp4; empty: no video
   double fps = 30.0;
   int width = 1280;
   int height = 720;

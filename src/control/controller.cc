@@ -36,13 +36,15 @@ void Require(bool ok, const std::string& field, const std::string& expectation) 
 }  // namespace
 
 std::string_view ToString(TaskMode mode) {
-  for (const auto& [text, value] : kTaskModes) if (value == mode) return text;
+  for (const auto& [text, value] : kTaskModes)
+    if (value == mode) return text;
   return "?";
 }
 TaskMode ParseTaskMode(std::string_view name) { return ParseName(name, kTaskModes, "task mode"); }
 
 std::string_view ToString(ManipulabilityMode mode) {
-  for (const auto& [text, value] : kManipulabilityModes) if (value == mode) return text;
+  for (const auto& [text, value] : kManipulabilityModes)
+    if (value == mode) return text;
   return "?";
 }
 ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
@@ -51,16 +53,21 @@ ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
 
 std::string_view ToString(Fallback fallback) {
   switch (fallback) {
-    case Fallback::kNone: return "none";
-    case Fallback::kRelaxedObstacleRows: return "relaxed_obstacle_rows";
-    case Fallback::kStopTowardObstacles: return "stop_toward_obstacles";
-    case Fallback::kZeroCommand: return "zero_command";
+    case Fallback::kNone:
+      return "none";
+    case Fallback::kRelaxedObstacleRows:
+      return "relaxed_obstacle_rows";
+    case Fallback::kStopTowardObstacles:
+      return "stop_toward_obstacles";
+    case Fallback::kZeroCommand:
+      return "zero_command";
   }
   return "?";
 }
 
 void Validate(const ControllerConfig& c) {
-  Require(std::isfinite(c.dt) && c.dt > 0.0, "dt", "a finite period > 0 s, got " + std::to_string(c.dt));
+  Require(std::isfinite(c.dt) && c.dt > 0.0, "dt",
+          "a finite period > 0 s, got " + std::to_string(c.dt));
   for (int i = 0; i < 6; ++i) {
     Require(std::isfinite(c.Q_diag[i]) && c.Q_diag[i] >= 0.0, "Q_diag[" + std::to_string(i) + "]",
             "finite and >= 0 (Q >= 0 in (4)), got " + std::to_string(c.Q_diag[i]));
@@ -70,7 +77,8 @@ void Validate(const ControllerConfig& c) {
             "finite and > 0 (R > 0 in (4)), got " + std::to_string(c.R_diag[i]));
   }
   Require(std::isfinite(c.manipulability_weight) && c.manipulability_weight >= 0.0,
-          "manipulability_weight", "finite and >= 0, got " + std::to_string(c.manipulability_weight));
+          "manipulability_weight",
+          "finite and >= 0, got " + std::to_string(c.manipulability_weight));
   Require(c.max_obstacle_rows >= 0 && c.max_obstacle_rows <= 256, "max_obstacle_rows",
           "in [0, 256], got " + std::to_string(c.max_obstacle_rows));
   Require(c.qp.max_iterations > 0, "qp.max_iterations", "> 0");
@@ -207,8 +215,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
 
   // Manipulability (9) and the linear term -w dt B' grad_m of (11) / (12).
   Vector9d linear = Vector9d::Zero();
-  const bool want_gradient = config_.manipulability != ManipulabilityMode::kOff &&
-                             config_.manipulability_weight > 0.0;
+  const bool want_gradient =
+      config_.manipulability != ManipulabilityMode::kOff && config_.manipulability_weight > 0.0;
   if (want_gradient) {
     ComputeArmJacobianDerivatives(model_, kin_, &dJa_dqa_);
     Vector9d grad;
@@ -228,8 +236,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
 
   qp1_.num_in = 0;
   if (config_.avoid_obstacles && in.obstacles != nullptr && in.num_obstacles > 0) {
-    const ObstacleRowsInfo info = obstacle_damper_.Write(
-        in.q.head<3>(), in.obstacles, in.num_obstacles, qp1_.A_in, qp1_.b_in);
+    const ObstacleRowsInfo info = obstacle_damper_.Write(in.q.head<3>(), in.obstacles,
+                                                         in.num_obstacles, qp1_.A_in, qp1_.b_in);
     qp1_.num_in = info.num_rows;
   }
   out_.num_obstacle_rows = qp1_.num_in;

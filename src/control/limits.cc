@@ -10,9 +10,9 @@
 namespace mm::control {
 namespace {
 
-constexpr std::string_view kInputNames[kNumJoints] = {
-    "base vx", "base vy", "base wz", "shoulder_pan", "shoulder_lift",
-    "elbow",   "wrist_1", "wrist_2", "wrist_3"};
+constexpr std::string_view kInputNames[kNumJoints] = {"base vx",      "base vy",       "base wz",
+                                                      "shoulder_pan", "shoulder_lift", "elbow",
+                                                      "wrist_1",      "wrist_2",       "wrist_3"};
 
 [[noreturn]] void Throw(const std::ostringstream& os) { throw std::invalid_argument(os.str()); }
 
@@ -52,8 +52,8 @@ void Validate(const VelocityBounds& bounds) {
       Throw(os);
     }
     if (lo > hi) {
-      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo
-         << " > u_max[" << i << "] = " << hi << ": expected u_min <= u_max";
+      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo << " > u_max["
+         << i << "] = " << hi << ": expected u_min <= u_max";
       Throw(os);
     }
     if (lo > 0.0) {
@@ -137,7 +137,7 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
     ++info.num_in_influence;
     info.min_distance = std::min(info.min_distance, d_o);
 
-    const Vector2d n = diff / centre_dist;            // n_o, world frame
+    const Vector2d n = diff / centre_dist;                   // n_o, world frame
     const double bound = scale * (d_o - c.safety_distance);  // right side of (8)
     // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
     const double a_vx = cos_t * n.x() + sin_t * n.y();
@@ -183,8 +183,8 @@ JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : confi
     Throw(os);
   }
   if (!(c.influence > c.safety)) {
-    os << "JointLimitDamperConfig.influence: expected > safety = " << c.safety
-       << " rad, found " << c.influence;
+    os << "JointLimitDamperConfig.influence: expected > safety = " << c.safety << " rad, found "
+       << c.influence;
     Throw(os);
   }
   if (!(c.xi > 0.0)) {
@@ -193,10 +193,10 @@ JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : confi
   }
   for (int j = 0; j < kNumArmJoints; ++j) {
     const std::string name(InputName(kNumBaseJoints + j));
-    RequireFinite(c.q_min[j], "JointLimitDamperConfig.q_min[" + std::to_string(j) + "] (" +
-                                  name + ")");
-    RequireFinite(c.q_max[j], "JointLimitDamperConfig.q_max[" + std::to_string(j) + "] (" +
-                                  name + ")");
+    RequireFinite(c.q_min[j],
+                  "JointLimitDamperConfig.q_min[" + std::to_string(j) + "] (" + name + ")");
+    RequireFinite(c.q_max[j],
+                  "JointLimitDamperConfig.q_max[" + std::to_string(j) + "] (" + name + ")");
     if (!(c.q_max[j] - c.q_min[j] > 2.0 * c.safety)) {
       os << "JointLimitDamperConfig.q_max[" << j << "] (" << name << ") = " << c.q_max[j]
          << ": expected > q_min[" << j << "] + 2 * safety = " << c.q_min[j] + 2.0 * c.safety;

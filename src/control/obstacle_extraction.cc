@@ -141,8 +141,7 @@ void FitObject(const ClusterExtractionConfig& c, Pass& pass, int s, int e, Vecto
                double& radius) {
   const double phi_s = pass.Angle(s), phi_e = pass.Angle(e);
   const double phi_c = 0.5 * (phi_s + phi_e);
-  const double alpha =
-      std::min(0.5 * std::abs(phi_e - phi_s) + 0.5 * pass.step(), kMaxHalfAngle);
+  const double alpha = std::min(0.5 * std::abs(phi_e - phi_s) + 0.5 * pass.step(), kMaxHalfAngle);
   const double sin_a = std::sin(alpha), sin2_a = sin_a * sin_a;
   double rg = 0.0, gg = 0.0;
   for (int i = s; i <= e; ++i) {

@@ -40,8 +40,8 @@ PushTask::PushTask(const PushTaskConfig& config) : config_(config) {
 void PushTask::set_goal(const Vector2d& goal_xy) {
   if (!goal_xy.allFinite()) {
     std::ostringstream os;
-    os << "PushTaskConfig.goal_xy: expected finite, found (" << goal_xy.x() << ", "
-       << goal_xy.y() << ")";
+    os << "PushTaskConfig.goal_xy: expected finite, found (" << goal_xy.x() << ", " << goal_xy.y()
+       << ")";
     throw std::invalid_argument(os.str());
   }
   config_.goal_xy = goal_xy;

@@ -171,8 +171,10 @@ void QpSolver::ResetWarmStart() {
 }
 
 const QpSolution& QpSolver::Solve(const QpProblem& problem) {
-  if (n_ == kFixedN) SolveImpl<kFixedN>(problem);
-  else SolveImpl<0>(problem);
+  if (n_ == kFixedN)
+    SolveImpl<kFixedN>(problem);
+  else
+    SolveImpl<0>(problem);
   return solution_;
 }
 
@@ -181,9 +183,8 @@ const QpSolution& QpSolver::Solve(const QpProblem& problem) {
 template <int N>
 QpStatus QpSolver::Prepare(const QpProblem& p) {
   const int n = Dim<N>(n_);
-  if (p.n() != n || p.H.rows() != n || p.H.cols() != n || p.lb.size() != n ||
-      p.ub.size() != n || p.num_in < 0 || p.num_in > max_in_ || p.num_eq < 0 ||
-      p.num_eq > max_eq_) {
+  if (p.n() != n || p.H.rows() != n || p.H.cols() != n || p.lb.size() != n || p.ub.size() != n ||
+      p.num_in < 0 || p.num_in > max_in_ || p.num_eq < 0 || p.num_eq > max_eq_) {
     return QpStatus::kBadInput;
   }
   if (p.num_in > 0 && (p.A_in.rows() < p.num_in || p.A_in.cols() != n || p.b_in.size() < p.num_in))
@@ -786,8 +787,8 @@ QpStatus QpSolver::SolveImpl(const QpProblem& problem) {
       return QpStatus::kInfeasible;
     }
   }
-  const bool warm = settings_.warm_start && warm_count_ > 0 && warm_num_in_ == num_in_ &&
-                    warm_num_eq_ == num_eq_;
+  const bool warm =
+      settings_.warm_start && warm_count_ > 0 && warm_num_in_ == num_in_ && warm_num_eq_ == num_eq_;
   Outcome out = Run<N>(warm);
   // A warm set that leads nowhere (it can only mislead, never change the answer) is retried
   // cold, so a failure is always the cold method's verdict.

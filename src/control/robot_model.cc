@@ -1,5 +1,10 @@
 #include "mm/control/robot_model.h"
 
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -10,11 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include <console_bridge/console.h>
-#include <tinyxml.h>
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
-
 namespace mm::control {
 namespace {
 
@@ -23,7 +23,8 @@ namespace {
 class CollectingOutputHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_ += (messages_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      messages_ += (messages_.empty() ? "" : "; ") + text;
   }
   const std::string& messages() const { return messages_; }
 
@@ -163,8 +164,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
   }
   const urdf::LinkConstSharedPtr ee_link = urdf->getLink(ee_frame);
   if (!ee_link) {
-    throw std::runtime_error(where + ": frame '" + ee_frame + "' not in model; available: " +
-                             ListFrames(*urdf));
+    throw std::runtime_error(where + ": frame '" + ee_frame +
+                             "' not in model; available: " + ListFrames(*urdf));
   }
 
   // Walk from the EE up to the root, then reverse: the chain in world-to-EE order.
@@ -179,8 +180,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
   for (const auto& j : chain) {
     if (j->type == urdf::Joint::FIXED) continue;
     if (j->type != urdf::Joint::PRISMATIC && !IsRevolute(*j)) {
-      throw std::runtime_error(where + ": joint '" + j->name +
-                               "' on the chain to '" + ee_frame +
+      throw std::runtime_error(where + ": joint '" + j->name + "' on the chain to '" + ee_frame +
                                "' is neither fixed, prismatic, revolute nor continuous");
     }
     movable.push_back(j);
@@ -189,8 +189,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
       "expected 9 movable joints from the root to '" + ee_frame +
       "': prismatic x, prismatic y, revolute yaw (the planar base), then 6 revolute arm joints";
   if (movable.size() != kNumJoints) {
-    throw std::runtime_error(where + ": " + expected + "; found " +
-                             std::to_string(movable.size()) + ": " + DescribeChain(movable));
+    throw std::runtime_error(where + ": " + expected + "; found " + std::to_string(movable.size()) +
+                             ": " + DescribeChain(movable));
   }
   for (int i = 0; i < kNumJoints; ++i) {
     const bool want_prismatic = i < 2;
@@ -207,7 +207,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
 
   // Accumulate fixed transforms between movable joints; pre-rotate each joint frame so its
   // axis is z. R_prev_axis undoes the previous joint's pre-rotation.
-  Transform pending;  // from the previous joint's (pre-rotated) moving frame
+  Transform pending;                 // from the previous joint's (pre-rotated) moving frame
   Transform world_rotation_at_zero;  // orientation of each base joint frame at q = 0
   int index = 0;
   for (const auto& j : chain) {
@@ -225,12 +225,16 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
     world_rotation_at_zero = Compose(world_rotation_at_zero, pending);
     if (index < kNumBaseJoints) {
       const Vector3d world_axis = world_rotation_at_zero.R.col(2);
-      const Vector3d want = index == 0 ? Vector3d::UnitX() : index == 1 ? Vector3d::UnitY()
-                                                                        : Vector3d::UnitZ();
+      const Vector3d want = index == 0   ? Vector3d::UnitX()
+                            : index == 1 ? Vector3d::UnitY()
+                                         : Vector3d::UnitZ();
       if ((world_axis - want).norm() > 1e-9) {
         throw std::runtime_error(where + ": " + expected + "; base joint '" + j->name +
                                  "' does not move along the world " +
-                                 (index == 0 ? "x" : index == 1 ? "y" : "z") + " axis");
+                                 (index == 0   ? "x"
+                                  : index == 1 ? "y"
+                                               : "z") +
+                                 " axis");
       }
     }
 

@@ -1,11 +1,10 @@
 #include "mm/control/tasks.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
 
 namespace mm::control {
 

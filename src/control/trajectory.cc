@@ -95,8 +95,10 @@ void ValidateTrajectoryConfig(const TrajectoryConfig& c) {
   const bool closed = c.type == TrajectoryType::kEllipse || c.type == TrajectoryType::kFigure8 ||
                       c.type == TrajectoryType::kSquare || c.type == TrajectoryType::kPoint;
   if (c.laps > 1 && !closed) {
-    ThrowField("laps", "1 for a shape that does not end where it starts (laps > 1 needs "
-               "ellipse, figure8, square or point)", c.laps);
+    ThrowField("laps",
+               "1 for a shape that does not end where it starts (laps > 1 needs "
+               "ellipse, figure8, square or point)",
+               c.laps);
   }
   CheckFiniteVector("line_offset", c.line_offset);
   if (c.line_segments != 1 && c.line_segments != 3) {

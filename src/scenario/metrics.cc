@@ -5,7 +5,8 @@
 
 namespace mm::scenario {
 
-void TrackingMetrics::Add(double pos_err_m, double ori_err_rad, const control::ControllerOutput& out) {
+void TrackingMetrics::Add(double pos_err_m, double ori_err_rad,
+                          const control::ControllerOutput& out) {
   ++ticks_;
   sum_pos_sq_ += pos_err_m * pos_err_m;
   max_pos_ = std::max(max_pos_, pos_err_m);

@@ -32,9 +32,7 @@ int Digits(std::uint64_t n) {
 
 // The longest text of t_s = k dt <= duration: "%.9g" prints t < 1e9 in fixed notation, at
 // most 9 digits and the '.'.
-std::uint64_t TimeChars(double duration_s) {
-  return duration_s < 1e9 ? 10 : kLongestNumberChars;
-}
+std::uint64_t TimeChars(double duration_s) { return duration_s < 1e9 ? 10 : kLongestNumberChars; }
 
 // Bytes of a header line: the names, the commas, the newline.
 std::uint64_t HeaderBytes(const std::vector<std::string>& columns) {
@@ -59,12 +57,12 @@ OutputEstimate EstimateOutputBytes(const Scenario& s) {
     // Integers: iteration counts up to qp.max_iterations, counts of constraints and obstacles
     // (below 1000 for the 9-joint robot and lidar.capacity <= 256), and -1 for "no QP2".
     const std::uint64_t int_chars =
-        1 + Digits(std::max<std::uint64_t>(999, static_cast<std::uint64_t>(
-                                                    std::max(0, s.controller.qp.max_iterations))));
+        1 + Digits(std::max<std::uint64_t>(
+                999, static_cast<std::uint64_t>(std::max(0, s.controller.qp.max_iterations))));
     const std::vector<std::string> columns = TimeseriesColumnNames(s);
     std::uint64_t row = 0;  // each value and its ',' or '\n'
     for (const std::string& c : columns) {
-      const std::uint64_t chars = c == "t_s"            ? TimeChars(s.duration_s)
+      const std::uint64_t chars = c == "t_s"           ? TimeChars(s.duration_s)
                                   : IsIntegerColumn(c) ? int_chars
                                                        : kLongestNumberChars;
       row += chars + 1;
@@ -90,8 +88,11 @@ std::string FormatBytes(std::uint64_t bytes) {
   if (unit == 0) {
     std::snprintf(text, sizeof text, "%.0f B", v);
   } else {
-    std::snprintf(text, sizeof text, v < 9.995 ? "%.2f %s" : v < 99.95 ? "%.1f %s" : "%.0f %s", v,
-                  kUnits[unit]);
+    std::snprintf(text, sizeof text,
+                  v < 9.995   ? "%.2f %s"
+                  : v < 99.95 ? "%.1f %s"
+                              : "%.0f %s",
+                  v, kUnits[unit]);
   }
   return text;
 }

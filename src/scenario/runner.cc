@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <limits>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -46,11 +46,11 @@ ColumnGroups GroupsOf(const Scenario& scenario) {
 
 std::vector<std::string> TimeseriesColumns(const ColumnGroups& groups) {
   std::vector<std::string> c = {"t_s"};
-  const char* q[] = {"q_base_x_m", "q_base_y_m", "q_base_yaw_rad", "q_pan_rad", "q_lift_rad",
-                     "q_elbow_rad", "q_wrist1_rad", "q_wrist2_rad", "q_wrist3_rad"};
-  const char* u[] = {"u_base_vx_mps", "u_base_vy_mps", "u_base_wz_radps", "u_pan_radps",
-                     "u_lift_radps", "u_elbow_radps", "u_wrist1_radps", "u_wrist2_radps",
-                     "u_wrist3_radps"};
+  const char* q[] = {"q_base_x_m",  "q_base_y_m",   "q_base_yaw_rad", "q_pan_rad",   "q_lift_rad",
+                     "q_elbow_rad", "q_wrist1_rad", "q_wrist2_rad",   "q_wrist3_rad"};
+  const char* u[] = {"u_base_vx_mps",  "u_base_vy_mps",  "u_base_wz_radps",
+                     "u_pan_radps",    "u_lift_radps",   "u_elbow_radps",
+                     "u_wrist1_radps", "u_wrist2_radps", "u_wrist3_radps"};
   for (const char* name : q) c.emplace_back(name);
   for (const char* name : u) c.emplace_back(name);
   for (const char* prefix : {"ee_des", "ee"}) {
@@ -78,8 +78,8 @@ std::vector<std::string> TimeseriesColumns(const ColumnGroups& groups) {
     for (const char* name : {"clearance_m", "obstacles_seen"}) c.emplace_back(name);
   }
   if (groups.human) {
-    for (const char* name : {"human_fx_N", "human_fy_N", "human_fz_N", "leader_x_m",
-                             "leader_y_m", "leader_z_m"}) {
+    for (const char* name :
+         {"human_fx_N", "human_fy_N", "human_fz_N", "leader_x_m", "leader_y_m", "leader_z_m"}) {
       c.emplace_back(name);
     }
   }
@@ -133,7 +133,8 @@ double Code(control::Fallback f) { return static_cast<double>(static_cast<int>(f
 // base is passing. Fixed capacity; no allocation after construction.
 struct ObstacleMemory {
   explicit ObstacleMemory(int capacity_)
-      : capacity(capacity_), obstacles(static_cast<std::size_t>(capacity_)),
+      : capacity(capacity_),
+        obstacles(static_cast<std::size_t>(capacity_)),
         seen_t(static_cast<std::size_t>(capacity_)) {}
   int capacity;
   int size = 0;
@@ -198,7 +199,9 @@ RunInterrupted::RunInterrupted(std::string scenario, double t_s, double duration
         std::snprintf(text, sizeof text, "interrupted at t = %.3f s of %g s", t_s, duration_s);
         return scenario + ": " + text;
       }()),
-      scenario_(std::move(scenario)), t_s_(t_s), duration_s_(duration_s) {}
+      scenario_(std::move(scenario)),
+      t_s_(t_s),
+      duration_s_(duration_s) {}
 
 std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
   return TimeseriesColumns(GroupsOf(scenario));
@@ -214,7 +217,8 @@ sim::World MakeWorld(const Scenario& scenario) {
   } catch (const std::runtime_error& e) {
     throw ScenarioError(scenario.source +
                             ": the MuJoCo model of this scenario did not load (sim.model_path, "
-                            "sim.scene_xml, environment): " + e.what(),
+                            "sim.scene_xml, environment): " +
+                            e.what(),
                         scenario.source, 0, 0, "sim");
   }
 }
@@ -457,7 +461,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       timing->AppendRow({t, 1e6 * out.solve_time_s});
     }
     if (options.observer) {
-      options.observer->OnTick(TickView{t, &world, &ref, &m, &in, &out, lidar ? &lidar->scan() : nullptr});
+      options.observer->OnTick(
+          TickView{t, &world, &ref, &m, &in, &out, lidar ? &lidar->scan() : nullptr});
     }
     world.Step();
     CheckStable(world, t + dt);

@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "mm/control/limits.h"
-#include "mm/sim/world.h"
 #include "mm/control/push.h"
 #include "mm/control/tasks.h"
+#include "mm/sim/world.h"
 #include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Keys kTopKeys = {"name", "description", "duration_s", "seed",        "robot", "controller",
-                       "task", "sim",         "noise",      "environment", "human", "outputs",
-                       "lidar"};
+const Keys kTopKeys = {"name",       "description", "duration_s", "seed",  "robot",
+                       "controller", "task",        "sim",        "noise", "environment",
+                       "human",      "outputs",     "lidar"};
 
 // The default scenario name: the file stem ("paper/fig8.yaml" -> "fig8"); "scenario" for a
 // source that is not a path ("<string>").

@@ -1,9 +1,8 @@
-#include "scenario_loader.h"
-
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "scenario_loader.h"
 #include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
@@ -174,8 +173,8 @@ void Loader::LoadWrenchSchedule(const YAML::Node& n, const std::string& path,
       }
     });
     if (!has_t || !has_wrench) {
-      Fail(n[i], p, std::string("expected both t_s and wrench, found no ") +
-                        (has_t ? "wrench" : "t_s"));
+      Fail(n[i], p,
+           std::string("expected both t_s and wrench, found no ") + (has_t ? "wrench" : "t_s"));
     }
     if (!schedule->empty() && !(step.t_s > schedule->back().t_s)) {
       const std::string tp = ChildPath(p, "t_s");

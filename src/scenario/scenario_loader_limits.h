@@ -28,9 +28,8 @@ inline constexpr Limit kScheduleTime{0.0, kMaxDurationS, "s", "scenario limit: t
 
 // sim.timestep_s: 1e-300 "divides" the control period exactly and would ask for 8e297 substeps.
 // The upper bound is the control period itself, which the step must divide (checked next).
-inline constexpr Limit kTimestep{
-    sim::kMinTimestepS, std::numeric_limits<double>::infinity(), "s",
-    "scenario limit: at most 800 physics steps per control period"};
+inline constexpr Limit kTimestep{sim::kMinTimestepS, std::numeric_limits<double>::infinity(), "s",
+                                 "scenario limit: at most 800 physics steps per control period"};
 // sim.ft_rate_hz and lidar.rate_hz.
 inline constexpr Limit kSensorRate{sim::kMinSensorRateHz, sim::kMaxSensorRateHz, "Hz",
                                    "scenario limit: a sample every 10 s to every 0.1 ms"};

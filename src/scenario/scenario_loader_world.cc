@@ -1,5 +1,3 @@
-#include "scenario_loader.h"
-
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -8,6 +6,7 @@
 #include <vector>
 
 #include "mm/sim/world.h"
+#include "scenario_loader.h"
 #include "scenario_loader_limits.h"
 
 namespace mm::scenario::detail {
@@ -86,67 +85,69 @@ void Loader::LoadNoise(const YAML::Node& n, sim::NoiseConfig* noise) {
 
 void Loader::LoadEnvironment(const YAML::Node& n, sim::SceneConfig* e) {
   CheckMap(n, "environment", {"table", "barrel", "obstacles", "perturbation"});
-  ForEach(n, "environment", [&](const std::string& key, const YAML::Node& v,
-                                const std::string& path) {
-    if (key == "table") {
-      sim::TableConfig& t = e->table;
-      CheckMap(v, path, {"enabled", "center_m", "size_m", "height_m", "thickness_m", "friction"});
-      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
-        if (k == "enabled") t.enabled = Bool(x, p);
-        if (k == "center_m") t.center_m = Vector<2>(x, p, kAny);
-        if (k == "size_m") t.size_m = Vector<2>(x, p, kPositive);
-        if (k == "height_m") t.height_m = Number(x, p, kPositive);
-        if (k == "thickness_m") t.thickness_m = Number(x, p, kPositive);
-        if (k == "friction") t.friction = Number(x, p, kNonNegative);
+  ForEach(
+      n, "environment", [&](const std::string& key, const YAML::Node& v, const std::string& path) {
+        if (key == "table") {
+          sim::TableConfig& t = e->table;
+          CheckMap(v, path,
+                   {"enabled", "center_m", "size_m", "height_m", "thickness_m", "friction"});
+          ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+            if (k == "enabled") t.enabled = Bool(x, p);
+            if (k == "center_m") t.center_m = Vector<2>(x, p, kAny);
+            if (k == "size_m") t.size_m = Vector<2>(x, p, kPositive);
+            if (k == "height_m") t.height_m = Number(x, p, kPositive);
+            if (k == "thickness_m") t.thickness_m = Number(x, p, kPositive);
+            if (k == "friction") t.friction = Number(x, p, kNonNegative);
+          });
+          if (!(t.height_m > t.thickness_m)) {
+            const std::string p = ChildPath(path, "height_m");
+            FailAt(KeyMark(p), p,
+                   "expected height_m > thickness_m = " + FormatNumber(t.thickness_m) + ", found " +
+                       FormatNumber(t.height_m));
+          }
+        } else if (key == "barrel") {
+          sim::BarrelConfig& b = e->barrel;
+          CheckMap(v, path,
+                   {"enabled", "position_m", "radius_m", "height_m", "mass_kg", "friction",
+                    "contact_friction"});
+          ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+            if (k == "enabled") b.enabled = Bool(x, p);
+            if (k == "position_m") b.position_m = Vector<2>(x, p, kAny);
+            if (k == "radius_m") b.radius_m = Number(x, p, kPositive);
+            if (k == "height_m") b.height_m = Number(x, p, kPositive);
+            if (k == "mass_kg") b.mass_kg = Number(x, p, kPositive);
+            if (k == "friction") b.friction = Number(x, p, kNonNegative);
+            if (k == "contact_friction") b.contact_friction = Number(x, p, kNonNegative);
+          });
+        } else if (key == "obstacles") {
+          if (!v.IsSequence()) {
+            Expected(v, path, "a list of {position_m: [x, y], radius_m: r, height_m: h} posts");
+          }
+          CheckListLength(v, path, kMaxListItems, "posts", kListWhy);
+          e->obstacles.clear();
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            const std::string ip = IndexPath(path, static_cast<int>(i));
+            RecordMark(ip, v[i].Mark());
+            sim::ObstacleConfig o;
+            CheckMap(v[i], ip, {"position_m", "radius_m", "height_m"});
+            ForEach(v[i], ip, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+              if (k == "position_m") o.position_m = Vector<2>(x, p, kAny);
+              if (k == "radius_m") o.radius_m = Number(x, p, kPositive);
+              if (k == "height_m") o.height_m = Number(x, p, kPositive);
+            });
+            e->obstacles.push_back(o);
+          }
+        } else if (key == "perturbation") {
+          sim::PerturbationConfig& q = e->perturbation;
+          CheckMap(v, path, {"enabled", "time_s", "duration_s", "force_N"});
+          ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
+            if (k == "enabled") q.enabled = Bool(x, p);
+            if (k == "time_s") q.time_s = Number(x, p, kNonNegative);
+            if (k == "duration_s") q.duration_s = Number(x, p, kPositive);
+            if (k == "force_N") q.force_N = Vector<3>(x, p, kAny);
+          });
+        }
       });
-      if (!(t.height_m > t.thickness_m)) {
-        const std::string p = ChildPath(path, "height_m");
-        FailAt(KeyMark(p), p,
-               "expected height_m > thickness_m = " + FormatNumber(t.thickness_m) + ", found " +
-                   FormatNumber(t.height_m));
-      }
-    } else if (key == "barrel") {
-      sim::BarrelConfig& b = e->barrel;
-      CheckMap(v, path, {"enabled", "position_m", "radius_m", "height_m", "mass_kg", "friction",
-                         "contact_friction"});
-      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
-        if (k == "enabled") b.enabled = Bool(x, p);
-        if (k == "position_m") b.position_m = Vector<2>(x, p, kAny);
-        if (k == "radius_m") b.radius_m = Number(x, p, kPositive);
-        if (k == "height_m") b.height_m = Number(x, p, kPositive);
-        if (k == "mass_kg") b.mass_kg = Number(x, p, kPositive);
-        if (k == "friction") b.friction = Number(x, p, kNonNegative);
-        if (k == "contact_friction") b.contact_friction = Number(x, p, kNonNegative);
-      });
-    } else if (key == "obstacles") {
-      if (!v.IsSequence()) {
-        Expected(v, path, "a list of {position_m: [x, y], radius_m: r, height_m: h} posts");
-      }
-      CheckListLength(v, path, kMaxListItems, "posts", kListWhy);
-      e->obstacles.clear();
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const std::string ip = IndexPath(path, static_cast<int>(i));
-        RecordMark(ip, v[i].Mark());
-        sim::ObstacleConfig o;
-        CheckMap(v[i], ip, {"position_m", "radius_m", "height_m"});
-        ForEach(v[i], ip, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
-          if (k == "position_m") o.position_m = Vector<2>(x, p, kAny);
-          if (k == "radius_m") o.radius_m = Number(x, p, kPositive);
-          if (k == "height_m") o.height_m = Number(x, p, kPositive);
-        });
-        e->obstacles.push_back(o);
-      }
-    } else if (key == "perturbation") {
-      sim::PerturbationConfig& q = e->perturbation;
-      CheckMap(v, path, {"enabled", "time_s", "duration_s", "force_N"});
-      ForEach(v, path, [&](const std::string& k, const YAML::Node& x, const std::string& p) {
-        if (k == "enabled") q.enabled = Bool(x, p);
-        if (k == "time_s") q.time_s = Number(x, p, kNonNegative);
-        if (k == "duration_s") q.duration_s = Number(x, p, kPositive);
-        if (k == "force_N") q.force_N = Vector<3>(x, p, kAny);
-      });
-    }
-  });
   if (e->perturbation.enabled && !e->barrel.enabled) {
     const std::string p = "environment.perturbation.enabled";
     FailAt(KeyMark(p), p,
@@ -182,9 +183,9 @@ void Loader::LoadHuman(const YAML::Node& n, sim::HumanConfig* h) {
 
 void Loader::LoadLidar(const YAML::Node& n, LidarSettings* l) {
   CheckMap(n, "lidar",
-           {"enabled", "noise", "rate_hz", "noise_std_m", "range_max_m", "method",
-            "max_distance_m", "gap_m", "max_object_size_m", "num_buckets", "bucket_radius_m",
-            "capacity", "memory_s", "inflation_m"});
+           {"enabled", "noise", "rate_hz", "noise_std_m", "range_max_m", "method", "max_distance_m",
+            "gap_m", "max_object_size_m", "num_buckets", "bucket_radius_m", "capacity", "memory_s",
+            "inflation_m"});
   ForEach(n, "lidar", [&](const std::string& k, const YAML::Node& v, const std::string& p) {
     if (k == "enabled") {
       l->enabled = Bool(v, p);
@@ -203,11 +204,10 @@ void Loader::LoadLidar(const YAML::Node& n, LidarSettings* l) {
       }
     }
     if (k == "method") {
-      l->extraction.method =
-          Enum(v, p, "an extraction method",
-               std::vector<std::pair<std::string, control::ExtractionMethod>>{
-                   {"buckets", control::ExtractionMethod::kBuckets},
-                   {"clusters", control::ExtractionMethod::kClusters}});
+      l->extraction.method = Enum(v, p, "an extraction method",
+                                  std::vector<std::pair<std::string, control::ExtractionMethod>>{
+                                      {"buckets", control::ExtractionMethod::kBuckets},
+                                      {"clusters", control::ExtractionMethod::kClusters}});
     }
     if (k == "max_distance_m") {
       const double d = Number(v, p, kPositive);

@@ -1,12 +1,11 @@
 // ToYaml: the effective scenario as a file that loads back to the same Scenario. The keys and
 // their order are the schema that scenario_loader*.cc reads.
-#include "mm/scenario/scenario.h"
-
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "mm/scenario/scenario.h"
 #include "yaml_text.h"
 
 namespace mm::scenario {

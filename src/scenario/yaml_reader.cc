@@ -12,8 +12,8 @@ std::string Range::Describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   std::string s = allow_inf ? "a number" : "a finite number";
   if (has_lo && has_hi) {
-    s += std::string(" in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
-         FormatNumber(hi) + (hi_open ? ")" : "]");
+    s += std::string(" in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
+         (hi_open ? ")" : "]");
   } else if (has_lo) {
     s += std::string(lo_open ? " > " : " >= ") + FormatNumber(lo);
   } else if (has_hi) {
@@ -55,10 +55,10 @@ void YamlReader::ApplyOverrides(YAML::Node root) {
         child = YAML::Node(YAML::NodeType::Map);  // assigns through to cur's entry
         written_.emplace_back(here, i);
       } else if (next.index < 0 && !child.IsMap()) {
-        FailOverride(o.text,
-                     here + ": expected a map to set '" + next.key + "' in, found " +
-                         Describe(child),
-                     source_, here);
+        FailOverride(
+            o.text,
+            here + ": expected a map to set '" + next.key + "' in, found " + Describe(child),
+            source_, here);
       }
       cur.reset(child);
       path = here;
@@ -80,7 +80,8 @@ void YamlReader::CheckItem(const Override& o, const YAML::Node& list, const std:
     FailOverride(o.text,
                  path + ": expected a list to take item " + item + " of, found " + Describe(list) +
                      " (an index changes an item of a list written in the file or an earlier "
-                     "--set; give the whole value instead: --set " + path + "=[...])",
+                     "--set; give the whole value instead: --set " +
+                     path + "=[...])",
                  source_, path);
   }
   if (static_cast<std::size_t>(index) >= list.size()) {
@@ -99,8 +100,8 @@ void YamlReader::Merge(YAML::Node parent, const PathStep& step, const YAML::Node
     for (const auto& kv : value) {  // *it is a temporary pair of node handles
       if (!kv.first.IsScalar()) {
         FailOverride(overrides_[index].text,
-                     path + ": expected key names in the map, found " + Describe(kv.first),
-                     source_, path);
+                     path + ": expected key names in the map, found " + Describe(kv.first), source_,
+                     path);
       }
       const std::string child = kv.first.Scalar();
       Merge(target, PathStep{child, -1}, kv.second, ChildPath(path, child), index);
@@ -192,9 +193,9 @@ void YamlReader::CheckMap(const YAML::Node& n, const std::string& path, const Ke
     const std::string child = ChildPath(path, key);
     if (auto s = seen.find(key); s != seen.end()) {
       // Always the file's mistake, even where a --set later wrote the same key.
-      FailInFile(k.Mark(), child,
-                 "duplicate key '" + key + "' (first at line " +
-                     std::to_string(s->second.line + 1) + ")");
+      FailInFile(
+          k.Mark(), child,
+          "duplicate key '" + key + "' (first at line " + std::to_string(s->second.line + 1) + ")");
     }
     seen.emplace(key, k.Mark());
     key_marks_[child] = k.Mark();

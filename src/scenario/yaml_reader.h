@@ -57,8 +57,8 @@ constexpr Range Between(double lo, double hi) { return Range{lo, hi, false, fals
 struct Limit {
   double lo = -std::numeric_limits<double>::infinity();  // inclusive
   double hi = std::numeric_limits<double>::infinity();   // inclusive
-  const char* unit = "";  // "s", "Hz", ...
-  const char* why = "";   // a few words for the message
+  const char* unit = "";                                 // "s", "Hz", ...
+  const char* why = "";                                  // a few words for the message
   // "at least 1e-05 s", "at most 1e+06 s", "a value in [0.1, 10000] Hz".
   std::string Describe() const;
 };
@@ -139,8 +139,7 @@ class YamlReader {
     return v;
   }
 
-  long long Integer(const YAML::Node& n, const std::string& path, long long lo,
-                    long long hi) const;
+  long long Integer(const YAML::Node& n, const std::string& path, long long lo, long long hi) const;
   std::uint64_t Unsigned(const YAML::Node& n, const std::string& path) const;
   bool Bool(const YAML::Node& n, const std::string& path) const;
   std::string String(const YAML::Node& n, const std::string& path) const;

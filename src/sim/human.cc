@@ -30,14 +30,13 @@ void ValidateHumanConfig(const HumanConfig& c) {
           "a finite number >= 0", c.stiffness_N_per_m);
   Require(std::isfinite(c.damping_Ns_per_m) && c.damping_Ns_per_m >= 0, "damping_Ns_per_m",
           "a finite number >= 0", c.damping_Ns_per_m);
-  Require(std::isfinite(c.max_force_N) && c.max_force_N > 0, "max_force_N",
-          "a finite number > 0", c.max_force_N);
+  Require(std::isfinite(c.max_force_N) && c.max_force_N > 0, "max_force_N", "a finite number > 0",
+          c.max_force_N);
   Require(std::isfinite(c.speed_mps) && c.speed_mps > 0, "speed_mps", "a finite number > 0",
           c.speed_mps);
   Require(std::isfinite(c.start_time_s) && c.start_time_s >= 0, "start_time_s",
           "a finite number >= 0", c.start_time_s);
-  Require(std::isfinite(c.noise_N) && c.noise_N >= 0, "noise_N", "a finite number >= 0",
-          c.noise_N);
+  Require(std::isfinite(c.noise_N) && c.noise_N >= 0, "noise_N", "a finite number >= 0", c.noise_N);
   Require(std::isfinite(c.noise_time_constant_s) && c.noise_time_constant_s > 0,
           "noise_time_constant_s", "a finite number > 0", c.noise_time_constant_s);
   for (const Eigen::Vector3d& p : c.path_m) {

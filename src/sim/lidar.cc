@@ -107,8 +107,8 @@ const LidarScan& Lidar::Update(const mjModel* model, mjData* data, double t) {
   const double period = 1.0 / config_.rate_hz;
   if (t >= next_scan_ * period - kTimeTolerance) {
     Capture(model, data, t);
-    next_scan_ = std::max(next_scan_ + 1,
-                          static_cast<long>(std::floor((t + kTimeTolerance) / period)) + 1);
+    next_scan_ =
+        std::max(next_scan_ + 1, static_cast<long>(std::floor((t + kTimeTolerance) / period)) + 1);
   }
   return scan_;
 }

@@ -29,13 +29,13 @@ constexpr double kMinSegment = 0.02;   // m
 // shadow pass, and 300 capsules cut the frame rate by 3; lines cost next to nothing.
 constexpr int kPathGeom = mjGEOM_LINE;
 
-const float kDesiredRgba[4] = {1.0f, 0.55f, 0.1f, 0.9f};    // orange, as the paper's Fig. 8
-const float kActualRgba[4] = {0.15f, 0.45f, 0.95f, 1.0f};   // blue
+const float kDesiredRgba[4] = {1.0f, 0.55f, 0.1f, 0.9f};   // orange, as the paper's Fig. 8
+const float kActualRgba[4] = {0.15f, 0.45f, 0.95f, 1.0f};  // blue
 const float kBaseRgba[4] = {0.05f, 0.2f, 0.6f, 1.0f};      // dark blue
-const float kObstacleRgba[4] = {0.1f, 0.1f, 0.1f, 0.45f};   // dark, translucent
-const float kPointRgba[4] = {0.95f, 0.1f, 0.1f, 1.0f};      // red
-const float kTargetRgba[4] = {0.1f, 0.85f, 0.2f, 0.8f};     // green
-const float kForceRgba[4] = {0.9f, 0.1f, 0.8f, 1.0f};       // magenta
+const float kObstacleRgba[4] = {0.1f, 0.1f, 0.1f, 0.45f};  // dark, translucent
+const float kPointRgba[4] = {0.95f, 0.1f, 0.1f, 1.0f};     // red
+const float kTargetRgba[4] = {0.1f, 0.85f, 0.2f, 0.8f};    // green
+const float kForceRgba[4] = {0.9f, 0.1f, 0.8f, 1.0f};      // magenta
 
 }  // namespace
 
@@ -100,9 +100,9 @@ CameraView ResolveCamera(const std::string& name, const mjModel* model, const Sc
     view.azimuth = 90.0;
     view.elevation = -90.0;
     const double margin = 0.8;
-    view.distance = std::max({3.0, (half.y() + margin) / tan_half,
-                              (half.x() + margin) / (tan_half * aspect)}) +
-                    std::max(0.0, bounds.hi.z());
+    view.distance =
+        std::max({3.0, (half.y() + margin) / tan_half, (half.x() + margin) / (tan_half * aspect)}) +
+        std::max(0.0, bounds.hi.z());
   } else {
     view.kind = CameraView::Kind::kModel;
     view.model_camera = mj_name2id(model, mjOBJ_CAMERA, name.c_str());
@@ -179,8 +179,8 @@ struct Renderer::Impl {
 Renderer::Renderer(const mjModel* model, const RendererConfig& config)
     : impl_(std::make_unique<Impl>()), config_(config) {
   if (model == nullptr) throw std::invalid_argument("renderer: null model");
-  if (config_.width < 16 || config_.height < 16 || config_.width > 4096 ||
-      config_.height > 4096 || config_.width % 2 != 0 || config_.height % 2 != 0) {
+  if (config_.width < 16 || config_.height < 16 || config_.width > 4096 || config_.height > 4096 ||
+      config_.width % 2 != 0 || config_.height % 2 != 0) {
     throw std::invalid_argument("renderer: size " + std::to_string(config_.width) + "x" +
                                 std::to_string(config_.height) +
                                 ": expected even width and height in 16..4096");
@@ -221,7 +221,7 @@ Renderer::Renderer(const mjModel* model, const RendererConfig& config)
   im.MakeCurrent(config_.width, config_.height);
   mjv_makeScene(im.model, &im.scene, model->ngeom + kOverlayGeoms);
   im.scene_made = true;
-  const int font = config_.height >= 1000 ? mjFONTSCALE_200
+  const int font = config_.height >= 1000  ? mjFONTSCALE_200
                    : config_.height >= 600 ? mjFONTSCALE_150
                                            : mjFONTSCALE_100;
   mjr_makeContext(im.model, &im.context, font);

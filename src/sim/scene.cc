@@ -26,26 +26,26 @@ bool Finite2(const Eigen::Vector2d& v) { return v.allFinite(); }
 void ValidateSceneConfig(const SceneConfig& c) {
   const TableConfig& t = c.table;
   Require(Finite2(t.center_m), "table.center_m", "finite numbers", t.center_m.sum());
-  Require(t.size_m.allFinite() && t.size_m.minCoeff() > 0.0, "table.size_m",
-          "finite sizes > 0", t.size_m.minCoeff());
+  Require(t.size_m.allFinite() && t.size_m.minCoeff() > 0.0, "table.size_m", "finite sizes > 0",
+          t.size_m.minCoeff());
   Require(std::isfinite(t.thickness_m) && t.thickness_m > 0.0, "table.thickness_m",
           "a finite number > 0", t.thickness_m);
   Require(std::isfinite(t.height_m) && t.height_m > t.thickness_m, "table.height_m",
           "a finite number > thickness_m = " + Num(t.thickness_m), t.height_m);
-  Require(std::isfinite(t.friction) && t.friction >= 0.0, "table.friction",
-          "a finite number >= 0", t.friction);
+  Require(std::isfinite(t.friction) && t.friction >= 0.0, "table.friction", "a finite number >= 0",
+          t.friction);
   const BarrelConfig& b = c.barrel;
   Require(Finite2(b.position_m), "barrel.position_m", "finite numbers", b.position_m.sum());
-  Require(std::isfinite(b.radius_m) && b.radius_m > 0.0, "barrel.radius_m",
-          "a finite number > 0", b.radius_m);
-  Require(std::isfinite(b.height_m) && b.height_m > 0.0, "barrel.height_m",
-          "a finite number > 0", b.height_m);
+  Require(std::isfinite(b.radius_m) && b.radius_m > 0.0, "barrel.radius_m", "a finite number > 0",
+          b.radius_m);
+  Require(std::isfinite(b.height_m) && b.height_m > 0.0, "barrel.height_m", "a finite number > 0",
+          b.height_m);
   Require(std::isfinite(b.mass_kg) && b.mass_kg > 0.0, "barrel.mass_kg", "a finite number > 0",
           b.mass_kg);
-  Require(std::isfinite(b.friction) && b.friction >= 0.0, "barrel.friction",
-          "a finite number >= 0", b.friction);
-  Require(std::isfinite(b.contact_friction) && b.contact_friction >= 0.0,
-          "barrel.contact_friction", "a finite number >= 0", b.contact_friction);
+  Require(std::isfinite(b.friction) && b.friction >= 0.0, "barrel.friction", "a finite number >= 0",
+          b.friction);
+  Require(std::isfinite(b.contact_friction) && b.contact_friction >= 0.0, "barrel.contact_friction",
+          "a finite number >= 0", b.contact_friction);
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const ObstacleConfig& o = c.obstacles[i];
     const std::string f = "obstacles[" + std::to_string(i) + "].";
@@ -56,14 +56,15 @@ void ValidateSceneConfig(const SceneConfig& c) {
             o.height_m);
   }
   const PerturbationConfig& p = c.perturbation;
-  Require(std::isfinite(p.time_s) && p.time_s >= 0.0, "perturbation.time_s",
-          "a finite number >= 0", p.time_s);
+  Require(std::isfinite(p.time_s) && p.time_s >= 0.0, "perturbation.time_s", "a finite number >= 0",
+          p.time_s);
   Require(std::isfinite(p.duration_s) && p.duration_s > 0.0, "perturbation.duration_s",
           "a finite number > 0", p.duration_s);
   Require(p.force_N.allFinite(), "perturbation.force_N", "finite numbers", p.force_N.sum());
   if (p.enabled && !b.enabled) {
-    throw std::invalid_argument("perturbation.enabled: the perturbation acts on the barrel; "
-                                "expected barrel.enabled = true, found false");
+    throw std::invalid_argument(
+        "perturbation.enabled: the perturbation acts on the barrel; "
+        "expected barrel.enabled = true, found false");
   }
 }
 
@@ -75,18 +76,17 @@ std::string SceneXml(const SceneConfig& c) {
     const double hx = 0.5 * t.size_m.x(), hy = 0.5 * t.size_m.y(), ht = 0.5 * t.thickness_m;
     const double leg_h = 0.5 * (t.height_m - t.thickness_m);
     const double lx = std::max(0.0, hx - 0.05), ly = std::max(0.0, hy - 0.05);
-    xml += "<body name=\"table\" pos=\"" + Num(t.center_m.x()) + " " + Num(t.center_m.y()) +
-           " 0\">\n";
+    xml +=
+        "<body name=\"table\" pos=\"" + Num(t.center_m.x()) + " " + Num(t.center_m.y()) + " 0\">\n";
     xml += "  <geom name=\"table_top\" type=\"box\" pos=\"0 0 " + Num(t.height_m - ht) +
            "\" size=\"" + Num(hx) + " " + Num(hy) + " " + Num(ht) + "\" friction=\"" +
            Num(t.friction) + " 0.005 0.0001\" priority=\"1\" rgba=\"0.55 0.4 0.25 1\"/>\n";
     int leg = 0;
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
-        xml += "  <geom name=\"table_leg" + std::to_string(leg++) +
-               "\" type=\"cylinder\" pos=\"" + Num(sx * lx) + " " + Num(sy * ly) + " " +
-               Num(leg_h) + "\" size=\"0.025 " + Num(leg_h) +
-               "\" rgba=\"0.35 0.25 0.15 1\"/>\n";
+        xml += "  <geom name=\"table_leg" + std::to_string(leg++) + "\" type=\"cylinder\" pos=\"" +
+               Num(sx * lx) + " " + Num(sy * ly) + " " + Num(leg_h) + "\" size=\"0.025 " +
+               Num(leg_h) + "\" rgba=\"0.35 0.25 0.15 1\"/>\n";
       }
     }
     xml += "</body>\n";

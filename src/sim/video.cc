@@ -82,8 +82,8 @@ std::string FindExecutable(const std::string& name) {
 
 VideoWriter::VideoWriter(const VideoConfig& config) : config_(config) {
   if (config_.path.empty()) throw std::invalid_argument("video: empty output path");
-  if (config_.width < 16 || config_.height < 16 || config_.width > 4096 ||
-      config_.height > 4096 || config_.width % 2 != 0 || config_.height % 2 != 0) {
+  if (config_.width < 16 || config_.height < 16 || config_.width > 4096 || config_.height > 4096 ||
+      config_.width % 2 != 0 || config_.height % 2 != 0) {
     throw std::invalid_argument("video: size " + std::to_string(config_.width) + "x" +
                                 std::to_string(config_.height) +
                                 ": expected even width and height in 16..4096");

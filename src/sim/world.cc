@@ -23,9 +23,8 @@ using control::Vector9d;
 
 // The robot's joints in the controller's order; the MJCF's actuators carry the same names.
 constexpr std::array<const char*, kNumJoints> kJointNames = {
-    "base_x_joint",        "base_y_joint",  "base_yaw_joint",
-    "shoulder_pan_joint",  "shoulder_lift_joint", "elbow_joint",
-    "wrist_1_joint",       "wrist_2_joint", "wrist_3_joint"};
+    "base_x_joint", "base_y_joint",  "base_yaw_joint", "shoulder_pan_joint", "shoulder_lift_joint",
+    "elbow_joint",  "wrist_1_joint", "wrist_2_joint",  "wrist_3_joint"};
 constexpr const char* kFoamJoint = "foam_joint";  // optional: a rigid tool has none
 constexpr const char* kEeSite = "tool_tip";
 constexpr const char* kFtSite = "ft_sensor";
@@ -69,7 +68,9 @@ std::string Num(double x) {
   return buf;
 }
 
-std::string DefaultModelPath() { return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.xml"; }
+std::string DefaultModelPath() {
+  return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.xml";
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -114,7 +115,6 @@ mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
   return model;
 }
 
-
 Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
 }
@@ -147,9 +147,9 @@ void ValidateWorldConfig(const WorldConfig& c) {
   const double ratio = c.control_period_s / c.timestep_s;
   const double n = std::round(ratio);
   if (n < 1.0 || std::abs(n * c.timestep_s - c.control_period_s) > 1e-9 * c.control_period_s) {
-    fail("timestep_s = " + Num(c.timestep_s) + " s does not divide control_period_s = " +
-         Num(c.control_period_s) + " s (ratio " + Num(ratio) +
-         "); use control_period_s / n, e.g. " + Num(c.control_period_s / 4) + " or " +
+    fail("timestep_s = " + Num(c.timestep_s) +
+         " s does not divide control_period_s = " + Num(c.control_period_s) + " s (ratio " +
+         Num(ratio) + "); use control_period_s / n, e.g. " + Num(c.control_period_s / 4) + " or " +
          Num(c.control_period_s / 8));
   }
   // The sample index floor(t * rate) must stay exact and within a long (SampleFt).
@@ -168,8 +168,7 @@ void ValidateWorldConfig(const WorldConfig& c) {
     fail("actuation.servo_frequency_hz must be >= " + Num(kMinServoFrequencyHz) + " Hz, got " +
          Num(a.servo_frequency_hz));
   if (!(a.servo_damping_ratio > 0.0) || !std::isfinite(a.servo_damping_ratio))
-    fail("actuation.servo_damping_ratio must be finite and > 0, got " +
-         Num(a.servo_damping_ratio));
+    fail("actuation.servo_damping_ratio must be finite and > 0, got " + Num(a.servo_damping_ratio));
   // The servo's bound; the reason is at ValidateStability, which checks the model-dependent rest.
   const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;
   if (!(wh <= kMaxServoOmegaH)) {
@@ -281,7 +280,8 @@ void World::ResolveIds(const std::string& source) {
     throw std::runtime_error("mujoco model '" + source + "': mm_velocity_limit has " +
                              std::to_string(m->numeric_size[limit]) + " values, expected 9");
   }
-  for (int i = 0; i < kNumJoints; ++i) velocity_limit_[i] = m->numeric_data[m->numeric_adr[limit] + i];
+  for (int i = 0; i < kNumJoints; ++i)
+    velocity_limit_[i] = m->numeric_data[m->numeric_adr[limit] + i];
 
   const int foam = mj_name2id(m, mjOBJ_JOINT, kFoamJoint);
   if (foam >= 0) {
@@ -347,7 +347,7 @@ void World::Reset(const Vector9d& q0) {
     kp_[i] = inertia * w * w;
     kd_[i] = 2.0 * zeta * w * inertia;
     mutable_model->dof_damping[dof] = model_damping_[i] + kd_[i];
-    max_error_[i] = effort_[i] / kp_[i];  // anti-windup bound, see Step
+    max_error_[i] = effort_[i] / kp_[i];        // anti-windup bound, see Step
     d->ctrl[actuator_[i]] = d->qfrc_bias[dof];  // gravity held from the start: at rest, qacc = 0
   }
   mj_forward(m, d);  // static state: the FT reading below is the tool's weight alone
@@ -437,10 +437,9 @@ void World::Step() {
       const double q = d->qpos[qpos_adr_[i]], v = d->qvel[dof];
       // Stiff PD on the reference at t0, feed-forward, bias compensation; saturated at the
       // joint's effort as a drive would.
-      const double tau =
-          std::clamp(kp_[i] * (q_target_[i] - q) + kd_[i] * (qdot_ref_[i] - v) +
-                         inertial_scratch_[dof] + d->qfrc_bias[dof],
-                     -effort_[i], effort_[i]);
+      const double tau = std::clamp(kp_[i] * (q_target_[i] - q) + kd_[i] * (qdot_ref_[i] - v) +
+                                        inertial_scratch_[dof] + d->qfrc_bias[dof],
+                                    -effort_[i], effort_[i]);
       // The joint damping kd applies -kd v(t0 + h), implicitly; adding kd (v + h qddot_ref)
       // makes the net force tau - kd (v(t0 + h) - v - h qddot_ref): the servo torque, plus an
       // implicit damping of only the deviation from the predicted velocity. That is what keeps
@@ -503,8 +502,8 @@ void World::SampleFt(double t) {
   ft_held_t_ = t;
   // Next due sample after t (skips any that a rate above 1 / timestep would ask for).
   const double period = 1.0 / config_.ft_rate_hz;
-  ft_next_sample_ = std::max(ft_next_sample_ + 1,
-                             static_cast<long>(std::floor((t + 1e-9) / period)) + 1);
+  ft_next_sample_ =
+      std::max(ft_next_sample_ + 1, static_cast<long>(std::floor((t + 1e-9) / period)) + 1);
 }
 
 const Measurement& World::Measure() {

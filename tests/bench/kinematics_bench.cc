@@ -1,6 +1,6 @@
 // Kinematics costs per call: pose + Jacobian, and the manipulability gradient (dJ/dq + trace
-// formula), from the full dJ/dq and from the arm block only. Configurations cycle through 1024 seeded random ones so branch prediction and
-// caches see varied inputs, as in a moving robot.
+// formula), from the full dJ/dq and from the arm block only. Configurations cycle through 1024
+// seeded random ones so branch prediction and caches see varied inputs, as in a moving robot.
 #include <benchmark/benchmark.h>
 
 #include <random>

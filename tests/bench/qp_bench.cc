@@ -18,6 +18,8 @@
 //
 // Instances: $MMSIM_QP_INSTANCES, else MMSIM_SOURCE_DIR "/../shared/qp_instances"; if neither
 // holds the files, the 500-instance subsets in tests/data (announced on stderr).
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,8 +28,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "common/qp_instances.h"
 #include "mm/control/qp.h"
@@ -49,7 +49,8 @@ std::string InstancePath(const std::string& set) {
   const char* env = std::getenv("MMSIM_QP_INSTANCES");
   if (env != nullptr && *env != '\0' && Exists(std::string(env) + "/" + set + ".txt"))
     return std::string(env) + "/" + set + ".txt";
-  const std::string shared = std::string(MMSIM_SOURCE_DIR) + "/../shared/qp_instances/" + set + ".txt";
+  const std::string shared =
+      std::string(MMSIM_SOURCE_DIR) + "/../shared/qp_instances/" + set + ".txt";
   if (Exists(shared)) return shared;
   const std::string subset = std::string(MMSIM_SOURCE_DIR) + "/tests/data/qp_" + set + "_500.txt";
   std::fprintf(stderr, "qp_bench: full instance set '%s' not found; using the subset %s\n",
@@ -145,8 +146,10 @@ void BM_Qp(benchmark::State& state, const char* set, int stage, bool warm) {
   state.counters["solves"] = static_cast<double>(solves);
 }
 
-#define MMSIM_QP_BENCH(name, set, stage, warm) \
-  BENCHMARK_CAPTURE(BM_Qp, name, set, stage, warm)->Iterations(kPasses)->Unit(benchmark::kMicrosecond)
+#define MMSIM_QP_BENCH(name, set, stage, warm)     \
+  BENCHMARK_CAPTURE(BM_Qp, name, set, stage, warm) \
+      ->Iterations(kPasses)                        \
+      ->Unit(benchmark::kMicrosecond)
 
 MMSIM_QP_BENCH(Qp1_nominal_cold, "nominal", 1, false);
 MMSIM_QP_BENCH(Qp1_nominal_warm, "nominal", 1, true);

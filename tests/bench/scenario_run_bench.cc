@@ -23,21 +23,26 @@ void BM_Figure8FullPoseRun(benchmark::State& state) {
   for (auto _ : state) sim_s += RunScenario(scenario, {}).sim_time_s;
   state.counters["x_real_time"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Figure8FullPoseRun)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Figure8FullPoseRun)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_PaperTablesSuite(benchmark::State& state) {
   const char* files[] = {
-      "table1/line_position", "table1/line_pose", "table1/sine_position", "table1/sine_pose",
-      "table1/figure8_position", "table1/figure8_pose", "table1/square_position",
-      "table1/square_pose", "table1/ellipse_position", "table1/ellipse_pose",
-      "table1/spiral_position", "table1/spiral_pose", "table1/rotate_pose",
-      "table2/figure8_arm_only", "table2/ellipse_arm_only", "table2/line_base_only",
-      "table2/sine_base_only", "table2/square_base_only", "table2/ellipse_base_only"};
+      "table1/line_position",    "table1/line_pose",        "table1/sine_position",
+      "table1/sine_pose",        "table1/figure8_position", "table1/figure8_pose",
+      "table1/square_position",  "table1/square_pose",      "table1/ellipse_position",
+      "table1/ellipse_pose",     "table1/spiral_position",  "table1/spiral_pose",
+      "table1/rotate_pose",      "table2/figure8_arm_only", "table2/ellipse_arm_only",
+      "table2/line_base_only",   "table2/sine_base_only",   "table2/square_base_only",
+      "table2/ellipse_base_only"};
   long runs = 0;
   for (auto _ : state) {
     for (const char* file : files) {
       for (int seed = 1; seed <= 3; ++seed) {
-        const Scenario s = LoadScenarioFile(PaperDir() + file + ".yaml", {"seed=" + std::to_string(seed)});
+        const Scenario s =
+            LoadScenarioFile(PaperDir() + file + ".yaml", {"seed=" + std::to_string(seed)});
         benchmark::DoNotOptimize(RunScenario(s, {}).ticks);
         ++runs;
       }

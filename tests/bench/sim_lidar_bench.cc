@@ -18,8 +18,7 @@ namespace {
 WorldConfig SlalomWorld() {
   WorldConfig config;
   for (const char* xy : {"1.5 0.3", "2.5 -0.3", "3.5 0.3", "4.5 -0.3"}) {
-    config.scene_xml += std::string("<geom type='cylinder' pos='") + xy +
-                        " 0.5' size='0.1 0.5'/>";
+    config.scene_xml += std::string("<geom type='cylinder' pos='") + xy + " 0.5' size='0.1 0.5'/>";
   }
   return config;
 }

@@ -35,8 +35,9 @@ void BM_ControlPeriod(benchmark::State& state) {
       n = 0;
     }
   }
-  state.counters["sim_x_realtime"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * config.control_period_s, benchmark::Counter::kIsRate);
+  state.counters["sim_x_realtime"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * config.control_period_s,
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ControlPeriod)->Arg(2)->Arg(1)->ArgName("timestep_ms")->Unit(benchmark::kMicrosecond);
 

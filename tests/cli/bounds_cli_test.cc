@@ -23,9 +23,9 @@ TEST_F(BoundsCliTest, AHugeDurationExits2AndWritesNothing) {
   const std::string file = (source_ / "scenarios/paper/fig8_slalom.yaml").string();
   const Result r = Mmsim("run '" + file + "' --set duration_s=1e300 --out out --no-progress");
   EXPECT_EQ(r.code, 2) << r.out << r.err;
-  EXPECT_THAT(r.err, AllOf(HasSubstr("--set duration_s=1e300: "),
-                           HasSubstr("expected a value in [0.008, 1e+06] s"),
-                           HasSubstr("found 1e300")));
+  EXPECT_THAT(r.err,
+              AllOf(HasSubstr("--set duration_s=1e300: "),
+                    HasSubstr("expected a value in [0.008, 1e+06] s"), HasSubstr("found 1e300")));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // the message alone
   EXPECT_THAT(r.out, Not(HasSubstr("simulated")));
   // Nothing but the fixture's captured streams in the working folder: no run folder.

@@ -6,15 +6,14 @@
 #include <signal.h>
 
 #include <chrono>
-#include <iterator>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
-#include "mm/scenario/scenario.h"
-
 #include "common/files.h"
 #include "common/mmsim_process.h"
+#include "mm/scenario/scenario.h"
 
 namespace {
 
@@ -92,9 +91,9 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
   const std::string timeseries_before = ReadFile(run / "timeseries.csv");
   ASSERT_FALSE(metrics_before.empty());
 
-  auto child = Start({"run", "long.yaml", "--out", "out", "--no-progress", "--set",
-                      "duration_s=50000"},
-                     {kPlentyOfSpace});
+  auto child =
+      Start({"run", "long.yaml", "--out", "out", "--no-progress", "--set", "duration_s=50000"},
+            {kPlentyOfSpace});
   ASSERT_TRUE(child->started());
   ASSERT_TRUE(SignalWhenUnderWay(*child, dir_ / "out", "long_run", SIGTERM));
   const auto signalled = std::chrono::steady_clock::now();
@@ -142,8 +141,8 @@ TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
   Write("suite/a.yaml", "name: a\nduration_s: 0.1\n");
   Write("suite/b.yaml", "name: b\nduration_s: 50000\n");
   Write("suite/c.yaml", "name: c\nduration_s: 0.1\n");
-  auto child = Start({"suite", "suite", "--out", "out", "--jobs", "1", "--no-progress"},
-                     {kPlentyOfSpace});
+  auto child =
+      Start({"suite", "suite", "--out", "out", "--jobs", "1", "--no-progress"}, {kPlentyOfSpace});
   ASSERT_TRUE(SignalWhenUnderWay(*child, dir_ / "out", "b", SIGTERM));
   ASSERT_TRUE(fs::exists(dir_ / "out" / "a" / "metrics.csv"));  // a ran before b started
   ASSERT_TRUE(child->Wait(kExitTimeoutS));
@@ -191,9 +190,9 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
 TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
   Write("scenarios/fig8_a.yaml", "name: a\nduration_s: 0.1\n");
   Write("scenarios/fig9_b.yaml", "name: b\nduration_s: 50000\n");
-  auto child = Start({"reproduce", "--scenarios", "scenarios", "--out", "out", "--jobs", "1",
-                      "--no-progress"},
-                     {kPlentyOfSpace});
+  auto child = Start(
+      {"reproduce", "--scenarios", "scenarios", "--out", "out", "--jobs", "1", "--no-progress"},
+      {kPlentyOfSpace});
   const fs::path figures = dir_ / "out" / "figures";
   ASSERT_TRUE(SignalWhenUnderWay(*child, figures, "b", SIGTERM));
   ASSERT_TRUE(child->Wait(kExitTimeoutS));

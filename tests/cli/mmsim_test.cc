@@ -10,10 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "mm/scenario/scenario.h"
-
 #include "common/files.h"
 #include "common/mmsim_process.h"
+#include "mm/scenario/scenario.h"
 
 namespace {
 

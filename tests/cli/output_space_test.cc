@@ -7,11 +7,10 @@
 #include <filesystem>
 #include <string>
 
-#include "mm/scenario/output_estimate.h"
-#include "mm/scenario/scenario.h"
-
 #include "common/files.h"
 #include "common/mmsim_process.h"
+#include "mm/scenario/output_estimate.h"
+#include "mm/scenario/scenario.h"
 
 namespace {
 
@@ -24,8 +23,7 @@ using OutputSpaceTest = ::mm::test::MmsimProcessTest;
 
 TEST_F(OutputSpaceTest, ARunThatWillNotFitIsRefused) {
   const std::string file = Write("long.yaml", "name: long\nduration_s: 50000\n");
-  const std::uint64_t need =
-      EstimateOutputBytes(mm::scenario::LoadScenarioFile(file)).Total();
+  const std::uint64_t need = EstimateOutputBytes(mm::scenario::LoadScenarioFile(file)).Total();
   ASSERT_GT(need, 4e9);  // 6.25 M rows of the default scenario's 45 columns: 4.5 GB
   const auto r = Mmsim("run long.yaml --out out --no-progress", "MMSIM_TEST_FREE_BYTES=3.2e9");
   EXPECT_EQ(r.code, 2);

@@ -131,7 +131,8 @@ TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
 }
 
 TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
-  ASSERT_TRUE(Have("ffmpeg") && Have("ffprobe")) << "ffmpeg/ffprobe not installed; run tools/setup.sh";
+  ASSERT_TRUE(Have("ffmpeg") && Have("ffprobe"))
+      << "ffmpeg/ffprobe not installed; run tools/setup.sh";
   const std::string scenario = (source_ / "scenarios/paper/table1/figure8_pose.yaml").string();
   Result r = Mmsim("run '" + scenario + "' --out plain --set duration_s=1 --no-progress");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -149,8 +150,9 @@ TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
   // ffprobe: H.264, the size asked for, 1 s.
   const fs::path probe = dir_ / "probe.txt";
   std::system(("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,width,height "
-               "-show_entries format=duration -of default=nw=1 '" + (dir_ / "v.mp4").string() +
-               "' > '" + probe.string() + "'").c_str());
+               "-show_entries format=duration -of default=nw=1 '" +
+               (dir_ / "v.mp4").string() + "' > '" + probe.string() + "'")
+                  .c_str());
   const std::string info = ReadFile(probe);
   EXPECT_THAT(info, HasSubstr("codec_name=h264"));
   EXPECT_THAT(info, HasSubstr("width=320"));
@@ -177,7 +179,8 @@ TEST_F(CliTest, VideoErrors) {
   ASSERT_TRUE(Have("ffmpeg")) << "tools/setup.sh installs ffmpeg";
   r = Mmsim("run '" + scenario + "' --out o --set duration_s=0.1 --video v.mp4 --camera nope");
   EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--camera: camera 'nope' not found; available: [fixed, follow, top"));
+  EXPECT_THAT(r.err,
+              HasSubstr("--camera: camera 'nope' not found; available: [fixed, follow, top"));
   EXPECT_FALSE(fs::exists(dir_ / "o"));
   EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
   const fs::path suite = dir_ / "suite";

@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/scenario.h"
-
 #include "common/files.h"
 #include "common/mmsim_process.h"
+#include "mm/scenario/scenario.h"
 
 namespace {
 
@@ -85,8 +84,7 @@ TEST_F(RunDirTest, HiddenFoldersOfDeadProcessesAreRemoved) {
   fs::create_directories(dir_ / "out" / (".other.tmp-" + dead + "-0"));
   Write("s.yaml", "name: s\nduration_s: 0.1\n");
   ASSERT_EQ(Mmsim("run s.yaml --out out --no-progress").code, 0);
-  EXPECT_THAT(Names(dir_ / "out"),
-              UnorderedElementsAre("s", live, ".other.tmp-" + dead + "-0"));
+  EXPECT_THAT(Names(dir_ / "out"), UnorderedElementsAre("s", live, ".other.tmp-" + dead + "-0"));
 }
 
 // --video into the run's own folder: the video moves into place with the run (and is not
@@ -95,13 +93,14 @@ TEST_F(RunDirTest, AVideoInsideTheRunFolderMovesWithIt) {
   ASSERT_TRUE(Have("ffmpeg")) << "ffmpeg not installed; run tools/setup.sh";
   Write("s.yaml", "name: s\nduration_s: 0.5\n");
   for (int i = 0; i < 2; ++i) {  // the second time over an earlier run
-    const auto r = Mmsim("run s.yaml --out out --no-progress --video out/s/video.mp4 --size "
-                         "160x120 --fps 10 --camera fixed");
+    const auto r = Mmsim(
+        "run s.yaml --out out --no-progress --video out/s/video.mp4 --size "
+        "160x120 --fps 10 --camera fixed");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_THAT(r.out, HasSubstr("Video: out/s/video.mp4 (5 frames"));
     EXPECT_THAT(Names(dir_ / "out" / "s"),
-                UnorderedElementsAre("scenario.yaml", "timeseries.csv", "timing.csv",
-                                     "metrics.csv", "video.mp4"));
+                UnorderedElementsAre("scenario.yaml", "timeseries.csv", "timing.csv", "metrics.csv",
+                                     "video.mp4"));
     EXPECT_GT(fs::file_size(dir_ / "out" / "s" / "video.mp4"), 0u);
   }
 }

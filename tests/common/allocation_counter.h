@@ -34,9 +34,9 @@ inline long AllocationCount() { return g_allocation_count.load(); }
 
 #if defined(MM_TEST_ASAN)
 // Declared here: GCC 12 ships no <sanitizer/allocator_interface.h>, though libasan exports it.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t),
-    void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace mm::test {
 inline void CountAllocationHook(const volatile void*, std::size_t) { ++g_allocation_count; }

@@ -65,8 +65,8 @@ class ChildProcess {
       const int in = ::open("/dev/null", O_RDONLY);
       const int o = ::open(out_s.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int e = ::open(err_s.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (in < 0 || o < 0 || e < 0 || ::dup2(in, 0) < 0 || ::dup2(o, 1) < 0 ||
-          ::dup2(e, 2) < 0 || ::chdir(cwd_s.c_str()) != 0) {
+      if (in < 0 || o < 0 || e < 0 || ::dup2(in, 0) < 0 || ::dup2(o, 1) < 0 || ::dup2(e, 2) < 0 ||
+          ::chdir(cwd_s.c_str()) != 0) {
         ::_exit(127);
       }
       ::execve(args[0], args.data(), envp.data());

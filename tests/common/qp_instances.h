@@ -3,6 +3,7 @@
 // tests/control/qp_instances_test.cc and tests/bench/qp_bench.cc.
 #pragma once
 
+#include <Eigen/Core>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -10,8 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mm/control/qp.h"
 
@@ -48,8 +47,9 @@ inline void ParseRecord(const std::string& path, int line_no, const std::string&
   for (int i = 0; i < count; ++i) {
     std::string tok;
     if (!(in >> tok))
-      Fail(path, line_no, std::string("record '") + key + "' needs " + std::to_string(count) +
-                              " numbers, found " + std::to_string(i));
+      Fail(path, line_no,
+           std::string("record '") + key + "' needs " + std::to_string(count) + " numbers, found " +
+               std::to_string(i));
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(tok.c_str(), &end);
@@ -59,8 +59,8 @@ inline void ParseRecord(const std::string& path, int line_no, const std::string&
   }
   std::string extra;
   if (in >> extra)
-    Fail(path, line_no, std::string("record '") + key + "' has more than " +
-                            std::to_string(count) + " numbers");
+    Fail(path, line_no,
+         std::string("record '") + key + "' has more than " + std::to_string(count) + " numbers");
 }
 
 }  // namespace internal
@@ -79,8 +79,8 @@ inline std::vector<QpInstance> ReadQpInstances(const std::string& path) {
       ++line_no;
       if (!line.empty() && line[0] != '#') return line;
     }
-    internal::Fail(path, line_no, std::string("unexpected end of file, expected '") +
-                                      expected + "'");
+    internal::Fail(path, line_no,
+                   std::string("unexpected end of file, expected '") + expected + "'");
   };
   auto parse = [&](const char* key, int count, double* values) {
     next(key);  // reads the line and advances line_no before it is used in a message
@@ -104,8 +104,9 @@ inline std::vector<QpInstance> ReadQpInstances(const std::string& path) {
     inst.step = static_cast<int>(head[1]);
     const int nobs = static_cast<int>(head[2]);
     if (head[2] != nobs || nobs < 0 || nobs > kQpMaxObs)
-      internal::Fail(path, line_no, "instance: obstacle count must be an integer in [0, " +
-                                        std::to_string(kQpMaxObs) + "]");
+      internal::Fail(
+          path, line_no,
+          "instance: obstacle count must be an integer in [0, " + std::to_string(kQpMaxObs) + "]");
     parse("A", kQpTaskDim * kQpN, inst.A.data());
     parse("b", kQpTaskDim, inst.b.data());
     parse("Qd", kQpTaskDim, inst.Qd.data());

@@ -8,11 +8,10 @@
 #include <new>
 #include <random>
 
-#include "common/random_config.h"
-#include "mm/control/manipulability.h"
-
 #include "common/allocation_counter.h"
 #include "common/default_robot.h"
+#include "common/random_config.h"
+#include "mm/control/manipulability.h"
 
 namespace mm::control {
 namespace {
@@ -162,7 +161,7 @@ TEST(Controller, ObstacleRowHoldsTheBaseBack) {
   ControllerInput in;
   in.q = StandardHome();  // base at (-2, 0)
   in.desired = EePose(in.q);
-  in.desired.p += Vector3d(2.0, 0.0, 0.0);  // pull everything toward +x
+  in.desired.p += Vector3d(2.0, 0.0, 0.0);                  // pull everything toward +x
   const CircleObstacle obstacle{Vector2d(-1.2, 0.0), 0.1};  // d_o = 0.8 - 0.1 - 0.5 = 0.2 m
   in.obstacles = &obstacle;
   in.num_obstacles = 1;

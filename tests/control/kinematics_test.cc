@@ -82,7 +82,8 @@ TEST(Kinematics, BaseYawRotatesTheWholeRobot) {
     q[2] = theta;
     ComputeKinematics(Model(), q, &b);
     const Vector3d base(q[0], q[1], 0.0);
-    const Vector3d expected = base + Eigen::AngleAxisd(theta, Vector3d::UnitZ()) * (a.X_WE.p - base);
+    const Vector3d expected =
+        base + Eigen::AngleAxisd(theta, Vector3d::UnitZ()) * (a.X_WE.p - base);
     EXPECT_LT((b.X_WE.p - expected).norm(), 1e-12);
   }
 }

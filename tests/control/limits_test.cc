@@ -1,5 +1,8 @@
 #include "mm/control/limits.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -8,9 +11,6 @@
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/allocation_counter.h"
 #include "common/thrown_message.h"
@@ -190,7 +190,7 @@ TEST_F(ObstacleDamperTest, WritesIntoABlockOfQpStorageWithoutAllocating) {
   const JointLimitDamper joints;
   Vector9d q = Vector9d::Zero();
   q[3] = 0.75 * kPi - 0.1;  // a joint damper active too
-  {  // the counter works
+  {                         // the counter works
     const long start = ::mm::test::AllocationCount();
     std::vector<int> v(3);
     ASSERT_GT(::mm::test::AllocationCount(), start);
@@ -330,8 +330,8 @@ TEST(JointLimitDamperTest, AdverseInputsNeverLeaveTheLimitsAt125Hz) {
   std::bernoulli_distribution coin(0.5);
   for (int j = 0; j < 6; ++j) {
     const double lo = c.q_min[j], hi = c.q_max[j];
-    for (double start : {lo + c.safety, lo + 0.051, lo + 0.2, lo + 0.31, 0.5 * (lo + hi),
-                         hi - 0.2, hi - c.safety}) {
+    for (double start : {lo + c.safety, lo + 0.051, lo + 0.2, lo + 0.31, 0.5 * (lo + hi), hi - 0.2,
+                         hi - c.safety}) {
       for (int policy = 0; policy < 3; ++policy) {  // always down, always up, random
         Vector6d q_a = Home();
         q_a[j] = start;
@@ -387,7 +387,8 @@ TEST(JointLimitDamperTest, ValidationNamesTheField) {
               HasSubstr("JointLimitDamperConfig.q_min[1] (shoulder_lift)"));
   c = {};
   c.xi = 0.0;
-  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }), HasSubstr("JointLimitDamperConfig.xi"));
+  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
+              HasSubstr("JointLimitDamperConfig.xi"));
 }
 
 // ---- Relaxation --------------------------------------------------------------------------
@@ -415,8 +416,7 @@ TEST(RelaxTest, MakesAnInfeasibleRowFeasibleAndLeavesFeasibleOnesAlone) {
   ObstacleDamperConfig c;
   c.xi = 10.0;
   const ObstacleDamper damper(c);
-  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05},
-                                           {Vector2d(0.0, -1.2), 0.1}};
+  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05}, {Vector2d(0.0, -1.2), 0.1}};
   Eigen::MatrixXd A(4, 9);
   Eigen::VectorXd b(4);
   const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;
@@ -447,8 +447,7 @@ TEST(RelaxTest, OppositeObstaclesNeedTheStopFallback) {
   // (vx <= -0.167 and -vx <= -0.167) they are not. RelaxRowsToBox cannot help; RelaxRowsToStop
   // makes u_b = 0 feasible.
   const ObstacleDamper damper;
-  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05},
-                                           {Vector2d(-0.5, 0.0), 0.05}};
+  const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05}, {Vector2d(-0.5, 0.0), 0.05}};
   Eigen::MatrixXd A(4, 9);
   Eigen::VectorXd b(4);
   const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;

@@ -82,7 +82,7 @@ ObstacleExtractionConfig Buckets() {
 }
 
 std::vector<CircleObstacle> ExtractAll(const ObstacleExtractor& x, const ScanView& scan,
-                                ExtractionInfo* info = nullptr, int capacity = 64) {
+                                       ExtractionInfo* info = nullptr, int capacity = 64) {
   std::vector<CircleObstacle> out(capacity);
   out.resize(x.Extract(scan, out.data(), capacity, info));
   return out;
@@ -222,8 +222,10 @@ TEST(ObstacleExtraction, NoisyCylinderStaysOneObstacleNearItsCentre) {
   EXPECT_LT(mean_c, 0.01);
   EXPECT_LT(rms_c, 0.015);
   EXPECT_NEAR(mean_r, 0.1, 0.005);
-  std::printf("noisy cylinder (sigma 0.03 m) at 1.51 m: centre error mean %.1f mm, RMS %.1f mm; "
-              "mean radius %.4f m\n", 1e3 * mean_c, 1e3 * rms_c, mean_r);
+  std::printf(
+      "noisy cylinder (sigma 0.03 m) at 1.51 m: centre error mean %.1f mm, RMS %.1f mm; "
+      "mean radius %.4f m\n",
+      1e3 * mean_c, 1e3 * rms_c, mean_r);
 }
 
 TEST(ObstacleExtraction, AuthorsBucketsPutASmallCircleOnTheSurface) {
@@ -257,8 +259,8 @@ TEST(ObstacleExtraction, TwoCylindersAFootApartAreTwoObstacles) {
       for (int seed = 1; seed <= (noise > 0 ? 50 : 1); ++seed) {
         SyntheticScan scan(Vector3d::Zero(), {{a, 0.1}, {b, 0.1}}, {}, noise, seed);
         const auto obs = ExtractAll(x, scan.view);
-        ASSERT_EQ(obs.size(), 2u) << a.transpose() << " / " << b.transpose() << " noise "
-                                  << noise << " seed " << seed;
+        ASSERT_EQ(obs.size(), 2u) << a.transpose() << " / " << b.transpose() << " noise " << noise
+                                  << " seed " << seed;
         // In beam order (counter-clockwise): a (right) first. Tolerances: the noise-free one
         // of OneCylinder..., and 4 cm with noise (several sigma of the fitted distance).
         const double tol = noise > 0 ? 0.04 : kExactTol;
@@ -335,14 +337,14 @@ TEST(BucketExtraction, ReproducesTheDefinitionByHand) {
   config.buckets.num_buckets = 4;
   config.reference_S.setZero();  // distances are the ranges: easy to check by hand
   HandScan s(Vector3d(0.5, -2.0, 2.0));
-  s.ranges[3] = 0.5;    // outside the window (-101.25 deg): ignored
-  s.ranges[21] = 0.3;   // outside the window (+101.25 deg): ignored
-  s.ranges[5] = 1.0;    // bucket 0: 1.0 and 0.9 -> beam 6
+  s.ranges[3] = 0.5;   // outside the window (-101.25 deg): ignored
+  s.ranges[21] = 0.3;  // outside the window (+101.25 deg): ignored
+  s.ranges[5] = 1.0;   // bucket 0: 1.0 and 0.9 -> beam 6
   s.ranges[6] = 0.9;
   // bucket 1: no returns -> nothing
-  s.ranges[12] = 2.5;   // bucket 2: nearest is 2.0, not strictly below max_distance -> nothing
+  s.ranges[12] = 2.5;  // bucket 2: nearest is 2.0, not strictly below max_distance -> nothing
   s.ranges[14] = 2.0;
-  s.ranges[16] = 1.2;   // bucket 3: 1.2 twice -> the first (beam 16); 0.01 < range_min ignored
+  s.ranges[16] = 1.2;  // bucket 3: 1.2 twice -> the first (beam 16); 0.01 < range_min ignored
   s.ranges[18] = 0.01;
   s.ranges[19] = std::nan("");
   s.ranges[20] = 1.2;

@@ -1,22 +1,23 @@
 // QpSolver on the recorded controller instances (tests/data: the first 500 of each set in
 // shared/qp_instances), against the reference solutions, cold and warm.
+#include "common/qp_instances.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
-#include "common/qp_instances.h"
 #include "mm/control/qp.h"
 
 namespace mm::control {
 namespace {
 
-using ::testing::HasSubstr;
 using mm::testing::QpInstance;
+using ::testing::HasSubstr;
 
 // The references agree with two independent solvers to about 1e-11 (README); 1e-8 leaves room
 // for the conditioning of the stress set and is far below what the controller can notice.
@@ -87,7 +88,8 @@ class QpInstancesTest : public ::testing::TestWithParam<const char*> {
   static const std::vector<QpInstance>& Set(const std::string& file) {
     static std::map<std::string, std::vector<QpInstance>> cache;
     auto it = cache.find(file);
-    if (it == cache.end()) it = cache.emplace(file, mm::testing::ReadQpInstances(DataPath(file))).first;
+    if (it == cache.end())
+      it = cache.emplace(file, mm::testing::ReadQpInstances(DataPath(file))).first;
     return it->second;
   }
   void Check(Stage stage, bool warm) {
@@ -155,7 +157,8 @@ std::string ValidRecord() {
 }
 
 TEST(QpInstancesReaderTest, ReadsAValidRecord) {
-  const auto set = mm::testing::ReadQpInstances(WriteTemp("qp_ok.txt", "# header\n" + ValidRecord()));
+  const auto set =
+      mm::testing::ReadQpInstances(WriteTemp("qp_ok.txt", "# header\n" + ValidRecord()));
   ASSERT_EQ(set.size(), 1u);
   EXPECT_EQ(set[0].obs.size(), 1u);
   EXPECT_EQ(set[0].A(5, 8), 0.5);

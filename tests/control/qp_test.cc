@@ -10,6 +10,10 @@
 #endif
 #include "mm/control/qp.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,10 +21,6 @@
 #include <new>
 #include <random>
 #include <string>
-
-#include <Eigen/Cholesky>
-#include <Eigen/QR>
-#include <gtest/gtest.h>
 
 #include "common/allocation_counter.h"
 
@@ -69,7 +69,8 @@ Kkt CheckKkt(const QpProblem& p, const QpSolution& s) {
     r += p.A_eq.row(j).transpose() * s.y_eq[j];
     scale += p.A_eq.row(j).transpose().cwiseAbs() * std::abs(s.y_eq[j]);
   }
-  for (int i = 0; i < n; ++i) k.stationarity = std::max(k.stationarity, std::abs(r[i]) / (1.0 + scale[i]));
+  for (int i = 0; i < n; ++i)
+    k.stationarity = std::max(k.stationarity, std::abs(r[i]) / (1.0 + scale[i]));
 
   // Primal feasibility, each slack relative to 1 + |b| + |a|.|x| (its rounding scale).
   auto primal = [&](double violation, double size) {
@@ -85,13 +86,15 @@ Kkt CheckKkt(const QpProblem& p, const QpSolution& s) {
   }
   for (int j = 0; j < p.num_eq; ++j) {
     const double ax = p.A_eq.row(j).dot(x);
-    primal(std::abs(ax - p.b_eq[j]), std::abs(p.b_eq[j]) + p.A_eq.row(j).cwiseAbs().dot(x.cwiseAbs()));
+    primal(std::abs(ax - p.b_eq[j]),
+           std::abs(p.b_eq[j]) + p.A_eq.row(j).cwiseAbs().dot(x.cwiseAbs()));
   }
 
   // Dual feasibility and complementarity: y_in >= 0; y_b > 0 only on ub, < 0 only on lb.
   // Complementarity |y| * slack relative to (1 + |y|) (1 + slack scale).
-  const double ymax = std::max({s.y_bounds.lpNorm<Eigen::Infinity>(),
-                                p.num_in > 0 ? s.y_in.head(p.num_in).lpNorm<Eigen::Infinity>() : 0.0, 1.0});
+  const double ymax =
+      std::max({s.y_bounds.lpNorm<Eigen::Infinity>(),
+                p.num_in > 0 ? s.y_in.head(p.num_in).lpNorm<Eigen::Infinity>() : 0.0, 1.0});
   auto comp = [&](double y, double slack, double size) {
     k.complementarity =
         std::max(k.complementarity, std::abs(y * slack) / ((1.0 + std::abs(y)) * (1.0 + size)));
@@ -107,18 +110,23 @@ Kkt CheckKkt(const QpProblem& p, const QpSolution& s) {
   for (int i = 0; i < n; ++i) {
     const double y = s.y_bounds[i];
     if (y > 0.0) {
-      if (p.ub[i] == kInf) k.dual = std::max(k.dual, y / ymax);
-      else comp(y, p.ub[i] - x[i], std::abs(p.ub[i]) + xn);
+      if (p.ub[i] == kInf)
+        k.dual = std::max(k.dual, y / ymax);
+      else
+        comp(y, p.ub[i] - x[i], std::abs(p.ub[i]) + xn);
     } else if (y < 0.0) {
-      if (p.lb[i] == -kInf) k.dual = std::max(k.dual, -y / ymax);
-      else comp(y, x[i] - p.lb[i], std::abs(p.lb[i]) + xn);
+      if (p.lb[i] == -kInf)
+        k.dual = std::max(k.dual, -y / ymax);
+      else
+        comp(y, x[i] - p.lb[i], std::abs(p.lb[i]) + xn);
     }
     if (!listed[i]) k.active_set = std::max(k.active_set, std::abs(y) / ymax);
   }
   for (int j = 0; j < p.num_in; ++j) {
     const double y = s.y_in[j];
     k.dual = std::max(k.dual, -y / ymax);
-    comp(y, p.b_in[j] - p.A_in.row(j).dot(x), std::abs(p.b_in[j]) + p.A_in.row(j).cwiseAbs().dot(x.cwiseAbs()));
+    comp(y, p.b_in[j] - p.A_in.row(j).dot(x),
+         std::abs(p.b_in[j]) + p.A_in.row(j).cwiseAbs().dot(x.cwiseAbs()));
     if (!listed[n + j]) k.active_set = std::max(k.active_set, std::abs(y) / ymax);
   }
   return k;
@@ -142,7 +150,9 @@ class Random {
  public:
   explicit Random(uint64_t seed) : rng_(seed) {}
   double Normal() { return normal_(rng_); }
-  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool Chance(double p) { return Uniform(0.0, 1.0) < p; }
   VectorXd Vector(int n) {
@@ -392,7 +402,8 @@ TEST(QpSolverTest, EqualLowerAndUpperBounds) {
   // Keep the problem feasible: rebuild the rows around a point that honours the fixed values.
   VectorXd xs = 0.5 * (p.lb + p.ub);
   for (int i = 0; i < kN; ++i)
-    if (!std::isfinite(xs[i])) xs[i] = std::isfinite(p.lb[i]) ? p.lb[i] : (std::isfinite(p.ub[i]) ? p.ub[i] : 0.0);
+    if (!std::isfinite(xs[i]))
+      xs[i] = std::isfinite(p.lb[i]) ? p.lb[i] : (std::isfinite(p.ub[i]) ? p.ub[i] : 0.0);
   p.b_in.head(p.num_in) = p.A_in.topRows(p.num_in) * xs + VectorXd::Constant(p.num_in, 0.2);
   p.b_eq.head(p.num_eq) = p.A_eq.topRows(p.num_eq) * xs;
   QpSolver solver(kN, kMaxIn, kMaxEq);
@@ -496,9 +507,12 @@ TEST(QpSolverTest, IllConditionedDegenerateProblemsStayFeasible) {
     p.num_in = rnd.Int(1, kMaxIn);
     for (int j = 0; j < p.num_in; ++j) {
       const double pick = rnd.Uniform(0.0, 1.0);
-      if (pick < 0.3) p.A_in.row(j) = p.A_eq.row(rnd.Int(0, p.num_eq - 1)) * (rnd.Chance(0.5) ? 1.0 : -1.0);
-      else if (pick < 0.5 && j > 0) p.A_in.row(j) = p.A_in.row(j - 1) * rnd.Uniform(0.5, 2.0);
-      else p.A_in.row(j) = rnd.Vector(kN).transpose();
+      if (pick < 0.3)
+        p.A_in.row(j) = p.A_eq.row(rnd.Int(0, p.num_eq - 1)) * (rnd.Chance(0.5) ? 1.0 : -1.0);
+      else if (pick < 0.5 && j > 0)
+        p.A_in.row(j) = p.A_in.row(j - 1) * rnd.Uniform(0.5, 2.0);
+      else
+        p.A_in.row(j) = rnd.Vector(kN).transpose();
       p.b_in[j] = p.A_in.row(j).dot(xs) + (rnd.Chance(0.5) ? 0.0 : rnd.Uniform(0.0, 0.5));
     }
     const QpSolution& s = solver.Solve(p);
@@ -667,7 +681,8 @@ TEST(QpSolverTest, IterationLimit) {
   ExpectKkt(p, solver.Solve(p));
 }
 
-// ---- warm start ----------------------------------------------------------------------------------
+// ---- warm start
+// ----------------------------------------------------------------------------------
 
 TEST(QpSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
   Random rnd(42);
@@ -688,7 +703,8 @@ TEST(QpSolverTest, WarmStartGivesTheSameAnswerInFewerIterations) {
       const QpSolution& sc = cold.Solve(p);
       ASSERT_EQ(sw.status, QpStatus::kOptimal);
       ASSERT_EQ(sc.status, QpStatus::kOptimal);
-      EXPECT_LE((sw.x - sc.x).lpNorm<Eigen::Infinity>(), 1e-9 * (1 + sc.x.lpNorm<Eigen::Infinity>()))
+      EXPECT_LE((sw.x - sc.x).lpNorm<Eigen::Infinity>(),
+                1e-9 * (1 + sc.x.lpNorm<Eigen::Infinity>()))
           << "sequence " << seq << " tick " << tick;
       EXPECT_LE(sw.iterations, sc.iterations) << "sequence " << seq << " tick " << tick;
       ExpectKkt(p, sw);
@@ -732,7 +748,8 @@ TEST(QpSolverTest, InconsistentWarmSetRecovers) {
       // Keep it feasible: move the other rows so that x* with that component still works.
       VectorXd xs = 0.5 * (q.lb + q.ub);
       for (int i = 0; i < kN; ++i)
-        if (!std::isfinite(xs[i])) xs[i] = std::isfinite(q.lb[i]) ? q.lb[i] : (std::isfinite(q.ub[i]) ? q.ub[i] : 0.0);
+        if (!std::isfinite(xs[i]))
+          xs[i] = std::isfinite(q.lb[i]) ? q.lb[i] : (std::isfinite(q.ub[i]) ? q.ub[i] : 0.0);
       xs[trial % kN] = q.b_eq[0];
       q.b_in.head(num_in) = q.A_in.topRows(num_in) * xs + VectorXd::Constant(num_in, 0.1);
       q.b_eq.head(num_eq) = q.A_eq.topRows(num_eq) * xs;
@@ -784,7 +801,8 @@ TEST(QpSolverTest, AllocationCounterWorks) {
 TEST(QpSolverTest, SolveDoesNotAllocate) {
   Random rnd(13);
   std::vector<QpProblem> problems;
-  for (int i = 0; i < 300; ++i) problems.push_back(RandomProblem(rnd, rnd.Int(0, kMaxIn), rnd.Int(0, kMaxEq)));
+  for (int i = 0; i < 300; ++i)
+    problems.push_back(RandomProblem(rnd, rnd.Int(0, kMaxIn), rnd.Int(0, kMaxEq)));
   QpProblem bad = problems[0];
   bad.H(0, 0) = kNaN;
   problems.push_back(bad);

@@ -19,15 +19,15 @@ RobotModel DefaultModel() {
 
 TEST(RobotModel, LoadsTheNineJointChainInOrder) {
   const RobotModel model = DefaultModel();
-  const char* names[] = {"base_x_joint",  "base_y_joint",        "base_yaw_joint",
+  const char* names[] = {"base_x_joint",       "base_y_joint",        "base_yaw_joint",
                          "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                         "wrist_1_joint", "wrist_2_joint",       "wrist_3_joint"};
+                         "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   for (int i = 0; i < kNumJoints; ++i) EXPECT_EQ(model.joints()[i].name, names[i]);
   EXPECT_EQ(model.joints()[0].type, JointType::kPrismatic);
   EXPECT_EQ(model.joints()[1].type, JointType::kPrismatic);
   for (int i = 2; i < kNumJoints; ++i) EXPECT_EQ(model.joints()[i].type, JointType::kRevolute);
   EXPECT_TRUE(std::isinf(model.joints()[2].lower));  // continuous yaw
-  EXPECT_DOUBLE_EQ(model.joints()[5].upper, M_PI);    // elbow, noetic URDF
+  EXPECT_DOUBLE_EQ(model.joints()[5].upper, M_PI);   // elbow, noetic URDF
   EXPECT_DOUBLE_EQ(model.joints()[3].velocity, 2.094);
   EXPECT_DOUBLE_EQ(model.joints()[8].effort, 56.0);
 }
@@ -103,13 +103,14 @@ TEST(RobotModel, ChainWithTooFewJointsIsRejected) {
 TEST(RobotModel, BaseMustMoveAlongWorldAxes) {
   // A 9-joint chain whose first prismatic joint slides along z: B(q) would not apply.
   std::string urdf = "<robot name='r'><link name='world'/>";
-  const char* axes[] = {"0 0 1", "0 1 0", "0 0 1", "0 0 1", "0 1 0", "0 1 0", "0 1 0", "0 0 1", "0 1 0"};
+  const char* axes[] = {"0 0 1", "0 1 0", "0 0 1", "0 0 1", "0 1 0",
+                        "0 1 0", "0 1 0", "0 0 1", "0 1 0"};
   std::string parent = "world";
   for (int i = 0; i < 9; ++i) {
     const std::string child = "l" + std::to_string(i);
     urdf += "<link name='" + child + "'/><joint name='j" + std::to_string(i) + "' type='" +
-            (i < 2 ? "prismatic" : "revolute") + "'><parent link='" + parent +
-            "'/><child link='" + child + "'/><origin xyz='0 0 0.1'/><axis xyz='" + axes[i] +
+            (i < 2 ? "prismatic" : "revolute") + "'><parent link='" + parent + "'/><child link='" +
+            child + "'/><origin xyz='0 0 0.1'/><axis xyz='" + axes[i] +
             "'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>";
     parent = child;
   }
@@ -157,8 +158,8 @@ TEST(RobotModel, JointThatIsItsOwnParentIsRejected) {
 
 TEST(RobotModel, LoopOfTwoJointsIsRejected) {
   // flange's fixed joint made the parent of wrist_3_link: wrist_3 -> flange -> wrist_3.
-  const std::string message = RuntimeErrorOf(DefaultUrdfWith(
-      kWrist3Parent, "<parent link=\"flange\"/><child link=\"wrist_3_link\"/>"));
+  const std::string message = RuntimeErrorOf(
+      DefaultUrdfWith(kWrist3Parent, "<parent link=\"flange\"/><child link=\"wrist_3_link\"/>"));
   EXPECT_THAT(message, HasSubstr("closes a loop"));
 }
 

@@ -1,11 +1,11 @@
 #include "mm/control/tasks.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "common/thrown_message.h"
 
@@ -94,9 +94,9 @@ TEST(AdmittanceTaskTest, PressingHarderThanDesiredBacksOff) {
   const AdmittanceTask task(c);
   const Vector6d w_d = Vec6(0, 0, -10, 0, 0, 0);  // press down with 10 N
   // EE presses down with 30 N: move up (+z).
-  EXPECT_GT(task.Reference(Vector6d::Zero(), Vector6d::Zero(), w_d, Vec6(0, 0, -30, 0, 0, 0))
-                .V_ref.z(),
-            0.0);
+  EXPECT_GT(
+      task.Reference(Vector6d::Zero(), Vector6d::Zero(), w_d, Vec6(0, 0, -30, 0, 0, 0)).V_ref.z(),
+      0.0);
   // Not touching: move down (-z).
   EXPECT_LT(task.Reference(Vector6d::Zero(), Vector6d::Zero(), w_d, Vector6d::Zero()).V_ref.z(),
             0.0);
@@ -151,18 +151,16 @@ TEST(AdmittanceTaskTest, ForceErrorIsSaturatedByNorm) {
   c.Kf = 0.01 * Matrix6d::Identity();
   const AdmittanceTask task(c);
   // dw force = (300, 400, 0): norm 500 -> scaled to 100 N along the same direction.
-  const AdmittanceReference r =
-      task.Reference(Vector6d::Zero(), Vector6d::Zero(), Vec6(300, 400, 0, 2, 0, 0),
-                     Vector6d::Zero());
+  const AdmittanceReference r = task.Reference(Vector6d::Zero(), Vector6d::Zero(),
+                                               Vec6(300, 400, 0, 2, 0, 0), Vector6d::Zero());
   EXPECT_TRUE(r.force_saturated);
   EXPECT_FALSE(r.torque_saturated);  // unbounded by default
   EXPECT_TRUE(r.dw.isApprox(Vec6(60, 80, 0, 2, 0, 0), 1e-12));
   EXPECT_TRUE(r.V_ref.isApprox(Vec6(0.6, 0.8, 0, 0.02, 0, 0), 1e-12));
 
   c.max_torque_error = 1.0;
-  const AdmittanceReference t =
-      AdmittanceTask(c).Reference(Vector6d::Zero(), Vector6d::Zero(), Vec6(0, 0, 5, 0, 0, -4),
-                                  Vector6d::Zero());
+  const AdmittanceReference t = AdmittanceTask(c).Reference(
+      Vector6d::Zero(), Vector6d::Zero(), Vec6(0, 0, 5, 0, 0, -4), Vector6d::Zero());
   EXPECT_FALSE(t.force_saturated);
   EXPECT_TRUE(t.torque_saturated);
   EXPECT_TRUE(t.dw.isApprox(Vec6(0, 0, 5, 0, 0, -1), 1e-12));
@@ -182,8 +180,7 @@ TEST(AdmittanceTaskTest, NonFiniteWrenchFallsBackToPoseTracking) {
 TEST(AdmittanceTaskTest, BadConfigsThrowNamingTheField) {
   AdmittanceTaskConfig c;
   c.Kf(2, 2) = -0.005;
-  EXPECT_THAT(ThrownMessage([&] { AdmittanceTask t(c); }),
-              HasSubstr("AdmittanceTaskConfig.Kf"));
+  EXPECT_THAT(ThrownMessage([&] { AdmittanceTask t(c); }), HasSubstr("AdmittanceTaskConfig.Kf"));
   c = {};
   c.Kp(0, 1) = 0.5;  // not symmetric
   EXPECT_THAT(ThrownMessage([&] { AdmittanceTask t(c); }),

@@ -487,8 +487,8 @@ TEST(TrajectoryLaps, OnlyClosedShapesRepeat) {
     c.type = type;
     EXPECT_NO_THROW(ValidateTrajectoryConfig(c)) << ToString(type);
   }
-  for (TrajectoryType type : {TrajectoryType::kLine, TrajectoryType::kSine,
-                              TrajectoryType::kSpiral, TrajectoryType::kRotate}) {
+  for (TrajectoryType type : {TrajectoryType::kLine, TrajectoryType::kSine, TrajectoryType::kSpiral,
+                              TrajectoryType::kRotate}) {
     c.type = type;
     try {
       ValidateTrajectoryConfig(c);

@@ -55,8 +55,7 @@ ObstacleExtractionConfig ReadConfig(mm::fuzz::FuzzInput& in) {
   return c;
 }
 
-bool SameOutput(const std::vector<CircleObstacle>& a, const std::vector<CircleObstacle>& b,
-                int n) {
+bool SameOutput(const std::vector<CircleObstacle>& a, const std::vector<CircleObstacle>& b, int n) {
   for (int k = 0; k < n; ++k) {
     if (!(a[k].p_W == b[k].p_W) || a[k].r != b[k].r) return false;
   }
@@ -107,10 +106,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double max_distance =
       buckets ? config.buckets.max_distance_m : config.clusters.max_distance_m;
   const double c = std::cos(scan.sensor_pose_W.z()), s = std::sin(scan.sensor_pose_W.z());
-  const Vector2d ref_W =
-      scan.sensor_pose_W.head<2>() +
-      Vector2d(c * config.reference_S.x() - s * config.reference_S.y(),
-               s * config.reference_S.x() + c * config.reference_S.y());
+  const Vector2d ref_W = scan.sensor_pose_W.head<2>() +
+                         Vector2d(c * config.reference_S.x() - s * config.reference_S.y(),
+                                  s * config.reference_S.x() + c * config.reference_S.y());
   for (int k = 0; k < n; ++k) {
     const CircleObstacle& o = out[k];
     MM_FUZZ_CHECK(o.p_W.allFinite() && std::isfinite(o.r) && o.r >= 0.0);

@@ -15,13 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/ensemble.h"
-#include "mm/scenario/runner.h"
-#include "mm/scenario/scenario.h"
-
 #include "common/allocation_counter.h"
 #include "common/files.h"
 #include "common/metrics_lookup.h"
+#include "mm/scenario/ensemble.h"
+#include "mm/scenario/runner.h"
+#include "mm/scenario/scenario.h"
 
 namespace mm::scenario {
 namespace {
@@ -142,7 +141,8 @@ TEST(Fig7SurfaceTracking, HoldsTheForceWithin2NRmsEveryLapAndThePathErrorIsTheLa
     for (int i = 0; i < 3; ++i) {
       const std::string p = "lap" + std::to_string(i) + "_";
       EXPECT_GT(Get(r.metrics, p + "rms_xy_track_err_mm"),
-                3.0 * Get(r.metrics, p + "rms_path_err_mm")) << r.label << " " << p;
+                3.0 * Get(r.metrics, p + "rms_path_err_mm"))
+          << r.label << " " << p;
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -209,13 +209,16 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const std::vector<EnsembleRun> group(runs.begin() + i * per_force,
                                          runs.begin() + (i + 1) * per_force);
-    std::printf("[fig11 ensemble] %2.0f N: contact lost in %2.0f%%, barrel within 0.3 m at "
-                "arrival in %3.0f%%; %s; %s\n",
-                forces[i], 100 * FractionOf(group, lost), 100 * FractionOf(group, at_goal),
-                FormatSpread("max_lateral_after_perturbation_m",
-                             SpreadOf(group, "max_lateral_after_perturbation_m")).c_str(),
-                FormatSpread("barrel_goal_dist_at_arrival_m",
-                             SpreadOf(group, "barrel_goal_dist_at_arrival_m")).c_str());
+    std::printf(
+        "[fig11 ensemble] %2.0f N: contact lost in %2.0f%%, barrel within 0.3 m at "
+        "arrival in %3.0f%%; %s; %s\n",
+        forces[i], 100 * FractionOf(group, lost), 100 * FractionOf(group, at_goal),
+        FormatSpread("max_lateral_after_perturbation_m",
+                     SpreadOf(group, "max_lateral_after_perturbation_m"))
+            .c_str(),
+        FormatSpread("barrel_goal_dist_at_arrival_m",
+                     SpreadOf(group, "barrel_goal_dist_at_arrival_m"))
+            .c_str());
   }
   for (const char* key : {"contact_lost_after_s", "regain_contact_s", "contact_fraction"}) {
     std::printf("[fig11 ensemble] runs that lost contact: %s\n",
@@ -247,8 +250,9 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
   EXPECT_GE(FractionOf(lost_runs, regained), 2.0 / 3.0);
   // The barrel strays to +y and the EE pushes it back over y = 0 (at least 80 %, measured 84
   // of 90); the stray grows with the shove (medians of each shove size, in order).
-  EXPECT_GE(FractionOf(runs, [&](const EnsembleRun& r) { return Get(r.metrics, "recrossed_y0") == 1.0; }),
-            0.8);
+  EXPECT_GE(
+      FractionOf(runs, [&](const EnsembleRun& r) { return Get(r.metrics, "recrossed_y0") == 1.0; }),
+      0.8);
   for (std::size_t i = 1; i < forces.size(); ++i) {
     const std::vector<EnsembleRun> lower(runs.begin() + (i - 1) * per_force,
                                          runs.begin() + i * per_force);
@@ -274,10 +278,9 @@ class GoalObserver : public RunObserver {
 TEST(Fig11Pushing, WithNoBarrelTheEeHeadsForTheTarget) {
   // Contact-loss behaviour of the modified (13): without force, n_f turns to n_p, so the EE
   // goes to the goal (5 m at 0.2 m/s).
-  const Scenario s = LoadScenarioFile(
-      PaperScenario("fig11_pushing.yaml"),
-      {"environment.barrel.enabled=false", "environment.perturbation.enabled=false",
-       "duration_s=28"});
+  const Scenario s = LoadScenarioFile(PaperScenario("fig11_pushing.yaml"),
+                                      {"environment.barrel.enabled=false",
+                                       "environment.perturbation.enabled=false", "duration_s=28"});
   GoalObserver observer;
   RunOptions options;
   options.observer = &observer;
@@ -311,8 +314,8 @@ TEST(ContactExperiments, TheLoopAllocatesNothingAfterStartUp) {
     RunScenario(s, {dir.string(), {}});
     return ::mm::test::AllocationCount() - before;
   };
-  for (const char* file : {"fig6_force_regulation.yaml", "fig11_pushing.yaml",
-                           "fig7_surface_tracking.yaml"}) {
+  for (const char* file :
+       {"fig6_force_regulation.yaml", "fig11_pushing.yaml", "fig7_surface_tracking.yaml"}) {
     std::vector<std::string> human = {"human.enabled=true", "human.path_m=[[0.1, 0, 0]]"};
     auto with = [&](const char* duration) {
       std::vector<std::string> o = human;

@@ -149,7 +149,8 @@ TEST(CsvQuoted, QuotesAndDoublesInnerQuotes) {
 TEST(FormatCsvNumber, LongestTextIsKLongestNumberChars) {
   char buf[kMaxNumberChars];
   EXPECT_EQ(FormatCsvNumber(-1.23456789e-100, buf), kLongestNumberChars);
-  EXPECT_EQ(FormatCsvNumber(-std::numeric_limits<double>::denorm_min(), buf), 16u);  // -4.94065646e-324
+  EXPECT_EQ(FormatCsvNumber(-std::numeric_limits<double>::denorm_min(), buf),
+            16u);  // -4.94065646e-324
   EXPECT_EQ(FormatCsvNumber(-0.000123456789, buf), 15u);
   EXPECT_EQ(FormatCsvNumber(-1.23456789e-05, buf), 15u);
   std::size_t longest = 0;

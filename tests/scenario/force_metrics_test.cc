@@ -1,11 +1,12 @@
 #include "mm/scenario/force_metrics.h"
-#include "common/metrics_lookup.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
@@ -19,8 +20,8 @@ TEST(ForceStepMetrics, SteadyStateSettlingAndOvershootOfASyntheticResponse) {
   const double dt = 0.008;
   for (int k = 0; k < 1250; ++k) {
     const double t = k * dt;
-    double f = t < 5.0 ? 10.0 * (1.0 - std::exp(-t / 0.5))
-                       : 20.0 - 10.0 * std::exp(-(t - 5.0) / 0.5);
+    double f =
+        t < 5.0 ? 10.0 * (1.0 - std::exp(-t / 0.5)) : 20.0 - 10.0 * std::exp(-(t - 5.0) / 0.5);
     if (t > 7.9 && t < 8.1) f += 3.0;
     const double fd = t < 5.0 ? 10.0 : 20.0;
     metrics.Add(t, fd, f + 0.2, f);  // the "sensor" reads 0.2 N high

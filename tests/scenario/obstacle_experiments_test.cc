@@ -16,12 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "common/allocation_counter.h"
+#include "common/metrics_lookup.h"
 #include "mm/scenario/ensemble.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
-
-#include "common/allocation_counter.h"
-#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
@@ -50,8 +49,8 @@ TEST(Slalom, CourseGeometryLeavesA14MillimetreCorridor) {
   const double r_b = s.controller.obstacles.base_radius;
   const double d_s = s.controller.obstacles.safety_distance;
   for (std::size_t i = 0; i + 1 < posts.size(); ++i) {
-    const double gap = (posts[i + 1].position_m - posts[i].position_m).norm() -
-                       posts[i].radius_m - posts[i + 1].radius_m - 2.0 * (r_b + d_s);
+    const double gap = (posts[i + 1].position_m - posts[i].position_m).norm() - posts[i].radius_m -
+                       posts[i + 1].radius_m - 2.0 * (r_b + d_s);
     EXPECT_NEAR(gap, 0.0142, 1e-4) << i;
     EXPECT_LT(gap, 2.0 * s.lidar.inflation_m) << "the sensing margin closes gate " << i;
   }
@@ -98,7 +97,9 @@ void ExpectSafeInEveryRun(const std::vector<EnsembleRun>& runs) {
 // holds: the circle stays more than 9 cm from every post, the chassis touches by less than
 // 5 mm (a guard on how deep the known violation goes), and the EE never gets past the gate.
 void ExpectStoppedAtTheGate(const std::vector<EnsembleRun>& runs) {
-  auto holds_d_s = [](const EnsembleRun& r) { return Get(r.metrics, "min_clearance_m") >= kSafety; };
+  auto holds_d_s = [](const EnsembleRun& r) {
+    return Get(r.metrics, "min_clearance_m") >= kSafety;
+  };
   auto chassis_clear = [](const EnsembleRun& r) {
     return Get(r.metrics, "min_chassis_clearance_m") > 0.0;
   };
@@ -115,9 +116,9 @@ void ExpectStoppedAtTheGate(const std::vector<EnsembleRun>& runs) {
 
 TEST(Slalom, StopsAtTheFirstGateOfThePapersCourse) {
   const std::vector<EnsembleRun> runs = TenRuns("fig8_slalom.yaml");
-  PrintSpreads("slalom", runs, {"rms_pos_err_mm", "min_clearance_m", "min_chassis_clearance_m",
-                                "obstacle_row_ticks", "fallback_ticks", "final_ee_x_m",
-                                "base_dx_m"});
+  PrintSpreads("slalom", runs,
+               {"rms_pos_err_mm", "min_clearance_m", "min_chassis_clearance_m",
+                "obstacle_row_ticks", "fallback_ticks", "final_ee_x_m", "base_dx_m"});
   std::printf("[slalom] EE RMS position error of the paper, on hardware: 42.2 mm; d_s = %.2f m\n",
               kSafety);
   ExpectStoppedAtTheGate(runs);
@@ -135,14 +136,17 @@ TEST(Slalom, WithoutTheSensingMarginTheBaseSqueezesInAndTouches) {
   PrintSpreads("slalom, no margin", runs,
                {"min_clearance_m", "min_chassis_clearance_m", "base_dx_m", "final_ee_x_m"});
   auto inside = [](const EnsembleRun& r) { return Get(r.metrics, "min_clearance_m") < kSafety; };
-  auto touched = [](const EnsembleRun& r) { return Get(r.metrics, "min_chassis_clearance_m") < 0.0; };
+  auto touched = [](const EnsembleRun& r) {
+    return Get(r.metrics, "min_chassis_clearance_m") < 0.0;
+  };
   std::printf("[slalom, no margin] inside d_s in %.0f%%, chassis touched in %.0f%%\n",
               100 * FractionOf(runs, inside), 100 * FractionOf(runs, touched));
   // Measured 10 of 10 for both.
   EXPECT_GE(FractionOf(runs, inside), 0.9);
   EXPECT_GE(FractionOf(runs, touched), 0.9);
   for (const EnsembleRun& r : runs) {
-    EXPECT_LT(Get(r.metrics, "final_ee_x_m"), 3.0) << r.label;  // stuck short of the line's end (3.4 m)
+    EXPECT_LT(Get(r.metrics, "final_ee_x_m"), 3.0)
+        << r.label;  // stuck short of the line's end (3.4 m)
   }
 }
 
@@ -158,7 +162,8 @@ TEST(Slalom, CompletesWhenTheGatesArePassable) {
   for (const EnsembleRun& r : runs) {
     EXPECT_LT(Get(r.metrics, "final_pos_err_mm"), 20.0) << r.label;
     EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
-    EXPECT_LT(Get(r.metrics, "rms_pos_err_mm"), 50.0) << r.label;  // the paper's 42.2 mm is of this order
+    EXPECT_LT(Get(r.metrics, "rms_pos_err_mm"), 50.0)
+        << r.label;  // the paper's 42.2 mm is of this order
     EXPECT_GT(Get(r.metrics, "base_dx_m"), 3.5) << r.label;
   }
 }
@@ -175,8 +180,8 @@ TEST(Slalom, WithoutObstacleAvoidanceTheBaseHitsThePosts) {
 // run repeats exactly.
 TEST(Slalom, TheLoopAllocatesNothingAndRepeats) {
   auto count = [&](const char* duration) {
-    const Scenario s = LoadScenarioFile(PaperScenario("fig8_slalom.yaml"),
-                                        {duration, "outputs.timeseries=false"});
+    const Scenario s =
+        LoadScenarioFile(PaperScenario("fig8_slalom.yaml"), {duration, "outputs.timeseries=false"});
     const long before = ::mm::test::AllocationCount();
     RunScenario(s, RunOptions{});
     return ::mm::test::AllocationCount() - before;
@@ -210,7 +215,8 @@ TEST(AdmittanceSlalom, OnPassableGatesTheHumanLeadsItThroughTheCourse) {
   ExpectSafeInEveryRun(runs);
   for (const EnsembleRun& r : runs) {
     EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
-    EXPECT_GT(Get(r.metrics, "base_dx_m"), 4.0) << r.label;  // past the last post at x = 2 m (start -2)
+    EXPECT_GT(Get(r.metrics, "base_dx_m"), 4.0)
+        << r.label;  // past the last post at x = 2 m (start -2)
     EXPECT_GT(Get(r.metrics, "final_ee_x_m"), 3.5) << r.label;
   }
 }
@@ -253,13 +259,12 @@ TEST(ManipulabilitySweep, ConstraintFormKeepsTrackingObjectiveFormTradesIt) {
         v[1].push_back(norm(mode, i, m, "rms_pos_err_mm"));
         v[2].push_back(norm(mode, i, m, "rms_ori_err_rad"));
       }
-      std::printf("[fig10] %-10s w %6g: MI %.3f-%.3f  pos %.3f-%.3f  ori %.3f-%.3f\n",
-                  modes[mode].c_str(), weights[i], *std::min_element(v[0].begin(), v[0].end()),
-                  *std::max_element(v[0].begin(), v[0].end()),
-                  *std::min_element(v[1].begin(), v[1].end()),
-                  *std::max_element(v[1].begin(), v[1].end()),
-                  *std::min_element(v[2].begin(), v[2].end()),
-                  *std::max_element(v[2].begin(), v[2].end()));
+      std::printf(
+          "[fig10] %-10s w %6g: MI %.3f-%.3f  pos %.3f-%.3f  ori %.3f-%.3f\n", modes[mode].c_str(),
+          weights[i], *std::min_element(v[0].begin(), v[0].end()),
+          *std::max_element(v[0].begin(), v[0].end()), *std::min_element(v[1].begin(), v[1].end()),
+          *std::max_element(v[1].begin(), v[1].end()), *std::min_element(v[2].begin(), v[2].end()),
+          *std::max_element(v[2].begin(), v[2].end()));
     }
   }
   for (std::size_t m = 0; m < members; ++m) {
@@ -273,16 +278,19 @@ TEST(ManipulabilitySweep, ConstraintFormKeepsTrackingObjectiveFormTradesIt) {
     // tracking error, which rises with w once the MI term competes with tracking (w >= 100: at
     // the small weights it dips a little, as the Constraint form's does) and ends well above 1.
     EXPECT_GT(norm(objective, last, m, "mean_manipulability"),
-              norm(constraint, last, m, "mean_manipulability")) << who;
+              norm(constraint, last, m, "mean_manipulability"))
+        << who;
     for (std::size_t i = 3; i <= last; ++i) {
-      EXPECT_GE(norm(objective, i, m, "rms_pos_err_mm"), norm(objective, i - 1, m, "rms_pos_err_mm"))
+      EXPECT_GE(norm(objective, i, m, "rms_pos_err_mm"),
+                norm(objective, i - 1, m, "rms_pos_err_mm"))
           << weights[i] << " " << who;
       EXPECT_GE(norm(objective, i, m, "rms_ori_err_rad"),
                 norm(objective, i - 1, m, "rms_ori_err_rad"))
           << weights[i] << " " << who;
     }
     EXPECT_GT(norm(objective, last, m, "rms_pos_err_mm"), 2.0) << who;
-    EXPECT_GT(norm(objective, last, m, "rms_pos_err_mm"), norm(constraint, last, m, "rms_pos_err_mm"))
+    EXPECT_GT(norm(objective, last, m, "rms_pos_err_mm"),
+              norm(constraint, last, m, "rms_pos_err_mm"))
         << who;
   }
 }
@@ -342,8 +350,8 @@ CourseResult RunCourses(int first, int count) {
       r.non_finite += Get(run.metrics, "non_finite_ticks") != 0.0;
       // Completed: the EE ended within 0.1 m of the line's end.
       r.completed += Get(run.metrics, "final_pos_err_mm") < 100.0;
-      EXPECT_GE(clearance, kSafety) << "course " << k << ", " << run.label << ": "
-                                    << CourseOverride(k);
+      EXPECT_GE(clearance, kSafety)
+          << "course " << k << ", " << run.label << ": " << CourseOverride(k);
     }
   }
   return r;
@@ -356,10 +364,11 @@ class RandomCourses : public ::testing::TestWithParam<int> {};
 TEST_P(RandomCourses, NoClearanceViolationsAndNoNaN) {
   const int block = GetParam();
   const CourseResult r = RunCourses(25 * block, 25);
-  std::printf("[random courses %d-%d, 2 starts each] completed %d/50, worst clearance %.4f m, "
-              "violations %d, NaN runs %d; chassis: worst %.4f m, %d runs touched a post\n",
-              25 * block, 25 * block + 24, r.completed, r.worst, r.violations, r.non_finite,
-              r.worst_chassis, r.chassis_contacts);
+  std::printf(
+      "[random courses %d-%d, 2 starts each] completed %d/50, worst clearance %.4f m, "
+      "violations %d, NaN runs %d; chassis: worst %.4f m, %d runs touched a post\n",
+      25 * block, 25 * block + 24, r.completed, r.worst, r.violations, r.non_finite,
+      r.worst_chassis, r.chassis_contacts);
   EXPECT_EQ(r.violations, 0);
   EXPECT_EQ(r.non_finite, 0);
 }

@@ -8,12 +8,11 @@
 #include <filesystem>
 #include <string>
 
+#include "common/files.h"
+#include "common/metrics_lookup.h"
 #include "mm/scenario/csv.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
-
-#include "common/files.h"
-#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
@@ -43,8 +42,7 @@ TEST_P(OutputEstimateTest, BoundsWhatAShortRunWrites) {
   const double timing = static_cast<double>(fs::file_size(dir / "timing.csv"));
   const double metrics = static_cast<double>(fs::file_size(dir / "metrics.csv"));
   const double yaml = static_cast<double>(ToYaml(s).size());
-  RecordProperty("timeseries_estimate_over_actual",
-                 std::to_string(e.timeseries_csv / timeseries));
+  RecordProperty("timeseries_estimate_over_actual", std::to_string(e.timeseries_csv / timeseries));
   EXPECT_GE(e.timeseries_csv, timeseries);
   EXPECT_LE(e.timeseries_csv, kMaxOverestimate * timeseries);
   EXPECT_GE(e.timing_csv, timing);
@@ -73,14 +71,12 @@ TEST(OutputEstimate, GrowsWithTheRowsWritten) {
   // 6.25 M rows of 56 columns, at most 714 bytes each: 4.46 GB (3.35 GB written, 1.33x).
   EXPECT_GT(e.timeseries_csv, 4e9);
   EXPECT_LT(e.timeseries_csv, 5e9);
-  const OutputEstimate every10 = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"),
-                       {"duration_s=50000", "outputs.timeseries_every=10"}));
+  const OutputEstimate every10 = EstimateOutputBytes(LoadScenarioFile(
+      Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries_every=10"}));
   EXPECT_EQ(every10.timeseries_rows, 625000u);
   EXPECT_NEAR(static_cast<double>(every10.timeseries_csv), e.timeseries_csv / 10.0, 1000.0);
-  const OutputEstimate none = EstimateOutputBytes(
-      LoadScenarioFile(Paper("fig8_slalom.yaml"),
-                       {"duration_s=50000", "outputs.timeseries=false"}));
+  const OutputEstimate none = EstimateOutputBytes(LoadScenarioFile(
+      Paper("fig8_slalom.yaml"), {"duration_s=50000", "outputs.timeseries=false"}));
   EXPECT_EQ(none.timeseries_csv, 0u);
   EXPECT_EQ(none.timing_csv, 0u);
   EXPECT_LT(none.Total(), 100000u);

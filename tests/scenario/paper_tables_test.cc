@@ -18,9 +18,9 @@
 #include <sstream>
 #include <string>
 
+#include "common/metrics_lookup.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
-#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {
@@ -89,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "table1/square_position", "table1/square_pose", "table1/ellipse_position",
                       "table1/ellipse_pose", "table1/spiral_position", "table1/spiral_pose",
                       "table1/rotate_pose", "table2/figure8_arm_only", "table2/ellipse_arm_only",
-                      "table2/line_base_only", "table2/sine_base_only",
-                      "table2/square_base_only", "table2/ellipse_base_only"),
+                      "table2/line_base_only", "table2/sine_base_only", "table2/square_base_only",
+                      "table2/ellipse_base_only"),
     [](const ::testing::TestParamInfo<std::string>& info) {
       return info.param.substr(info.param.find('/') + 1);
     });
@@ -120,17 +120,15 @@ TEST_P(PaperTable1, FullPoseCutsOrientationErrorTenfoldAndPositionErrorsBeatHard
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Trajectories, PaperTable1,
-                         ::testing::Values(Table1Row{"line", 1.91, 1.84},
-                                           Table1Row{"sine", 5.58, 5.60},
-                                           Table1Row{"figure8", 3.76, 4.51},
-                                           Table1Row{"square", 4.81, 5.24},
-                                           Table1Row{"ellipse", 3.07, 3.07},
-                                           Table1Row{"spiral", 4.59, 5.56},
-                                           Table1Row{"rotate", 0.0, 3.27}),
-                         [](const ::testing::TestParamInfo<Table1Row>& info) {
-                           return std::string(info.param.trajectory);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Trajectories, PaperTable1,
+    ::testing::Values(Table1Row{"line", 1.91, 1.84}, Table1Row{"sine", 5.58, 5.60},
+                      Table1Row{"figure8", 3.76, 4.51}, Table1Row{"square", 4.81, 5.24},
+                      Table1Row{"ellipse", 3.07, 3.07}, Table1Row{"spiral", 4.59, 5.56},
+                      Table1Row{"rotate", 0.0, 3.27}),
+    [](const ::testing::TestParamInfo<Table1Row>& info) {
+      return std::string(info.param.trajectory);
+    });
 
 // Table II: "For all trajectories, the control effort is increased when only one subsystem is
 // used", and most with the arm alone.

@@ -1,10 +1,11 @@
 #include "mm/scenario/push_metrics.h"
-#include "common/metrics_lookup.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+
+#include "common/metrics_lookup.h"
 
 namespace mm::scenario {
 namespace {

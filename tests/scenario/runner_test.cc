@@ -9,11 +9,10 @@
 #include <new>
 #include <sstream>
 
-#include "mm/scenario/scenario.h"
-
 #include "common/allocation_counter.h"
 #include "common/files.h"
 #include "common/metrics_lookup.h"
+#include "mm/scenario/scenario.h"
 
 namespace mm::scenario {
 namespace {
@@ -139,8 +138,8 @@ TEST(Runner, ReportsProgressUpToTheEnd) {
 
 TEST(Runner, AnUnstableSimulationStopsTheRunWithAClearError) {
   // Passes the loader's ranges but makes the servo's implicit damping overflow.
-  const Scenario scenario =
-      LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=0.5", "sim.servo_damping_ratio=1e308"});
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml",
+                                               {"duration_s=0.5", "sim.servo_damping_ratio=1e308"});
   try {
     RunScenario(scenario, {});
     ADD_FAILURE() << "the run went on";

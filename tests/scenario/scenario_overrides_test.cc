@@ -50,10 +50,10 @@ TEST(OverrideParsing, ValuesAreYaml) {
 TEST(OverrideParsing, MalformedOverridesQuoteThemselves) {
   EXPECT_THAT(ErrorOf("seed"), HasSubstr("--set seed: expected key.path=value, found no '='"));
   EXPECT_THAT(ErrorOf(" =1"), HasSubstr("found an empty key path"));
-  for (const char* bad : {"a..b=1", "a.=1", ".a=1", "a[0=1", "a[-1]=1", "a[0]b=1", "[0]=1",
-                          "a b=1", "a.b[0]]=1", "é=1"}) {
-    EXPECT_THAT(ErrorOf(bad), HasSubstr("--set " + std::string(bad) +
-                                        ": expected key.path=value with keys"));
+  for (const char* bad : {"a..b=1", "a.=1", ".a=1", "a[0=1", "a[-1]=1", "a[0]b=1", "[0]=1", "a b=1",
+                          "a.b[0]]=1", "é=1"}) {
+    EXPECT_THAT(ErrorOf(bad),
+                HasSubstr("--set " + std::string(bad) + ": expected key.path=value with keys"));
   }
   EXPECT_THAT(ErrorOf("a=[1, 2"), HasSubstr("--set a=[1, 2: the value is not valid YAML"));
 }

@@ -799,9 +799,10 @@ TEST(ScenarioErrors, SimSectionTheWorldWouldRefuse) {
   EXPECT_THAT(Error("", {"sim.latency_ticks=17"}),
               HasSubstr("--set sim.latency_ticks=17: expected an integer in [1, 16], found 17"));
   // 10 Hz servo, 8 ms step: omega h = 0.50 > 0.3.
-  EXPECT_THAT(Error("sim:\n  timestep_s: 0.008\n"),
-              HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig: servo_frequency_hz = 10 Hz with "
-                        "timestep_s = 0.008 s gives omega h = 0.502655 > 0.3"));
+  EXPECT_THAT(
+      Error("sim:\n  timestep_s: 0.008\n"),
+      HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig: servo_frequency_hz = 10 Hz with "
+                "timestep_s = 0.008 s gives omega h = 0.502655 > 0.3"));
 }
 
 TEST(ScenarioErrors, IndexIntoADefaultSaysToGiveTheWholeValue) {
@@ -893,7 +894,7 @@ lidar: {noise: false, rate_hz: 20, noise_std_m: 0.01, range_max_m: 8, method: bu
   EXPECT_EQ(a.environment.obstacles[0].position_m, Eigen::Vector2d(-1, -0.5));
   EXPECT_EQ(a.environment.obstacles[1].radius_m, 0.2);
   EXPECT_EQ(a.environment.obstacles[1].height_m, 1.0);  // the default
-  EXPECT_TRUE(a.lidar.enabled);  // obstacles exist
+  EXPECT_TRUE(a.lidar.enabled);                         // obstacles exist
   EXPECT_FALSE(a.lidar.noise);
   EXPECT_EQ(a.lidar.sensor.rate_hz, 20.0);
   EXPECT_EQ(a.lidar.extraction.method, control::ExtractionMethod::kBuckets);

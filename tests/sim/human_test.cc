@@ -47,7 +47,8 @@ TEST(VirtualHuman, ForcePointsTowardTheLeaderAndSaturates) {
   VirtualHuman human(Pulling(), world, 1);
   human.Reset(Eigen::Vector3d::Zero());
   // Leader at (0.5, 0, 0) at t = 1: 5 cm behind it gives a spring force of 10 N toward it.
-  Eigen::Vector3d f = human.Force(1.0, Eigen::Vector3d(0.45, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.008);
+  Eigen::Vector3d f =
+      human.Force(1.0, Eigen::Vector3d(0.45, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.008);
   EXPECT_NEAR(f.x(), 10.0, 1e-9);
   EXPECT_NEAR(f.tail<2>().norm(), 0.0, 1e-9);
   // 1 m behind: 200 N of spring, saturated to 30 N, still toward the leader.
@@ -67,8 +68,10 @@ TEST(VirtualHuman, NoiseIsSeededAndHasTheSetSize) {
   bool differs = false;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d fa = a.Force(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.008);
-    const Eigen::Vector3d fb = b.Force(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.008);
+    const Eigen::Vector3d fa =
+        a.Force(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.008);
+    const Eigen::Vector3d fb =
+        b.Force(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.008);
     const Eigen::Vector3d fo =
         other.Force(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.008);
     ASSERT_EQ(fa, fb);

@@ -94,7 +94,7 @@ TEST(Lidar, BeamLayoutIsTheUst10lx) {
   EXPECT_EQ(static_cast<int>(s.ranges.size()), 1081);
   EXPECT_NEAR(s.angle_min, -135.0 * kDeg, 1e-15);
   EXPECT_NEAR(s.angle_increment, 0.25 * kDeg, 1e-15);
-  EXPECT_NEAR(BeamAngle(s, 540), 0.0, 1e-15);   // straight ahead
+  EXPECT_NEAR(BeamAngle(s, 540), 0.0, 1e-15);  // straight ahead
   EXPECT_NEAR(BeamAngle(s, 1080), 135.0 * kDeg, 1e-12);
   EXPECT_EQ(s.range_min, 0.06);
   EXPECT_EQ(s.range_max, 10.0);
@@ -141,8 +141,8 @@ TEST(Lidar, RangesAndBearingsToAWallAndACylinderAreExact) {
     EXPECT_LT(worst, 1e-6) << "yaw " << yaw;
     EXPECT_GT(wall_hits, 200);
     EXPECT_GT(post_hits, 15);
-    std::printf("yaw %.1f: %d wall and %d post beams, worst range error %.2e m\n", yaw,
-                wall_hits, post_hits, worst);
+    std::printf("yaw %.1f: %d wall and %d post beams, worst range error %.2e m\n", yaw, wall_hits,
+                post_hits, worst);
   }
   // Beam 540 lies along the site's +x: straight at the wall's face, 2 / cos(yaw).
   rig.SetYaw(0.7);
@@ -271,8 +271,8 @@ TEST(LidarOnRobot, NoSelfHitsAndNoFloorInAnyArmPose) {
 TEST(LidarOnRobot, SeesPostsWhereTheyAreFromAMovedAndTurnedBase) {
   // Static posts of radius 0.1 m around a base at (1, 0.5, yaw 0.4): the scan's sensor pose is
   // the mount (0.3932 m ahead of the base), and every beam matches the analytic range.
-  const std::vector<Vector2d> posts = {Vector2d(3.0, 1.5), Vector2d(2.0, -0.5),
-                                       Vector2d(1.5, 2.5), Vector2d(-0.5, 0.5)};
+  const std::vector<Vector2d> posts = {Vector2d(3.0, 1.5), Vector2d(2.0, -0.5), Vector2d(1.5, 2.5),
+                                       Vector2d(-0.5, 0.5)};
   std::string scene;
   for (const Vector2d& p : posts) {
     scene += "<geom type='cylinder' pos='" + std::to_string(p.x()) + " " + std::to_string(p.y()) +

@@ -96,7 +96,8 @@ TEST_F(RendererTest, FramesAreNotBlankAndShowTheRobot) {
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {
         const Rgb c = Pixel(renderer, x, y);
-        differ += std::abs(c.r - corner.r) + std::abs(c.g - corner.g) + std::abs(c.b - corner.b) > 24;
+        differ +=
+            std::abs(c.r - corner.r) + std::abs(c.g - corner.g) + std::abs(c.b - corner.b) > 24;
       }
     }
     EXPECT_GT(differ, kW * kH / 5);
@@ -133,7 +134,8 @@ TEST_F(RendererTest, TheOverlayIsDrawn) {
   overlay.has_force = true;
   overlay.force_origin = ee;
   overlay.force = Eigen::Vector3d(0.0, 0.0, -40.0);  // a 0.4 m arrow, downwards
-  for (int i = 0; i <= 50; ++i) overlay.desired_path.push_back(ee + Eigen::Vector3d(0.02 * i, 0, 0));
+  for (int i = 0; i <= 50; ++i)
+    overlay.desired_path.push_back(ee + Eigen::Vector3d(0.02 * i, 0, 0));
   overlay.obstacles.push_back(Eigen::Vector3d(2.0, 1.0, 0.3));
   overlay.caption = "t\n|f|";
   overlay.caption_values = "1.00 s\n40 N";

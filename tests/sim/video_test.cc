@@ -75,7 +75,8 @@ TEST_F(VideoTest, WritesAnMp4OfTheRightSizeAndDuration) {
   const std::string info = Capture(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
       "stream=codec_name,width,height,nb_read_frames,pix_fmt -show_entries format=duration "
-      "-of default=noprint_wrappers=1 '" + config.path + "'");
+      "-of default=noprint_wrappers=1 '" +
+      config.path + "'");
   EXPECT_THAT(info, HasSubstr("codec_name=h264"));
   EXPECT_THAT(info, HasSubstr("width=320"));
   EXPECT_THAT(info, HasSubstr("height=240"));

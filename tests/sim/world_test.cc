@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <fstream>
+#include <new>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,9 +25,8 @@ using control::Vector9d;
 using ::testing::HasSubstr;
 
 constexpr std::array<const char*, control::kNumJoints> kJoints = {
-    "base_x_joint",       "base_y_joint",        "base_yaw_joint",
-    "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+    "base_x_joint", "base_y_joint",  "base_yaw_joint", "shoulder_pan_joint", "shoulder_lift_joint",
+    "elbow_joint",  "wrist_1_joint", "wrist_2_joint",  "wrist_3_joint"};
 
 Vector9d StandardHome(double x = 0.0, double y = 0.0, double yaw = 0.0) {
   Vector9d q;
@@ -40,7 +39,6 @@ WorldConfig Quiet() {
   c.noise.enabled = false;
   return c;
 }
-
 
 // ---- URDF (controller) vs MJCF (simulator) ----------------------------------------------
 
@@ -86,10 +84,10 @@ Agreement Compare(const char* site, int samples) {
         std::max(worst.rotation, (R - kin.X_WE.q.toRotationMatrix()).cwiseAbs().maxCoeff());
     for (int i = 0; i < control::kNumJoints; ++i) {
       for (int r = 0; r < 3; ++r) {
-        worst.jacobian = std::max(worst.jacobian,
-                                  std::abs(jacp[r * m->nv + dadr[i]] - kin.J_WE(r, i)));
-        worst.jacobian = std::max(worst.jacobian,
-                                  std::abs(jacr[r * m->nv + dadr[i]] - kin.J_WE(3 + r, i)));
+        worst.jacobian =
+            std::max(worst.jacobian, std::abs(jacp[r * m->nv + dadr[i]] - kin.J_WE(r, i)));
+        worst.jacobian =
+            std::max(worst.jacobian, std::abs(jacr[r * m->nv + dadr[i]] - kin.J_WE(3 + r, i)));
       }
     }
   }
@@ -208,8 +206,8 @@ TEST(Actuation, StableAndTrackingAtRandomConfigurations) {
       if (world.data()->ncon > 0) continue;  // arm through the floor: not a free-motion test
       ++tested;
       Vector9d u;
-      u << 0.5 * unit(rng), 0.5 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng),
-          0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng);
+      u << 0.5 * unit(rng), 0.5 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng),
+          0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng), 0.25 * unit(rng);
       for (int n = 0; n < 100; ++n) {
         world.SetCommand(n < 60 ? u : Vector9d::Zero());
         world.Step();
@@ -235,8 +233,8 @@ TEST(Actuation, CommandsAreClampedToHardwareVelocityLimits) {
   World world(Quiet());
   world.Reset(StandardHome());
   Vector9d u = Vector9d::Zero();
-  u[3] = 10.0;                 // shoulder pan: 2.094 rad/s hardware limit
-  u[8] = std::nan("");         // non-finite: a stop
+  u[3] = 10.0;          // shoulder pan: 2.094 rad/s hardware limit
+  u[8] = std::nan("");  // non-finite: a stop
   for (int n = 0; n < 150; ++n) {
     world.SetCommand(u);
     world.Step();
@@ -535,8 +533,9 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
 
 TEST(WorldErrors, InvalidMjcfReportsFileAndMujocoMessage) {
   WorldConfig config;
-  config.model_path = WriteTemp("bad.xml", "<mujoco><worldbody><body><geom type=\"nope\"/>"
-                                           "</body></worldbody></mujoco>");
+  config.model_path = WriteTemp("bad.xml",
+                                "<mujoco><worldbody><body><geom type=\"nope\"/>"
+                                "</body></worldbody></mujoco>");
   try {
     World world(config);
     FAIL() << "expected an exception";
@@ -548,8 +547,9 @@ TEST(WorldErrors, InvalidMjcfReportsFileAndMujocoMessage) {
 
 TEST(WorldErrors, ModelWithoutTheRobotListsWhatIsMissing) {
   WorldConfig config;
-  config.model_path = WriteTemp("empty.xml", "<mujoco><worldbody><geom type=\"plane\" "
-                                             "size=\"1 1 1\"/></worldbody></mujoco>");
+  config.model_path = WriteTemp("empty.xml",
+                                "<mujoco><worldbody><geom type=\"plane\" "
+                                "size=\"1 1 1\"/></worldbody></mujoco>");
   try {
     World world(config);
     FAIL() << "expected an exception";
@@ -572,8 +572,9 @@ TEST(World, SceneXmlIsInsertedIntoTheWorld) {
   // It stands on the floor (3 rim contacts, FACTS 4) and the robot keeps its place.
   world.Reset(StandardHome(-1.0, 0.0, 0.0));
   for (int n = 0; n < 60; ++n) world.Step();
-  EXPECT_LT(std::abs(world.data()->qpos[mj_name2id(world.model(), mjOBJ_JOINT, "base_x_joint")] + 1.0),
-            1e-9);
+  EXPECT_LT(
+      std::abs(world.data()->qpos[mj_name2id(world.model(), mjOBJ_JOINT, "base_x_joint")] + 1.0),
+      1e-9);
   const int barrel = mj_name2id(world.model(), mjOBJ_BODY, "barrel");
   EXPECT_NEAR(world.data()->xpos[3 * barrel + 2], 0.425, 2e-3);
 

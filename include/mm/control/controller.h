@@ -54,9 +54,9 @@ std::string_view ToString(Fallback fallback);
 /// Defaults are the paper's values: R = I9 (all experiments), Q = 100 I6 and Kp = I6 (full-pose
 /// tracking, Section IV-B), the controller's velocity bounds, the slalom's damper parameters.
 struct ControllerConfig {
-  double dt = 0.008;                                     ///< s, the control period (125 Hz)
-  Vector6d Q_diag = Vector6d::Constant(100.0);           ///< diagonal of Q >= 0
-  Vector9d R_diag = Vector9d::Ones();                    ///< diagonal of R > 0
+  double dt = 0.008;                            ///< s, the control period (125 Hz)
+  Vector6d Q_diag = Vector6d::Constant(100.0);  ///< diagonal of Q >= 0
+  Vector9d R_diag = Vector9d::Ones();           ///< diagonal of R > 0
   TaskMode task = TaskMode::kPose;
   PoseTaskConfig pose;
   AdmittanceTaskConfig admittance;
@@ -78,29 +78,29 @@ void Validate(const ControllerConfig& config);
 /// Measurements and references for one tick. Obstacles are world-frame circles (e.g. from the
 /// lidar); the pointer must stay valid during Update().
 struct ControllerInput {
-  Vector9d q = Vector9d::Zero();       ///< [x_b, y_b, theta_b, q_arm] (m, rad)
-  Pose desired;                        ///< P_d, world frame
-  Vector6d V_d = Vector6d::Zero();     ///< feed-forward twist, world frame
-  Vector6d w_d = Vector6d::Zero();     ///< desired wrench (convention of tasks.h)
-  Vector6d w_ee = Vector6d::Zero();    ///< measured wrench the EE applies, world frame
+  Vector9d q = Vector9d::Zero();     ///< [x_b, y_b, theta_b, q_arm] (m, rad)
+  Pose desired;                      ///< P_d, world frame
+  Vector6d V_d = Vector6d::Zero();   ///< feed-forward twist, world frame
+  Vector6d w_d = Vector6d::Zero();   ///< desired wrench (convention of tasks.h)
+  Vector6d w_ee = Vector6d::Zero();  ///< measured wrench the EE applies, world frame
   const CircleObstacle* obstacles = nullptr;
   int num_obstacles = 0;
 };
 
 /// The command and what it took to get it.
 struct ControllerOutput {
-  Vector9d u = Vector9d::Zero();         ///< inputs: base (vx, vy, wz) in the base frame, arm rates
-  Vector6d V_ref = Vector6d::Zero();     ///< the reference twist given to (4)
-  Pose X_WE;                             ///< measured EE pose
-  Vector6d pose_error = Vector6d::Zero();///< dP of (5)
-  double manipulability = 0.0;           ///< m(q) of (9)
+  Vector9d u = Vector9d::Zero();      ///< inputs: base (vx, vy, wz) in the base frame, arm rates
+  Vector6d V_ref = Vector6d::Zero();  ///< the reference twist given to (4)
+  Pose X_WE;                          ///< measured EE pose
+  Vector6d pose_error = Vector6d::Zero();  ///< dP of (5)
+  double manipulability = 0.0;             ///< m(q) of (9)
   QpStatus qp1_status = QpStatus::kBadInput;
   int qp1_iterations = 0;
-  bool qp2_solved = false;               ///< the Constraint form ran this tick
+  bool qp2_solved = false;  ///< the Constraint form ran this tick
   QpStatus qp2_status = QpStatus::kBadInput;
   int qp2_iterations = 0;
-  int num_active = 0;        ///< active bounds and rows at the emitted solution
-  int num_obstacle_rows = 0; ///< damper rows in the QP this tick
+  int num_active = 0;                 ///< active bounds and rows at the emitted solution
+  int num_obstacle_rows = 0;          ///< damper rows in the QP this tick
   unsigned joint_dampers_active = 0;  ///< bit j: arm joint j's position damper binds its bounds
   Fallback fallback = Fallback::kNone;
   double solve_time_s = 0.0;  ///< wall time of the QP solve(s)

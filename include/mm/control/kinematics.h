@@ -11,8 +11,8 @@ namespace mm::control {
 
 /// Per-call results and buffers, kept apart from the immutable RobotModel.
 struct KinematicsData {
-  Pose X_WE;      ///< EE pose in the world
-  Matrix69d J_WE; ///< geometric Jacobian: [v_E; omega] = J_WE qdot, world frame, v at the EE point
+  Pose X_WE;       ///< EE pose in the world
+  Matrix69d J_WE;  ///< geometric Jacobian: [v_E; omega] = J_WE qdot, world frame, v at the EE point
   std::array<Vector3d, kNumJoints> axis_W;    ///< joint axes in the world
   std::array<Vector3d, kNumJoints> origin_W;  ///< joint frame origins in the world
 };

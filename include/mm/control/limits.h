@@ -8,11 +8,10 @@
 // std::invalid_argument naming the field.
 #pragma once
 
+#include <Eigen/Core>
 #include <limits>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mm/control/se3.h"
 
@@ -66,10 +65,10 @@ struct ObstacleDamperConfig {
 
 /// What ObstacleDamper::Write produced this tick.
 struct ObstacleRowsInfo {
-  int num_rows = 0;         ///< rows written (nearest first)
-  int num_in_influence = 0; ///< valid obstacles with d_o < d_i (> num_rows if capacity ran out)
-  int num_invalid = 0;      ///< skipped: NaN/Inf data, negative radius, or centre on the base
-                            ///< centre (no direction n_o)
+  int num_rows = 0;          ///< rows written (nearest first)
+  int num_in_influence = 0;  ///< valid obstacles with d_o < d_i (> num_rows if capacity ran out)
+  int num_invalid = 0;       ///< skipped: NaN/Inf data, negative radius, or centre on the base
+                             ///< centre (no direction n_o)
   double min_distance = std::numeric_limits<double>::infinity();  ///< nearest d_o, m
 };
 
@@ -124,8 +123,8 @@ class ObstacleDamper {
 ///   outside the safety margin never enters it, and one inside it is pushed out.
 struct JointLimitDamperConfig {
   JointLimitDamperConfig();
-  Vector6d q_min;  ///< rad
-  Vector6d q_max;  ///< rad; q_max - q_min > 2 * safety
+  Vector6d q_min;          ///< rad
+  Vector6d q_max;          ///< rad; q_max - q_min > 2 * safety
   double influence = 0.3;  ///< rad, > safety: the damper acts within this of a limit
   double safety = 0.05;    ///< rad, >= 0: margin the joint may not enter
   double xi = 0.25;        ///< rad/s, > 0: allowed approach speed at the influence edge

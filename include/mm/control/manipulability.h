@@ -15,8 +15,8 @@ double ManipulabilityIndex(const Matrix69d& J_WE);
 /// dm/dq_i = m tr((J_a J_a')^-1 J_a (dJ_a/dq_i)') for all 9 joints (the trace formula under
 /// (10)), from the full dJ/dq of ComputeJacobianDerivatives. Returns m. Since J_a is square,
 /// (J_a J_a')^-1 J_a = J_a^-T, which we take from a pivoted elimination of J_a rather than from
-/// J_a J_a' (whose condition number is squared). At an exact singularity (m below 1e-12) the gradient
-/// of |det| does not exist and we return zeros.
+/// J_a J_a' (whose condition number is squared). At an exact singularity (m below 1e-12) the
+/// gradient of |det| does not exist and we return zeros.
 double ManipulabilityGradient(const Matrix69d& J_WE, const std::array<Matrix69d, kNumJoints>& dJ_dq,
                               Vector9d* gradient);
 

@@ -19,10 +19,9 @@
 // std::invalid_argument naming the field.
 #pragma once
 
+#include <Eigen/Core>
 #include <limits>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "mm/control/limits.h"
 #include "mm/control/se3.h"
@@ -41,7 +40,7 @@ struct ScanView {
   /// rad: beam i points at angle_min + i * angle_increment in the sensor frame (x ahead, z up)
   double angle_min = 0.0;
   double angle_increment = 0.0;  ///< rad, != 0
-  double range_min = 0.0;  ///< m: returns outside [range_min, range_max] are ignored
+  double range_min = 0.0;        ///< m: returns outside [range_min, range_max] are ignored
   double range_max = std::numeric_limits<double>::infinity();
   Vector3d sensor_pose_W = Vector3d::Zero();  ///< (x, y, yaw) of the sensor in the world
 };
@@ -77,8 +76,8 @@ enum class ExtractionMethod {
 struct BucketExtractionConfig {
   double angle_min_rad = -1.5707963267948966;  ///< < angle_max_rad
   double angle_max_rad = 1.5707963267948966;
-  int num_buckets = 10;          ///< >= 1
-  double max_distance_m = 2.0;   ///< > 0, from ObstacleExtractionConfig::reference_S
+  int num_buckets = 10;             ///< >= 1
+  double max_distance_m = 2.0;      ///< > 0, from ObstacleExtractionConfig::reference_S
   double obstacle_radius_m = 0.05;  ///< >= 0
 };
 
@@ -135,11 +134,11 @@ void Validate(const ObstacleExtractionConfig& config);
 
 /// What one Extract call saw.
 struct ExtractionInfo {
-  bool scan_ok = false;   ///< false: null ranges, no beams, or a zero/non-finite angle step
-  int num_returns = 0;    ///< valid returns in the window
-  int num_groups = 0;     ///< clusters (kClusters) or buckets with a valid return (kBuckets)
-  int num_candidates = 0; ///< obstacles within max_distance_m
-  int num_dropped = 0;    ///< candidates left out for lack of room (the farthest ones)
+  bool scan_ok = false;    ///< false: null ranges, no beams, or a zero/non-finite angle step
+  int num_returns = 0;     ///< valid returns in the window
+  int num_groups = 0;      ///< clusters (kClusters) or buckets with a valid return (kBuckets)
+  int num_candidates = 0;  ///< obstacles within max_distance_m
+  int num_dropped = 0;     ///< candidates left out for lack of room (the farthest ones)
 };
 
 class ObstacleExtractor {

@@ -58,12 +58,12 @@ class PushTask {
   Vector6d Update(const Pose& actual, const Pose& desired, const Vector3d& f_ee);
 
   // Diagnostics, valid after Update().
-  const Vector2d& n_f() const { return n_f_; }        ///< contact direction (unit)
-  const Vector2d& n_p() const { return n_p_; }        ///< goal direction (unit; last defined)
-  const Vector2d& n_push() const { return n_push_; }  ///< push direction (unit; last defined)
-  bool in_contact() const { return in_contact_; }     ///< |f_xy| >= f_threshold this tick
-  bool goal_reached() const { return goal_reached_; } ///< |dp_xy| < goal_tolerance this tick
-  bool initialized() const { return initialized_; }   ///< n_f has been set
+  const Vector2d& n_f() const { return n_f_; }         ///< contact direction (unit)
+  const Vector2d& n_p() const { return n_p_; }         ///< goal direction (unit; last defined)
+  const Vector2d& n_push() const { return n_push_; }   ///< push direction (unit; last defined)
+  bool in_contact() const { return in_contact_; }      ///< |f_xy| >= f_threshold this tick
+  bool goal_reached() const { return goal_reached_; }  ///< |dp_xy| < goal_tolerance this tick
+  bool initialized() const { return initialized_; }    ///< n_f has been set
 
  private:
   PushTaskConfig config_;

@@ -10,10 +10,9 @@
 // the equalities, redundant consistent equalities) is handled, not rejected.
 #pragma once
 
+#include <Eigen/Core>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace mm::control {
 
@@ -52,7 +51,7 @@ struct QpProblem {
 struct QpSettings {
   /// Active-set changes before kIterationLimit, >= 1 (scenario files: at most 1e6).
   int max_iterations = 100;
-  bool warm_start = true;    ///< start from the previous Solve's active set
+  bool warm_start = true;  ///< start from the previous Solve's active set
 };
 
 /// Solution and certificate. Multipliers follow L = f + y_bounds' x + y_in' (A_in x - b_in)
@@ -112,59 +111,78 @@ class QpSolver {
 
   // Each step is a template on the problem size N, instantiated for N = 9 (the controller's
   // size: loops of known length unroll and vectorise) and N = 0 (any n, read from n_).
-  template <int N> QpStatus SolveImpl(const QpProblem& problem);
-  template <int N> QpStatus Prepare(const QpProblem& problem);  // checks, copies, factors H
-  template <int N> void EnsureJ0();       // J0 = L^-T, once per factorisation of H
-  template <int N> void FormJ();          // J = J0 P_0.. (lazily: most ticks never need it)
-  template <int N> void ResetActive();    // x = x0, empty working set
-  template <int N> Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
-  template <int N> bool AddEqualities();  // false: inconsistent equalities
-  template <int N> bool LoadWarmSet();    // previous working set, repaired; false: limit hit
-  template <int N> Outcome Iterate();     // the dual active-set loop
-  template <int N> void ComputeD(int c);  // d = J' n_c
-  template <int N> double NormalDot(int c, const double* v) const;  // n_c' v
-  template <int N> double Rhs(int c) const;                        // b_c
-  template <int N> double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
-  template <int N> void AddToFactor(int c);  // appends c; d_ must hold J' n_c
-  template <int N> double MakeReflector(int q, double* tau);  // on d_[q..n): returns beta
-  template <int N> void ApplyReflectorToJ(int q, const double* v, double tau);
-  template <int N> void DropFromFactor(int k);  // removes working-set position k
-  template <int N> void SolveOnWorkingSet();  // x, u from the current factors directly
-  template <int N> void WriteSolution(QpStatus status);
+  template <int N>
+  QpStatus SolveImpl(const QpProblem& problem);
+  template <int N>
+  QpStatus Prepare(const QpProblem& problem);  // checks, copies, factors H
+  template <int N>
+  void EnsureJ0();  // J0 = L^-T, once per factorisation of H
+  template <int N>
+  void FormJ();  // J = J0 P_0.. (lazily: most ticks never need it)
+  template <int N>
+  void ResetActive();  // x = x0, empty working set
+  template <int N>
+  Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
+  template <int N>
+  bool AddEqualities();  // false: inconsistent equalities
+  template <int N>
+  bool LoadWarmSet();  // previous working set, repaired; false: limit hit
+  template <int N>
+  Outcome Iterate();  // the dual active-set loop
+  template <int N>
+  void ComputeD(int c);  // d = J' n_c
+  template <int N>
+  double NormalDot(int c, const double* v) const;  // n_c' v
+  template <int N>
+  double Rhs(int c) const;  // b_c
+  template <int N>
+  double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
+  template <int N>
+  void AddToFactor(int c);  // appends c; d_ must hold J' n_c
+  template <int N>
+  double MakeReflector(int q, double* tau);  // on d_[q..n): returns beta
+  template <int N>
+  void ApplyReflectorToJ(int q, const double* v, double tau);
+  template <int N>
+  void DropFromFactor(int k);  // removes working-set position k
+  template <int N>
+  void SolveOnWorkingSet();  // x, u from the current factors directly
+  template <int N>
+  void WriteSolution(QpStatus status);
 
   QpSettings settings_;
   int n_ = 0, max_in_ = 0, max_eq_ = 0;
   int num_in_ = 0, num_eq_ = 0;  // of the problem being solved
   QpSolution solution_;
 
-  std::vector<double> h_cache_;    // n x n: the H whose factor L_ / J0_ hold
+  std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
   bool h_cache_valid_ = false;
-  std::vector<double> L_;          // n x n lower Cholesky factor of H (column-major)
+  std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
   std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
-  std::vector<double> J0_;         // n x n, L^-T (upper triangular), valid if j0_valid_
+  std::vector<double> J0_;          // n x n, L^-T (upper triangular), valid if j0_valid_
   bool j0_valid_ = false;
-  std::vector<double> J_;          // n x n, L^-T Q for the current working set
-  bool j_ready_ = false;           // J_ formed in this Solve
-  std::vector<double> R_;          // n x n upper triangular (column j: working-set entry j)
-  std::vector<double> V_;          // n x n: column j the equality phase's reflector j (rows j..)
-  std::vector<double> tau_;        // n: its scale
-  int refl_count_ = 0;             // reflectors not yet applied to J (J not formed)
-  std::vector<double> normals_;    // (max_in + max_eq) x n, row-major, n' x >= b form
-  std::vector<double> rhs_;        // max_in + max_eq
-  std::vector<double> sq_norm_;    // max_in + max_eq: ||n_c||^2 (0: a zero row, skipped)
+  std::vector<double> J_;            // n x n, L^-T Q for the current working set
+  bool j_ready_ = false;             // J_ formed in this Solve
+  std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
+  std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
+  std::vector<double> tau_;          // n: its scale
+  int refl_count_ = 0;               // reflectors not yet applied to J (J not formed)
+  std::vector<double> normals_;      // (max_in + max_eq) x n, row-major, n' x >= b form
+  std::vector<double> rhs_;          // max_in + max_eq
+  std::vector<double> sq_norm_;      // max_in + max_eq: ||n_c||^2 (0: a zero row, skipped)
   std::vector<double> g_, lb_, ub_;  // n
-  std::vector<double> x0_, x_;     // n: unconstrained minimiser, current iterate
-  std::vector<double> d_, z_, r_, w_;  // n: J' n_p, primal step, dual step, scratch
-  std::vector<double> u_;          // n: multipliers of the working set (n' x >= b form)
-  std::vector<int> work_;          // n: constraint id at each working-set position
+  std::vector<double> x0_, x_;       // n: unconstrained minimiser, current iterate
+  std::vector<double> d_, z_, r_, w_;   // n: J' n_p, primal step, dual step, scratch
+  std::vector<double> u_;               // n: multipliers of the working set (n' x >= b form)
+  std::vector<int> work_;               // n: constraint id at each working-set position
   std::vector<unsigned char> in_work_;  // 2n + max_in + max_eq: 1 in the working set,
                                         // 2 set aside as redundant with it
   bool set_aside_ = false;              // some in_work_ entry is 2
-  int q_ = 0;                      // working-set size
-  int q_eq_ = 0;                   // the first q_eq_ entries are equalities (never dropped)
-  int changes_ = 0;                // working-set additions + removals of inequalities
+  int q_ = 0;                           // working-set size
+  int q_eq_ = 0;                        // the first q_eq_ entries are equalities (never dropped)
+  int changes_ = 0;                     // working-set additions + removals of inequalities
 
-  std::vector<int> warm_active_;   // previous optimal inequality working set (internal ids)
+  std::vector<int> warm_active_;  // previous optimal inequality working set (internal ids)
   int warm_count_ = 0;
   int warm_num_in_ = -1, warm_num_eq_ = -1;  // the row counts it belongs to
 };

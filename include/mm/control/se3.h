@@ -2,10 +2,9 @@
 // orientation error of (5) and the planar slerp of (14).
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace mm::control {
 

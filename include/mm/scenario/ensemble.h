@@ -35,10 +35,10 @@ struct EnsembleSpec {
 
 /// One run of an ensemble.
 struct EnsembleRun {
-  int variant = 0;        ///< index into EnsembleSpec::variants (0 when there are none)
+  int variant = 0;  ///< index into EnsembleSpec::variants (0 when there are none)
   std::uint64_t seed = 1;
-  int perturbation = 0;   ///< 0: the unperturbed start
-  std::string label;      ///< e.g. "force_N=[0,15,0] seed=2 p=1", for messages
+  int perturbation = 0;  ///< 0: the unperturbed start
+  std::string label;     ///< e.g. "force_N=[0,15,0] seed=2 p=1", for messages
   Metrics metrics;
 };
 
@@ -56,8 +56,8 @@ std::vector<EnsembleRun> RunEnsemble(const std::string& file,
 
 /// Statistics over an ensemble's runs.
 struct Spread {
-  int n = 0;          ///< runs with a finite value
-  int missing = 0;    ///< runs without the metric or with NaN
+  int n = 0;        ///< runs with a finite value
+  int missing = 0;  ///< runs without the metric or with NaN
   double min = 0.0, median = 0.0, max = 0.0, mean = 0.0;
 };
 

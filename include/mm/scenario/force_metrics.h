@@ -6,9 +6,8 @@
 // MuJoCo). Both accumulators preallocate at construction; Add() never allocates.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "mm/scenario/runner.h"
 
@@ -21,8 +20,8 @@ class ForceStepMetrics {
   /// from the step's start until the true force enters the band |f - f_d| <= band_N for good
   /// (within the step). step_start_s strictly increasing, step_force_N the desired pressing
   /// force of each, end_s the end of the last step.
-  ForceStepMetrics(std::vector<double> step_start_s, std::vector<double> step_force_N,
-                   double end_s, double steady_window_s = 1.5, double band_N = 1.0);
+  ForceStepMetrics(std::vector<double> step_start_s, std::vector<double> step_force_N, double end_s,
+                   double steady_window_s = 1.5, double band_N = 1.0);
 
   /// One tick at time t (s): desired, measured and true pressing forces (N).
   void Add(double t, double f_desired, double f_measured, double f_true);

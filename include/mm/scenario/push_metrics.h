@@ -29,8 +29,8 @@ class PushMetrics {
   /// ee_goal_dist_m, barrel_travel_m, contact_fraction, max_lateral_after_perturbation_m (max
   /// barrel y offset after the perturbation, signed toward the push), contact_lost_after_s and
   /// regain_contact_s (after the perturbation's start: when contact was first lost, and when
-  /// it was next regained; 0 and 0 if not lost within 3 s of it, NaN if not regained), recrossed_y0 (1 if
-  /// the barrel, once pushed off y = 0 by more than 1 cm, came back across it).
+  /// it was next regained; 0 and 0 if not lost within 3 s of it, NaN if not regained), recrossed_y0
+  /// (1 if the barrel, once pushed off y = 0 by more than 1 cm, came back across it).
   Metrics Finish() const;
 
  private:

@@ -18,11 +18,11 @@ namespace mm::scenario {
 
 /// What one control tick saw and did, for observers (video, live plots). Valid during OnTick.
 struct TickView {
-  double t = 0.0;                                      ///< s
-  const sim::World* world = nullptr;                   ///< state at t, before the step
+  double t = 0.0;                                        ///< s
+  const sim::World* world = nullptr;                     ///< state at t, before the step
   const control::TrajectorySample* reference = nullptr;  ///< desired pose and twist at t
   const sim::Measurement* measurement = nullptr;
-  const control::ControllerInput* input = nullptr;     ///< incl. the obstacles the controller used
+  const control::ControllerInput* input = nullptr;  ///< incl. the obstacles the controller used
   const control::ControllerOutput* output = nullptr;
   /// The latest lidar scan (true sensor pose), or null when the run has no lidar.
   const sim::LidarScan* scan = nullptr;
@@ -72,13 +72,13 @@ class RunInterrupted : public std::runtime_error {
 using Metrics = std::vector<std::pair<std::string, double>>;
 
 struct RunSummary {
-  std::string name;        ///< scenario name
-  std::string out_dir;     ///< where the outputs went ("" if none)
-  Metrics metrics;         ///< also written to metrics.csv
+  std::string name;     ///< scenario name
+  std::string out_dir;  ///< where the outputs went ("" if none)
+  Metrics metrics;      ///< also written to metrics.csv
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   long ticks = 0;
-  long qp_failures = 0;    ///< ticks whose QP1 was not optimal (fallbacks included)
+  long qp_failures = 0;  ///< ticks whose QP1 was not optimal (fallbacks included)
 };
 
 /// The scenario's simulated world: its sim section with the scene's MJCF inserted, not yet
@@ -91,8 +91,8 @@ sim::World MakeWorld(const Scenario& scenario);
 /// follow the parts the scenario enables: table, barrel, human, obstacles).
 std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario);
 
-/// Runs the scenario to its end (or until options.stop: RunInterrupted). Throws std::runtime_error on a set-up problem (model file,
-/// output folder); per-tick problems are counted, never thrown.
+/// Runs the scenario to its end (or until options.stop: RunInterrupted). Throws std::runtime_error
+/// on a set-up problem (model file, output folder); per-tick problems are counted, never thrown.
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace mm::scenario

@@ -107,11 +107,11 @@ struct LidarSettings {
 struct Scenario {
   std::string name;  ///< also the run folder's name; default: the file stem
   std::string description;
-  std::string source;        ///< file path, or the source name given to LoadScenarioString
+  std::string source;  ///< file path, or the source name given to LoadScenarioString
   /// Simulated time (s), in [0.008, 1e6]: at least one 8 ms control tick, at most 1.25e8
   /// ticks, over which t stays resolved to 1.2e-10 s (the sensor schedules' slack is 1e-9 s).
   double duration_s = 30.0;
-  std::uint64_t seed = 1;    ///< the sim's noise seed; copied into world.seed on load
+  std::uint64_t seed = 1;  ///< the sim's noise seed; copied into world.seed on load
   RobotStart robot;
   control::ControllerConfig controller;
   TaskSettings task;
@@ -119,7 +119,7 @@ struct Scenario {
   /// Table, barrel, perturbation, at most 1000 obstacle posts (added to world.scene_xml).
   sim::SceneConfig environment;
   sim::HumanConfig human;  ///< a virtual human pulling the EE; path_m: at most 1000 points
-  LidarSettings lidar;           ///< obstacle sensing (environment.obstacles)
+  LidarSettings lidar;     ///< obstacle sensing (environment.obstacles)
   OutputSettings outputs;
 };
 

@@ -2,10 +2,9 @@
 // (the real robot's controller limits and the sensors' datasheets).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace mm::sim {
 
@@ -34,7 +33,7 @@ struct ActuationConfig {
   /// (the real robot's drivers take at least one period; 16 bounds the command ring).
   int latency_ticks = 1;
   Eigen::Vector3d base_accel_limit = Eigen::Vector3d(1.0, 1.0, 1.0);  ///< m/s^2, m/s^2, rad/s^2
-  double arm_accel_limit = 8.0;      ///< rad/s^2 per joint, > 0
+  double arm_accel_limit = 8.0;                                       ///< rad/s^2 per joint, > 0
   /// Hz, bandwidth of the joint servo behind the velocity interface: >= kMinServoFrequencyHz
   /// and 2 pi f timestep_s <= 0.3 (24 Hz at the default 2 ms step; see ValidateWorldConfig).
   double servo_frequency_hz = 10.0;
@@ -45,23 +44,23 @@ struct ActuationConfig {
 /// Sensor noise (standard deviations) and rates; all off when enabled = false.
 struct NoiseConfig {
   bool enabled = true;
-  double mocap_position_m = 0.0005;  ///< Vicon base position, per axis
-  double mocap_yaw_rad = 0.001;      ///< Vicon base yaw
-  Eigen::Vector3d ft_force_N = Eigen::Vector3d(1.2, 1.2, 0.5);       ///< FT 300 datasheet
+  double mocap_position_m = 0.0005;                             ///< Vicon base position, per axis
+  double mocap_yaw_rad = 0.001;                                 ///< Vicon base yaw
+  Eigen::Vector3d ft_force_N = Eigen::Vector3d(1.2, 1.2, 0.5);  ///< FT 300 datasheet
   Eigen::Vector3d ft_torque_Nm = Eigen::Vector3d(0.02, 0.02, 0.03);  ///< FT 300 datasheet
-  double ft_bias_force_N = 2.0;    ///< std dev of the constant sensor bias (zeroed at start)
+  double ft_bias_force_N = 2.0;  ///< std dev of the constant sensor bias (zeroed at start)
   double ft_bias_torque_Nm = 0.05;
 };
 
 struct WorldConfig {
-  std::string model_path;          ///< MJCF file; empty: models/ur10_ridgeback.xml
+  std::string model_path;  ///< MJCF file; empty: models/ur10_ridgeback.xml
   /// Extra MJCF inserted just before the model's closing </worldbody> (obstacles, tables,
   /// barrels); empty: the robot alone. Default-class geoms (contype = conaffinity = 1) collide
   /// with the robot and the floor.
   std::string scene_xml;
   /// s, physics step: in [kMinTimestepS, control_period_s] and divides control_period_s.
   double timestep_s = 0.002;
-  double control_period_s = 0.008; ///< 125 Hz
+  double control_period_s = 0.008;  ///< 125 Hz
   /// Hz, FT 300 output rate (held between samples), in [kMinSensorRateHz, kMaxSensorRateHz].
   double ft_rate_hz = 100.0;
   ActuationConfig actuation;

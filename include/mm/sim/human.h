@@ -5,11 +5,10 @@
 // like any other contact; the controller is not told about it.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mm/sim/world.h"
 

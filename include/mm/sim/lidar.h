@@ -4,12 +4,12 @@
 // mm/control/obstacle_extraction.h (ToScanView below bridges the two).
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/se3.h"
@@ -21,16 +21,16 @@ inline constexpr double kDeg = 3.14159265358979323846 / 180.0;  ///< rad per deg
 
 /// Defaults: the UST-10LX datasheet (FACTS 3, mmc docs/manuals/hokuyo/hokuyo-ust-10LX.pdf).
 struct LidarConfig {
-  double fov_rad = 270.0 * kDeg;         ///< (0, 2 pi]: 270 deg, centred on the site's +x
+  double fov_rad = 270.0 * kDeg;  ///< (0, 2 pi]: 270 deg, centred on the site's +x
   /// (0, fov_rad]: beam spacing, 0.25 deg (1081 beams); fov_rad / resolution_rad <= 1e6 beams
   /// (the scan's arrays are allocated once, 24 MB at most).
   double resolution_rad = 0.25 * kDeg;
-  double range_min_m = 0.06;                    ///< >= 0: nearer surfaces give no return
-  double range_max_m = 10.0;                    ///< > range_min_m: farther surfaces give none
+  double range_min_m = 0.06;  ///< >= 0: nearer surfaces give no return
+  double range_max_m = 10.0;  ///< > range_min_m: farther surfaces give none
   /// Hz, in [kMinSensorRateHz, kMaxSensorRateHz] = [0.1, 1e4] (config.h): scan period 25 ms.
   /// Update scans at most once per call, so above the caller's rate (125 Hz) scans are skipped.
   double rate_hz = 40.0;
-  double noise_std_m = 0.03;                    ///< >= 0: repeatability sigma < 30 mm
+  double noise_std_m = 0.03;  ///< >= 0: repeatability sigma < 30 mm
   bool noise_enabled = true;
   std::uint64_t seed = 1;  ///< the noise stream; use the World's seed for a repeatable episode
   /// Geoms of this group are invisible to the lidar (-1: none). The robot's geoms are in group
@@ -51,10 +51,10 @@ inline constexpr double kNoReturn = std::numeric_limits<double>::infinity();
 /// scan by at most 9 mm, below the noise).
 struct LidarScan {
   double t = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN until the first scan
-  long sequence = -1;   ///< scans taken since construction or Reset, minus one: -1 = none yet
+  long sequence = -1;  ///< scans taken since construction or Reset, minus one: -1 = none yet
   int num_beams = 0;
-  double angle_min = 0.0;        ///< rad, sensor frame
-  double angle_increment = 0.0;  ///< rad, > 0
+  double angle_min = 0.0;                   ///< rad, sensor frame
+  double angle_increment = 0.0;             ///< rad, > 0
   double range_min = 0.0, range_max = 0.0;  ///< m, every finite range lies in [min, max]
   /// m, size num_beams (allocated once): range with noise, or kNoReturn.
   std::vector<double> ranges;
@@ -102,11 +102,11 @@ class Lidar {
 
   LidarConfig config_;
   int site_id_ = -1;
-  int site_body_ = -1;  // the laser's own body: mj_ray skips it
+  int site_body_ = -1;   // the laser's own body: mj_ray skips it
   int robot_root_ = -1;  // root body of the robot's tree: hits on it are cast through
   mjtByte geom_group_[mjNGROUP] = {};
   std::vector<double> cos_, sin_;  // per beam, in the sensor frame
-  long next_scan_ = 0;  // index k of the next due scan, at k / rate_hz
+  long next_scan_ = 0;             // index k of the next due scan, at k / rate_hz
   long rays_cast_ = 0;
   LidarScan scan_;
   std::mt19937_64 engine_;

@@ -10,13 +10,13 @@
 // no other GL library: MuJoCo's GLAD loader finds OSMesaGetProcAddress at run time (FACTS 4).
 #pragma once
 
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <mujoco/mujoco.h>
 
 namespace mm::sim {
 
@@ -35,7 +35,7 @@ struct CameraView {
   enum class Kind { kFree, kModel };
   Kind kind = Kind::kFree;
   Eigen::Vector3d lookat = Eigen::Vector3d(0.0, 0.0, 0.7);  ///< m, world frame
-  double distance = 4.0;     ///< m
+  double distance = 4.0;                                    ///< m
   double azimuth = 135.0;    ///< deg, about world z; 90 looks along +y
   double elevation = -25.0;  ///< deg; -90 looks straight down
   int model_camera = -1;     ///< kModel: the mjModel camera id
@@ -78,10 +78,10 @@ struct SceneOverlay {
   bool has_force = false;
   Eigen::Vector3d force_origin = Eigen::Vector3d::Zero();  ///< m, where the arrow starts
   Eigen::Vector3d force = Eigen::Vector3d::Zero();         ///< N, drawn at force_scale m/N
-  double force_scale = 0.01;  ///< m per N (40 N: a 0.4 m arrow)
-  double min_force = 2.0;     ///< N; smaller forces (sensor noise) are not drawn
-  std::string caption;        ///< top-left text, lines separated by '\n' ("" for none)
-  std::string caption_values; ///< its right-hand column, lines matching `caption`
+  double force_scale = 0.01;                               ///< m per N (40 N: a 0.4 m arrow)
+  double min_force = 2.0;      ///< N; smaller forces (sensor noise) are not drawn
+  std::string caption;         ///< top-left text, lines separated by '\n' ("" for none)
+  std::string caption_values;  ///< its right-hand column, lines matching `caption`
 };
 
 /// One OSMesa context, one MuJoCo GL context, one abstract scene. Not thread-safe; a Renderer

@@ -10,10 +10,9 @@
 // the one that acts. The barrel has one number for the floor and one for the tool.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mm/control/se3.h"
 #include "mm/sim/world.h"
@@ -34,10 +33,10 @@ struct TableConfig {
 struct BarrelConfig {
   bool enabled = false;
   Eigen::Vector2d position_m = Eigen::Vector2d(2.0, 0.0);  ///< world x, y of the axis
-  double radius_m = 0.28;  ///< > 0
-  double height_m = 0.85;  ///< > 0
-  double mass_kg = 8.0;    ///< > 0, uniform solid cylinder
-  double friction = 0.4;   ///< sliding friction against the floor (>= 0)
+  double radius_m = 0.28;                                  ///< > 0
+  double height_m = 0.85;                                  ///< > 0
+  double mass_kg = 8.0;                                    ///< > 0, uniform solid cylinder
+  double friction = 0.4;  ///< sliding friction against the floor (>= 0)
   /// Sliding friction against the robot's tool (>= 0): the foam on the drum's plastic. No
   /// source gives it; see scenarios/paper/fig11_pushing.yaml for the value used and why.
   double contact_friction = 0.4;
@@ -47,8 +46,8 @@ struct BarrelConfig {
 /// duration_s) (xfrc_applied), like a person shoving it.
 struct PerturbationConfig {
   bool enabled = false;
-  double time_s = 8.0;      ///< >= 0
-  double duration_s = 0.5;  ///< > 0
+  double time_s = 8.0;                                        ///< >= 0
+  double duration_s = 0.5;                                    ///< > 0
   Eigen::Vector3d force_N = Eigen::Vector3d(0.0, 60.0, 0.0);  ///< world frame, finite
 };
 
@@ -56,8 +55,8 @@ struct PerturbationConfig {
 /// floor, a plain default-group geom (visible to the lidar, colliding with the robot).
 struct ObstacleConfig {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< world x, y of the axis
-  double radius_m = 0.1;  ///< > 0
-  double height_m = 1.0;  ///< > 0
+  double radius_m = 0.1;                                 ///< > 0
+  double height_m = 1.0;                                 ///< > 0
 };
 
 struct SceneConfig {
@@ -72,7 +71,8 @@ struct SceneConfig {
 void ValidateSceneConfig(const SceneConfig& config);
 
 /// The MJCF of the enabled parts (bodies "table" and "barrel", geoms "table_top", "barrel"
-/// (the shell the tool touches) and "barrel_base" (the disc on the floor)), to go before </worldbody>; "" when nothing is enabled. Validates first.
+/// (the shell the tool touches) and "barrel_base" (the disc on the floor)), to go before
+/// </worldbody>; "" when nothing is enabled. Validates first.
 std::string SceneXml(const SceneConfig& config);
 
 /// The scene's parts inside one World. Holds ids only; the World must outlive it. Never

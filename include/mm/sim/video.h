@@ -1,9 +1,10 @@
 // H.264 MP4 encoding by piping raw RGB frames into an `ffmpeg` child process.
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <string>
-#include <sys/types.h>
 
 namespace mm::sim {
 
@@ -12,11 +13,11 @@ namespace mm::sim {
 std::string FindExecutable(const std::string& name);
 
 struct VideoConfig {
-  std::string path;            ///< output .mp4
-  int width = 640;             ///< pixels, even
-  int height = 480;            ///< pixels, even
-  double fps = 30.0;           ///< frames per second of the video clock, (0, 240]
-  int crf = 23;                ///< x264 quality (0 best .. 51 worst)
+  std::string path;               ///< output .mp4
+  int width = 640;                ///< pixels, even
+  int height = 480;               ///< pixels, even
+  double fps = 30.0;              ///< frames per second of the video clock, (0, 240]
+  int crf = 23;                   ///< x264 quality (0 best .. 51 worst)
   std::string ffmpeg = "ffmpeg";  ///< executable, looked up on $PATH
 };
 

@@ -4,14 +4,14 @@
 // (encoders, motion capture, FT 300) with the sensors' noise and rates.
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "mm/control/se3.h"
 #include "mm/sim/config.h"
@@ -82,7 +82,7 @@ class World {
   /// The velocity the actuation currently follows (input space: base frame for the base), after
   /// latency and acceleration limits.
   const control::Vector9d& FollowedVelocity() const { return v_follow_; }
-  double foam_deflection() const;    ///< m, foam slide position (< 0: compressed)
+  double foam_deflection() const;  ///< m, foam slide position (< 0: compressed)
   double time() const { return data_->time; }
   long tick() const { return tick_; }
   int substeps() const { return substeps_; }
@@ -132,11 +132,11 @@ class World {
   control::Vector9d velocity_limit_ = control::Vector9d::Zero();
 
   // Actuation state.
-  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};  // ring, indexed by tick
-  control::Vector9d command_ = control::Vector9d::Zero();   // the latest SetCommand
-  control::Vector9d v_follow_ = control::Vector9d::Zero();  // followed input velocity
-  control::Vector9d q_target_ = control::Vector9d::Zero();  // servo reference position
-  control::Vector9d qdot_ref_ = control::Vector9d::Zero();  // servo reference velocity
+  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};        // ring, indexed by tick
+  control::Vector9d command_ = control::Vector9d::Zero();                // the latest SetCommand
+  control::Vector9d v_follow_ = control::Vector9d::Zero();               // followed input velocity
+  control::Vector9d q_target_ = control::Vector9d::Zero();               // servo reference position
+  control::Vector9d qdot_ref_ = control::Vector9d::Zero();               // servo reference velocity
   std::vector<double> accel_scratch_, inertial_scratch_, qvel_scratch_;  // nv, sized once
   control::Vector9d accel_limit_ = control::Vector9d::Zero();
   control::Vector9d kp_ = control::Vector9d::Zero(), kd_ = control::Vector9d::Zero();
@@ -153,8 +153,8 @@ class World {
     double operator()() { return normal(engine); }
   };
   NoiseStream mocap_noise_, ft_noise_, ft_bias_noise_;
-  control::Vector6d ft_bias_ = control::Vector6d::Zero();       // true sensor bias
-  control::Vector6d ft_zero_ = control::Vector6d::Zero();       // offset removed by zeroing
+  control::Vector6d ft_bias_ = control::Vector6d::Zero();  // true sensor bias
+  control::Vector6d ft_zero_ = control::Vector6d::Zero();  // offset removed by zeroing
   long ft_next_sample_ = 0;  // index k of the next FT sample, due at k / ft_rate_hz
   control::Vector6d ft_held_ = control::Vector6d::Zero();  // latest sample, as w_ee
   double ft_held_t_ = 0.0;
