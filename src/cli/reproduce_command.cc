@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "job_pool.h"
+#include "mm/control/data_dir.h"
 #include "mm/scenario/csv.h"
 #include "progress.h"
 
@@ -72,7 +73,7 @@ const std::vector<std::string> kFig10Grid = {
 
 int ReproduceCommand(const ReproduceArgs& args) {
   if (args.video) CheckVideoSupport();
-  const std::string source = MMSIM_SOURCE_DIR;
+  const std::string source = control::DataDir();
   const std::string scen_dir =
       args.scenarios_dir.empty() ? source + "/scenarios/paper" : args.scenarios_dir;
   const std::string tools_dir = args.tools_dir.empty() ? source + "/tools" : args.tools_dir;

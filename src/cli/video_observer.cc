@@ -9,6 +9,7 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/run_configs.h"
 #include "mm/sim/video.h"
 #include "mm/sim/world.h"
 #include "progress.h"
@@ -73,7 +74,7 @@ void CheckCamera(const std::string& camera, const scenario::Scenario& scenario) 
 void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World& world) {
   world_ = &world;
   name_ = scenario.name;
-  dt_ = scenario.world.control_period_s;
+  dt_ = scenario::ControlPeriodS(scenario);
   total_frames_ = static_cast<long>(std::ceil(scenario.duration_s * options_.fps - 1e-9));
 
   // The whole desired path, as the runner builds it: relative to the EE's start pose.

@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "mm/control/data_dir.h"
+
 namespace mm::control {
 namespace {
 
@@ -136,9 +138,7 @@ bool IsRevolute(const urdf::Joint& j) {
 
 }  // namespace
 
-std::string RobotModel::DefaultUrdfPath() {
-  return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.urdf";
-}
+std::string RobotModel::DefaultUrdfPath() { return DataDir() + "/models/ur10_ridgeback.urdf"; }
 
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& ee_frame) {
   std::ifstream in(path);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mm/scenario/csv.h"
+#include "mm/scenario/run_configs.h"
 #include "mm/scenario/runner.h"
 
 namespace mm::scenario {
@@ -46,7 +47,7 @@ std::uint64_t HeaderBytes(const std::vector<std::string>& columns) {
 OutputEstimate EstimateOutputBytes(const Scenario& s) {
   OutputEstimate e;
   e.scenario_yaml = ToYaml(s).size();
-  const double dt = s.world.control_period_s;
+  const double dt = ControlPeriodS(s);
   // As RunScenario counts: lround(duration / dt) ticks, every Nth one written. In double, so
   // that an absurd duration cannot overflow before the loader's bound is checked elsewhere.
   const double ticks = std::round(s.duration_s / dt);

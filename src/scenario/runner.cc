@@ -18,6 +18,7 @@
 #include "mm/scenario/force_metrics.h"
 #include "mm/scenario/metrics.h"
 #include "mm/scenario/push_metrics.h"
+#include "mm/scenario/run_configs.h"
 #include "mm/sim/human.h"
 #include "mm/sim/lidar.h"
 #include "mm/sim/scene.h"
@@ -208,10 +209,8 @@ std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
 }
 
 sim::World MakeWorld(const Scenario& scenario) {
-  sim::WorldConfig config = scenario.world;
-  config.scene_xml += sim::SceneXml(scenario.environment);
   try {
-    return sim::World(config);
+    return sim::World(DeriveRunConfigs(scenario).world);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(scenario.source + ": sim: " + e.what(), scenario.source, 0, 0, "sim");
   } catch (const std::runtime_error& e) {
@@ -237,13 +236,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   std::optional<sim::VirtualHuman> human;
   if (scenario.human.enabled) human.emplace(scenario.human, world, scenario.seed);
 
-  control::ControllerConfig controller_config = scenario.controller;
-  controller_config.task = scenario.task.mode;
-  controller_config.dt = scenario.world.control_period_s;
-  control::WholeBodyController controller(model, controller_config);
+  const RunConfigs configs = DeriveRunConfigs(scenario);
+  control::WholeBodyController controller(model, configs.controller);
   // The trajectory is relative to the EE's start pose, as in the authors' scripts.
   const control::Trajectory trajectory(scenario.task.trajectory, StartPose(model, q0));
-  const double dt = scenario.world.control_period_s;
+  const double dt = configs.world.control_period_s;
 
   // Experiment metrics, enabled by what the scenario holds: a table and a desired force give
   // the force-step figures (EE holding a point, Fig. 6) or the per-lap surface figures (EE on
@@ -264,13 +261,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // Remembered obstacles are kept where the scan cannot see them whole: beyond the field of
   // view, or within 30 deg of its edge (a post cut by the edge gives a small circle at the
   // wrong place).
-  const double memory_half_angle = 0.5 * scenario.lidar.sensor.fov_rad - 30.0 * sim::kDeg;
+  const double memory_half_angle = 0.5 * configs.lidar.fov_rad - 30.0 * sim::kDeg;
   long last_scan = -1, scans = 0;
   double sum_seen = 0.0;
   if (scenario.lidar.enabled) {
-    sim::LidarConfig lidar_config = scenario.lidar.sensor;
-    lidar_config.seed = scenario.seed;
-    lidar_config.noise_enabled = scenario.lidar.noise;
+    const sim::LidarConfig& lidar_config = configs.lidar;
     lidar.emplace(world.model(), world.lidar_site_id(), lidar_config);
     lidar->Reset();
     extractor.emplace(scenario.lidar.extraction);
@@ -278,8 +273,8 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // Ground-truth clearance d_o = |p_o - p_b| - r_o - r_b of every post (the sim's, not the
   // lidar's), its minimum over the run, and the ticks below d_s.
   const std::vector<sim::ObstacleConfig>& posts = scenario.environment.obstacles;
-  const double r_base = controller_config.obstacles.base_radius;
-  const double d_safe = controller_config.obstacles.safety_distance;
+  const double r_base = configs.controller.obstacles.base_radius;
+  const double d_safe = configs.controller.obstacles.safety_distance;
   std::vector<double> min_clearance(posts.size(), std::numeric_limits<double>::infinity());
   long violation_ticks = 0;
   // The same for the chassis box itself (geom "chassis", its x-y half extents about the base
@@ -314,7 +309,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   if (scene.has_barrel()) {
     const sim::PerturbationConfig& p = scenario.environment.perturbation;
-    push_metrics.emplace(controller_config.push.goal_xy, controller_config.push.f_threshold,
+    push_metrics.emplace(configs.controller.push.goal_xy, configs.controller.push.f_threshold,
                          p.enabled ? p.time_s : -1.0);
   }
   long non_finite_ticks = 0;

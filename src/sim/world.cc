@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "mm/control/data_dir.h"
+
 namespace mm::sim {
 namespace {
 
@@ -68,9 +70,7 @@ std::string Num(double x) {
   return buf;
 }
 
-std::string DefaultModelPath() {
-  return std::string(MMSIM_SOURCE_DIR) + "/models/ur10_ridgeback.xml";
-}
+std::string DefaultModelPath() { return control::DataDir() + "/models/ur10_ridgeback.xml"; }
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
