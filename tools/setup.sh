@@ -8,6 +8,8 @@ MMSIM_PACKAGES=(
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev libmujoco-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev ffmpeg python3-matplotlib python3-numpy python3-yaml
+  # tests/scenario: every scenario file validated against `mmsim schema` by a real validator
+  python3-jsonschema
   # tools/fuzz.sh: clang 14 with libFuzzer and the sanitizer runtimes
   clang libfuzzer-14-dev libclang-rt-14-dev
 )
