@@ -12,6 +12,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mmsim_results  # noqa: E402  (the metrics.csv reader the tools share)
+
 # Table I of the paper: RMS position error (mm) and orientation error (rad), hardware.
 PAPER_TABLE1 = {  # name: (pos-only pos, pos-only ori, full pos, full ori)
     "line": (1.91, 0.16, 1.84, 0.0010),
@@ -35,25 +38,11 @@ ORDER = ["line", "sine", "figure8", "square", "ellipse", "spiral", "rotate"]
 
 
 def read_metrics(dirs):
-    """{scenario name: {metric: mean over the dirs that have it}}."""
-    sums, counts = {}, {}
-    for top in dirs:
-        if not os.path.isdir(top):
-            sys.exit(f"paper_tables: no such folder: {top}")
-        for name in sorted(os.listdir(top)):
-            path = os.path.join(top, name, "metrics.csv")
-            if not os.path.isfile(path):
-                continue
-            with open(path, newline="") as f:
-                rows = list(csv.reader(f))
-            if len(rows) != 2 or len(rows[0]) != len(rows[1]):
-                sys.exit(f"paper_tables: {path}: expected a header row and one value row")
-            values = dict(zip(rows[0], (float(v) for v in rows[1])))
-            acc = sums.setdefault(name, {})
-            for key, value in values.items():
-                acc[key] = acc.get(key, 0.0) + value
-            counts[name] = counts.get(name, 0) + 1
-    return {n: {k: v / counts[n] for k, v in m.items()} for n, m in sums.items()}, counts
+    """{scenario name: {metric: mean over the dirs that have it}}, {name: number of dirs}."""
+    try:
+        return mmsim_results.mean_metrics(dirs)
+    except mmsim_results.ResultsError as e:
+        sys.exit(f"paper_tables: {e}")
 
 
 def fmt(value, digits):

@@ -13,7 +13,6 @@ Columns used (timeseries.csv, as src/scenario/runner.cc writes them):
   human_fx_N; with obstacle posts clearance_m (ground truth, base circle to the nearest post)
   and obstacles_seen. A plot whose columns are missing raises PlotError naming them.
 """
-import csv
 import math
 import os
 import re
@@ -30,6 +29,9 @@ try:
 except ImportError:  # the plots that need scenario.yaml say so
     yaml = None
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mmsim_results  # noqa: E402  (the timeseries.csv and metrics.csv readers)
+
 DPI = 80  # small PNGs: the README's figures must stay under 300 KB
 
 
@@ -44,12 +46,14 @@ class Run:
         self.dir = run_dir
         self.name = os.path.basename(os.path.normpath(run_dir))
         path = os.path.join(run_dir, "timeseries.csv")
-        if not os.path.isfile(path):
+        try:
+            table = mmsim_results.read_timeseries(path)
+        except mmsim_results.ResultsError as e:
+            raise PlotError(str(e)) from None
+        if table is None:
             raise PlotError(f"{path}: missing")
-        with open(path, newline="") as f:
-            rows = csv.reader(f)
-            header = next(rows)
-            data = np.array([[float(v) for v in row] for row in rows])
+        header, rows = table
+        data = np.array(rows)
         self.col = {n: data[:, i] for i, n in enumerate(header)} if data.size else {}
         self.metrics = read_metrics(os.path.join(run_dir, "metrics.csv"))
         self.scenario = {}
@@ -77,13 +81,11 @@ class Run:
 
 
 def read_metrics(path):
-    if not os.path.isfile(path):
+    """A run's metrics; {} when they are missing or malformed (Fig. 10 then shows gaps)."""
+    try:
+        return mmsim_results.read_metrics(path) or {}
+    except mmsim_results.ResultsError:
         return {}
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) != 2:
-        return {}
-    return {k: float(v) for k, v in zip(rows[0], rows[1])}
 
 
 def obstacles(run):

@@ -5,7 +5,6 @@ Usage: tools/plot_paths.py RESULTS_DIR OUT.png
 RESULTS_DIR holds the <trajectory>_position/timeseries.csv files that `mmsim suite` writes for
 scenarios/paper/table1. Needs Debian's python3-matplotlib and python3-numpy.
 """
-import csv
 import os
 import sys
 
@@ -15,15 +14,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mmsim_results  # noqa: E402  (the timeseries.csv reader the tools share)
+
 PANELS = [("line", "Line"), ("sine", "Sine"), ("figure8", "Figure 8"),
           ("square", "Square"), ("ellipse", "Ellipse"), ("spiral", "Spiral")]
 
 
 def load(path):
-    with open(path, newline="") as f:
-        rows = csv.reader(f)
-        header = next(rows)
-        data = np.array([[float(v) for v in row] for row in rows])
+    """(desired, actual) EE positions, N x 3 each, from a run's timeseries.csv."""
+    header, rows = mmsim_results.read_timeseries(path)
+    names = ["ee_des_x_m", "ee_des_y_m", "ee_des_z_m", "ee_x_m", "ee_y_m", "ee_z_m"]
+    missing = [n for n in names if n not in header]
+    if missing:
+        raise mmsim_results.ResultsError(f"{path}: no column {', '.join(missing)}")
+    if not rows:
+        raise mmsim_results.ResultsError(f"{path}: no rows after the header")
+    data = np.array(rows)
     col = {name: i for i, name in enumerate(header)}
     pick = lambda *names: data[:, [col[n] for n in names]]  # noqa: E731
     return pick("ee_des_x_m", "ee_des_y_m", "ee_des_z_m"), pick("ee_x_m", "ee_y_m", "ee_z_m")
@@ -68,6 +75,8 @@ def main():
         plot(sys.argv[1], sys.argv[2])
     except FileNotFoundError as e:
         sys.exit(str(e))
+    except mmsim_results.ResultsError as e:
+        sys.exit(f"plot_paths: {e}")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,6 @@ The tables need only the standard library; plots need python3-matplotlib/-numpy/
 Debian's /usr/bin/python3), and are skipped with a note when they are missing.
 """
 import argparse
-import csv
 import datetime
 import math
 import os
@@ -31,6 +30,7 @@ import sys
 import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mmsim_results  # noqa: E402  (readers of runs.csv and metrics.csv)
 import paper_tables  # noqa: E402  (the paper's Table I and II numbers)
 
 try:
@@ -43,6 +43,9 @@ except ImportError as e:  # no matplotlib/numpy: tables only
                  f"and use /usr/bin/python3)"
 
 README_FIGURE_LIMIT = 300 * 1024  # bytes
+# The columns of runs.csv this script reads (mmsim reproduce writes them; "video" may be absent).
+RUNS_COLUMNS = ["name", "group", "seed", "scenario", "run_dir", "status", "wall_time_s",
+                "sim_time_s", "error"]
 
 # What the paper says about each figure (quoted from Section IV), and its file names here.
 FIGURES = {
@@ -89,19 +92,12 @@ GENERIC = ["rms_pos_err_mm", "max_pos_err_mm", "rms_ori_err_rad", "max_ori_err_r
 GENERIC_SHOWN = ["rms_pos_err_mm", "rms_ori_err_rad", "mean_manipulability", "qp_failures"]
 
 
-def read_csv_dicts(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
 def read_metrics(path):
-    if not os.path.isfile(path):
+    """A run's metrics, or None when they are missing or malformed (its cells show "—")."""
+    try:
+        return mmsim_results.read_metrics(path)
+    except mmsim_results.ResultsError:
         return None
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) != 2 or len(rows[0]) != len(rows[1]):
-        return None
-    return {k: float(v) for k, v in zip(rows[0], rows[1])}
 
 
 def figure_number(scenario_rel):
@@ -135,9 +131,12 @@ class Report:
         self.plots_dir = os.path.join(self.out, "plots")
         os.makedirs(self.plots_dir, exist_ok=True)
         manifest = os.path.join(self.out, "runs.csv")
-        if not os.path.isfile(manifest):
+        try:
+            self.runs = mmsim_results.read_table(manifest, RUNS_COLUMNS)
+        except mmsim_results.ResultsError as e:
+            sys.exit(f"report: {e}")
+        if self.runs is None:
             sys.exit(f"report: {manifest}: missing (run mmsim reproduce first)")
-        self.runs = read_csv_dicts(manifest)
         for r in self.runs:
             r["metrics"] = read_metrics(os.path.join(self.out, r["run_dir"], "metrics.csv")) \
                 if r["status"] == "ok" and r["run_dir"] else None
