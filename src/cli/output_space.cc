@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "commands.h"
+#include "exit_codes.h"
 #include "progress.h"
 
 namespace mm::cli {

@@ -1,8 +1,8 @@
-// mmsim reproduce: every paper scenario (Tables for each seed, figures once), then report.md.
-#include <mujoco/mujoco.h>
-
+// mmsim reproduce: the runs of the scenarios folder's plan (reproduce.yaml: the Tables for each
+// seed, the figures once, the Fig. 10 grid), then runs.csv and report.md.
+#include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -10,211 +10,233 @@
 #include <thread>
 #include <vector>
 
+#include "batch_checks.h"
+#include "batch_outcome.h"
 #include "commands.h"
+#include "common_flags.h"
+#include "exit_codes.h"
 #include "interrupt.h"
 #include "job_pool.h"
 #include "mm/control/data_dir.h"
 #include "mm/scenario/csv.h"
-#include "progress.h"
-
-#ifndef MMSIM_VERSION
-#define MMSIM_VERSION "0.1.0"  // CMake passes project(VERSION)
-#endif
-#define MMSIM_VERSION_STRING MMSIM_VERSION
+#include "report_script.h"
+#include "reproduce_plan.h"
+#include "results_table.h"
+#include "scenario_files.h"
+#include "sweep_grid.h"
+#include "video_flags.h"
+#include "wall_clock.h"
 
 namespace mm::cli {
 
-namespace fs = std::filesystem;
-using scenario::CsvQuoted;
-using scenario::RunSummary;
-using scenario::Scenario;
-
 namespace {
 
-// One line of /proc/cpuinfo-style "key : value" text, or "".
-std::string CpuModel() {
-  std::FILE* f = std::fopen("/proc/cpuinfo", "r");
-  if (f == nullptr) return "";
-  char buf[512];
-  std::string model;
-  while (model.empty() && std::fgets(buf, sizeof buf, f)) {
-    const std::string l(buf);
-    if (l.rfind("model name", 0) == 0) {
-      const auto colon = l.find(':');
-      if (colon != std::string::npos) model = l.substr(colon + 2);
-    }
-  }
-  std::fclose(f);
-  while (!model.empty() && (model.back() == '\n' || model.back() == ' ')) model.pop_back();
-  return model;
-}
+namespace fs = std::filesystem;
+using scenario::CsvQuoted;
 
-// Shell-quotes one argument for std::system.
-std::string ShellQuoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+/// --seeds: at most this many (each seed repeats every run of a per-seed plan entry).
+constexpr std::size_t kMaxSeeds = 100;
 
-std::string DefaultPython() {
-  if (const char* env = std::getenv("MMSIM_PYTHON"); env != nullptr && *env != '\0') return env;
-  // Debian's interpreter has python3-matplotlib; a pyenv python3 on PATH may not.
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
+struct ReproduceArgs {
+  std::string out_dir = "results";
+  std::string scenarios_dir;                     // default: DataDir()/scenarios/paper
+  std::vector<std::uint64_t> seeds = {1, 2, 3};  // the Table runs, averaged as in the paper
+  int jobs = 0;
+  std::vector<std::string> overrides;  // applied to every run (e.g. duration_s=0.5 for tests)
+  bool quiet = false;
+  bool video = false;  // an MP4 for the runs the plan records
+  VideoFlags video_flags;
+  std::string python;  // interpreter for tools/report.py; "": $MMSIM_PYTHON or /usr/bin/python3
+  std::string command_line;  // for the report
+};
 
-}  // namespace
+// What runs.csv says of a job beside its result.
+struct PlannedRun {
+  std::string rel_file;  // below the scenarios folder
+  std::string group;
+  long seed;  // -1: the file did not load
+};
 
-// The Fig. 10 grid: both formulations, w from 0 (the normalisation) to 1e4. The paper gives no
-// values of w; in our units (the linear term w dt grad m' B u with m ~ 0.3) the Objective form
-// starts to trade tracking for MI above w ~ 100, so the grid spans 0 .. 1e4.
-const std::vector<std::string> kFig10Grid = {
-    "controller.manipulability.mode=objective,constraint",
-    "controller.manipulability.weight=0,10,100,300,1000,3000,10000"};
-
-int ReproduceCommand(const ReproduceArgs& args) {
-  if (args.video) CheckVideoSupport();
-  const std::string source = control::DataDir();
-  const std::string scen_dir =
-      args.scenarios_dir.empty() ? source + "/scenarios/paper" : args.scenarios_dir;
-  const std::string tools_dir = args.tools_dir.empty() ? source + "/tools" : args.tools_dir;
-  const std::string python = args.python.empty() ? DefaultPython() : args.python;
-  const std::string report_script = (fs::path(tools_dir) / "report.py").string();
-  if (!fs::exists(report_script)) {
-    throw std::runtime_error("reproduce: no report script " + report_script);
-  }
-  if (args.seeds.empty()) throw UsageError("--seeds: expected at least one seed");
-  if (args.seeds.size() > kMaxSeeds) {
-    throw UsageError("--seeds: " + std::to_string(args.seeds.size()) + " seeds; expected at most " +
+void CheckSeeds(const std::vector<std::uint64_t>& seeds) {
+  if (seeds.empty()) throw UsageError("--seeds: expected at least one seed");
+  if (seeds.size() > kMaxSeeds) {
+    throw UsageError("--seeds: " + std::to_string(seeds.size()) + " seeds; expected at most " +
                      std::to_string(kMaxSeeds) + " (each seed repeats every Table run)");
   }
-  for (std::size_t i = 0; i < args.seeds.size(); ++i) {
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (args.seeds[i] == args.seeds[j]) {
-        throw UsageError("--seeds: the seed " + std::to_string(args.seeds[i]) +
+      if (seeds[i] == seeds[j]) {
+        throw UsageError("--seeds: the seed " + std::to_string(seeds[i]) +
                          " is given twice (each seed's runs go to their own folder)");
       }
     }
   }
-  const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
+}
 
-  // Table scenarios (under a folder table*) once per seed, the paper averaging three runs;
-  // every other scenario (the figures) once, with its own seed.
-  std::vector<std::unique_ptr<Job>> jobs;
-  std::vector<std::string> rel_files, groups;
-  std::vector<long> job_seed;
+// The jobs of a batch with what runs.csv says of each; names unique per output folder.
+struct Batch {
+  Jobs jobs;
+  std::vector<PlannedRun> runs;
   std::map<std::string, std::string> name_to_file;
-  for (const std::string& file : files) {
-    const std::string rel = fs::relative(file, scen_dir).generic_string();
-    const bool table = rel.rfind("table", 0) == 0;
-    if (table) {
-      for (std::size_t k = 0; k < args.seeds.size(); ++k) {
-        const std::uint64_t seed = args.seeds[k];
-        std::vector<std::string> overrides = args.overrides;
-        overrides.push_back("seed=" + std::to_string(seed));
-        const std::string root =
-            (fs::path(args.out_dir) / ("seed" + std::to_string(seed))).string();
-        jobs.push_back(LoadJob(file, overrides, root, &name_to_file));
-        Job& job = *jobs.back();
-        job.video = args.video && k == 0;
-        if (job.scenario) job.label = "seed" + std::to_string(seed) + "/" + job.scenario->name;
-        rel_files.push_back(rel);
-        groups.push_back("table");
-        job_seed.push_back(static_cast<long>(seed));
-      }
-    } else if (rel.rfind("fig10", 0) == 0) {
-      // Fig. 10 is a sweep: both formulations over the weights (see the scenario file).
-      const std::string root = (fs::path(args.out_dir) / "figures").string();
-      const std::string stem = fs::path(file).stem().string();
-      for (const SweepPoint& point : SweepGrid(kFig10Grid)) {
-        std::vector<std::string> overrides = args.overrides;
-        for (std::size_t i = 0; i < point.keys.size(); ++i) {
-          overrides.push_back(point.keys[i] + "=" + point.values[i]);
-        }
-        overrides.push_back("name=" + stem + point.suffix);
-        jobs.push_back(LoadJob(file, overrides, root, &name_to_file));
-        Job& job = *jobs.back();
-        job.video = false;  // 14 runs of the same motion: no videos
-        if (job.scenario) job.label = "figures/" + job.scenario->name;
-        rel_files.push_back(rel);
-        groups.push_back("figure");
-        job_seed.push_back(job.scenario ? static_cast<long>(job.scenario->seed) : -1);
-      }
-    } else {
-      const std::string root = (fs::path(args.out_dir) / "figures").string();
-      jobs.push_back(LoadJob(file, args.overrides, root, &name_to_file));
-      Job& job = *jobs.back();
-      job.video = args.video;
-      if (job.scenario) job.label = "figures/" + job.scenario->name;
-      rel_files.push_back(rel);
-      groups.push_back("figure");
-      job_seed.push_back(job.scenario ? static_cast<long>(job.scenario->seed) : -1);
+};
+
+// The runs of one file under its plan entry: per seed (or once), per grid point (or once).
+void AddEntryRuns(const PlanEntry& entry, const std::string& file, const std::string& rel,
+                  const ReproduceArgs& args, Batch* batch) {
+  const bool per_seed = entry.seeds == PlanSeeds::kCommandLine;
+  const std::vector<SweepPoint> grid =
+      entry.grid.empty() ? std::vector<SweepPoint>(1) : SweepGrid(entry.grid);
+  const std::string stem = fs::path(file).stem().string();
+  const std::size_t seed_runs = per_seed ? args.seeds.size() : 1;
+  for (std::size_t k = 0; k < seed_runs; ++k) {
+    std::vector<std::string> overrides = args.overrides;
+    if (per_seed) overrides.push_back("seed=" + std::to_string(args.seeds[k]));
+    const std::string folder = PlanOutFolder(entry, per_seed ? args.seeds[k] : 0);
+    const std::string root = (fs::path(args.out_dir) / folder).string();
+    for (const SweepPoint& point : grid) {
+      std::vector<std::string> run_overrides = point.Overrides(overrides);
+      if (!entry.grid.empty()) run_overrides.push_back("name=" + stem + point.suffix);
+      batch->jobs.push_back(LoadJob(file, run_overrides, root, &batch->name_to_file));
+      Job& job = *batch->jobs.back();
+      job.video = args.video && (entry.video == PlanVideo::kAll ||
+                                 (entry.video == PlanVideo::kFirstSeed && k == 0));
+      if (job.scenario) job.label = folder + "/" + job.scenario->name;
+      const long seed = per_seed       ? static_cast<long>(args.seeds[k])
+                        : job.scenario ? static_cast<long>(job.scenario->seed)
+                                       : -1;
+      batch->runs.push_back({rel, entry.group, seed});
     }
   }
+}
 
-  if (args.video) CheckCameraOfFirstScenario(args.video_options.camera, jobs);
-  CheckBatchSpace("reproduce", jobs, args.video_options, args.out_dir);
+// Every scenario file under the folder, in sorted order, as its plan entry says.
+Batch PlanBatch(const ReproducePlan& plan, const std::vector<std::string>& files,
+                const std::string& scen_dir, const ReproduceArgs& args) {
+  Batch batch;
+  for (const std::string& file : files) {
+    const std::string rel = fs::relative(file, scen_dir).generic_string();
+    const PlanEntry* entry = plan.Match(rel);
+    if (entry == nullptr) {
+      std::fprintf(stderr, "mmsim: %s: no entry of %s matches it; not run\n", file.c_str(),
+                   plan.path.c_str());
+      continue;
+    }
+    AddEntryRuns(*entry, file, rel, args, &batch);
+  }
+  return batch;
+}
+
+// runs.csv: what ran where, for the report (paths relative to OUT).
+void WriteRunsCsv(const Batch& batch, const std::string& out_dir) {
+  auto name = [](const Job& job) {
+    return job.scenario ? job.scenario->name : fs::path(job.file).stem().string();
+  };
+  auto run_dir = [out_dir, name](const Job& job) {
+    return job.scenario ? fs::relative(fs::path(job.out_root) / name(job), out_dir).generic_string()
+                        : "";
+  };
+  auto if_ok = [](const Job& job, double value) {
+    return job.state == JobState::kOk ? CsvNumber(value) : "";
+  };
+  const std::vector<PlannedRun>& runs = batch.runs;
+  ResultsTable(batch.jobs)
+      .Column("name", [name](const Job& job, std::size_t) { return CsvQuoted(name(job)); })
+      .Column("group", [&runs](const Job&, std::size_t i) { return runs[i].group; })
+      .Column("seed", [&runs](const Job&, std::size_t i) { return std::to_string(runs[i].seed); })
+      .Column("scenario",
+              [&runs](const Job&, std::size_t i) { return CsvQuoted(runs[i].rel_file); })
+      .Column("run_dir", [run_dir](const Job& job, std::size_t) { return CsvQuoted(run_dir(job)); })
+      .Column("status", [](const Job& job, std::size_t) { return StateName(job.state); })
+      .Column("wall_time_s",
+              [if_ok](const Job& job, std::size_t) { return if_ok(job, job.summary.wall_time_s); })
+      .Column("sim_time_s",
+              [if_ok](const Job& job, std::size_t) { return if_ok(job, job.summary.sim_time_s); })
+      .Column("video",
+              [name, run_dir](const Job& job, std::size_t) -> std::string {
+                const bool has_video = job.state == JobState::kOk && job.video &&
+                                       fs::exists(fs::path(job.out_root) / name(job) / "video.mp4");
+                return has_video ? CsvQuoted(run_dir(job) + "/video.mp4") : "";
+              })
+      .Column("error", [](const Job& job, std::size_t) { return CsvQuoted(job.error); })
+      .Write((fs::path(out_dir) / "runs.csv").string());
+}
+
+int ReproduceCommand(const ReproduceArgs& args, const VideoOptions& video_options) {
+  if (args.video) CheckVideoSupport();
+  const std::string data = control::DataDir();
+  const std::string scen_dir =
+      args.scenarios_dir.empty() ? data + "/scenarios/paper" : args.scenarios_dir;
+  const std::string report_script = ReportScript(data + "/tools");
+  CheckSeeds(args.seeds);
+  // A folder without scenarios is reported as such, before its (missing) plan.
+  const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
+  const ReproducePlan plan = LoadReproducePlan((fs::path(scen_dir) / kPlanFileName).string());
+  const Batch batch = PlanBatch(plan, files, scen_dir, args);
+
+  if (args.video) CheckCameraOfFirstScenario(video_options.camera, batch.jobs);
+  CheckBatchSpace("reproduce", batch.jobs, video_options, args.out_dir);
   const auto start = Clock::now();
-  RunPool(jobs, args.jobs, args.progress, args.video_options, args.out_dir);
+  RunPool(batch.jobs, args.jobs, !args.quiet, video_options, args.out_dir);
   const double wall = SecondsSince(start);
 
-  // runs.csv: what ran where, for the report (paths relative to OUT).
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
   if (ec) {
     throw std::runtime_error("cannot create output folder '" + args.out_dir + "': " + ec.message());
   }
-  char buf[scenario::kMaxNumberChars];
-  auto number = [&](double v) { return std::string(buf, scenario::FormatCsvNumber(v, buf)); };
-  std::string manifest =
-      "name,group,seed,scenario,run_dir,status,wall_time_s,sim_time_s,video,error\n";
-  const JobCounts counts = CountJobs(jobs);
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const Job& job = *jobs[i];
-    if (!Finished(job)) continue;  // runs.csv: the runs that ran to their end
-    const bool ok = job.state == JobState::kOk;
-    const std::string name = job.scenario ? job.scenario->name : fs::path(job.file).stem().string();
-    const std::string run_dir =
-        job.scenario ? fs::relative(fs::path(job.out_root) / name, args.out_dir).generic_string()
-                     : "";
-    const bool has_video =
-        ok && job.video && fs::exists(fs::path(job.out_root) / name / "video.mp4");
-    manifest += CsvQuoted(name) + "," + groups[i] + "," + std::to_string(job_seed[i]) + "," +
-                CsvQuoted(rel_files[i]) + "," + CsvQuoted(run_dir) + "," + StateName(job.state) +
-                "," + (ok ? number(job.summary.wall_time_s) : "") + "," +
-                (ok ? number(job.summary.sim_time_s) : "") + "," +
-                (has_video ? CsvQuoted(run_dir + "/video.mp4") : "") + "," + CsvQuoted(job.error) +
-                "\n";
-  }
-  const std::string manifest_path = (fs::path(args.out_dir) / "runs.csv").string();
-  scenario::WriteFileAtomically(manifest_path, manifest);
-  std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", jobs.size(), counts.ok,
-              counts.failed, counts.bad_files, InterruptedNote(counts).c_str(), wall);
+  WriteRunsCsv(batch, args.out_dir);
+  const JobCounts counts = CountJobs(batch.jobs);
+  std::printf("%zu runs: %d ok, %d failed, %d bad files%s; %.1f s wall\n", batch.jobs.size(),
+              counts.ok, counts.failed, counts.bad_files, InterruptedNote(counts).c_str(), wall);
   if (Interrupted()) {
     // No report from a part of the runs: report.md (if any) is still the last complete one's.
-    ReportInterruptedBatch(jobs);
+    ReportInterruptedBatch(batch.jobs);
     std::printf("report.md not updated (interrupted); runs.csv lists the finished runs\n");
     return ExitCode(counts);
   }
 
-  // The report: tables, figures, plots (tools/report.py; matplotlib for the plots).
-  std::string seeds;
-  for (std::uint64_t seed : args.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(seed);
-  const int jobs_n =
-      args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
-  const std::string cmd =
-      ShellQuoted(python) + " " + ShellQuoted(report_script) + " " + ShellQuoted(args.out_dir) +
-      " --scenarios " + ShellQuoted(scen_dir) + " --wall-time " + Format("%.1f", wall) +
-      " --jobs " + std::to_string(jobs_n) + " --seeds " + seeds + " --version " +
-      ShellQuoted(MMSIM_VERSION_STRING) + " --mujoco " + ShellQuoted(mj_versionString()) +
-      " --cpu " + ShellQuoted(CpuModel()) + " --command " + ShellQuoted(args.command_line);
-  std::fflush(stdout);
-  const int status = std::system(cmd.c_str());
-  if (status != 0) {
-    std::fprintf(stderr, "mmsim: error: the report script failed (%s)\n", cmd.c_str());
-    return kExitRunFailed;
+  ReportInputs report;
+  report.python = args.python;
+  report.script = report_script;
+  report.out_dir = args.out_dir;
+  report.scenarios_dir = scen_dir;
+  report.wall_s = wall;
+  report.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  for (std::uint64_t seed : args.seeds) {
+    report.seeds += (report.seeds.empty() ? "" : ",") + std::to_string(seed);
   }
+  report.command_line = args.command_line;
+  if (!RunReportScript(report)) return kExitRunFailed;
   std::printf("Report: %s\n", (fs::path(args.out_dir) / "report.md").string().c_str());
   return ExitCode(counts);
+}
+
+}  // namespace
+
+Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_line) {
+  auto args = std::make_shared<ReproduceArgs>();
+  args->command_line = command_line;
+  CLI::App* repro = app.add_subcommand(
+      "reproduce",
+      "Run every paper scenario (Tables I and II for each seed, the figures once) in parallel, "
+      "then write OUT/report.md with the paper's numbers beside ours, plots and videos");
+  repro->add_option("--out,-o", args->out_dir, "Output folder")->capture_default_str();
+  repro->add_option("--scenarios,--scenarios-dir", args->scenarios_dir,
+                    "Folder of the scenarios and their plan, reproduce.yaml (default: the data "
+                    "folder's scenarios/paper)");
+  repro->add_option("--seeds", args->seeds, "Noise seeds of the Table runs (averaged)")
+      ->delimiter(',')
+      ->capture_default_str();
+  AddJobsOption(repro, &args->jobs);
+  AddSetOption(repro, &args->overrides, " (every run)");
+  repro->add_flag("--video", args->video,
+                  "Also record video.mp4 for every figure run and the first seed's Table runs");
+  args->video_flags.Register(repro, "640x360");
+  repro->add_option("--python", args->python,
+                    "Python 3 with matplotlib for tools/report.py (default: $MMSIM_PYTHON, else "
+                    "/usr/bin/python3)");
+  AddNoProgressFlag(repro, &args->quiet);
+  return {repro, [args] { return ReproduceCommand(*args, args->video_flags.Options()); }};
 }
 
 }  // namespace mm::cli

@@ -1,17 +1,21 @@
 // mmsim run: one scenario, an optional video, a summary on stdout.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "common_flags.h"
+#include "exit_codes.h"
 #include "interrupt.h"
-#include "job_pool.h"
 #include "output_space.h"
 #include "progress.h"
 #include "run_dir.h"
+#include "video_flags.h"
+#include "video_observer.h"
+#include "wall_clock.h"
 
 namespace mm::cli {
 
@@ -20,6 +24,28 @@ using scenario::RunSummary;
 using scenario::Scenario;
 
 namespace {
+
+struct RunArgs {
+  std::string file;
+  std::string out_dir = "results";
+  std::vector<std::string> overrides;  // --set key.path=value
+  bool quiet = false;                  // no progress line (it is drawn on a terminal only)
+  std::string video_path;              // non-empty: record an MP4 (--video)
+  VideoFlags video_flags;
+};
+
+// The one-line summary and the metrics table of a finished run, on stdout.
+void PrintSummary(const RunSummary& r) {
+  std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, %ld QP failures\n",
+              r.name.c_str(), r.sim_time_s, r.wall_time_s,
+              RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.qp_failures);
+  if (!r.metrics.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [name, value] : r.metrics) rows.push_back({name, FormatValue(value)});
+    std::printf("\n%s\n", Table({"metric", "value"}, rows, "  ").c_str());
+  }
+  if (!r.out_dir.empty()) std::printf("Outputs: %s/\n", r.out_dir.c_str());
+}
 
 // The one line an interrupted run prints (stderr), e.g. "mmsim: interrupted by SIGTERM at
 // t = 12.344 s of 100000 s in fig8_slalom; nothing written to results/fig8_slalom".
@@ -42,24 +68,22 @@ VideoOptions VideoInRunDir(VideoOptions video, const RunDir& dir) {
   return video;
 }
 
-}  // namespace
-
-int RunCommand(const RunArgs& args) {
+int RunCommand(const RunArgs& args, const VideoOptions& video_options) {
   const Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
-  const bool video_on = !args.video.path.empty();
+  const bool video_on = !video_options.path.empty();
   if (video_on) {
     CheckVideoSupport();
-    CheckCameraOrThrowUsage(args.video.camera, s);
+    CheckCameraOrThrowUsage(video_options.camera, s);
   }
   // The video file is outside the run folder but on some disk too: counted with the run
   // (an upper bound when it is on another file system).
-  CheckOutputSpace(s.name, RunBytesBound(s, video_on ? &args.video : nullptr), args.out_dir);
+  CheckOutputSpace(s.name, RunBytesBound(s, video_on ? &video_options : nullptr), args.out_dir);
   RunDir dir(args.out_dir, s);
   scenario::RunOptions options;
   options.out_dir = dir.temp_dir();
   options.stop = StopFlag();
 
-  ProgressLine line(args.progress && IsTerminal(stderr));
+  ProgressLine line(!args.quiet && IsTerminal(stderr));
   const auto start = Clock::now();
   double t_reached = 0.0;  // for the message when a run is interrupted by other means
   options.progress = [&](double t, double duration) {
@@ -72,7 +96,7 @@ int RunCommand(const RunArgs& args) {
   };
   std::unique_ptr<VideoObserver> video;
   if (video_on) {
-    video = std::make_unique<VideoObserver>(VideoInRunDir(args.video, dir));
+    video = std::make_unique<VideoObserver>(VideoInRunDir(video_options, dir));
     options.observer = video.get();
   }
   RunSummary summary;
@@ -97,10 +121,31 @@ int RunCommand(const RunArgs& args) {
   if (video) {
     const double fps = video->render_seconds() > 0 ? video->frames() / video->render_seconds() : 0;
     std::printf("Video: %s (%ld frames at %g fps, %dx%d, camera %s; rendering %.1f frames/s)\n",
-                args.video.path.c_str(), video->frames(), args.video.fps, args.video.width,
-                args.video.height, args.video.camera.c_str(), fps);
+                video_options.path.c_str(), video->frames(), video_options.fps, video_options.width,
+                video_options.height, video_options.camera.c_str(), fps);
   }
   return kExitOk;
+}
+
+}  // namespace
+
+Subcommand RegisterRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run one scenario file into OUT/<name>/");
+  run->add_option("FILE", args->file, "Scenario YAML file")->required();
+  run->add_option("--out,-o", args->out_dir, "Output folder; the run goes to OUT/<name>/")
+      ->capture_default_str();
+  AddSetOption(run, &args->overrides, "");
+  AddNoProgressFlag(run, &args->quiet);
+  run->add_option("--video", args->video_path,
+                  "Also render the run off-screen (OSMesa) into this H.264 MP4 (needs ffmpeg); "
+                  "the CSVs are the same with and without it");
+  args->video_flags.Register(run, "1280x720");
+  return {run, [args] {
+            VideoOptions video = args->video_flags.Options();  // checked even without --video
+            video.path = args->video_path;
+            return RunCommand(*args, video);
+          }};
 }
 
 }  // namespace mm::cli

@@ -1,196 +1,160 @@
 // mmsim sweep: a grid of --param values over one scenario, one table (sweep.csv).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "batch_checks.h"
+#include "batch_outcome.h"
 #include "commands.h"
+#include "common_flags.h"
+#include "exit_codes.h"
 #include "interrupt.h"
 #include "job_pool.h"
 #include "mm/scenario/csv.h"
 #include "progress.h"
+#include "results_table.h"
+#include "sweep_grid.h"
+#include "wall_clock.h"
 
 namespace mm::cli {
 
-namespace fs = std::filesystem;
-using scenario::CsvQuoted;
-using scenario::RunSummary;
-using scenario::Scenario;
-
 namespace {
 
-// Splits "a,b,[1,2],c" at the commas outside brackets and braces.
-std::vector<std::string> SplitValues(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  int depth = 0;
-  for (char c : text) {
-    if (c == '[' || c == '{') ++depth;
-    if (c == ']' || c == '}') --depth;
-    if (c == ',' && depth == 0) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
+namespace fs = std::filesystem;
+using scenario::CsvQuoted;
+
+struct SweepArgs {
+  std::string file;
+  std::vector<std::string> params;  // "key.path=v1,v2,..." (commas inside [] kept)
+  std::string out_dir = "results";
+  int jobs = 0;
+  std::vector<std::string> overrides;  // --set, applied before the grid values
+  bool quiet = false;
+};
+
+// A grid the command line got wrong is a usage error (exit 2), found before any load.
+std::vector<SweepPoint> GridOrUsageError(const std::vector<std::string>& params) {
+  if (params.empty()) throw UsageError("sweep: give at least one --param");
+  try {
+    return SweepGrid(params);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  out.push_back(cur);
-  return out;
 }
 
-// A run-name-safe form of a value: letters, digits, '.', '-' kept, the rest '_'.
-std::string NamePart(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '-';
-    out += ok ? c : '_';
+// sweep.csv: the parameter values, the run's name and status, its wall time, every metric.
+ResultsTable SweepCsv(const Jobs& jobs, const std::vector<SweepPoint>& grid,
+                      const std::string& base_name) {
+  ResultsTable table(jobs);
+  for (std::size_t k = 0; k < grid.front().keys.size(); ++k) {
+    table.Column(CsvQuoted(grid.front().keys[k]),
+                 [&grid, k](const Job&, std::size_t i) { return CsvQuoted(grid[i].values[k]); });
   }
-  return out;
+  table
+      .Column("name",
+              [&grid, base_name](const Job&, std::size_t i) {
+                return CsvQuoted(base_name + grid[i].suffix);
+              })
+      .Column("status", [](const Job& job, std::size_t) { return StateName(job.state); })
+      .Column("wall_time_s",
+              [](const Job& job, std::size_t) {
+                return job.state == JobState::kOk ? CsvNumber(job.summary.wall_time_s) : "";
+              })
+      .WithMetrics();
+  return table;
 }
 
-}  // namespace
-
-std::vector<SweepPoint> SweepGrid(const std::vector<std::string>& params) {
-  // The size first, before any point is built: a grid of 20 parameters of 10 values would
-  // otherwise allocate 1e20 points.
-  double points = 1.0;
-  std::string sizes;
-  for (const std::string& param : params) {
-    const auto eq = param.find('=');
-    const double n = eq == std::string::npos
-                         ? 1.0
-                         : static_cast<double>(SplitValues(param.substr(eq + 1)).size());
-    points *= n;
-    sizes += (sizes.empty() ? "" : " x ") + std::to_string(static_cast<long>(n));
-  }
-  if (points > static_cast<double>(kMaxSweepPoints)) {
-    char count[32];
-    std::snprintf(count, sizeof count, "%.4g", points);
-    throw std::invalid_argument("--param: the grid has " + sizes + " = " + count +
-                                " points; expected at most " + std::to_string(kMaxSweepPoints) +
-                                " (one run each)");
-  }
-  std::vector<SweepPoint> grid(1);
-  for (const std::string& param : params) {
-    const auto eq = param.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw std::invalid_argument("--param " + param + ": expected KEY=v1,v2,...");
+// The table on stdout: the parameter values, the status and the headline metrics present.
+std::string SweepConsoleTable(const Jobs& jobs, const std::vector<SweepPoint>& grid,
+                              const std::vector<std::string>& metric_names) {
+  std::vector<std::string> shown = {"rms_pos_err_mm", "rms_ori_err_rad", "mean_manipulability",
+                                    "min_clearance_m", "qp_failures"};
+  shown.erase(std::remove_if(shown.begin(), shown.end(),
+                             [&](const std::string& n) {
+                               return std::find(metric_names.begin(), metric_names.end(), n) ==
+                                      metric_names.end();
+                             }),
+              shown.end());
+  std::vector<std::string> header = grid.front().keys;
+  header.push_back("status");
+  header.insert(header.end(), shown.begin(), shown.end());
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = *jobs[i];
+    std::vector<std::string> row = grid[i].values;
+    row.push_back(StateName(job.state));
+    for (const std::string& n : shown) {
+      const auto v = job.state == JobState::kOk ? FindMetric(job.summary.metrics, n) : std::nullopt;
+      row.push_back(v ? FormatValue(*v) : "-");
     }
-    const std::string key = param.substr(0, eq);
-    std::vector<std::string> values = SplitValues(param.substr(eq + 1));
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (values[i].empty()) throw std::invalid_argument("--param " + param + ": empty value");
-      if (std::find(values.begin(), values.begin() + i, values[i]) != values.begin() + i) {
-        throw std::invalid_argument("--param " + param + ": the value '" + values[i] +
-                                    "' is given twice");
-      }
-    }
-    const auto dot = key.rfind('.');
-    const std::string short_key = dot == std::string::npos ? key : key.substr(dot + 1);
-    std::vector<SweepPoint> next;
-    for (const SweepPoint& point : grid) {
-      for (const std::string& v : values) {
-        SweepPoint p = point;
-        p.keys.push_back(key);
-        p.values.push_back(v);
-        p.suffix += "_" + NamePart(short_key) + "-" + NamePart(v);
-        next.push_back(std::move(p));
-      }
-    }
-    grid = std::move(next);
+    rows.push_back(std::move(row));
   }
-  return grid;
+  return Table(header, rows);
 }
 
 int SweepCommand(const SweepArgs& args) {
-  if (args.params.empty()) throw std::invalid_argument("sweep: give at least one --param");
-  const std::vector<SweepPoint> grid = SweepGrid(args.params);
+  const std::vector<SweepPoint> grid = GridOrUsageError(args.params);
   // The base scenario first: a bad file or override is reported before any run.
-  const Scenario base = scenario::LoadScenarioFile(args.file, args.overrides);
+  const scenario::Scenario base = scenario::LoadScenarioFile(args.file, args.overrides);
   const std::string root = (fs::path(args.out_dir) / base.name).string();
-  std::vector<std::unique_ptr<Job>> jobs;
+  Jobs jobs;
   std::map<std::string, std::string> name_to_file;
   for (const SweepPoint& point : grid) {
-    std::vector<std::string> overrides = args.overrides;
-    for (std::size_t i = 0; i < point.keys.size(); ++i) {
-      overrides.push_back(point.keys[i] + "=" + point.values[i]);
-    }
+    std::vector<std::string> overrides = point.Overrides(args.overrides);
     overrides.push_back("name=" + base.name + point.suffix);
     jobs.push_back(LoadJob(args.file, overrides, root, &name_to_file));
   }
-  // A grid value the schema refuses is a usage error: report it (LoadJob printed it) and run
-  // nothing.
+  // A grid value the schema refuses is a usage error: LoadJob printed it; run nothing.
   for (const auto& job : jobs) {
     if (job->state == JobState::kBadFile) return kExitUsage;
   }
   CheckBatchSpace("sweep " + base.name, jobs, VideoOptions{}, args.out_dir);
   const auto start = Clock::now();
-  RunPool(jobs, args.jobs, args.progress, VideoOptions{}, root);
+  RunPool(jobs, args.jobs, !args.quiet, VideoOptions{}, root);
 
-  // sweep.csv and the table.
-  std::vector<std::string> names;
-  for (const auto& job : jobs) {
-    for (const auto& m : job->summary.metrics) {
-      if (std::find(names.begin(), names.end(), m.first) == names.end()) names.push_back(m.first);
-    }
-  }
-  char buf[scenario::kMaxNumberChars];
-  auto number = [&](double v) { return std::string(buf, scenario::FormatCsvNumber(v, buf)); };
-  std::string csv;
-  for (const std::string& key : grid.front().keys) csv += CsvQuoted(key) + ",";
-  csv += "name,status,wall_time_s";
-  for (const std::string& n : names) csv += "," + n;
-  csv += "\n";
-  std::vector<std::string> shown = {"rms_pos_err_mm", "rms_ori_err_rad", "mean_manipulability",
-                                    "min_clearance_m", "qp_failures"};
-  shown.erase(std::remove_if(shown.begin(), shown.end(),
-                             [&](const std::string& n) {
-                               return std::find(names.begin(), names.end(), n) == names.end();
-                             }),
-              shown.end());
-  std::vector<std::string> header;
-  for (const std::string& key : grid.front().keys) header.push_back(key);
-  header.push_back("status");
-  header.insert(header.end(), shown.begin(), shown.end());
-  std::vector<std::vector<std::string>> rows;
-  const JobCounts counts = CountJobs(jobs);
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const Job& job = *jobs[i];
-    const bool ok = job.state == JobState::kOk;
-    std::vector<std::string> row;
-    for (const std::string& v : grid[i].values) row.push_back(v);
-    if (Finished(job)) {  // sweep.csv: the points that ran to their end
-      for (const std::string& v : grid[i].values) csv += CsvQuoted(v) + ",";
-      csv += CsvQuoted(base.name + grid[i].suffix) + "," + StateName(job.state) + "," +
-             (ok ? number(job.summary.wall_time_s) : "");
-      for (const std::string& n : names) {
-        const auto v = FindMetric(job.summary.metrics, n);
-        csv += "," + (v ? number(*v) : "");
-      }
-      csv += "\n";
-    }
-    row.push_back(StateName(job.state));
-    for (const std::string& n : shown) {
-      const auto v = ok ? FindMetric(job.summary.metrics, n) : std::nullopt;
-      row.push_back(v ? FormatValue(*v) : "-");
-    }
-    rows.push_back(std::move(row));
-  }
+  const ResultsTable csv = SweepCsv(jobs, grid, base.name);
   std::error_code ec;
   fs::create_directories(root, ec);
   if (ec) throw std::runtime_error("cannot create output folder '" + root + "': " + ec.message());
   const std::string csv_path = (fs::path(root) / "sweep.csv").string();
-  scenario::WriteFileAtomically(csv_path, csv);
-  std::printf("\n%s\n", Table(header, rows).c_str());
+  csv.Write(csv_path);
+  const JobCounts counts = CountJobs(jobs);
+  std::printf("\n%s\n", SweepConsoleTable(jobs, grid, csv.metric_names()).c_str());
   std::printf("%zu grid points: %d ok, %d failed, %d bad%s; %.1f s wall\nSweep table: %s\n",
               jobs.size(), counts.ok, counts.failed, counts.bad_files,
               InterruptedNote(counts).c_str(), SecondsSince(start), csv_path.c_str());
   if (Interrupted()) ReportInterruptedBatch(jobs);
   return ExitCode(counts);
+}
+
+}  // namespace
+
+Subcommand RegisterSweepCommand(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a scenario over a grid of parameter values, in parallel, into one table");
+  sweep->add_option("FILE", args->file, "Scenario YAML file")->required();
+  sweep
+      ->add_option("--param,-p", args->params,
+                   "KEY=v1,v2,... : a scenario key path and its values (repeat for a grid; "
+                   "commas inside [] stay in one value)")
+      ->required()
+      ->allow_extra_args(false);
+  sweep
+      ->add_option("--out,-o", args->out_dir,
+                   "Output folder; runs go to OUT/<name>/<name>_<key>-<value>.../, the table to "
+                   "OUT/<name>/sweep.csv")
+      ->capture_default_str();
+  AddJobsOption(sweep, &args->jobs);
+  AddSetOption(sweep, &args->overrides, " (every run)");
+  AddNoProgressFlag(sweep, &args->quiet);
+  return {sweep, [args] { return SweepCommand(*args); }};
 }
 
 }  // namespace mm::cli
