@@ -50,13 +50,14 @@ std::string Joined(const std::vector<std::string>& items) {
 std::string Found(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  return node.IsSequence() ? "a list" : "a map";
+  if (node.IsSequence()) return node.size() == 0 ? "an empty list" : "a list";
+  return node.size() == 0 ? "an empty map" : "a map";
 }
 
 // A key of a map with where it is written, and its value.
 struct Field {
   std::string key;
-  YAML::Mark mark;  // of the value (of the key when the value has none, as `key:` alone)
+  YAML::Mark mark;  // of the value (of the key when the value is missing)
   YAML::Node value;
   int key_line = 0;  // 1-based
 };
@@ -98,8 +99,8 @@ class PlanReader {
         }
       }
       const YAML::Mark value_mark = it->second.Mark();
-      fields.push_back(
-          {name, value_mark.line >= 0 ? value_mark : key_mark, it->second, key_mark.line + 1});
+      const bool at_value = value_mark.line >= 0 && !it->second.IsNull();  // `key:` alone
+      fields.push_back({name, at_value ? value_mark : key_mark, it->second, key_mark.line + 1});
     }
     for (const std::string& r : required) {
       const bool present =
@@ -149,12 +150,16 @@ class PlanReader {
                                 const std::vector<std::string>& allowed) {
     std::string message =
         "unknown key '" + name + "' " + (in.empty() ? "at the top level" : "in " + in);
+    const std::string* closest = nullptr;
+    std::size_t best = 3;  // suggest a key at most two edits away
     for (const std::string& a : allowed) {
-      if (Distance(name, a) <= 2) {
-        message += "; did you mean '" + a + "'?";
-        break;
+      const std::size_t d = Distance(name, a);
+      if (d < best) {
+        best = d;
+        closest = &a;
       }
     }
+    if (closest != nullptr) message += "; did you mean '" + *closest + "'?";
     return message + " [valid: " + Joined(allowed) + "]";
   }
 
@@ -249,7 +254,7 @@ ReproducePlan PlanReader::Plan(const YAML::Node& root) const {
   plan.path = path_;
   for (const Field& f : Fields(root, "", root.Mark(), kTopKeys, kTopKeys)) {
     if (!f.value.IsSequence() || f.value.size() == 0) {
-      Fail(f.mark, "runs", "expected a list of at least one entry, found " + Found(f.value));
+      Fail(f.mark, "runs", "expected a list of entries, found " + Found(f.value));
     }
     for (std::size_t i = 0; i < f.value.size(); ++i) {
       plan.entries.push_back(

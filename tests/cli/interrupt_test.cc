@@ -190,6 +190,7 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
 TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
   Write("scenarios/fig8_a.yaml", "name: a\nduration_s: 0.1\n");
   Write("scenarios/fig9_b.yaml", "name: b\nduration_s: 50000\n");
+  fs::copy(source_ / "scenarios/paper/reproduce.yaml", dir_ / "scenarios" / "reproduce.yaml");
   auto child = Start(
       {"reproduce", "--scenarios", "scenarios", "--out", "out", "--jobs", "1", "--no-progress"},
       {kPlentyOfSpace});

@@ -72,6 +72,7 @@ TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
   fs::create_directories(scen);
   fs::copy(source_ / "scenarios/paper/table1", scen / "table1", fs::copy_options::recursive);
   fs::copy(source_ / "scenarios/paper/table2", scen / "table2", fs::copy_options::recursive);
+  fs::copy(source_ / "scenarios/paper/reproduce.yaml", scen / "reproduce.yaml");  // the plan
   std::ofstream(scen / "fig8_test_line.yaml")
       << "name: fig8_test_line\ntask: {mode: pose, trajectory: {type: line}}\n";
 
