@@ -2,8 +2,8 @@
 # plane, r = 0.25 m, 30 s) tracked in full pose with Kp = Q = I6 (R = I9), for a sweep of the
 # weight w with the Objective (11) and the Constraint (12) formulation. This file is the sweep's
 # base (w = 0); `mmsim reproduce` runs it for mode in {objective, constraint} x w in
-# {0, 10, 100, 300, 1000, 3000, 10000} (the paper gives no values; see src/cli/commands.cc,
-# kFig10Grid), and by hand:
+# {0, 10, 100, 300, 1000, 3000, 10000} (the paper gives no values; see the grid in
+# reproduce.yaml), and by hand:
 #   mmsim sweep scenarios/paper/fig10_manipulability.yaml \
 #     --param controller.manipulability.mode=objective,constraint \
 #     --param controller.manipulability.weight=0,10,100,300,1000,3000,10000
