@@ -123,6 +123,9 @@ Batch PlanBatch(const ReproducePlan& plan, const std::vector<std::string>& files
     }
     AddEntryRuns(*entry, file, rel, args, &batch);
   }
+  if (batch.jobs.empty()) {
+    throw UsageError(plan.path + ": no scenario file of " + scen_dir + " matches an entry");
+  }
   return batch;
 }
 

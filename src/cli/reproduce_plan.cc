@@ -86,8 +86,9 @@ class PlanReader {
     std::vector<Field> fields;
     for (auto it = node.begin(); it != node.end(); ++it) {
       const YAML::Mark key_mark = it->first.Mark();
-      if (!it->first.IsScalar())
+      if (!it->first.IsScalar()) {
         Fail(key_mark, key, "expected a key name, found " + Found(it->first));
+      }
       const std::string name = it->first.Scalar();
       const std::string path = key.empty() ? name : key + "." + name;
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
@@ -179,8 +180,8 @@ std::vector<std::string> PlanReader::Grid(const Field& f, const std::string& pat
     try {
       SweepGrid({grid[i]});
     } catch (const std::invalid_argument& e) {
-      const YAML::Mark mark = f.value.IsSequence() ? f.value[i].Mark() : f.mark;
-      Fail(mark, path + "[" + std::to_string(i) + "]", message(e));
+      if (!f.value.IsSequence()) Fail(f.mark, path, message(e));
+      Fail(f.value[i].Mark(), path + "[" + std::to_string(i) + "]", message(e));
     }
   }
   try {
@@ -294,13 +295,18 @@ ReproducePlan LoadReproducePlan(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   const PlanReader reader(path);
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
+    documents = YAML::LoadAll(text.str());
+  } catch (const YAML::Exception& e) {  // a syntax error, an unknown alias, ...
     reader.Fail(e.mark, "", "YAML syntax error: " + e.msg);
   }
-  return reader.Plan(root);
+  if (documents.size() > 1) {
+    reader.Fail(documents[1].Mark(), "",
+                "expected one YAML document, found " + std::to_string(documents.size()) +
+                    " (a '---' line)");
+  }
+  return reader.Plan(documents.empty() ? YAML::Node() : documents[0]);
 }
 
 }  // namespace mm::cli

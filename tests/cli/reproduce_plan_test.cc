@@ -156,11 +156,24 @@ TEST_F(ReproducePlanTest, SyntaxErrorsAndAMissingPlan) {
   EXPECT_EQ(syntax.code, 2);
   EXPECT_THAT(syntax.err, HasSubstr("mmsim: error: scen/reproduce.yaml:"));
   EXPECT_THAT(syntax.err, HasSubstr(": YAML syntax error: "));
+  ExpectRefused("runs:\n" + kFigures + "    out: f\n---\nruns: []\n",
+                "7:1: expected one YAML document, found 2 (a '---' line)");
   fs::remove(dir_ / "scen" / "reproduce.yaml");
   const Result missing = Mmsim("reproduce --scenarios scen --out out --no-progress");
   EXPECT_EQ(missing.code, 2);
   EXPECT_THAT(missing.err, HasSubstr("mmsim: error: scen/reproduce.yaml: cannot open the "
                                      "reproduce plan"));
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(ReproducePlanTest, APlanThatRunsNothingIsRefused) {
+  const Result r = Reproduce(
+      "runs:\n  - {files: table*, group: table, seeds: command_line, out: "
+      "\"s{seed}\"}\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("scen/fig8_a.yaml: no entry of scen/reproduce.yaml matches it"));
+  EXPECT_THAT(r.err, HasSubstr("mmsim: error: scen/reproduce.yaml: no scenario file of scen "
+                               "matches an entry"));
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
