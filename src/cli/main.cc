@@ -62,8 +62,8 @@ int Main(int argc, char** argv) {
   app.set_version_flag("--version", "mmsim " MMSIM_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok, 1 a run failed, 2 bad command line or scenario file (or outputs that "
-      "will not fit on the disk), 130/143 interrupted by SIGINT/SIGTERM.");
+      "Exit codes: 0 ok, 1 a run failed, 2 bad command line, scenario file or reproduce plan (or "
+      "outputs that will not fit on the disk), 130/143 interrupted by SIGINT/SIGTERM.");
   const std::vector<mm::cli::Subcommand> commands = {
       mm::cli::RegisterRunCommand(app),
       mm::cli::RegisterSuiteCommand(app),

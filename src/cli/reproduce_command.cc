@@ -221,8 +221,9 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   args->command_line = command_line;
   CLI::App* repro = app.add_subcommand(
       "reproduce",
-      "Run every paper scenario (Tables I and II for each seed, the figures once) in parallel, "
-      "then write OUT/report.md with the paper's numbers beside ours, plots and videos");
+      "Run the paper's experiments as the scenarios folder's reproduce.yaml plans them (Tables I "
+      "and II for each seed, the figures once, the Fig. 10 grid) in parallel, then write "
+      "OUT/report.md with the paper's numbers beside ours, plots and videos");
   repro->add_option("--out,-o", args->out_dir, "Output folder")->capture_default_str();
   repro->add_option("--scenarios,--scenarios-dir", args->scenarios_dir,
                     "Folder of the scenarios and their plan, reproduce.yaml (default: the data "
@@ -233,7 +234,8 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   AddJobsOption(repro, &args->jobs);
   AddSetOption(repro, &args->overrides, " (every run)");
   repro->add_flag("--video", args->video,
-                  "Also record video.mp4 for every figure run and the first seed's Table runs");
+                  "Also record video.mp4 for the runs the plan says (the paper's: every figure "
+                  "run but Fig. 10's, and the first seed's Table runs)");
   args->video_flags.Register(repro, "640x360");
   repro->add_option("--python", args->python,
                     "Python 3 with matplotlib for tools/report.py (default: $MMSIM_PYTHON, else "

@@ -61,8 +61,8 @@ TEST_F(ReproducePlanTest, EntriesDecideSeedsGridsFoldersAndVideo) {
         "  - files: t_*\n    group: table\n    seeds: command_line\n    out: s{seed}/x\n"
         "  - files: [nothing*, sub/*]\n    group: figure\n    seeds: scenario\n    out: f\n"
         "    grid: [\"controller.manipulability.weight=0,5\"]\n");
-  const Result r =
-      Mmsim("reproduce --scenarios scen --out out --seeds 4,5 --no-progress --python /bin/true");
+  const Result r = Mmsim(
+      "reproduce --scenarios-dir scen --out out --seeds 4,5 --no-progress --python /bin/true");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.err, HasSubstr("scen/skip.yaml: no entry of scen/reproduce.yaml matches it; not "
                                "run"));
