@@ -19,6 +19,7 @@
 #include "job_pool.h"
 #include "mm/control/data_dir.h"
 #include "mm/scenario/csv.h"
+#include "progress.h"
 #include "report_script.h"
 #include "reproduce_plan.h"
 #include "results_table.h"
@@ -36,6 +37,9 @@ using scenario::CsvQuoted;
 
 /// --seeds: at most this many (each seed repeats every run of a per-seed plan entry).
 constexpr std::size_t kMaxSeeds = 100;
+/// A plan makes at most this many runs (the paper's makes 78 with three seeds): each is loaded
+/// before the first starts, and 1e5 runs of 20 s are weeks of a 2-core machine.
+constexpr long kMaxRuns = 100000;
 
 struct ReproduceArgs {
   std::string out_dir = "results";
@@ -109,10 +113,19 @@ void AddEntryRuns(const PlanEntry& entry, const std::string& file, const std::st
   }
 }
 
-// Every scenario file under the folder, in sorted order, as its plan entry says.
-Batch PlanBatch(const ReproducePlan& plan, const std::vector<std::string>& files,
-                const std::string& scen_dir, const ReproduceArgs& args) {
-  Batch batch;
+// A scenario file and the plan entry it runs under.
+struct PlannedFile {
+  std::string file, rel;
+  const PlanEntry* entry;
+};
+
+// Every scenario file under the folder, in sorted order, with its entry; the runs counted
+// (and bounded) before any is loaded.
+std::vector<PlannedFile> MatchFiles(const ReproducePlan& plan,
+                                    const std::vector<std::string>& files,
+                                    const std::string& scen_dir, std::size_t seeds) {
+  std::vector<PlannedFile> matched;
+  double runs = 0.0;
   for (const std::string& file : files) {
     const std::string rel = fs::relative(file, scen_dir).generic_string();
     const PlanEntry* entry = plan.Match(rel);
@@ -121,12 +134,20 @@ Batch PlanBatch(const ReproducePlan& plan, const std::vector<std::string>& files
                    plan.path.c_str());
       continue;
     }
-    AddEntryRuns(*entry, file, rel, args, &batch);
+    matched.push_back({file, rel, entry});
+    runs += static_cast<double>(entry->seeds == PlanSeeds::kCommandLine ? seeds : 1) *
+            static_cast<double>(entry->grid.empty() ? 1 : SweepGrid(entry->grid).size());
   }
-  if (batch.jobs.empty()) {
+  if (matched.empty()) {
     throw UsageError(plan.path + ": no scenario file of " + scen_dir + " matches an entry");
   }
-  return batch;
+  if (runs > static_cast<double>(kMaxRuns)) {
+    throw UsageError(
+        Format("%s with %zu seeds makes %.0f runs; expected at most %ld (fewer "
+               "--seeds or a smaller grid)",
+               plan.path.c_str(), seeds, runs, kMaxRuns));
+  }
+  return matched;
 }
 
 // runs.csv: what ran where, for the report (paths relative to OUT).
@@ -174,7 +195,10 @@ int ReproduceCommand(const ReproduceArgs& args, const VideoOptions& video_option
   // A folder without scenarios is reported as such, before its (missing) plan.
   const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
   const ReproducePlan plan = LoadReproducePlan((fs::path(scen_dir) / kPlanFileName).string());
-  const Batch batch = PlanBatch(plan, files, scen_dir, args);
+  Batch batch;
+  for (const PlannedFile& f : MatchFiles(plan, files, scen_dir, args.seeds.size())) {
+    AddEntryRuns(*f.entry, f.file, f.rel, args, &batch);
+  }
 
   if (args.video) CheckCameraOfFirstScenario(video_options.camera, batch.jobs);
   CheckBatchSpace("reproduce", batch.jobs, video_options, args.out_dir);

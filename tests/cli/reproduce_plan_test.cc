@@ -177,6 +177,25 @@ TEST_F(ReproducePlanTest, APlanThatRunsNothingIsRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+// 100 seeds of a 1001-point grid are 100100 runs, above the bound; refused before any load.
+TEST_F(ReproducePlanTest, ThePlansRunsAreBounded) {
+  std::string weights = "0";
+  for (int i = 1; i <= 1000; ++i) weights += "," + std::to_string(i);
+  std::string seeds = "1";
+  for (int i = 2; i <= 100; ++i) seeds += "," + std::to_string(i);
+  Write("scen/t.yaml", "name: t\nduration_s: 0.1\n");
+  Write("scen/reproduce.yaml",
+        "runs:\n  - files: \"*\"\n    group: table\n    seeds: command_line\n    out: "
+        "\"s{seed}\"\n    grid: [\"controller.manipulability.weight=" +
+            weights + "\"]\n");
+  const Result r = Mmsim("reproduce --scenarios scen --out out --no-progress --seeds " + seeds);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("mmsim: error: scen/reproduce.yaml with 100 seeds makes 100100 "
+                               "runs; expected at most 100000"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 // The paper's plan runs every paper scenario: each file matches an entry, none is left out.
 TEST_F(ReproducePlanTest, ThePaperPlanCoversEveryPaperScenario) {
   const Result r = Mmsim(
