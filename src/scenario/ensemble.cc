@@ -9,6 +9,8 @@
 #include <random>
 #include <thread>
 
+#include "mm/scenario/runner.h"
+
 namespace mm::scenario {
 namespace {
 

@@ -44,7 +44,9 @@ int ForceStepMetrics::StepAt(double t) const {
   return i;
 }
 
-void ForceStepMetrics::Add(double t, double f_desired, double f_measured, double f_true) {
+void ForceStepMetrics::Add(const TickRecord& tick) {
+  const double t = tick.t, f_desired = tick.f_desired_N;
+  const double f_measured = tick.f_measured_N, f_true = tick.f_table_N;
   if (!contact_ && f_true > kContactForceN) contact_ = true;
   if (contact_) {
     sum_sq_meas_ += (f_measured - f_desired) * (f_measured - f_desired);
@@ -71,8 +73,7 @@ void ForceStepMetrics::Add(double t, double f_desired, double f_measured, double
   s.overshoot = std::max(s.overshoot, direction * (f_true - force_[i]));
 }
 
-Metrics ForceStepMetrics::Finish() const {
-  Metrics out;
+void ForceStepMetrics::Write(Metrics* out) const {
   double max_abs = 0.0;
   for (int i = 0; i < num_steps(); ++i) {
     const Step& s = steps_[i];
@@ -80,17 +81,16 @@ Metrics ForceStepMetrics::Finish() const {
     const double ss = s.n_window > 0 ? s.sum_meas / s.n_window - force_[i] : kNaN;
     const double ss_true = s.n_window > 0 ? s.sum_true / s.n_window - force_[i] : kNaN;
     const double settle = s.inside_since_t >= 0.0 ? s.inside_since_t - start_[i] : kNaN;
-    out.emplace_back(p + "fd_N", force_[i]);
-    out.emplace_back(p + "ss_err_N", ss);
-    out.emplace_back(p + "ss_err_true_N", ss_true);
-    out.emplace_back(p + "settle_s", settle);
-    out.emplace_back(p + "overshoot_N", s.overshoot);
+    out->emplace_back(p + "fd_N", force_[i]);
+    out->emplace_back(p + "ss_err_N", ss);
+    out->emplace_back(p + "ss_err_true_N", ss_true);
+    out->emplace_back(p + "settle_s", settle);
+    out->emplace_back(p + "overshoot_N", s.overshoot);
     max_abs = std::isnan(ss) || std::isnan(max_abs) ? kNaN : std::max(max_abs, std::abs(ss));
   }
-  out.emplace_back("max_abs_ss_err_N", max_abs);
-  out.emplace_back("rms_force_err_N", Rms(sum_sq_meas_, n_rms_));
-  out.emplace_back("rms_force_err_true_N", Rms(sum_sq_true_, n_rms_));
-  return out;
+  out->emplace_back("max_abs_ss_err_N", max_abs);
+  out->emplace_back("rms_force_err_N", Rms(sum_sq_meas_, n_rms_));
+  out->emplace_back("rms_force_err_true_N", Rms(sum_sq_true_, n_rms_));
 }
 
 SurfaceMetrics::SurfaceMetrics(double lap_s, int laps, std::vector<Eigen::Vector2d> desired_path_xy)
@@ -115,8 +115,10 @@ double SurfaceMetrics::PathDistance(const Eigen::Vector2d& p) const {
   return std::sqrt(best);
 }
 
-void SurfaceMetrics::Add(double t, double f_desired, double f_measured, double f_true,
-                         const Eigen::Vector2d& p_xy, const Eigen::Vector2d& p_des_xy) {
+void SurfaceMetrics::Add(const TickRecord& tick) {
+  const double t = tick.t, f_desired = tick.f_desired_N;
+  const double f_measured = tick.f_measured_N, f_true = tick.f_table_N;
+  const Eigen::Vector2d p_xy = tick.ee.p.head<2>(), p_des_xy = tick.ee_desired.p.head<2>();
   const long k = static_cast<long>(std::floor(t / lap_s_ + 1e-9));
   if (k < 0 || k >= static_cast<long>(laps_.size())) return;
   Lap& lap = laps_[k];
@@ -129,24 +131,22 @@ void SurfaceMetrics::Add(double t, double f_desired, double f_measured, double f
   ++lap.n;
 }
 
-Metrics SurfaceMetrics::Finish() const {
-  Metrics out;
+void SurfaceMetrics::Write(Metrics* out) const {
   double max_force = 0.0, max_path = 0.0;
   for (std::size_t i = 0; i < laps_.size(); ++i) {
     const Lap& l = laps_[i];
     const std::string p = "lap" + std::to_string(i) + "_";
     const double rf = Rms(l.sq_meas, l.n), rp = 1e3 * Rms(l.sq_path, l.n);
-    out.emplace_back(p + "fd_N", l.n > 0 ? l.sum_fd / l.n : kNaN);
-    out.emplace_back(p + "rms_force_err_N", rf);
-    out.emplace_back(p + "rms_force_err_true_N", Rms(l.sq_true, l.n));
-    out.emplace_back(p + "rms_path_err_mm", rp);
-    out.emplace_back(p + "rms_xy_track_err_mm", 1e3 * Rms(l.sq_track, l.n));
+    out->emplace_back(p + "fd_N", l.n > 0 ? l.sum_fd / l.n : kNaN);
+    out->emplace_back(p + "rms_force_err_N", rf);
+    out->emplace_back(p + "rms_force_err_true_N", Rms(l.sq_true, l.n));
+    out->emplace_back(p + "rms_path_err_mm", rp);
+    out->emplace_back(p + "rms_xy_track_err_mm", 1e3 * Rms(l.sq_track, l.n));
     max_force = std::isnan(rf) ? kNaN : std::max(max_force, rf);
     max_path = std::isnan(rp) ? kNaN : std::max(max_path, rp);
   }
-  out.emplace_back("max_lap_rms_force_err_N", max_force);
-  out.emplace_back("max_lap_rms_path_err_mm", max_path);
-  return out;
+  out->emplace_back("max_lap_rms_force_err_N", max_force);
+  out->emplace_back("max_lap_rms_path_err_mm", max_path);
 }
 
 }  // namespace mm::scenario

@@ -8,22 +8,10 @@
 
 #include "mm/scenario/csv.h"
 #include "mm/scenario/run_configs.h"
-#include "mm/scenario/runner.h"
+#include "mm/scenario/timeseries.h"
 
 namespace mm::scenario {
 namespace {
-
-// Columns that only ever hold small integers (codes, counts, flags; see runner.cc). A column
-// not listed counts as real-valued, the longest case, so a new column keeps the bound valid.
-bool IsIntegerColumn(const std::string& name) {
-  static const char* const kIntegers[] = {
-      "qp1_status",    "qp1_iterations", "qp2_status",   "qp2_iterations",  "active_constraints",
-      "obstacle_rows", "fallback",       "push_contact", "perturbation_on", "obstacles_seen"};
-  for (const char* n : kIntegers) {
-    if (name == n) return true;
-  }
-  return false;
-}
 
 int Digits(std::uint64_t n) {
   int d = 1;
@@ -35,11 +23,19 @@ int Digits(std::uint64_t n) {
 // most 9 digits and the '.'.
 std::uint64_t TimeChars(double duration_s) { return duration_s < 1e9 ? 10 : kLongestNumberChars; }
 
-// Bytes of a header line: the names, the commas, the newline.
-std::uint64_t HeaderBytes(const std::vector<std::string>& columns) {
-  std::uint64_t bytes = columns.size();
-  for (const std::string& c : columns) bytes += c.size();
-  return bytes;
+// Bytes of a CSV of `rows` rows: the header (names, commas, newline), then per row each value
+// and its ',' or '\n', by the longest text its column's kind can take.
+std::uint64_t CsvBytes(const std::vector<TimeseriesColumn>& columns, std::uint64_t rows,
+                       std::uint64_t time_chars, std::uint64_t int_chars) {
+  std::uint64_t header = 0, row = 0;
+  for (const TimeseriesColumn& c : columns) {
+    header += c.name.size() + 1;
+    const std::uint64_t chars = c.kind == ColumnKind::kTime      ? time_chars
+                                : c.kind == ColumnKind::kInteger ? int_chars
+                                                                 : kLongestNumberChars;
+    row += chars + 1;
+  }
+  return header + rows * row;
 }
 
 }  // namespace
@@ -57,23 +53,17 @@ OutputEstimate EstimateOutputBytes(const Scenario& s) {
   if (s.outputs.timeseries) {
     // Integers: iteration counts up to qp.max_iterations, counts of constraints and obstacles
     // (below 1000 for the 9-joint robot and lidar.capacity <= 256), and -1 for "no QP2".
+    const int max_iterations = DeriveRunConfigs(s).controller.qp.max_iterations;
     const std::uint64_t int_chars =
         1 + Digits(std::max<std::uint64_t>(
-                999, static_cast<std::uint64_t>(std::max(0, s.controller.qp.max_iterations))));
-    const std::vector<std::string> columns = TimeseriesColumnNames(s);
-    std::uint64_t row = 0;  // each value and its ',' or '\n'
-    for (const std::string& c : columns) {
-      const std::uint64_t chars = c == "t_s"           ? TimeChars(s.duration_s)
-                                  : IsIntegerColumn(c) ? int_chars
-                                                       : kLongestNumberChars;
-      row += chars + 1;
-    }
-    e.timeseries_csv = HeaderBytes(columns) + e.timeseries_rows * row;
-    e.timing_csv = HeaderBytes({"t_s", "solve_time_us"}) +
-                   e.timeseries_rows * (TimeChars(s.duration_s) + 1 + kLongestNumberChars + 1);
+                999, static_cast<std::uint64_t>(std::max(0, max_iterations))));
+    const std::uint64_t time_chars = TimeChars(s.duration_s);
+    e.timeseries_csv =
+        CsvBytes(TimeseriesColumns(GroupsOf(s)), e.timeseries_rows, time_chars, int_chars);
+    e.timing_csv = CsvBytes(TimingColumns(), e.timeseries_rows, time_chars, int_chars);
   }
   if (s.outputs.metrics) {
-    // About 40 metrics of names under 40 chars, plus three per obstacle post (runner.cc):
+    // About 40 metrics of names under 40 chars, plus one per obstacle post (obstacle_metrics.h):
     // 8 kB and 3 x (name + value) per post hold them with room to spare.
     e.metrics_csv = 8192 + 3 * 64 * s.environment.obstacles.size();
   }

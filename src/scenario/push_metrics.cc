@@ -17,8 +17,10 @@ PushMetrics::PushMetrics(const Eigen::Vector2d& goal_xy, double f_threshold_N,
                          double perturbation_s)
     : goal_(goal_xy), f_threshold_(f_threshold_N), perturbation_s_(perturbation_s) {}
 
-void PushMetrics::Add(double t, const Eigen::Vector2d& barrel_xy, const Eigen::Vector2d& ee_xy,
-                      const Eigen::Vector2d& f_xy) {
+void PushMetrics::Add(const TickRecord& tick) {
+  const double t = tick.t;
+  const Eigen::Vector2d barrel_xy = tick.barrel.p.head<2>(), ee_xy = tick.ee.p.head<2>();
+  const Eigen::Vector2d f_xy = tick.w_measured.head<2>();
   if (ticks_ == 0) {
     barrel_start_ = barrel_xy;
     const Eigen::Vector2d d = goal_ - ee_xy;
@@ -51,7 +53,7 @@ void PushMetrics::Add(double t, const Eigen::Vector2d& barrel_xy, const Eigen::V
   }
 }
 
-Metrics PushMetrics::Finish() const {
+void PushMetrics::Write(Metrics* out) const {
   const bool perturbed = perturbation_s_ >= 0.0;
   double lost = kNaN, regained = kNaN;
   if (perturbed) {
@@ -62,21 +64,23 @@ Metrics PushMetrics::Finish() const {
       regained = regained_t_ >= 0.0 ? regained_t_ - perturbation_s_ : kNaN;
     }
   }
-  return {
-      {"arrival_s", arrival_s_ >= 0.0 ? arrival_s_ : kNaN},
-      {"barrel_goal_dist_at_arrival_m", arrival_s_ >= 0.0 ? arrival_dist_ : kNaN},
-      {"barrel_min_goal_dist_m", min_dist_},
-      {"barrel_final_x_m", barrel_.x()},
-      {"barrel_final_y_m", barrel_.y()},
-      {"barrel_goal_dist_m", (barrel_ - goal_).norm()},
-      {"ee_goal_dist_m", (ee_ - goal_).norm()},
-      {"barrel_travel_m", (barrel_ - barrel_start_).norm()},
-      {"contact_fraction", ticks_ > 0 ? static_cast<double>(contact_ticks_) / ticks_ : kNaN},
-      {"max_lateral_after_perturbation_m", perturbed ? max_offset_ : kNaN},
-      {"contact_lost_after_s", lost},
-      {"regain_contact_s", regained},
-      {"recrossed_y0", recrossed_ ? 1.0 : 0.0},
-  };
+  out->insert(
+      out->end(),
+      {
+          {"arrival_s", arrival_s_ >= 0.0 ? arrival_s_ : kNaN},
+          {"barrel_goal_dist_at_arrival_m", arrival_s_ >= 0.0 ? arrival_dist_ : kNaN},
+          {"barrel_min_goal_dist_m", min_dist_},
+          {"barrel_final_x_m", barrel_.x()},
+          {"barrel_final_y_m", barrel_.y()},
+          {"barrel_goal_dist_m", (barrel_ - goal_).norm()},
+          {"ee_goal_dist_m", (ee_ - goal_).norm()},
+          {"barrel_travel_m", (barrel_ - barrel_start_).norm()},
+          {"contact_fraction", ticks_ > 0 ? static_cast<double>(contact_ticks_) / ticks_ : kNaN},
+          {"max_lateral_after_perturbation_m", perturbed ? max_offset_ : kNaN},
+          {"contact_lost_after_s", lost},
+          {"regain_contact_s", regained},
+          {"recrossed_y0", recrossed_ ? 1.0 : 0.0},
+      });
 }
 
 }  // namespace mm::scenario

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mm/control/data_dir.h"
+#include "mm/sim/lidar.h"
 
 namespace mm::sim {
 namespace {
@@ -542,5 +543,41 @@ double World::foam_deflection() const {
 }
 
 long World::warning_count() { return g_warning_count.load(std::memory_order_relaxed); }
+
+long World::data_warning_count() const {
+  long warnings = 0;
+  for (int i = 0; i < mjNWARNING; ++i) warnings += data_->warning[i].number;
+  return warnings;
+}
+
+bool World::Diverged() const {
+  const mjData* d = data_.get();
+  if (d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+      d->warning[mjWARN_BADQACC].number > 0) {
+    return true;
+  }
+  for (int i = 0; i < model_->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return true;
+  }
+  for (int i = 0; i < model_->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return true;
+  }
+  return false;
+}
+
+std::optional<Eigen::Vector3d> World::GeomSize(const std::string& name) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_GEOM, name.c_str());
+  if (id < 0) return std::nullopt;
+  const mjtNum* size = model_->geom_size + 3 * id;
+  return Eigen::Vector3d(size[0], size[1], size[2]);
+}
+
+Lidar World::MakeLidar(const LidarConfig& config) const {
+  return Lidar(model_.get(), site_lidar_, config);
+}
+
+const LidarScan& World::UpdateLidar(Lidar* lidar, double t) {
+  return lidar->Update(model_.get(), data_.get(), t);
+}
 
 }  // namespace mm::sim

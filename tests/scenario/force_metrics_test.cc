@@ -13,6 +13,21 @@ namespace {
 
 using ::mm::test::Get;
 
+// A tick with the desired, measured and true pressing forces (N) and, for the surface, the
+// true and desired EE positions in x-y.
+TickRecord ForceTick(double t, double f_desired, double f_measured, double f_true,
+                     const Eigen::Vector2d& p_xy = Eigen::Vector2d::Zero(),
+                     const Eigen::Vector2d& p_des_xy = Eigen::Vector2d::Zero()) {
+  TickRecord tick;
+  tick.t = t;
+  tick.f_desired_N = f_desired;
+  tick.f_measured_N = f_measured;
+  tick.f_table_N = f_true;
+  tick.ee.p.head<2>() = p_xy;
+  tick.ee_desired.p.head<2>() = p_des_xy;
+  return tick;
+}
+
 TEST(ForceStepMetrics, SteadyStateSettlingAndOvershootOfASyntheticResponse) {
   // Steps 0 -> 10 N at t = 0 and 10 -> 20 N at t = 5; first-order response with time constant
   // 0.5 s from the previous value, plus a bump of 3 N over 20 N around t = 8.
@@ -24,7 +39,7 @@ TEST(ForceStepMetrics, SteadyStateSettlingAndOvershootOfASyntheticResponse) {
         t < 5.0 ? 10.0 * (1.0 - std::exp(-t / 0.5)) : 20.0 - 10.0 * std::exp(-(t - 5.0) / 0.5);
     if (t > 7.9 && t < 8.1) f += 3.0;
     const double fd = t < 5.0 ? 10.0 : 20.0;
-    metrics.Add(t, fd, f + 0.2, f);  // the "sensor" reads 0.2 N high
+    metrics.Add(ForceTick(t, fd, f + 0.2, f));  // the "sensor" reads 0.2 N high
   }
   const Metrics m = metrics.Finish();
   EXPECT_EQ(Get(m, "step0_fd_N"), 10.0);
@@ -42,7 +57,7 @@ TEST(ForceStepMetrics, SteadyStateSettlingAndOvershootOfASyntheticResponse) {
 
 TEST(ForceStepMetrics, NeverSettledIsNaNAndBadStepsThrow) {
   ForceStepMetrics metrics({0.0}, {5.0}, 1.0);
-  for (int k = 0; k < 125; ++k) metrics.Add(k * 0.008, 5.0, 0.0, 0.0);
+  for (int k = 0; k < 125; ++k) metrics.Add(ForceTick(k * 0.008, 5.0, 0.0, 0.0));
   const Metrics m = metrics.Finish();
   EXPECT_TRUE(std::isnan(Get(m, "step0_settle_s")));
   EXPECT_NEAR(Get(m, "step0_ss_err_true_N"), -5.0, 1e-12);
@@ -64,7 +79,7 @@ TEST(SurfaceMetrics, PathErrorIgnoresTimingTrackingErrorDoesNot) {
     const double t = k * 0.008, a = 2.0 * M_PI * t / 10.0;
     const Eigen::Vector2d des(std::cos(a), std::sin(a));
     const Eigen::Vector2d ee = 1.01 * Eigen::Vector2d(std::cos(a - 0.1), std::sin(a - 0.1));
-    metrics.Add(t, t < 10.0 ? 10.0 : 20.0, t < 10.0 ? 11.0 : 20.5, 10.0, ee, des);
+    metrics.Add(ForceTick(t, t < 10.0 ? 10.0 : 20.0, t < 10.0 ? 11.0 : 20.5, 10.0, ee, des));
   }
   const Metrics m = metrics.Finish();
   EXPECT_NEAR(Get(m, "lap0_rms_path_err_mm"), 10.0, 0.1);

@@ -11,6 +11,15 @@ namespace {
 
 using ::mm::test::Get;
 
+TickRecord TrackingTick(double pos_err_m, double ori_err_rad,
+                        const control::ControllerOutput& out) {
+  TickRecord tick;
+  tick.pos_err_m = pos_err_m;
+  tick.ori_err_rad = ori_err_rad;
+  tick.output = &out;
+  return tick;
+}
+
 TEST(TrackingMetrics, RmsMaxMeansAndHealthOfThreeTicks) {
   TrackingMetrics metrics;
   control::ControllerOutput out;
@@ -20,17 +29,17 @@ TEST(TrackingMetrics, RmsMaxMeansAndHealthOfThreeTicks) {
   out.u[1] = 4.0;  // |u| = 5
   out.manipulability = 0.2;
   out.qp1_iterations = 2;
-  metrics.Add(0.001, 0.1, out);
+  metrics.Add(TrackingTick(0.001, 0.1, out));
   out.num_obstacle_rows = 2;
   out.qp2_iterations = 3;  // 2 + 3 = 5 iterations this tick
   out.fallback = control::Fallback::kZeroCommand;
-  metrics.Add(0.002, 0.2, out);
+  metrics.Add(TrackingTick(0.002, 0.2, out));
   out.qp1_status = control::QpStatus::kInfeasible;
   out.u.setZero();
   out.num_obstacle_rows = 0;
   out.fallback = control::Fallback::kNone;
   out.qp1_iterations = out.qp2_iterations = 0;
-  metrics.Add(0.002, 0.2, out);
+  metrics.Add(TrackingTick(0.002, 0.2, out));
 
   const Metrics m = metrics.Finish();
   EXPECT_NEAR(Get(m, "rms_pos_err_mm"), std::sqrt((1.0 + 4.0 + 4.0) / 3.0), 1e-12);

@@ -12,6 +12,17 @@ namespace {
 
 using ::mm::test::Get;
 
+// A tick with the true barrel and EE positions and the measured EE force, in x-y.
+TickRecord PushTick(double t, const Eigen::Vector2d& barrel_xy, const Eigen::Vector2d& ee_xy,
+                    const Eigen::Vector2d& f_xy) {
+  TickRecord tick;
+  tick.t = t;
+  tick.barrel.p.head<2>() = barrel_xy;
+  tick.ee.p.head<2>() = ee_xy;
+  tick.w_measured.head<2>() = f_xy;
+  return tick;
+}
+
 // A scripted push along x toward (3, 0): the barrel strays to y = 0.2 after t = 8 s, the contact
 // drops for 0.5 s, then the barrel comes back across y = 0.
 TEST(PushMetrics, ScriptedPushWithAPerturbation) {
@@ -23,8 +34,8 @@ TEST(PushMetrics, ScriptedPushWithAPerturbation) {
     double y = 0.0;
     if (t > 8.0) y = 0.2 * std::sin(M_PI * (t - 8.0) / 8.0);  // up to 0.2, back below 0 at 16 s
     const bool contact = !(t >= 8.2 && t < 8.7);
-    metrics.Add(t, Eigen::Vector2d(x_ee + 0.28, y), Eigen::Vector2d(x_ee, 0.0),
-                contact ? Eigen::Vector2d(30.0, 1.0) : Eigen::Vector2d(2.0, 1.0));
+    metrics.Add(PushTick(t, Eigen::Vector2d(x_ee + 0.28, y), Eigen::Vector2d(x_ee, 0.0),
+                         contact ? Eigen::Vector2d(30.0, 1.0) : Eigen::Vector2d(2.0, 1.0)));
   }
   const Metrics m = metrics.Finish();
   EXPECT_NEAR(Get(m, "arrival_s"), 20.0, 0.01);
@@ -39,15 +50,16 @@ TEST(PushMetrics, ScriptedPushWithAPerturbation) {
 
 TEST(PushMetrics, NoPerturbationAndNoLoss) {
   PushMetrics none(Eigen::Vector2d(3.0, 0.0), 5.0, -1.0);
-  none.Add(0.0, Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  none.Add(
+      PushTick(0.0, Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()));
   const Metrics a = none.Finish();
   EXPECT_TRUE(std::isnan(Get(a, "regain_contact_s")));
   EXPECT_TRUE(std::isnan(Get(a, "arrival_s")));
   EXPECT_EQ(Get(a, "recrossed_y0"), 0.0);
   PushMetrics kept(Eigen::Vector2d(3.0, 0.0), 5.0, 1.0);
   for (int k = 0; k < 500; ++k) {
-    kept.Add(k * 0.008, Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d::Zero(),
-             Eigen::Vector2d(10.0, 0.0));
+    kept.Add(PushTick(k * 0.008, Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d::Zero(),
+                      Eigen::Vector2d(10.0, 0.0)));
   }
   const Metrics b = kept.Finish();
   EXPECT_EQ(Get(b, "contact_lost_after_s"), 0.0);

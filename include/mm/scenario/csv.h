@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/named_metrics.h"
 
 namespace mm::scenario {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/named_metrics.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::scenario {

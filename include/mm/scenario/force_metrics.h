@@ -9,12 +9,12 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/metric_accumulator.h"
 
 namespace mm::scenario {
 
 /// Per-step figures of a piecewise-constant desired force.
-class ForceStepMetrics {
+class ForceStepMetrics : public MetricAccumulator {
  public:
   /// Steady state: the mean over the last steady_window_s of each step. Settling: the time
   /// from the step's start until the true force enters the band |f - f_d| <= band_N for good
@@ -23,14 +23,14 @@ class ForceStepMetrics {
   ForceStepMetrics(std::vector<double> step_start_s, std::vector<double> step_force_N, double end_s,
                    double steady_window_s = 1.5, double band_N = 1.0);
 
-  /// One tick at time t (s): desired, measured and true pressing forces (N).
-  void Add(double t, double f_desired, double f_measured, double f_true);
+  /// One tick at time t (s): the desired, measured and true (table) pressing forces (N).
+  void Add(const TickRecord& tick) override;
 
   /// step<i>_fd_N, step<i>_ss_err_N (measured mean - desired), step<i>_ss_err_true_N,
   /// step<i>_settle_s (NaN if never settled), step<i>_overshoot_N (beyond the desired value in
   /// the direction of the step, >= 0), then max_abs_ss_err_N, rms_force_err_N (measured, from
   /// the first contact on) and rms_force_err_true_N.
-  Metrics Finish() const;
+  void Write(Metrics* out) const override;
 
   int num_steps() const { return static_cast<int>(start_.size()); }
 
@@ -52,21 +52,21 @@ class ForceStepMetrics {
 };
 
 /// Per-lap figures of surface tracking: force errors and x-y path errors.
-class SurfaceMetrics {
+class SurfaceMetrics : public MetricAccumulator {
  public:
   /// lap_s: duration of one lap; laps: how many; desired_path_xy: the lap's desired x-y path
   /// (closed polyline, world frame, >= 2 points) for the geometric path error.
   SurfaceMetrics(double lap_s, int laps, std::vector<Eigen::Vector2d> desired_path_xy);
 
-  /// p_xy: true EE position; p_des_xy: the desired position at this tick.
-  void Add(double t, double f_desired, double f_measured, double f_true,
-           const Eigen::Vector2d& p_xy, const Eigen::Vector2d& p_des_xy);
+  /// The pressing forces as ForceStepMetrics, and the x-y of the true and the desired EE
+  /// position at this tick.
+  void Add(const TickRecord& tick) override;
 
   /// lap<i>_fd_N (mean desired), lap<i>_rms_force_err_N (measured), lap<i>_rms_force_err_true_N,
   /// lap<i>_rms_path_err_mm (distance to the desired path, whatever the timing),
   /// lap<i>_rms_xy_track_err_mm (to the desired point of the tick), max_lap_rms_force_err_N,
   /// max_lap_rms_path_err_mm.
-  Metrics Finish() const;
+  void Write(Metrics* out) const override;
 
   /// Distance (m) from p to the closed polyline.
   double PathDistance(const Eigen::Vector2d& p) const;

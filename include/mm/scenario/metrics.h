@@ -1,24 +1,25 @@
 // Per-run metrics of the paper's tables: RMS EE position and orientation error (Table I),
-// mean control effort ||u|| (Table II), plus the controller's health (QP failures, fallbacks).
+// mean control effort ||u|| (Table II), plus the health of the controller (QP failures,
+// fallbacks) and of the simulation (non-finite commands, MuJoCo warnings).
 #pragma once
 
 #include "mm/control/controller.h"
-#include "mm/scenario/runner.h"
+#include "mm/scenario/metric_accumulator.h"
 
 namespace mm::scenario {
 
-/// Accumulates one value per tick; no allocation until Finish().
-class TrackingMetrics {
+/// Tracking errors, effort, manipulability and the QP's health. No allocation until Write().
+class TrackingMetrics : public MetricAccumulator {
  public:
-  /// pos_err_m: |p_d - p_ee|; ori_err_rad: rotation angle between desired and actual EE
-  /// orientation (ground truth, both at the tick's time).
-  void Add(double pos_err_m, double ori_err_rad, const control::ControllerOutput& out);
+  /// Reads pos_err_m, ori_err_rad (ground truth at the tick's time) and the output.
+  void Add(const TickRecord& tick) override;
 
-  /// Named values in the order of metrics.csv's columns.
-  Metrics Finish() const;
+  /// rms/max_pos_err_mm, rms/max_ori_err_rad, mean_effort, mean_manipulability, qp_failures,
+  /// fallback_ticks, obstacle_row_ticks, mean/max_qp_iterations, ticks (zeros without ticks).
+  void Write(Metrics* out) const override;
 
   long ticks() const { return ticks_; }
-  long qp_failures() const { return qp_failures_; }
+  long qp_failures() const { return qp_failures_; }  ///< ticks whose QP1 was not optimal
 
  private:
   long ticks_ = 0;
@@ -31,6 +32,20 @@ class TrackingMetrics {
   long qp_iterations_ = 0;
   long max_qp_iterations_ = 0;
   long obstacle_row_ticks_ = 0;
+};
+
+/// Whether the run is a result at all: ticks whose command was not finite, and the warnings
+/// MuJoCo counted in this run's mjData (its own, even when a suite runs in parallel).
+class SimHealthMetrics : public MetricAccumulator {
+ public:
+  void Add(const TickRecord& tick) override;
+  void End(const EndRecord& end) override { warnings_ = end.mujoco_warnings; }
+  /// non_finite_ticks, mujoco_warnings.
+  void Write(Metrics* out) const override;
+
+ private:
+  long non_finite_ticks_ = 0;
+  long warnings_ = 0;
 };
 
 /// The rotation angle (rad, in [0, pi]) of q_a * q_b^-1.

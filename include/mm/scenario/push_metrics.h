@@ -6,19 +6,18 @@
 
 #include <Eigen/Core>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/metric_accumulator.h"
 
 namespace mm::scenario {
 
-class PushMetrics {
+class PushMetrics : public MetricAccumulator {
  public:
   /// goal_xy: the push target (m, world); f_threshold_N: f_T; perturbation_s: the start of the
   /// perturbation pulse, or a negative number when there is none.
   PushMetrics(const Eigen::Vector2d& goal_xy, double f_threshold_N, double perturbation_s);
 
-  /// barrel_xy: true barrel position; ee_xy: true EE position; f_xy: measured EE force (N).
-  void Add(double t, const Eigen::Vector2d& barrel_xy, const Eigen::Vector2d& ee_xy,
-           const Eigen::Vector2d& f_xy);
+  /// Reads the x-y of the true barrel and EE positions and of the measured EE force (N).
+  void Add(const TickRecord& tick) override;
 
   /// arrival_s (when the EE first reaches the end of the target line: its progress along the
   /// start-to-goal direction passes the goal; NaN if never) and barrel_goal_dist_at_arrival_m
@@ -31,7 +30,7 @@ class PushMetrics {
   /// regain_contact_s (after the perturbation's start: when contact was first lost, and when
   /// it was next regained; 0 and 0 if not lost within 3 s of it, NaN if not regained), recrossed_y0
   /// (1 if the barrel, once pushed off y = 0 by more than 1 cm, came back across it).
-  Metrics Finish() const;
+  void Write(Metrics* out) const override;
 
  private:
   Eigen::Vector2d goal_;

@@ -1,15 +1,16 @@
-// The lock-step experiment loop: each 8 ms, measure, call mm::control, apply, step.
+// The lock-step experiment loop: each 8 ms, measure, call mm::control, apply, step. The run
+// itself is an Experiment (experiment.h); RunScenario drives one to its end.
 #pragma once
 
 #include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/named_metrics.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/lidar.h"
 #include "mm/sim/world.h"
@@ -67,9 +68,6 @@ class RunInterrupted : public std::runtime_error {
   std::string scenario_;
   double t_s_, duration_s_;
 };
-
-/// One row of named metrics, in a stable order (the order of metrics.csv's columns).
-using Metrics = std::vector<std::pair<std::string, double>>;
 
 struct RunSummary {
   std::string name;     ///< scenario name

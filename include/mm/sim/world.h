@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@
 #include "mm/sim/config.h"
 
 namespace mm::sim {
+
+class Lidar;
+struct LidarConfig;
+struct LidarScan;
 
 /// What the controller sees at one control tick.
 struct Measurement {
@@ -97,6 +102,23 @@ class World {
 
   /// MuJoCo warnings reported (through mju_user_warning) in this process since start-up.
   static long warning_count();
+
+  // ---- for the layers above, so that they make no MuJoCo call of their own -----------------
+  /// The warnings MuJoCo counted in this world's mjData, all kinds summed: this world's own,
+  /// even when other worlds run in parallel threads.
+  long data_warning_count() const;
+  /// Whether the simulation has blown up: MuJoCo found a bad position, velocity or acceleration
+  /// (it then resets the state and warns, so a run would go on from the reset pose), or a
+  /// position or velocity is not finite.
+  bool Diverged() const;
+  /// MuJoCo's size parameters (m) of the geom `name` (for a box, its half extents about the
+  /// geom's frame), or nullopt when the model has no geom of that name.
+  std::optional<Eigen::Vector3d> GeomSize(const std::string& name) const;
+  /// A lidar on this world's laser site (Lidar's constructor: throws std::invalid_argument for
+  /// a bad config). Needs mm/sim/lidar.h.
+  Lidar MakeLidar(const LidarConfig& config) const;
+  /// lidar.Update on this world's current state at time t (s). Never allocates.
+  const LidarScan& UpdateLidar(Lidar* lidar, double t);
 
   /// Servo gains of joint i computed at the last Reset (N/m or N m/rad, N s/m or N m s/rad).
   double servo_kp(int i) const { return kp_[i]; }

@@ -1,0 +1,55 @@
+// What the base knows of the obstacles: the front lidar (a scan every 25 ms, held until the
+// next), the extraction of circles from each scan, and a short-term memory of the obstacles
+// the laser can no longer see. As on the robot, the sensor pose comes from the measured base
+// pose, not the true one.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "mm/control/obstacle_extraction.h"
+#include "mm/scenario/obstacle_memory.h"
+#include "mm/sim/lidar.h"
+#include "mm/sim/world.h"
+
+namespace mm::scenario {
+
+struct PerceptionConfig {
+  sim::LidarConfig sensor;
+  control::ObstacleExtractionConfig extraction;
+  int capacity = 32;         ///< obstacles kept per scan; the memory holds twice as many
+  double memory_s = 30.0;    ///< how long an obstacle out of view is remembered (<= 0: not)
+  double inflation_m = 0.0;  ///< added to every extracted radius
+};
+
+/// Allocates at construction; Update never does.
+class Perception {
+ public:
+  /// A lidar on the world's laser site, reset (throws std::invalid_argument for a bad sensor
+  /// or extraction config).
+  Perception(const PerceptionConfig& config, const sim::World& world);
+
+  /// At tick time t (s), with the measured base pose q_b (x, y, yaw): when a scan is due,
+  /// takes it, extracts its obstacles and updates the memory. Returns whether it scanned.
+  bool Update(sim::World* world, const control::Vector3d& q_b, double t);
+
+  /// The obstacles for the controller, num_obstacles() of them; valid until the next Update.
+  const control::CircleObstacle* obstacles() const { return memory_.obstacles(); }
+  int num_obstacles() const { return memory_.size(); }
+  /// The latest scan (true sensor pose).
+  const sim::LidarScan& scan() const { return lidar_.scan(); }
+
+ private:
+  PerceptionConfig config_;
+  sim::Lidar lidar_;
+  control::ObstacleExtractor extractor_;
+  std::vector<control::CircleObstacle> fresh_;  // one scan's extraction, capacity
+  ObstacleMemory memory_;
+  // Remembered obstacles are kept where the scan cannot see them whole: beyond the field of
+  // view, or within 30 deg of its edge (a post cut by the edge gives a small circle at the
+  // wrong place).
+  double memory_half_angle_;
+  long last_scan_ = -1;
+};
+
+}  // namespace mm::scenario
