@@ -580,4 +580,11 @@ const LidarScan& World::UpdateLidar(Lidar* lidar, double t) {
   return lidar->Update(model_.get(), data_.get(), t);
 }
 
+Eigen::Vector3d World::LidarSitePosition() const {
+  const mjtNum* p = data_->site_xpos + 3 * site_lidar_;
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+std::string World::MujocoVersion() { return mj_versionString(); }
+
 }  // namespace mm::sim

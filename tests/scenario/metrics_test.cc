@@ -63,6 +63,23 @@ TEST(TrackingMetrics, NoTicksGiveZerosNotNaN) {
   for (const auto& [name, value] : m) EXPECT_EQ(value, 0.0) << name;
 }
 
+TEST(SimHealthMetrics, CountsNonFiniteCommandsAndTakesTheRunsWarnings) {
+  SimHealthMetrics metrics;
+  control::ControllerOutput out;
+  metrics.Add(TrackingTick(0.0, 0.0, out));
+  out.u[4] = std::nan("");
+  metrics.Add(TrackingTick(0.0, 0.0, out));
+  EndRecord end;
+  end.mujoco_warnings = 3;
+  metrics.End(end);
+  const Metrics m = metrics.Finish();
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].first, "non_finite_ticks");
+  EXPECT_EQ(m[0].second, 1.0);
+  EXPECT_EQ(m[1].first, "mujoco_warnings");
+  EXPECT_EQ(m[1].second, 3.0);
+}
+
 TEST(RotationAngle, IsTheAngleOfTheRelativeRotationAndIgnoresTheQuaternionSign) {
   const control::Quaterniond a(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
   const control::Quaterniond b(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ()));

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <new>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "common/random_config.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
+#include "mm/sim/lidar.h"
 
 namespace mm::sim {
 namespace {
@@ -644,6 +647,64 @@ TEST(World, WarningsAreCounted) {
   const long before = World::warning_count();
   mju_warning("test warning from world_test");
   EXPECT_EQ(World::warning_count(), before + 1);
+}
+
+// ---- what the layers above ask of the world instead of MuJoCo ------------------------------
+
+TEST(World, GeomSizeIsTheMjcfsSizeByName) {
+  World world(Quiet());
+  const std::optional<Eigen::Vector3d> chassis = world.GeomSize("chassis");
+  ASSERT_TRUE(chassis.has_value());
+  EXPECT_EQ(*chassis, Eigen::Vector3d(0.48, 0.3965, 0.144));  // models/ur10_ridgeback.xml
+  EXPECT_FALSE(world.GeomSize("no_such_geom").has_value());
+}
+
+TEST(World, DataWarningCountIsThisWorldsOwn) {
+  World a(Quiet()), b(Quiet());
+  a.Reset(StandardHome());
+  b.Reset(StandardHome());
+  EXPECT_EQ(a.data_warning_count(), 0);
+  mj_warning(a.data(), mjWARN_CONTACTFULL, 1);
+  mj_warning(a.data(), mjWARN_BADCTRL, 2);
+  EXPECT_EQ(a.data_warning_count(), 2);
+  EXPECT_EQ(b.data_warning_count(), 0);
+}
+
+TEST(World, DivergedOnANonFiniteStateOrMuJoCosBadStateWarnings) {
+  World world(Quiet());
+  world.Reset(StandardHome());
+  world.Step();
+  EXPECT_FALSE(world.Diverged());
+  world.data()->qvel[0] = std::nan("");
+  EXPECT_TRUE(world.Diverged());
+  world.Reset(StandardHome());
+  EXPECT_FALSE(world.Diverged());
+  world.data()->qpos[3] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(world.Diverged());
+  world.Reset(StandardHome());
+  mj_warning(world.data(), mjWARN_BADQACC, 0);
+  EXPECT_TRUE(world.Diverged());
+}
+
+TEST(World, ItsLidarScansAsOneBuiltOnTheModel) {
+  WorldConfig config = Quiet();
+  config.scene_xml = "<geom type=\"cylinder\" pos=\"2 0 0.5\" size=\"0.1 0.5\"/>";
+  World world(config);
+  world.Reset(StandardHome());
+  LidarConfig lidar_config;
+  lidar_config.noise_enabled = false;
+  Lidar own = world.MakeLidar(lidar_config);
+  Lidar direct(world.model(), world.lidar_site_id(), lidar_config);
+  const LidarScan& a = world.UpdateLidar(&own, 0.0);
+  const LidarScan& b = direct.Update(world.model(), world.data(), 0.0);
+  EXPECT_EQ(a.sequence, 0);
+  EXPECT_EQ(a.ranges, b.ranges);
+  int returns = 0;
+  for (double r : a.ranges) returns += std::isfinite(r);
+  EXPECT_GT(returns, 0);  // the post
+  const mjtNum* p = world.data()->site_xpos + 3 * world.lidar_site_id();
+  EXPECT_EQ(world.LidarSitePosition(), Eigen::Vector3d(p[0], p[1], p[2]));
+  EXPECT_EQ(World::MujocoVersion(), std::string(mj_versionString()));
 }
 
 }  // namespace

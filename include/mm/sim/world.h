@@ -119,6 +119,10 @@ class World {
   Lidar MakeLidar(const LidarConfig& config) const;
   /// lidar.Update on this world's current state at time t (s). Never allocates.
   const LidarScan& UpdateLidar(Lidar* lidar, double t);
+  /// The laser site's position (m, world) at the current state.
+  Eigen::Vector3d LidarSitePosition() const;
+  /// The MuJoCo library's version, e.g. "2.2.2" (for provenance records).
+  static std::string MujocoVersion();
 
   /// Servo gains of joint i computed at the last Reset (N/m or N m/rad, N s/m or N m s/rad).
   double servo_kp(int i) const { return kp_[i]; }

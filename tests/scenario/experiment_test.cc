@@ -1,0 +1,105 @@
+#include "mm/scenario/experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/files.h"
+#include "common/metrics_lookup.h"
+
+namespace mm::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kFigure8 = R"(
+controller: {Q: 100}
+task:
+  trajectory: {type: figure8}
+)";
+
+std::vector<std::string> FilesIn(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(Experiment, DrivenTickByTickItGivesWhatRunScenarioGives) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  Experiment experiment(scenario, "");
+  EXPECT_EQ(experiment.num_ticks(), 125);
+  EXPECT_DOUBLE_EQ(experiment.dt(), 0.008);
+  while (!experiment.done()) experiment.Tick();
+  EXPECT_EQ(experiment.tick(), 125);
+  const RunSummary manual = experiment.Finish();
+  const RunSummary run = RunScenario(scenario, {});
+  EXPECT_EQ(manual.metrics, run.metrics);
+  EXPECT_EQ(manual.ticks, 125);
+  EXPECT_DOUBLE_EQ(manual.sim_time_s, 1.0);
+  EXPECT_EQ(manual.name, scenario.name);
+}
+
+TEST(Experiment, FilesAppearOnlyAtFinishAndAnUnfinishedRunLeavesNone) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  const fs::path dir = ::mm::test::CleanTempPath("mmsim_experiment_test_", "files");
+  {
+    Experiment experiment(scenario, dir.string());
+    for (int k = 0; k < 10; ++k) experiment.Tick();
+    EXPECT_EQ(FilesIn(dir), (std::vector<std::string>{"timeseries.csv.tmp", "timing.csv.tmp"}));
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  Experiment experiment(scenario, dir.string());
+  while (!experiment.done()) experiment.Tick();
+  const RunSummary summary = experiment.Finish();
+  EXPECT_EQ(summary.out_dir, dir.string());
+  EXPECT_EQ(FilesIn(dir),
+            (std::vector<std::string>{"metrics.csv", "timeseries.csv", "timing.csv"}));
+  const std::string csv = ::mm::test::ReadFile(dir / "timeseries.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 126);
+  fs::remove_all(dir);
+}
+
+TEST(Experiment, FinishedEarlyItSummarisesTheTicksTaken) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
+  Experiment experiment(scenario, "");
+  for (int k = 0; k < 50; ++k) experiment.Tick();
+  const RunSummary summary = experiment.Finish();
+  EXPECT_EQ(summary.ticks, 50);
+  EXPECT_DOUBLE_EQ(summary.sim_time_s, 0.4);
+  EXPECT_EQ(::mm::test::Get(summary.metrics, "ticks"), 50.0);
+}
+
+// Each part of the scene brings its metrics, in a fixed order: tracking first, the health of
+// the run last.
+TEST(Experiment, MetricsFollowThePartsOfTheScenarioInAFixedOrder) {
+  const Scenario scenario = LoadScenarioFile(
+      ::mm::test::PaperScenario("fig9_admittance_slalom.yaml"), {"duration_s=0.2"});
+  Experiment experiment(scenario, "");
+  while (!experiment.done()) experiment.Tick();
+  const Metrics m = experiment.Finish().metrics;
+  std::vector<std::string> names;
+  for (const auto& kv : m) names.push_back(kv.first);
+  auto at = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return it - names.begin();
+  };
+  EXPECT_EQ(at("rms_pos_err_mm"), 0);
+  EXPECT_LT(at("ticks"), at("min_clearance_m"));
+  EXPECT_LT(at("min_chassis_clearance_m"), at("lidar_scans"));
+  EXPECT_LT(at("mean_obstacles_seen"), at("final_pos_err_mm"));
+  EXPECT_LT(at("base_dx_m"), at("mean_human_force_N"));
+  EXPECT_EQ(at("non_finite_ticks"), static_cast<long>(names.size()) - 2);
+  EXPECT_EQ(names.back(), "mujoco_warnings");
+  EXPECT_FALSE(::mm::test::Has(m, "arrival_s"));        // no barrel
+  EXPECT_FALSE(::mm::test::Has(m, "rms_force_err_N"));  // no table
+}
+
+}  // namespace
+}  // namespace mm::scenario
