@@ -1,5 +1,6 @@
 #include "mm/scenario/timeseries.h"
 
+#include <initializer_list>
 #include <utility>
 
 namespace mm::scenario {
@@ -128,6 +129,13 @@ void AddHumanColumns(Registry* r) {
              [](const TickRecord& k, int i) { return k.leader_m[i]; });
 }
 
+std::vector<std::string> NamesOf(const std::vector<TimeseriesColumn>& columns) {
+  std::vector<std::string> names;
+  names.reserve(columns.size());
+  for (const TimeseriesColumn& c : columns) names.push_back(c.name);
+  return names;
+}
+
 }  // namespace
 
 ColumnGroups GroupsOf(const Scenario& scenario) {
@@ -153,15 +161,6 @@ std::vector<TimeseriesColumn> TimingColumns() {
   r.Add("solve_time_us", [](const TickRecord& k, int) { return 1e6 * k.output->solve_time_s; });
   return r.Take();
 }
-
-namespace {
-std::vector<std::string> NamesOf(const std::vector<TimeseriesColumn>& columns) {
-  std::vector<std::string> names;
-  names.reserve(columns.size());
-  for (const TimeseriesColumn& c : columns) names.push_back(c.name);
-  return names;
-}
-}  // namespace
 
 Timeseries::Timeseries(std::string path, std::vector<TimeseriesColumn> columns)
     : columns_(std::move(columns)),
