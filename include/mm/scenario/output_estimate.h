@@ -11,9 +11,10 @@ namespace mm::scenario {
 
 /// Upper bounds (bytes) of the files RunScenario and the CLI write into a run's folder. Each
 /// CSV bound is rows x the longest text every column can take (csv.h: kLongestNumberChars for a
-/// real value, fewer for the time and the integer-valued columns) plus the header, so it holds
-/// for any values; for the paper's runs it is 1.2-1.5x what is written (output_estimate_test).
-/// The video is the CLI's (its size and rate are command-line flags) and not included.
+/// real value, fewer for the time and the integer-valued columns: the column kinds of timeseries.h)
+/// plus the header, so it holds for any values; for the paper's runs it is 1.2-1.5x what is written
+/// (output_estimate_test). The video is the CLI's (its size and rate are command-line flags) and
+/// not included.
 struct OutputEstimate {
   std::uint64_t scenario_yaml = 0;
   std::uint64_t timeseries_csv = 0;  ///< 0 when outputs.timeseries is false
