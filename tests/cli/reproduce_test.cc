@@ -140,7 +140,7 @@ TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
   r = Mmsim("run '" + scenario +
             "' --out video --set duration_s=1 --no-progress --video v.mp4 --fps 20 --size 320x240 "
             "--camera fixed");
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err << "\nOUT:" << r.out;
   EXPECT_THAT(r.out, HasSubstr("Video: v.mp4 (20 frames at 20 fps, 320x240, camera fixed"));
   for (const char* file : {"timeseries.csv", "metrics.csv"}) {
     const std::string a = ReadFile(dir_ / "plain" / "figure8_pose" / file);

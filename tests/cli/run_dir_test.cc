@@ -96,7 +96,7 @@ TEST_F(RunDirTest, AVideoInsideTheRunFolderMovesWithIt) {
     const auto r = Mmsim(
         "run s.yaml --out out --no-progress --video out/s/video.mp4 --size "
         "160x120 --fps 10 --camera fixed");
-    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(r.code, 0) << r.err << "\nOUT:" << r.out;
     EXPECT_THAT(r.out, HasSubstr("Video: out/s/video.mp4 (5 frames"));
     EXPECT_THAT(Names(dir_ / "out" / "s"),
                 UnorderedElementsAre("scenario.yaml", "timeseries.csv", "timing.csv", "metrics.csv",
