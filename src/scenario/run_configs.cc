@@ -3,21 +3,71 @@
 #include "mm/sim/scene.h"
 
 namespace mm::scenario {
+namespace {
 
-RunConfigs DeriveRunConfigs(const Scenario& scenario) {
-  RunConfigs c;
-  c.controller = scenario.controller;
-  c.controller.task = scenario.task.mode;
-  c.controller.dt = ControlPeriodS(scenario);
-  c.world = scenario.world;
-  c.world.seed = scenario.seed;
-  c.world.scene_xml += sim::SceneXml(scenario.environment);
-  c.lidar = scenario.lidar.sensor;
-  c.lidar.seed = scenario.seed;
-  c.lidar.noise_enabled = scenario.lidar.noise;
+control::ControllerConfig DeriveController(const Scenario& s) {
+  const ControllerSettings& in = s.controller;
+  control::ControllerConfig c;
+  c.dt = ControlPeriodS(s);
+  c.task = s.task.mode;
+  c.Q_diag = in.Q_diag;
+  c.R_diag = in.R_diag;
+  // One gain for all three tasks: a scenario runs one task, and the paper uses one Kp.
+  const control::Matrix6d kp = in.Kp_diag.asDiagonal();
+  c.pose.Kp = kp;
+  c.admittance.Kp = kp;
+  c.admittance.Kf = in.Kf_diag.asDiagonal();
+  c.admittance.max_force_error = in.max_force_error_N;
+  c.admittance.max_torque_error = in.max_torque_error_Nm;
+  c.push.Kp = kp;
+  c.push.v_push = in.push.v_push;
+  c.push.alpha_push = in.push.alpha_push;
+  c.push.alpha_f = in.push.alpha_f;
+  c.push.f_threshold = in.push.f_threshold;
+  c.push.goal_xy = in.push.goal_xy;
+  c.push.goal_tolerance = in.push.goal_tolerance;
+  c.bounds.u_max << in.bounds.base, in.bounds.arm;
+  c.bounds.u_min = -c.bounds.u_max;
+  c.manipulability = in.manipulability;
+  c.manipulability_weight = in.manipulability_weight;
+  c.avoid_obstacles = in.avoid_obstacles;
+  c.obstacles = in.obstacles;
+  c.max_obstacle_rows = in.max_obstacle_rows;
+  c.limit_joints = in.limit_joints;
+  c.joint_limits = in.joint_limits;
+  c.qp = in.qp;
   return c;
 }
 
-double ControlPeriodS(const Scenario& scenario) { return scenario.world.control_period_s; }
+sim::WorldConfig DeriveWorld(const Scenario& s) {
+  sim::WorldConfig w;
+  w.model_path = s.sim.model_path;
+  w.scene_xml = s.sim.scene_xml + sim::SceneXml(s.environment);
+  w.timestep_s = s.sim.timestep_s;
+  w.control_period_s = ControlPeriodS(s);
+  w.ft_rate_hz = s.sim.ft_rate_hz;
+  w.actuation = s.sim.actuation;
+  w.noise = s.noise;
+  w.seed = s.seed;
+  return w;
+}
+
+}  // namespace
+
+RunConfigs DeriveRunConfigs(const Scenario& scenario) {
+  RunConfigs c;
+  c.controller = DeriveController(scenario);
+  c.world = DeriveWorld(scenario);
+  c.lidar.rate_hz = scenario.lidar.sensor.rate_hz;
+  c.lidar.noise_std_m = scenario.lidar.sensor.noise_std_m;
+  c.lidar.range_max_m = scenario.lidar.sensor.range_max_m;
+  c.lidar.seed = scenario.seed;
+  c.lidar.noise_enabled = scenario.lidar.explicit_noise.value_or(scenario.noise.enabled);
+  c.lidar_enabled =
+      scenario.lidar.explicit_enabled.value_or(!scenario.environment.obstacles.empty());
+  return c;
+}
+
+double ControlPeriodS(const Scenario&) { return sim::kControlPeriodS; }
 
 }  // namespace mm::scenario

@@ -264,7 +264,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const double memory_half_angle = 0.5 * configs.lidar.fov_rad - 30.0 * sim::kDeg;
   long last_scan = -1, scans = 0;
   double sum_seen = 0.0;
-  if (scenario.lidar.enabled) {
+  if (configs.lidar_enabled) {
     const sim::LidarConfig& lidar_config = configs.lidar;
     lidar.emplace(world.model(), world.lidar_site_id(), lidar_config);
     lidar->Reset();

@@ -3,23 +3,21 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #include "mm/control/limits.h"
 #include "mm/control/push.h"
 #include "mm/control/tasks.h"
+#include "mm/scenario/run_configs.h"
 #include "mm/sim/world.h"
-#include "scenario_loader_limits.h"
+#include "scenario_fields.h"
 
 namespace mm::scenario::detail {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-const Keys kTopKeys = {"name",       "description", "duration_s", "seed",  "robot",
-                       "controller", "task",        "sim",        "noise", "environment",
-                       "human",      "outputs",     "lidar"};
 
 // The default scenario name: the file stem ("paper/fig8.yaml" -> "fig8"); "scenario" for a
 // source that is not a path ("<string>").
@@ -28,128 +26,184 @@ std::string DefaultName(const std::string& source) {
   return fs::path(source).stem().string();
 }
 
+// Whether the (overridden) file gives section.key.
+bool Given(const YAML::Node& root, const char* section, const char* key) {
+  if (!root.IsMap()) return false;
+  const YAML::Node s = root[section];
+  return s && s.IsMap() && s[key];
+}
+
 }  // namespace
 
-Scenario Loader::Load(const YAML::Node& root, const std::string& default_name,
-                      const fs::path& base_dir) {
-  Scenario s;
-  s.source = source();
-  s.name = default_name;
-  CheckMap(root, "", kTopKeys);
-  bool name_given = false;
-  ForEach(root, "", [&](const std::string& key, const YAML::Node& v, const std::string& path) {
-    if (key == "name") {
-      s.name = String(v, path);
-      name_given = true;
-    } else if (key == "description") {
-      s.description = String(v, path);
-    } else if (key == "duration_s") {
-      s.duration_s = Number(v, path, kPositive, kRunDuration);
-    } else if (key == "seed") {
-      s.seed = Unsigned(v, path);
-    } else if (key == "robot") {
-      LoadRobot(v, &s.robot);
-    } else if (key == "controller") {
-      LoadController(v, &s.controller);
-    } else if (key == "task") {
-      LoadTask(v, &s.task);
-    } else if (key == "sim") {
-      LoadSim(v, base_dir, &s.world);
-    } else if (key == "noise") {
-      LoadNoise(v, &s.world.noise);
-    } else if (key == "outputs") {
-      LoadOutputs(v, &s.outputs);
-    } else if (key == "environment") {
-      LoadEnvironment(v, &s.environment);
-    } else if (key == "human") {
-      LoadHuman(v, &s.human);
-    } else if (key == "lidar") {
-      LoadLidar(v, &s.lidar);
-    }
-  });
-  // The lidar's defaults follow the scene and the world's noise switch.
-  if (!lidar_enabled_given_) s.lidar.enabled = !s.environment.obstacles.empty();
-  if (!lidar_noise_given_) s.lidar.noise = s.world.noise.enabled;
-  s.lidar.sensor.noise_enabled = s.lidar.noise;
-  s.lidar.sensor.seed = s.seed;
+// ---- The archive --------------------------------------------------------------------------------
 
-  // The name becomes a folder under --out: keep it to one portable path component.
-  const bool name_ok =
-      !s.name.empty() && s.name.size() <= 128 && s.name[0] != '.' &&
-      s.name.find_first_not_of(
-          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") == std::string::npos;
-  if (!name_ok) {
-    const std::string what =
-        "a name of letters, digits, '_', '-' and '.' (not starting with '.'; it names the run "
-        "folder), found " +
-        Quote(s.name);
-    if (name_given) {
-      FailAt(KeyMark("name"), "name", "expected " + what);
+void Loader::Number(const char* key, double* out, const NumberSpec& spec) {
+  if (!Mine(key)) return;
+  const std::string path = Here();
+  const double v = spec.limit.IsSet() ? r_.Number(Value(), path, spec.range, spec.limit)
+                                      : r_.Number(Value(), path, spec.range);
+  if (spec.check) {
+    if (const std::string expected = spec.check(v); !expected.empty()) {
+      r_.Expected(Value(), path, expected);
     }
-    FailAt(YAML::Mark::null_mark(), "name",
-           "the default name (the file stem) is not usable; set 'name:' to " + what);
   }
+  *out = v;
+  if (spec.mirror) *spec.mirror = v;
+}
 
-  s.controller.task = s.task.mode;
-  s.world.seed = s.seed;
+void Loader::Integer(const char* key, int* out, const IntSpec& spec) {
+  if (!Mine(key)) return;
+  const std::string path = Here();
+  const long long v = r_.Integer(Value(), path, spec.lo, spec.hi);
+  if (spec.check) {
+    if (const std::string expected = spec.check(v); !expected.empty()) {
+      r_.Expected(Value(), path, expected);
+    }
+  }
+  *out = static_cast<int>(v);
+}
 
-  // The mm::control validators: the readers above already enforce most of their ranges, but
-  // they are the authority on what the controller accepts.
-  const control::ControllerConfig& c = s.controller;
-  Validate("controller", [&] { control::Validate(c); });
-  Validate("controller.bounds", [&] { control::Validate(c.bounds); });
-  Validate("controller.Kp", [&] { control::PoseTask task(c.pose); });
-  Validate("controller.Kf", [&] { control::AdmittanceTask task(c.admittance); });
-  Validate("controller.push", [&] { control::PushTask task(c.push); });
-  Validate("controller.obstacles", [&] { control::ObstacleDamper damper(c.obstacles); });
-  Validate("controller.joint_limits", [&] { control::JointLimitDamper damper(c.joint_limits); });
-  Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
-  // The loader's ranges leave one cross-field check to the world: the servo's omega h.
-  Validate(ServoBoundKey(), [&] { sim::ValidateWorldConfig(s.world); });
-  Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
-  Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
-  Validate("lidar", [&] { control::Validate(s.lidar.extraction); });
+void Loader::Seed(const char* key, std::uint64_t* out, const char*) {
+  if (Mine(key)) *out = r_.Unsigned(Value(), Here());
+}
+
+void Loader::Bool(const char* key, bool* out, const char*) {
+  if (Mine(key)) *out = r_.Bool(Value(), Here());
+}
+
+void Loader::OptionalBool(const char* key, std::optional<bool>* out, bool, const char*,
+                          const char*) {
+  if (!Mine(key)) return;
+  if (Value().IsNull()) {
+    out->reset();
+  } else {
+    *out = r_.Bool(Value(), Here());
+  }
+}
+
+void Loader::String(const char* key, std::string* out, const char*) {
+  if (Mine(key)) *out = r_.String(Value(), Here());
+}
+
+void Loader::Path(const char* key, std::string* out, const char*) {
+  if (!Mine(key)) return;
+  const std::string path = Here();
+  std::string file = r_.String(Value(), path);
+  if (!file.empty()) {
+    // Relative to the scenario file, so a scenario and its model can move together; the
+    // written scenario.yaml then holds the absolute path and still works from the run dir.
+    fs::path p(file);
+    if (p.is_relative()) p = fs::absolute(base_dir_ / p).lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+      r_.Fail(Value(), path,
+              "expected an existing MJCF file, found " + Quote(file) +
+                  (p.string() != file ? " (" + p.string() + ")" : ""));
+    }
+    file = p.string();
+  }
+  *out = file;
+}
+
+void Loader::Arm(const char* key, RobotStart* robot, const char*) {
+  if (!Mine(key)) return;
+  const YAML::Node& v = Value();
+  const std::string path = Here();
+  if (v.IsSequence()) {
+    robot->arm = r_.Vector<6>(v, path, kAny);
+    robot->arm_name.clear();
+    return;
+  }
+  const Keys names(HomeNames().begin(), HomeNames().end());
+  if (v.IsScalar()) {
+    for (const std::string& home : HomeNames()) {
+      if (v.Scalar() != home) continue;
+      robot->arm_name = home;
+      robot->arm = HomeArm(home);
+      return;
+    }
+  }
+  std::string msg = "expected a home name or a list of 6 joint angles (rad), found " + Describe(v);
+  if (v.IsScalar()) {
+    const std::string hint = Suggest(v.Scalar(), names);
+    if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
+  }
+  r_.Fail(v, path, msg + " [valid: " + Join(names) + "]");
+}
+
+void Loader::CheckList(const YAML::Node& n, const std::string& path, const ListSpec& spec) const {
+  if (!n.IsSequence()) r_.Expected(n, path, spec.expected);
+  r_.CheckListLength(n, path, spec.max_items, spec.item_what, kListWhy);
+}
+
+void Loader::RequireAll(const YAML::Node& item, const std::string& path, const Keys& keys) const {
+  for (std::string_view k : keys) {
+    if (item[std::string(k)]) continue;
+    const std::string all = keys.size() == 2
+                                ? "both " + std::string(keys[0]) + " and " + std::string(keys[1])
+                                : "all of " + Join(keys);
+    r_.Fail(item, path, "expected " + all + ", found no " + std::string(k));
+  }
+}
+
+// ---- The whole scenario -------------------------------------------------------------------------
+
+Scenario Loader::Load(const YAML::Node& root, const std::string& default_name) {
+  Scenario s;
+  s.source = r_.source();
+  s.name = default_name;
+  ReadMap(root, "", [&](auto& a) { ScenarioFields(a, s); });
+  CheckName(s, root.IsMap() && root["name"]);
+  RunValidators(s, root);
   CheckArm(s);
   return s;
 }
 
-void Loader::LoadRobot(const YAML::Node& n, RobotStart* robot) {
-  CheckMap(n, "robot", {"base", "arm"});
-  ForEach(n, "robot", [&](const std::string& key, const YAML::Node& v, const std::string& path) {
-    if (key == "base") {
-      // x, y (m) and yaw (rad): 10 km is far beyond any scene; at 1e12 m MuJoCo found the
-      // inertia singular and the simulation blew up at the first step.
-      robot->base = Vector<3>(v, path, Between(-1e4, 1e4));
-    } else if (key == "arm") {
-      if (v.IsSequence()) {
-        robot->arm = Vector<6>(v, path, kAny);
-        robot->arm_name.clear();
-        return;
-      }
-      const Keys names(HomeNames().begin(), HomeNames().end());
-      if (v.IsScalar()) {
-        for (const std::string& home : HomeNames()) {
-          if (v.Scalar() == home) {
-            robot->arm_name = home;
-            robot->arm = HomeArm(home);
-            return;
-          }
-        }
-      }
-      std::string msg =
-          "expected a home name or a list of 6 joint angles (rad), found " + Describe(v);
-      if (v.IsScalar()) {
-        const std::string hint = Suggest(v.Scalar(), names);
-        if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
-      }
-      Fail(v, path, msg + " [valid: " + Join(names) + "]");
-    }
-  });
+// The name becomes a folder under --out: keep it to one portable path component.
+void Loader::CheckName(const Scenario& s, bool name_given) const {
+  const bool name_ok =
+      !s.name.empty() && s.name.size() <= 128 && s.name[0] != '.' &&
+      s.name.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") == std::string::npos;
+  if (name_ok) return;
+  const std::string what =
+      "a name of letters, digits, '_', '-' and '.' (not starting with '.'; it names the run "
+      "folder), found " +
+      Quote(s.name);
+  if (name_given) r_.FailAt(r_.KeyMark("name"), "name", "expected " + what);
+  r_.FailAt(YAML::Mark::null_mark(), "name",
+            "the default name (the file stem) is not usable; set 'name:' to " + what);
+}
+
+// The mm::control and mm::sim validators are the authority on what the libraries accept; the
+// reader enforces their ranges first (from the same constants) to name the key.
+void Loader::RunValidators(const Scenario& s, const YAML::Node& root) const {
+  // SceneXml (in DeriveRunConfigs) validates the scene: check it first, at its key.
+  r_.Validate("environment", [&] { sim::ValidateSceneConfig(s.environment); });
+  const RunConfigs run = DeriveRunConfigs(s);
+  const control::ControllerConfig& c = run.controller;
+  r_.Validate("controller", [&] { control::Validate(c); });
+  r_.Validate("controller.bounds", [&] { control::Validate(c.bounds); });
+  r_.Validate("controller.Kp", [&] { control::PoseTask task(c.pose); });
+  r_.Validate("controller.Kf", [&] { control::AdmittanceTask task(c.admittance); });
+  r_.Validate("controller.push", [&] { control::PushTask task(c.push); });
+  r_.Validate("controller.obstacles", [&] { control::ObstacleDamper damper(c.obstacles); });
+  r_.Validate("controller.joint_limits", [&] { control::JointLimitDamper damper(c.joint_limits); });
+  r_.Validate("task.trajectory", [&] { control::ValidateTrajectoryConfig(s.task.trajectory); });
+  // The reader leaves one cross-field check to the world: the servo's omega h, reported at the
+  // key the user changed.
+  const bool servo = Given(root, "sim", "servo_frequency_hz");
+  const std::string servo_key = "sim.servo_frequency_hz";
+  const bool at_servo = servo && (r_.SetByOverride(servo_key) || !Given(root, "sim", "timestep_s"));
+  r_.Validate(at_servo ? servo_key : "sim.timestep_s",
+              [&] { sim::ValidateWorldConfig(run.world); });
+  r_.Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
+  r_.Validate("lidar", [&] { control::Validate(s.lidar.extraction); });
 }
 
 // The start must be inside the controller's position limits: the joint dampers assume it,
 // and a start outside them is a typo (degrees for radians, a sign) far more often than intent.
-void Loader::CheckArm(const Scenario& s) {
+void Loader::CheckArm(const Scenario& s) const {
   const control::JointLimitDamperConfig& lim = s.controller.joint_limits;
   for (int j = 0; j < 6; ++j) {
     const double q = s.robot.arm[j];
@@ -160,22 +214,11 @@ void Loader::CheckArm(const Scenario& s) {
         << FormatNumber(q);
     if (!s.robot.arm_name.empty()) {
       msg << " (home '" << s.robot.arm_name << "')";
-      FailAt(KeyMark("robot.arm"), "robot.arm", msg.str());
+      r_.FailAt(r_.KeyMark("robot.arm"), "robot.arm", msg.str());
     }
     const std::string path = IndexPath("robot.arm", j);
-    FailAt(KeyMark(path), path, msg.str());
+    r_.FailAt(r_.KeyMark(path), path, msg.str());
   }
-}
-
-void Loader::LoadOutputs(const YAML::Node& n, OutputSettings* o) {
-  CheckMap(n, "outputs", {"timeseries", "metrics", "timeseries_every"});
-  ForEach(n, "outputs", [&](const std::string& k, const YAML::Node& v, const std::string& p) {
-    if (k == "timeseries") o->timeseries = Bool(v, p);
-    if (k == "metrics") o->metrics = Bool(v, p);
-    if (k == "timeseries_every") {
-      o->timeseries_every = static_cast<int>(Integer(v, p, 1, 1000000));
-    }
-  });
 }
 
 Scenario LoadFromText(const std::string& yaml, const std::string& source,
@@ -192,9 +235,9 @@ Scenario LoadFromText(const std::string& yaml, const std::string& source,
     throw ScenarioError(where + ": YAML syntax error: " + e.msg, source, line, column, "");
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // empty file
-  Loader loader(source, std::move(overrides));
+  Loader loader(source, std::move(overrides), base_dir);
   if (root.IsMap()) loader.ApplyOverrides(root);
-  return loader.Load(root, DefaultName(source), base_dir);
+  return loader.Load(root, DefaultName(source));
 }
 
 }  // namespace mm::scenario::detail

@@ -17,51 +17,11 @@
 #include <utility>
 #include <vector>
 
+#include "field_spec.h"
 #include "scenario_overrides.h"
 #include "yaml_text.h"
 
 namespace mm::scenario::detail {
-
-// ---- Value ranges -------------------------------------------------------------------------------
-
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  bool allow_inf = false;  // +inf allowed (e.g. "no saturation")
-
-  bool Contains(double v) const {
-    if (std::isnan(v)) return false;
-    if (std::isinf(v)) return allow_inf && v > 0 && hi == std::numeric_limits<double>::infinity();
-    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
-    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
-    return true;
-  }
-  // "a finite number >= 0", "a number > 0 or .inf", ...: the "expected" half of a message.
-  std::string Describe() const;
-};
-
-inline constexpr Range kAny{};
-inline constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true, false, false};
-inline constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false, false,
-                                    false};
-inline constexpr Range kPositiveOrInf{0.0, std::numeric_limits<double>::infinity(), true, false,
-                                      true};
-constexpr Range Between(double lo, double hi) { return Range{lo, hi, false, false, false}; }
-
-// A scenario limit inside a key's Range: values no experiment needs, refused because a count or
-// a period derived from them (ticks, substeps, sample indices) would leave its type or make no
-// sense. Checked after the Range, so a wrong sign still reads "expected a finite number > 0";
-// the message names the limit and why: "expected a value in [0.008, 1e+06] s (...), found 1e300".
-struct Limit {
-  double lo = -std::numeric_limits<double>::infinity();  // inclusive
-  double hi = std::numeric_limits<double>::infinity();   // inclusive
-  const char* unit = "";                                 // "s", "Hz", ...
-  const char* why = "";                                  // a few words for the message
-  // "at least 1e-05 s", "at most 1e+06 s", "a value in [0.1, 10000] Hz".
-  std::string Describe() const;
-};
 
 // ---- The reader ---------------------------------------------------------------------------------
 

@@ -157,9 +157,9 @@ void ValidateWorldConfig(const WorldConfig& c) {
     fail("ft_rate_hz must be in [" + Num(kMinSensorRateHz) + ", " + Num(kMaxSensorRateHz) +
          "] Hz, got " + Num(c.ft_rate_hz));
   const ActuationConfig& a = c.actuation;
-  if (a.latency_ticks < 1 || a.latency_ticks > World::kMaxLatencyTicks) {
-    fail("actuation.latency_ticks must be in [1, " + std::to_string(World::kMaxLatencyTicks) +
-         "], got " + std::to_string(a.latency_ticks));
+  if (a.latency_ticks < kMinLatencyTicks || a.latency_ticks > kMaxLatencyTicks) {
+    fail("actuation.latency_ticks must be in [" + std::to_string(kMinLatencyTicks) + ", " +
+         std::to_string(kMaxLatencyTicks) + "], got " + std::to_string(a.latency_ticks));
   }
   if (!(a.base_accel_limit.minCoeff() > 0.0) || !(a.arm_accel_limit > 0.0) ||
       !a.base_accel_limit.allFinite() || !std::isfinite(a.arm_accel_limit))

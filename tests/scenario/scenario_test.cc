@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "mm/scenario/run_configs.h"
+
 namespace mm::scenario {
 namespace {
 
@@ -27,7 +29,9 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.robot.base, b.robot.base);
   EXPECT_EQ(a.robot.arm, b.robot.arm);
   EXPECT_EQ(a.robot.arm_name, b.robot.arm_name);
-  const control::ControllerConfig &c = a.controller, &d = b.controller;
+  // The controller and world configs a run gets, so the derivation is compared too.
+  const RunConfigs ra = DeriveRunConfigs(a), rb = DeriveRunConfigs(b);
+  const control::ControllerConfig &c = ra.controller, &d = rb.controller;
   EXPECT_EQ(c.dt, d.dt);
   EXPECT_EQ(c.Q_diag, d.Q_diag);
   EXPECT_EQ(c.R_diag, d.R_diag);
@@ -117,7 +121,7 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(h.start_time_s, g.start_time_s);
   EXPECT_EQ(h.noise_N, g.noise_N);
   EXPECT_EQ(h.noise_time_constant_s, g.noise_time_constant_s);
-  const sim::WorldConfig &w = a.world, &x = b.world;
+  const sim::WorldConfig &w = ra.world, &x = rb.world;
   EXPECT_EQ(w.model_path, x.model_path);
   EXPECT_EQ(w.scene_xml, x.scene_xml);
   EXPECT_EQ(w.timestep_s, x.timestep_s);
@@ -136,6 +140,33 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(w.noise.ft_bias_force_N, x.noise.ft_bias_force_N);
   EXPECT_EQ(w.noise.ft_bias_torque_Nm, x.noise.ft_bias_torque_Nm);
   EXPECT_EQ(w.seed, x.seed);
+  EXPECT_EQ(a.sim.model_path, b.sim.model_path);
+  EXPECT_EQ(a.sim.scene_xml, b.sim.scene_xml);
+  const LidarSettings &l = a.lidar, &m = b.lidar;
+  EXPECT_EQ(l.explicit_enabled, m.explicit_enabled);
+  EXPECT_EQ(l.explicit_noise, m.explicit_noise);
+  EXPECT_EQ(ra.lidar_enabled, rb.lidar_enabled);
+  EXPECT_EQ(ra.lidar.noise_enabled, rb.lidar.noise_enabled);
+  EXPECT_EQ(ra.lidar.seed, rb.lidar.seed);
+  EXPECT_EQ(l.sensor.rate_hz, m.sensor.rate_hz);
+  EXPECT_EQ(l.sensor.noise_std_m, m.sensor.noise_std_m);
+  EXPECT_EQ(l.sensor.range_max_m, m.sensor.range_max_m);
+  EXPECT_EQ(l.extraction.method, m.extraction.method);
+  EXPECT_EQ(l.extraction.clusters.max_distance_m, m.extraction.clusters.max_distance_m);
+  EXPECT_EQ(l.extraction.buckets.max_distance_m, m.extraction.buckets.max_distance_m);
+  EXPECT_EQ(l.extraction.clusters.gap_m, m.extraction.clusters.gap_m);
+  EXPECT_EQ(l.extraction.clusters.max_object_size_m, m.extraction.clusters.max_object_size_m);
+  EXPECT_EQ(l.extraction.buckets.num_buckets, m.extraction.buckets.num_buckets);
+  EXPECT_EQ(l.extraction.buckets.obstacle_radius_m, m.extraction.buckets.obstacle_radius_m);
+  EXPECT_EQ(l.capacity, m.capacity);
+  EXPECT_EQ(l.memory_s, m.memory_s);
+  EXPECT_EQ(l.inflation_m, m.inflation_m);
+  ASSERT_EQ(a.environment.obstacles.size(), b.environment.obstacles.size());
+  for (std::size_t i = 0; i < a.environment.obstacles.size(); ++i) {
+    EXPECT_EQ(a.environment.obstacles[i].position_m, b.environment.obstacles[i].position_m);
+    EXPECT_EQ(a.environment.obstacles[i].radius_m, b.environment.obstacles[i].radius_m);
+    EXPECT_EQ(a.environment.obstacles[i].height_m, b.environment.obstacles[i].height_m);
+  }
   EXPECT_EQ(a.outputs.timeseries, b.outputs.timeseries);
   EXPECT_EQ(a.outputs.metrics, b.outputs.metrics);
   EXPECT_EQ(a.outputs.timeseries_every, b.outputs.timeseries_every);
@@ -194,7 +225,7 @@ TEST(ScenarioDefaults, EmptyFileGivesTheStructDefaults) {
   // Spot checks that the defaults are what the structs say (not restated numbers).
   EXPECT_EQ(s.controller.Q_diag, control::ControllerConfig{}.Q_diag);
   EXPECT_EQ(s.task.trajectory.type, control::TrajectoryConfig{}.type);
-  EXPECT_EQ(s.world.timestep_s, sim::WorldConfig{}.timestep_s);
+  EXPECT_EQ(s.sim.timestep_s, sim::WorldConfig{}.timestep_s);
   EXPECT_EQ(s.robot.arm, HomeArm("standard"));
   EXPECT_EQ(s.robot.arm_name, "standard");
 }
@@ -234,7 +265,8 @@ seed: 18446744073709551615
   EXPECT_EQ(s.description, "Table I, Figure 8, full pose");
   EXPECT_EQ(s.duration_s, 12.5);
   EXPECT_EQ(s.seed, 18446744073709551615ull);
-  EXPECT_EQ(s.world.seed, s.seed);
+  EXPECT_EQ(DeriveRunConfigs(s).world.seed, s.seed);
+  EXPECT_EQ(DeriveRunConfigs(s).lidar.seed, s.seed);
 }
 
 TEST(ScenarioParse, Robot) {
@@ -271,7 +303,7 @@ controller:
   push: {v_push: 0.1, alpha_push: -1, alpha_f: 0.02, f_threshold_N: 3, goal: [4, 1], goal_tolerance_m: 0.05}
   qp: {max_iterations: 50, warm_start: false}
 )");
-  const control::ControllerConfig& c = s.controller;
+  const control::ControllerConfig c = DeriveRunConfigs(s).controller;
   control::Vector6d v6;
   v6 << 1, 1, 1, 0, 0, 0;
   EXPECT_EQ(c.Q_diag, v6);
@@ -319,8 +351,8 @@ TEST(ScenarioParse, ControllerScalarGainsAndModes) {
   EXPECT_EQ(s.controller.manipulability, control::ManipulabilityMode::kObjective);
   EXPECT_EQ(Load("controller: {manipulability: {mode: off}}").controller.manipulability,
             control::ManipulabilityMode::kOff);
-  EXPECT_TRUE(std::isinf(
-      Load("controller: {max_torque_error_Nm: .inf}").controller.admittance.max_torque_error));
+  EXPECT_TRUE(
+      std::isinf(Load("controller: {max_torque_error_Nm: .inf}").controller.max_torque_error_Nm));
 }
 
 TEST(ScenarioParse, Task) {
@@ -349,7 +381,7 @@ task:
     rotate_angle2_rad: -1
 )");
   EXPECT_EQ(s.task.mode, control::TaskMode::kAdmittance);
-  EXPECT_EQ(s.controller.task, control::TaskMode::kAdmittance);
+  EXPECT_EQ(DeriveRunConfigs(s).controller.task, control::TaskMode::kAdmittance);
   control::Vector6d w;
   w << 0, 0, -10, 0, 0, 0;
   EXPECT_EQ(s.task.wrench_d, w);
@@ -402,16 +434,23 @@ sim:
 )");
   const Scenario s = LoadScenarioFile(path);
   // Relative to the scenario file, stored absolute so the written scenario.yaml works anywhere.
-  EXPECT_EQ(fs::path(s.world.model_path),
+  EXPECT_EQ(fs::path(s.sim.model_path),
             fs::absolute(dir.path() / "models/robot.xml").lexically_normal());
-  EXPECT_EQ(s.world.scene_xml, "<geom type=\"cylinder\" size=\"0.1 0.5\" pos=\"1 0 0.5\"/>");
-  EXPECT_EQ(s.world.timestep_s, 0.001);
-  EXPECT_EQ(s.world.actuation.latency_ticks, 2);
-  EXPECT_EQ(s.world.actuation.base_accel_limit, Eigen::Vector3d(2, 2, 1.5));
-  EXPECT_EQ(s.world.actuation.arm_accel_limit, 4);
-  EXPECT_EQ(s.world.actuation.servo_frequency_hz, 20);
-  EXPECT_EQ(s.world.actuation.servo_damping_ratio, 0.7);
-  EXPECT_EQ(s.world.ft_rate_hz, 63);
+  EXPECT_EQ(s.sim.scene_xml, "<geom type=\"cylinder\" size=\"0.1 0.5\" pos=\"1 0 0.5\"/>");
+  EXPECT_EQ(s.sim.timestep_s, 0.001);
+  EXPECT_EQ(s.sim.actuation.latency_ticks, 2);
+  EXPECT_EQ(s.sim.actuation.base_accel_limit, Eigen::Vector3d(2, 2, 1.5));
+  EXPECT_EQ(s.sim.actuation.arm_accel_limit, 4);
+  EXPECT_EQ(s.sim.actuation.servo_frequency_hz, 20);
+  EXPECT_EQ(s.sim.actuation.servo_damping_ratio, 0.7);
+  EXPECT_EQ(s.sim.ft_rate_hz, 63);
+  // The run's world gets them, with the seed, the noise and the control period.
+  const sim::WorldConfig w = DeriveRunConfigs(s).world;
+  EXPECT_EQ(w.timestep_s, 0.001);
+  EXPECT_EQ(w.actuation.latency_ticks, 2);
+  EXPECT_EQ(w.ft_rate_hz, 63);
+  EXPECT_EQ(w.control_period_s, sim::kControlPeriodS);
+  EXPECT_EQ(DeriveRunConfigs(s).controller.dt, sim::kControlPeriodS);
 }
 
 TEST(ScenarioParse, Noise) {
@@ -425,7 +464,7 @@ noise:
   ft_bias_force_N: 0.5
   ft_bias_torque_Nm: 0.01
 )");
-  const sim::NoiseConfig& n = s.world.noise;
+  const sim::NoiseConfig& n = s.noise;
   EXPECT_FALSE(n.enabled);
   EXPECT_EQ(n.mocap_position_m, 0.001);
   EXPECT_EQ(n.mocap_yaw_rad, 0.002);
@@ -454,7 +493,7 @@ TEST(ScenarioOverrides, ScalarsListsAndNewSections) {
   EXPECT_EQ(s.controller.Q_diag, q);
   EXPECT_EQ(s.controller.R_diag, control::Vector9d::Constant(3));  // the file's value stays
   EXPECT_EQ(s.task.mode, control::TaskMode::kPush);
-  EXPECT_FALSE(s.world.noise.enabled);
+  EXPECT_FALSE(s.noise.enabled);
 }
 
 TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
@@ -463,7 +502,7 @@ TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
   EXPECT_EQ(s.controller.obstacles.influence_distance, 2);  // kept from the file
   EXPECT_EQ(s.controller.obstacles.xi, 0.7);
   EXPECT_EQ(s.seed, 4u);
-  EXPECT_EQ(s.world.seed, 4u);
+  EXPECT_EQ(DeriveRunConfigs(s).world.seed, 4u);
 }
 
 TEST(ScenarioOverrides, IndicesChangeOneItemOfAList) {
@@ -643,7 +682,8 @@ TEST(ScenarioToYaml, NamedHomeStaysNamed) {
 
 TEST(ScenarioToYaml, RefusesWhatTheSchemaCannotSay) {
   Scenario s = Load("");
-  s.controller.pose.Kp(0, 1) = 0.5;
+  // One YAML key (lidar.max_distance_m) sets both extraction methods' member.
+  s.lidar.extraction.buckets.max_distance_m = 5.0;
   EXPECT_THROW(ToYaml(s), std::invalid_argument);
 }
 
@@ -894,8 +934,8 @@ lidar: {noise: false, rate_hz: 20, noise_std_m: 0.01, range_max_m: 8, method: bu
   EXPECT_EQ(a.environment.obstacles[0].position_m, Eigen::Vector2d(-1, -0.5));
   EXPECT_EQ(a.environment.obstacles[1].radius_m, 0.2);
   EXPECT_EQ(a.environment.obstacles[1].height_m, 1.0);  // the default
-  EXPECT_TRUE(a.lidar.enabled);                         // obstacles exist
-  EXPECT_FALSE(a.lidar.noise);
+  EXPECT_TRUE(DeriveRunConfigs(a).lidar_enabled);       // obstacles exist
+  EXPECT_FALSE(DeriveRunConfigs(a).lidar.noise_enabled);
   EXPECT_EQ(a.lidar.sensor.rate_hz, 20.0);
   EXPECT_EQ(a.lidar.extraction.method, control::ExtractionMethod::kBuckets);
   EXPECT_EQ(a.lidar.extraction.buckets.max_distance_m, 1.5);
@@ -907,24 +947,32 @@ lidar: {noise: false, rate_hz: 20, noise_std_m: 0.01, range_max_m: 8, method: bu
   const Scenario b = LoadScenarioString(written, "effective.yaml");
   ASSERT_EQ(b.environment.obstacles.size(), 2u);
   EXPECT_EQ(b.environment.obstacles[1].position_m, a.environment.obstacles[1].position_m);
-  EXPECT_EQ(b.lidar.noise, a.lidar.noise);
+  EXPECT_EQ(b.lidar.explicit_noise, a.lidar.explicit_noise);
   EXPECT_EQ(b.lidar.extraction.clusters.gap_m, 0.3);
   EXPECT_EQ(b.lidar.memory_s, 2.0);
   EXPECT_EQ(StripComments(ToYaml(b)), StripComments(written));
 }
 
 TEST(ScenarioObstacles, LidarDefaultsFollowTheSceneAndTheNoiseSwitch) {
-  EXPECT_FALSE(Load("").lidar.enabled);
-  EXPECT_TRUE(Load("").lidar.noise);
-  EXPECT_FALSE(Load("noise: {enabled: false}").lidar.noise);
-  EXPECT_TRUE(Load("lidar: {enabled: true}").lidar.enabled);
-  EXPECT_FALSE(Load("environment: {obstacles: [{position_m: [1, 1]}]}\nlidar: {enabled: false}")
-                   .lidar.enabled);
-  EXPECT_TRUE(Load("environment: {obstacles: [{position_m: [1, 1]}]}").lidar.enabled);
+  auto enabled = [](const Scenario& s) { return DeriveRunConfigs(s).lidar_enabled; };
+  auto noise = [](const Scenario& s) { return DeriveRunConfigs(s).lidar.noise_enabled; };
+  EXPECT_FALSE(enabled(Load("")));
+  EXPECT_TRUE(noise(Load("")));
+  EXPECT_FALSE(noise(Load("noise: {enabled: false}")));
+  EXPECT_TRUE(enabled(Load("lidar: {enabled: true}")));
+  EXPECT_FALSE(
+      enabled(Load("environment: {obstacles: [{position_m: [1, 1]}]}\nlidar: {enabled: false}")));
+  EXPECT_TRUE(enabled(Load("environment: {obstacles: [{position_m: [1, 1]}]}")));
   // Overrides give courses without a file.
   const Scenario s = Load("", {"environment.obstacles=[{position_m: [2, 0], radius_m: 0.3}]"});
   ASSERT_EQ(s.environment.obstacles.size(), 1u);
-  EXPECT_TRUE(s.lidar.enabled);
+  EXPECT_TRUE(enabled(s));
+  // Stored once: absent keys stay absent, and follow their key after a round trip.
+  EXPECT_FALSE(Load("").lidar.explicit_enabled.has_value());
+  const Scenario quiet = LoadScenarioString(ToYaml(Load("noise: {enabled: false}")), "e.yaml");
+  EXPECT_FALSE(quiet.lidar.explicit_noise.has_value());
+  EXPECT_FALSE(noise(quiet));
+  EXPECT_TRUE(noise(LoadScenarioString(ToYaml(quiet), "e.yaml", {"noise.enabled=true"})));
 }
 
 TEST(ScenarioErrors, ObstaclesAndLidar) {

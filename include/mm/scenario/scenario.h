@@ -9,8 +9,9 @@
 //   paper/fig8.yaml:7:5: controller.Qx: unknown key 'Qx' in controller; did you mean 'Q'?
 //   [valid: Q, R, Kp, ...]
 //
-// The schema, section by section, is the one ToYaml() writes (src/scenario/
-// scenario_yaml_writer.cc); every run folder holds the full scenario.yaml it ran.
+// The schema is declared once, section by section, in src/scenario/scenario_fields.h: that one
+// declaration drives the reader, ToYaml, ScenarioJsonSchema() and docs/scenario-reference.md
+// (schema.h). Every run folder holds the full scenario.yaml it ran.
 //
 // Values that become a count, a period or an allocation have scenario limits far beyond any
 // experiment (README "Scenario limits"; stated at each field below and in the config structs):
@@ -20,12 +21,14 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "mm/control/controller.h"
+#include "mm/control/obstacle_extraction.h"
 #include "mm/control/trajectory.h"
 #include "mm/sim/config.h"
 #include "mm/sim/human.h"
@@ -48,13 +51,54 @@ struct RobotStart {
   std::string arm_name = "standard";
 };
 
+/// The pushing task's parameters (control::PushTaskConfig without its gain: the one Kp is in
+/// ControllerSettings).
+struct PushSettings {
+  double v_push = control::PushTaskConfig{}.v_push;                  ///< m/s, >= 0
+  double alpha_push = control::PushTaskConfig{}.alpha_push;          ///< in [-1, 0]
+  double alpha_f = control::PushTaskConfig{}.alpha_f;                ///< per tick, in [0, 1]
+  double f_threshold = control::PushTaskConfig{}.f_threshold;        ///< N, >= 0
+  control::Vector2d goal_xy = control::PushTaskConfig{}.goal_xy;     ///< m, world frame
+  double goal_tolerance = control::PushTaskConfig{}.goal_tolerance;  ///< m, > 0
+};
+
+/// Symmetric velocity bounds: u_min = -u_max (control::VelocityBounds holds both).
+struct SpeedBounds {
+  Eigen::Vector3d base = control::VelocityBounds{}.u_max.head<3>();   ///< m/s, m/s, rad/s
+  control::Vector6d arm = control::VelocityBounds{}.u_max.tail<6>();  ///< rad/s
+};
+
+/// The controller's settings, each once: DeriveRunConfigs (run_configs.h) turns them into the
+/// control::ControllerConfig of a run, with the task mode and the control period.
+struct ControllerSettings {
+  control::Vector6d Q_diag = control::ControllerConfig{}.Q_diag;  ///< diagonal of Q, >= 0
+  control::Vector9d R_diag = control::ControllerConfig{}.R_diag;  ///< diagonal of R, > 0
+  /// 1/s, the diagonal of the one Kp of the pose, admittance and push tasks.
+  control::Vector6d Kp_diag = control::PoseTaskConfig{}.Kp.diagonal();
+  /// (m/s)/N, (rad/s)/(N m): the admittance gain's diagonal.
+  control::Vector6d Kf_diag = control::AdmittanceTaskConfig{}.Kf.diagonal();
+  double max_force_error_N = control::AdmittanceTaskConfig{}.max_force_error;
+  double max_torque_error_Nm = control::AdmittanceTaskConfig{}.max_torque_error;
+  SpeedBounds bounds;
+  control::ManipulabilityMode manipulability = control::ControllerConfig{}.manipulability;
+  double manipulability_weight = control::ControllerConfig{}.manipulability_weight;
+  bool avoid_obstacles = control::ControllerConfig{}.avoid_obstacles;
+  control::ObstacleDamperConfig obstacles;
+  int max_obstacle_rows = control::ControllerConfig{}.max_obstacle_rows;
+  bool limit_joints = control::ControllerConfig{}.limit_joints;
+  control::JointLimitDamperConfig joint_limits;
+  PushSettings push;
+  control::QpSettings qp;
+};
+
 /// One step of a piecewise-constant desired-wrench schedule.
 struct WrenchStep {
   double t_s = 0.0;  ///< s, start of the step, in [0, 1e6] (the longest run)
   control::Vector6d wrench = control::Vector6d::Zero();  ///< N, N m (convention of tasks.h)
 };
 
-/// What the end effector does. `mode` is copied into ControllerConfig::task on load.
+/// What the end effector does. The mode is stored here only; DeriveRunConfigs gives it to the
+/// controller.
 struct TaskSettings {
   control::TaskMode mode = control::TaskMode::kPose;
   control::TrajectoryConfig trajectory;
@@ -69,32 +113,50 @@ struct TaskSettings {
 /// w_d at time t (s) from the task's wrench_d and schedule. Never allocates.
 control::Vector6d DesiredWrench(const TaskSettings& task, double t);
 
+/// The simulator (sim::WorldConfig without the control period, the seed and the noise, which
+/// are stored once elsewhere; DeriveRunConfigs assembles the WorldConfig).
+struct SimSettings {
+  std::string model_path;  ///< MJCF file, absolute once loaded; empty: models/ur10_ridgeback.xml
+  std::string scene_xml;   ///< extra MJCF before </worldbody> (see sim::WorldConfig)
+  double timestep_s = sim::WorldConfig{}.timestep_s;  ///< s, divides the control period
+  double ft_rate_hz = sim::WorldConfig{}.ft_rate_hz;  ///< Hz
+  sim::ActuationConfig actuation;
+};
+
 struct OutputSettings {
   bool timeseries = true;    ///< write the per-tick CSV
   bool metrics = true;       ///< write metrics.csv
   int timeseries_every = 1;  ///< write every Nth control tick, in [1, 1e6]
 };
 
+/// The lidar's own settings (sim::LidarConfig without the seed and the noise switch).
+struct LidarSensorSettings {
+  double rate_hz = sim::LidarConfig{}.rate_hz;          ///< Hz, in [0.1, 1e4]
+  double noise_std_m = sim::LidarConfig{}.noise_std_m;  ///< m, >= 0
+  double range_max_m = sim::LidarConfig{}.range_max_m;  ///< m, > range_min_m
+};
+
 /// The front UST-10LX and the scan-to-obstacle extraction feeding the dampers (8). A run with
 /// the lidar enabled scans at rate_hz, extracts circles from each new scan (sensor pose from the
 /// MEASURED base pose) and holds them as ControllerInput::obstacles until the next scan.
 struct LidarSettings {
-  /// Default (key absent): true exactly when environment.obstacles is not empty.
-  bool enabled = false;
-  /// Range noise on; default (key absent): the world's noise.enabled.
-  bool noise = true;
-  /// rate_hz ([0.1, 1e4] Hz), noise_std_m, range_max_m are in the schema; the beams are the
-  /// UST-10LX's 1081 (fov_rad and resolution_rad are not in the schema).
-  sim::LidarConfig sensor;
+  /// The file's lidar.enabled; absent (nullopt): on exactly when environment.obstacles is not
+  /// empty. Resolved by DeriveRunConfigs (RunConfigs::lidar_enabled).
+  std::optional<bool> explicit_enabled;
+  /// The file's lidar.noise; absent (nullopt): noise.enabled. Resolved by DeriveRunConfigs.
+  std::optional<bool> explicit_noise;
+  /// rate_hz, noise_std_m, range_max_m; the beams are the UST-10LX's 1081 (fov_rad and
+  /// resolution_rad are not in the schema).
+  LidarSensorSettings sensor;
   /// method, max_distance_m (both methods), clusters.gap_m, clusters.max_object_size_m,
   /// buckets.num_buckets (in [1, 1081]: at most one bucket per beam), buckets.obstacle_radius_m
-  /// are in the schema.
+  /// are in the schema; the one max_distance_m key sets both methods' member.
   control::ObstacleExtractionConfig extraction;
   /// Obstacles kept per scan (the nearest), in [1, 256] (as ControllerConfig::max_obstacle_rows);
   /// the runner allocates 2 capacity for the memory below.
   int capacity = 32;
   /// s, >= 0: an obstacle seen in an earlier scan whose centre is now in the sensor's blind
-  /// sector behind the base (outside the field of view, 5 deg margin) is kept for this long
+  /// sector behind the base (outside the field of view, 30 deg margin) is kept for this long
   /// after it was last seen (a post cut by the edge of the view refreshes it): the front laser
   /// cannot see a post the base is passing, while the base can still swerve into it. 0: only
   /// the latest scan.
@@ -104,6 +166,8 @@ struct LidarSettings {
   double inflation_m = 0.0;
 };
 
+/// A scenario: every value once. The configs of the controller, the world and the lidar are
+/// derived from it by DeriveRunConfigs (run_configs.h), the only place that copies values.
 struct Scenario {
   std::string name;  ///< also the run folder's name; default: the file stem
   std::string description;
@@ -111,12 +175,13 @@ struct Scenario {
   /// Simulated time (s), in [0.008, 1e6]: at least one 8 ms control tick, at most 1.25e8
   /// ticks, over which t stays resolved to 1.2e-10 s (the sensor schedules' slack is 1e-9 s).
   double duration_s = 30.0;
-  std::uint64_t seed = 1;  ///< the sim's noise seed; copied into world.seed on load
+  std::uint64_t seed = 1;  ///< the noise seed of the world, the lidar and the human
   RobotStart robot;
-  control::ControllerConfig controller;
+  ControllerSettings controller;
   TaskSettings task;
-  sim::WorldConfig world;  ///< timestep, actuation, noise (limits in mm/sim/config.h)
-  /// Table, barrel, perturbation, at most 1000 obstacle posts (added to world.scene_xml).
+  SimSettings sim;         ///< timestep, actuation (limits in mm/sim/config.h)
+  sim::NoiseConfig noise;  ///< sensor noise; `enabled` is the one noise switch
+  /// Table, barrel, perturbation, at most 1000 obstacle posts (added to the world's scene_xml).
   sim::SceneConfig environment;
   sim::HumanConfig human;  ///< a virtual human pulling the EE; path_m: at most 1000 points
   LidarSettings lidar;     ///< obstacle sensing (environment.obstacles)
@@ -154,9 +219,10 @@ Scenario LoadScenarioString(const std::string& yaml, const std::string& source_n
                             const std::vector<std::string>& overrides = {});
 
 /// The effective scenario (defaults + file + overrides) as YAML that loads back to the same
-/// Scenario: every key is written, numbers in shortest round-trip form. Throws
-/// std::invalid_argument if the Scenario holds something the schema cannot express (gains that
-/// are not diagonal, pose/admittance/push Kp that differ, u_min != -u_max).
+/// Scenario: every key is written, numbers in shortest round-trip form; a key whose default
+/// follows another key and was not given is written as null (with the value it resolves to in
+/// a comment). Throws std::invalid_argument if the Scenario holds something the schema cannot
+/// express (lidar max_distance_m that differs between the two extraction methods).
 std::string ToYaml(const Scenario& scenario);
 
 }  // namespace mm::scenario

@@ -102,7 +102,7 @@ class World {
   double servo_kp(int i) const { return kp_[i]; }
   double servo_kd(int i) const { return kd_[i]; }
 
-  static constexpr int kMaxLatencyTicks = 16;
+  static constexpr int kMaxLatencyTicks = sim::kMaxLatencyTicks;  // config.h
   static constexpr int kBiasSamples = 100;  ///< FT zeroing at Reset (wrench.py)
 
  private:

@@ -1,0 +1,333 @@
+// The scenario schema, declared once (internal to mm::scenario). Each key is one call on an
+// archive `a`, with its name, its C++ member, its range or choices, unit and doc string; the
+// cross-field rules of a section are a.Rule calls. Four archives walk this declaration: the
+// reader (scenario_loader.h), the writer (ToYaml), the JSON Schema and the reference doc
+// (schema.h), as Drake's Serialize(Archive*) does. Adding a key means one call here plus its
+// use; the order of the calls is the order of the written file and of "[valid: ...]".
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "field_spec.h"
+#include "mm/scenario/scenario.h"
+#include "mm/sim/config.h"
+#include "scenario_loader_limits.h"
+#include "yaml_text.h"
+
+namespace mm::scenario::detail {
+
+// (name, value) for each of the Count values of a mm::control enum, named by control::ToString.
+template <typename E, int Count>
+const std::vector<std::pair<std::string, E>>& EnumChoices() {
+  static const std::vector<std::pair<std::string, E>> choices = [] {
+    std::vector<std::pair<std::string, E>> out;
+    for (int i = 0; i < Count; ++i) {
+      const E e = static_cast<E>(i);
+      out.emplace_back(std::string(control::ToString(e)), e);
+    }
+    return out;
+  }();
+  return choices;
+}
+
+const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
+
+// ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
+
+RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o);
+RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j);
+RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
+RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
+RuleError TableTopAboveSlab(const sim::TableConfig& t);
+RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e);
+// "" or the "expected" text for a timestep that does not divide the control period.
+std::string DividesControlPeriod(double timestep_s);
+
+// ---- Sections -----------------------------------------------------------------------------------
+
+template <class A>
+void RobotFields(A& a, RobotStart& r) {
+  // 10 km is far beyond any scene; at 1e12 m MuJoCo found the inertia singular.
+  a.template Vector<3>("base", &r.base, {Between(-1e4, 1e4), "m, m, rad", "x, y, yaw of the base"});
+  a.Arm("arm", &r, "a home name or six joint angles (rad, DH convention)");
+}
+
+template <class A>
+void ObstacleDamperFields(A& a, ControllerSettings& c) {
+  control::ObstacleDamperConfig& o = c.obstacles;
+  a.Bool("enabled", &c.avoid_obstacles, "obstacle velocity dampers (8) on");
+  a.Number("influence_m", &o.influence_distance,
+           {kPositive, "m", "d_i: obstacles nearer get a row"});
+  a.Number("safety_m", &o.safety_distance,
+           {kPositive, "m", "d_s: the base may not approach past it"});
+  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
+  a.Number("base_radius_m", &o.base_radius, {kNonNegative, "m", "r_b, the base circle"});
+  a.Integer("max_rows", &c.max_obstacle_rows, {0, 256, "QP rows reserved for obstacles"});
+  a.Rule("safety_m < influence_m", [&] { return ObstacleSafetyInsideInfluence(o); });
+}
+
+template <class A>
+void JointLimitFields(A& a, ControllerSettings& c) {
+  control::JointLimitDamperConfig& j = c.joint_limits;
+  a.Bool("enabled", &c.limit_joints, "arm position dampers on");
+  a.Number("influence_rad", &j.influence, {kPositive, "rad", "the damper acts within this"});
+  a.Number("safety_rad", &j.safety, {kNonNegative, "rad", "margin the joint may not enter"});
+  a.Number("xi", &j.xi, {kPositive, "rad/s", "approach speed allowed at the influence edge"});
+  a.template Vector<6>("q_min_rad", &j.q_min, {kAny, "rad", "lower position limits"});
+  a.template Vector<6>("q_max_rad", &j.q_max, {kAny, "rad", "upper position limits"});
+  a.Rule("safety_rad < influence_rad and q_max_rad > q_min_rad + 2 safety_rad",
+         [&] { return JointLimitsLeaveRoom(j); });
+}
+
+template <class A>
+void PushFields(A& a, PushSettings& p) {
+  a.Number("v_push", &p.v_push, {kNonNegative, "m/s", "pushing speed along n_push"});
+  a.Number("alpha_push", &p.alpha_push, {Between(-1.0, 0.0), "", "alpha_push of (14)"});
+  a.Number("alpha_f", &p.alpha_f, {Between(0.0, 1.0), "1/tick", "rate of n_f toward n_p (13)"});
+  a.Number("f_threshold_N", &p.f_threshold, {kNonNegative, "N", "contact force threshold f_T"});
+  a.template Vector<2>("goal", &p.goal_xy, {kAny, "m", "world x, y to push toward"});
+  a.Number("goal_tolerance_m", &p.goal_tolerance, {kPositive, "m", "x-y push stops within it"});
+}
+
+template <class A>
+void ControllerFields(A& a, ControllerSettings& c) {
+  a.template Vector<6>("Q", &c.Q_diag, {kNonNegative, "", "diagonal of Q in (4)", true});
+  a.template Vector<9>("R", &c.R_diag, {kPositive, "", "diagonal of R in (4)", true});
+  a.template Vector<6>("Kp", &c.Kp_diag,
+                       {kNonNegative, "1/s", "diagonal of Kp (pose, admittance, push)", true});
+  a.template Vector<6>("Kf", &c.Kf_diag,
+                       {kNonNegative, "(m/s)/N, (rad/s)/(N m)", "diagonal of Kf (7)", true});
+  a.Number("max_force_error_N", &c.max_force_error_N,
+           {kPositive, "N", "saturation of the force error"});
+  a.Number("max_torque_error_Nm", &c.max_torque_error_Nm,
+           {kPositiveOrInf, "N m", "saturation of the torque error (.inf: none)"});
+  a.Section("bounds", "symmetric velocity bounds, u_min = -u_max", [&](auto& b) {
+    b.template Vector<3>("base", &c.bounds.base, {kNonNegative, "m/s, m/s, rad/s", "base"});
+    b.template Vector<6>("arm", &c.bounds.arm, {kNonNegative, "rad/s", "arm joints", true});
+  });
+  a.Section("manipulability", "the secondary objective (11), (12)", [&](auto& m) {
+    m.Enum("mode", &c.manipulability, "a manipulability mode",
+           EnumChoices<control::ManipulabilityMode, 3>(), "off, in the objective, or a 2nd QP");
+    m.Number("weight", &c.manipulability_weight, {kNonNegative, "", "w of (11), (12)"});
+  });
+  a.Section("obstacles", "velocity dampers (8)", [&](auto& o) { ObstacleDamperFields(o, c); });
+  a.Section("joint_limits", "arm position dampers", [&](auto& j) { JointLimitFields(j, c); });
+  a.Section("push", "the pushing task (13)-(15)", [&](auto& p) { PushFields(p, c.push); });
+  a.Section("qp", "the active-set QP solver", [&](auto& q) {
+    q.Integer("max_iterations", &c.qp.max_iterations, {1, 1000000, "active-set changes"});
+    q.Bool("warm_start", &c.qp.warm_start, "start from the previous active set");
+  });
+}
+
+template <class A>
+void TrajectoryFields(A& a, control::TrajectoryConfig& t) {
+  a.Enum("type", &t.type, "a trajectory type", EnumChoices<control::TrajectoryType, 8>(),
+         "the shape (point: hold the start pose)");
+  a.Number("duration_s", &t.duration_s, {kPositive, "s", "one lap", kLapDuration});
+  a.Integer("laps", &t.laps, {1, 1000, "laps of a closed shape"});
+  a.template Vector<3>("line_offset_m", &t.line_offset, {kAny, "m", "line: far end from p0"});
+  a.Integer("line_segments", &t.line_segments,
+            {1, 3, "line: 1, or 3 (there, back, there)",
+             [](long long n) {
+               return n == 2 ? std::string("1 or 3 (there and back and there again)") : "";
+             },
+             "1 or 3"});
+  a.Number("sine_length_m", &t.sine_length_m, {kAny, "m", "sine: length along x"});
+  a.Number("sine_amplitude_m", &t.sine_amplitude_m, {kAny, "m", "sine: amplitude in y"});
+  a.Number("sine_cycles", &t.sine_cycles, {kAny, "", "sine: periods"});
+  a.Number("figure8_radius_m", &t.figure8_radius_m, {kPositive, "m", "figure 8: circle radius"});
+  a.Number("square_side_m", &t.square_side_m, {kPositive, "m", "square: side"});
+  a.Number("ellipse_rx_m", &t.ellipse_rx_m, {kPositive, "m", "ellipse: semi-axis x"});
+  a.Number("ellipse_ry_m", &t.ellipse_ry_m, {kPositive, "m", "ellipse: semi-axis y"});
+  a.Number("spiral_length_m", &t.spiral_length_m, {kAny, "m", "spiral: length along x"});
+  a.Number("spiral_radius_m", &t.spiral_radius_m, {kAny, "m", "spiral: final radius"});
+  a.Number("spiral_turns", &t.spiral_turns, {kAny, "", "spiral: turns"});
+  a.template Vector<3>("rotate_axis1", &t.rotate_axis1,
+                       {kAny, "", "rotate: first world axis", false, true});
+  a.Number("rotate_angle1_rad", &t.rotate_angle1_rad, {kAny, "rad", "rotate: first angle"});
+  a.template Vector<3>("rotate_axis2", &t.rotate_axis2,
+                       {kAny, "", "rotate: second world axis", false, true});
+  a.Number("rotate_angle2_rad", &t.rotate_angle2_rad, {kAny, "rad", "rotate: second angle"});
+  a.Rule("laps * duration_s <= 1e6 s", [&] { return LapsWithinLongestRun(t); });
+}
+
+template <class A>
+void TaskFields(A& a, TaskSettings& t) {
+  a.Enum("mode", &t.mode, "a task mode", EnumChoices<control::TaskMode, 3>(),
+         "where V_ref comes from");
+  a.Section("trajectory", "the desired EE trajectory",
+            [&](auto& r) { TrajectoryFields(r, t.trajectory); });
+  a.template Vector<6>("wrench_d", &t.wrench_d, {kAny, "N, N m", "desired wrench, world frame"});
+  a.List("wrench_schedule", &t.wrench_schedule,
+         ListSpec{"steps", "a list of steps {t_s: seconds, wrench: [fx, fy, fz, tx, ty, tz]}",
+                  "piecewise-constant w_d(t); empty: wrench_d throughout", kMaxListItems, true},
+         [](auto& s, WrenchStep& step) {
+           s.Number("t_s", &step.t_s, {kNonNegative, "s", "start of the step", kScheduleTime});
+           s.template Vector<6>("wrench", &step.wrench, {kAny, "N, N m", "w_d from t_s on"});
+         });
+  a.Rule("wrench_schedule times strictly increase",
+         [&] { return ScheduleTimesIncrease(t.wrench_schedule); });
+}
+
+template <class A>
+void SimFields(A& a, SimSettings& w) {
+  a.Path("model_path", &w.model_path, "MJCF file, relative to the scenario file; \"\": built-in");
+  a.String("scene_xml", &w.scene_xml, "extra MJCF inserted before </worldbody>");
+  a.Number("timestep_s", &w.timestep_s,
+           {kPositive, "s", "physics step; divides the control period 0.008 s", kTimestep,
+            [](double v) { return DividesControlPeriod(v); }});
+  a.Integer(
+      "latency_ticks", &w.actuation.latency_ticks,
+      {sim::kMinLatencyTicks, sim::kMaxLatencyTicks, "control periods before a command acts"});
+  a.template Vector<3>("base_accel_limit", &w.actuation.base_accel_limit,
+                       {kPositive, "m/s^2, m/s^2, rad/s^2", "base acceleration limits"});
+  a.Number("arm_accel_limit", &w.actuation.arm_accel_limit,
+           {kPositive, "rad/s^2", "arm acceleration limit per joint"});
+  a.Number("servo_frequency_hz", &w.actuation.servo_frequency_hz,
+           {kPositive, "Hz", "joint servo bandwidth; 2 pi f timestep_s <= 0.3", kServoFrequency});
+  a.Number("servo_damping_ratio", &w.actuation.servo_damping_ratio,
+           {kPositive, "", "joint servo damping ratio (1: critical)"});
+  a.Number("ft_rate_hz", &w.ft_rate_hz, {kPositive, "Hz", "FT sensor output rate", kSensorRate});
+}
+
+template <class A>
+void NoiseFields(A& a, sim::NoiseConfig& n) {
+  a.Bool("enabled", &n.enabled, "sensor noise on (the lidar's too, unless lidar.noise)");
+  a.Number("mocap_position_m", &n.mocap_position_m, {kNonNegative, "m", "base position std dev"});
+  a.Number("mocap_yaw_rad", &n.mocap_yaw_rad, {kNonNegative, "rad", "base yaw std dev"});
+  a.template Vector<3>("ft_force_N", &n.ft_force_N, {kNonNegative, "N", "force std dev", true});
+  a.template Vector<3>("ft_torque_Nm", &n.ft_torque_Nm,
+                       {kNonNegative, "N m", "torque std dev", true});
+  a.Number("ft_bias_force_N", &n.ft_bias_force_N, {kNonNegative, "N", "std dev of the bias"});
+  a.Number("ft_bias_torque_Nm", &n.ft_bias_torque_Nm, {kNonNegative, "N m", "std dev of the bias"});
+}
+
+template <class A>
+void TableFields(A& a, sim::TableConfig& t) {
+  a.Bool("enabled", &t.enabled, "a table to press on");
+  a.template Vector<2>("center_m", &t.center_m, {kAny, "m", "world x, y of the top's centre"});
+  a.template Vector<2>("size_m", &t.size_m, {kPositive, "m", "full extent in x, y"});
+  a.Number("height_m", &t.height_m, {kPositive, "m", "top surface above the floor"});
+  a.Number("thickness_m", &t.thickness_m, {kPositive, "m", "top slab"});
+  a.Number("friction", &t.friction, {kNonNegative, "", "sliding friction"});
+  a.Rule("height_m > thickness_m", [&] { return TableTopAboveSlab(t); });
+}
+
+template <class A>
+void BarrelFields(A& a, sim::BarrelConfig& b) {
+  a.Bool("enabled", &b.enabled, "a free barrel to push");
+  a.template Vector<2>("position_m", &b.position_m, {kAny, "m", "world x, y of the axis"});
+  a.Number("radius_m", &b.radius_m, {kPositive, "m", "radius"});
+  a.Number("height_m", &b.height_m, {kPositive, "m", "height"});
+  a.Number("mass_kg", &b.mass_kg, {kPositive, "kg", "mass (uniform solid cylinder)"});
+  a.Number("friction", &b.friction, {kNonNegative, "", "sliding friction on the floor"});
+  a.Number("contact_friction", &b.contact_friction,
+           {kNonNegative, "", "sliding friction against the tool"});
+}
+
+template <class A>
+void EnvironmentFields(A& a, sim::SceneConfig& e) {
+  a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { TableFields(t, e.table); });
+  a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { BarrelFields(b, e.barrel); });
+  a.List("obstacles", &e.obstacles,
+         ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
+                  "fixed upright posts (Fig. 8)", kMaxListItems, false},
+         [](auto& p, sim::ObstacleConfig& o) {
+           p.template Vector<2>("position_m", &o.position_m, {kAny, "m", "world x, y"});
+           p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
+           p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
+         });
+  a.Section("perturbation", "a force pulse on the barrel", [&](auto& p) {
+    sim::PerturbationConfig& q = e.perturbation;
+    p.Bool("enabled", &q.enabled, "shove the barrel");
+    p.Number("time_s", &q.time_s, {kNonNegative, "s", "start of the pulse"});
+    p.Number("duration_s", &q.duration_s, {kPositive, "s", "length of the pulse"});
+    p.template Vector<3>("force_N", &q.force_N, {kAny, "N", "world-frame force"});
+  });
+  a.Rule("perturbation.enabled needs barrel.enabled", [&] { return PerturbationNeedsBarrel(e); });
+}
+
+template <class A>
+void HumanFields(A& a, sim::HumanConfig& h) {
+  a.Bool("enabled", &h.enabled, "a virtual human pulling the EE");
+  a.Number("stiffness_N_per_m", &h.stiffness_N_per_m, {kNonNegative, "N/m", "hand spring"});
+  a.Number("damping_Ns_per_m", &h.damping_Ns_per_m, {kNonNegative, "N s/m", "hand damping"});
+  a.Number("max_force_N", &h.max_force_N, {kPositive, "N", "the force's norm is saturated here"});
+  a.template VectorList<3>("path_m", &h.path_m,
+                           ListSpec{"points", "a list of [x, y, z] offsets (m)",
+                                    "leader path, offsets from the start", kMaxListItems, false},
+                           VectorSpec{kAny, "m", "offset from the tool tip's start"});
+  a.Number("speed_mps", &h.speed_mps, {kPositive, "m/s", "leader speed"});
+  a.Number("start_time_s", &h.start_time_s, {kNonNegative, "s", "the leader waits until then"});
+  a.Number("noise_N", &h.noise_N, {kNonNegative, "N", "hand tremor std dev"});
+  a.Number("noise_time_constant_s", &h.noise_time_constant_s,
+           {kPositive, "s", "hand tremor time constant"});
+}
+
+template <class A>
+void LidarFields(A& a, Scenario& s) {
+  LidarSettings& l = s.lidar;
+  control::ObstacleExtractionConfig& x = l.extraction;
+  a.OptionalBool("enabled", &l.explicit_enabled, !s.environment.obstacles.empty(),
+                 "whether environment.obstacles is not empty", "scan and extract obstacles");
+  a.OptionalBool("noise", &l.explicit_noise, s.noise.enabled, "noise.enabled", "range noise on");
+  a.Number("rate_hz", &l.sensor.rate_hz, {kPositive, "Hz", "scan rate", kSensorRate});
+  a.Number("noise_std_m", &l.sensor.noise_std_m, {kNonNegative, "m", "range noise std dev"});
+  static const double range_min_m = sim::LidarConfig{}.range_min_m;
+  a.Number(
+      "range_max_m", &l.sensor.range_max_m,
+      {kPositive, "m", "farther surfaces give no return; > range_min_m = 0.06", {}, [](double v) {
+         return v > range_min_m ? std::string()
+                                : "a range > range_min_m = " + FormatNumber(range_min_m);
+       }});
+  a.Enum("method", &x.method, "an extraction method", ExtractionChoices(), "scan to circles");
+  a.Number("max_distance_m", &x.clusters.max_distance_m,
+           {kPositive,
+            "m",
+            "farther obstacles are not reported (both methods)",
+            {},
+            nullptr,
+            &x.buckets.max_distance_m});
+  a.Number("gap_m", &x.clusters.gap_m, {kPositive, "m", "clusters: gap that splits a cluster"});
+  a.Number("max_object_size_m", &x.clusters.max_object_size_m,
+           {kPositive, "m", "clusters: larger clusters are not obstacles"});
+  a.Integer("num_buckets", &x.buckets.num_buckets, {1, 1081, "buckets: angular buckets"});
+  a.Number("bucket_radius_m", &x.buckets.obstacle_radius_m,
+           {kNonNegative, "m", "buckets: radius given to each return"});
+  a.Integer("capacity", &l.capacity, {1, 256, "obstacles kept per scan (the nearest)"});
+  a.Number("memory_s", &l.memory_s, {kNonNegative, "s", "obstacles behind the base kept so long"});
+  a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
+}
+
+template <class A>
+void OutputFields(A& a, OutputSettings& o) {
+  a.Bool("timeseries", &o.timeseries, "write the per-tick CSV");
+  a.Bool("metrics", &o.metrics, "write metrics.csv");
+  a.Integer("timeseries_every", &o.timeseries_every, {1, 1000000, "write every Nth tick"});
+}
+
+// The whole file.
+template <class A>
+void ScenarioFields(A& a, Scenario& s) {
+  a.String("name", &s.name,
+           "the run folder's name: letters, digits, '_', '-', '.' (not first); default: the file "
+           "stem");
+  a.String("description", &s.description, "free text");
+  a.Number("duration_s", &s.duration_s, {kPositive, "s", "simulated time", kRunDuration});
+  a.Seed("seed", &s.seed, "noise seed of the world, the lidar and the human");
+  a.Section("robot", "where the robot starts", [&](auto& r) { RobotFields(r, s.robot); });
+  a.Section("controller", "the whole-body controller",
+            [&](auto& c) { ControllerFields(c, s.controller); });
+  a.Section("task", "what the end effector does", [&](auto& t) { TaskFields(t, s.task); });
+  a.Section("sim", "the simulator", [&](auto& w) { SimFields(w, s.sim); });
+  a.Section("noise", "sensor noise", [&](auto& n) { NoiseFields(n, s.noise); });
+  a.Section("environment", "scene parts", [&](auto& e) { EnvironmentFields(e, s.environment); });
+  a.Section("human", "a virtual human", [&](auto& h) { HumanFields(h, s.human); });
+  a.Section("outputs", "what a run writes", [&](auto& o) { OutputFields(o, s.outputs); });
+  a.Section("lidar", "obstacle sensing", [&](auto& l) { LidarFields(l, s); });
+}
+
+}  // namespace mm::scenario::detail
