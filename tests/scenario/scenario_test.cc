@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -673,6 +674,25 @@ TEST(ScenarioErrors, ContactSections) {
               HasSubstr("test.yaml:1:22: human.max_force_N: expected a finite number > 0"));
   EXPECT_THAT(Error("human: {path_m: [[1, 2]]}\n"),
               HasSubstr("human.path_m[0]: expected a list of 3 numbers"));
+}
+
+// Every file under scenarios/: load, write, load again; every field agrees, and the second write
+// is the first, text for text.
+TEST(ScenarioToYaml, EveryScenarioFileRoundTrips) {
+  const char* source = std::getenv("MMSIM_SOURCE_DIR");  // set by ctest
+  ASSERT_NE(source, nullptr) << "MMSIM_SOURCE_DIR is not set (run through ctest)";
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(source) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    ++files;
+    const Scenario a = LoadScenarioFile(e.path().string());
+    const std::string written = ToYaml(a);
+    const Scenario b = LoadScenarioString(written, e.path().string());
+    ExpectSame(a, b);
+    EXPECT_EQ(ToYaml(b), written);
+  }
+  EXPECT_GE(files, 28);
 }
 
 TEST(ScenarioToYaml, NamedHomeStaysNamed) {
