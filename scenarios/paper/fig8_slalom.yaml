@@ -23,7 +23,7 @@ controller:
   Kp: 1
   obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
 task:
-  trajectory: {type: line, duration_s: 15, line_offset_m: [4, 0, 0], line_segments: 1}
+  trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:
   obstacles:
     - {position_m: [-1, -0.5], radius_m: 0.1, height_m: 1}

@@ -100,24 +100,24 @@ void ValidateTrajectoryConfig(const TrajectoryConfig& c) {
                "ellipse, figure8, square or point)",
                c.laps);
   }
-  CheckFiniteVector("line_offset", c.line_offset);
-  if (c.line_segments != 1 && c.line_segments != 3) {
-    ThrowField("line_segments", "1 or 3", c.line_segments);
+  CheckFiniteVector("line.offset_m", c.line.offset_m);
+  if (c.line.segments != 1 && c.line.segments != 3) {
+    ThrowField("line.segments", "1 or 3", c.line.segments);
   }
-  CheckFinite("sine_length_m", c.sine_length_m);
-  CheckFinite("sine_amplitude_m", c.sine_amplitude_m);
-  CheckFinite("sine_cycles", c.sine_cycles);
-  CheckPositive("figure8_radius_m", c.figure8_radius_m);
-  CheckPositive("square_side_m", c.square_side_m);
-  CheckPositive("ellipse_rx_m", c.ellipse_rx_m);
-  CheckPositive("ellipse_ry_m", c.ellipse_ry_m);
-  CheckFinite("spiral_length_m", c.spiral_length_m);
-  CheckFinite("spiral_radius_m", c.spiral_radius_m);
-  CheckFinite("spiral_turns", c.spiral_turns);
-  CheckAxis("rotate_axis1", c.rotate_axis1);
-  CheckFinite("rotate_angle1_rad", c.rotate_angle1_rad);
-  CheckAxis("rotate_axis2", c.rotate_axis2);
-  CheckFinite("rotate_angle2_rad", c.rotate_angle2_rad);
+  CheckFinite("sine.length_m", c.sine.length_m);
+  CheckFinite("sine.amplitude_m", c.sine.amplitude_m);
+  CheckFinite("sine.cycles", c.sine.cycles);
+  CheckPositive("figure8.radius_m", c.figure8.radius_m);
+  CheckPositive("square.side_m", c.square.side_m);
+  CheckPositive("ellipse.rx_m", c.ellipse.rx_m);
+  CheckPositive("ellipse.ry_m", c.ellipse.ry_m);
+  CheckFinite("spiral.length_m", c.spiral.length_m);
+  CheckFinite("spiral.radius_m", c.spiral.radius_m);
+  CheckFinite("spiral.turns", c.spiral.turns);
+  CheckAxis("rotate.axis1", c.rotate.axis1);
+  CheckFinite("rotate.angle1_rad", c.rotate.angle1_rad);
+  CheckAxis("rotate.axis2", c.rotate.axis2);
+  CheckFinite("rotate.angle2_rad", c.rotate.angle2_rad);
 }
 
 TimeScaling QuinticTimeScaling(double t, double duration) {
@@ -157,11 +157,11 @@ Trajectory::Trajectory(const TrajectoryConfig& config, const Pose& start)
     // below the 0.13-0.44 m/s the paper reports, and it lies within the arm's reach, whereas
     // Table II marks Line arm-only as not possible. The authors' speed script at the tag
     // (mm_trajectories/scripts/analysis/speeds.py) uses a 3 m line along +x, quintic over
-    // 30 s: 0.1875 m/s, inside the range. That is the default; line3 is line_offset
-    // {0, 0.5, 0}, line_segments 3. With 3 segments the whole line still lasts duration_s
+    // 30 s: 0.1875 m/s, inside the range. That is the default; line3 is line.offset_m
+    // {0, 0.5, 0}, line.segments 3. With 3 segments the whole line still lasts duration_s
     // (T/3 each), so that every trajectory lasts T as the paper says.
-    const Vector3d& d = config_.line_offset;
-    num_segments_ = config_.line_segments;
+    const Vector3d& d = config_.line.offset_m;
+    num_segments_ = config_.line.segments;
     if (num_segments_ == 1) {
       waypoints_[0] = Vector3d::Zero();
       waypoints_[1] = d;
@@ -178,7 +178,7 @@ Trajectory::Trajectory(const TrajectoryConfig& config, const Pose& start)
   } else if (config_.type == TrajectoryType::kSquare) {
     // square.py: corners at (0, -S/2), (S, -S/2), (S, S/2), (0, S/2) from p0, segment times
     // T/8, T/4, T/4, T/4, T/8: the same peak speed on the half and the full sides.
-    const double S = config_.square_side_m, h = 0.5 * S;
+    const double S = config_.square.side_m, h = 0.5 * S;
     num_segments_ = 5;
     waypoints_[0] = Vector3d::Zero();
     waypoints_[1] = Vector3d(0.0, -h, 0.0);
@@ -188,9 +188,9 @@ Trajectory::Trajectory(const TrajectoryConfig& config, const Pose& start)
     waypoints_[5] = Vector3d::Zero();
     segment_end_s_ = {T / 8.0, 3.0 * T / 8.0, 5.0 * T / 8.0, 7.0 * T / 8.0, T};
   } else if (config_.type == TrajectoryType::kRotate) {
-    axis1_ = config_.rotate_axis1.normalized();
-    axis2_ = config_.rotate_axis2.normalized();
-    q_half_ = Quaterniond(Eigen::AngleAxisd(config_.rotate_angle1_rad, axis1_)) * start_.q;
+    axis1_ = config_.rotate.axis1.normalized();
+    axis2_ = config_.rotate.axis2.normalized();
+    q_half_ = Quaterniond(Eigen::AngleAxisd(config_.rotate.angle1_rad, axis1_)) * start_.q;
   }
 }
 
@@ -215,7 +215,7 @@ void Trajectory::EvaluateRotate(double t, TrajectorySample* out) const {
   const TimeScaling ts =
       first ? QuinticTimeScaling(t, t_half) : QuinticTimeScaling(t - t_half, t_half);
   const Vector3d& axis = first ? axis1_ : axis2_;
-  const double angle = first ? config_.rotate_angle1_rad : config_.rotate_angle2_rad;
+  const double angle = first ? config_.rotate.angle1_rad : config_.rotate.angle2_rad;
   const Quaterniond& q_from = first ? start_.q : q_half_;
   out->pose.q = Quaterniond(Eigen::AngleAxisd(angle * ts.s, axis)) * q_from;
   out->pose.q.normalize();
@@ -247,8 +247,8 @@ TrajectorySample Trajectory::Evaluate(double t) const {
     case TrajectoryType::kSine: {
       // path.py SineXY. Its feed-forward y'' uses the absolute y (a quirk, FACTS section 5);
       // here every derivative is exact.
-      const double L = config_.sine_length_m, A = config_.sine_amplitude_m;
-      const double w = 2.0 * kPi * config_.sine_cycles;
+      const double L = config_.sine.length_m, A = config_.sine.amplitude_m;
+      const double w = 2.0 * kPi * config_.sine.cycles;
       const double c = std::cos(w * s), sn = std::sin(w * s);
       SetLinear(start_.p, Vector3d(L * s, A * sn, 0.0), Vector3d(L, A * w * c, 0.0),
                 Vector3d(0.0, -A * w * w * sn, 0.0), ts, &out);
@@ -261,7 +261,7 @@ TrajectorySample Trajectory::Evaluate(double t) const {
       // p0 + (0, r, 0) (clockwise). Both leave p0 heading +z, so the velocity is continuous
       // at T/2; the centripetal acceleration flips there, as it must on a figure 8 made of two
       // circles (a jump of 2 v^2 / r = 0.31 m/s^2 with the defaults at T = 30 s).
-      const double r = config_.figure8_radius_m, k = 4.0 * kPi;
+      const double r = config_.figure8.radius_m, k = 4.0 * kPi;
       const double phi = k * s, c = std::cos(phi), sn = std::sin(phi);
       const double sign = s <= 0.5 ? 1.0 : -1.0;  // which circle
       SetLinear(start_.p, r * Vector3d(0.0, sign * (c - 1.0), sn),
@@ -272,7 +272,7 @@ TrajectorySample Trajectory::Evaluate(double t) const {
 
     case TrajectoryType::kEllipse: {
       // path.py Ellipse: angle theta = 2 pi s - pi/2, so s = 0 is the -y extreme.
-      const double rx = config_.ellipse_rx_m, ry = config_.ellipse_ry_m, k = 2.0 * kPi;
+      const double rx = config_.ellipse.rx_m, ry = config_.ellipse.ry_m, k = 2.0 * kPi;
       const double th = k * s - 0.5 * kPi, c = std::cos(th), sn = std::sin(th);
       SetLinear(start_.p, Vector3d(rx * c, ry * (sn + 1.0), 0.0),
                 k * Vector3d(-rx * sn, ry * c, 0.0), k * k * Vector3d(-rx * c, -ry * sn, 0.0), ts,
@@ -283,8 +283,8 @@ TrajectorySample Trajectory::Evaluate(double t) const {
     case TrajectoryType::kSpiral: {
       // path.py Spiral, with R(s) = r s differentiated too (one version of the authors'
       // feed-forward drops dR/ds).
-      const double L = config_.spiral_length_m, r = config_.spiral_radius_m;
-      const double w = 2.0 * kPi * config_.spiral_turns, R = r * s;
+      const double L = config_.spiral.length_m, r = config_.spiral.radius_m;
+      const double w = 2.0 * kPi * config_.spiral.turns, R = r * s;
       const double c = std::cos(w * s), sn = std::sin(w * s);
       SetLinear(start_.p, Vector3d(L * s, R * c - R, R * sn),
                 Vector3d(L, r * c - R * w * sn - r, r * sn + R * w * c),

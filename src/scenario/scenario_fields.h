@@ -123,34 +123,53 @@ void ControllerFields(A& a, ControllerSettings& c) {
 }
 
 template <class A>
+void LineFields(A& a, control::LineParams& l) {
+  a.template Vector<3>("offset_m", &l.offset_m, {kAny, "m", "the far end from p0, world frame"});
+  a.Integer("segments", &l.segments,
+            {1, 3, "1, or 3 (there, back, there)",
+             [](long long n) {
+               return n == 2 ? std::string("1 or 3 (there and back and there again)") : "";
+             },
+             "1 or 3"});
+}
+
+template <class A>
+void RotateFields(A& a, control::RotateParams& r) {
+  a.template Vector<3>("axis1", &r.axis1, {kAny, "", "first world axis", false, true});
+  a.Number("angle1_rad", &r.angle1_rad, {kAny, "rad", "first angle, over T/2"});
+  a.template Vector<3>("axis2", &r.axis2, {kAny, "", "second world axis", false, true});
+  a.Number("angle2_rad", &r.angle2_rad, {kAny, "rad", "second angle, over T/2"});
+}
+
+// Each type's parameters in its own sub-map; only the chosen type's are used.
+template <class A>
 void TrajectoryFields(A& a, control::TrajectoryConfig& t) {
   a.Enum("type", &t.type, "a trajectory type", EnumChoices<control::TrajectoryType, 8>(),
          "the shape (point: hold the start pose)");
   a.Number("duration_s", &t.duration_s, {kPositive, "s", "one lap", kLapDuration});
   a.Integer("laps", &t.laps, {1, 1000, "laps of a closed shape"});
-  a.template Vector<3>("line_offset_m", &t.line_offset, {kAny, "m", "line: far end from p0"});
-  a.Integer("line_segments", &t.line_segments,
-            {1, 3, "line: 1, or 3 (there, back, there)",
-             [](long long n) {
-               return n == 2 ? std::string("1 or 3 (there and back and there again)") : "";
-             },
-             "1 or 3"});
-  a.Number("sine_length_m", &t.sine_length_m, {kAny, "m", "sine: length along x"});
-  a.Number("sine_amplitude_m", &t.sine_amplitude_m, {kAny, "m", "sine: amplitude in y"});
-  a.Number("sine_cycles", &t.sine_cycles, {kAny, "", "sine: periods"});
-  a.Number("figure8_radius_m", &t.figure8_radius_m, {kPositive, "m", "figure 8: circle radius"});
-  a.Number("square_side_m", &t.square_side_m, {kPositive, "m", "square: side"});
-  a.Number("ellipse_rx_m", &t.ellipse_rx_m, {kPositive, "m", "ellipse: semi-axis x"});
-  a.Number("ellipse_ry_m", &t.ellipse_ry_m, {kPositive, "m", "ellipse: semi-axis y"});
-  a.Number("spiral_length_m", &t.spiral_length_m, {kAny, "m", "spiral: length along x"});
-  a.Number("spiral_radius_m", &t.spiral_radius_m, {kAny, "m", "spiral: final radius"});
-  a.Number("spiral_turns", &t.spiral_turns, {kAny, "", "spiral: turns"});
-  a.template Vector<3>("rotate_axis1", &t.rotate_axis1,
-                       {kAny, "", "rotate: first world axis", false, true});
-  a.Number("rotate_angle1_rad", &t.rotate_angle1_rad, {kAny, "rad", "rotate: first angle"});
-  a.template Vector<3>("rotate_axis2", &t.rotate_axis2,
-                       {kAny, "", "rotate: second world axis", false, true});
-  a.Number("rotate_angle2_rad", &t.rotate_angle2_rad, {kAny, "rad", "rotate: second angle"});
+  a.Section("line", "line: p0 to p0 + offset_m", [&](auto& l) { LineFields(l, t.line); });
+  a.Section("sine", "sine (x-y plane)", [&](auto& s) {
+    s.Number("length_m", &t.sine.length_m, {kAny, "m", "length along x"});
+    s.Number("amplitude_m", &t.sine.amplitude_m, {kAny, "m", "amplitude in y"});
+    s.Number("cycles", &t.sine.cycles, {kAny, "", "periods"});
+  });
+  a.Section("figure8", "figure 8 (y-z plane)", [&](auto& f) {
+    f.Number("radius_m", &t.figure8.radius_m, {kPositive, "m", "radius of each circle"});
+  });
+  a.Section("square", "square (x-y plane)", [&](auto& q) {
+    q.Number("side_m", &t.square.side_m, {kPositive, "m", "side"});
+  });
+  a.Section("ellipse", "ellipse (x-y plane)", [&](auto& e) {
+    e.Number("rx_m", &t.ellipse.rx_m, {kPositive, "m", "semi-axis x"});
+    e.Number("ry_m", &t.ellipse.ry_m, {kPositive, "m", "semi-axis y"});
+  });
+  a.Section("spiral", "spiral along x", [&](auto& s) {
+    s.Number("length_m", &t.spiral.length_m, {kAny, "m", "length along x"});
+    s.Number("radius_m", &t.spiral.radius_m, {kAny, "m", "final radius in y-z"});
+    s.Number("turns", &t.spiral.turns, {kAny, "", "turns"});
+  });
+  a.Section("rotate", "rotate in place, two phases", [&](auto& r) { RotateFields(r, t.rotate); });
   a.Rule("laps * duration_s <= 1e6 s", [&] { return LapsWithinLongestRun(t); });
 }
 

@@ -204,10 +204,10 @@ TEST(TrajectoryShapeTest, LineIsThreeMetresAlongXByDefault) {
 
 TEST(TrajectoryShapeTest, Line3GoesThereBackAndThereAgainWithinT) {
   TrajectoryConfig config = Config(TrajectoryType::kLine);
-  config.line_offset = Vector3d(0.0, 0.5, 0.0);
-  config.line_segments = 3;
+  config.line.offset_m = Vector3d(0.0, 0.5, 0.0);
+  config.line.segments = 3;
   const Trajectory traj(config, StartPose());
-  const Vector3d p0 = StartPose().p, p1 = p0 + config.line_offset;
+  const Vector3d p0 = StartPose().p, p1 = p0 + config.line.offset_m;
   EXPECT_THAT(traj.Evaluate(kT / 3).pose.p, IsNearVector(p1, 1e-12));
   EXPECT_THAT(traj.Evaluate(2 * kT / 3).pose.p, IsNearVector(p0, 1e-12));
   EXPECT_THAT(traj.Evaluate(kT).pose.p, IsNearVector(p1, 1e-12));
@@ -219,7 +219,7 @@ TEST(TrajectoryShapeTest, Line3GoesThereBackAndThereAgainWithinT) {
 
 TEST(TrajectoryShapeTest, SlalomLineIsFourMetresInFifteenSeconds) {
   TrajectoryConfig config = Config(TrajectoryType::kLine, 15.0);
-  config.line_offset = Vector3d(4.0, 0.0, 0.0);
+  config.line.offset_m = Vector3d(4.0, 0.0, 0.0);
   const Trajectory traj(config, StartPose());
   EXPECT_THAT(traj.Evaluate(15.0).pose.p,
               IsNearVector(StartPose().p + Vector3d(4.0, 0.0, 0.0), 1e-12));
@@ -413,26 +413,26 @@ TEST(TrajectoryConfigTest, BadFieldsAreNamedWithTheirRange) {
   expect_error(c, "duration_s", "finite");
 
   c = Config(TrajectoryType::kLine);
-  c.line_segments = 2;
-  expect_error(c, "line_segments", "1 or 3");
+  c.line.segments = 2;
+  expect_error(c, "line.segments", "1 or 3");
   c = Config(TrajectoryType::kLine);
-  c.line_offset.y() = nan;
-  expect_error(c, "line_offset[1]", "finite");
+  c.line.offset_m.y() = nan;
+  expect_error(c, "line.offset_m[1]", "finite");
   c = Config(TrajectoryType::kFigure8);
-  c.figure8_radius_m = 0.0;
-  expect_error(c, "figure8_radius_m", "> 0");
+  c.figure8.radius_m = 0.0;
+  expect_error(c, "figure8.radius_m", "> 0");
   c = Config(TrajectoryType::kEllipse);
-  c.ellipse_ry_m = -0.4;
-  expect_error(c, "ellipse_ry_m", "> 0");
+  c.ellipse.ry_m = -0.4;
+  expect_error(c, "ellipse.ry_m", "> 0");
   c = Config(TrajectoryType::kSine);
-  c.sine_amplitude_m = nan;
-  expect_error(c, "sine_amplitude_m", "finite");
+  c.sine.amplitude_m = nan;
+  expect_error(c, "sine.amplitude_m", "finite");
   c = Config(TrajectoryType::kRotate);
-  c.rotate_axis2 = Vector3d::Zero();
-  expect_error(c, "rotate_axis2 norm", "> 1e-9");
+  c.rotate.axis2 = Vector3d::Zero();
+  expect_error(c, "rotate.axis2 norm", "> 1e-9");
   c = Config(TrajectoryType::kRotate);
-  c.rotate_angle1_rad = nan;
-  expect_error(c, "rotate_angle1_rad", "finite");
+  c.rotate.angle1_rad = nan;
+  expect_error(c, "rotate.angle1_rad", "finite");
 }
 
 TEST(TrajectoryConfigTest, BadStartPoseIsRejected) {
@@ -448,8 +448,8 @@ TEST(TrajectoryConfigTest, BadStartPoseIsRejected) {
 
 TEST(TrajectoryConfigTest, RotateAxesAreNormalised) {
   TrajectoryConfig c = Config(TrajectoryType::kRotate);
-  c.rotate_axis1 = Vector3d(0, 0, 5);
-  c.rotate_axis2 = Vector3d(-0.1, 0, 0);
+  c.rotate.axis1 = Vector3d(0, 0, 5);
+  c.rotate.axis2 = Vector3d(-0.1, 0, 0);
   const Trajectory scaled(c, StartPose()), unit(Config(TrajectoryType::kRotate), StartPose());
   EXPECT_LT(AngleBetween(scaled.Evaluate(kT).pose.q, unit.Evaluate(kT).pose.q), 1e-12);
 }

@@ -71,22 +71,22 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   const control::TrajectoryConfig &t = a.task.trajectory, &u = b.task.trajectory;
   EXPECT_EQ(t.type, u.type);
   EXPECT_EQ(t.duration_s, u.duration_s);
-  EXPECT_EQ(t.line_offset, u.line_offset);
-  EXPECT_EQ(t.line_segments, u.line_segments);
-  EXPECT_EQ(t.sine_length_m, u.sine_length_m);
-  EXPECT_EQ(t.sine_amplitude_m, u.sine_amplitude_m);
-  EXPECT_EQ(t.sine_cycles, u.sine_cycles);
-  EXPECT_EQ(t.figure8_radius_m, u.figure8_radius_m);
-  EXPECT_EQ(t.square_side_m, u.square_side_m);
-  EXPECT_EQ(t.ellipse_rx_m, u.ellipse_rx_m);
-  EXPECT_EQ(t.ellipse_ry_m, u.ellipse_ry_m);
-  EXPECT_EQ(t.spiral_length_m, u.spiral_length_m);
-  EXPECT_EQ(t.spiral_radius_m, u.spiral_radius_m);
-  EXPECT_EQ(t.spiral_turns, u.spiral_turns);
-  EXPECT_EQ(t.rotate_axis1, u.rotate_axis1);
-  EXPECT_EQ(t.rotate_angle1_rad, u.rotate_angle1_rad);
-  EXPECT_EQ(t.rotate_axis2, u.rotate_axis2);
-  EXPECT_EQ(t.rotate_angle2_rad, u.rotate_angle2_rad);
+  EXPECT_EQ(t.line.offset_m, u.line.offset_m);
+  EXPECT_EQ(t.line.segments, u.line.segments);
+  EXPECT_EQ(t.sine.length_m, u.sine.length_m);
+  EXPECT_EQ(t.sine.amplitude_m, u.sine.amplitude_m);
+  EXPECT_EQ(t.sine.cycles, u.sine.cycles);
+  EXPECT_EQ(t.figure8.radius_m, u.figure8.radius_m);
+  EXPECT_EQ(t.square.side_m, u.square.side_m);
+  EXPECT_EQ(t.ellipse.rx_m, u.ellipse.rx_m);
+  EXPECT_EQ(t.ellipse.ry_m, u.ellipse.ry_m);
+  EXPECT_EQ(t.spiral.length_m, u.spiral.length_m);
+  EXPECT_EQ(t.spiral.radius_m, u.spiral.radius_m);
+  EXPECT_EQ(t.spiral.turns, u.spiral.turns);
+  EXPECT_EQ(t.rotate.axis1, u.rotate.axis1);
+  EXPECT_EQ(t.rotate.angle1_rad, u.rotate.angle1_rad);
+  EXPECT_EQ(t.rotate.axis2, u.rotate.axis2);
+  EXPECT_EQ(t.rotate.angle2_rad, u.rotate.angle2_rad);
   EXPECT_EQ(t.laps, u.laps);
   EXPECT_EQ(a.task.wrench_d, b.task.wrench_d);
   ASSERT_EQ(a.task.wrench_schedule.size(), b.task.wrench_schedule.size());
@@ -364,22 +364,17 @@ task:
   trajectory:
     type: rotate
     duration_s: 15
-    line_offset_m: [4, 0, 0]
-    line_segments: 3
-    sine_length_m: 2
-    sine_amplitude_m: 0.5
-    sine_cycles: 2
-    figure8_radius_m: 0.3
-    square_side_m: 0.8
-    ellipse_rx_m: 0.25
-    ellipse_ry_m: 0.45
-    spiral_length_m: 2.5
-    spiral_radius_m: 0.4
-    spiral_turns: 3
-    rotate_axis1: [0, 1, 0]
-    rotate_angle1_rad: 1
-    rotate_axis2: [1, 0, 0]
-    rotate_angle2_rad: -1
+    line: {offset_m: [4, 0, 0], segments: 3}
+    sine: {length_m: 2, amplitude_m: 0.5, cycles: 2}
+    figure8: {radius_m: 0.3}
+    square: {side_m: 0.8}
+    ellipse: {rx_m: 0.25, ry_m: 0.45}
+    spiral: {length_m: 2.5, radius_m: 0.4, turns: 3}
+    rotate:
+      axis1: [0, 1, 0]
+      angle1_rad: 1
+      axis2: [1, 0, 0]
+      angle2_rad: -1
 )");
   EXPECT_EQ(s.task.mode, control::TaskMode::kAdmittance);
   EXPECT_EQ(DeriveRunConfigs(s).controller.task, control::TaskMode::kAdmittance);
@@ -389,22 +384,22 @@ task:
   const control::TrajectoryConfig& t = s.task.trajectory;
   EXPECT_EQ(t.type, control::TrajectoryType::kRotate);
   EXPECT_EQ(t.duration_s, 15);
-  EXPECT_EQ(t.line_offset, Eigen::Vector3d(4, 0, 0));
-  EXPECT_EQ(t.line_segments, 3);
-  EXPECT_EQ(t.sine_length_m, 2);
-  EXPECT_EQ(t.sine_amplitude_m, 0.5);
-  EXPECT_EQ(t.sine_cycles, 2);
-  EXPECT_EQ(t.figure8_radius_m, 0.3);
-  EXPECT_EQ(t.square_side_m, 0.8);
-  EXPECT_EQ(t.ellipse_rx_m, 0.25);
-  EXPECT_EQ(t.ellipse_ry_m, 0.45);
-  EXPECT_EQ(t.spiral_length_m, 2.5);
-  EXPECT_EQ(t.spiral_radius_m, 0.4);
-  EXPECT_EQ(t.spiral_turns, 3);
-  EXPECT_EQ(t.rotate_axis1, Eigen::Vector3d(0, 1, 0));
-  EXPECT_EQ(t.rotate_angle1_rad, 1);
-  EXPECT_EQ(t.rotate_axis2, Eigen::Vector3d(1, 0, 0));
-  EXPECT_EQ(t.rotate_angle2_rad, -1);
+  EXPECT_EQ(t.line.offset_m, Eigen::Vector3d(4, 0, 0));
+  EXPECT_EQ(t.line.segments, 3);
+  EXPECT_EQ(t.sine.length_m, 2);
+  EXPECT_EQ(t.sine.amplitude_m, 0.5);
+  EXPECT_EQ(t.sine.cycles, 2);
+  EXPECT_EQ(t.figure8.radius_m, 0.3);
+  EXPECT_EQ(t.square.side_m, 0.8);
+  EXPECT_EQ(t.ellipse.rx_m, 0.25);
+  EXPECT_EQ(t.ellipse.ry_m, 0.45);
+  EXPECT_EQ(t.spiral.length_m, 2.5);
+  EXPECT_EQ(t.spiral.radius_m, 0.4);
+  EXPECT_EQ(t.spiral.turns, 3);
+  EXPECT_EQ(t.rotate.axis1, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(t.rotate.angle1_rad, 1);
+  EXPECT_EQ(t.rotate.axis2, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(t.rotate.angle2_rad, -1);
 }
 
 TEST(ScenarioParse, EveryTrajectoryTypeAndMode) {
@@ -587,7 +582,7 @@ controller:
   joint_limits: {influence_rad: 0.35}
   push: {goal: [2, -1]}
   qp: {max_iterations: 7}
-task: {mode: push, wrench_d: [1, 2, 3, 4, 5, 6], trajectory: {type: spiral, spiral_turns: 0.1}}
+task: {mode: push, wrench_d: [1, 2, 3, 4, 5, 6], trajectory: {type: spiral, spiral: {turns: 0.1}}}
 sim:
   timestep_s: 0.001
   latency_ticks: 3
@@ -723,8 +718,10 @@ TEST(ScenarioErrors, TypoWithSuggestion) {
   EXPECT_THAT(e, AllOf(HasSubstr("test.yaml:2:3: controller.Qx: unknown key 'Qx' in controller; "
                                  "did you mean 'Q'?"),
                        HasSubstr("[valid: Q, R, Kp, Kf,")));
-  EXPECT_THAT(Error("task: {trajectory: {figure8_radius: 0.3}}"),
-              HasSubstr("did you mean 'figure8_radius_m'?"));
+  EXPECT_THAT(Error("task: {trajectory: {figure8: {radius: 0.3}}}"),
+              HasSubstr("did you mean 'radius_m'?"));
+  EXPECT_THAT(Error("task: {trajectory: {figure_8: {radius_m: 0.3}}}"),
+              HasSubstr("did you mean 'figure8'?"));
   EXPECT_THAT(Error("controller: {kp: 1}"), HasSubstr("did you mean 'Kp'?"));
 }
 
@@ -887,8 +884,8 @@ TEST(ScenarioErrors, SpecialFilesAreRefusedBeforeReading) {
 
 TEST(ScenarioErrors, CrossFieldChecks) {
   EXPECT_THAT(
-      Error("task: {trajectory: {rotate_axis1: [0, 0, 0]}}"),
-      HasSubstr("task.trajectory.rotate_axis1: expected a non-zero axis, found a list of 3"));
+      Error("task: {trajectory: {rotate: {axis1: [0, 0, 0]}}}"),
+      HasSubstr("task.trajectory.rotate.axis1: expected a non-zero axis, found a list of 3"));
   EXPECT_THAT(Error("controller:\n  joint_limits: {q_min_rad: [0, 0, 0, 0, 0, 0], q_max_rad: [0, "
                     "0, 0, 0, 0, 0]}\n"),
               HasSubstr("test.yaml:2:61: controller.joint_limits.q_max_rad[0]: expected "
@@ -898,8 +895,8 @@ TEST(ScenarioErrors, CrossFieldChecks) {
 TEST(ScenarioErrors, ControlValidatorMessagesAreWrapped) {
   // The reader accepts any non-zero axis; mm::control wants a norm >= 1e-9. Its message is
   // passed on with the file and the nearest key.
-  EXPECT_THAT(Error("task:\n  trajectory: {rotate_axis1: [1e-12, 0, 0]}\n"),
-              HasSubstr("test.yaml:2:3: task.trajectory: TrajectoryConfig.rotate_axis1 norm: "
+  EXPECT_THAT(Error("task:\n  trajectory: {rotate: {axis1: [1e-12, 0, 0]}}\n"),
+              HasSubstr("test.yaml:2:3: task.trajectory: TrajectoryConfig.rotate.axis1 norm: "
                         "expected > 1e-9"));
 }
 

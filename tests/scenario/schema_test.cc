@@ -148,21 +148,21 @@ TEST_F(SchemaTest, EveryScenarioFileValidates) {
 // Each bad file is refused by the loader and by the schema.
 TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
   const std::vector<std::string> bad = {
-      "controller: {Qx: 1}\n",                            // unknown key
-      "lidar: {rate: 40}\n",                              // unknown key in another section
-      "duration_s: thirty\n",                             // wrong type
-      "noise: {enabled: yes}\n",                          // not a YAML 1.2 boolean
-      "seed: -1\n",                                       // out of range
-      "duration_s: 2e6\n",                                // beyond a scenario limit
-      "controller: {push: {alpha_push: 0.5}}\n",          // out of a closed range
-      "sim: {latency_ticks: 17}\n",                       // integer out of range
-      "sim: {latency_ticks: 1.5}\n",                      // not an integer
-      "controller: {R: [1, 1, 1]}\n",                     // list length
-      "controller: {max_force_error_N: .inf}\n",          // infinity where it is not allowed
-      "task: {mode: pse}\n",                              // enum
-      "task: {trajectory: {rotate_axis1: [0, 0, 0]}}\n",  // a zero axis
-      "robot: {arm: standart}\n",                         // home name
-      "task: {wrench_schedule: [{t_s: 1}]}\n",            // a required key missing
+      "controller: {Qx: 1}\n",                               // unknown key
+      "lidar: {rate: 40}\n",                                 // unknown key in another section
+      "duration_s: thirty\n",                                // wrong type
+      "noise: {enabled: yes}\n",                             // not a YAML 1.2 boolean
+      "seed: -1\n",                                          // out of range
+      "duration_s: 2e6\n",                                   // beyond a scenario limit
+      "controller: {push: {alpha_push: 0.5}}\n",             // out of a closed range
+      "sim: {latency_ticks: 17}\n",                          // integer out of range
+      "sim: {latency_ticks: 1.5}\n",                         // not an integer
+      "controller: {R: [1, 1, 1]}\n",                        // list length
+      "controller: {max_force_error_N: .inf}\n",             // infinity where it is not allowed
+      "task: {mode: pse}\n",                                 // enum
+      "task: {trajectory: {rotate: {axis1: [0, 0, 0]}}}\n",  // a zero axis
+      "robot: {arm: standart}\n",                            // home name
+      "task: {wrench_schedule: [{t_s: 1}]}\n",               // a required key missing
       "environment: {obstacles: [{position_m: [1, 1], radius: 1}]}\n",  // unknown item key
   };
   const std::vector<std::string> bad_verdicts = Verdicts(bad);

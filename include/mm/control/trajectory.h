@@ -26,8 +26,64 @@ std::string_view ToString(TrajectoryType type);
 /// Inverse of ToString. Throws std::invalid_argument naming the valid choices.
 TrajectoryType ParseTrajectoryType(std::string_view name);
 
-/// Shape and timing of a trajectory. Defaults are the authors' values for the paper's
-/// 30 s runs. Every numeric field must be finite; ranges are given per field.
+/// Line: from p0 to p0 + offset_m.
+struct LineParams {
+  /// m, world frame: the far end from p0. Default is the paper's Line, 3 m along +x (see
+  /// trajectory.cc for why not line3.py's 0.5 m along +y). The slalom line is {4, 0, 0} with
+  /// duration_s = 15.
+  Vector3d offset_m = Vector3d(3.0, 0.0, 0.0);
+  /// 1 (p0 -> p0+d) or 3 (p0 -> p0+d -> p0 -> p0+d, as line3.py), each segment quintic over
+  /// duration_s / segments.
+  int segments = 1;
+};
+
+/// Sine (x-y plane): x = x0 + length s, y = y0 + amplitude sin(2 pi cycles s). All finite.
+struct SineParams {
+  double length_m = 3.0;
+  double amplitude_m = 1.0;
+  double cycles = 1.0;
+};
+
+/// Figure 8 (y-z plane): two circles of radius_m (> 0) centred at p0 -/+ (0, r, 0): 4r wide in
+/// y, 2r tall in z.
+struct Figure8Params {
+  double radius_m = 0.25;
+};
+
+/// Square (x-y plane) of side_m (> 0): p0 -> (0, -S/2) -> (S, -S/2) -> (S, S/2) -> (0, S/2)
+/// -> p0, segment times T/8, T/4, T/4, T/4, T/8, each quintic.
+struct SquareParams {
+  double side_m = 1.0;
+};
+
+/// Ellipse (x-y plane), semi-axes (m, > 0), one loop counter-clockwise seen from +z, starting at
+/// its -y extreme, so the centre is p0 + (0, ry, 0).
+struct EllipseParams {
+  double rx_m = 0.2;
+  double ry_m = 0.4;
+};
+
+/// Spiral: x = x0 + length s; in y-z a circle of radius R = radius s through p0:
+/// y = y0 + R cos(2 pi turns s) - R, z = z0 + R sin(2 pi turns s). All finite.
+struct SpiralParams {
+  double length_m = 3.0;
+  double radius_m = 0.5;
+  double turns = 2.0;
+};
+
+/// Rotate: position fixed; rotate by angle 1 about world axis 1 over T/2, then by angle 2 about
+/// world axis 2 over T/2. Axes are normalised and must be non-zero. Defaults as the authors'
+/// rotational.py: +90 deg about world z, then +90 deg about world -x.
+struct RotateParams {
+  Vector3d axis1 = Vector3d::UnitZ();
+  double angle1_rad = 1.5707963267948966;  // pi / 2
+  Vector3d axis2 = -Vector3d::UnitX();
+  double angle2_rad = 1.5707963267948966;  // pi / 2
+};
+
+/// Shape and timing of a trajectory: the type, its timing, and each type's own parameters (only
+/// the chosen type's are used). Defaults are the authors' values for the paper's 30 s runs.
+/// Every numeric field must be finite; ranges are given per field.
 struct TrajectoryConfig {
   TrajectoryType type = TrajectoryType::kPoint;
   /// Total duration T (s) of one lap, > 0 (scenario files: [0.008, 1e6], one control period
@@ -39,45 +95,13 @@ struct TrajectoryConfig {
   /// (ellipse, figure8, square, point), whose end pose is its start.
   int laps = 1;
 
-  /// Line: offset d (m, world frame) of the far end from p0. Default is the paper's Line, 3 m
-  /// along +x (see trajectory.cc for why not line3.py's 0.5 m along +y). The slalom line is
-  /// {4, 0, 0} with duration_s = 15.
-  Vector3d line_offset = Vector3d(3.0, 0.0, 0.0);
-  /// Line: 1 (p0 -> p0+d) or 3 (p0 -> p0+d -> p0 -> p0+d, as line3.py), each segment quintic
-  /// over duration_s / line_segments.
-  int line_segments = 1;
-
-  /// Sine (x-y plane): x = x0 + length s, y = y0 + amplitude sin(2 pi cycles s).
-  double sine_length_m = 3.0;     // finite
-  double sine_amplitude_m = 1.0;  // finite
-  double sine_cycles = 1.0;       // finite
-
-  /// Figure 8 (y-z plane): two circles of this radius (m, > 0) centred at p0 -/+ (0, r, 0):
-  /// 4r wide in y, 2r tall in z.
-  double figure8_radius_m = 0.25;
-
-  /// Square (x-y plane) of this side (m, > 0): p0 -> (0, -S/2) -> (S, -S/2) -> (S, S/2) ->
-  /// (0, S/2) -> p0, segment times T/8, T/4, T/4, T/4, T/8, each quintic.
-  double square_side_m = 1.0;
-
-  /// Ellipse (x-y plane), semi-axes (m, > 0), one loop counter-clockwise seen from +z, starting
-  /// at its -y extreme, so the centre is p0 + (0, ry, 0).
-  double ellipse_rx_m = 0.2;
-  double ellipse_ry_m = 0.4;
-
-  /// Spiral: x = x0 + length s; in y-z a circle of radius R = radius s through p0:
-  /// y = y0 + R cos(2 pi turns s) - R, z = z0 + R sin(2 pi turns s).
-  double spiral_length_m = 3.0;  // finite
-  double spiral_radius_m = 0.5;  // finite
-  double spiral_turns = 2.0;     // finite
-
-  /// Rotate: position fixed; rotate by angle 1 about world axis 1 over T/2, then by angle 2
-  /// about world axis 2 over T/2. Axes are normalised and must be non-zero. Defaults as the
-  /// authors' rotational.py: +90 deg about world z, then +90 deg about world -x.
-  Vector3d rotate_axis1 = Vector3d::UnitZ();
-  double rotate_angle1_rad = 1.5707963267948966;  // pi / 2
-  Vector3d rotate_axis2 = -Vector3d::UnitX();
-  double rotate_angle2_rad = 1.5707963267948966;  // pi / 2
+  LineParams line;
+  SineParams sine;
+  Figure8Params figure8;
+  SquareParams square;
+  EllipseParams ellipse;
+  SpiralParams spiral;
+  RotateParams rotate;
 };
 
 /// Throws std::invalid_argument naming the first bad field and its expected range.

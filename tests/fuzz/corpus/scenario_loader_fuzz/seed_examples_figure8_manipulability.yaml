@@ -19,7 +19,7 @@ controller:
   manipulability: {mode: constraint, weight: 10}
 task:
   mode: pose
-  trajectory: {type: figure8, duration_s: 30, figure8_radius_m: 0.25}
+  trajectory: {type: figure8, duration_s: 30, figure8: {radius_m: 0.25}}
 sim:
   timestep_s: 0.002
   latency_ticks: 1
