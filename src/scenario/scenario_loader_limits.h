@@ -1,7 +1,7 @@
 // The scenario limits (internal to mm::scenario): bounds on the values that become a count, a
 // period, an index or an allocation on the way from a scenario file to a run, far beyond any
-// experiment. Each is checked once, where the loader reads its key; the sim's own limits
-// (timestep, sensor rates, servo) come from mm/sim/config.h so that the loader and
+// experiment. Each is checked once, at the key that scenario_fields.h declares with it; the sim's
+// own limits (timestep, sensor rates, servo) come from mm/sim/config.h so that the loader and
 // ValidateWorldConfig agree. README.md "Scenario limits" lists them for users.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The scenario schema as documents: a JSON Schema for editors and the reference for people.
-// Both are generated from the one declaration of each config struct (scenario_schema.cc), so
+// Both are generated from the one declaration of each section (src/scenario/scenario_fields.h), so
 // they cannot drift from what the loader accepts.
 #pragma once
 
