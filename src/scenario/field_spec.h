@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace mm::scenario::detail {
 
@@ -74,8 +75,10 @@ struct IntSpec {
   long long lo = 0;
   long long hi = std::numeric_limits<long long>::max();
   const char* doc = "";
-  ValueCheck<long long> check = nullptr;
-  const char* check_doc = "";  // the check for the documents: "1 or 3"
+  // Non-empty: only these values within [lo, hi] (the JSON Schema's enum); `only_expected` is
+  // the "expected" half of the message for another value: "1 or 3 (...)".
+  std::vector<long long> only = {};
+  const char* only_expected = "";
 };
 
 struct VectorSpec {

@@ -125,12 +125,9 @@ void ControllerFields(A& a, ControllerSettings& c) {
 template <class A>
 void LineFields(A& a, control::LineParams& l) {
   a.template Vector<3>("offset_m", &l.offset_m, {kAny, "m", "the far end from p0, world frame"});
-  a.Integer("segments", &l.segments,
-            {1, 3, "1, or 3 (there, back, there)",
-             [](long long n) {
-               return n == 2 ? std::string("1 or 3 (there and back and there again)") : "";
-             },
-             "1 or 3"});
+  a.Integer(
+      "segments", &l.segments,
+      {1, 3, "1, or 3 (there, back, there)", {1, 3}, "1 or 3 (there and back and there again)"});
 }
 
 template <class A>

@@ -1,5 +1,6 @@
 #include "scenario_loader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -55,10 +56,8 @@ void Loader::Integer(const char* key, int* out, const IntSpec& spec) {
   if (!Mine(key)) return;
   const std::string path = Here();
   const long long v = r_.Integer(Value(), path, spec.lo, spec.hi);
-  if (spec.check) {
-    if (const std::string expected = spec.check(v); !expected.empty()) {
-      r_.Expected(Value(), path, expected);
-    }
+  if (!spec.only.empty() && std::find(spec.only.begin(), spec.only.end(), v) == spec.only.end()) {
+    r_.Expected(Value(), path, spec.only_expected);
   }
   *out = static_cast<int>(v);
 }

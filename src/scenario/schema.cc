@@ -63,8 +63,13 @@ class SchemaWriter {
     Json j = Json::Object().Set("type", Json::String("integer"));
     j.Set("minimum", Json::Integer(s.lo));
     if (s.hi != std::numeric_limits<long long>::max()) j.Set("maximum", Json::Integer(s.hi));
+    if (!s.only.empty()) {
+      Json only = Json::Array();
+      for (const long long value : s.only) only.Push(Json::Integer(value));
+      j.Set("enum", std::move(only));
+    }
     j.Set("default", Json::Integer(*v));
-    Add(k, Described(std::move(j), *s.check_doc ? std::string(s.doc) + "; " + s.check_doc : s.doc));
+    Add(k, Described(std::move(j), s.doc));
   }
   void Seed(const char* k, std::uint64_t* v, const char* doc) {
     Json j = Json::Object().Set("type", Json::String("integer")).Set("minimum", Json::Integer(0));

@@ -41,7 +41,10 @@ class DocWriter {
   }
   void Integer(const char* k, int* v, const IntSpec& s) {
     std::string allowed = "[" + std::to_string(s.lo) + ", " + std::to_string(s.hi) + "]";
-    if (*s.check_doc) allowed += ": " + std::string(s.check_doc);
+    if (!s.only.empty()) {
+      allowed.clear();
+      for (const long long v : s.only) allowed += (allowed.empty() ? "" : ", ") + std::to_string(v);
+    }
     Put(k, "integer", allowed, std::to_string(*v), s.doc);
   }
   void Seed(const char* k, std::uint64_t* v, const char* doc) {

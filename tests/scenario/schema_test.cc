@@ -161,6 +161,7 @@ TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
       "controller: {max_force_error_N: .inf}\n",             // infinity where it is not allowed
       "task: {mode: pse}\n",                                 // enum
       "task: {trajectory: {rotate: {axis1: [0, 0, 0]}}}\n",  // a zero axis
+      "task: {trajectory: {line: {segments: 2}}}\n",         // not one of the values
       "robot: {arm: standart}\n",                            // home name
       "task: {wrench_schedule: [{t_s: 1}]}\n",               // a required key missing
       "environment: {obstacles: [{position_m: [1, 1], radius: 1}]}\n",  // unknown item key
