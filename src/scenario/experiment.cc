@@ -97,7 +97,7 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       dt_(configs_.world.control_period_s),
       num_ticks_(std::lround(scenario_.duration_s / dt_)) {
   if (scenario_.human.enabled) human_.emplace(scenario_.human, world_, scenario_.seed);
-  if (scenario_.lidar.enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
+  if (configs_.lidar_enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
   AddMetrics();
   OpenOutputs();
 }

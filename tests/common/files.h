@@ -1,10 +1,12 @@
 // File helpers shared by the test programs: read a whole file, and name a scratch folder.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace mm::test {
 
@@ -22,6 +24,19 @@ inline std::filesystem::path CleanTempPath(const std::string& prefix, const std:
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+/// Every scenario file under `root` (recursively, sorted): the *.yaml files except the
+/// reproduce plans (reproduce.yaml, which says what `mmsim reproduce` runs, is not a scenario).
+inline std::vector<std::filesystem::path> ScenarioFilesUnder(const std::filesystem::path& root) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() == ".yaml" && e.path().filename() != "reproduce.yaml") {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace mm::test
