@@ -56,6 +56,10 @@ if(MMSIM_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# cmake/: the find modules for MuJoCo and OSMesa, the install rules and the Debian package.
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 
@@ -69,8 +73,21 @@ target_include_directories(mm_control PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_include_directories(mm_control SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mm_control PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
-target_compile_definitions(mm_control PUBLIC
-  MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# Eigen aligns its types to what the enabled vector instructions need (16 bytes for SSE, 32 for
+# AVX, 64 for AVX-512). Pinned (to the -march=native value, so that build is unchanged): a
+# program that links the installed library with other -march flags then lays out its structs
+# (KinematicsData, ControllerOutput, ...) as the library does. Without it, a consumer built
+# with the default flags crashes on the library's aligned AVX stores (tests/install/).
+target_compile_definitions(mm_control PUBLIC EIGEN_MAX_ALIGN_BYTES=32
+                                             EIGEN_MAX_STATIC_ALIGN_BYTES=32)
+# Where DataDir() looks (see data_dir.h): given to data_dir.cc alone, so that no other code can
+# reach into the source tree, and an installed library carries these paths only as fallbacks
+# that it uses inside this build tree.
+set(MMSIM_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/mmsim)
+set_property(SOURCE src/control/data_dir.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MMSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  MMSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mmsim")
 
 # ---- mm::sim (MuJoCo 2.2 testbed), mm::scenario (YAML, lock-step loop), mmsim (CLI) -------
 # -DMMSIM_BUILD_SIM=OFF gives the controller-only build: no MuJoCo, yaml-cpp or CLI11 needed.
@@ -78,25 +95,22 @@ file(GLOB MM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*
 file(GLOB MM_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/*.cc)
 file(GLOB MM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cc)
 if(MMSIM_BUILD_SIM AND MM_SIM_SOURCES)
-  find_library(MUJOCO_LIBRARY mujoco REQUIRED)
-  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-  # Off-screen rendering (renderer.cc, `mmsim run --video`) needs libOSMesa and nothing else:
-  # MuJoCo's GLAD finds OSMesaGetProcAddress at run time, so no -lGL/-lEGL (FACTS 4). Without
-  # OSMesa the renderer is left out and MMSIM_HAVE_RENDERER stays undefined.
-  find_library(OSMESA_LIBRARY OSMesa)
-  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h)
-  if(NOT OSMESA_LIBRARY OR NOT OSMESA_INCLUDE_DIR)
+  find_package(MuJoCo 2.2 REQUIRED)
+  # Off-screen rendering (renderer.cc, `mmsim run --video`) needs libOSMesa and nothing else.
+  # Without it the renderer is left out and MMSIM_HAVE_RENDERER stays undefined.
+  find_package(OSMesa)
+  if(NOT OSMesa_FOUND)
     list(FILTER MM_SIM_SOURCES EXCLUDE REGEX "/renderer\\.cc$")
     message(STATUS "OSMesa not found: building without the off-screen renderer (--video)")
   endif()
   add_library(mm_sim ${MM_SIM_SOURCES})
   add_library(mm::sim ALIAS mm_sim)
-  target_include_directories(mm_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(mm_sim PUBLIC mm::control ${MUJOCO_LIBRARY})
-  if(OSMESA_LIBRARY AND OSMESA_INCLUDE_DIR)
-    target_include_directories(mm_sim SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
-    target_link_libraries(mm_sim PRIVATE ${OSMESA_LIBRARY})
+  set_target_properties(mm_sim PROPERTIES EXPORT_NAME sim)
+  target_link_libraries(mm_sim PUBLIC mm::control MuJoCo::MuJoCo)
+  if(OSMesa_FOUND)
+    target_link_libraries(mm_sim PRIVATE OSMesa::OSMesa)
     target_compile_definitions(mm_sim PUBLIC MMSIM_HAVE_RENDERER=1)
+    set(MMSIM_HAVE_RENDERER ON)
   endif()
   set(MMSIM_HAVE_SIM ON)
 endif()
@@ -104,6 +118,7 @@ if(MMSIM_HAVE_SIM AND MM_SCENARIO_SOURCES)
   find_package(yaml-cpp REQUIRED)
   add_library(mm_scenario ${MM_SCENARIO_SOURCES})
   add_library(mm::scenario ALIAS mm_scenario)
+  set_target_properties(mm_scenario PROPERTIES EXPORT_NAME scenario)
   target_link_libraries(mm_scenario PUBLIC mm::sim yaml-cpp)
   set(MMSIM_HAVE_SCENARIO ON)
 endif()
@@ -116,23 +131,9 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   set(MMSIM_HAVE_CLI ON)
 endif()
 
-# ---- install / export so other projects can find_package(mmsim) --------------------------
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS mm_control EXPORT mmsimTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/mm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES models/ur10_ridgeback.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/mmsim/models)
-install(EXPORT mmsimTargets NAMESPACE mm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmsim)
-configure_package_config_file(cmake/mmsimConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/mmsimConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmsim)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mmsimConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mmsimConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/mmsimConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mmsim)
+# ---- install, find_package(mmsim), the Debian package (cmake/mmsimInstall.cmake) -----------
+include(mmsimInstall)
+include(mmsimPackage)
 
 # ---- tests: one executable per tests/<layer>/<file>_test.cc ------------------------------
 if(MMSIM_BUILD_TESTS)
@@ -149,6 +150,8 @@ if(MMSIM_BUILD_TESTS)
       target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests
                                                       ${CMAKE_CURRENT_SOURCE_DIR}/src)
       target_link_libraries(${test_name} PRIVATE ${library} GTest::gtest GTest::gtest_main GTest::gmock)
+      # The tests read their data (QP instances, scenarios) from the source tree.
+      target_compile_definitions(${test_name} PRIVATE MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       # The figure experiments run ensembles (tens to a hundred simulations per test): label
       # them, so that `ctest -LE figures` is the quick loop and `ctest -L figures` the rest.
       set(test_label unit)
@@ -173,6 +176,14 @@ if(MMSIM_BUILD_TESTS)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).
     mm_add_tests(cli mm::scenario)
   endif()
+  # The install and the Debian package, used from outside this tree (tests/install/). Not in
+  # sanitized builds: their installed libraries would need the sanitizers' link flags.
+  if(MMSIM_HAVE_CLI AND NOT MMSIM_SANITIZE AND NOT MMSIM_BUILD_FUZZERS)
+    add_test(NAME install.package
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh
+                     ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600)
+  endif()
 endif()
 
 # ---- benchmarks --------------------------------------------------------------------------
@@ -184,6 +195,7 @@ if(MMSIM_BUILD_BENCHMARKS)
     add_executable(${bench_name} ${bench_src})
     target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_link_libraries(${bench_name} PRIVATE mm::control benchmark::benchmark benchmark::benchmark_main)
+    target_compile_definitions(${bench_name} PRIVATE MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     # sim_* benchmarks need mm::sim, scenario_* ones mm::scenario; skipped in a controller-only build.
     if(bench_name MATCHES "^sim_" AND MMSIM_HAVE_SIM)
       target_link_libraries(${bench_name} PRIVATE mm::sim)
