@@ -1,0 +1,202 @@
+#!/usr/bin/env bash
+# The install and the Debian package, used from outside the build tree (ctest: install.package).
+#   bash tests/install/install_test.sh BUILD_DIR SOURCE_DIR
+# 1. `cmake --install` into a temporary prefix, which is then moved: nothing may depend on the
+#    prefix it was installed to; checks the layout and that the data are the source tree's.
+# 2. `cpack -G DEB`: the packages' file lists and dependencies.
+# 3. Builds tests/install/consumer against the moved install with find_package(mmsim).
+# 4. Hides the source tree's models/, scenarios/ and tools/ (empty tmpfs in a private mount
+#    namespace, where the kernel allows one), then: the consumer computes the EE pose from the
+#    installed URDF; mmsim from the moved prefix reads its own model (a broken copy makes it fail,
+#    naming that copy), runs an installed scenario and `reproduce --seeds 1`; the mmsim unpacked
+#    from the DEB runs the scenario too.
+# The temporary folder is removed on every exit, failures included.
+set -euo pipefail
+
+if (($# != 2)); then
+  echo "usage: $0 BUILD_DIR SOURCE_DIR" >&2
+  exit 2
+fi
+# A private mount namespace for step 4 (util-linux unshare makes mounts private by default).
+if [[ ${MMSIM_INSTALL_TEST_NAMESPACE:-} != 1 ]] && unshare --mount true 2>/dev/null; then
+  exec env MMSIM_INSTALL_TEST_NAMESPACE=1 unshare --mount bash "$0" "$@"
+fi
+
+build=$(realpath "$1")
+source=$(realpath "$2")
+tmp=$(realpath "$(mktemp -d "${TMPDIR:-/tmp}/mmsim_install_test.XXXXXX")")
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+cd "$tmp"  # nothing relative may resolve into the build tree, where ctest starts this
+# Nothing from ctest's or the caller's environment may point a program at a data folder.
+unset MMSIM_DATA_DIR MMSIM_SOURCE_DIR MMSIM_BINARY_DIR
+prefix=$tmp/prefix
+data=$prefix/share/mmsim
+scenario_rel=scenarios/examples/figure8_manipulability.yaml
+
+step() { echo "install_test: $*"; }
+fail() {
+  echo "install_test: FAIL: $*" >&2
+  exit 1
+}
+# run LOG CMD...: runs CMD with its output in $tmp/LOG, shown when it fails.
+run() {
+  local log=$tmp/$1
+  shift
+  local rc=0
+  "$@" >"$log" 2>&1 || rc=$?
+  if ((rc != 0)); then
+    cat "$log" >&2
+    fail "$* (exit $rc)"
+  fi
+}
+
+install_and_move() {
+  step "cmake --install into a temporary prefix, then moved to $prefix"
+  run install.log cmake --install "$build" --prefix "$tmp/stage"
+  mv "$tmp/stage" "$prefix"
+  local f
+  for f in bin/mmsim include/mm/control/robot_model.h include/mm/sim/world.h \
+    include/mm/scenario/scenario.h share/mmsim/models/ur10_ridgeback.urdf \
+    share/mmsim/models/ur10_ridgeback.xml share/mmsim/tools/report.py "$scenario_rel"; do
+    f=${f/#scenarios/share/mmsim/scenarios}
+    [[ -e $prefix/$f ]] || fail "$f is not installed"
+  done
+  for f in libmm_control.a libmm_sim.a libmm_scenario.a mmsimConfig.cmake \
+    mmsimConfigVersion.cmake mmsimTargets.cmake FindMuJoCo.cmake; do
+    [[ -n $(find "$prefix" -name "$f") ]] || fail "$f is not installed"
+  done
+  diff -r "$source/models" "$data/models" || fail "share/mmsim/models is not the source's models/"
+  diff -r "$source/scenarios" "$data/scenarios" || fail "share/mmsim/scenarios is not scenarios/"
+  for f in "$source"/tools/*.py; do
+    cmp "$f" "$data/tools/${f##*/}" || fail "share/mmsim/tools/${f##*/} is not tools/${f##*/}"
+  done
+  # The CMake package is relocatable: it names neither the build nor the source tree.
+  local cmake_dir
+  cmake_dir=$(dirname "$(find "$prefix" -name mmsimConfig.cmake)")
+  if grep -rlF -e "$build" -e "$source" "$cmake_dir"; then
+    fail "the installed CMake package names the build or source tree (files above)"
+  fi
+}
+
+check_debs() {
+  step "cpack -G DEB"
+  run cpack.log cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/deb"
+  local deb dev
+  deb=$(find "$tmp/deb" -maxdepth 1 -name 'mmsim_*.deb')
+  dev=$(find "$tmp/deb" -maxdepth 1 -name 'mmsim-dev_*.deb')
+  [[ -f $deb && -f $dev ]] || fail "cpack made no mmsim_*.deb and mmsim-dev_*.deb: $(ls "$tmp/deb")"
+  dpkg-deb -c "$deb" | awk '{print $NF}' >"$tmp/deb.list"
+  dpkg-deb -c "$dev" | awk '{print $NF}' >"$tmp/dev.list"
+  local pattern
+  for pattern in '/bin/mmsim$' '/share/mmsim/models/ur10_ridgeback\.urdf$' \
+    '/share/mmsim/models/ur10_ridgeback\.xml$' '/share/mmsim/scenarios/paper/table1/.*\.yaml$' \
+    '/share/mmsim/scenarios/paper/fig6_force_regulation\.yaml$' '/share/mmsim/tools/report\.py$'; do
+    grep -qE "$pattern" "$tmp/deb.list" || fail "${deb##*/} has no file matching $pattern"
+  done
+  for pattern in '/include/mm/control/robot_model\.h$' '/libmm_control\.a$' \
+    '/mmsimConfig\.cmake$'; do
+    grep -qE "$pattern" "$tmp/dev.list" || fail "${dev##*/} has no file matching $pattern"
+  done
+  local control
+  control=$(dpkg-deb -f "$deb" Package Version Maintainer Depends)
+  echo "$control"
+  for pattern in 'Package: mmsim$' 'Version: [0-9]+\.[0-9]+\.[0-9]+' 'Maintainer: .+ <.+>' \
+    'Depends: .*libmujoco2\.2\.2' 'Depends: .*libyaml-cpp' 'Depends: .*liburdfdom-model' \
+    'Depends: .*python3'; do
+    grep -qE "$pattern" <<<"$control" || fail "${deb##*/}: no '$pattern' in its control fields"
+  done
+  dpkg-deb -f "$dev" Depends | grep -qE '^mmsim \(= ' || fail "${dev##*/} does not depend on mmsim"
+  dpkg-deb -x "$deb" "$tmp/unpacked"
+}
+
+build_consumer() {
+  step "the consumer of mm::control, built with find_package(mmsim) from $prefix"
+  run consumer_configure.log cmake -S "$source/tests/install/consumer" -B "$tmp/consumer" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix"
+  run consumer_build.log cmake --build "$tmp/consumer"
+  # The pose from the source tree's URDF, to compare with the installed one's.
+  MMSIM_DATA_DIR=$source "$tmp/consumer/consumer" >"$tmp/consumer_source.out" ||
+    fail "the consumer failed on the source tree's URDF"
+}
+
+# Step 4 runs without the source tree's data: hidden under empty, read-only folders.
+hide_source_data() {
+  if [[ ${MMSIM_INSTALL_TEST_NAMESPACE:-} == 1 ]]; then
+    local d
+    for d in models scenarios tools; do
+      mount -t tmpfs -o ro,size=64k mmsim_hidden "$source/$d" || fail "cannot hide $source/$d"
+    done
+    [[ -z $(ls -A "$source/models") ]] || fail "$source/models is still visible"
+    step "the source tree's models/, scenarios/ and tools/ are hidden (private mount namespace)"
+  else
+    step "note: no private mount namespace here (unshare --mount failed), so the source tree's" \
+      "data stay visible; the broken-model check below still shows what mmsim reads"
+  fi
+}
+
+# Prints the value of "KEY: value" in file $1.
+field() { sed -n "s/^$2: //p" "$1"; }
+
+run_consumer() {
+  step "the consumer computes the EE pose from the installed URDF"
+  local out=$tmp/consumer_installed.out
+  MMSIM_DATA_DIR=$data "$tmp/consumer/consumer" >"$out" || fail "the consumer failed: $(cat "$out")"
+  cat "$out"
+  [[ $(field "$out" "package data") == "$data" ]] || fail "mmsim_DATA_DIR is not $data"
+  [[ $(field "$out" urdf) == "$data/models/ur10_ridgeback.urdf" ]] || fail "not the installed URDF"
+  local pose
+  pose=$(field "$out" "ee position")
+  [[ $pose =~ ^-?[0-9]+\.[0-9]+\ -?[0-9]+\.[0-9]+\ -?[0-9]+\.[0-9]+$ ]] || fail "no EE pose: $pose"
+  [[ $pose == "$(field "$tmp/consumer_source.out" "ee position")" ]] ||
+    fail "the installed URDF gives the EE at $pose, the source tree's elsewhere"
+  # Without MMSIM_DATA_DIR, a program outside the build tree gets the configured prefix (which
+  # may hold no install): never the build or the source tree.
+  "$tmp/consumer/consumer" >"$out" 2>&1 || true
+  local dir
+  dir=$(field "$out" "data dir")
+  [[ -n $dir ]] || fail "the consumer printed no data dir: $(cat "$out")"
+  [[ $dir != "$source"* && $dir != "$build"* ]] || fail "the consumer reads the build tree: $dir"
+}
+
+run_mmsim() {
+  local mmsim=$prefix/bin/mmsim mjcf=$data/models/ur10_ridgeback.xml
+  step "mmsim from the moved prefix reads the installed model"
+  mv "$mjcf" "$mjcf.good"
+  echo '<mujoco model="broken"><worldbody>' >"$mjcf"
+  if "$mmsim" run "$data/$scenario_rel" -o "$tmp/broken" --no-progress >"$tmp/broken.log" 2>&1; then
+    fail "mmsim ran with its installed model broken: it read another copy"
+  fi
+  grep -qF "$mjcf" "$tmp/broken.log" ||
+    fail "the error does not name $mjcf: $(cat "$tmp/broken.log")"
+  mv "$mjcf.good" "$mjcf"
+
+  step "mmsim run $scenario_rel (installed)"
+  run run.log "$mmsim" run "$data/$scenario_rel" -o "$tmp/run" --no-progress
+  [[ -s $tmp/run/figure8_manipulability/metrics.csv ]] || fail "mmsim run wrote no metrics.csv"
+
+  step "mmsim reproduce --seeds 1 (installed scenarios and tools)"
+  local start=$SECONDS
+  run reproduce.log "$mmsim" reproduce --seeds 1 -o "$tmp/repro" --no-progress
+  step "reproduce --seeds 1 took $((SECONDS - start)) s"
+  tail -n 3 "$tmp/reproduce.log"
+  [[ -s $tmp/repro/report.md && -s $tmp/repro/runs.csv ]] || fail "reproduce wrote no report.md"
+  if grep -q ',failed,' "$tmp/repro/runs.csv"; then fail "a reproduce run failed"; fi
+
+  step "the mmsim unpacked from the DEB runs the scenario from its own share/mmsim"
+  local unpacked
+  unpacked=$(dirname "$(dirname "$(find "$tmp/unpacked" -path '*/bin/mmsim')")")
+  run deb_run.log "$unpacked/bin/mmsim" run "$unpacked/share/mmsim/$scenario_rel" \
+    -o "$tmp/deb_run" --no-progress
+  [[ -s $tmp/deb_run/figure8_manipulability/metrics.csv ]] ||
+    fail "no metrics.csv from the DEB's mmsim"
+}
+
+install_and_move
+check_debs
+build_consumer
+hide_source_data
+run_consumer
+run_mmsim
+step "ok"
