@@ -31,14 +31,14 @@ install(EXPORT mmsimTargets NAMESPACE mm:: DESTINATION ${MMSIM_CMAKE_INSTALL_DIR
         COMPONENT Development)
 
 # The models serve mm::control too (RobotModel::DefaultUrdfPath()); the scenarios and the
-# report's Python (report.py and the modules it imports) only the CLI.
+# report's Python (report.py and the modules it imports, not their tests) only the CLI.
 install(DIRECTORY models/ DESTINATION ${MMSIM_DATA_INSTALL_DIR}/models COMPONENT Runtime)
 if(MMSIM_HAVE_CLI)
   install(TARGETS mmsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
   install(DIRECTORY scenarios/ DESTINATION ${MMSIM_DATA_INSTALL_DIR}/scenarios
           COMPONENT Runtime)
   install(DIRECTORY tools/ DESTINATION ${MMSIM_DATA_INSTALL_DIR}/tools COMPONENT Runtime
-          USE_SOURCE_PERMISSIONS FILES_MATCHING PATTERN "*.py"
+          USE_SOURCE_PERMISSIONS FILES_MATCHING PATTERN "*.py" PATTERN "*_test.py" EXCLUDE
           PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE)
 endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)

@@ -70,6 +70,7 @@ install_and_move() {
   diff -r "$source/models" "$data/models" || fail "share/mmsim/models is not the source's models/"
   diff -r "$source/scenarios" "$data/scenarios" || fail "share/mmsim/scenarios is not scenarios/"
   for f in "$source"/tools/*.py; do
+    [[ $f == *_test.py ]] && continue  # the tools' own tests are not installed
     cmp "$f" "$data/tools/${f##*/}" || fail "share/mmsim/tools/${f##*/} is not tools/${f##*/}"
   done
   # The CMake package is relocatable: it names neither the build nor the source tree.
