@@ -4,12 +4,13 @@
 # 1. `cmake --install` into a temporary prefix, which is then moved: nothing may depend on the
 #    prefix it was installed to; checks the layout and that the data are the source tree's.
 # 2. `cpack -G DEB`: the packages' file lists and dependencies.
-# 3. Builds tests/install/consumer against the moved install with find_package(mmsim).
+# 3. Builds tests/install/consumer (users of mm::control, and of mm::sim and mm::scenario)
+#    against the moved install with find_package(mmsim), with the default compiler flags.
 # 4. Hides the source tree's models/, scenarios/ and tools/ (empty tmpfs in a private mount
 #    namespace, where the kernel allows one), then: the consumer computes the EE pose from the
-#    installed URDF; mmsim from the moved prefix reads its own model (a broken copy makes it fail,
-#    naming that copy), runs an installed scenario and `reproduce --seeds 1`; the mmsim unpacked
-#    from the DEB runs the scenario too.
+#    installed URDF, the testbed consumer loads the installed MJCF; mmsim from the moved prefix
+#    reads its own model (a broken copy makes it fail, naming that copy), runs an installed
+#    scenario and `reproduce --seeds 1`; the mmsim unpacked from the DEB runs the scenario too.
 # The temporary folder is removed on every exit, failures included.
 set -euo pipefail
 
@@ -159,6 +160,11 @@ run_consumer() {
   dir=$(field "$out" "data dir")
   [[ -n $dir ]] || fail "the consumer printed no data dir: $(cat "$out")"
   [[ $dir != "$source"* && $dir != "$build"* ]] || fail "the consumer reads the build tree: $dir"
+
+  step "a consumer of mm::sim and mm::scenario builds the default world from the installed MJCF"
+  [[ -x $tmp/consumer/testbed ]] || fail "find_package(mmsim) gave no mm::scenario"
+  MMSIM_DATA_DIR=$data "$tmp/consumer/testbed" >"$out" 2>&1 || fail "testbed: $(cat "$out")"
+  cat "$out"
 }
 
 run_mmsim() {
