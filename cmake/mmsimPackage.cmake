@@ -19,7 +19,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME mmsim)
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
-    "The mmsim command line (run, suite, sweep, reproduce) with the robot's models, the paper's
+    "The mmsim command line with the robot's models, the paper's
 scenarios and the report scripts.")
 # The shared libraries mmsim links (libmujoco2.2.2, libosmesa6, libyaml-cpp0.7,
 # liburdfdom-model3.0, ...) come from dpkg-shlibdeps, with their versions; Debian 12's names are
