@@ -14,6 +14,7 @@
 #include <array>
 #include <string_view>
 
+#include "mm/control/dims.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/limits.h"
 #include "mm/control/push.h"

@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "mm/control/dims.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/se3.h"
 

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/dims.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {

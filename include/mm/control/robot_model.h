@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mm/control/dims.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {

@@ -6,11 +6,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace mm::control {
+#include "mm/control/dims.h"  // kNumJoints sizes the fixed types below
 
-inline constexpr int kNumJoints = 9;  // x_b, y_b, theta_b, then the six arm joints
-inline constexpr int kNumBaseJoints = 3;
-inline constexpr int kNumArmJoints = 6;
+namespace mm::control {
 
 using Vector2d = Eigen::Vector2d;
 using Vector3d = Eigen::Vector3d;
