@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mm/control/manipulability.h"
+#include "mm/control/planar.h"
 
 namespace mm::control {
 namespace {
@@ -221,12 +222,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
     ComputeArmJacobianDerivatives(model_, kin_, &dJa_dqa_);
     Vector9d grad;
     out_.manipulability = ManipulabilityGradient(kin_.J_WE, dJa_dqa_, &grad);
-    // B' grad: B is block-diagonal with a rotation in the base-translation block.
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    Vector9d Bt_grad = grad;
-    Bt_grad[0] = c * grad[0] + s * grad[1];
-    Bt_grad[1] = -s * grad[0] + c * grad[1];
-    linear = -config_.manipulability_weight * config_.dt * Bt_grad;
+    linear = -config_.manipulability_weight * config_.dt *
+             ApplyInputMapTranspose(PlanarRotation(yaw), grad);
   } else {
     out_.manipulability = ManipulabilityIndex(kin_.J_WE);
   }

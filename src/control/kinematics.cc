@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "mm/control/planar.h"
+
 namespace mm::control {
 
 void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsData* data) {
@@ -89,20 +91,14 @@ void ComputeArmJacobianDerivatives(const RobotModel& model, const KinematicsData
 
 Matrix9d InputMap(double base_yaw) {
   Matrix9d B = Matrix9d::Identity();
-  const double c = std::cos(base_yaw), s = std::sin(base_yaw);
-  B(0, 0) = c;
-  B(0, 1) = -s;
-  B(1, 0) = s;
-  B(1, 1) = c;
+  B.topLeftCorner<2, 2>() = PlanarRotation(base_yaw).matrix();
   return B;
 }
 
 Matrix69d InputJacobian(const Matrix69d& J_WE, double base_yaw) {
   // Only the two base translation columns mix: [Jx Jy] R(theta).
-  const double c = std::cos(base_yaw), s = std::sin(base_yaw);
   Matrix69d JB = J_WE;
-  JB.col(0) = c * J_WE.col(0) + s * J_WE.col(1);
-  JB.col(1) = -s * J_WE.col(0) + c * J_WE.col(1);
+  JB.leftCols<2>().noalias() = J_WE.leftCols<2>() * PlanarRotation(base_yaw).matrix();
   return JB;
 }
 

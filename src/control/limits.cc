@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mm/control/planar.h"
+
 namespace mm::control {
 namespace {
 
@@ -117,7 +119,7 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
     return info;
   }
   const Vector2d p_b = q_b.head<2>();
-  const double cos_t = std::cos(q_b.z()), sin_t = std::sin(q_b.z());
+  const PlanarRotation R_BW = PlanarRotation(q_b.z()).inverse();
   const double scale = c.xi / (c.influence_distance - c.safety_distance);
 
   for (int o = 0; o < num_obstacles; ++o) {
@@ -140,8 +142,7 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
     const Vector2d n = diff / centre_dist;                   // n_o, world frame
     const double bound = scale * (d_o - c.safety_distance);  // right side of (8)
     // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
-    const double a_vx = cos_t * n.x() + sin_t * n.y();
-    const double a_vy = -sin_t * n.x() + cos_t * n.y();
+    const Vector2d a_b = R_BW * n;
 
     // Insert keeping rows sorted by bound (= by distance), nearest first; stable for ties.
     int k;
@@ -157,8 +158,8 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
       b[k] = b[k - 1];
     }
     A.row(k).setZero();
-    A(k, 0) = a_vx;
-    A(k, 1) = a_vy;
+    A(k, 0) = a_b.x();
+    A(k, 1) = a_b.y();
     b[k] = bound;
   }
   return info;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mm/control/planar.h"
+
 namespace mm::control {
 namespace {
 
@@ -26,12 +28,13 @@ std::string Num(double x) {
 class Pass {
  public:
   Pass(const ScanView& scan, const Vector2d& reference_S, CircleObstacle* out, int capacity)
-      : scan_(scan), ref_S_(reference_S), out_(out), capacity_(std::max(capacity, 0)) {
-    const double c = std::cos(scan.sensor_pose_W[2]), s = std::sin(scan.sensor_pose_W[2]);
-    R_WS_ << c, -s, s, c;
-    p_WS_ = scan.sensor_pose_W.head<2>();
-    ref_W_ = p_WS_ + R_WS_ * ref_S_;
-  }
+      : scan_(scan),
+        ref_S_(reference_S),
+        R_WS_(scan.sensor_pose_W[2]),
+        p_WS_(scan.sensor_pose_W.head<2>()),
+        ref_W_(p_WS_ + R_WS_ * ref_S_),
+        out_(out),
+        capacity_(std::max(capacity, 0)) {}
 
   double Angle(int i) const { return scan_.angle_min + i * scan_.angle_increment; }
   double Range(int i) const { return scan_.ranges[i]; }
@@ -78,7 +81,7 @@ class Pass {
  private:
   const ScanView& scan_;
   Vector2d ref_S_;
-  Eigen::Matrix2d R_WS_;
+  PlanarRotation R_WS_;
   Vector2d p_WS_, ref_W_;
   CircleObstacle* out_;
   int capacity_;
@@ -231,9 +234,8 @@ void ExtractClusters(const ClusterExtractionConfig& c, Pass& pass, int num_beams
 }  // namespace
 
 Vector3d SensorPoseFromBase(const Vector3d& q_b, const Vector2d& p_BS, double yaw_BS) {
-  const double c = std::cos(q_b[2]), s = std::sin(q_b[2]);
-  return Vector3d(q_b[0] + c * p_BS[0] - s * p_BS[1], q_b[1] + s * p_BS[0] + c * p_BS[1],
-                  q_b[2] + yaw_BS);
+  const Vector2d p_WS = TransformPoint(q_b, p_BS);
+  return Vector3d(p_WS.x(), p_WS.y(), q_b[2] + yaw_BS);
 }
 
 void Validate(const ObstacleExtractionConfig& config) {
