@@ -181,6 +181,30 @@ void WholeBodyController::SolveQp2(const Matrix69d& JB, const Vector9d& linear) 
   }
 }
 
+bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
+  LimitContext context;
+  context.q = in.q;
+  context.dt = config_.dt;
+  context.obstacles = in.obstacles;
+  context.num_obstacles = in.num_obstacles;
+  LimitOutput limits(qp1_.lb, qp1_.ub, qp1_.A_in, qp1_.b_in);
+  limits.Clear();
+  // The velocity box first: every exit of Update must respect it, and the dampers clamp into
+  // it. Without a finite q no damper can be placed, and the box alone is kept.
+  velocity_limit_.Apply(context, &limits);
+  qp1_.num_in = 0;
+  if (!in.q.allFinite()) return false;
+  if (config_.limit_joints) {
+    const JointDamperInfo info = joint_damper_.Apply(context, &limits);
+    out_.joint_dampers_active = info.lower_active | info.upper_active;
+  }
+  if (config_.avoid_obstacles) {
+    out_.num_obstacle_rows = obstacle_damper_.Apply(context, &limits).num_rows;
+  }
+  qp1_.num_in = limits.num_rows;
+  return true;
+}
+
 void WholeBodyController::EmitSafe(const Vector9d& u) {
   out_.u = u.cwiseMax(qp1_.lb).cwiseMin(qp1_.ub);
 }
@@ -194,18 +218,12 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
   out_.num_obstacle_rows = 0;
   out_.joint_dampers_active = 0;
 
-  // Bounds first: every exit below must respect them.
-  velocity_limit_.Write(qp1_.lb, qp1_.ub);
-  if (!in.q.allFinite()) {
+  if (!ApplyLimits(in)) {
     out_.qp1_status = QpStatus::kBadInput;
     out_.qp1_iterations = 0;
     out_.fallback = Fallback::kZeroCommand;
     EmitSafe(Vector9d::Zero());
     return out_;
-  }
-  if (config_.limit_joints) {
-    const JointDamperInfo info = joint_damper_.Tighten(in.q, qp1_.lb, qp1_.ub);
-    out_.joint_dampers_active = info.lower_active | info.upper_active;
   }
 
   ComputeKinematics(model_, in.q, &kin_);
@@ -230,14 +248,6 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
 
   out_.V_ref = ComputeReference(in);
   if (!out_.V_ref.allFinite()) out_.V_ref.setZero();  // a bad reference must not poison u
-
-  qp1_.num_in = 0;
-  if (config_.avoid_obstacles && in.obstacles != nullptr && in.num_obstacles > 0) {
-    const ObstacleRowsInfo info = obstacle_damper_.Write(in.q.head<3>(), in.obstacles,
-                                                         in.num_obstacles, qp1_.A_in, qp1_.b_in);
-    qp1_.num_in = info.num_rows;
-  }
-  out_.num_obstacle_rows = qp1_.num_in;
 
   const Vector9d qp1_linear =
       config_.manipulability == ManipulabilityMode::kObjective ? linear : Vector9d::Zero();

@@ -73,10 +73,10 @@ void Validate(const VelocityBounds& bounds) {
 
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
-void VelocityLimit::Write(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) const {
-  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
-  lb = bounds_.u_min;
-  ub = bounds_.u_max;
+void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) const {
+  assert(output->lb.size() == kNumJoints && output->ub.size() == kNumJoints);
+  output->lb = output->lb.cwiseMax(bounds_.u_min);
+  output->ub = output->ub.cwiseMin(bounds_.u_max);
 }
 
 // ---- Obstacle velocity dampers (8) -------------------------------------------------------
@@ -107,12 +107,17 @@ ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(con
   }
 }
 
-ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle* obstacles,
-                                       int num_obstacles, Eigen::Ref<Eigen::MatrixXd> A,
-                                       Eigen::Ref<Eigen::VectorXd> b) const {
-  assert(A.cols() == kNumJoints);
+ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
+  assert(output->A.cols() == kNumJoints);
   const ObstacleDamperConfig& c = config_;
-  const int capacity = static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size()));
+  const Vector3d q_b = context.q.head<3>();
+  const CircleObstacle* obstacles = context.obstacles;
+  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
+  // Our rows go after those already written; they are sorted among themselves only.
+  const int first = std::min(output->num_rows, output->capacity());
+  const int capacity = output->capacity() - first;
+  auto A = output->A.middleRows(first, capacity);
+  auto b = output->b.segment(first, capacity);
   ObstacleRowsInfo info;
   if (!q_b.allFinite()) {
     info.num_invalid = num_obstacles;
@@ -162,6 +167,7 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
     A(k, 1) = a_b.y();
     b[k] = bound;
   }
+  output->num_rows = first + info.num_rows;
   return info;
 }
 
@@ -206,8 +212,10 @@ JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : confi
   }
 }
 
-JointDamperInfo JointLimitDamper::Tighten(const Vector9d& q, Eigen::Ref<Eigen::VectorXd> lb,
-                                          Eigen::Ref<Eigen::VectorXd> ub) const {
+JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {
+  Eigen::Ref<Eigen::VectorXd>& lb = output->lb;
+  Eigen::Ref<Eigen::VectorXd>& ub = output->ub;
+  const Vector9d& q = context.q;
   assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
   const JointLimitDamperConfig& c = config_;
   const double scale = c.xi / (c.influence - c.safety);

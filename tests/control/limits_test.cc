@@ -31,6 +31,42 @@ Vector2d BaseVelocityWorld(double theta, const Vector9d& u) {
   return Eigen::Rotation2Dd(theta) * Vector2d(u[0], u[1]);
 }
 
+// The context of a tick at configuration q with these obstacles.
+LimitContext At(const Vector9d& q, const std::vector<CircleObstacle>& obstacles = {}) {
+  LimitContext context;
+  context.q = q;
+  context.obstacles = obstacles.data();
+  context.num_obstacles = static_cast<int>(obstacles.size());
+  return context;
+}
+Vector9d BaseAt(const Vector3d& q_b) {
+  Vector9d q = Vector9d::Zero();
+  q.head<3>() = q_b;
+  return q;
+}
+
+// The obstacle rows alone, into A / b from row 0 (the box is not looked at).
+ObstacleRowsInfo Rows(const ObstacleDamper& damper, const Vector3d& q_b,
+                      const std::vector<CircleObstacle>& obstacles, Eigen::Ref<Eigen::MatrixXd> A,
+                      Eigen::Ref<Eigen::VectorXd> b) {
+  Eigen::VectorXd lb = Eigen::VectorXd::Zero(9), ub = Eigen::VectorXd::Zero(9);
+  LimitOutput output(lb, ub, A, b);
+  const ObstacleRowsInfo info = damper.Apply(At(BaseAt(q_b), obstacles), &output);
+  EXPECT_EQ(output.num_rows, info.num_rows);
+  EXPECT_EQ(lb, Eigen::VectorXd::Zero(9));  // rows only: the box is not the damper's
+  EXPECT_EQ(ub, Eigen::VectorXd::Zero(9));
+  return info;
+}
+
+// The joint dampers applied to the box [lb, ub] (in/out) at configuration q.
+JointDamperInfo Tighten(const JointLimitDamper& damper, const Vector9d& q, Eigen::VectorXd& lb,
+                        Eigen::VectorXd& ub) {
+  LimitOutput output(lb, ub);
+  const JointDamperInfo info = damper.Apply(At(q), &output);
+  EXPECT_EQ(output.num_rows, 0);  // bounds only: no rows
+  return info;
+}
+
 // ---- Velocity bounds -------------------------------------------------------------------
 
 TEST(VelocityBoundsTest, DefaultsAreThePapers) {
@@ -41,7 +77,9 @@ TEST(VelocityBoundsTest, DefaultsAreThePapers) {
   EXPECT_EQ(b.u_min, -u_max);
   const VelocityLimit limit;
   Eigen::VectorXd lb(9), ub(9);
-  limit.Write(lb, ub);
+  LimitOutput output(lb, ub);
+  output.Clear();
+  limit.Apply(LimitContext(), &output);
   EXPECT_EQ(lb, -u_max);
   EXPECT_EQ(ub, u_max);
   EXPECT_EQ(VelocityLimit::name(), "velocity");
@@ -81,7 +119,7 @@ TEST_F(ObstacleDamperTest, SingleObstacleGivesTheExactRow) {
   // Base at the origin, yaw 0; obstacle centre 1.2 m ahead, r_o 0.1:
   // d_o = 1.2 - 0.1 - 0.5 = 0.6; b = 1 * (0.6 - 0.1) / (1 - 0.1) = 5/9; n_o = +x.
   const std::vector<CircleObstacle> obs = {{Vector2d(1.2, 0.0), 0.1}};
-  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A_, b_);
   ASSERT_EQ(info.num_rows, 1);
   EXPECT_EQ(info.num_in_influence, 1);
   EXPECT_NEAR(info.min_distance, 0.6, 1e-15);
@@ -98,7 +136,7 @@ TEST_F(ObstacleDamperTest, RotatedBaseRowActsOnWorldVelocity) {
   // which is straight ahead in the base frame: the row must limit base-frame vx.
   const Vector3d q_b(1.0, 1.0, kPi / 2);
   const std::vector<CircleObstacle> obs = {{Vector2d(1.0, 2.2), 0.1}};
-  ASSERT_EQ(damper_.Write(q_b, obs, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(damper_, q_b, obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(A_(0, 0), 1.0, 1e-15);
   EXPECT_NEAR(A_(0, 1), 0.0, 1e-15);
   EXPECT_NEAR(b_[0], 5.0 / 9.0, 1e-15);
@@ -114,7 +152,7 @@ TEST_F(ObstacleDamperTest, RotatedBaseRowActsOnWorldVelocity) {
   const Vector3d q_b2(0.3, -0.2, 0.7);
   const Vector2d p_o(1.0, 0.4);
   const std::vector<CircleObstacle> obs2 = {{p_o, 0.05}};
-  ASSERT_EQ(damper_.Write(q_b2, obs2, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(damper_, q_b2, obs2, A_, b_).num_rows, 1);
   const Vector2d n = (p_o - q_b2.head<2>()).normalized();
   for (int trial = 0; trial < 20; ++trial) {
     Vector9d ur;
@@ -127,7 +165,7 @@ TEST_F(ObstacleDamperTest, RotatedBaseRowActsOnWorldVelocity) {
 TEST_F(ObstacleDamperTest, ObstacleBeyondInfluenceGivesNoRow) {
   // d_o = 2 - 0.1 - 0.5 = 1.4 > 1; and exactly d_o = d_i (strict <) also gives none.
   const std::vector<CircleObstacle> obs = {{Vector2d(2.0, 0.0), 0.1}, {Vector2d(0.0, -1.5), 0.0}};
-  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A_, b_);
   EXPECT_EQ(info.num_rows, 0);
   EXPECT_EQ(info.num_in_influence, 0);
   EXPECT_EQ(b_[0], 7.0);
@@ -136,23 +174,23 @@ TEST_F(ObstacleDamperTest, ObstacleBeyondInfluenceGivesNoRow) {
 TEST_F(ObstacleDamperTest, AtSafetyDistanceTheBoundIsZeroAndBelowItNegative) {
   // d_o = 0.7 - 0.1 - 0.5 = 0.1 = d_s.
   std::vector<CircleObstacle> obs = {{Vector2d(0.0, 0.7), 0.1}};
-  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(damper_, Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], 0.0, 1e-15);
   EXPECT_NEAR(A_(0, 1), 1.0, 1e-15);
   obs[0].p_W.y() = 0.6;  // d_o = 0: must back away at xi / 9 m/s
-  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(damper_, Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], -1.0 / 9.0, 1e-15);
 }
 
 TEST_F(ObstacleDamperTest, BaseRadiusIsPartOfTheDistance) {
   // Centre 0.9 m away, r_o = 0.1: gap d_o = 0.9 - 0.1 - 0.5 = 0.3, b = 0.2 / 0.9.
   const std::vector<CircleObstacle> obs = {{Vector2d(0.9, 0.0), 0.1}};
-  ASSERT_EQ(damper_.Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(damper_, Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], 0.2 / 0.9, 1e-15);
   // The paper's printed formula (no r_b) would allow 0.7 / 0.9 m/s toward it.
   ObstacleDamperConfig c;
   c.base_radius = 0.0;
-  ASSERT_EQ(ObstacleDamper(c).Write(Vector3d::Zero(), obs, A_, b_).num_rows, 1);
+  ASSERT_EQ(Rows(ObstacleDamper(c), Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], 0.7 / 0.9, 1e-15);
 }
 
@@ -166,7 +204,7 @@ TEST_F(ObstacleDamperTest, KeepsTheNearestWhenCapacityRunsOutSortedNearestFirst)
   obs.push_back({Vector2d(5.0, 5.0), 0.1});  // out of influence
   auto A3 = A_.topRows(3);
   auto b3 = b_.head(3);
-  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A3, b3);
+  const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A3, b3);
   EXPECT_EQ(info.num_rows, 3);
   EXPECT_EQ(info.num_in_influence, 5);
   EXPECT_NEAR(info.min_distance, 0.2, 1e-15);
@@ -195,17 +233,24 @@ TEST_F(ObstacleDamperTest, WritesIntoABlockOfQpStorageWithoutAllocating) {
     std::vector<int> v(3);
     ASSERT_GT(::mm::test::AllocationCount(), start);
   }
+  q[2] = 0.3;
   const long before = ::mm::test::AllocationCount();
-  const ObstacleRowsInfo info = damper_.Write(Vector3d(0.0, 0.0, 0.3), obs.data(), 10,
-                                              A_in.middleRows(4, 6), b_in.segment(4, 6));
-  velocity.Write(lb, ub);
-  joints.Tighten(q, lb, ub);
+  LimitContext context;
+  context.q = q;
+  context.obstacles = obs.data();
+  context.num_obstacles = 10;
+  LimitOutput output(lb, ub, A_in.middleRows(4, 6), b_in.segment(4, 6));
+  output.Clear();
+  velocity.Apply(context, &output);
+  joints.Apply(context, &output);
+  const ObstacleRowsInfo info = damper_.Apply(context, &output);
   const double m = MinOverBox(A_in.row(4), lb, ub);
   RelaxRowsToBox(lb, ub, A_in.middleRows(4, 6), b_in.segment(4, 6), info.num_rows);
   RelaxRowsToStop(b_in.segment(4, 6), info.num_rows);
   EXPECT_EQ(::mm::test::AllocationCount(), before);
   EXPECT_TRUE(std::isfinite(m));
   EXPECT_EQ(info.num_rows, 6);
+  EXPECT_EQ(output.num_rows, 6);
   EXPECT_EQ(A_in.topRows(4), Eigen::MatrixXd::Constant(4, 9, 7.0));
   EXPECT_EQ(A_in.bottomRows(10), Eigen::MatrixXd::Constant(10, 9, 7.0));
   for (int k = 4; k < 9; ++k) EXPECT_LE(b_in[k], b_in[k + 1]);
@@ -217,11 +262,11 @@ TEST_F(ObstacleDamperTest, InvalidObstaclesAreSkippedAndCounted) {
                                            {Vector2d(0.0, 0.0), 0.1},  // on the base centre
                                            {Vector2d(1.0, 0.0), -0.1},
                                            {Vector2d(1.0, 0.0), 0.1}};
-  const ObstacleRowsInfo info = damper_.Write(Vector3d::Zero(), obs, A_, b_);
+  const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A_, b_);
   EXPECT_EQ(info.num_invalid, 3);
   EXPECT_EQ(info.num_rows, 1);
   EXPECT_TRUE(b_.head(1).allFinite());
-  EXPECT_EQ(damper_.Write(Vector3d(kNaN, 0, 0), obs, A_, b_).num_rows, 0);
+  EXPECT_EQ(Rows(damper_, Vector3d(kNaN, 0, 0), obs, A_, b_).num_rows, 0);
 }
 
 TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
@@ -266,7 +311,7 @@ TEST(JointLimitDamperTest, DefaultsAndFarFromLimitsNothingChanges) {
   const JointLimitDamper damper;
   const VelocityBounds vb;
   Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
-  const JointDamperInfo info = damper.Tighten(ArmAt(Home()), lb, ub);
+  const JointDamperInfo info = Tighten(damper, ArmAt(Home()), lb, ub);
   EXPECT_EQ(info.lower_active | info.upper_active | info.clamped, 0u);
   EXPECT_EQ(lb, Eigen::VectorXd(vb.u_min));
   EXPECT_EQ(ub, Eigen::VectorXd(vb.u_max));
@@ -282,7 +327,7 @@ TEST(JointLimitDamperTest, HandComputedBounds) {
   q_a[3] = -2 * kPi + 0.02;    // wrist_1 inside the margin: lb = +0.03 (move out)
   q_a[4] = 2 * kPi + 0.5;      // wrist_2 past the limit: ub = -0.55 < u_min: clamped, lb = ub
   Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
-  const JointDamperInfo info = damper.Tighten(ArmAt(q_a), lb, ub);
+  const JointDamperInfo info = Tighten(damper, ArmAt(q_a), lb, ub);
   EXPECT_NEAR(ub[3], 0.15, 1e-12);
   EXPECT_EQ(lb[3], -0.25);
   EXPECT_NEAR(lb[4], -0.05, 1e-12);
@@ -309,7 +354,7 @@ TEST(JointLimitDamperTest, LowerNeverExceedsUpperAnywhere) {
     for (int j = 0; j < 6; ++j) q_a[j] = U(rng);
     if (trial % 100 == 0) q_a[trial % 6] = kNaN;
     Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
-    damper.Tighten(ArmAt(q_a), lb, ub);
+    Tighten(damper, ArmAt(q_a), lb, ub);
     for (int i = 0; i < 9; ++i) {
       ASSERT_LE(lb[i], ub[i]) << "joint " << i << " q = " << q_a.transpose();
       ASSERT_GE(lb[i], vb.u_min[i]);
@@ -337,7 +382,7 @@ TEST(JointLimitDamperTest, AdverseInputsNeverLeaveTheLimitsAt125Hz) {
         q_a[j] = start;
         for (int tick = 0; tick < 125 * 60; ++tick) {
           Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
-          damper.Tighten(ArmAt(q_a), lb, ub);
+          Tighten(damper, ArmAt(q_a), lb, ub);
           const bool down = policy == 0 || (policy == 2 && coin(rng));
           q_a[j] += dt * (down ? lb[3 + j] : ub[3 + j]);
           ASSERT_GE(q_a[j], lo + c.safety - 1e-12) << "joint " << j << " tick " << tick;
@@ -353,7 +398,7 @@ TEST(JointLimitDamperTest, AdverseInputsNeverLeaveTheLimitsAt125Hz) {
       double prev = start;
       for (int tick = 0; tick < 125 * 10; ++tick) {
         Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
-        damper.Tighten(ArmAt(q_a), lb, ub);
+        Tighten(damper, ArmAt(q_a), lb, ub);
         q_a[j] += dt * (near_lower ? lb[3 + j] : ub[3 + j]);  // adverse: toward the limit
         if (near_lower) {
           ASSERT_GE(q_a[j], prev - 1e-15);
@@ -391,6 +436,73 @@ TEST(JointLimitDamperTest, ValidationNamesTheField) {
               HasSubstr("JointLimitDamperConfig.xi"));
 }
 
+// ---- The one limit interface -----------------------------------------------------------
+
+static_assert(IsLimit<VelocityLimit>::value && IsLimit<ObstacleDamper>::value &&
+              IsLimit<JointLimitDamper>::value);
+static_assert(!IsLimit<ObstacleDamperConfig>::value && !IsLimit<int>::value);
+
+TEST(LimitInterfaceTest, ClearOpensTheBoxAndLimitsOnlyNarrowIt) {
+  Eigen::VectorXd lb = Eigen::VectorXd::Zero(9), ub = Eigen::VectorXd::Zero(9);
+  LimitOutput output(lb, ub);
+  EXPECT_EQ(output.capacity(), 0);
+  output.num_rows = 3;
+  output.Clear();
+  EXPECT_EQ(output.num_rows, 0);
+  EXPECT_EQ(lb, Eigen::VectorXd::Constant(9, -kInf));
+  EXPECT_EQ(ub, Eigen::VectorXd::Constant(9, kInf));
+  // A box already tighter than the velocity bounds stays as it is; a looser one is cut.
+  lb[0] = -0.1;
+  ub[4] = 0.05;
+  const VelocityLimit velocity;
+  velocity.Apply(LimitContext(), &output);
+  EXPECT_EQ(lb[0], -0.1);
+  EXPECT_EQ(ub[4], 0.05);
+  EXPECT_EQ(lb[1], -0.5);
+  EXPECT_EQ(ub[0], 0.5);
+  EXPECT_EQ(ub[8], 0.25);
+  EXPECT_EQ(output.num_rows, 0);
+}
+
+TEST_F(ObstacleDamperTest, RowsAppendAfterThoseAlreadyWritten) {
+  // Another limit has written rows 0 and 1; the damper's rows go to 2 .. 4, nearest first.
+  const std::vector<CircleObstacle> obs = {
+      {Vector2d(1.0, 0.0), 0.0}, {Vector2d(0.0, 0.8), 0.0}, {Vector2d(-0.9, 0.0), 0.0}};
+  Eigen::VectorXd lb = Eigen::VectorXd::Zero(9), ub = Eigen::VectorXd::Zero(9);
+  LimitOutput output(lb, ub, A_, b_);
+  output.num_rows = 2;
+  const ObstacleRowsInfo info = damper_.Apply(At(Vector9d::Zero(), obs), &output);
+  EXPECT_EQ(info.num_rows, 3);
+  EXPECT_EQ(output.num_rows, 5);
+  EXPECT_EQ(A_.topRows(2), Eigen::MatrixXd::Constant(2, 9, 7.0));  // earlier rows kept
+  EXPECT_EQ(b_.head(2), Eigen::VectorXd::Constant(2, 7.0));
+  EXPECT_NEAR(b_[2], (0.3 - 0.1) / 0.9, 1e-15);  // d_o = 0.8 - 0.5
+  EXPECT_NEAR(A_(2, 1), 1.0, 1e-15);
+  EXPECT_NEAR(b_[3], (0.4 - 0.1) / 0.9, 1e-15);
+  EXPECT_NEAR(A_(3, 0), -1.0, 1e-15);
+  EXPECT_NEAR(b_[4], (0.5 - 0.1) / 0.9, 1e-15);
+  EXPECT_EQ(b_[5], 7.0);
+
+  // With the storage full the damper writes nothing but still counts what it saw.
+  output.num_rows = 8;
+  const ObstacleRowsInfo full = damper_.Apply(At(Vector9d::Zero(), obs), &output);
+  EXPECT_EQ(full.num_rows, 0);
+  EXPECT_EQ(full.num_in_influence, 3);
+  EXPECT_EQ(output.num_rows, 8);
+}
+
+TEST_F(ObstacleDamperTest, NoObstacleArrayGivesNoRows) {
+  Eigen::VectorXd lb = Eigen::VectorXd::Zero(9), ub = Eigen::VectorXd::Zero(9);
+  LimitOutput output(lb, ub, A_, b_);
+  LimitContext context;
+  context.num_obstacles = 5;  // but no array: nothing to read
+  const ObstacleRowsInfo info = damper_.Apply(context, &output);
+  EXPECT_EQ(info.num_rows, 0);
+  EXPECT_EQ(info.num_invalid, 0);
+  EXPECT_EQ(output.num_rows, 0);
+  EXPECT_EQ(b_[0], 7.0);
+}
+
 // ---- Relaxation --------------------------------------------------------------------------
 
 bool Feasible1D(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int rows,
@@ -419,7 +531,7 @@ TEST(RelaxTest, MakesAnInfeasibleRowFeasibleAndLeavesFeasibleOnesAlone) {
   const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05}, {Vector2d(0.0, -1.2), 0.1}};
   Eigen::MatrixXd A(4, 9);
   Eigen::VectorXd b(4);
-  const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;
+  const int rows = Rows(damper, Vector3d::Zero(), obs, A, b).num_rows;
   ASSERT_EQ(rows, 2);
   const VelocityBounds vb;
   const Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;
@@ -450,7 +562,7 @@ TEST(RelaxTest, OppositeObstaclesNeedTheStopFallback) {
   const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05}, {Vector2d(-0.5, 0.0), 0.05}};
   Eigen::MatrixXd A(4, 9);
   Eigen::VectorXd b(4);
-  const int rows = damper.Write(Vector3d::Zero(), obs, A, b).num_rows;
+  const int rows = Rows(damper, Vector3d::Zero(), obs, A, b).num_rows;
   ASSERT_EQ(rows, 2);
   const VelocityBounds vb;
   const Eigen::VectorXd lb = vb.u_min, ub = vb.u_max;

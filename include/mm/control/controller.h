@@ -125,6 +125,8 @@ class WholeBodyController {
   const PushTask& push_task() const { return push_; }
 
  private:
+  /// QP1's box and rows from the limits; false (box only) when q is not finite.
+  bool ApplyLimits(const ControllerInput& input);
   Vector6d ComputeReference(const ControllerInput& input);
   void BuildQp1(const Matrix69d& JB, const Vector6d& V_ref, const Vector9d& linear);
   bool SolveQp1WithFallbacks();

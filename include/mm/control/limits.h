@@ -1,8 +1,9 @@
-// Limits: they produce bounds and constraint rows for the QP (4), in the layout of qp.h.
+// Limits: they produce bounds and constraint rows for the QP (4), in the layout of qp.h,
+// each through the one interface of limit.h: Apply(const LimitContext&, LimitOutput*).
 //
 // The decision variable is u = [u_b; u_a] (9): u_b = (vx, vy, wz) in the BASE frame (m/s,
-// rad/s), u_a the six arm joint rates (rad/s). Rows are written as a' u <= b, ready to copy
-// into QpProblem::A_in / b_in; bounds as lb <= u <= ub into QpProblem::lb / ub.
+// rad/s), u_a the six arm joint rates (rad/s). Rows are written as a' u <= b into
+// QpProblem::A_in / b_in; bounds as lb <= u <= ub into QpProblem::lb / ub.
 //
 // Per-tick functions never allocate and never throw; construction validates and throws
 // std::invalid_argument naming the field.
@@ -11,9 +12,9 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string_view>
-#include <vector>
 
 #include "mm/control/dims.h"
+#include "mm/control/limit.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -33,7 +34,7 @@ struct VelocityBounds {
 
 /// Throws std::invalid_argument naming the field ("VelocityBounds.u_min[2] (base wz)") unless
 /// every entry is finite and u_min <= 0 <= u_max. Zero must be admissible: the controller's
-/// safe command is u = 0, and RelaxObstacleRowsToStop relies on it.
+/// safe command is u = 0, and RelaxRowsToStop relies on it.
 void Validate(const VelocityBounds& bounds);
 
 class VelocityLimit {
@@ -41,20 +42,15 @@ class VelocityLimit {
   explicit VelocityLimit(const VelocityBounds& bounds = {});  ///< validates
   static constexpr std::string_view name() { return "velocity"; }
   const VelocityBounds& bounds() const { return bounds_; }
-  /// Writes lb = u_min, ub = u_max (size 9 each).
-  void Write(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) const;
+  /// Narrows the box to [u_min, u_max]: after Clear(), lb = u_min and ub = u_max exactly.
+  /// Reads nothing from the context. Run it first, so the dampers clamp into these bounds.
+  void Apply(const LimitContext& context, LimitOutput* output) const;
 
  private:
   VelocityBounds bounds_;
 };
 
 // ---- Obstacle velocity dampers (8) -----------------------------------------------------
-
-/// A world-frame circle: centre (m) and radius (m, >= 0).
-struct CircleObstacle {
-  Vector2d p_W = Vector2d::Zero();
-  double r = 0.0;
-};
 
 /// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS.
 struct ObstacleDamperConfig {
@@ -64,7 +60,7 @@ struct ObstacleDamperConfig {
   double base_radius = 0.5;         ///< r_b, m, >= 0
 };
 
-/// What ObstacleDamper::Write produced this tick.
+/// What ObstacleDamper::Apply produced this tick.
 struct ObstacleRowsInfo {
   int num_rows = 0;          ///< rows written (nearest first)
   int num_in_influence = 0;  ///< valid obstacles with d_o < d_i (> num_rows if capacity ran out)
@@ -91,17 +87,12 @@ class ObstacleDamper {
   static constexpr std::string_view name() { return "obstacle_velocity_damper"; }
   const ObstacleDamperConfig& config() const { return config_; }
 
-  /// q_b = (x_b, y_b, theta_b) (m, m, rad, world). Writes up to capacity = min(A.rows(),
-  /// b.size()) rows into A (which must have 9 columns) and b, nearest obstacle first; rows
-  /// past num_rows are left untouched. If more obstacles are within d_i than fit, the nearest
-  /// are kept: they have the tightest bounds (b grows with d_o), and the farther ones are the
-  /// least likely to bind. No allocation.
-  ObstacleRowsInfo Write(const Vector3d& q_b, const CircleObstacle* obstacles, int num_obstacles,
-                         Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> b) const;
-  ObstacleRowsInfo Write(const Vector3d& q_b, const std::vector<CircleObstacle>& obstacles,
-                         Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> b) const {
-    return Write(q_b, obstacles.data(), static_cast<int>(obstacles.size()), A, b);
-  }
+  /// Appends up to output->capacity() - output->num_rows rows (A has 9 columns), nearest
+  /// obstacle first, for the context's obstacles at the base pose q[0..2] = (x_b, y_b,
+  /// theta_b) (m, m, rad, world); rows past the ones written are left untouched. If more
+  /// obstacles are within d_i than fit, the nearest are kept: they have the tightest bounds
+  /// (b grows with d_o), and the farther ones are the least likely to bind. No allocation.
+  ObstacleRowsInfo Apply(const LimitContext& context, LimitOutput* output) const;
 
  private:
   ObstacleDamperConfig config_;
@@ -131,7 +122,7 @@ struct JointLimitDamperConfig {
   double xi = 0.25;        ///< rad/s, > 0: allowed approach speed at the influence edge
 };
 
-/// What JointLimitDamper::Tighten did, per arm joint (bit j = joint j).
+/// What JointLimitDamper::Apply did, per arm joint (bit j = joint j).
 struct JointDamperInfo {
   unsigned lower_active = 0;  ///< lower damper within influence
   unsigned upper_active = 0;  ///< upper damper within influence
@@ -144,7 +135,7 @@ class JointLimitDamper {
   static constexpr std::string_view name() { return "joint_position_damper"; }
   const JointLimitDamperConfig& config() const { return config_; }
 
-  /// Tightens the arm entries (3..8) of lb and ub (size 9, in/out) given the generalized
+  /// Tightens the arm entries (3..8) of output->lb and ub given the context's generalized
   /// configuration q = [x_b, y_b, theta_b, q_a] (9):
   ///   within influence of q_min: lb_j = max(lb_j, -xi (q_j - q_min - s) / (i - s)),
   ///   within influence of q_max: ub_j = min(ub_j,  xi (q_max - q_j - s) / (i - s)),
@@ -153,12 +144,14 @@ class JointLimitDamper {
   /// limit), where the damper asks to move out faster than ub (lb) allows: then lb = ub (the
   /// joint moves out at full admissible speed), never an infeasible box. The two dampers of
   /// one joint cannot contradict each other because q_max - q_min > 2 s (validated).
-  JointDamperInfo Tighten(const Vector9d& q, Eigen::Ref<Eigen::VectorXd> lb,
-                          Eigen::Ref<Eigen::VectorXd> ub) const;
+  JointDamperInfo Apply(const LimitContext& context, LimitOutput* output) const;
 
  private:
   JointLimitDamperConfig config_;
 };
+
+static_assert(IsLimit<VelocityLimit>::value && IsLimit<ObstacleDamper>::value &&
+              IsLimit<JointLimitDamper>::value);
 
 // ---- Fallbacks for an infeasible QP -----------------------------------------------------
 

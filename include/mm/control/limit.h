@@ -1,0 +1,75 @@
+// The one interface every limit implements, as in mink: a limit reads what the controller
+// knows this tick (LimitContext) and narrows the QP's feasible set (LimitOutput), by
+// tightening the box lb <= u <= ub, by appending rows a' u <= b, or both:
+//
+//   Info Apply(const LimitContext& context, LimitOutput* output) const;
+//   static constexpr std::string_view name();
+//
+// The signature is checked at compile time (IsLimit), not dispatched through a virtual call:
+// the controller holds each limit by value and calls it directly, so a tick costs no
+// indirection and no allocation. Each limit returns its own diagnostics type (Info).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <limits>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include "mm/control/dims.h"
+#include "mm/control/se3.h"
+
+namespace mm::control {
+
+/// A world-frame circle: centre (m) and radius (m, >= 0).
+struct CircleObstacle {
+  Vector2d p_W = Vector2d::Zero();
+  double r = 0.0;
+};
+
+/// What a limit may read this tick. The obstacle array must outlive the Apply calls.
+struct LimitContext {
+  Vector9d q = Vector9d::Zero();              ///< [x_b, y_b, theta_b, q_arm] (m, rad), world
+  double dt = 0.008;                          ///< s, the control period
+  const CircleObstacle* obstacles = nullptr;  ///< world-frame circles (e.g. from the lidar)
+  int num_obstacles = 0;                      ///< entries of obstacles; 0 when it is null
+};
+
+/// Where limits write: views on the QP's storage (qp.h layout), so writing allocates nothing.
+/// The box lb, ub (size kNumJoints) is narrowed in place; rows are appended after num_rows, up
+/// to capacity() = min(A.rows(), b.size()); A has kNumJoints columns.
+struct LimitOutput {
+  LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_,
+              Eigen::Ref<Eigen::MatrixXd> A_, Eigen::Ref<Eigen::VectorXd> b_)
+      : lb(lb_), ub(ub_), A(A_), b(b_) {}
+  /// A box only, with no room for rows.
+  LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_)
+      : LimitOutput(lb_, ub_, Eigen::Map<Eigen::MatrixXd>(nullptr, 0, kNumJoints),
+                    Eigen::Map<Eigen::VectorXd>(nullptr, 0)) {}
+
+  /// No limit yet: lb = -inf, ub = +inf, no rows. The limits then only ever narrow, so the
+  /// order they run in changes nothing but which one a clamped damper bound defers to.
+  void Clear() {
+    lb.setConstant(-std::numeric_limits<double>::infinity());
+    ub.setConstant(std::numeric_limits<double>::infinity());
+    num_rows = 0;
+  }
+  int capacity() const { return static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size())); }
+
+  Eigen::Ref<Eigen::VectorXd> lb, ub;
+  Eigen::Ref<Eigen::MatrixXd> A;
+  Eigen::Ref<Eigen::VectorXd> b;
+  int num_rows = 0;  ///< rows of A / b in use
+};
+
+/// IsLimit<L>::value: L has the limit interface above.
+template <typename L, typename = void>
+struct IsLimit : std::false_type {};
+template <typename L>
+struct IsLimit<L,
+               std::void_t<decltype(std::declval<const L&>().Apply(
+                               std::declval<const LimitContext&>(), std::declval<LimitOutput*>())),
+                           decltype(std::string_view(L::name()))>> : std::true_type {};
+
+}  // namespace mm::control
