@@ -119,6 +119,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   auto A = output->A.middleRows(first, capacity);
   auto b = output->b.segment(first, capacity);
   ObstacleRowsInfo info;
+  if (num_obstacles == 0) return info;  // skip the trigonometry on an empty scene
   if (!q_b.allFinite()) {
     info.num_invalid = num_obstacles;
     return info;
