@@ -74,7 +74,6 @@ void Validate(const VelocityBounds& bounds) {
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
 void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) const {
-  assert(output->lb.size() == kNumJoints && output->ub.size() == kNumJoints);
   output->lb = output->lb.cwiseMax(bounds_.u_min);
   output->ub = output->ub.cwiseMin(bounds_.u_max);
 }
@@ -214,10 +213,9 @@ JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : confi
 }
 
 JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {
-  Eigen::Ref<Eigen::VectorXd>& lb = output->lb;
-  Eigen::Ref<Eigen::VectorXd>& ub = output->ub;
+  Eigen::Map<Vector9d>& lb = output->lb;
+  Eigen::Map<Vector9d>& ub = output->ub;
   const Vector9d& q = context.q;
-  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
   const JointLimitDamperConfig& c = config_;
   const double scale = c.xi / (c.influence - c.safety);
   JointDamperInfo info;

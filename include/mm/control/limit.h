@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <string_view>
 #include <type_traits>
@@ -37,12 +38,14 @@ struct LimitContext {
 };
 
 /// Where limits write: views on the QP's storage (qp.h layout), so writing allocates nothing.
-/// The box lb, ub (size kNumJoints) is narrowed in place; rows are appended after num_rows, up
-/// to capacity() = min(A.rows(), b.size()); A has kNumJoints columns.
+/// The box lb, ub (size kNumJoints, asserted) is narrowed in place; rows are appended after
+/// num_rows, up to capacity() = min(A.rows(), b.size()); A has kNumJoints columns.
 struct LimitOutput {
   LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_,
               Eigen::Ref<Eigen::MatrixXd> A_, Eigen::Ref<Eigen::VectorXd> b_)
-      : lb(lb_), ub(ub_), A(A_), b(b_) {}
+      : lb(lb_.data()), ub(ub_.data()), A(A_), b(b_) {
+    assert(lb_.size() == kNumJoints && ub_.size() == kNumJoints);
+  }
   /// A box only, with no room for rows.
   LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_)
       : LimitOutput(lb_, ub_, Eigen::Map<Eigen::MatrixXd>(nullptr, 0, kNumJoints),
@@ -57,7 +60,8 @@ struct LimitOutput {
   }
   int capacity() const { return static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size())); }
 
-  Eigen::Ref<Eigen::VectorXd> lb, ub;
+  // Fixed-size views: the box operations of every tick compile to straight-line code.
+  Eigen::Map<Vector9d> lb, ub;
   Eigen::Ref<Eigen::MatrixXd> A;
   Eigen::Ref<Eigen::VectorXd> b;
   int num_rows = 0;  ///< rows of A / b in use
