@@ -142,7 +142,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     const double d_o = centre_dist - obs.r - c.base_radius;  // gap between the circles
     if (!(d_o < c.influence_distance)) continue;
     ++info.num_in_influence;
-    info.min_distance = std::min(info.min_distance, d_o);
+    info.min_distance_m = std::min(info.min_distance_m, d_o);
 
     const Vector2d n = diff / centre_dist;                   // n_o, world frame
     const double bound = scale * (d_o - c.safety_distance);  // right side of (8)

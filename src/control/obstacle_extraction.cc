@@ -52,7 +52,7 @@ class Pass {
   // Offers a circle (sensor frame) whose distance from the reference has been checked by the
   // caller. Keeps the nearest `capacity` of all offered: when full, it replaces the farthest
   // stored one if the new one is nearer.
-  void Emit(const Vector2d& c_S, double r, double distance) {
+  void Emit(const Vector2d& c_S, double r, double distance_m) {
     ++candidates_;
     CircleObstacle o;
     o.p_W = p_WS_ + R_WS_ * c_S;
@@ -63,7 +63,7 @@ class Pass {
     }
     ++dropped_;
     int farthest = -1;
-    double d_max = distance;
+    double d_max = distance_m;
     for (int k = 0; k < count_; ++k) {
       const double d = (out_[k].p_W - ref_W_).norm() - out_[k].r;
       if (d > d_max) {
@@ -162,8 +162,8 @@ void FitObject(const ClusterExtractionConfig& c, Pass& pass, int s, int e, Vecto
 }
 
 void EmitIfNear(const ClusterExtractionConfig& c, Pass& pass, const Vector2d& c_S, double r) {
-  const double distance = (c_S - pass.reference_S()).norm() - r;
-  if (distance <= c.max_distance_m) pass.Emit(c_S, r, distance);
+  const double distance_m = (c_S - pass.reference_S()).norm() - r;
+  if (distance_m <= c.max_distance_m) pass.Emit(c_S, r, distance_m);
 }
 
 // Beams s .. e (valid, neighbours within the gap): one object, or chunks of a wall.

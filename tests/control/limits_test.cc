@@ -122,7 +122,7 @@ TEST_F(ObstacleDamperTest, SingleObstacleGivesTheExactRow) {
   const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A_, b_);
   ASSERT_EQ(info.num_rows, 1);
   EXPECT_EQ(info.num_in_influence, 1);
-  EXPECT_NEAR(info.min_distance, 0.6, 1e-15);
+  EXPECT_NEAR(info.min_distance_m, 0.6, 1e-15);
   Eigen::RowVectorXd a = Eigen::RowVectorXd::Zero(9);
   a[0] = 1.0;
   EXPECT_EQ(Eigen::RowVectorXd(A_.row(0)), a);  // exact: n_o = (1.2, 0) / 1.2
@@ -207,7 +207,7 @@ TEST_F(ObstacleDamperTest, KeepsTheNearestWhenCapacityRunsOutSortedNearestFirst)
   const ObstacleRowsInfo info = Rows(damper_, Vector3d::Zero(), obs, A3, b3);
   EXPECT_EQ(info.num_rows, 3);
   EXPECT_EQ(info.num_in_influence, 5);
-  EXPECT_NEAR(info.min_distance, 0.2, 1e-15);
+  EXPECT_NEAR(info.min_distance_m, 0.2, 1e-15);
   const int expected_obstacle[] = {1, 3, 0};  // d = 0.2, 0.3, 0.5
   for (int k = 0; k < 3; ++k) {
     const int o = expected_obstacle[k];

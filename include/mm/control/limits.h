@@ -66,7 +66,7 @@ struct ObstacleRowsInfo {
   int num_in_influence = 0;  ///< valid obstacles with d_o < d_i (> num_rows if capacity ran out)
   int num_invalid = 0;       ///< skipped: NaN/Inf data, negative radius, or centre on the base
                              ///< centre (no direction n_o)
-  double min_distance = std::numeric_limits<double>::infinity();  ///< nearest d_o, m
+  double min_distance_m = std::numeric_limits<double>::infinity();  ///< nearest d_o, m
 };
 
 /// Velocity dampers (8) that keep the base circle away from circular obstacles.
