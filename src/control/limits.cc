@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mm/control/planar.h"
+
 namespace mm::control {
 namespace {
 
@@ -71,10 +73,9 @@ void Validate(const VelocityBounds& bounds) {
 
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
-void VelocityLimit::Write(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) const {
-  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
-  lb = bounds_.u_min;
-  ub = bounds_.u_max;
+void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) const {
+  output->lb = output->lb.cwiseMax(bounds_.u_min);
+  output->ub = output->ub.cwiseMin(bounds_.u_max);
 }
 
 // ---- Obstacle velocity dampers (8) -------------------------------------------------------
@@ -105,19 +106,25 @@ ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(con
   }
 }
 
-ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle* obstacles,
-                                       int num_obstacles, Eigen::Ref<Eigen::MatrixXd> A,
-                                       Eigen::Ref<Eigen::VectorXd> b) const {
-  assert(A.cols() == kNumJoints);
+ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
+  assert(output->A.cols() == kNumJoints);
   const ObstacleDamperConfig& c = config_;
-  const int capacity = static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size()));
+  const Vector3d q_b = context.q.head<3>();
+  const CircleObstacle* obstacles = context.obstacles;
+  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
+  // Our rows go after those already written; they are sorted among themselves only.
+  const int first = std::min(output->num_rows, output->capacity());
+  const int capacity = output->capacity() - first;
+  auto A = output->A.middleRows(first, capacity);
+  auto b = output->b.segment(first, capacity);
   ObstacleRowsInfo info;
+  if (num_obstacles == 0) return info;  // skip the trigonometry on an empty scene
   if (!q_b.allFinite()) {
     info.num_invalid = num_obstacles;
     return info;
   }
   const Vector2d p_b = q_b.head<2>();
-  const double cos_t = std::cos(q_b.z()), sin_t = std::sin(q_b.z());
+  const PlanarRotation R_BW = PlanarRotation(q_b.z()).inverse();
   const double scale = c.xi / (c.influence_distance - c.safety_distance);
 
   for (int o = 0; o < num_obstacles; ++o) {
@@ -135,13 +142,12 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
     const double d_o = centre_dist - obs.r - c.base_radius;  // gap between the circles
     if (!(d_o < c.influence_distance)) continue;
     ++info.num_in_influence;
-    info.min_distance = std::min(info.min_distance, d_o);
+    info.min_distance_m = std::min(info.min_distance_m, d_o);
 
     const Vector2d n = diff / centre_dist;                   // n_o, world frame
     const double bound = scale * (d_o - c.safety_distance);  // right side of (8)
     // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
-    const double a_vx = cos_t * n.x() + sin_t * n.y();
-    const double a_vy = -sin_t * n.x() + cos_t * n.y();
+    const Vector2d a_b = R_BW * n;
 
     // Insert keeping rows sorted by bound (= by distance), nearest first; stable for ties.
     int k;
@@ -157,10 +163,11 @@ ObstacleRowsInfo ObstacleDamper::Write(const Vector3d& q_b, const CircleObstacle
       b[k] = b[k - 1];
     }
     A.row(k).setZero();
-    A(k, 0) = a_vx;
-    A(k, 1) = a_vy;
+    A(k, 0) = a_b.x();
+    A(k, 1) = a_b.y();
     b[k] = bound;
   }
+  output->num_rows = first + info.num_rows;
   return info;
 }
 
@@ -205,9 +212,10 @@ JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : confi
   }
 }
 
-JointDamperInfo JointLimitDamper::Tighten(const Vector9d& q, Eigen::Ref<Eigen::VectorXd> lb,
-                                          Eigen::Ref<Eigen::VectorXd> ub) const {
-  assert(lb.size() == kNumJoints && ub.size() == kNumJoints);
+JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {
+  Eigen::Map<Vector9d>& lb = output->lb;
+  Eigen::Map<Vector9d>& ub = output->ub;
+  const Vector9d& q = context.q;
   const JointLimitDamperConfig& c = config_;
   const double scale = c.xi / (c.influence - c.safety);
   JointDamperInfo info;
