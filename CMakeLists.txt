@@ -184,6 +184,10 @@ if(MMSIM_BUILD_TESTS)
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600)
   endif()
+  # The tools' shared results readers (tools/mmsim_results.py), with Debian's python3.
+  add_test(NAME tools.mmsim_results
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/mmsim_results_test.py)
+  set_tests_properties(tools.mmsim_results PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 
 # ---- benchmarks --------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 <!--
   UR10 (CB3) on a Clearpath Ridgeback with a Robotiq FT 300 and a foam-tipped tool: the MuJoCo
   2.2.2 twin of ur10_ridgeback.urdf (the controller's model). Kinematics, masses and inertias are
-  the URDF's, which cites every number (shared/FACTS.md sections 0-2); tests/sim/world_test.cc
+  the URDF's, which cites every number (docs/sources.md §0-§2); tests/sim/world_test.cc
   checks that both models give the same tool_tip and ft_sensor poses and Jacobians.
 
   Conventions:
@@ -64,7 +64,7 @@
 
   <worldbody>
     <light name="sun" directional="true" pos="0 0 6" dir="0.3 0.2 -1" diffuse="0.8 0.8 0.8"/>
-    <!-- Floor at z = 0 (FACTS section 0). mu = 0.4 is the barrel default of FACTS section 0. -->
+    <!-- Floor at z = 0 (docs/sources.md §0). mu = 0.4 is the barrel default of docs/sources.md §0. -->
     <geom name="floor" type="plane" size="30 30 0.05" material="floor" contype="1"
           conaffinity="2" friction="0.4 0.005 0.0001"/>
 
@@ -176,8 +176,8 @@
                         <geom name="tool_rod" type="cylinder" size="0.015 0.1165" material="ur_grey"/>
                       </body>
 
-                      <!-- Foam tip: the ONE place that sets the foam's compliance (FACTS section
-                           0 gives no source: ~3000 N/m, 40 N ~ 13 mm). A 0.02 kg ball on a slide
+                      <!-- Foam tip: the ONE place that sets the foam's compliance (docs/sources.md
+                           §0 gives no source: ~3000 N/m, 40 N ~ 13 mm). A 0.02 kg ball on a slide
                            along the tool axis with stiffness 3000 N/m; armature 0.03 kg makes
                            the axial mass 0.05 kg so that the spring (omega = 245 rad/s) is well
                            resolved at 2 ms (omega h = 0.49; Euler's limit is 2); damping 5 N s/m
@@ -210,7 +210,7 @@
 
   <!-- Hardware velocity limits that World's actuation enforces on commands, in the controller's
        input order (base vx, vy in the base frame, wz, then the six arm joints): Ridgeback
-       control.yaml (1.1 m/s, 2.0 rad/s) and the UR10 noetic joint_limits.yaml (FACTS 1, 2). -->
+       control.yaml (1.1 m/s, 2.0 rad/s) and the UR10 noetic joint_limits.yaml (docs/sources.md §1, §2). -->
   <custom>
     <numeric name="mm_velocity_limit" data="1.1 1.1 2.0 2.094 2.094 3.1416 3.1416 3.1416 3.1416"/>
   </custom>

@@ -89,10 +89,10 @@ def read_metrics(path):
 
 
 def obstacles(run):
-    """Obstacle circles (x, y, r) of a run's scene: cylinders in world.scene_xml, and any
+    """Obstacle circles (x, y, r) of a run's scene: cylinders in sim.scene_xml, and any
     environment list entry with a position and a radius."""
     out = []
-    xml = run.setting("world", "scene_xml", default="") or ""
+    xml = run.setting("sim", "scene_xml", default="") or ""
     for geom in re.findall(r"<geom\b[^>]*>", xml):
         if 'type="cylinder"' not in geom:
             continue

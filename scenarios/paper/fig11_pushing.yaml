@@ -1,6 +1,6 @@
 # Fig. 11 (Section IV-G): pushing a barrel toward (x, y) = (3, 0) with the pushing law
 # (13)-(15): v_push = 0.2 m/s, alpha_push = -0.5 (the paper prints 0.5 but uses -1..0, and its
-# code -0.5; FACTS 0), alpha_f = 0.01, f_T = 5 N; the other gains are the defaults (the paper
+# code -0.5; docs/sources.md §0), alpha_f = 0.01, f_T = 5 N; the other gains are the defaults (the paper
 # gives none for this experiment). At t = 8 s a person shoves the barrel in +y: here a 30 N
 # force pulse on the barrel for 0.5 s (15 N s; its size is not in the paper). It is chosen so
 # the EE slips off the barrel, as in the paper's run: over an ensemble of 1e-9 perturbed starts
@@ -14,7 +14,7 @@
 # base frame, tool axis +x; the base at y = 0.154 puts the tip on the target line y = 0, 5 cm
 # short of the barrel. The barrel starts 4.7 m from the goal: the paper's timeline (perturbed
 # at 8 s, back toward y = 0 by 25 s, pushed forward throughout at 0.2 m/s) needs at least
-# 0.2 m/s * 25 s = 5 m of track. The barrel (FACTS 0: a plastic drum, r 0.28 m, h 0.85 m, 8 kg,
+# 0.2 m/s * 25 s = 5 m of track. The barrel (docs/sources.md §0: a plastic drum, r 0.28 m, h 0.85 m, 8 kg,
 # mu 0.4 on the floor, also taken for the foam on the drum) is pushed at 0.405 m, just below its
 # centre of mass (0.425 m): it slides, it does not tip.
 description: "Fig. 11: pushing a barrel to (3, 0), perturbed at t = 8 s"

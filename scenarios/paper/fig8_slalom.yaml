@@ -1,5 +1,5 @@
 # Fig. 8 (Section IV-E): the slalom. Four posts of radius 0.1 m at (-1, -0.5), (0, 0.5),
-# (1, -0.5), (2, 0.5) m (FACTS 5, obstacle_detection_sim.py); the base starts at (-2, 0, 0)
+# (1, -0.5), (2, 0.5) m (docs/sources.md §5, obstacle_detection_sim.py); the base starts at (-2, 0, 0)
 # with the `standard` arm; the EE follows a 4 m line in +x in 15 s (quintic time scaling, peak
 # 0.5 m/s) with Q = 10 diag(1,1,1,0,0,0), Kp = I6. Velocity dampers (8): d_i = 1 m,
 # d_s = 0.1 m, xi = 1 m/s, r_b = 0.5 m (the defaults). The obstacles come from the simulated

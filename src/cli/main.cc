@@ -10,7 +10,8 @@
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line, scenario file or reproduce plan, or
 // outputs that will not fit on the disk; 130 / 143 interrupted by SIGINT / SIGTERM (the runs
 // that were under way leave nothing; see interrupt.h and run_dir.h). Each subcommand registers
-// its own flags (commands.h); this is the only place that catches exceptions (DESIGN.md): a
+// its own flags (commands.h); this is the only place that catches exceptions (the layers below
+// throw on bad configuration and report per-tick problems as statuses): a
 // ScenarioError is printed alone (it already says file, line, key and what was expected),
 // anything else as "mmsim: error: ...".
 #include <CLI/CLI.hpp>

@@ -209,7 +209,7 @@ void Trajectory::EvaluateRotate(double t, TrajectorySample* out) const {
   // phase starts from the first phase's end orientation q_half_.
   //
   // The paper says "90 deg about the x-axis (in the world frame)", without a sign; the code
-  // names the axis [-1, 0, 0], which we follow (FACTS section 5 agrees).
+  // names the axis [-1, 0, 0], which we follow (docs/sources.md §5 agrees).
   const double t_half = 0.5 * config_.duration_s;
   const bool first = t <= t_half;
   const TimeScaling ts =
@@ -245,7 +245,7 @@ TrajectorySample Trajectory::Evaluate(double t) const {
       break;
 
     case TrajectoryType::kSine: {
-      // path.py SineXY. Its feed-forward y'' uses the absolute y (a quirk, FACTS section 5);
+      // path.py SineXY. Its feed-forward y'' uses the absolute y (a quirk, docs/sources.md §5);
       // here every derivative is exact.
       const double L = config_.sine.length_m, A = config_.sine.amplitude_m;
       const double w = 2.0 * kPi * config_.sine.cycles;

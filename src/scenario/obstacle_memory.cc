@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mm/control/planar.h"
+
 namespace mm::scenario {
 
 ObstacleMemory::ObstacleMemory(int capacity)
@@ -13,12 +15,12 @@ ObstacleMemory::ObstacleMemory(int capacity)
 int ObstacleMemory::Update(const control::CircleObstacle* fresh, int num_fresh,
                            const control::Vector3d& sensor_W, double t, double half_angle_rad,
                            double memory_s) {
-  const double c = std::cos(sensor_W.z()), s = std::sin(sensor_W.z());
+  const control::PlanarRotation R_SW = control::PlanarRotation(sensor_W.z()).inverse();
   int kept = 0;
   if (memory_s > 0.0) {
     for (int i = 0; i < size_; ++i) {
-      const Eigen::Vector2d d = obstacles_[i].p_W - sensor_W.head<2>();
-      const double bearing = std::atan2(-s * d.x() + c * d.y(), c * d.x() + s * d.y());
+      const Eigen::Vector2d d_S = R_SW * (obstacles_[i].p_W - sensor_W.head<2>());
+      const double bearing = std::atan2(d_S.y(), d_S.x());
       if (std::abs(bearing) > half_angle_rad && t - seen_t_[i] <= memory_s) {
         obstacles_[kept] = obstacles_[i];
         seen_t_[kept] = seen_t_[i];

@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "mm/control/planar.h"
+
 namespace mm::scenario {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -36,13 +38,11 @@ ClearanceMetrics::ClearanceMetrics(std::vector<sim::ObstacleConfig> posts, doubl
 
 void ClearanceMetrics::Add(const TickRecord& tick) {
   const Eigen::Vector2d p_base = tick.q.head<2>();
-  const double cos_b = std::cos(tick.q[2]), sin_b = std::sin(tick.q[2]);
+  const control::PlanarRotation R_BW = control::PlanarRotation(tick.q[2]).inverse();
   for (std::size_t i = 0; i < posts_.size(); ++i) {
     min_clearance_[i] = std::min(min_clearance_[i], PostClearance(posts_[i], base_radius_, p_base));
     // The post's centre in the base frame, its distance to the box, minus its radius.
-    const Eigen::Vector2d d_W = posts_[i].position_m - p_base;
-    const Eigen::Vector2d d_B(cos_b * d_W.x() + sin_b * d_W.y(),
-                              -sin_b * d_W.x() + cos_b * d_W.y());
+    const Eigen::Vector2d d_B = R_BW * (posts_[i].position_m - p_base);
     const Eigen::Vector2d outside = (d_B.cwiseAbs() - chassis_half_).cwiseMax(0.0);
     min_chassis_clearance_ = std::min(min_chassis_clearance_, outside.norm() - posts_[i].radius_m);
   }

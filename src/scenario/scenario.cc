@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Homes from the authors' mm_control/config/home.yaml (FACTS 1).
+// Homes from the authors' mm_control/config/home.yaml (docs/sources.md §1).
 struct Home {
   const char* name;
   double q[6];

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mm/control/data_dir.h"
+#include "mm/control/planar.h"
 #include "mm/sim/lidar.h"
 
 namespace mm::sim {
@@ -417,11 +418,8 @@ void World::Step() {
     }
     // qdot_ref(t0 + h) = B(yaw) v, (1), with the yaw the base really has, and the reference
     // acceleration that takes qdot_ref(t0) there in this step.
-    const double yaw = d->qpos[qpos_adr_[2]];
-    const double c = std::cos(yaw), sn = std::sin(yaw);
-    Vector9d qdot_next = v_follow_;
-    qdot_next[0] = c * v_follow_[0] - sn * v_follow_[1];
-    qdot_next[1] = sn * v_follow_[0] + c * v_follow_[1];
+    const Vector9d qdot_next =
+        control::ApplyInputMap(control::PlanarRotation(d->qpos[qpos_adr_[2]]), v_follow_);
     const Vector9d qddot_ref = (qdot_next - qdot_ref_) / h;
 
     // Inertial feed-forward M(q) qddot_ref (robot dofs only; the passive foam and any free
@@ -447,8 +445,8 @@ void World::Step() {
       // the stiff damping of the light joints stable, and it vanishes while tracking exactly.
       d->ctrl[actuator_[i]] = tau + kd_[i] * (v + h * qddot_ref[i]);
       // Reference at t0 + h, semi-implicit like MuJoCo's Euler. Anti-windup: while blocked
-      // (contact), the target stops where the servo saturates instead of integrating on (FACTS
-      // 4, intvelocity pitfall), so the arm does not jump when released.
+      // (contact), the target stops where the servo saturates instead of integrating on
+      // (docs/sources.md §4, the intvelocity pitfall), so the arm does not jump when released.
       q_target_[i] += h * qdot_next[i];
       q_target_[i] = q + std::clamp(q_target_[i] - q, -max_error_[i], max_error_[i]);
     }

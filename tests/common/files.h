@@ -1,6 +1,8 @@
 // File helpers shared by the test programs: read a whole file, and name a scratch folder.
 #pragma once
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -18,10 +20,12 @@ inline std::string ReadFile(const std::filesystem::path& path) {
   return s.str();
 }
 
-/// <tmp>/<prefix><name>, removed if a previous run left it (not created: the code under test
-/// creates its output folder, and some tests check that it does).
+/// <tmp>/<prefix><name>_<pid>, removed if a previous run left it (not created: the code under
+/// test creates its output folder, and some tests check that it does). The pid keeps two test
+/// runs at once (two build trees, two users) out of each other's folders.
 inline std::filesystem::path CleanTempPath(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / (prefix + name);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (prefix + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }

@@ -296,7 +296,7 @@ Vector9d ArmAt(const Vector6d& q_a) {
   return q;
 }
 
-Vector6d Home() {  // FACTS 0 `standard`, well inside all limits
+Vector6d Home() {  // docs/sources.md §0 `standard`, well inside all limits
   Vector6d q;
   q << 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
   return q;

@@ -32,7 +32,7 @@ TEST(RobotModel, LoadsTheNineJointChainInOrder) {
   EXPECT_DOUBLE_EQ(model.joints()[8].effort, 56.0);
 }
 
-// FACTS.md section 1: at q = 0 the flange is at (a2 + a3, -(d4 + d6), d1 - d5) in the UR Base
+// docs/sources.md §1: at q = 0 the flange is at (a2 + a3, -(d4 + d6), d1 - d5) in the UR Base
 // frame, and the Base frame sits at (0.27, 0.01, 0.653) in the base frame.
 TEST(RobotModel, FlangeAtZeroMatchesDhParameters) {
   const RobotModel model = RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "flange");
@@ -43,7 +43,7 @@ TEST(RobotModel, FlangeAtZeroMatchesDhParameters) {
   EXPECT_LT((data.X_WE.p - expected).norm(), 1e-12);
 }
 
-// FACTS.md section 1: tool tip in the base frame at the home configurations, tool z along +x.
+// docs/sources.md §1: tool tip in the base frame at the home configurations, tool z along +x.
 TEST(RobotModel, ToolTipAtHomeConfigurations) {
   const RobotModel model = DefaultModel();
   KinematicsData data;

@@ -40,8 +40,8 @@ constexpr double kSafety = 0.1;  // d_s, m (the paper's slalom)
 // Why the paper's course cannot be completed here, in numbers: consecutive posts are
 // sqrt(1^2 + 1^2) = 1.414 m apart, and a base circle that keeps d_s from both needs
 // 2 (r_o + r_b + d_s) = 1.4 m: a 14 mm corridor, which a 0.01 m sensing margin closes. And the
-// Ridgeback's chassis (0.96 x 0.793 m, FACTS 2; models/ur10_ridgeback.xml) reaches 0.619 m from
-// the centre, more than r_b + d_s = 0.6 m: even on the circle's boundary a corner can touch.
+// Ridgeback's chassis (0.96 x 0.793 m, docs/sources.md §2; models/ur10_ridgeback.xml) reaches 0.619
+// m from the centre, more than r_b + d_s = 0.6 m: even on the circle's boundary a corner can touch.
 TEST(Slalom, CourseGeometryLeavesA14MillimetreCorridor) {
   const Scenario s = LoadScenarioFile(PaperScenario("fig8_slalom.yaml"));
   const auto& posts = s.environment.obstacles;

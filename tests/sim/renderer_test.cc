@@ -22,7 +22,7 @@ constexpr int kW = 320, kH = 240;
 
 control::Vector9d StartQ() {
   control::Vector9d q0 = control::Vector9d::Zero();
-  // The paper's standard home (FACTS 1): the arm up and forward.
+  // The paper's standard home (docs/sources.md §1): the arm up and forward.
   q0.tail<6>() << 0.0, -0.75 * M_PI, -0.5 * M_PI, -0.75 * M_PI, -0.5 * M_PI, 0.5 * M_PI;
   return q0;
 }

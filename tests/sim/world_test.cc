@@ -572,7 +572,7 @@ TEST(World, SceneXmlIsInsertedIntoTheWorld) {
   World world(config);
   EXPECT_GE(mj_name2id(world.model(), mjOBJ_BODY, "barrel"), 0);
   EXPECT_EQ(world.model()->nv, 16);
-  // It stands on the floor (3 rim contacts, FACTS 4) and the robot keeps its place.
+  // It stands on the floor (3 rim contacts, docs/sources.md §4) and the robot keeps its place.
   world.Reset(StandardHome(-1.0, 0.0, 0.0));
   for (int n = 0; n < 60; ++n) world.Step();
   EXPECT_LT(

@@ -24,7 +24,7 @@ std::string_view InputName(int i);
 
 // ---- Velocity bounds -------------------------------------------------------------------
 
-/// u_min <= u <= u_max. Defaults are the paper's controller limits (FACTS 1):
+/// u_min <= u <= u_max. Defaults are the paper's controller limits (docs/sources.md §1):
 /// base 0.5 m/s, 0.5 m/s, 0.25 rad/s; arm 0.25 rad/s per joint; u_min = -u_max.
 struct VelocityBounds {
   VelocityBounds();
@@ -100,7 +100,7 @@ class ObstacleDamper {
 
 // ---- Arm joint position limits as velocity dampers -------------------------------------
 
-/// Defaults: the paper's controller position limits (FACTS 1): pan +-0.75 pi, lift
+/// Defaults: the paper's controller position limits (docs/sources.md §1): pan +-0.75 pi, lift
 /// [-1.25 pi, -0.25 pi], elbow +-pi, wrists +-2 pi.
 ///
 /// Damper parameters (no paper value; the authors' code uses the same damper shape):

@@ -3,7 +3,8 @@
 // ToScanView) or from a real sensor_msgs/LaserScan.
 //
 // Two methods:
-// - kBuckets, the authors' (mm_diff_ik mm_lidar/extract.py + publish_obstacles.py, FACTS 3):
+// - kBuckets, the authors' (mm_diff_ik mm_lidar/extract.py + publish_obstacles.py, docs/sources.md
+// §3):
 //   the front 180 deg split into 10 buckets of consecutive beams; the return of each bucket
 //   nearest the base centre, if nearer than 2.0 m, becomes an obstacle of radius 0.05 m at the
 //   return point. A cylinder gives a 0.05 m circle ON its surface (the controller sees it
@@ -29,8 +30,9 @@
 namespace mm::control {
 
 /// The front laser's position in the base frame: 0.3932 m ahead of the chassis centre, on the
-/// centre line, no yaw (FACTS 2, the Ridgeback's hokuyo_ust-10lx_mount). Its height does not
-/// matter here. (A constexpr scalar, not a global Eigen vector: no static-initialisation order.)
+/// centre line, no yaw (docs/sources.md §2, the Ridgeback's hokuyo_ust-10lx_mount). Its height does
+/// not matter here. (A constexpr scalar, not a global Eigen vector: no static-initialisation
+/// order.)
 inline constexpr double kFrontLaserX_B = 0.3932;  ///< m
 
 /// A planar scan in the layout of sensor_msgs/LaserScan, not owned.

@@ -18,7 +18,8 @@
 
 namespace mm::control {
 
-/// Defaults are the paper's pushing experiment (Section IV-G) except alpha_push; see FACTS 0.
+/// Defaults are the paper's pushing experiment (Section IV-G) except alpha_push; see
+/// docs/sources.md §0.
 struct PushTaskConfig {
   double v_push = 0.2;  ///< m/s, speed along n_push, >= 0
   /// The paper prints 0.5 but states -1 <= alpha_push <= 0 and its code uses -0.5.

@@ -4,7 +4,7 @@
 // as a function of time, relative to the EE pose at t = 0.
 //
 // Geometry and timing follow the authors' code (mm_diff_ik@ab0f355, mm_trajectories; see
-// shared/FACTS.md section 5). Offsets are along the world axes, not the start orientation's,
+// docs/sources.md §5). Offsets are along the world axes, not the start orientation's,
 // as there: p_d(t) = p0 + offset(s(t)).
 #pragma once
 

@@ -37,7 +37,7 @@
 
 namespace mm::scenario {
 
-/// Names of the arm home configurations (FACTS 1): "standard", "push", "push_low".
+/// Names of the arm home configurations (docs/sources.md §1): "standard", "push", "push_low".
 const std::vector<std::string>& HomeNames();
 /// The arm joint angles (rad, DH convention) of a named home. Throws std::invalid_argument
 /// listing HomeNames() for an unknown name.

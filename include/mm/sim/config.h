@@ -1,4 +1,4 @@
-// Settings of the simulated robot and its sensors. Defaults follow shared/FACTS.md section 0
+// Settings of the simulated robot and its sensors. Defaults follow docs/sources.md §0
 // (the real robot's controller limits and the sensors' datasheets).
 #pragma once
 

@@ -1,6 +1,6 @@
-// The simulated planar lidar: the Hokuyo UST-10LX at the front of the Ridgeback (FACTS 2, 3).
-// One mj_ray per beam from a MuJoCo site, in the site's x-y plane, at the sensor's scan rate,
-// with seeded Gaussian range noise. Turn a scan into obstacles with
+// The simulated planar lidar: the Hokuyo UST-10LX at the front of the Ridgeback (docs/sources.md
+// §2, §3). One mj_ray per beam from a MuJoCo site, in the site's x-y plane, at the sensor's scan
+// rate, with seeded Gaussian range noise. Turn a scan into obstacles with
 // mm/control/obstacle_extraction.h (ToScanView below bridges the two).
 #pragma once
 
@@ -19,7 +19,8 @@ namespace mm::sim {
 
 inline constexpr double kDeg = 3.14159265358979323846 / 180.0;  ///< rad per degree
 
-/// Defaults: the UST-10LX datasheet (FACTS 3, mmc docs/manuals/hokuyo/hokuyo-ust-10LX.pdf).
+/// Defaults: the UST-10LX datasheet (docs/sources.md §3, mmc
+/// docs/manuals/hokuyo/hokuyo-ust-10LX.pdf).
 struct LidarConfig {
   double fov_rad = 270.0 * kDeg;  ///< (0, 2 pi]: 270 deg, centred on the site's +x
   /// (0, fov_rad]: beam spacing, 0.25 deg (1081 beams); fov_rad / resolution_rad <= 1e6 beams

@@ -7,7 +7,8 @@
 // before mjv_updateScene (which takes a non-const mjData), so rendering cannot change a run.
 //
 // Only built when CMake finds libOSMesa (MMSIM_HAVE_RENDERER). The binary links -lOSMesa and
-// no other GL library: MuJoCo's GLAD loader finds OSMesaGetProcAddress at run time (FACTS 4).
+// no other GL library: MuJoCo's GLAD loader finds OSMesaGetProcAddress at run time (docs/sources.md
+// §4).
 #pragma once
 
 #include <mujoco/mujoco.h>

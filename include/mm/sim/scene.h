@@ -29,7 +29,7 @@ struct TableConfig {
   double friction = 0.3;      ///< sliding friction against the foam (>= 0)
 };
 
-/// A free upright cylinder (FACTS 0: a plastic drum; no source gives its numbers).
+/// A free upright cylinder (docs/sources.md §0: a plastic drum; no source gives its numbers).
 struct BarrelConfig {
   bool enabled = false;
   Eigen::Vector2d position_m = Eigen::Vector2d(2.0, 0.0);  ///< world x, y of the axis

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   UR10 (CB3) on a Clearpath Ridgeback, with a Robotiq FT 300 and a foam-tipped tool.
-  Written for mmsim from the numbers in shared/FACTS.md; every number cites its source there:
+  Written for mmsim from the numbers in docs/sources.md, which gives the source of each:
   - UR10 joint origins: ros-industrial universal_robot noetic layout (ur_macro.xacro) with the
     DH parameters of config/ur10/physical_parameters.yaml: d1 = 0.1273, a2 = -0.612,
     a3 = -0.5723, d4 = 0.163941, d5 = 0.1157, d6 = 0.0922 m. Joint angles equal DH angles.
