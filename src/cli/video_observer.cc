@@ -109,7 +109,7 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
     extend(c + Eigen::Vector3d(r, r, 0.0));
   }
   if (scenario.task.mode == control::TaskMode::kPush) {
-    const Eigen::Vector2d goal = scenario.controller.push.goal_xy;
+    const Eigen::Vector2d goal = scenario.controller.push.goal_xy_m;
     extend(Eigen::Vector3d(goal.x(), goal.y(), 0.0));
   }
 

@@ -82,26 +82,26 @@ void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) 
 
 ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
   const ObstacleDamperConfig& c = config_;
-  RequireFinite(c.influence_distance, "ObstacleDamperConfig.influence_distance");
-  RequireFinite(c.safety_distance, "ObstacleDamperConfig.safety_distance");
+  RequireFinite(c.influence_m, "ObstacleDamperConfig.influence_m");
+  RequireFinite(c.safety_m, "ObstacleDamperConfig.safety_m");
   RequireFinite(c.xi, "ObstacleDamperConfig.xi");
-  RequireFinite(c.base_radius, "ObstacleDamperConfig.base_radius");
+  RequireFinite(c.base_radius_m, "ObstacleDamperConfig.base_radius_m");
   std::ostringstream os;
-  if (!(c.safety_distance > 0.0)) {
-    os << "ObstacleDamperConfig.safety_distance: expected > 0 m, found " << c.safety_distance;
+  if (!(c.safety_m > 0.0)) {
+    os << "ObstacleDamperConfig.safety_m: expected > 0 m, found " << c.safety_m;
     Throw(os);
   }
-  if (!(c.influence_distance > c.safety_distance)) {
-    os << "ObstacleDamperConfig.influence_distance: expected > safety_distance = "
-       << c.safety_distance << " m, found " << c.influence_distance;
+  if (!(c.influence_m > c.safety_m)) {
+    os << "ObstacleDamperConfig.influence_m: expected > safety_m = " << c.safety_m << " m, found "
+       << c.influence_m;
     Throw(os);
   }
   if (!(c.xi > 0.0)) {
     os << "ObstacleDamperConfig.xi: expected > 0 m/s, found " << c.xi;
     Throw(os);
   }
-  if (!(c.base_radius >= 0.0)) {
-    os << "ObstacleDamperConfig.base_radius: expected >= 0 m, found " << c.base_radius;
+  if (!(c.base_radius_m >= 0.0)) {
+    os << "ObstacleDamperConfig.base_radius_m: expected >= 0 m, found " << c.base_radius_m;
     Throw(os);
   }
 }
@@ -125,7 +125,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   }
   const Vector2d p_b = q_b.head<2>();
   const PlanarRotation R_BW = PlanarRotation(q_b.z()).inverse();
-  const double scale = c.xi / (c.influence_distance - c.safety_distance);
+  const double scale = c.xi / (c.influence_m - c.safety_m);
 
   for (int o = 0; o < num_obstacles; ++o) {
     const CircleObstacle& obs = obstacles[o];
@@ -139,13 +139,13 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
       ++info.num_invalid;
       continue;
     }
-    const double d_o = centre_dist - obs.r - c.base_radius;  // gap between the circles
-    if (!(d_o < c.influence_distance)) continue;
+    const double d_o = centre_dist - obs.r - c.base_radius_m;  // gap between the circles
+    if (!(d_o < c.influence_m)) continue;
     ++info.num_in_influence;
     info.min_distance_m = std::min(info.min_distance_m, d_o);
 
-    const Vector2d n = diff / centre_dist;                   // n_o, world frame
-    const double bound = scale * (d_o - c.safety_distance);  // right side of (8)
+    const Vector2d n = diff / centre_dist;            // n_o, world frame
+    const double bound = scale * (d_o - c.safety_m);  // right side of (8)
     // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
     const Vector2d a_b = R_BW * n;
 

@@ -27,24 +27,24 @@ PushTask::PushTask(const PushTaskConfig& config) : config_(config) {
          c.alpha_push);
   }
   if (!(c.alpha_f >= 0.0 && c.alpha_f <= 1.0)) Fail("alpha_f", "a value in [0, 1]", c.alpha_f);
-  if (!(std::isfinite(c.f_threshold) && c.f_threshold >= 0.0)) {
-    Fail("f_threshold", "finite >= 0 N", c.f_threshold);
+  if (!(std::isfinite(c.f_threshold_N) && c.f_threshold_N >= 0.0)) {
+    Fail("f_threshold_N", "finite >= 0 N", c.f_threshold_N);
   }
-  if (!(std::isfinite(c.goal_tolerance) && c.goal_tolerance > 0.0)) {
-    Fail("goal_tolerance", "finite > 0 m", c.goal_tolerance);
+  if (!(std::isfinite(c.goal_tolerance_m) && c.goal_tolerance_m > 0.0)) {
+    Fail("goal_tolerance_m", "finite > 0 m", c.goal_tolerance_m);
   }
   ValidateGainMatrix(c.Kp, "PushTaskConfig.Kp");
-  set_goal(c.goal_xy);
+  set_goal(c.goal_xy_m);
 }
 
 void PushTask::set_goal(const Vector2d& goal_xy) {
   if (!goal_xy.allFinite()) {
     std::ostringstream os;
-    os << "PushTaskConfig.goal_xy: expected finite, found (" << goal_xy.x() << ", " << goal_xy.y()
+    os << "PushTaskConfig.goal_xy_m: expected finite, found (" << goal_xy.x() << ", " << goal_xy.y()
        << ")";
     throw std::invalid_argument(os.str());
   }
-  config_.goal_xy = goal_xy;
+  config_.goal_xy_m = goal_xy;
 }
 
 void PushTask::Reset() {
@@ -55,9 +55,9 @@ void PushTask::Reset() {
 
 void PushTask::Reset(const Vector3d& p_ee) {
   Reset();
-  const Vector2d dp = config_.goal_xy - p_ee.head<2>();
+  const Vector2d dp = config_.goal_xy_m - p_ee.head<2>();
   const double dist = dp.norm();
-  if (std::isfinite(dist) && dist >= config_.goal_tolerance) {
+  if (std::isfinite(dist) && dist >= config_.goal_tolerance_m) {
     n_p_ = dp / dist;
     n_f_ = n_p_;
     n_push_ = n_p_;
@@ -69,16 +69,16 @@ Vector6d PushTask::Update(const Vector3d& p_ee, const Vector6d& dP, const Vector
   const PushTaskConfig& c = config_;
 
   // n_p, or none at (or with no idea of) the goal.
-  const Vector2d dp = c.goal_xy - p_ee.head<2>();  // dp_xy = S_xy dp
+  const Vector2d dp = c.goal_xy_m - p_ee.head<2>();  // dp_xy = S_xy dp
   const double dist = dp.norm();
-  const bool have_n_p = std::isfinite(dist) && dist >= c.goal_tolerance;
-  goal_reached_ = std::isfinite(dist) && dist < c.goal_tolerance;
+  const bool have_n_p = std::isfinite(dist) && dist >= c.goal_tolerance_m;
+  goal_reached_ = std::isfinite(dist) && dist < c.goal_tolerance_m;
   if (have_n_p) n_p_ = dp / dist;
 
   // Modified (13). A NaN force fails the comparison and counts as no force.
   const Vector2d f_xy = f_ee.head<2>();  // S_xy f_ee
   const double f_norm = f_xy.norm();
-  in_contact_ = f_norm >= c.f_threshold && std::isfinite(f_norm) && f_norm > 0.0;
+  in_contact_ = f_norm >= c.f_threshold_N && std::isfinite(f_norm) && f_norm > 0.0;
   if (in_contact_) {
     n_f_ = f_xy / f_norm;  // points from the EE into the object (f_ee is applied by the EE)
     initialized_ = true;

@@ -61,8 +61,8 @@ Vector6d PoseTask::Reference(const Pose& desired, const Pose& actual, const Vect
 AdmittanceTask::AdmittanceTask(const AdmittanceTaskConfig& config) : config_(config) {
   ValidateGainMatrix(config_.Kp, "AdmittanceTaskConfig.Kp");
   ValidateGainMatrix(config_.Kf, "AdmittanceTaskConfig.Kf");
-  ValidatePositive(config_.max_force_error, "AdmittanceTaskConfig.max_force_error");
-  ValidatePositive(config_.max_torque_error, "AdmittanceTaskConfig.max_torque_error");
+  ValidatePositive(config_.max_force_error_N, "AdmittanceTaskConfig.max_force_error_N");
+  ValidatePositive(config_.max_torque_error_Nm, "AdmittanceTaskConfig.max_torque_error_Nm");
 }
 
 AdmittanceReference AdmittanceTask::Reference(const Vector6d& dP, const Vector6d& V_d,
@@ -73,8 +73,8 @@ AdmittanceReference AdmittanceTask::Reference(const Vector6d& dP, const Vector6d
     out.wrench_valid = false;
     out.dw.setZero();
   }
-  out.force_saturated = ClipNorm(out.dw.head<3>(), config_.max_force_error);
-  out.torque_saturated = ClipNorm(out.dw.tail<3>(), config_.max_torque_error);
+  out.force_saturated = ClipNorm(out.dw.head<3>(), config_.max_force_error_N);
+  out.torque_saturated = ClipNorm(out.dw.tail<3>(), config_.max_torque_error_Nm);
   out.V_ref = V_d + config_.Kp * dP + config_.Kf * out.dw;  // (7)
   return out;
 }

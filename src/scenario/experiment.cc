@@ -112,8 +112,8 @@ void Experiment::AddMetrics() {
   if (scene_.has_table()) metrics_.push_back(TableMetrics(scenario_, trajectory_));
   if (scene_.has_barrel()) {
     const sim::PerturbationConfig& p = scenario_.environment.perturbation;
-    metrics_.push_back(std::make_unique<PushMetrics>(configs_.controller.push.goal_xy,
-                                                     configs_.controller.push.f_threshold,
+    metrics_.push_back(std::make_unique<PushMetrics>(configs_.controller.push.goal_xy_m,
+                                                     configs_.controller.push.f_threshold_N,
                                                      p.enabled ? p.time_s : -1.0));
   }
   const std::vector<sim::ObstacleConfig>& posts = scenario_.environment.obstacles;
@@ -121,8 +121,7 @@ void Experiment::AddMetrics() {
     // The chassis box (its x-y half extents about the base frame's origin).
     const std::optional<Eigen::Vector3d> chassis = world_.GeomSize("chassis");
     metrics_.push_back(std::make_unique<ClearanceMetrics>(
-        posts, configs_.controller.obstacles.base_radius,
-        configs_.controller.obstacles.safety_distance,
+        posts, configs_.controller.obstacles.base_radius_m, configs_.controller.obstacles.safety_m,
         chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero()));
   }
   if (perception_) metrics_.push_back(std::make_unique<PerceptionMetrics>());
@@ -204,7 +203,7 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
     r.perturbation_on = scene_.PerturbationActive(t);
   }
   r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
-                                       configs_.controller.obstacles.base_radius, r.q.head<2>());
+                                       configs_.controller.obstacles.base_radius_m, r.q.head<2>());
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
   r.f_human_N = f_human;
   if (human_) r.leader_m = human_->Leader(t);

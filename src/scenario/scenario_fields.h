@@ -59,12 +59,10 @@ template <class A>
 void ObstacleDamperFields(A& a, ControllerSettings& c) {
   control::ObstacleDamperConfig& o = c.obstacles;
   a.Bool("enabled", &c.avoid_obstacles, "obstacle velocity dampers (8) on");
-  a.Number("influence_m", &o.influence_distance,
-           {kPositive, "m", "d_i: obstacles nearer get a row"});
-  a.Number("safety_m", &o.safety_distance,
-           {kPositive, "m", "d_s: the base may not approach past it"});
+  a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: obstacles nearer get a row"});
+  a.Number("safety_m", &o.safety_m, {kPositive, "m", "d_s: the base may not approach past it"});
   a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
-  a.Number("base_radius_m", &o.base_radius, {kNonNegative, "m", "r_b, the base circle"});
+  a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
   a.Integer("max_rows", &c.max_obstacle_rows, {0, 256, "QP rows reserved for obstacles"});
   a.Rule("safety_m < influence_m", [&] { return ObstacleSafetyInsideInfluence(o); });
 }
@@ -87,9 +85,9 @@ void PushFields(A& a, PushSettings& p) {
   a.Number("v_push", &p.v_push, {kNonNegative, "m/s", "pushing speed along n_push"});
   a.Number("alpha_push", &p.alpha_push, {Between(-1.0, 0.0), "", "alpha_push of (14)"});
   a.Number("alpha_f", &p.alpha_f, {Between(0.0, 1.0), "1/tick", "rate of n_f toward n_p (13)"});
-  a.Number("f_threshold_N", &p.f_threshold, {kNonNegative, "N", "contact force threshold f_T"});
-  a.template Vector<2>("goal", &p.goal_xy, {kAny, "m", "world x, y to push toward"});
-  a.Number("goal_tolerance_m", &p.goal_tolerance, {kPositive, "m", "x-y push stops within it"});
+  a.Number("f_threshold_N", &p.f_threshold_N, {kNonNegative, "N", "contact force threshold f_T"});
+  a.template Vector<2>("goal", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
+  a.Number("goal_tolerance_m", &p.goal_tolerance_m, {kPositive, "m", "x-y push stops within it"});
 }
 
 template <class A>

@@ -16,9 +16,9 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
 }
 
 RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o) {
-  if (o.safety_distance < o.influence_distance) return {};
-  return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(o.influence_distance) +
-                          ", found " + FormatNumber(o.safety_distance)};
+  if (o.safety_m < o.influence_m) return {};
+  return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(o.influence_m) +
+                          ", found " + FormatNumber(o.safety_m)};
 }
 
 RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j) {

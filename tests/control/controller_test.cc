@@ -238,7 +238,7 @@ TEST(Controller, RandomInputsNeverGiveNaNOrOutOfBounds) {
 TEST(Controller, PushModeHeadsForTheGoalWithoutContact) {
   ControllerConfig config;
   config.task = TaskMode::kPush;
-  config.push.goal_xy = Vector2d(3.0, 0.0);
+  config.push.goal_xy_m = Vector2d(3.0, 0.0);
   WholeBodyController controller(Model(), config);
   ControllerInput in;
   in.q = StandardHome();

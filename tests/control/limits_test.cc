@@ -189,7 +189,7 @@ TEST_F(ObstacleDamperTest, BaseRadiusIsPartOfTheDistance) {
   EXPECT_NEAR(b_[0], 0.2 / 0.9, 1e-15);
   // The paper's printed formula (no r_b) would allow 0.7 / 0.9 m/s toward it.
   ObstacleDamperConfig c;
-  c.base_radius = 0.0;
+  c.base_radius_m = 0.0;
   ASSERT_EQ(Rows(ObstacleDamper(c), Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], 0.7 / 0.9, 1e-15);
 }
@@ -271,18 +271,18 @@ TEST_F(ObstacleDamperTest, InvalidObstaclesAreSkippedAndCounted) {
 
 TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
   const ObstacleDamperConfig c;
-  EXPECT_EQ(c.influence_distance, 1.0);
-  EXPECT_EQ(c.safety_distance, 0.1);
+  EXPECT_EQ(c.influence_m, 1.0);
+  EXPECT_EQ(c.safety_m, 0.1);
   EXPECT_EQ(c.xi, 1.0);
-  EXPECT_EQ(c.base_radius, 0.5);
+  EXPECT_EQ(c.base_radius_m, 0.5);
   ObstacleDamperConfig bad;
-  bad.influence_distance = 0.05;
+  bad.influence_m = 0.05;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.influence_distance: expected > safety_distance"));
+              HasSubstr("ObstacleDamperConfig.influence_m: expected > safety_m"));
   bad = {};
-  bad.safety_distance = 0.0;
+  bad.safety_m = 0.0;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.safety_distance"));
+              HasSubstr("ObstacleDamperConfig.safety_m"));
   bad = {};
   bad.xi = kNaN;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }), HasSubstr("ObstacleDamperConfig.xi"));

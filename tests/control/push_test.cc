@@ -29,8 +29,8 @@ TEST(PushTaskTest, DefaultsAreThePapers) {
   EXPECT_EQ(c.v_push, 0.2);
   EXPECT_EQ(c.alpha_push, -0.5);
   EXPECT_EQ(c.alpha_f, 0.01);
-  EXPECT_EQ(c.f_threshold, 5.0);
-  EXPECT_EQ(c.goal_xy, Vector2d(3.0, 0.0));
+  EXPECT_EQ(c.f_threshold_N, 5.0);
+  EXPECT_EQ(c.goal_xy_m, Vector2d(3.0, 0.0));
   EXPECT_EQ(PushTask::name(), "push");
 }
 
@@ -103,7 +103,7 @@ TEST(PushTaskTest, NonXyRowsFollowKpOnThePoseError) {
 
 TEST(PushTaskTest, StopsPushingAtTheGoal) {
   PushTaskConfig c;
-  c.goal_xy = Vector2d(0.005, 0.0);  // 5 mm away: inside goal_tolerance = 1 cm
+  c.goal_xy_m = Vector2d(0.005, 0.0);  // 5 mm away: inside goal_tolerance = 1 cm
   PushTask task(c);
   task.Reset(kEe);
   Vector6d dP = Vector6d::Zero();
@@ -122,7 +122,7 @@ TEST(PushTaskTest, StopsPushingAtTheGoal) {
 
 TEST(PushTaskTest, FirstUpdateAfterPlainResetStartsTowardTheGoal) {
   PushTaskConfig c;
-  c.goal_xy = Vector2d(0.0, -3.0);  // n_p = -y, far from the placeholder +x
+  c.goal_xy_m = Vector2d(0.0, -3.0);  // n_p = -y, far from the placeholder +x
   PushTask task(c);
   task.Reset();
   EXPECT_FALSE(task.initialized());
@@ -203,11 +203,11 @@ TEST(PushTaskTest, BadConfigsThrowNamingTheField) {
   c.v_push = -0.1;
   EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.v_push"));
   c = {};
-  c.goal_tolerance = 0.0;
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_tolerance"));
+  c.goal_tolerance_m = 0.0;
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_tolerance_m"));
   c = {};
-  c.goal_xy.x() = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_xy"));
+  c.goal_xy_m.x() = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_xy_m"));
   c = {};
   c.Kp(2, 2) = -1.0;
   EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.Kp"));

@@ -57,7 +57,7 @@ TEST(AdmittanceTaskTest, DefaultsAreThePapers) {
   const AdmittanceTask task;
   EXPECT_EQ(task.config().Kp, Matrix6d::Identity());
   EXPECT_EQ(task.config().Kf, Matrix6d::Zero());
-  EXPECT_EQ(task.config().max_force_error, 100.0);
+  EXPECT_EQ(task.config().max_force_error_N, 100.0);
   EXPECT_EQ(AdmittanceTask::name(), "admittance");
 }
 
@@ -158,7 +158,7 @@ TEST(AdmittanceTaskTest, ForceErrorIsSaturatedByNorm) {
   EXPECT_TRUE(r.dw.isApprox(Vec6(60, 80, 0, 2, 0, 0), 1e-12));
   EXPECT_TRUE(r.V_ref.isApprox(Vec6(0.6, 0.8, 0, 0.02, 0, 0), 1e-12));
 
-  c.max_torque_error = 1.0;
+  c.max_torque_error_Nm = 1.0;
   const AdmittanceReference t = AdmittanceTask(c).Reference(
       Vector6d::Zero(), Vector6d::Zero(), Vec6(0, 0, 5, 0, 0, -4), Vector6d::Zero());
   EXPECT_FALSE(t.force_saturated);
@@ -189,9 +189,9 @@ TEST(AdmittanceTaskTest, BadConfigsThrowNamingTheField) {
   c.Kp(3, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THAT(ThrownMessage([&] { AdmittanceTask t(c); }), HasSubstr("NaN"));
   c = {};
-  c.max_force_error = 0.0;
+  c.max_force_error_N = 0.0;
   EXPECT_THAT(ThrownMessage([&] { AdmittanceTask t(c); }),
-              HasSubstr("AdmittanceTaskConfig.max_force_error"));
+              HasSubstr("AdmittanceTaskConfig.max_force_error_N"));
   PoseTaskConfig p;
   p.Kp = -Matrix6d::Identity();
   EXPECT_THAT(ThrownMessage([&] { PoseTask t(p); }), HasSubstr("PoseTaskConfig.Kp"));

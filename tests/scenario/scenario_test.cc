@@ -41,22 +41,22 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(c.pose.Kp, d.pose.Kp);
   EXPECT_EQ(c.admittance.Kp, d.admittance.Kp);
   EXPECT_EQ(c.admittance.Kf, d.admittance.Kf);
-  EXPECT_EQ(c.admittance.max_force_error, d.admittance.max_force_error);
-  EXPECT_EQ(c.admittance.max_torque_error, d.admittance.max_torque_error);
+  EXPECT_EQ(c.admittance.max_force_error_N, d.admittance.max_force_error_N);
+  EXPECT_EQ(c.admittance.max_torque_error_Nm, d.admittance.max_torque_error_Nm);
   EXPECT_EQ(c.push.v_push, d.push.v_push);
   EXPECT_EQ(c.push.alpha_push, d.push.alpha_push);
   EXPECT_EQ(c.push.alpha_f, d.push.alpha_f);
-  EXPECT_EQ(c.push.f_threshold, d.push.f_threshold);
+  EXPECT_EQ(c.push.f_threshold_N, d.push.f_threshold_N);
   EXPECT_EQ(c.push.Kp, d.push.Kp);
-  EXPECT_EQ(c.push.goal_xy, d.push.goal_xy);
-  EXPECT_EQ(c.push.goal_tolerance, d.push.goal_tolerance);
+  EXPECT_EQ(c.push.goal_xy_m, d.push.goal_xy_m);
+  EXPECT_EQ(c.push.goal_tolerance_m, d.push.goal_tolerance_m);
   EXPECT_EQ(c.bounds.u_min, d.bounds.u_min);
   EXPECT_EQ(c.bounds.u_max, d.bounds.u_max);
   EXPECT_EQ(c.avoid_obstacles, d.avoid_obstacles);
-  EXPECT_EQ(c.obstacles.influence_distance, d.obstacles.influence_distance);
-  EXPECT_EQ(c.obstacles.safety_distance, d.obstacles.safety_distance);
+  EXPECT_EQ(c.obstacles.influence_m, d.obstacles.influence_m);
+  EXPECT_EQ(c.obstacles.safety_m, d.obstacles.safety_m);
   EXPECT_EQ(c.obstacles.xi, d.obstacles.xi);
-  EXPECT_EQ(c.obstacles.base_radius, d.obstacles.base_radius);
+  EXPECT_EQ(c.obstacles.base_radius_m, d.obstacles.base_radius_m);
   EXPECT_EQ(c.max_obstacle_rows, d.max_obstacle_rows);
   EXPECT_EQ(c.limit_joints, d.limit_joints);
   EXPECT_EQ(c.joint_limits.q_min, d.joint_limits.q_min);
@@ -317,8 +317,8 @@ controller:
   EXPECT_EQ(c.push.Kp, kp);
   v6 << 0, 0, 0.005, 0, 0, 0;
   EXPECT_EQ(c.admittance.Kf, control::Matrix6d(v6.asDiagonal()));
-  EXPECT_EQ(c.admittance.max_force_error, 50);
-  EXPECT_EQ(c.admittance.max_torque_error, 3);
+  EXPECT_EQ(c.admittance.max_force_error_N, 50);
+  EXPECT_EQ(c.admittance.max_torque_error_Nm, 3);
   control::Vector9d u;
   u << 0.4, 0.3, 0.2, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1;
   EXPECT_EQ(c.bounds.u_max, u);
@@ -326,10 +326,10 @@ controller:
   EXPECT_EQ(c.manipulability, control::ManipulabilityMode::kConstraint);
   EXPECT_EQ(c.manipulability_weight, 0.5);
   EXPECT_FALSE(c.avoid_obstacles);
-  EXPECT_EQ(c.obstacles.influence_distance, 1.5);
-  EXPECT_EQ(c.obstacles.safety_distance, 0.2);
+  EXPECT_EQ(c.obstacles.influence_m, 1.5);
+  EXPECT_EQ(c.obstacles.safety_m, 0.2);
   EXPECT_EQ(c.obstacles.xi, 0.5);
-  EXPECT_EQ(c.obstacles.base_radius, 0.55);
+  EXPECT_EQ(c.obstacles.base_radius_m, 0.55);
   EXPECT_EQ(c.max_obstacle_rows, 10);
   EXPECT_FALSE(c.limit_joints);
   EXPECT_EQ(c.joint_limits.influence, 0.4);
@@ -340,9 +340,9 @@ controller:
   EXPECT_EQ(c.push.v_push, 0.1);
   EXPECT_EQ(c.push.alpha_push, -1);
   EXPECT_EQ(c.push.alpha_f, 0.02);
-  EXPECT_EQ(c.push.f_threshold, 3);
-  EXPECT_EQ(c.push.goal_xy, Eigen::Vector2d(4, 1));
-  EXPECT_EQ(c.push.goal_tolerance, 0.05);
+  EXPECT_EQ(c.push.f_threshold_N, 3);
+  EXPECT_EQ(c.push.goal_xy_m, Eigen::Vector2d(4, 1));
+  EXPECT_EQ(c.push.goal_tolerance_m, 0.05);
   EXPECT_EQ(c.qp.max_iterations, 50);
   EXPECT_FALSE(c.qp.warm_start);
 }
@@ -496,7 +496,7 @@ TEST(ScenarioOverrides, ScalarsListsAndNewSections) {
 TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
   const Scenario s = Load("controller: {obstacles: {influence_m: 2, xi: 0.5}}",
                           {"controller.obstacles={xi: 0.7}", "seed=3", "seed=4"});
-  EXPECT_EQ(s.controller.obstacles.influence_distance, 2);  // kept from the file
+  EXPECT_EQ(s.controller.obstacles.influence_m, 2);  // kept from the file
   EXPECT_EQ(s.controller.obstacles.xi, 0.7);
   EXPECT_EQ(s.seed, 4u);
   EXPECT_EQ(DeriveRunConfigs(s).world.seed, 4u);

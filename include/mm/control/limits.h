@@ -54,10 +54,10 @@ class VelocityLimit {
 
 /// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS.
 struct ObstacleDamperConfig {
-  double influence_distance = 1.0;  ///< d_i, m: obstacles nearer than this get a row
-  double safety_distance = 0.1;     ///< d_s, m, 0 < d_s < d_i: the base may not approach past it
-  double xi = 1.0;                  ///< m/s, > 0: the approach speed allowed at d_o = d_i
-  double base_radius = 0.5;         ///< r_b, m, >= 0
+  double influence_m = 1.0;    ///< d_i, m: obstacles nearer than this get a row
+  double safety_m = 0.1;       ///< d_s, m, 0 < d_s < d_i: the base may not approach past it
+  double xi = 1.0;             ///< m/s, > 0: the approach speed allowed at d_o = d_i
+  double base_radius_m = 0.5;  ///< r_b, m, >= 0
 };
 
 /// What ObstacleDamper::Apply produced this tick.

@@ -24,14 +24,14 @@ struct PushTaskConfig {
   double v_push = 0.2;  ///< m/s, speed along n_push, >= 0
   /// The paper prints 0.5 but states -1 <= alpha_push <= 0 and its code uses -0.5.
   double alpha_push = -0.5;
-  double alpha_f = 0.01;     ///< per tick, in [0, 1]: rate at which n_f returns to n_p (mod. (13))
-  double f_threshold = 5.0;  ///< N, f_T of (13), >= 0 (FT 300 recommended threshold)
+  double alpha_f = 0.01;  ///< per tick, in [0, 1]: rate at which n_f returns to n_p (mod. (13))
+  double f_threshold_N = 5.0;  ///< N, f_T of (13), >= 0 (FT 300 recommended threshold)
   /// 1/s. Only rows z, wx, wy, wz of Kp dP are used, per (15).
   Matrix6d Kp = Matrix6d::Identity();
-  Vector2d goal_xy = Vector2d(3.0, 0.0);  ///< m, world frame; the paper pushes toward (3, 0)
+  Vector2d goal_xy_m = Vector2d(3.0, 0.0);  ///< m, world frame; the paper pushes toward (3, 0)
   /// m, > 0. When |dp_xy| < goal_tolerance, n_p is undefined (or meaningless: at 0.2 m/s one
   /// tick moves 1.6 mm and would overshoot and flip it), so the x-y push stops.
-  double goal_tolerance = 0.01;
+  double goal_tolerance_m = 0.01;
 };
 
 class PushTask {

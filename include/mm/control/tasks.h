@@ -53,10 +53,10 @@ struct AdmittanceTaskConfig {
   /// clip the measured force, we clip the error: that bounds the compliance velocity to
   /// |Kf| * 100 N (0.5 m/s for the paper's Kf) for any w_d or spurious reading, and keeps the
   /// fixed point at w_ee = w_d (clipping the measurement would move it when |w_d| ~ 100 N).
-  double max_force_error = 100.0;  ///< N, > 0
+  double max_force_error_N = 100.0;  ///< N, > 0
   /// Same for the torque part. No source gives a value; unbounded by default because the
   /// paper's Kf has no torque gain.
-  double max_torque_error = std::numeric_limits<double>::infinity();  ///< N m, > 0
+  double max_torque_error_Nm = std::numeric_limits<double>::infinity();  ///< N m, > 0
 };
 
 /// Result of one admittance evaluation, with diagnostics.

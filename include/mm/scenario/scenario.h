@@ -54,12 +54,12 @@ struct RobotStart {
 /// The pushing task's parameters (control::PushTaskConfig without its gain: the one Kp is in
 /// ControllerSettings).
 struct PushSettings {
-  double v_push = control::PushTaskConfig{}.v_push;                  ///< m/s, >= 0
-  double alpha_push = control::PushTaskConfig{}.alpha_push;          ///< in [-1, 0]
-  double alpha_f = control::PushTaskConfig{}.alpha_f;                ///< per tick, in [0, 1]
-  double f_threshold = control::PushTaskConfig{}.f_threshold;        ///< N, >= 0
-  control::Vector2d goal_xy = control::PushTaskConfig{}.goal_xy;     ///< m, world frame
-  double goal_tolerance = control::PushTaskConfig{}.goal_tolerance;  ///< m, > 0
+  double v_push = control::PushTaskConfig{}.v_push;                      ///< m/s, >= 0
+  double alpha_push = control::PushTaskConfig{}.alpha_push;              ///< in [-1, 0]
+  double alpha_f = control::PushTaskConfig{}.alpha_f;                    ///< per tick, in [0, 1]
+  double f_threshold_N = control::PushTaskConfig{}.f_threshold_N;        ///< N, >= 0
+  control::Vector2d goal_xy_m = control::PushTaskConfig{}.goal_xy_m;     ///< m, world frame
+  double goal_tolerance_m = control::PushTaskConfig{}.goal_tolerance_m;  ///< m, > 0
 };
 
 /// Symmetric velocity bounds: u_min = -u_max (control::VelocityBounds holds both).
@@ -77,8 +77,8 @@ struct ControllerSettings {
   control::Vector6d Kp_diag = control::PoseTaskConfig{}.Kp.diagonal();
   /// (m/s)/N, (rad/s)/(N m): the admittance gain's diagonal.
   control::Vector6d Kf_diag = control::AdmittanceTaskConfig{}.Kf.diagonal();
-  double max_force_error_N = control::AdmittanceTaskConfig{}.max_force_error;
-  double max_torque_error_Nm = control::AdmittanceTaskConfig{}.max_torque_error;
+  double max_force_error_N = control::AdmittanceTaskConfig{}.max_force_error_N;
+  double max_torque_error_Nm = control::AdmittanceTaskConfig{}.max_torque_error_Nm;
   SpeedBounds bounds;
   control::ManipulabilityMode manipulability = control::ControllerConfig{}.manipulability;
   double manipulability_weight = control::ControllerConfig{}.manipulability_weight;
