@@ -1,12 +1,11 @@
 #include "report_script.h"
 
-#include <mujoco/mujoco.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
+#include "mm/sim/world.h"
 #include "progress.h"
 
 #ifndef MMSIM_VERSION
@@ -60,12 +59,13 @@ std::string ReportScript(const std::string& tools_dir) {
 
 bool RunReportScript(const ReportInputs& in) {
   const std::string python = in.python.empty() ? DefaultPython() : in.python;
-  const std::string cmd =
-      ShellQuoted(python) + " " + ShellQuoted(in.script) + " " + ShellQuoted(in.out_dir) +
-      " --scenarios " + ShellQuoted(in.scenarios_dir) + " --wall-time " +
-      Format("%.1f", in.wall_s) + " --jobs " + std::to_string(in.jobs) + " --seeds " + in.seeds +
-      " --version " + ShellQuoted(MMSIM_VERSION) + " --mujoco " + ShellQuoted(mj_versionString()) +
-      " --cpu " + ShellQuoted(CpuModel()) + " --command " + ShellQuoted(in.command_line);
+  const std::string cmd = ShellQuoted(python) + " " + ShellQuoted(in.script) + " " +
+                          ShellQuoted(in.out_dir) + " --scenarios " +
+                          ShellQuoted(in.scenarios_dir) + " --wall-time " +
+                          Format("%.1f", in.wall_s) + " --jobs " + std::to_string(in.jobs) +
+                          " --seeds " + in.seeds + " --version " + ShellQuoted(MMSIM_VERSION) +
+                          " --mujoco " + ShellQuoted(sim::World::MujocoVersion()) + " --cpu " +
+                          ShellQuoted(CpuModel()) + " --command " + ShellQuoted(in.command_line);
   std::fflush(stdout);
   if (std::system(cmd.c_str()) != 0) {
     std::fprintf(stderr, "mmsim: error: the report script failed (%s)\n", cmd.c_str());

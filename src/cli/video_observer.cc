@@ -99,14 +99,10 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
   for (const auto& p : desired_path_) extend(p);
   const Eigen::Vector3d base = world.TrueQ().head<3>();
   extend(Eigen::Vector3d(base.x(), base.y(), 0.0));
-  const mjModel* m = world.model();
-  const mjData* d = world.data();
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_group[g] == 2) continue;  // floor, robot
-    const Eigen::Vector3d c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-    const double r = std::min(m->geom_rbound[g], 2.0);
-    extend(c - Eigen::Vector3d(r, r, 0.0));
-    extend(c + Eigen::Vector3d(r, r, 0.0));
+  const auto [scene_lo, scene_hi] = world.SceneExtent(2.0);
+  if ((scene_lo.array() <= scene_hi.array()).all()) {
+    extend(scene_lo);
+    extend(scene_hi);
   }
   if (scenario.task.mode == control::TaskMode::kPush) {
     const Eigen::Vector2d goal = scenario.controller.push.goal_xy_m;
@@ -138,7 +134,7 @@ void VideoObserver::OnTick(const scenario::TickView& view) {
   scan_points_.clear();
   if (view.scan != nullptr && view.scan->sequence >= 0) {
     const sim::LidarScan& scan = *view.scan;
-    const double z = view.world->data()->site_xpos[3 * view.world->lidar_site_id() + 2];
+    const double z = view.world->LidarSitePosition().z();
     for (int i = 0; i < scan.num_beams; i += 4) {
       const double r = scan.ranges[static_cast<std::size_t>(i)];
       if (!std::isfinite(r)) continue;

@@ -583,6 +583,20 @@ Eigen::Vector3d World::LidarSitePosition() const {
   return Eigen::Vector3d(p[0], p[1], p[2]);
 }
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> World::SceneExtent(double max_radius_m) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->geom_type[g] == mjGEOM_PLANE || model_->geom_group[g] == 2) continue;
+    const mjtNum* x = data_->geom_xpos + 3 * g;
+    const Eigen::Vector3d c(x[0], x[1], x[2]);
+    const double r = std::min(model_->geom_rbound[g], max_radius_m);
+    lo = lo.cwiseMin(c - Eigen::Vector3d(r, r, 0.0));
+    hi = hi.cwiseMax(c + Eigen::Vector3d(r, r, 0.0));
+  }
+  return {lo, hi};
+}
+
 std::string World::MujocoVersion() { return mj_versionString(); }
 
 }  // namespace mm::sim

@@ -659,6 +659,30 @@ TEST(World, GeomSizeIsTheMjcfsSizeByName) {
   EXPECT_FALSE(world.GeomSize("no_such_geom").has_value());
 }
 
+TEST(World, SceneExtentCoversTheSceneButNotTheRobot) {
+  WorldConfig config = Quiet();
+  config.scene_xml =
+      "<body name=\"post\" pos=\"2 -1 0.5\"><geom type=\"cylinder\" size=\"0.1 0.5\"/></body>";
+  World world(config);
+  world.Reset(StandardHome(-3.0, 0.0, 0.0));
+  const auto [lo, hi] = world.SceneExtent(2.0);
+  // The post's bounding sphere (radius hypot(0.1, 0.5)) about its centre, in x-y; the robot at
+  // x = -3 is left out.
+  const double r = std::hypot(0.1, 0.5);
+  EXPECT_NEAR(lo.x(), 2.0 - r, 1e-9);
+  EXPECT_NEAR(hi.x(), 2.0 + r, 1e-9);
+  EXPECT_NEAR(lo.y(), -1.0 - r, 1e-9);
+  EXPECT_NEAR(hi.y(), -1.0 + r, 1e-9);
+  EXPECT_NEAR(lo.z(), 0.5, 1e-9);
+  // The cap on the radius.
+  EXPECT_NEAR(world.SceneExtent(0.2).first.x(), 1.8, 1e-9);
+  // No scene: an empty extent.
+  World bare(Quiet());
+  bare.Reset(StandardHome());
+  const auto [bare_lo, bare_hi] = bare.SceneExtent(2.0);
+  EXPECT_TRUE((bare_lo.array() > bare_hi.array()).all());
+}
+
 TEST(World, DataWarningCountIsThisWorldsOwn) {
   World a(Quiet()), b(Quiet());
   a.Reset(StandardHome());

@@ -12,6 +12,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mm/control/se3.h"
@@ -121,6 +122,11 @@ class World {
   const LidarScan& UpdateLidar(Lidar* lidar, double t);
   /// The laser site's position (m, world) at the current state.
   Eigen::Vector3d LidarSitePosition() const;
+  /// The x-y extent of the scene's objects at the current state, as {lo, hi} corners (m,
+  /// world): every geom but the floor planes and the robot (geom group 2), each grown by its
+  /// bounding radius capped at `max_radius_m`, z as the geoms' centres. lo > hi when the scene
+  /// has no such geom. For framing cameras.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> SceneExtent(double max_radius_m) const;
   /// The MuJoCo library's version, e.g. "2.2.2" (for provenance records).
   static std::string MujocoVersion();
 
