@@ -69,17 +69,6 @@ bool RunIsUnderWay(const fs::path& out, const std::string& name) {
   return ::testing::AssertionSuccess();
 }
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::string::size_type start = 0;
-  for (auto nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
-    lines.push_back(text.substr(start, nl - start));
-    start = nl + 1;
-  }
-  if (start < text.size()) lines.push_back(text.substr(start));
-  return lines;
-}
-
 TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
   Write("long.yaml", "name: long_run\nduration_s: 0.2\n");
   // An earlier complete run of the same name.
@@ -105,7 +94,7 @@ TEST_F(InterruptTest, SigtermStopsTheRunAndKeepsTheEarlierOne) {
 
   EXPECT_EQ(child->code(), 143) << child->Err();
   // Two lines: the >1 GB estimate at the start, then where the run stopped.
-  const std::vector<std::string> lines = Lines(child->Err());
+  const std::vector<std::string> lines = ::mm::test::SplitLines(child->Err());
   ASSERT_EQ(lines.size(), 2u) << child->Err();
   EXPECT_THAT(lines[0], HasSubstr("mmsim: long_run: the outputs will take up to "));
   EXPECT_THAT(lines[0], HasSubstr(" GB in 'out'"));
@@ -160,7 +149,7 @@ TEST_F(InterruptTest, SuiteKeepsTheFinishedRunsAndStartsNoMore) {
   EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
   // The summary covers the finished run only.
   const std::string csv = ReadFile(dir_ / "out" / "suite_summary.csv");
-  const std::vector<std::string> rows = Lines(csv);
+  const std::vector<std::string> rows = ::mm::test::SplitLines(csv);
   ASSERT_EQ(rows.size(), 2u) << csv;
   EXPECT_THAT(rows[1], StartsWith("\"a\","));
   EXPECT_THAT(rows[1], HasSubstr(",ok,"));
@@ -181,7 +170,7 @@ TEST_F(InterruptTest, SweepStopsAtTheSignal) {
   EXPECT_FALSE(fs::exists(root / "grid_duration_s-50000"));
   EXPECT_FALSE(fs::exists(root / "grid_duration_s-0.2"));
   EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
-  const std::vector<std::string> rows = Lines(ReadFile(root / "sweep.csv"));
+  const std::vector<std::string> rows = ::mm::test::SplitLines(ReadFile(root / "sweep.csv"));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_THAT(rows[1], StartsWith("\"0.1\",\"grid_duration_s-0.1\",ok,"));
 }
@@ -207,7 +196,7 @@ TEST_F(InterruptTest, ReproduceKeepsTheFinishedRunsAndMakesNoReport) {
   EXPECT_FALSE(fs::exists(figures / "b"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "report.md"));
   EXPECT_THAT(Temporaries(dir_ / "out"), ::testing::IsEmpty());
-  const std::vector<std::string> rows = Lines(ReadFile(dir_ / "out" / "runs.csv"));
+  const std::vector<std::string> rows = ::mm::test::SplitLines(ReadFile(dir_ / "out" / "runs.csv"));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_THAT(rows[1], StartsWith("\"a\",figure,"));
   EXPECT_THAT(rows[1], HasSubstr(",ok,"));

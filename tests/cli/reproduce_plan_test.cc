@@ -42,16 +42,6 @@ class ReproducePlanTest : public ::mm::test::MmsimProcessTest {
 
 const std::string kFigures = "  - files: \"*\"\n    group: figure\n    seeds: scenario\n";
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::string::size_type start = 0;
-  for (auto nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
-    lines.push_back(text.substr(start, nl - start));
-    start = nl + 1;
-  }
-  return lines;
-}
-
 TEST_F(ReproducePlanTest, EntriesDecideSeedsGridsFoldersAndVideo) {
   Write("scen/t_a.yaml", "name: t_a\nduration_s: 0.1\n");
   Write("scen/sub/g.yaml", "name: g\nduration_s: 0.1\nseed: 9\n");
@@ -67,7 +57,7 @@ TEST_F(ReproducePlanTest, EntriesDecideSeedsGridsFoldersAndVideo) {
   EXPECT_THAT(r.err, HasSubstr("scen/skip.yaml: no entry of scen/reproduce.yaml matches it; not "
                                "run"));
   EXPECT_THAT(r.out, AllOf(HasSubstr("4 runs: 4 ok"), HasSubstr("Report: out/report.md")));
-  const std::vector<std::string> rows = Lines(ReadFile(dir_ / "out" / "runs.csv"));
+  const std::vector<std::string> rows = ::mm::test::SplitLines(ReadFile(dir_ / "out" / "runs.csv"));
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0], "name,group,seed,scenario,run_dir,status,wall_time_s,sim_time_s,video,error");
   // In file order (sub/g.yaml before t_a.yaml), each file's seeds, then its grid points.

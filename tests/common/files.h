@@ -30,6 +30,18 @@ inline std::filesystem::path CleanTempPath(const std::string& prefix, const std:
   return dir;
 }
 
+/// The lines of `text` without their '\n'; a last line without one is kept (a torn row counts).
+inline std::vector<std::string> SplitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string::size_type start = 0;
+  for (auto nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
+    lines.push_back(text.substr(start, nl - start));
+    start = nl + 1;
+  }
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
+}
+
 /// Every scenario file under `root` (recursively, sorted): the *.yaml files except the
 /// reproduce plans (reproduce.yaml, which says what `mmsim reproduce` runs, is not a scenario).
 inline std::vector<std::filesystem::path> ScenarioFilesUnder(const std::filesystem::path& root) {
