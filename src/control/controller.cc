@@ -62,6 +62,10 @@ std::string_view ToString(Fallback fallback) {
       return "stop_toward_obstacles";
     case Fallback::kZeroCommand:
       return "zero_command";
+    case Fallback::kSafeStop:
+      return "safe_stop";
+    case Fallback::kBackAway:
+      return "back_away";
   }
   return "?";
 }

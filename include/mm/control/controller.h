@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "mm/control/dims.h"
+#include "mm/control/input_fault.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/limits.h"
 #include "mm/control/push.h"
@@ -49,6 +50,8 @@ enum class Fallback {
   kRelaxedObstacleRows,  ///< rows raised to what the bounds can satisfy (RelaxRowsToBox)
   kStopTowardObstacles,  ///< rows raised to 0: the base may not approach any obstacle
   kZeroCommand,          ///< QP1 failed for another reason: u = 0 (clamped into the bounds)
+  kSafeStop,  ///< an input is stale or implausible (watchdog.h): brake to rest at the accel limits
+  kBackAway,  ///< the FT sensor froze in contact: the EE backs away along the last contact normal
 };
 std::string_view ToString(Fallback fallback);
 
@@ -76,9 +79,21 @@ struct ControllerConfig {
 /// Throws std::invalid_argument naming the field when a value is out of range.
 void Validate(const ControllerConfig& config);
 
+/// s, when each input was measured, on the clock of ControllerInput::t. A sensor that stops
+/// delivering keeps its last stamp; the watchdog (watchdog.h) stops the robot when a stamp
+/// grows older than its input's max age. All zero with t = 0: every input fresh.
+struct InputStamps {
+  double base = 0.0;       ///< motion capture, q[0..2]
+  double joints = 0.0;     ///< arm encoders, q[3..8]
+  double wrench = 0.0;     ///< w_ee (the FT sample's own stamp)
+  double obstacles = 0.0;  ///< the scan the obstacles were extracted from
+};
+
 /// Measurements and references for one tick. Obstacles are world-frame circles (e.g. from the
 /// lidar); the pointer must stay valid during Update().
 struct ControllerInput {
+  double t = 0.0;      ///< s, the controller's clock at this tick
+  InputStamps stamp;   ///< when each measurement below was taken
   Vector9d q = Vector9d::Zero();     ///< [x_b, y_b, theta_b, q_arm] (m, rad)
   Pose desired;                      ///< P_d, world frame
   Vector6d V_d = Vector6d::Zero();   ///< feed-forward twist, world frame
@@ -104,6 +119,7 @@ struct ControllerOutput {
   int num_obstacle_rows = 0;          ///< damper rows in the QP this tick
   unsigned joint_dampers_active = 0;  ///< bit j: arm joint j's position damper binds its bounds
   Fallback fallback = Fallback::kNone;
+  unsigned input_faults = 0;  ///< bits of InputFault (watchdog.h) the watchdog saw this tick
   double solve_time_s = 0.0;  ///< wall time of the QP solve(s)
 };
 
