@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mm/control/obstacle_extraction.h"
-#include "mm/scenario/obstacle_memory.h"
+#include "mm/control/obstacle_memory.h"
 #include "mm/sim/lidar.h"
 #include "mm/sim/world.h"
 
@@ -44,7 +44,7 @@ class Perception {
   sim::Lidar lidar_;
   control::ObstacleExtractor extractor_;
   std::vector<control::CircleObstacle> fresh_;  // one scan's extraction, capacity
-  ObstacleMemory memory_;
+  control::ObstacleMemory memory_;
   // Remembered obstacles are kept where the scan cannot see them whole: beyond the field of
   // view, or within 30 deg of its edge (a post cut by the edge gives a small circle at the
   // wrong place).

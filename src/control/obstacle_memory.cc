@@ -1,21 +1,21 @@
-#include "mm/scenario/obstacle_memory.h"
+#include "mm/control/obstacle_memory.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "mm/control/planar.h"
 
-namespace mm::scenario {
+namespace mm::control {
 
 ObstacleMemory::ObstacleMemory(int capacity)
     : capacity_(std::max(0, capacity)),
       obstacles_(static_cast<std::size_t>(capacity_)),
       seen_t_(static_cast<std::size_t>(capacity_)) {}
 
-int ObstacleMemory::Update(const control::CircleObstacle* fresh, int num_fresh,
-                           const control::Vector3d& sensor_W, double t, double half_angle_rad,
+int ObstacleMemory::Update(const CircleObstacle* fresh, int num_fresh,
+                           const Vector3d& sensor_W, double t, double half_angle_rad,
                            double memory_s) {
-  const control::PlanarRotation R_SW = control::PlanarRotation(sensor_W.z()).inverse();
+  const PlanarRotation R_SW = PlanarRotation(sensor_W.z()).inverse();
   int kept = 0;
   if (memory_s > 0.0) {
     for (int i = 0; i < size_; ++i) {
@@ -30,10 +30,10 @@ int ObstacleMemory::Update(const control::CircleObstacle* fresh, int num_fresh,
   }
   const int num_kept = kept;
   for (int j = 0; j < num_fresh; ++j) {
-    const control::CircleObstacle& f = fresh[j];
+    const CircleObstacle& f = fresh[j];
     int match = -1;
     for (int i = 0; i < num_kept && match < 0; ++i) {
-      const control::CircleObstacle& m = obstacles_[i];
+      const CircleObstacle& m = obstacles_[i];
       if ((m.p_W - f.p_W).norm() < m.r + f.r) match = i;
     }
     if (match >= 0) {
@@ -49,4 +49,4 @@ int ObstacleMemory::Update(const control::CircleObstacle* fresh, int num_fresh,
   return kept;
 }
 
-}  // namespace mm::scenario
+}  // namespace mm::control

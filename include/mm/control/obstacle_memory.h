@@ -6,7 +6,7 @@
 
 #include "mm/control/obstacle_extraction.h"
 
-namespace mm::scenario {
+namespace mm::control {
 
 class ObstacleMemory {
  public:
@@ -20,19 +20,19 @@ class ObstacleMemory {
   /// that overlaps a kept one (centres closer than the sum of the radii) refreshes it,
   /// replacing it unless it is smaller (a partial view); the others are added.
   /// memory_s <= 0: the fresh obstacles only.
-  int Update(const control::CircleObstacle* fresh, int num_fresh, const control::Vector3d& sensor_W,
+  int Update(const CircleObstacle* fresh, int num_fresh, const Vector3d& sensor_W,
              double t, double half_angle_rad, double memory_s);
 
   /// The obstacles to use, size() of them; valid until the next Update.
-  const control::CircleObstacle* obstacles() const { return obstacles_.data(); }
+  const CircleObstacle* obstacles() const { return obstacles_.data(); }
   int size() const { return size_; }
   int capacity() const { return capacity_; }
 
  private:
   int capacity_;
   int size_ = 0;
-  std::vector<control::CircleObstacle> obstacles_;
+  std::vector<CircleObstacle> obstacles_;
   std::vector<double> seen_t_;  // when last seen (s)
 };
 
-}  // namespace mm::scenario
+}  // namespace mm::control

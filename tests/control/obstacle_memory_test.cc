@@ -1,15 +1,13 @@
-#include "mm/scenario/obstacle_memory.h"
+#include "mm/control/obstacle_memory.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-namespace mm::scenario {
+namespace mm::control {
 namespace {
 
-using control::CircleObstacle;
-using control::Vector3d;
 
 CircleObstacle Circle(double x, double y, double r) {
   CircleObstacle c;
@@ -71,4 +69,4 @@ TEST(ObstacleMemory, HoldsAtMostItsCapacity) {
 }
 
 }  // namespace
-}  // namespace mm::scenario
+}  // namespace mm::control
