@@ -1,5 +1,6 @@
 #include "mm/control/controller.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -33,6 +34,18 @@ constexpr std::array<std::pair<std::string_view, ManipulabilityMode>, 3> kManipu
 void Require(bool ok, const std::string& field, const std::string& expectation) {
   if (!ok) throw std::invalid_argument("ControllerConfig." + field + ": expected " + expectation);
 }
+
+// A pose-only task does not read the wrench, a controller without obstacle rows no scan.
+unsigned RelevantFaults(const ControllerConfig& c) {
+  unsigned bits = ~0u;
+  if (c.task == TaskMode::kPose) bits &= ~(kWrenchStale | kWrenchSpike | kWrenchFrozen);
+  if (!c.avoid_obstacles) bits &= ~kObstaclesStale;
+  return bits;
+}
+
+// Faults after which nothing the controller computes can be trusted: brake to rest.
+constexpr unsigned kStopFaults =
+    kBaseStale | kBaseJump | kJointsStale | kJointFrozen | kWrenchStale | kObstaclesStale;
 
 }  // namespace
 
@@ -99,6 +112,8 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const Controll
       velocity_limit_(config.bounds),
       obstacle_damper_(config.obstacles),
       joint_damper_(config.joint_limits),
+      watchdog_(config.watchdog),
+      relevant_faults_(RelevantFaults(config)),
       qp1_(kNumJoints, config.max_obstacle_rows, 0),
       qp2_(kNumJoints, config.max_obstacle_rows, 6),
       solver1_(kNumJoints, config.max_obstacle_rows, 0, config.qp),
@@ -108,6 +123,8 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const Controll
 }
 
 void WholeBodyController::Reset() {
+  watchdog_.Reset();
+  backed_away_m_ = 0.0;
   solver1_.ResetWarmStart();
   solver2_.ResetWarmStart();
   push_.Reset();
@@ -213,8 +230,42 @@ void WholeBodyController::EmitSafe(const Vector9d& u) {
   out_.u = u.cwiseMax(qp1_.lb).cwiseMin(qp1_.ub);
 }
 
-const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
+Vector9d WholeBodyController::Brake(const Vector9d& u_prev) const {
+  Vector9d u;
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double step = config_.watchdog.brake_accel[i] * config_.dt;
+    const double speed = std::isfinite(u_prev[i]) ? std::max(std::abs(u_prev[i]) - step, 0.0) : 0.0;
+    u[i] = std::copysign(speed, u_prev[i]);
+  }
+  return u;
+}
+
+Vector6d WholeBodyController::BackAway(const ControllerInput& in) {
+  const Vector3d f = in.w_ee.head<3>();
+  Vector6d V = Vector6d::Zero();
+  if (backed_away_m_ < config_.watchdog.back_away_m && f.norm() > 0.0) {
+    V.head<3>() = -config_.watchdog.back_away_speed_mps * f.normalized();
+    backed_away_m_ += config_.watchdog.back_away_speed_mps * config_.dt;
+  }
+  return V;
+}
+
+void WholeBodyController::BoundForce(const ControllerInput& in, Vector6d* V_ref) const {
+  const Vector3d f = in.w_ee.head<3>();
+  const double bound = config_.watchdog.force_bound_factor * in.w_d.head<3>().norm() +
+                       config_.watchdog.force_bound_offset_N;
+  const double norm = f.norm();
+  if (!(norm > bound)) return;
+  const Vector3d n = f / norm;
+  const double into = V_ref->head<3>().dot(n);
+  if (into > 0.0) V_ref->head<3>() -= into * n;
+}
+
+const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) {
   using Clock = std::chrono::steady_clock;
+  const Vector9d u_prev = out_.u;
+  const ControllerInput& in = watchdog_.Check(raw, u_prev);
+  out_.input_faults = watchdog_.faults() & relevant_faults_;
   out_.fallback = Fallback::kNone;
   out_.qp2_solved = false;
   out_.qp2_iterations = 0;
@@ -233,6 +284,18 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
   ComputeKinematics(model_, in.q, &kin_);
   out_.X_WE = kin_.X_WE;
   out_.pose_error = PoseError(in.desired, kin_.X_WE);
+  const unsigned faults = out_.input_faults;
+  const bool frozen_in_contact =
+      (faults & kWrenchFrozen) && in.w_ee.head<3>().norm() >= config_.watchdog.contact_N;
+  if ((faults & kStopFaults) || ((faults & kWrenchFrozen) && !frozen_in_contact)) {
+    out_.qp1_status = QpStatus::kBadInput;
+    out_.qp1_iterations = 0;
+    out_.fallback = Fallback::kSafeStop;
+    EmitSafe(Brake(u_prev));
+    return out_;
+  }
+  if (!frozen_in_contact) backed_away_m_ = 0.0;
+
   const double yaw = in.q[2];
   const Matrix69d JB = InputJacobian(kin_.J_WE, yaw);
 
@@ -250,7 +313,13 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& in) {
     out_.manipulability = ManipulabilityIndex(kin_.J_WE);
   }
 
-  out_.V_ref = ComputeReference(in);
+  if (frozen_in_contact) {
+    out_.V_ref = BackAway(in);
+    out_.fallback = Fallback::kBackAway;
+  } else {
+    out_.V_ref = ComputeReference(in);
+    if (config_.task == TaskMode::kAdmittance) BoundForce(in, &out_.V_ref);
+  }
   if (!out_.V_ref.allFinite()) out_.V_ref.setZero();  // a bad reference must not poison u
 
   const Vector9d qp1_linear =

@@ -14,6 +14,7 @@
 #include <array>
 #include <string_view>
 
+#include "mm/control/controller_input.h"
 #include "mm/control/dims.h"
 #include "mm/control/input_fault.h"
 #include "mm/control/kinematics.h"
@@ -22,6 +23,7 @@
 #include "mm/control/qp.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/tasks.h"
+#include "mm/control/watchdog.h"
 
 namespace mm::control {
 
@@ -74,34 +76,11 @@ struct ControllerConfig {
   ManipulabilityMode manipulability = ManipulabilityMode::kOff;
   double manipulability_weight = 0.0;  ///< w >= 0 of (11) and (12)
   QpSettings qp;
+  WatchdogConfig watchdog;  ///< input freshness and plausibility (watchdog.h)
 };
 
 /// Throws std::invalid_argument naming the field when a value is out of range.
 void Validate(const ControllerConfig& config);
-
-/// s, when each input was measured, on the clock of ControllerInput::t. A sensor that stops
-/// delivering keeps its last stamp; the watchdog (watchdog.h) stops the robot when a stamp
-/// grows older than its input's max age. All zero with t = 0: every input fresh.
-struct InputStamps {
-  double base = 0.0;       ///< motion capture, q[0..2]
-  double joints = 0.0;     ///< arm encoders, q[3..8]
-  double wrench = 0.0;     ///< w_ee (the FT sample's own stamp)
-  double obstacles = 0.0;  ///< the scan the obstacles were extracted from
-};
-
-/// Measurements and references for one tick. Obstacles are world-frame circles (e.g. from the
-/// lidar); the pointer must stay valid during Update().
-struct ControllerInput {
-  double t = 0.0;      ///< s, the controller's clock at this tick
-  InputStamps stamp;   ///< when each measurement below was taken
-  Vector9d q = Vector9d::Zero();     ///< [x_b, y_b, theta_b, q_arm] (m, rad)
-  Pose desired;                      ///< P_d, world frame
-  Vector6d V_d = Vector6d::Zero();   ///< feed-forward twist, world frame
-  Vector6d w_d = Vector6d::Zero();   ///< desired wrench (convention of tasks.h)
-  Vector6d w_ee = Vector6d::Zero();  ///< measured wrench the EE applies, world frame
-  const CircleObstacle* obstacles = nullptr;
-  int num_obstacles = 0;
-};
 
 /// The command and what it took to get it.
 struct ControllerOutput {
@@ -132,7 +111,13 @@ class WholeBodyController {
   /// the velocity bounds.
   const ControllerOutput& Update(const ControllerInput& input);
 
-  /// Forget the QP warm starts and the pushing state.
+  /// The base pose this tick's Update(input) will use: the motion-capture reading when it is
+  /// fresh and plausible, else the odometry estimate (for placing this tick's scan).
+  Vector3d BaseEstimate(const ControllerInput& input) const {
+    return watchdog_.BaseEstimate(input, out_.u);
+  }
+
+  /// Forget the QP warm starts, the pushing state and the watchdog's history.
   void Reset();
 
   const ControllerConfig& config() const { return config_; }
@@ -148,6 +133,12 @@ class WholeBodyController {
   bool SolveQp1WithFallbacks();
   void SolveQp2(const Matrix69d& JB, const Vector9d& linear);
   void EmitSafe(const Vector9d& u);
+  /// u_prev moved toward rest by at most the braking acceleration for one period.
+  Vector9d Brake(const Vector9d& u_prev) const;
+  /// V_ref away from the contact along the last plausible force, until back_away_m is covered.
+  Vector6d BackAway(const ControllerInput& input);
+  /// In admittance: above the force bound, V_ref may not push further into the contact.
+  void BoundForce(const ControllerInput& input, Vector6d* V_ref) const;
 
   RobotModel model_;
   ControllerConfig config_;
@@ -157,6 +148,9 @@ class WholeBodyController {
   VelocityLimit velocity_limit_;
   ObstacleDamper obstacle_damper_;
   JointLimitDamper joint_damper_;
+  InputWatchdog watchdog_;
+  unsigned relevant_faults_;  // InputFault bits that matter for this task and these limits
+  double backed_away_m_ = 0.0;
 
   KinematicsData kin_;
   std::array<Matrix6d, kNumArmJoints> dJa_dqa_;

@@ -1,0 +1,102 @@
+// The input watchdog: before each tick's QP it checks that the measurements are fresh and
+// physically possible, and hands the controller what it can still trust.
+//
+// - Freshness: every input carries a time stamp (InputStamps); one older than its max age is
+//   stale. A stream that stops (motion capture lost, a dead FT cable, no scan) keeps its last
+//   stamp.
+// - Plausibility: a motion-capture pose farther from the odometry prediction than the base can
+//   move is a jump and is rejected; a wrench sample that changes faster than a contact force
+//   can is a spike and is rejected (the last plausible sample is held) unless it persists,
+//   which makes it a real step.
+// - Liveness: a sensor that republishes a held value keeps a fresh stamp. The FT 300's noise
+//   (about 1 N) makes two bit-identical samples impossible, so a run of them means the sensor
+//   froze; an arm joint that reads exactly the same while it is commanded to move froze too.
+//
+// Between motion-capture readings, and through a loss or a rejected jump, the base pose is
+// dead-reckoned from the commanded base velocity ("odometry"): the obstacles, kept in the
+// world frame, stay where they were relative to the estimate. Allocates nothing.
+#pragma once
+
+#include <array>
+
+#include "mm/control/controller_input.h"
+#include "mm/control/input_fault.h"
+
+namespace mm::control {
+
+/// Ages are s; an infinite age switches the check off (e.g. the wrench in a pose-only task).
+struct WatchdogConfig {
+  bool enabled = true;
+  double max_age_base_s = 0.05;       ///< Vicon streams at 100+ Hz: 5 missed frames
+  double max_age_joints_s = 0.05;     ///< encoders arrive every tick
+  double max_age_wrench_s = 0.05;     ///< FT 300 at 100 Hz: 5 missed samples
+  double max_age_obstacles_s = 0.25;  ///< UST-10LX at 40 Hz: 10 missed scans
+  /// A pose farther than this from the odometry prediction is a jump: well above the Vicon's
+  /// 0.5 mm noise and the dead-reckoning error over a few ticks.
+  double jump_m = 0.05;
+  double jump_rad = 0.05;
+  /// N/s: a contact force through the foam tip rises far slower (the largest rate in the
+  /// fault-free paper runs is quoted in README "Faults"); plus noise_N for the sensor noise.
+  double max_wrench_rate_N_per_s = 2000.0;
+  double wrench_noise_N = 10.0;
+  int spike_samples = 2;   ///< a jump that lasts longer than this many samples is real
+  int freeze_samples = 5;  ///< identical FT samples in a row that mean frozen; 0: no check
+  /// A joint commanded faster than min_rate that reads exactly the same for this long froze.
+  double joint_freeze_s = 0.1;
+  double joint_freeze_min_rate = 0.05;  ///< rad/s
+  /// Braking to rest: the robot's acceleration limits (base m/s^2, m/s^2, rad/s^2; arm rad/s^2).
+  Vector9d brake_accel = (Vector9d() << 1.0, 1.0, 1.0, 8.0, 8.0, 8.0, 8.0, 8.0, 8.0).finished();
+  double back_away_speed_mps = 0.05;  ///< when the FT sensor froze in contact
+  double back_away_m = 0.05;          ///< then hold
+  double contact_N = 3.0;             ///< |f| above which the EE is in contact
+  /// In contact (admittance), a measured force above factor |f_d| + offset lets the EE only
+  /// retreat along the force: V_ref may not push further into the surface.
+  double force_bound_factor = 1.5;
+  double force_bound_offset_N = 10.0;
+};
+
+/// Throws std::invalid_argument naming the field.
+void Validate(const WatchdogConfig& config);
+
+class InputWatchdog {
+ public:
+  explicit InputWatchdog(const WatchdogConfig& config = {});  ///< validates
+
+  /// Checks one tick's input against the last command u_prev (what the base was told, for the
+  /// odometry) and returns the input the controller should use: the base pose estimate in q,
+  /// the last plausible wrench in w_ee. faults() tells what was found.
+  const ControllerInput& Check(const ControllerInput& in, const Vector9d& u_prev);
+
+  /// The base pose Check would use for `in` now, without changing any state (for a caller
+  /// that must place this tick's scan before Update).
+  Vector3d BaseEstimate(const ControllerInput& in, const Vector9d& u_prev) const;
+
+  unsigned faults() const { return faults_; }  ///< InputFault bits of the last Check
+  void Reset();
+  const WatchdogConfig& config() const { return config_; }
+
+ private:
+  struct BaseReading {
+    Vector3d pose;
+    bool accepted;  // false: a jump, the prediction is used
+  };
+  BaseReading ReadBase(const ControllerInput& in, const Vector9d& u_prev) const;
+  void CheckJoints(const ControllerInput& in, const Vector9d& u_prev, double dt);
+  void CheckWrench(const ControllerInput& in);
+
+  WatchdogConfig config_;
+  bool started_ = false;
+  double last_t_ = 0.0;
+  unsigned faults_ = 0;
+  Vector3d base_ = Vector3d::Zero();
+  double base_good_stamp_ = 0.0, base_seen_stamp_ = 0.0;
+  Vector6d arm_prev_ = Vector6d::Zero();
+  std::array<double, 6> joint_still_s_{};
+  unsigned joints_frozen_ = 0;
+  Vector6d wrench_good_ = Vector6d::Zero(), wrench_prev_ = Vector6d::Zero();
+  double wrench_good_stamp_ = 0.0, wrench_seen_stamp_ = 0.0;
+  int spike_count_ = 0, identical_count_ = 0;
+  ControllerInput checked_;
+};
+
+}  // namespace mm::control

@@ -1,0 +1,175 @@
+#include "mm/control/watchdog.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mm/control/planar.h"
+
+namespace mm::control {
+namespace {
+
+void Require(bool ok, const std::string& field, const std::string& expectation) {
+  if (!ok) throw std::invalid_argument("WatchdogConfig." + field + ": expected " + expectation);
+}
+
+bool PositiveOrInf(double v) { return v > 0.0 && !std::isnan(v); }
+bool FinitePositive(double v) { return std::isfinite(v) && v > 0.0; }
+bool FiniteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+// The base pose after moving with the base-frame velocity u_b = (vx, vy, wz) for dt.
+Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
+  const Eigen::Vector2d v_W = PlanarRotation(pose.z()) * Eigen::Vector2d(u[0], u[1]);
+  return Vector3d(pose.x() + v_W.x() * dt, pose.y() + v_W.y() * dt, pose.z() + u[2] * dt);
+}
+
+}  // namespace
+
+std::string_view InputFaultName(int bit) {
+  static constexpr std::string_view kNames[kNumInputFaults] = {
+      "base_stale",   "base_jump",    "joints_stale",  "joint_frozen",
+      "wrench_stale", "wrench_spike", "wrench_frozen", "obstacles_stale"};
+  return bit >= 0 && bit < kNumInputFaults ? kNames[bit] : "?";
+}
+
+void Validate(const WatchdogConfig& c) {
+  Require(PositiveOrInf(c.max_age_base_s), "max_age_base_s", "> 0 (inf: off)");
+  Require(PositiveOrInf(c.max_age_joints_s), "max_age_joints_s", "> 0 (inf: off)");
+  Require(PositiveOrInf(c.max_age_wrench_s), "max_age_wrench_s", "> 0 (inf: off)");
+  Require(PositiveOrInf(c.max_age_obstacles_s), "max_age_obstacles_s", "> 0 (inf: off)");
+  Require(FinitePositive(c.jump_m), "jump_m", "finite and > 0");
+  Require(FinitePositive(c.jump_rad), "jump_rad", "finite and > 0");
+  Require(FinitePositive(c.max_wrench_rate_N_per_s), "max_wrench_rate_N_per_s", "finite and > 0");
+  Require(FiniteNonNegative(c.wrench_noise_N), "wrench_noise_N", "finite and >= 0");
+  Require(c.spike_samples >= 0 && c.spike_samples <= 1000, "spike_samples", "in [0, 1000]");
+  Require(c.freeze_samples >= 0 && c.freeze_samples <= 1000, "freeze_samples", "in [0, 1000]");
+  Require(FinitePositive(c.joint_freeze_s), "joint_freeze_s", "finite and > 0");
+  Require(FinitePositive(c.joint_freeze_min_rate), "joint_freeze_min_rate", "finite and > 0");
+  for (int i = 0; i < kNumJoints; ++i) {
+    Require(FinitePositive(c.brake_accel[i]), "brake_accel[" + std::to_string(i) + "]",
+            "finite and > 0");
+  }
+  Require(FiniteNonNegative(c.back_away_speed_mps), "back_away_speed_mps", "finite and >= 0");
+  Require(FiniteNonNegative(c.back_away_m), "back_away_m", "finite and >= 0");
+  Require(FiniteNonNegative(c.contact_N), "contact_N", "finite and >= 0");
+  Require(FiniteNonNegative(c.force_bound_factor), "force_bound_factor", "finite and >= 0");
+  Require(FiniteNonNegative(c.force_bound_offset_N), "force_bound_offset_N", "finite and >= 0");
+}
+
+InputWatchdog::InputWatchdog(const WatchdogConfig& config) : config_((Validate(config), config)) {
+  joint_still_s_.fill(0.0);
+}
+
+void InputWatchdog::Reset() {
+  started_ = false;
+  faults_ = 0;
+  joints_frozen_ = 0;
+  joint_still_s_.fill(0.0);
+  spike_count_ = identical_count_ = 0;
+}
+
+// A reading is new when its stamp moved on, or when it was taken at this tick's time (which
+// also makes a caller that never sets times, t = stamps = 0, look fresh on every tick). The
+// jump test needs time to have passed; after a gap in the stream (tracking lost, then found)
+// the first reading is taken as it is: the robot stood still meanwhile, and the odometry has
+// nothing better.
+InputWatchdog::BaseReading InputWatchdog::ReadBase(const ControllerInput& in,
+                                                   const Vector9d& u_prev) const {
+  const Vector3d reading = in.q.head<3>();
+  if (!started_ || !config_.enabled) return {reading, true};
+  const Vector3d predicted = Odometry(base_, u_prev, in.t - last_t_);
+  const bool is_new = in.stamp.base > base_seen_stamp_ || in.stamp.base == in.t;
+  if (!is_new) return {predicted, false};
+  const bool gap = in.stamp.base - base_seen_stamp_ > config_.max_age_base_s;
+  if (gap || in.t <= last_t_) return {reading, true};
+  const Vector3d d = reading - predicted;
+  const bool jump = d.head<2>().norm() > config_.jump_m ||
+                    std::abs(std::remainder(d.z(), 2.0 * M_PI)) > config_.jump_rad;
+  return jump ? BaseReading{predicted, false} : BaseReading{reading, true};
+}
+
+Vector3d InputWatchdog::BaseEstimate(const ControllerInput& in, const Vector9d& u_prev) const {
+  return ReadBase(in, u_prev).pose;
+}
+
+void InputWatchdog::CheckJoints(const ControllerInput& in, const Vector9d& u_prev, double dt) {
+  if (in.t - in.stamp.joints > config_.max_age_joints_s) faults_ |= kJointsStale;
+  const Vector6d arm = in.q.tail<6>();
+  if (started_ && dt > 0.0) {
+    for (int j = 0; j < 6; ++j) {
+      const unsigned bit = 1u << j;
+      if (arm[j] != arm_prev_[j]) {  // moving: alive (and a frozen one thawed)
+        joint_still_s_[j] = 0.0;
+        joints_frozen_ &= ~bit;
+      } else if (std::abs(u_prev[3 + j]) >= config_.joint_freeze_min_rate) {
+        joint_still_s_[j] += dt;
+        if (joint_still_s_[j] >= config_.joint_freeze_s) joints_frozen_ |= bit;
+      }
+    }
+  }
+  arm_prev_ = arm;
+  if (joints_frozen_ != 0) faults_ |= kJointFrozen;
+}
+
+// Spikes and freezes are judged per new FT sample (the sensor's stamp moved on); between
+// samples the held value is simply the latest.
+void InputWatchdog::CheckWrench(const ControllerInput& in) {
+  if (in.t - in.stamp.wrench > config_.max_age_wrench_s) faults_ |= kWrenchStale;
+  const Vector6d& w = in.w_ee;
+  if (!started_) {
+    wrench_good_ = wrench_prev_ = w;
+    wrench_good_stamp_ = wrench_seen_stamp_ = in.stamp.wrench;
+    return;
+  }
+  if (!(in.stamp.wrench > wrench_seen_stamp_)) {
+    if (spike_count_ > 0) faults_ |= kWrenchSpike;
+    if (config_.freeze_samples > 0 && identical_count_ >= config_.freeze_samples) {
+      faults_ |= kWrenchFrozen;
+    }
+    return;
+  }
+  wrench_seen_stamp_ = in.stamp.wrench;
+  identical_count_ = w == wrench_prev_ ? identical_count_ + 1 : 0;
+  wrench_prev_ = w;
+  if (config_.freeze_samples > 0 && identical_count_ >= config_.freeze_samples) {
+    faults_ |= kWrenchFrozen;
+  }
+  const double elapsed = in.stamp.wrench - wrench_good_stamp_;
+  const double allowed = config_.max_wrench_rate_N_per_s * elapsed + config_.wrench_noise_N;
+  const bool jump = (w.head<3>() - wrench_good_.head<3>()).norm() > allowed;
+  if (jump && spike_count_ < config_.spike_samples) {
+    ++spike_count_;
+    faults_ |= kWrenchSpike;
+    return;
+  }
+  spike_count_ = 0;
+  wrench_good_ = w;
+  wrench_good_stamp_ = in.stamp.wrench;
+}
+
+const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const Vector9d& u_prev) {
+  checked_ = in;
+  faults_ = 0;
+  if (!config_.enabled) return checked_;
+  const double dt = started_ ? in.t - last_t_ : 0.0;
+  const bool new_base = in.stamp.base > base_seen_stamp_ || in.stamp.base == in.t;
+  const BaseReading base = ReadBase(in, u_prev);
+  if (new_base) base_seen_stamp_ = in.stamp.base;
+  if (base.accepted) {
+    base_good_stamp_ = in.stamp.base;
+  } else if (new_base) {
+    faults_ |= kBaseJump;
+  }
+  base_ = base.pose;
+  if (in.t - base_good_stamp_ > config_.max_age_base_s) faults_ |= kBaseStale;
+  CheckJoints(in, u_prev, dt);
+  CheckWrench(in);
+  if (in.t - in.stamp.obstacles > config_.max_age_obstacles_s) faults_ |= kObstaclesStale;
+  checked_.q.head<3>() = base_;
+  checked_.w_ee = wrench_good_;
+  started_ = true;
+  last_t_ = in.t;
+  return checked_;
+}
+
+}  // namespace mm::control
