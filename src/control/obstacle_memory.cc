@@ -2,51 +2,95 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "mm/control/planar.h"
 
 namespace mm::control {
+namespace {
 
-ObstacleMemory::ObstacleMemory(int capacity)
-    : capacity_(std::max(0, capacity)),
-      obstacles_(static_cast<std::size_t>(capacity_)),
-      seen_t_(static_cast<std::size_t>(capacity_)) {}
+bool Overlap(const CircleObstacle& a, const CircleObstacle& b) {
+  return (a.p_W - b.p_W).norm() < a.r + b.r;
+}
 
-int ObstacleMemory::Update(const CircleObstacle* fresh, int num_fresh,
-                           const Vector3d& sensor_W, double t, double half_angle_rad,
-                           double memory_s) {
-  const PlanarRotation R_SW = PlanarRotation(sensor_W.z()).inverse();
-  int kept = 0;
-  if (memory_s > 0.0) {
-    for (int i = 0; i < size_; ++i) {
-      const Eigen::Vector2d d_S = R_SW * (obstacles_[i].p_W - sensor_W.head<2>());
-      const double bearing = std::atan2(d_S.y(), d_S.x());
-      if (std::abs(bearing) > half_angle_rad && t - seen_t_[i] <= memory_s) {
-        obstacles_[kept] = obstacles_[i];
-        seen_t_[kept] = seen_t_[i];
-        ++kept;
-      }
-    }
+ObstacleMemoryConfig Clean(ObstacleMemoryConfig c) {
+  c.capacity = std::max(0, c.capacity);
+  c.confirm_scans = std::max(1, c.confirm_scans);
+  return c;
+}
+
+}  // namespace
+
+ObstacleMemory::ObstacleMemory(const ObstacleMemoryConfig& config)
+    : config_(Clean(config)),
+      obstacles_(static_cast<std::size_t>(config_.capacity)),
+      seen_t_(static_cast<std::size_t>(config_.capacity)),
+      candidates_(static_cast<std::size_t>(config_.capacity)),
+      next_candidates_(static_cast<std::size_t>(config_.capacity)),
+      previous_(static_cast<std::size_t>(config_.capacity)),
+      in_view_(static_cast<std::size_t>(config_.capacity)) {}
+
+ObstacleMemory::Kept ObstacleMemory::Keep(int i, const Vector3d& sensor_W,
+                                          const Eigen::Vector2d& base_W, double t) const {
+  const CircleObstacle& o = obstacles_[i];
+  const Eigen::Vector2d d_S = PlanarRotation(sensor_W.z()).inverse() * (o.p_W - sensor_W.head<2>());
+  const bool out_of_view = std::abs(std::atan2(d_S.y(), d_S.x())) > config_.half_angle_rad;
+  if (out_of_view && config_.memory_s > 0.0 && t - seen_t_[i] <= config_.memory_s) {
+    return Kept::kOutOfView;
   }
-  const int num_kept = kept;
-  for (int j = 0; j < num_fresh; ++j) {
-    const CircleObstacle& f = fresh[j];
-    int match = -1;
-    for (int i = 0; i < num_kept && match < 0; ++i) {
-      const CircleObstacle& m = obstacles_[i];
-      if ((m.p_W - f.p_W).norm() < m.r + f.r) match = i;
+  const bool near =
+      config_.keep_within_m > 0.0 && (o.p_W - base_W).norm() - o.r < config_.keep_within_m;
+  if (!near) return Kept::kNo;
+  return out_of_view ? Kept::kOutOfView : Kept::kNearInView;
+}
+
+void ObstacleMemory::Add(const CircleObstacle& f, int num_kept, double t) {
+  for (int i = 0; i < num_kept; ++i) {
+    if (!Overlap(obstacles_[i], f)) continue;
+    // In view the scan's fit is the newest word; out of view a smaller one is a partial view.
+    if (in_view_[i] || f.r >= obstacles_[i].r) obstacles_[i] = f;
+    seen_t_[i] = t;
+    return;
+  }
+  // Seen in the previous scan as an obstacle (in view, so not kept above): still confirmed.
+  int sightings = 1;
+  for (int i = 0; i < num_previous_; ++i) {
+    if (Overlap(previous_[i], f)) sightings = config_.confirm_scans;
+  }
+  for (int c = 0; c < num_candidates_; ++c) {
+    if (Overlap(candidates_[c].circle, f))
+      sightings = std::max(sightings, candidates_[c].sightings + 1);
+  }
+  if (sightings >= config_.confirm_scans) {
+    if (size_ < config_.capacity) {
+      obstacles_[size_] = f;
+      seen_t_[size_] = t;
+      ++size_;
     }
-    if (match >= 0) {
-      if (f.r >= obstacles_[match].r) obstacles_[match] = f;
-      seen_t_[match] = t;
-    } else if (kept < capacity_) {
-      obstacles_[kept] = f;
-      seen_t_[kept] = t;
-      ++kept;
-    }
+  } else if (num_next_ < config_.capacity) {
+    next_candidates_[num_next_++] = Candidate{f, sightings};
+  }
+}
+
+int ObstacleMemory::Update(const CircleObstacle* fresh, int num_fresh, const Vector3d& sensor_W,
+                           const Eigen::Vector2d& base_W, double t) {
+  std::copy_n(obstacles_.begin(), size_, previous_.begin());
+  num_previous_ = size_;
+  int kept = 0;
+  for (int i = 0; i < size_; ++i) {
+    const Kept k = Keep(i, sensor_W, base_W, t);
+    if (k == Kept::kNo) continue;
+    obstacles_[kept] = obstacles_[i];
+    seen_t_[kept] = seen_t_[i];
+    in_view_[kept] = k == Kept::kNearInView;
+    ++kept;
   }
   size_ = kept;
-  return kept;
+  num_next_ = 0;
+  for (int j = 0; j < num_fresh; ++j) Add(fresh[j], kept, t);
+  std::swap(candidates_, next_candidates_);
+  num_candidates_ = num_next_;
+  return size_;
 }
 
 }  // namespace mm::control

@@ -116,7 +116,7 @@ void InputWatchdog::CheckJoints(const ControllerInput& in, const Vector9d& u_pre
 void InputWatchdog::CheckWrench(const ControllerInput& in) {
   if (in.t - in.stamp.wrench > config_.max_age_wrench_s) faults_ |= kWrenchStale;
   const Vector6d& w = in.w_ee;
-  if (!started_) {
+  if (!started_ || in.t <= last_t_) {  // no time has passed: nothing to judge a rate by
     wrench_good_ = wrench_prev_ = w;
     wrench_good_stamp_ = wrench_seen_stamp_ = in.stamp.wrench;
     return;

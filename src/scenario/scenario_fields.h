@@ -314,6 +314,8 @@ void LidarFields(A& a, Scenario& s) {
   a.Integer("capacity", &l.capacity, {1, 256, "obstacles kept per scan (the nearest)"});
   a.Number("memory_s", &l.memory_s, {kNonNegative, "s", "obstacles behind the base kept so long"});
   a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
+  a.Integer("confirm_scans", &l.confirm_scans,
+            {1, 100, "successive scans a return must appear in to become an obstacle"});
 }
 
 template <class A>

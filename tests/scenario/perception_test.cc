@@ -31,6 +31,7 @@ PerceptionConfig Quiet(double inflation_m = 0.0) {
   config.sensor.noise_enabled = false;
   config.capacity = 8;
   config.inflation_m = inflation_m;
+  config.confirm_scans = 1;  // every return at once: these tests are about one scan
   return config;
 }
 

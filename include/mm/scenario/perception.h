@@ -20,6 +20,8 @@ struct PerceptionConfig {
   int capacity = 32;         ///< obstacles kept per scan; the memory holds twice as many
   double memory_s = 30.0;    ///< how long an obstacle out of view is remembered (<= 0: not)
   double inflation_m = 0.0;  ///< added to every extracted radius
+  int confirm_scans = 2;     ///< scans a return must persist in to be an obstacle (obstacle_memory.h)
+  double keep_within_m = 0.0;  ///< m: obstacles this near the base are never forgotten
 };
 
 /// Allocates at construction; Update never does.
@@ -45,10 +47,6 @@ class Perception {
   control::ObstacleExtractor extractor_;
   std::vector<control::CircleObstacle> fresh_;  // one scan's extraction, capacity
   control::ObstacleMemory memory_;
-  // Remembered obstacles are kept where the scan cannot see them whole: beyond the field of
-  // view, or within 30 deg of its edge (a post cut by the edge gives a small circle at the
-  // wrong place).
-  double memory_half_angle_;
   long last_scan_ = -1;
 };
 

@@ -164,6 +164,9 @@ struct LidarSettings {
   /// m, >= 0: added to every extracted radius, a margin for the fit's error under range noise
   /// (the dampers keep the ESTIMATED circles d_s apart; the metrics measure the true ones).
   double inflation_m = 0.0;
+  /// Successive scans a return must appear in to become an obstacle: ghosts rarely repeat
+  /// (mm/control/obstacle_memory.h); 1: at once.
+  int confirm_scans = 2;
 };
 
 /// A scenario: every value once. The configs of the controller, the world and the lidar are
