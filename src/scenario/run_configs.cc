@@ -1,5 +1,8 @@
 #include "mm/scenario/run_configs.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "mm/sim/scene.h"
 
 namespace mm::scenario {
@@ -36,6 +39,14 @@ control::ControllerConfig DeriveController(const Scenario& s) {
   c.limit_joints = in.limit_joints;
   c.joint_limits = in.joint_limits;
   c.qp = in.qp;
+  c.watchdog = in.watchdog;
+  // The safe stop brakes at the robot's own limits.
+  const sim::ActuationConfig& act = s.sim.actuation;
+  c.watchdog.brake_accel << act.base_accel_limit, control::Vector6d::Constant(act.arm_accel_limit);
+  // A noise-free sensor repeats its value legitimately: identical samples prove nothing.
+  if (!s.noise.enabled) c.watchdog.freeze_samples = 0;
+  // A stale input is one that missed more than a couple of its samples, whatever the rate.
+  c.watchdog.max_age_wrench_s = std::max(c.watchdog.max_age_wrench_s, 2.5 / s.sim.ft_rate_hz);
   return c;
 }
 
@@ -65,6 +76,9 @@ RunConfigs DeriveRunConfigs(const Scenario& scenario) {
   c.lidar.noise_enabled = scenario.lidar.explicit_noise.value_or(scenario.noise.enabled);
   c.lidar_enabled =
       scenario.lidar.explicit_enabled.value_or(!scenario.environment.obstacles.empty());
+  double& scan_age = c.controller.watchdog.max_age_obstacles_s;
+  scan_age = c.lidar_enabled ? std::max(scan_age, 2.5 / c.lidar.rate_hz)
+                             : std::numeric_limits<double>::infinity();  // no scans to age
   return c;
 }
 

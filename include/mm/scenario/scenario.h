@@ -89,6 +89,9 @@ struct ControllerSettings {
   control::JointLimitDamperConfig joint_limits;
   PushSettings push;
   control::QpSettings qp;
+  /// Input freshness and plausibility; brake_accel is not read (the robot's acceleration
+  /// limits, sim.actuation, are used).
+  control::WatchdogConfig watchdog;
 };
 
 /// One step of a piecewise-constant desired-wrench schedule.
