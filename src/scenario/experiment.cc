@@ -8,6 +8,7 @@
 
 #include "mm/control/kinematics.h"
 #include "mm/scenario/csv.h"
+#include "mm/scenario/fault_metrics.h"
 #include "mm/scenario/force_metrics.h"
 #include "mm/scenario/obstacle_metrics.h"
 #include "mm/scenario/push_metrics.h"
@@ -98,6 +99,9 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       num_ticks_(std::lround(scenario_.duration_s / dt_)) {
   if (scenario_.human.enabled) human_.emplace(scenario_.human, world_, scenario_.seed);
   if (configs_.lidar_enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
+  if (!scenario_.faults.empty()) {
+    faults_.emplace(scenario_.faults, scenario_.seed, configs_.controller.obstacles.influence_m);
+  }
   AddMetrics();
   OpenOutputs();
 }
@@ -129,6 +133,10 @@ void Experiment::AddMetrics() {
     metrics_.push_back(std::make_unique<TravelMetrics>(scenario_.robot.base.head<2>()));
   }
   if (human_) metrics_.push_back(std::make_unique<HumanForceMetrics>());
+  if (faults_) {
+    metrics_.push_back(
+        std::make_unique<FaultMetrics>(scenario_.faults, configs_.controller.bounds));
+  }
   metrics_.push_back(std::make_unique<SimHealthMetrics>());
 }
 
@@ -144,33 +152,51 @@ void Experiment::OpenOutputs() {
 void Experiment::Tick(RunObserver* observer) {
   const double t = tick_ * dt_;
   const sim::Measurement& m = world_.Measure();
+  // What the controller sees: the measurement, stamped, after the injected faults.
+  measured_ = m;
+  input_.t = t;
+  input_.stamp.base = m.t;
+  input_.stamp.joints = m.t;
+  input_.stamp.wrench = m.t_ft;
+  input_.stamp.obstacles = t;
+  if (faults_) {
+    faults_->BeginTick(t);
+    faults_->ApplyToMeasurement(&measured_, &input_.stamp);
+  }
   record_.new_scan = false;
   if (perception_) {
-    record_.new_scan = perception_->Update(&world_, m.q.head<3>(), t);
+    FaultInjector* faults = faults_ ? &*faults_ : nullptr;
+    record_.new_scan = perception_->Update(&world_, measured_.q.head<3>(), t, faults);
     input_.obstacles = perception_->obstacles();
     input_.num_obstacles = perception_->num_obstacles();
+    input_.stamp.obstacles = perception_->stamp();
   }
   const control::TrajectorySample ref = trajectory_.Evaluate(t);
-  input_.q = m.q;
-  input_.w_ee = m.w_ee;
+  input_.q = measured_.q;
+  input_.w_ee = measured_.w_ee;
   input_.desired = ref.pose;
   input_.V_d = ref.twist;
   input_.w_d = DesiredWrench(scenario_.task, t);
   const control::ControllerOutput& out = controller_.Update(input_);
-  world_.SetCommand(out.u);
+  if (!faults_) {
+    world_.SetCommand(out.u);
+  } else if (!faults_->DropCommand()) {  // a lost command: the servo keeps the previous one
+    world_.SetLatencyTicks(faults_->LatencyTicks(configs_.world.actuation.latency_ticks));
+    world_.SetCommand(out.u);
+  }
   // Scripted forces for the coming step; the controller knows nothing of them.
   scene_.ApplyDisturbances(t, &world_);
   const Eigen::Vector3d f_human =
       human_ ? human_->Apply(t, dt_, &world_) : Eigen::Vector3d::Zero().eval();
 
-  Record(t, m, ref, out, f_human);
+  Record(t, measured_, ref, out, f_human);
   for (const std::unique_ptr<MetricAccumulator>& metric : metrics_) metric->Add(record_);
   if (timeseries_ && tick_ % scenario_.outputs.timeseries_every == 0) {
     timeseries_->Append(record_);
     timing_->Append(record_);
   }
   if (observer) {
-    observer->OnTick(TickView{t, &world_, &ref, &m, &input_, &out,
+    observer->OnTick(TickView{t, &world_, &ref, &measured_, &input_, &out,
                               perception_ ? &perception_->scan() : nullptr});
   }
   world_.Step();
@@ -205,6 +231,7 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
   r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
                                        configs_.controller.obstacles.base_radius_m, r.q.head<2>());
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
+  r.fault_active = faults_ ? faults_->active() : 0;
   r.f_human_N = f_human;
   if (human_) r.leader_m = human_->Leader(t);
 }

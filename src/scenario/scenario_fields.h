@@ -34,6 +34,7 @@ const std::vector<std::pair<std::string, E>>& EnumChoices() {
 }
 
 const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
+const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices();
 
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
@@ -43,6 +44,7 @@ RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
 RuleError TableTopAboveSlab(const sim::TableConfig& t);
 RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e);
+RuleError SectorIncreases(const FaultSpec& f);
 // "" or the "expected" text for a timestep that does not divide the control period.
 std::string DividesControlPeriod(double timestep_s);
 
@@ -323,6 +325,43 @@ void OutputFields(A& a, OutputSettings& o) {
   a.Integer("timeseries_every", &o.timeseries_every, {1, 1000000, "write every Nth tick"});
 }
 
+// One fault of the `faults:` list (faults.h); only its type's parameters are used.
+template <class A>
+void FaultFields(A& a, FaultSpec& f) {
+  a.Enum("type", &f.type, "a fault type", FaultTypeChoices(), "what goes wrong");
+  a.Number("t_s", &f.t_s, {kNonNegative, "s", "start", kScheduleTime});
+  a.Number("duration_s", &f.duration_s,
+           {kPositive, "s", "active for t in [t_s, t_s + duration_s)", kScheduleTime});
+  a.Integer("count", &f.count, {1, 1081, "lidar_ghosts: spurious returns per scan"});
+  a.template Vector<2>(
+      "sector_rad", &f.sector_rad,
+      {Between(-M_PI, M_PI), "rad",
+       "lidar_occlusion: [from, to] beam bearings (0 ahead, ccw) giving no return"});
+  a.template Vector<3>("force_N", &f.force_N,
+                       {kAny, "N", "ft_spike: impulse on w_ee (world frame, w_ee's convention)"});
+  a.Number("spike_every_s", &f.spike_every_s,
+           {kNonNegative, "s", "ft_spike: one-sample impulse every so long; 0: only at t_s"});
+  a.template Vector<3>("drift_N_per_s", &f.drift_N_per_s,
+                       {kAny, "N/s", "ft_bias_drift: force offset rate (world frame)"});
+  a.template Vector<3>("offset", &f.offset,
+                       {kAny, "m, m, rad", "mocap_jump: dx, dy, dyaw added to the base pose"});
+  a.Integer("joint", &f.joint, {1, 6, "encoder_freeze: the arm joint whose reading holds"});
+  a.Number("probability", &f.probability,
+           {Between(0.0, 1.0), "", "command_drop: chance that a period's command is lost"});
+  a.Integer("max_ticks", &f.max_ticks,
+            {1, sim::kMaxLatencyTicks, "latency_jitter: command delay drawn in [1, max_ticks]"});
+  a.Rule("sector_rad[0] < sector_rad[1]", [&] { return SectorIncreases(f); });
+}
+
+// The faults section: its own function, apart from the controller's keys.
+template <class A>
+void FaultListFields(A& a, Scenario& s) {
+  a.List("faults", &s.faults,
+         ListSpec{"faults", "a list of faults {type: ..., t_s: s, duration_s: s, ...}",
+                  "injected sensor and actuation faults; empty: none", kMaxFaults, false},
+         [](auto& f, FaultSpec& fault) { FaultFields(f, fault); });
+}
+
 // The whole file.
 template <class A>
 void ScenarioFields(A& a, Scenario& s) {
@@ -342,6 +381,7 @@ void ScenarioFields(A& a, Scenario& s) {
   a.Section("human", "a virtual human", [&](auto& h) { HumanFields(h, s.human); });
   a.Section("outputs", "what a run writes", [&](auto& o) { OutputFields(o, s.outputs); });
   a.Section("lidar", "obstacle sensing", [&](auto& l) { LidarFields(l, s); });
+  FaultListFields(a, s);
 }
 
 }  // namespace mm::scenario::detail

@@ -129,6 +129,17 @@ void AddHumanColumns(Registry* r) {
              [](const TickRecord& k, int i) { return k.leader_m[i]; });
 }
 
+// Injected faults: which of the scenario's faults act (bit i: faults[i]) and what the
+// controller's watchdog found (bits of control::InputFault).
+void AddFaultColumns(Registry* r) {
+  r->Add(
+      "fault_active", [](const TickRecord& k, int) { return static_cast<double>(k.fault_active); },
+      0, kInt);
+  r->Add(
+      "input_faults", [](const TickRecord& k, int) { return 1.0 * k.output->input_faults; }, 0,
+      kInt);
+}
+
 std::vector<std::string> NamesOf(const std::vector<TimeseriesColumn>& columns) {
   std::vector<std::string> names;
   names.reserve(columns.size());
@@ -140,7 +151,8 @@ std::vector<std::string> NamesOf(const std::vector<TimeseriesColumn>& columns) {
 
 ColumnGroups GroupsOf(const Scenario& scenario) {
   return ColumnGroups{scenario.environment.table.enabled, scenario.environment.barrel.enabled,
-                      scenario.human.enabled, !scenario.environment.obstacles.empty()};
+                      scenario.human.enabled, !scenario.environment.obstacles.empty(),
+                      !scenario.faults.empty()};
 }
 
 std::vector<TimeseriesColumn> TimeseriesColumns(const ColumnGroups& groups) {
@@ -151,6 +163,7 @@ std::vector<TimeseriesColumn> TimeseriesColumns(const ColumnGroups& groups) {
   if (groups.barrel) AddBarrelColumns(&r);
   if (groups.obstacles) AddObstacleColumns(&r);
   if (groups.human) AddHumanColumns(&r);
+  if (groups.faults) AddFaultColumns(&r);
   return r.Take();
 }
 

@@ -356,6 +356,8 @@ void World::Reset(const Vector9d& q0) {
 
   tick_ = 0;
   for (auto& u : pending_) u.setZero();
+  latency_ = config_.actuation.latency_ticks;
+  pending_latency_.fill(latency_);
   command_.setZero();
   v_follow_.setZero();
   qdot_ref_.setZero();
@@ -396,13 +398,26 @@ void World::SetCommand(const Vector9d& u) {
   }
 }
 
+void World::SetLatencyTicks(int ticks) {
+  latency_ = std::clamp(ticks, kMinLatencyTicks, kMaxLatencyTicks);
+}
+
 void World::Step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   constexpr int kRing = kMaxLatencyTicks + 1;
-  const int latency = config_.actuation.latency_ticks;
   pending_[tick_ % kRing] = command_;
-  const Vector9d u = tick_ >= latency ? pending_[(tick_ - latency) % kRing] : Vector9d::Zero();
+  pending_latency_[tick_ % kRing] = latency_;
+  // The newest command that has arrived: set `age` ticks ago with a delay <= age. With one
+  // constant delay L that is the command of tick - L (zero before it), as it always was.
+  Vector9d u = Vector9d::Zero();
+  for (long age = kMinLatencyTicks; age <= kMaxLatencyTicks && age <= tick_; ++age) {
+    const long slot = (tick_ - age) % kRing;
+    if (pending_latency_[slot] <= age) {
+      u = pending_[slot];
+      break;
+    }
+  }
 
   const double h = m->opt.timestep;
   const double ft_period = 1.0 / config_.ft_rate_hz;

@@ -13,6 +13,7 @@
 #include "mm/control/controller.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/fault_injector.h"
 #include "mm/scenario/metric_accumulator.h"
 #include "mm/scenario/metrics.h"
 #include "mm/scenario/perception.h"
@@ -74,6 +75,7 @@ class Experiment {
   control::WholeBodyController controller_;
   const control::Trajectory trajectory_;  // relative to the EE's start pose
   std::optional<Perception> perception_;
+  std::optional<FaultInjector> faults_;  // only when the scenario has faults
   const double dt_;
   const long num_ticks_;
   long tick_ = 0;
@@ -82,6 +84,7 @@ class Experiment {
   const TrackingMetrics* tracking_ = nullptr;                // in metrics_, for the summary
   std::optional<Timeseries> timeseries_, timing_;
   control::ControllerInput input_;
+  sim::Measurement measured_;  // what the controller sees: the measurement after the faults
   TickRecord record_;
 };
 

@@ -9,6 +9,7 @@
 
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/obstacle_memory.h"
+#include "mm/scenario/fault_injector.h"
 #include "mm/sim/lidar.h"
 #include "mm/sim/world.h"
 
@@ -30,14 +31,20 @@ class Perception {
   Perception(const PerceptionConfig& config, const sim::World& world);
 
   /// At tick time t (s), with the measured base pose q_b (x, y, yaw): when a scan is due,
-  /// takes it, extracts its obstacles and updates the memory. Returns whether it scanned.
-  bool Update(sim::World* world, const control::Vector3d& q_b, double t);
+  /// takes it, extracts its obstacles and updates the memory. Returns whether a new scan reached
+  /// the memory. `faults` (may be null; BeginTick already called) alters the scan: through a
+  /// lidar_blackout the sensor still scans (its noise stream runs on as without the fault) but
+  /// nothing reaches the memory; ghosts and occlusion act on a copy of the ranges.
+  bool Update(sim::World* world, const control::Vector3d& q_b, double t,
+              FaultInjector* faults = nullptr);
 
   /// The obstacles for the controller, num_obstacles() of them; valid until the next Update.
   const control::CircleObstacle* obstacles() const { return memory_.obstacles(); }
   int num_obstacles() const { return memory_.size(); }
-  /// The latest scan (true sensor pose).
+  /// The latest scan (true sensor pose), as the sensor took it (without injected faults).
   const sim::LidarScan& scan() const { return lidar_.scan(); }
+  /// s: the time of the scan the memory last took (ControllerInput::stamp.obstacles).
+  double stamp() const { return stamp_; }
 
  private:
   PerceptionConfig config_;
@@ -50,6 +57,8 @@ class Perception {
   // wrong place).
   double memory_half_angle_;
   long last_scan_ = -1;
+  double stamp_ = 0.0;
+  std::vector<double> ranges_;  // a faulted copy of the scan's ranges, num_beams
 };
 
 }  // namespace mm::scenario

@@ -30,6 +30,7 @@
 #include "mm/control/controller.h"
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/faults.h"
 #include "mm/sim/config.h"
 #include "mm/sim/human.h"
 #include "mm/sim/lidar.h"
@@ -186,6 +187,8 @@ struct Scenario {
   sim::HumanConfig human;  ///< a virtual human pulling the EE; path_m: at most 1000 points
   LidarSettings lidar;     ///< obstacle sensing (environment.obstacles)
   OutputSettings outputs;
+  /// Injected sensor and actuation faults (faults.h), at most kMaxFaults; empty: none.
+  std::vector<FaultSpec> faults;
 };
 
 /// A bad scenario file or override. what() is the whole one-line message, ready to print:

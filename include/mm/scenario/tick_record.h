@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 
 #include "mm/control/controller.h"
@@ -22,11 +23,12 @@ struct TickRecord {
   control::Pose ee;          ///< the true EE pose (site tool_tip)
   double pos_err_m = 0.0;    ///< |p_d - p_ee|
   double ori_err_rad = 0.0;  ///< rotation angle between desired and true EE orientation
-  control::Vector6d w_measured = control::Vector6d::Zero();  ///< FT reading as w_ee (N, N m)
+  /// The FT reading the controller saw as w_ee (N, N m), after any injected fault.
+  control::Vector6d w_measured = control::Vector6d::Zero();
 
   // Pressing forces (N, > 0 down; the convention of control/tasks.h has w_z < 0 then).
   double f_desired_N = 0.0;   ///< desired, -w_d,z
-  double f_measured_N = 0.0;  ///< measured, -w_ee,z
+  double f_measured_N = 0.0;  ///< measured (as the controller saw it), -w_ee,z
   double f_table_N = 0.0;     ///< true normal force of the robot on the table (0 without one)
 
   // The barrel (Fig. 11).
@@ -42,6 +44,9 @@ struct TickRecord {
   double clearance_m = std::numeric_limits<double>::infinity();
   int obstacles_seen = 0;  ///< obstacles the controller was given (from the lidar)
   bool new_scan = false;   ///< a lidar scan was taken this tick
+
+  /// Injected faults (faults.h): bit i, the scenario's faults[i] is active (0: none).
+  std::uint64_t fault_active = 0;
 
   // The virtual human (Fig. 9).
   Eigen::Vector3d f_human_N = Eigen::Vector3d::Zero();  ///< its force on the EE (world)

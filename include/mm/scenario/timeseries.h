@@ -31,6 +31,7 @@ struct TimeseriesColumn {
 /// pose-tracking runs keep their columns.
 struct ColumnGroups {
   bool table = false, barrel = false, human = false, obstacles = false;
+  bool faults = false;  ///< fault_active, input_faults
 };
 
 /// The groups of a scenario, from its configuration: the scene builds a table or a barrel

@@ -73,6 +73,13 @@ class World {
   /// actuation.latency_ticks control periods after the tick at which it is set.
   void SetCommand(const control::Vector9d& u);
 
+  /// The delay (control periods, clamped into [kMinLatencyTicks, kMaxLatencyTicks]) of the
+  /// commands the coming Steps store, until changed again; Reset restores
+  /// actuation.latency_ticks. With varying delays the servo follows the newest command that has
+  /// arrived (an older one arriving later is stale and ignored), as a driver that drops
+  /// out-of-order packets. For injected latency jitter; a constant value changes nothing.
+  void SetLatencyTicks(int ticks);
+
   /// Advances exactly one control period (control_period_s / timestep_s physics steps).
   void Step();
 
@@ -164,11 +171,13 @@ class World {
   control::Vector9d velocity_limit_ = control::Vector9d::Zero();
 
   // Actuation state.
-  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};        // ring, indexed by tick
-  control::Vector9d command_ = control::Vector9d::Zero();                // the latest SetCommand
-  control::Vector9d v_follow_ = control::Vector9d::Zero();               // followed input velocity
-  control::Vector9d q_target_ = control::Vector9d::Zero();               // servo reference position
-  control::Vector9d qdot_ref_ = control::Vector9d::Zero();               // servo reference velocity
+  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};  // ring, indexed by tick
+  std::array<int, kMaxLatencyTicks + 1> pending_latency_{};        // each pending command's delay
+  int latency_ = 1;                                         // delay of the next stored command
+  control::Vector9d command_ = control::Vector9d::Zero();   // the latest SetCommand
+  control::Vector9d v_follow_ = control::Vector9d::Zero();  // followed input velocity
+  control::Vector9d q_target_ = control::Vector9d::Zero();  // servo reference position
+  control::Vector9d qdot_ref_ = control::Vector9d::Zero();  // servo reference velocity
   std::vector<double> accel_scratch_, inertial_scratch_, qvel_scratch_;  // nv, sized once
   control::Vector9d accel_limit_ = control::Vector9d::Zero();
   control::Vector9d kp_ = control::Vector9d::Zero(), kd_ = control::Vector9d::Zero();
