@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr ColumnGroups kAll{true, true, true, true};
+constexpr ColumnGroups kAll{true, true, true, true, true};
 
 std::vector<std::string> Names(const std::vector<TimeseriesColumn>& columns) {
   std::vector<std::string> names;
@@ -50,10 +50,11 @@ TEST(TimeseriesColumns, TheBaseColumnsComeFirstAndEachGroupAddsItsOwn) {
   EXPECT_EQ(std::vector<std::string>(all.begin(), all.begin() + 46), base);
   const std::vector<std::string> groups(all.begin() + 46, all.end());
   EXPECT_EQ(groups, (std::vector<std::string>{
-                        "fd_press_N", "f_table_true_N", "barrel_x_m", "barrel_y_m",
-                        "barrel_yaw_rad", "f_barrel_true_N", "push_contact", "n_push_x", "n_push_y",
-                        "perturbation_on", "clearance_m", "obstacles_seen", "human_fx_N",
-                        "human_fy_N", "human_fz_N", "leader_x_m", "leader_y_m", "leader_z_m"}));
+                        "fd_press_N",     "f_table_true_N",  "barrel_x_m",   "barrel_y_m",
+                        "barrel_yaw_rad", "f_barrel_true_N", "push_contact", "n_push_x",
+                        "n_push_y",       "perturbation_on", "clearance_m",  "obstacles_seen",
+                        "human_fx_N",     "human_fy_N",      "human_fz_N",   "leader_x_m",
+                        "leader_y_m",     "leader_z_m",      "fault_active", "input_faults"}));
   EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "unique names";
 }
 
@@ -63,6 +64,23 @@ TEST(TimeseriesColumns, TheRunnersNamesAreTheRegistrys) {
   EXPECT_EQ(TimeseriesColumnNames(s), Names(TimeseriesColumns(GroupsOf(s))));
   EXPECT_TRUE(GroupsOf(s).barrel);
   EXPECT_FALSE(GroupsOf(s).table);
+}
+
+// fault_active and input_faults are there exactly when the scenario has faults.
+TEST(TimeseriesColumns, FaultColumnsOnlyWithFaults) {
+  const Scenario plain = LoadScenarioString("duration_s: 1\n", "a.yaml");
+  const Scenario faulty = LoadScenarioString(
+      "duration_s: 1\nfaults:\n  - {type: ft_freeze, t_s: 0.5, duration_s: 0.1}\n", "b.yaml");
+  EXPECT_FALSE(GroupsOf(plain).faults);
+  EXPECT_TRUE(GroupsOf(faulty).faults);
+  const std::vector<std::string> a = TimeseriesColumnNames(plain);
+  const std::vector<std::string> b = TimeseriesColumnNames(faulty);
+  EXPECT_EQ(std::count(a.begin(), a.end(), "fault_active"), 0);
+  EXPECT_EQ(std::count(a.begin(), a.end(), "input_faults"), 0);
+  ASSERT_EQ(b.size(), a.size() + 2);
+  EXPECT_EQ(std::vector<std::string>(b.begin(), b.begin() + a.size()), a);
+  EXPECT_EQ(b[a.size()], "fault_active");
+  EXPECT_EQ(b[a.size() + 1], "input_faults");
 }
 
 TEST(TimeseriesColumns, EachGetterReadsItsFieldOfTheRecord) {
@@ -84,6 +102,8 @@ TEST(TimeseriesColumns, EachGetterReadsItsFieldOfTheRecord) {
   tick.push_contact = true;
   tick.obstacles_seen = 4;
   tick.leader_m << 0.0, 0.0, 7.0;
+  tick.fault_active = 5;
+  out.input_faults = control::kBaseStale | control::kWrenchSpike;
   const std::vector<TimeseriesColumn> c = TimeseriesColumns(kAll);
   EXPECT_EQ(Value(c, "t_s", tick), 1.5);
   EXPECT_EQ(Value(c, "q_base_yaw_rad", tick), 12.0);
@@ -104,6 +124,8 @@ TEST(TimeseriesColumns, EachGetterReadsItsFieldOfTheRecord) {
   EXPECT_EQ(Value(c, "perturbation_on", tick), 0.0);
   EXPECT_EQ(Value(c, "obstacles_seen", tick), 4.0);
   EXPECT_EQ(Value(c, "leader_z_m", tick), 7.0);
+  EXPECT_EQ(Value(c, "fault_active", tick), 5.0);
+  EXPECT_EQ(Value(c, "input_faults", tick), 33.0);
   EXPECT_NEAR(Value(TimingColumns(), "solve_time_us", tick), 2.0, 1e-12);
 }
 
@@ -113,10 +135,10 @@ TEST(TimeseriesColumns, CodesCountsAndFlagsAreIntegerColumns) {
     if (c.kind == ColumnKind::kInteger) integers.insert(c.name);
     EXPECT_EQ(c.kind == ColumnKind::kTime, c.name == "t_s") << c.name;
   }
-  EXPECT_EQ(integers,
-            (std::set<std::string>{"qp1_status", "qp1_iterations", "qp2_status", "qp2_iterations",
-                                   "active_constraints", "obstacle_rows", "fallback",
-                                   "push_contact", "perturbation_on", "obstacles_seen"}));
+  EXPECT_EQ(integers, (std::set<std::string>{
+                          "qp1_status", "qp1_iterations", "qp2_status", "qp2_iterations",
+                          "active_constraints", "obstacle_rows", "fallback", "push_contact",
+                          "perturbation_on", "obstacles_seen", "fault_active", "input_faults"}));
 }
 
 TEST(Timeseries, WritesTheHeaderAndOneRowPerAppendWithoutAllocating) {

@@ -190,6 +190,41 @@ TEST_P(Latency, CommandStepShowsLatencyThenAccelerationLimitedRamp) {
 
 INSTANTIATE_TEST_SUITE_P(Ticks, Latency, ::testing::Values(1, 3));
 
+// Varying delays (latency jitter): the servo follows the newest command that has arrived, the
+// command of the largest tick j <= n with j + delay_j <= n. Commands small enough that the
+// followed velocity reaches each within one tick tell which one acts.
+TEST(Latency, SetLatencyTicksFollowsTheNewestArrivedCommand) {
+  World world(Quiet());
+  world.Reset(StandardHome(0.0, 0.0, 0.0));
+  std::mt19937_64 rng(11);
+  std::vector<int> delay;
+  for (int n = 0; n < 120; ++n) {
+    delay.push_back(n < 40 ? 2 : 1 + static_cast<int>(rng() % 6));
+    world.SetLatencyTicks(delay.back());
+    Vector9d u = Vector9d::Zero();
+    u[3] = 1e-3 * (n + 1);
+    world.SetCommand(u);
+    world.Step();
+    // After the step of tick n: the command that acted during it.
+    int applied = -1;
+    for (int j = n; j >= 0 && applied < 0; --j) {
+      if (j + delay[j] <= n) applied = j;
+    }
+    // Among the commands that arrived, the newest: no later tick may have arrived earlier.
+    const double expected = applied < 0 ? 0.0 : 1e-3 * (applied + 1);
+    EXPECT_NEAR(world.FollowedVelocity()[3], expected, 1e-12) << "tick " << n;
+  }
+  // Reset restores the configured delay.
+  world.Reset(StandardHome(0.0, 0.0, 0.0));
+  Vector9d u = Vector9d::Zero();
+  u[3] = 0.01;
+  world.SetCommand(u);
+  world.Step();
+  EXPECT_EQ(world.FollowedVelocity()[3], 0.0);
+  world.Step();
+  EXPECT_NEAR(world.FollowedVelocity()[3], 0.01, 1e-12);
+}
+
 // The servo's stiffness is explicit and its gains come from diag(M) only; the coupled modes
 // are up to ~18 times stiffer than a joint alone (ValidateStability). Over random arm
 // configurations and commands the joints must stay stable and, thanks to the inertial

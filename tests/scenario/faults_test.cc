@@ -1,0 +1,139 @@
+// The `faults:` section of the scenario schema (faults.h, scenario_fields.h): names, defaults,
+// the round trip, and the messages for bad entries (file:line:col, key path).
+#include "mm/scenario/faults.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "mm/scenario/scenario.h"
+
+namespace mm::scenario {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+Scenario Load(const std::string& yaml) { return LoadScenarioString(yaml, "test.yaml"); }
+
+std::string Error(const std::string& yaml) {
+  try {
+    Load(yaml);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ScenarioError for:\n" << yaml;
+  return "";
+}
+
+TEST(FaultType, NamesAreTheFileNames) {
+  const char* names[] = {"lidar_blackout", "lidar_ghosts",  "lidar_occlusion", "ft_spike",
+                         "ft_freeze",      "ft_bias_drift", "mocap_dropout",   "mocap_jump",
+                         "encoder_freeze", "command_drop",  "latency_jitter"};
+  for (int i = 0; i < kNumFaultTypes; ++i) {
+    EXPECT_EQ(ToString(static_cast<FaultType>(i)), names[i]);
+  }
+}
+
+TEST(FaultSpec, ActiveOnItsHalfOpenInterval) {
+  FaultSpec f;
+  f.t_s = 1.0;
+  f.duration_s = 0.5;
+  EXPECT_FALSE(f.ActiveAt(0.992));
+  EXPECT_TRUE(f.ActiveAt(1.0));
+  EXPECT_TRUE(f.ActiveAt(1.496));
+  EXPECT_FALSE(f.ActiveAt(1.5));
+}
+
+TEST(FaultsSchema, NoFaultsByDefault) { EXPECT_TRUE(Load("duration_s: 1\n").faults.empty()); }
+
+TEST(FaultsSchema, ReadsEveryParameterAndKeepsDefaults) {
+  const Scenario s = Load(
+      "faults:\n"
+      "  - {type: lidar_occlusion, t_s: 2, duration_s: 3, sector_rad: [-0.2, 0.4]}\n"
+      "  - {type: ft_spike, t_s: 1, duration_s: 1, force_N: [1, 2, 3], spike_every_s: 0.1}\n"
+      "  - {type: encoder_freeze, t_s: 0, duration_s: 0.5, joint: 6}\n"
+      "  - {type: latency_jitter, t_s: 4, duration_s: 1, max_ticks: 16}\n");
+  ASSERT_EQ(s.faults.size(), 4u);
+  EXPECT_EQ(s.faults[0].type, FaultType::kLidarOcclusion);
+  EXPECT_EQ(s.faults[0].t_s, 2.0);
+  EXPECT_EQ(s.faults[0].duration_s, 3.0);
+  EXPECT_EQ(s.faults[0].sector_rad, Eigen::Vector2d(-0.2, 0.4));
+  EXPECT_EQ(s.faults[0].count, FaultSpec{}.count);  // another type's parameter: its default
+  EXPECT_EQ(s.faults[1].force_N, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(s.faults[1].spike_every_s, 0.1);
+  EXPECT_EQ(s.faults[2].joint, 6);
+  EXPECT_EQ(s.faults[3].max_ticks, 16);
+}
+
+TEST(FaultsSchema, RoundTrip) {
+  const Scenario a = Load(
+      "faults:\n"
+      "  - {type: mocap_jump, t_s: 2, duration_s: 1, offset: [0.1, -0.2, 0.05]}\n"
+      "  - {type: command_drop, t_s: 3, duration_s: 2, probability: 0.25}\n");
+  const std::string written = ToYaml(a);
+  EXPECT_THAT(written, HasSubstr("faults:"));
+  const Scenario b = LoadScenarioString(written, "test.yaml");
+  ASSERT_EQ(b.faults.size(), 2u);
+  EXPECT_EQ(b.faults[0].type, FaultType::kMocapJump);
+  EXPECT_EQ(b.faults[0].offset, a.faults[0].offset);
+  EXPECT_EQ(b.faults[1].probability, 0.25);
+  EXPECT_EQ(ToYaml(b), written);
+}
+
+TEST(FaultsSchema, BadTypeSuggestsTheNearestName) {
+  EXPECT_THAT(
+      Error("duration_s: 10\nfaults:\n  - {type: lidar_blakout, t_s: 1, duration_s: 1}\n"),
+      AllOf(HasSubstr("test.yaml:3:"), HasSubstr("faults[0].type: expected a fault type"),
+            HasSubstr("did you mean 'lidar_blackout'?"), HasSubstr("[valid: lidar_blackout")));
+}
+
+TEST(FaultsSchema, UnknownKeyIsAnError) {
+  EXPECT_THAT(Error("faults:\n  - {type: ft_freeze, t_s: 1, duration: 1}\n"),
+              AllOf(HasSubstr("test.yaml:2:"), HasSubstr("faults[0].duration: unknown key"),
+                    HasSubstr("did you mean 'duration_s'?")));
+}
+
+TEST(FaultsSchema, OutOfRangeParameters) {
+  const struct {
+    const char* entry;
+    const char* message;
+  } cases[] = {
+      {"{type: ft_freeze, t_s: -1}", "faults[0].t_s: expected"},
+      {"{type: ft_freeze, duration_s: 0}", "faults[0].duration_s: expected a finite number > 0"},
+      {"{type: command_drop, probability: 1.5}", "faults[0].probability: expected"},
+      {"{type: lidar_ghosts, count: 0}", "faults[0].count: expected"},
+      {"{type: latency_jitter, max_ticks: 0}", "faults[0].max_ticks: expected"},
+      {"{type: latency_jitter, max_ticks: 17}", "faults[0].max_ticks: expected"},
+      {"{type: encoder_freeze, joint: 0}", "faults[0].joint: expected"},
+      {"{type: encoder_freeze, joint: 7}", "faults[0].joint: expected"},
+      {"{type: ft_spike, spike_every_s: -0.1}", "faults[0].spike_every_s: expected"},
+      {"{type: lidar_occlusion, sector_rad: [-4, 0]}", "faults[0].sector_rad[0]: expected"},
+  };
+  for (const auto& c : cases) {
+    const std::string yaml = "faults:\n  - " + std::string(c.entry) + "\n";
+    EXPECT_THAT(Error(yaml), AllOf(HasSubstr("test.yaml:2:"), HasSubstr(c.message))) << yaml;
+  }
+}
+
+TEST(FaultsSchema, SectorMustIncrease) {
+  for (const char* sector : {"[0.5, 0.5]", "[0.5, -0.5]"}) {
+    const std::string yaml =
+        "duration_s: 10\nfaults:\n  - {type: lidar_occlusion, sector_rad: " + std::string(sector) +
+        "}\n";
+    EXPECT_THAT(Error(yaml), AllOf(HasSubstr("test.yaml:3:"),
+                                   HasSubstr("faults[0].sector_rad[1]: expected sector_rad[1] > "
+                                             "sector_rad[0] = 0.5")))
+        << yaml;
+  }
+}
+
+TEST(FaultsSchema, AtMost64Faults) {
+  std::string yaml = "faults:\n";
+  for (int i = 0; i <= kMaxFaults; ++i) yaml += "  - {type: ft_freeze}\n";
+  EXPECT_THAT(Error(yaml), AllOf(HasSubstr("faults"), HasSubstr("at most 64 faults")));
+}
+
+}  // namespace
+}  // namespace mm::scenario
