@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "mm/sim/scene.h"
@@ -57,6 +58,57 @@ TEST(Perception, ScansAtTheLidarsRateAndFindsThePost) {
   EXPECT_FALSE(perception.Update(&world, control::Vector3d::Zero(), 0.024));
   EXPECT_TRUE(perception.Update(&world, control::Vector3d::Zero(), 0.032));
   EXPECT_EQ(perception.scan().sequence, 1);
+}
+
+FaultSpec LidarFault(FaultType type, double t_s, double duration_s) {
+  FaultSpec f;
+  f.type = type;
+  f.t_s = t_s;
+  f.duration_s = duration_s;
+  return f;
+}
+
+// Through a blackout no scan reaches the memory: Update says so, the obstacles and their stamp
+// stay those of the last scan; after it, scans come again.
+TEST(Perception, BlackoutKeepsTheLastScansObstaclesAndStamp) {
+  sim::World world = WorldWithAPost();
+  Perception perception(Quiet(), world);
+  FaultInjector faults({LidarFault(FaultType::kLidarBlackout, 0.03, 0.1)}, 1, 1.0);
+  faults.BeginTick(0.0);
+  EXPECT_TRUE(perception.Update(&world, control::Vector3d::Zero(), 0.0, &faults));
+  EXPECT_EQ(perception.stamp(), 0.0);
+  const int seen = perception.num_obstacles();
+  ASSERT_GE(seen, 1);
+  for (double t = 0.032; t < 0.13; t += 0.008) {
+    faults.BeginTick(t);
+    EXPECT_FALSE(perception.Update(&world, control::Vector3d::Zero(), t, &faults)) << t;
+    EXPECT_EQ(perception.stamp(), 0.0) << t;
+    EXPECT_EQ(perception.num_obstacles(), seen) << t;
+  }
+  faults.BeginTick(0.136);  // the scan of 0.125 s went to the blackout; 0.15 s is next
+  EXPECT_FALSE(perception.Update(&world, control::Vector3d::Zero(), 0.136, &faults));
+  faults.BeginTick(0.152);
+  EXPECT_TRUE(perception.Update(&world, control::Vector3d::Zero(), 0.152, &faults));
+  EXPECT_EQ(perception.stamp(), perception.scan().t);
+  EXPECT_GT(perception.stamp(), 0.13);
+}
+
+// An occluded sector hides the post ahead from the extraction; the sensor's own scan is not
+// changed (the faults act on a copy).
+TEST(Perception, OcclusionHidesThePostAheadOnACopy) {
+  sim::World world = WorldWithAPost();
+  PerceptionConfig config = Quiet();
+  config.memory_s = 0.0;
+  Perception perception(config, world);
+  FaultSpec occlusion = LidarFault(FaultType::kLidarOcclusion, 0.0, 1.0);
+  occlusion.sector_rad = Eigen::Vector2d(-0.3, 0.3);
+  FaultInjector faults({occlusion}, 1, 1.0);
+  faults.BeginTick(0.0);
+  EXPECT_TRUE(perception.Update(&world, control::Vector3d::Zero(), 0.0, &faults));
+  EXPECT_EQ(perception.num_obstacles(), 0);
+  const sim::LidarScan& scan = perception.scan();
+  const int ahead = static_cast<int>(std::lround(-scan.angle_min / scan.angle_increment));
+  EXPECT_NEAR(scan.ranges[ahead], 2.0 - 0.1 - 0.3932, 0.02);  // the laser is 0.39 m ahead
 }
 
 TEST(Perception, PlacesTheObstaclesFromTheMeasuredBasePose) {

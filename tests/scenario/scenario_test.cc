@@ -725,7 +725,7 @@ TEST(ScenarioErrors, UnknownKey) {
   EXPECT_THAT(e, AllOf(HasSubstr("test.yaml:2:1: foo: unknown key 'foo' at the top level"),
                        HasSubstr("[valid: name, description, duration_s, seed, robot, "
                                  "controller, task, sim, noise, environment, human, outputs, "
-                                 "lidar]")));
+                                 "lidar, faults]")));
   EXPECT_THAT(e, Not(HasSubstr("did you mean")));
 }
 
