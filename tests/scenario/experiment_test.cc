@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/allocation_counter.h"
 #include "common/files.h"
 #include "common/metrics_lookup.h"
 
@@ -99,6 +101,77 @@ TEST(Experiment, MetricsFollowThePartsOfTheScenarioInAFixedOrder) {
   EXPECT_EQ(names.back(), "mujoco_warnings");
   EXPECT_FALSE(::mm::test::Has(m, "arrival_s"));        // no barrel
   EXPECT_FALSE(::mm::test::Has(m, "rms_force_err_N"));  // no table
+}
+
+// Every fault type at once on the wide-gates slalom, over [0.5, 1.5) s.
+const char* kEveryFault =
+    "faults=["
+    "{type: lidar_blackout, t_s: 0.5, duration_s: 1}, "
+    "{type: lidar_ghosts, t_s: 0.5, duration_s: 1}, "
+    "{type: lidar_occlusion, t_s: 0.5, duration_s: 1}, "
+    "{type: ft_spike, t_s: 0.5, duration_s: 1, spike_every_s: 0.1}, "
+    "{type: ft_freeze, t_s: 0.5, duration_s: 1}, "
+    "{type: ft_bias_drift, t_s: 0.5, duration_s: 1}, "
+    "{type: mocap_dropout, t_s: 0.5, duration_s: 1}, "
+    "{type: mocap_jump, t_s: 0.5, duration_s: 1}, "
+    "{type: encoder_freeze, t_s: 0.5, duration_s: 1}, "
+    "{type: command_drop, t_s: 0.5, duration_s: 1}, "
+    "{type: latency_jitter, t_s: 0.5, duration_s: 1}]";
+
+Scenario WithEveryFault(const std::string& duration) {
+  return LoadScenarioFile(::mm::test::PaperScenario("fig8_slalom_wide_gates.yaml"),
+                          {duration, kEveryFault});
+}
+
+TEST(Experiment, FaultActiveColumnAndFaultMetrics) {
+  const fs::path dir = ::mm::test::CleanTempPath("mmsim_experiment_test_", "faults");
+  Experiment experiment(WithEveryFault("duration_s=2"), dir.string());
+  while (!experiment.done()) experiment.Tick();
+  const Metrics m = experiment.Finish().metrics;
+  EXPECT_TRUE(::mm::test::Has(m, "fault_detect_s"));
+  EXPECT_EQ(::mm::test::Get(m, "fault_nan_ticks"), 0.0);
+  EXPECT_LE(::mm::test::Get(m, "fault_max_command_ratio"), 1.0 + 1e-9);
+  const std::string csv = ::mm::test::ReadFile(dir / "timeseries.csv");
+  const std::vector<std::string> lines = ::mm::test::SplitLines(csv);
+  ASSERT_EQ(lines.size(), 251u);
+  std::vector<std::string> header;
+  std::stringstream h(lines[0]);
+  for (std::string name; std::getline(h, name, ',');) header.push_back(name);
+  const auto column = std::find(header.begin(), header.end(), "fault_active") - header.begin();
+  ASSERT_LT(column, static_cast<long>(header.size()));
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<std::string> cells;
+    std::stringstream row(lines[k]);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    const double t = std::stod(cells[0]);
+    const bool active = t >= 0.5 - 1e-9 && t < 1.5 - 1e-9;
+    EXPECT_EQ(cells[column], active ? "2047" : "0") << "t = " << t;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Experiment, TicksWithFaultsDoNotAllocate) {
+  Experiment experiment(WithEveryFault("duration_s=2"), "");
+  for (int k = 0; k < 10; ++k) experiment.Tick();
+  const long before = ::mm::test::AllocationCount();
+  while (!experiment.done()) experiment.Tick();
+  EXPECT_EQ(::mm::test::AllocationCount() - before, 0);
+}
+
+// Faults that change nothing (no command lost, the nominal one-tick delay) leave the run as it
+// is without them.
+TEST(Experiment, IdleFaultsChangeNothing) {
+  const std::string file = ::mm::test::PaperScenario("fig8_slalom_wide_gates.yaml");
+  const Scenario plain = LoadScenarioFile(file, {"duration_s=2"});
+  const Scenario idle = LoadScenarioFile(
+      file, {"duration_s=2",
+             "faults=[{type: command_drop, t_s: 0.5, duration_s: 1, probability: 0}, "
+             "{type: latency_jitter, t_s: 0.5, duration_s: 1, max_ticks: 1}]"});
+  const Metrics a = RunScenario(plain, {}).metrics;
+  const Metrics b = RunScenario(idle, {}).metrics;
+  for (const auto& [name, value] : a) {
+    EXPECT_EQ(::mm::test::Get(b, name), value) << name;
+  }
 }
 
 }  // namespace
