@@ -34,7 +34,6 @@ const std::vector<std::pair<std::string, E>>& EnumChoices() {
 }
 
 const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
-const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices();
 
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
@@ -44,7 +43,6 @@ RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
 RuleError TableTopAboveSlab(const sim::TableConfig& t);
 RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e);
-RuleError SectorIncreases(const FaultSpec& f);
 // "" or the "expected" text for a timestep that does not divide the control period.
 std::string DividesControlPeriod(double timestep_s);
 
@@ -324,6 +322,11 @@ void OutputFields(A& a, OutputSettings& o) {
   a.Bool("metrics", &o.metrics, "write metrics.csv");
   a.Integer("timeseries_every", &o.timeseries_every, {1, 1000000, "write every Nth tick"});
 }
+
+// ---- Faults (fault_rules.cc holds their choices and rules) ----------------------------------
+
+const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices();
+RuleError SectorIncreases(const FaultSpec& f);
 
 // One fault of the `faults:` list (faults.h); only its type's parameters are used.
 template <class A>

@@ -15,25 +15,6 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
   return choices;
 }
 
-const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices() {
-  static const std::vector<std::pair<std::string, FaultType>> choices = [] {
-    std::vector<std::pair<std::string, FaultType>> out;
-    for (int i = 0; i < kNumFaultTypes; ++i) {
-      const FaultType type = static_cast<FaultType>(i);
-      out.emplace_back(std::string(ToString(type)), type);
-    }
-    return out;
-  }();
-  return choices;
-}
-
-RuleError SectorIncreases(const FaultSpec& f) {
-  if (f.sector_rad[0] < f.sector_rad[1]) return {};
-  return {"sector_rad[1]",
-          "expected sector_rad[1] > sector_rad[0] = " + FormatNumber(f.sector_rad[0]) + ", found " +
-              FormatNumber(f.sector_rad[1])};
-}
-
 RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o) {
   if (o.safety_m < o.influence_m) return {};
   return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(o.influence_m) +

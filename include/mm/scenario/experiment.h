@@ -42,7 +42,9 @@ class Experiment {
   Experiment(const Experiment&) = delete;
   Experiment& operator=(const Experiment&) = delete;
 
-  /// One control period at t = tick() dt: measure, perceive, control, apply, record, step.
+  /// One control period at t = tick() dt: measure, inject the scenario's faults into what the
+  /// controller sees, perceive, control, apply (unless a fault drops the command), record
+  /// (ground truth, and the measurement as the controller saw it), step.
   /// `observer` (may be null) sees the tick before the step. Throws std::runtime_error when
   /// the simulation becomes unstable; per-tick problems of the controller are counted.
   void Tick(RunObserver* observer = nullptr);
