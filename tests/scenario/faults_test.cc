@@ -5,8 +5,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <string>
 
+#include "common/metrics_lookup.h"
+#include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::scenario {
@@ -133,6 +138,33 @@ TEST(FaultsSchema, AtMost64Faults) {
   std::string yaml = "faults:\n";
   for (int i = 0; i <= kMaxFaults; ++i) yaml += "  - {type: ft_freeze}\n";
   EXPECT_THAT(Error(yaml), AllOf(HasSubstr("faults"), HasSubstr("at most 64 faults")));
+}
+
+// scenarios/faults/<type>.yaml for every type: it loads, injects that type, and runs through
+// its faults (cut 0.5 s after the last ends) with finite commands and the fault metrics.
+TEST(FaultScenarioFiles, OnePerTypeAndEachRunsThroughItsFaults) {
+  for (int i = 0; i < kNumFaultTypes; ++i) {
+    const std::string type(ToString(static_cast<FaultType>(i)));
+    const std::string path = ::mm::test::SourceDir() + "/scenarios/faults/" + type + ".yaml";
+    SCOPED_TRACE(path);
+    ASSERT_TRUE(std::filesystem::exists(path));
+    const Scenario file = LoadScenarioFile(path);
+    ASSERT_FALSE(file.faults.empty());
+    double t1 = 0.0;
+    for (const FaultSpec& f : file.faults) {
+      EXPECT_EQ(ToString(f.type), type);
+      EXPECT_GT(f.t_s, 0.0) << "a fault in the middle of the run";
+      t1 = std::max(t1, f.t_end_s());
+    }
+    EXPECT_LT(t1, file.duration_s);
+    const double cut = std::min(file.duration_s, t1 + 0.5);
+    const Scenario run =
+        LoadScenarioFile(path, {"duration_s=" + std::to_string(cut), "outputs.timeseries=false"});
+    const Metrics m = RunScenario(run, {}).metrics;
+    EXPECT_EQ(::mm::test::Get(m, "fault_nan_ticks"), 0.0);
+    EXPECT_EQ(::mm::test::Get(m, "non_finite_ticks"), 0.0);
+    EXPECT_TRUE(::mm::test::Has(m, "post_fault_pos_rms_mm"));
+  }
 }
 
 }  // namespace
