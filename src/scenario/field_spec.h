@@ -95,7 +95,8 @@ struct ListSpec {
   const char* expected = "";   // "a list of steps {t_s: ..., wrench: [...]}"
   const char* doc = "";
   std::size_t max_items = 0;
-  bool all_keys_required = false;  // each item must give every key (no defaults)
+  bool all_keys_required = false;      // each item must give every key (no defaults)
+  const char* required_key = nullptr;  // each item must give this key (the others default)
 };
 
 // A rule across fields, checked after its section was read: an empty path when it holds, else

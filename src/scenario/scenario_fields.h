@@ -361,7 +361,7 @@ template <class A>
 void FaultListFields(A& a, Scenario& s) {
   a.List("faults", &s.faults,
          ListSpec{"faults", "a list of faults {type: ..., t_s: s, duration_s: s, ...}",
-                  "injected sensor and actuation faults; empty: none", kMaxFaults, false},
+                  "injected sensor and actuation faults; empty: none", kMaxFaults, false, "type"},
          [](auto& f, FaultSpec& fault) { FaultFields(f, fault); });
 }
 

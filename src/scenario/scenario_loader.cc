@@ -138,7 +138,8 @@ void Loader::CheckList(const YAML::Node& n, const std::string& path, const ListS
 void Loader::RequireAll(const YAML::Node& item, const std::string& path, const Keys& keys) const {
   for (std::string_view k : keys) {
     if (item[std::string(k)]) continue;
-    const std::string all = keys.size() == 2
+    const std::string all = keys.size() == 1 ? std::string(keys[0])
+                            : keys.size() == 2
                                 ? "both " + std::string(keys[0]) + " and " + std::string(keys[1])
                                 : "all of " + Join(keys);
     r_.Fail(item, path, "expected " + all + ", found no " + std::string(k));

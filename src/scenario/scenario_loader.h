@@ -123,6 +123,7 @@ class Loader {
         fields(keys);
         RequireAll(n[i], item_path, keys.keys);
       }
+      if (spec.required_key) RequireAll(n[i], item_path, {spec.required_key});
       out->push_back(std::move(item));
     }
   }

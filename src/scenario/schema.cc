@@ -132,6 +132,7 @@ class SchemaWriter {
       T defaults;
       SchemaWriter inner(&item);
       inner.require_all_ = s.all_keys_required;
+      inner.required_key_ = s.required_key;
       item_fields(inner, defaults);
     }
     Add(k, Described(ListOf(std::move(item), 0, s.max_items), s.doc));
@@ -163,13 +164,18 @@ class SchemaWriter {
 
   void Finish() {
     object_->Set("properties", std::move(properties_));
-    if (require_all_) object_->Set("required", std::move(required_));
+    if (require_all_) {
+      object_->Set("required", std::move(required_));
+    } else if (required_key_) {
+      object_->Set("required", Json::Array().Push(Json::String(required_key_)));
+    }
   }
 
   Json* object_;
   Json properties_;
   Json required_ = Json::Array();
   bool require_all_ = false;
+  const char* required_key_ = nullptr;
   std::string rules_;
 };
 

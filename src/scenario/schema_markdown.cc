@@ -95,8 +95,10 @@ class DocWriter {
     Put(k, "list of maps",
         "at most " + std::to_string(s.max_items) + " " + s.item_what + "; see " + Code(item), "[]",
         s.doc);
-    const std::size_t child = Open(
-        std::string(k) + "[i]", s.all_keys_required ? "one item; every key required" : "one item");
+    const std::string what = s.all_keys_required ? "one item; every key required"
+                             : s.required_key    ? "one item; " + Code(s.required_key) + " required"
+                                                 : "one item";
+    const std::size_t child = Open(std::string(k) + "[i]", what);
     T defaults;
     DocWriter inner(tables_, child);
     item_fields(inner, defaults);

@@ -94,6 +94,12 @@ TEST(FaultsSchema, BadTypeSuggestsTheNearestName) {
             HasSubstr("did you mean 'lidar_blackout'?"), HasSubstr("[valid: lidar_blackout")));
 }
 
+TEST(FaultsSchema, EveryFaultNamesItsType) {
+  EXPECT_THAT(
+      Error("duration_s: 10\nfaults:\n  - {t_s: 1, duration_s: 1}\n"),
+      AllOf(HasSubstr("test.yaml:3:"), HasSubstr("faults[0]: expected type, found no type")));
+}
+
 TEST(FaultsSchema, UnknownKeyIsAnError) {
   EXPECT_THAT(Error("faults:\n  - {type: ft_freeze, t_s: 1, duration: 1}\n"),
               AllOf(HasSubstr("test.yaml:2:"), HasSubstr("faults[0].duration: unknown key"),

@@ -166,6 +166,9 @@ TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
       "robot: {arm: standart}\n",                            // home name
       "task: {wrench_schedule: [{t_s: 1}]}\n",               // a required key missing
       "environment: {obstacles: [{position_m: [1, 1], radius: 1}]}\n",  // unknown item key
+      "faults: [{t_s: 1, duration_s: 1}]\n",                            // a fault without type
+      "faults: [{type: lidar_blakout}]\n",                              // fault type
+      "faults: [{type: encoder_freeze, joint: 7}]\n",                   // integer out of range
   };
   const std::vector<std::string> bad_verdicts = Verdicts(bad);
   for (std::size_t i = 0; i < bad.size(); ++i) {
@@ -176,7 +179,8 @@ TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
   const std::vector<std::string> good = {
       "controller: {max_torque_error_Nm: .inf, Q: 10, bounds: {arm: 0.5}}\n",
       "lidar: {enabled: null, noise: false}\n", "robot: {arm: [0, -2, -1.5, -2, -1.5, 1.5]}\n",
-      "duration_s: 1e3\nseed: 18446744073709551615\n"};
+      "duration_s: 1e3\nseed: 18446744073709551615\n",
+      "faults: [{type: ft_spike, t_s: 2, force_N: [0, 0, -10]}]\n"};
   const std::vector<std::string> good_verdicts = Verdicts(good);
   for (std::size_t i = 0; i < good.size(); ++i) {
     EXPECT_NO_THROW(LoadScenarioString(good[i], "good.yaml")) << good[i];
