@@ -13,6 +13,7 @@
 #include "mm/control/controller.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/fault_injector.h"
 #include "mm/scenario/metric_accumulator.h"
 #include "mm/scenario/metrics.h"
 #include "mm/scenario/perception.h"
@@ -41,7 +42,9 @@ class Experiment {
   Experiment(const Experiment&) = delete;
   Experiment& operator=(const Experiment&) = delete;
 
-  /// One control period at t = tick() dt: measure, perceive, control, apply, record, step.
+  /// One control period at t = tick() dt: measure, inject the scenario's faults into what the
+  /// controller sees, perceive, control, apply (unless a fault drops the command), record
+  /// (ground truth, and the measurement as the controller saw it), step.
   /// `observer` (may be null) sees the tick before the step. Throws std::runtime_error when
   /// the simulation becomes unstable; per-tick problems of the controller are counted.
   void Tick(RunObserver* observer = nullptr);
@@ -74,6 +77,7 @@ class Experiment {
   control::WholeBodyController controller_;
   const control::Trajectory trajectory_;  // relative to the EE's start pose
   std::optional<Perception> perception_;
+  std::optional<FaultInjector> faults_;  // only when the scenario has faults
   const double dt_;
   const long num_ticks_;
   long tick_ = 0;
@@ -82,6 +86,7 @@ class Experiment {
   const TrackingMetrics* tracking_ = nullptr;                // in metrics_, for the summary
   std::optional<Timeseries> timeseries_, timing_;
   control::ControllerInput input_;
+  sim::Measurement measured_;  // what the controller sees: the measurement after the faults
   TickRecord record_;
 };
 
