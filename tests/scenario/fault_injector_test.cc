@@ -311,8 +311,8 @@ TEST(FaultInjector, SameSeedSameDraws) {
   EXPECT_NE(draws(7, false), draws(8, false));
 }
 
-TEST(FaultInjector, RefusesMoreThan64Faults) {
-  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(65), 1, 1.0), std::invalid_argument);
+TEST(FaultInjector, RefusesMoreThan32Faults) {
+  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(33), 1, 1.0), std::invalid_argument);
 }
 
 }  // namespace

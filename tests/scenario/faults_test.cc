@@ -140,10 +140,10 @@ TEST(FaultsSchema, SectorMustIncrease) {
   }
 }
 
-TEST(FaultsSchema, AtMost64Faults) {
+TEST(FaultsSchema, AtMost32Faults) {
   std::string yaml = "faults:\n";
   for (int i = 0; i <= kMaxFaults; ++i) yaml += "  - {type: ft_freeze}\n";
-  EXPECT_THAT(Error(yaml), AllOf(HasSubstr("faults"), HasSubstr("at most 64 faults")));
+  EXPECT_THAT(Error(yaml), AllOf(HasSubstr("faults"), HasSubstr("at most 32 faults")));
 }
 
 // scenarios/faults/<type>.yaml for every type: it loads, injects that type, and runs through

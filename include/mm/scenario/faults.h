@@ -50,7 +50,8 @@ struct FaultSpec {
   bool ActiveAt(double t) const { return t >= t_s - 1e-9 && t < t_end_s() - 1e-9; }
 };
 
-/// At most this many faults (fault_active is a 64-bit mask by list index).
-inline constexpr int kMaxFaults = 64;
+/// At most this many faults: fault_active is a bit mask by list index, written to the CSV as a
+/// double (exact up to 2^53; 32 is far beyond any experiment).
+inline constexpr int kMaxFaults = 32;
 
 }  // namespace mm::scenario
