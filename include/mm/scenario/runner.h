@@ -22,6 +22,7 @@ struct TickView {
   double t = 0.0;                                        ///< s
   const sim::World* world = nullptr;                     ///< state at t, before the step
   const control::TrajectorySample* reference = nullptr;  ///< desired pose and twist at t
+  /// What the controller measured at t, after any injected fault (scenario.h, faults:).
   const sim::Measurement* measurement = nullptr;
   const control::ControllerInput* input = nullptr;  ///< incl. the obstacles the controller used
   const control::ControllerOutput* output = nullptr;
