@@ -20,4 +20,4 @@ environment:
     - {position_m: [2, 0.6], radius_m: 0.1, height_m: 1}
 lidar: {method: clusters, inflation_m: 0.01}
 faults:
-  - {type: lidar_blackout, t_s: 6, duration_s: 3}
+  - {type: lidar_blackout, t_s: 6, duration_s: 1, recovery_s: 4}

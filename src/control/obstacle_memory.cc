@@ -52,13 +52,16 @@ void ObstacleMemory::Add(const CircleObstacle& f, int num_kept, double t) {
     seen_t_[i] = t;
     return;
   }
-  // Seen in the previous scan as an obstacle (in view, so not kept above): still confirmed.
+  // At the place of an obstacle of the previous scan (in view, so not kept above): still
+  // confirmed. The gate, not an overlap: a ghost overlapping a post must not pass as it.
   int sightings = 1;
   for (int i = 0; i < num_previous_; ++i) {
-    if (Overlap(previous_[i], f)) sightings = config_.confirm_scans;
+    if ((previous_[i].p_W - f.p_W).norm() < config_.confirm_gate_m) {
+      sightings = config_.confirm_scans;
+    }
   }
   for (int c = 0; c < num_candidates_; ++c) {
-    if (Overlap(candidates_[c].circle, f))
+    if ((candidates_[c].circle.p_W - f.p_W).norm() < config_.confirm_gate_m)
       sightings = std::max(sightings, candidates_[c].sightings + 1);
   }
   if (sightings >= config_.confirm_scans) {

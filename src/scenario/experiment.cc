@@ -167,17 +167,20 @@ void Experiment::Tick(RunObserver* observer) {
     faults_->BeginTick(t);
     faults_->ApplyToMeasurement(&measured_, &input_.stamp);
   }
+  input_.q = measured_.q;
+  input_.w_ee = measured_.w_ee;
   record_.new_scan = false;
   if (perception_) {
+    // The scan is placed where the controller believes the base is: the motion capture when
+    // it is fresh and plausible, else the odometry (mm/control/watchdog.h).
+    const control::Vector3d base = controller_.BaseEstimate(input_);
     FaultInjector* faults = faults_ ? &*faults_ : nullptr;
-    record_.new_scan = perception_->Update(&world_, measured_.q.head<3>(), t, faults);
+    record_.new_scan = perception_->Update(&world_, base, t, faults);
     input_.obstacles = perception_->obstacles();
     input_.num_obstacles = perception_->num_obstacles();
     input_.stamp.obstacles = perception_->stamp();
   }
   const control::TrajectorySample ref = trajectory_.Evaluate(t);
-  input_.q = measured_.q;
-  input_.w_ee = measured_.w_ee;
   input_.desired = ref.pose;
   input_.V_d = ref.twist;
   input_.w_d = DesiredWrench(scenario_.task, t);

@@ -9,9 +9,8 @@ namespace mm::scenario {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kSlackS = 1e-9;       // tick times k dt against fault times
-constexpr double kRestSpeed = 1e-3;    // m/s or rad/s: every joint slower is at rest
-constexpr double kSettleAfterS = 2.0;  // the tracking error counts from t1 + 2 s
+constexpr double kSlackS = 1e-9;     // tick times k dt against fault times
+constexpr double kRestSpeed = 1e-3;  // m/s or rad/s: every joint slower is at rest
 
 bool Stopping(const control::ControllerOutput& out) {
   return out.input_faults != 0 || out.fallback == control::Fallback::kSafeStop ||
@@ -37,9 +36,11 @@ FaultMetrics::FaultMetrics(const std::vector<FaultSpec>& faults,
   // The faults in any order: t0 the earliest start, t1 the latest end.
   t0_ = faults.front().t_s;
   t1_ = faults.front().t_end_s();
+  t_settled_ = t1_;
   for (const FaultSpec& f : faults) {
     t0_ = std::min(t0_, f.t_s);
     t1_ = std::max(t1_, f.t_end_s());
+    t_settled_ = std::max(t_settled_, f.t_end_s() + f.recovery_s);
   }
 }
 
@@ -57,14 +58,18 @@ void FaultMetrics::Add(const TickRecord& tick) {
   t_previous_ = t;
   q_previous_ = tick.q;
 
-  max_force_N_ = std::max({max_force_N_, tick.f_table_N, tick.f_barrel_N});
+  // The worst force while the fault can act: from its start to the end of its recovery (an
+  // impact before it, e.g. the barrel's at 0.5 s, is the fault-free run's).
+  if (t >= t0_ - kSlackS && t < t_settled_ - kSlackS) {
+    max_force_N_ = std::max({max_force_N_, tick.f_table_N, tick.f_barrel_N});
+  }
   if (!out.u.allFinite()) ++nan_ticks_;
   for (int i = 0; i < control::kNumJoints; ++i) {
     const double u = out.u[i];
     if (!std::isfinite(u)) continue;
     max_ratio_ = std::max(max_ratio_, Ratio(u, u >= 0.0 ? bound_hi_[i] : bound_lo_[i]));
   }
-  if (t >= t1_ + kSettleAfterS - kSlackS) {
+  if (t >= t_settled_ - kSlackS) {
     const double err_mm = 1e3 * tick.pos_err_m;
     sum_sq_mm_ += err_mm * err_mm;
     ++n_post_;

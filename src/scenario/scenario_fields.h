@@ -389,6 +389,8 @@ void FaultFields(A& a, FaultSpec& f) {
            {Between(0.0, 1.0), "", "command_drop: chance that a period's command is lost"});
   a.Integer("max_ticks", &f.max_ticks,
             {1, sim::kMaxLatencyTicks, "latency_jitter: command delay drawn in [1, max_ticks]"});
+  a.Number("recovery_s", &f.recovery_s,
+           {kNonNegative, "s", "allowed after the end to recover (post_fault_pos_rms_mm)"});
   a.Rule("sector_rad[0] < sector_rad[1]", [&] { return SectorIncreases(f); });
 }
 

@@ -42,8 +42,10 @@ struct WatchdogConfig {
   int spike_samples = 2;   ///< a jump that lasts longer than this many samples is real
   int freeze_samples = 5;  ///< identical FT samples in a row that mean frozen; 0: no check
   /// A joint commanded faster than min_rate that reads exactly the same for this long froze.
-  double joint_freeze_s = 0.1;
-  double joint_freeze_min_rate = 0.05;  ///< rad/s
+  /// Longer than the longest command latency (16 ticks, 0.128 s), so that a joint starting
+  /// to move is not taken for frozen; any motion changes an encoder reading.
+  double joint_freeze_s = 0.2;
+  double joint_freeze_min_rate = 0.01;  ///< rad/s
   /// Braking to rest: the robot's acceleration limits (base m/s^2, m/s^2, rad/s^2; arm rad/s^2).
   Vector9d brake_accel = (Vector9d() << 1.0, 1.0, 1.0, 8.0, 8.0, 8.0, 8.0, 8.0, 8.0).finished();
   double back_away_speed_mps = 0.05;  ///< when the FT sensor froze in contact

@@ -23,9 +23,11 @@ class FaultMetrics : public MetricAccumulator {
   /// fallback, minus t0), fault_safe_s (first tick after t0 at which every true joint speed,
   /// from successive true q, is below 1e-3 m/s or rad/s, minus t0), fault_resume_s (first tick
   /// at or after t1 with neither, minus t1): NaN when it never happened. fault_max_force_N
-  /// (true table or barrel contact force, over the run), fault_max_command_ratio (max over
+  /// (true table or barrel contact force, from t0 to the end of the recovery windows),
+  /// fault_max_command_ratio (max over
   /// ticks and joints of |u_i| / its bound), fault_nan_ticks (ticks with a non-finite u),
-  /// post_fault_pos_rms_mm (true EE position error from t1 + 2 s to the end; NaN if no tick).
+  /// post_fault_pos_rms_mm (true EE position error from the latest fault end + its recovery_s
+  /// to the end; NaN if no tick).
   void Write(Metrics* out) const override;
 
   double t0() const { return t0_; }
@@ -33,6 +35,7 @@ class FaultMetrics : public MetricAccumulator {
 
  private:
   double t0_ = 0.0, t1_ = 0.0;
+  double t_settled_ = 0.0;                 // max over faults of end + recovery_s
   control::Vector9d bound_hi_, bound_lo_;  // |u_max|, |u_min|
   double detect_s_, safe_s_, resume_s_;    // NaN until found
   double max_force_N_ = 0.0, max_ratio_ = 0.0;

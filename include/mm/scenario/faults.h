@@ -45,6 +45,9 @@ struct FaultSpec {
   int joint = 1;                                  ///< encoder_freeze: arm joint, 1..6
   double probability = 0.5;                       ///< command_drop: per command, in [0, 1]
   int max_ticks = 4;                              ///< latency_jitter: in [1, sim::kMaxLatencyTicks]
+  /// s, >= 0: the time the controller is given after the fault ends to be back to its
+  /// fault-free tracking (post_fault_pos_rms_mm counts from the latest end + recovery_s).
+  double recovery_s = 2.0;
 
   double t_end_s() const { return t_s + duration_s; }
   bool ActiveAt(double t) const { return t >= t_s - 1e-9 && t < t_end_s() - 1e-9; }

@@ -21,7 +21,7 @@ struct PerceptionConfig {
   int capacity = 32;         ///< obstacles kept per scan; the memory holds twice as many
   double memory_s = 30.0;    ///< how long an obstacle out of view is remembered (<= 0: not)
   double inflation_m = 0.0;  ///< added to every extracted radius
-  int confirm_scans = 2;     ///< scans a return must persist in to be an obstacle (obstacle_memory.h)
+  int confirm_scans = 5;     ///< scans a return must persist in to be an obstacle (obstacle_memory.h)
   double keep_within_m = 0.0;  ///< m: obstacles this near the base are never forgotten
 };
 

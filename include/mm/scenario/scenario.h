@@ -170,7 +170,7 @@ struct LidarSettings {
   double inflation_m = 0.0;
   /// Successive scans a return must appear in to become an obstacle: ghosts rarely repeat
   /// (mm/control/obstacle_memory.h); 1: at once.
-  int confirm_scans = 2;
+  int confirm_scans = 5;
 };
 
 /// A scenario: every value once. The configs of the controller, the world and the lidar are
