@@ -13,7 +13,9 @@ OUT holds runs.csv (written by mmsim reproduce: name, group, seed, scenario, run
 path under the scenarios folder starts with "figN" (fig6_force_regulation.yaml,
 fig10/objective_w1.yaml); otherwise the section says it is not reproduced yet. With
 --readme-figures DIR the slalom plot and a frame of the pushing video are copied to DIR (the
-README's figures; each must stay under 300 KB).
+README's figures; each must stay under 300 KB). When runs.csv has fault runs (group `faults`:
+each fault scenario and its fault-free twin), a section "Faults" follows the figures
+(tools/fault_report.py).
 
 The tables need only the standard library; plots need python3-matplotlib/-numpy/-yaml (use
 Debian's /usr/bin/python3), and are skipped with a note when they are missing.
@@ -30,6 +32,7 @@ import sys
 import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fault_report  # noqa: E402  (the Faults section)
 import mmsim_results  # noqa: E402  (readers of runs.csv and metrics.csv)
 import paper_tables  # noqa: E402  (the paper's Table I and II numbers)
 
@@ -122,6 +125,10 @@ def metric_value(v):
     if v == int(v) and abs(v) < 1e9:
         return str(int(v))
     return f"{v:.4g}"
+
+
+def metric_value_or_dash(v):
+    return "—" if v is None else metric_value(v)
 
 
 class Report:
@@ -406,6 +413,7 @@ class Report:
         self.table1()
         self.table2()
         self.figures()
+        fault_report.section(self, metric_value_or_dash)
         self.video_list()
         self.failures()
         path = os.path.join(self.out, "report.md")

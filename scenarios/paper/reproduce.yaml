@@ -5,13 +5,15 @@
 # path relative to this folder (fnmatch(3): `*` also matches `/`); a file no entry matches is
 # not run (reproduce says so). Keys of an entry:
 #   files  a pattern or a list of patterns
-#   group  table | figure: the report's part (runs.csv's group column)
+#   group  table | figure | faults: the report's part (runs.csv's group column)
 #   seeds  command_line: once per --seeds value N (default 1,2,3), with the override seed=N,
 #          as the paper averages three runs; scenario: once, with the file's own seed
 #   out    the folder under --out; {seed} stands for N (required with seeds: command_line)
 #   video  with --video, which runs record one: all (default), first_seed, none
 #   grid   overrides as for `mmsim sweep --param`: a run per point of their Cartesian
 #          product, named <file stem>_<key>-<value>...
+#   fault_free_twin  true: each run also runs with the override faults=[], named <name>_fault_free,
+#          beside it (default false; ../faults/reproduce.yaml, the plan of the fault runs)
 runs:
   # Tables I and II.
   - files: "table*"

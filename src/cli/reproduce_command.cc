@@ -1,5 +1,12 @@
 // mmsim reproduce: the runs of the scenarios folder's plan (reproduce.yaml: the Tables for each
-// seed, the figures once, the Fig. 10 grid), then runs.csv and report.md.
+// seed, the figures once, the Fig. 10 grid) and of the fault folder's plan (each fault scenario
+// and its fault-free twin), then runs.csv and report.md.
+//
+// The fault runs are a second plan, not entries of the paper's: their files live in a sibling
+// folder (scenarios/faults beside scenarios/paper), and the plan reader already says which
+// files run where. All the fault plan needs that the paper's does not is the group `faults` and
+// the entry key `fault_free_twin` (the same file again with faults=[]). Both plans' runs go
+// into one batch, so they share the worker pool, runs.csv and the report.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
@@ -44,6 +51,8 @@ constexpr long kMaxRuns = 100000;
 struct ReproduceArgs {
   std::string out_dir = "results";
   std::string scenarios_dir;                     // default: DataDir()/scenarios/paper
+  std::string faults_dir;  // default: "faults" beside scenarios_dir, if it has a reproduce.yaml
+  bool no_faults = false;
   std::vector<std::uint64_t> seeds = {1, 2, 3};  // the Table runs, averaged as in the paper
   int jobs = 0;
   std::vector<std::string> overrides;  // applied to every run (e.g. duration_s=0.5 for tests)
@@ -109,6 +118,19 @@ void AddEntryRuns(const PlanEntry& entry, const std::string& file, const std::st
                         : job.scenario ? static_cast<long>(job.scenario->seed)
                                        : -1;
       batch->runs.push_back({rel, entry.group, seed});
+      if (entry.fault_free_twin) {
+        // Named after the run it mirrors (its scenario name, or the file's stem if it failed
+        // to load), so that each pair sits side by side in the run folder.
+        const std::string name = (job.scenario ? job.scenario->name : stem) + kFaultFreeSuffix;
+        std::vector<std::string> twin_overrides = run_overrides;
+        twin_overrides.push_back("faults=[]");
+        twin_overrides.push_back("name=" + name);
+        batch->jobs.push_back(LoadJob(file, twin_overrides, root, &batch->name_to_file));
+        Job& twin = *batch->jobs.back();
+        twin.video = job.video;
+        if (twin.scenario) twin.label = folder + "/" + twin.scenario->name;
+        batch->runs.push_back({rel, entry.group, seed});
+      }
     }
   }
 }
@@ -136,7 +158,8 @@ std::vector<PlannedFile> MatchFiles(const ReproducePlan& plan,
     }
     matched.push_back({file, rel, entry});
     runs += static_cast<double>(entry->seeds == PlanSeeds::kCommandLine ? seeds : 1) *
-            static_cast<double>(entry->grid.empty() ? 1 : SweepGrid(entry->grid).size());
+            static_cast<double>(entry->grid.empty() ? 1 : SweepGrid(entry->grid).size()) *
+            (entry->fault_free_twin ? 2.0 : 1.0);
   }
   if (matched.empty()) {
     throw UsageError(plan.path + ": no scenario file of " + scen_dir + " matches an entry");
@@ -185,6 +208,31 @@ void WriteRunsCsv(const Batch& batch, const std::string& out_dir) {
       .Write((fs::path(out_dir) / "runs.csv").string());
 }
 
+// The folder of the fault runs' plan, or "" for none: --faults, else the folder "faults" beside
+// the scenarios folder when it has a plan (scenarios/faults beside scenarios/paper, installed
+// or not); a scenarios folder of one's own has no fault runs unless one puts them beside it.
+std::string FaultsDir(const ReproduceArgs& args, const std::string& scen_dir) {
+  if (args.no_faults) return "";
+  if (!args.faults_dir.empty()) return args.faults_dir;
+  fs::path scen = fs::absolute(scen_dir).lexically_normal();
+  if (!scen.has_filename()) scen = scen.parent_path();  // "dir/" normalises to "dir/"
+  const fs::path sibling = scen.parent_path() / "faults";
+  std::error_code ec;
+  if (fs::is_regular_file(sibling / kPlanFileName, ec)) return sibling.string();
+  std::fprintf(stderr, "mmsim: no fault runs: %s not found (--faults DIR names a folder)\n",
+               (sibling / kPlanFileName).string().c_str());
+  return "";
+}
+
+// The runs of the plan of `dir` (its reproduce.yaml over its scenario files) into `batch`.
+void AddPlanRuns(const std::string& dir, const ReproduceArgs& args, Batch* batch) {
+  const std::vector<std::string> files = FindScenarioFiles(dir, /*recursive=*/true);
+  const ReproducePlan plan = LoadReproducePlan((fs::path(dir) / kPlanFileName).string());
+  for (const PlannedFile& f : MatchFiles(plan, files, dir, args.seeds.size())) {
+    AddEntryRuns(*f.entry, f.file, f.rel, args, batch);
+  }
+}
+
 int ReproduceCommand(const ReproduceArgs& args, const VideoOptions& video_options) {
   if (args.video) CheckVideoSupport();
   const std::string data = control::DataDir();
@@ -193,12 +241,10 @@ int ReproduceCommand(const ReproduceArgs& args, const VideoOptions& video_option
   const std::string report_script = ReportScript(data + "/tools");
   CheckSeeds(args.seeds);
   // A folder without scenarios is reported as such, before its (missing) plan.
-  const std::vector<std::string> files = FindScenarioFiles(scen_dir, /*recursive=*/true);
-  const ReproducePlan plan = LoadReproducePlan((fs::path(scen_dir) / kPlanFileName).string());
   Batch batch;
-  for (const PlannedFile& f : MatchFiles(plan, files, scen_dir, args.seeds.size())) {
-    AddEntryRuns(*f.entry, f.file, f.rel, args, &batch);
-  }
+  AddPlanRuns(scen_dir, args, &batch);
+  const std::string faults_dir = FaultsDir(args, scen_dir);
+  if (!faults_dir.empty()) AddPlanRuns(faults_dir, args, &batch);
 
   if (args.video) CheckCameraOfFirstScenario(video_options.camera, batch.jobs);
   CheckBatchSpace("reproduce", batch.jobs, video_options, args.out_dir);
@@ -252,6 +298,11 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   repro->add_option("--scenarios,--scenarios-dir", args->scenarios_dir,
                     "Folder of the scenarios and their plan, reproduce.yaml (default: the data "
                     "folder's scenarios/paper)");
+  CLI::Option* faults = repro->add_option("--faults,--faults-dir", args->faults_dir,
+                    "Folder of the fault scenarios and their plan, reproduce.yaml: each runs as it "
+                    "is and without its faults (default: the folder 'faults' beside the scenarios "
+                    "folder, when it has a reproduce.yaml)");
+  repro->add_flag("--no-faults", args->no_faults, "Leave the fault runs out")->excludes(faults);
   repro->add_option("--seeds", args->seeds, "Noise seeds of the Table runs (averaged)")
       ->delimiter(',')
       ->capture_default_str();

@@ -17,9 +17,11 @@ namespace mm::cli {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"runs"};
-const std::vector<std::string> kEntryKeys = {"files", "group", "seeds", "out", "video", "grid"};
+const std::vector<std::string> kEntryKeys = {"files", "group", "seeds",          "out",
+                                             "video", "grid",  "fault_free_twin"};
 const std::vector<std::string> kEntryRequired = {"files", "group", "seeds", "out"};
-const std::vector<std::string> kGroups = {"table", "figure"};
+const std::vector<std::string> kGroups = {"table", "figure", "faults"};
+const std::vector<std::string> kBools = {"true", "false"};
 const std::vector<std::string> kSeeds = {"command_line", "scenario"};
 const std::vector<std::string> kVideos = {"all", "first_seed", "none"};
 constexpr const char* kSeedField = "{seed}";
@@ -218,6 +220,7 @@ PlanEntry PlanReader::Entry(const YAML::Node& node, const YAML::Mark& mark,
                               : PlanVideo::kFirstSeed;
     }
     if (f.key == "grid") e.grid = Grid(f, key);
+    if (f.key == "fault_free_twin") e.fault_free_twin = Choice(f, key, kBools) == "true";
   }
   CheckEntry(e, *out, video, path);  // `out` is required: Fields checked it is there
   return e;

@@ -1,7 +1,8 @@
 // The plan of `mmsim reproduce`, read from <scenarios folder>/reproduce.yaml: which scenario
 // files run, how often (once, or once per --seeds value), over which grid of overrides, into
-// which folder, and with or without video. The paper's plan is scenarios/paper/reproduce.yaml;
-// its comments document the keys.
+// which folder, with or without video, and with or without a fault-free twin. The paper's plan
+// is scenarios/paper/reproduce.yaml, the fault runs' scenarios/faults/reproduce.yaml; their
+// comments document the keys.
 #pragma once
 
 #include <string>
@@ -20,14 +21,20 @@ enum class PlanVideo { kAll, kFirstSeed, kNone };
 
 struct PlanEntry {
   std::vector<std::string> files;  ///< fnmatch(3) patterns on the path below the scenarios folder
-  std::string group;               ///< runs.csv's group: "table" or "figure" (the report's)
+  std::string group;  ///< runs.csv's group: "table", "figure" or "faults" (the report's part)
   PlanSeeds seeds = PlanSeeds::kScenario;
   std::string out;  ///< folder under OUT; "{seed}" stands for the seed (kCommandLine only)
   PlanVideo video = PlanVideo::kAll;
   /// "key.path=v1,v2,..." as for `mmsim sweep --param`; empty: one run per seed. A grid's runs
   /// are named <file stem><point suffix>.
   std::vector<std::string> grid;
+  /// Each run also runs once more with the override faults=[] (its fault-free twin), named
+  /// <run name>_fault_free, in the same folder: the report sets the two side by side.
+  bool fault_free_twin = false;
 };
+
+/// What a fault-free twin's name adds to its run's name.
+constexpr const char* kFaultFreeSuffix = "_fault_free";
 
 struct ReproducePlan {
   std::string path;
