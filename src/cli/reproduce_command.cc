@@ -50,8 +50,8 @@ constexpr long kMaxRuns = 100000;
 
 struct ReproduceArgs {
   std::string out_dir = "results";
-  std::string scenarios_dir;                     // default: DataDir()/scenarios/paper
-  std::string faults_dir;  // default: "faults" beside scenarios_dir, if it has a reproduce.yaml
+  std::string scenarios_dir;  // default: DataDir()/scenarios/paper
+  std::string faults_dir;     // default: "faults" beside scenarios_dir, if it has a reproduce.yaml
   bool no_faults = false;
   std::vector<std::uint64_t> seeds = {1, 2, 3};  // the Table runs, averaged as in the paper
   int jobs = 0;
@@ -298,10 +298,11 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   repro->add_option("--scenarios,--scenarios-dir", args->scenarios_dir,
                     "Folder of the scenarios and their plan, reproduce.yaml (default: the data "
                     "folder's scenarios/paper)");
-  CLI::Option* faults = repro->add_option("--faults,--faults-dir", args->faults_dir,
-                    "Folder of the fault scenarios and their plan, reproduce.yaml: each runs as it "
-                    "is and without its faults (default: the folder 'faults' beside the scenarios "
-                    "folder, when it has a reproduce.yaml)");
+  CLI::Option* faults = repro->add_option(
+      "--faults,--faults-dir", args->faults_dir,
+      "Folder of the fault scenarios and their plan, reproduce.yaml: each runs as it "
+      "is and without its faults (default: the folder 'faults' beside the scenarios "
+      "folder, when it has a reproduce.yaml)");
   repro->add_flag("--no-faults", args->no_faults, "Leave the fault runs out")->excludes(faults);
   repro->add_option("--seeds", args->seeds, "Noise seeds of the Table runs (averaged)")
       ->delimiter(',')

@@ -73,7 +73,7 @@ TEST_F(ReproducePlanTest, EntriesDecideSeedsGridsFoldersAndVideo) {
 TEST_F(ReproducePlanTest, UnknownKeysAreRefusedWithTheClosestKey) {
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figure\n    seed: scenario\n    out: f\n",
                 "4:5: runs[0].seed: unknown key 'seed' in runs[0]; did you mean 'seeds'? "
-                "[valid: files, group, seeds, out, video, grid]");
+                "[valid: files, group, seeds, out, video, grid, fault_free_twin]");
   ExpectRefused("run:\n" + kFigures + "    out: f\n",
                 "1:1: run: unknown key 'run' at the top level; did you mean 'runs'? [valid: "
                 "runs]");
@@ -87,7 +87,9 @@ TEST_F(ReproducePlanTest, BadValuesNameTheChoices) {
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figure\n    seeds: each\n    out: f\n",
                 "4:12: runs[0].seeds: expected one of [command_line, scenario], found 'each'");
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figures\n    seeds: scenario\n    out: f\n",
-                "3:12: runs[0].group: expected one of [table, figure], found 'figures'");
+                "3:12: runs[0].group: expected one of [table, figure, faults], found 'figures'");
+  ExpectRefused("runs:\n" + kFigures + "    out: f\n    fault_free_twin: yes\n",
+                "6:22: runs[0].fault_free_twin: expected one of [true, false], found 'yes'");
   ExpectRefused("runs:\n" + kFigures + "    out: f\n    video: yes\n",
                 "6:12: runs[0].video: expected one of [all, first_seed, none], found 'yes'");
   ExpectRefused("runs:\n  - files: []\n    group: figure\n    seeds: scenario\n    out: f\n",
@@ -100,10 +102,12 @@ TEST_F(ReproducePlanTest, BadValuesNameTheChoices) {
 
 TEST_F(ReproducePlanTest, MissingKeysAndEmptyPlans) {
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figure\n    seeds: scenario\n",
-                "2:5: runs[0]: missing key 'out' [keys: files, group, seeds, out, video, grid]");
+                "2:5: runs[0]: missing key 'out' [keys: files, group, seeds, out, video, grid, "
+                "fault_free_twin]");
   ExpectRefused("runs: []\n", "1:7: runs: expected a list of entries, found an empty list");
   ExpectRefused("runs:\n  - figures\n",
-                "2:5: runs[0]: expected a map of [files, group, seeds, out, video, grid], found "
+                "2:5: runs[0]: expected a map of [files, group, seeds, out, video, grid, "
+                "fault_free_twin], found "
                 "'figures'");
   const Result empty = Reproduce("");
   EXPECT_EQ(empty.code, 2);
@@ -186,14 +190,43 @@ TEST_F(ReproducePlanTest, ThePlansRunsAreBounded) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
-// The paper's plan runs every paper scenario: each file matches an entry, none is left out.
+// The paper's plan runs every paper scenario, and the fault plan every fault scenario (beside
+// its fault-free twin): each file matches an entry, none is left out.
 TEST_F(ReproducePlanTest, ThePaperPlanCoversEveryPaperScenario) {
   const Result r = Mmsim(
       "reproduce --out out --seeds 1 --no-progress --python /bin/true --set duration_s=0.008");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.err, Not(HasSubstr("not run")));
-  // 19 Table runs, 14 of the Fig. 10 grid, the other 7 figure files once.
-  EXPECT_THAT(r.out, HasSubstr("40 runs: 40 ok"));
+  // 19 Table runs, 14 of the Fig. 10 grid, the other 7 figure files once; 11 fault files twice.
+  EXPECT_THAT(r.out, HasSubstr("62 runs: 62 ok"));
+  const Result no_faults = Mmsim(
+      "reproduce --out out2 --seeds 1 --no-progress --python /bin/true --set duration_s=0.008 "
+      "--no-faults");
+  ASSERT_EQ(no_faults.code, 0) << no_faults.err;
+  EXPECT_THAT(no_faults.out, HasSubstr("40 runs: 40 ok"));
+}
+
+// fault_free_twin: each run again with faults=[], named <name>_fault_free, beside it.
+TEST_F(ReproducePlanTest, AFaultFreeTwinRunsBesideEachRun) {
+  Write("f/x.yaml",
+        "name: x\nduration_s: 0.2\nfaults: [{type: command_drop, t_s: 0, duration_s: 0.1}]\n");
+  Write("f/reproduce.yaml",
+        "runs:\n  - {files: \"*\", group: faults, seeds: scenario, out: ff, fault_free_twin: "
+        "true}\n");
+  Write("scen/fig8_a.yaml", "name: a\nduration_s: 0.1\n");
+  Write("scen/reproduce.yaml", "runs:\n" + kFigures + "    out: f\n");
+  const Result ok =
+      Mmsim("reproduce --scenarios scen --faults f --out out --no-progress --python /bin/true");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const std::vector<std::string> rows = ::mm::test::SplitLines(ReadFile(dir_ / "out" / "runs.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_THAT(rows[2], AllOf(HasSubstr("\"x\",faults,"), HasSubstr(",\"x.yaml\",\"ff/x\",ok,")));
+  EXPECT_THAT(rows[3], AllOf(HasSubstr("\"x_fault_free\",faults,"),
+                             HasSubstr(",\"x.yaml\",\"ff/x_fault_free\",ok,")));
+  EXPECT_THAT(ReadFile(dir_ / "out/ff/x_fault_free/scenario.yaml"), Not(HasSubstr("command_drop")));
+  EXPECT_THAT(ReadFile(dir_ / "out/ff/x/scenario.yaml"), HasSubstr("command_drop"));
+  const Result both = Mmsim("reproduce --scenarios scen --faults f --no-faults --out o2");
+  EXPECT_EQ(both.code, 2);
 }
 
 TEST_F(ReproducePlanTest, SuiteLeavesThePlanOut) {

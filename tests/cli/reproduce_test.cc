@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::mm::test::ReadFile;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -129,6 +131,77 @@ TEST_F(CliTest, ReproduceFillsTheReportFromTheRuns) {
     EXPECT_TRUE(fs::exists(out / "plots" / "fig5_paths.png"));
     EXPECT_TRUE(fs::exists(out / "plots" / "fig8_slalom.png"));
   }
+}
+
+// The fault runs: each file of the fault folder (here the default, "faults" beside the
+// scenarios folder, with the real plan) as it is and with faults=[], in runs.csv as group
+// faults, and one row per file in the report's Faults section; --no-faults leaves them out.
+TEST_F(CliTest, ReproduceRunsEachFaultFileAndItsFaultFreeTwin) {
+  const fs::path scen = dir_ / "scenarios", faults = dir_ / "faults";
+  fs::create_directories(scen);
+  fs::create_directories(faults);
+  fs::copy(source_ / "scenarios/paper/reproduce.yaml", scen / "reproduce.yaml");
+  fs::copy(source_ / "scenarios/faults/reproduce.yaml", faults / "reproduce.yaml");
+  std::ofstream(scen / "fig8_test_line.yaml")
+      << "name: fig8_test_line\ntask: {mode: pose, trajectory: {type: line}}\n";
+  std::ofstream(faults / "drop.yaml")
+      << "name: drop\ntask: {trajectory: {type: line}}\n"
+         "faults:\n  - {type: command_drop, t_s: 0.2, duration_s: 0.2, probability: 0.5}\n";
+  std::ofstream(faults / "jitter.yaml")
+      << "task: {trajectory: {type: line}}\n"
+         "faults:\n  - {type: latency_jitter, t_s: 0.1, duration_s: 0.3, max_ticks: 4}\n"
+         "  - {type: encoder_freeze, t_s: 0.3, duration_s: 0.1, joint: 2}\n";
+
+  const Result r = Mmsim(
+      "reproduce --scenarios scenarios --out out --jobs 2 --set duration_s=0.8 --no-progress");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("5 runs: 5 ok"));
+  const fs::path out = dir_ / "out";
+  std::map<std::string, std::string> fault_rows;  // name -> the row
+  for (const std::string& line : Split(ReadFile(out / "runs.csv"), '\n')) {
+    if (line.find(",faults,") != std::string::npos) {
+      std::string name = Split(line, ',')[0];  // quoted
+      fault_rows[name.substr(1, name.size() - 2)] = line;
+    }
+  }
+  ASSERT_EQ(fault_rows.size(), 4u);
+  for (const std::string name : {"drop", "drop_fault_free", "jitter", "jitter_fault_free"}) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(fault_rows.count(name), 1u);
+    EXPECT_THAT(fault_rows[name], HasSubstr(",\"faults/" + name + "\",ok,"));
+  }
+  // The twin is the same file without its faults: no fault metrics.
+  EXPECT_EQ(ReadMetrics(out / "faults/drop/metrics.csv").count("fault_detect_s"), 1u);
+  EXPECT_EQ(ReadMetrics(out / "faults/drop_fault_free/metrics.csv").count("fault_detect_s"), 0u);
+
+  const std::string report = ReadFile(out / "report.md");
+  ASSERT_THAT(report, HasSubstr("## Faults"));
+  EXPECT_LT(report.find("## Figures"), report.find("## Faults"));
+  for (const std::string stem : {"drop", "jitter"}) {
+    SCOPED_TRACE(stem);
+    const auto row = Row(report, "## Faults", "`" + stem + "`");
+    ASSERT_EQ(row.size(), 12u);
+    // RMS pos.: the fault run's and the twin's metrics.csv, as printed (4 significant digits).
+    const auto rms = Split(row[9], '/');
+    ASSERT_EQ(rms.size(), 2u);
+    for (int k = 0; k < 2; ++k) {
+      const std::string run = stem + (k == 0 ? "" : "_fault_free");
+      const double v = ReadMetrics(out / "faults" / run / "metrics.csv").at("rms_pos_err_mm");
+      EXPECT_NEAR(std::stod(Trim(rms[k])), v, 5e-4 * std::abs(v) + 1e-9) << run;
+    }
+  }
+  EXPECT_THAT(Row(report, "## Faults", "`jitter`")[1], "latency_jitter, encoder_freeze");
+  std::string section = report.substr(report.find("## Faults"));
+  section = section.substr(0, section.find("\n## "));
+  int rows = 0;
+  for (const std::string& line : Split(section, '\n')) rows += line.rfind("| `", 0) == 0;
+  EXPECT_EQ(rows, 2) << section;
+
+  const Result none = Mmsim(
+      "reproduce --scenarios scenarios --out none --no-faults --set duration_s=0.2 --no-progress");
+  ASSERT_EQ(none.code, 0) << none.out << none.err;
+  EXPECT_THAT(ReadFile(dir_ / "none/runs.csv"), Not(HasSubstr(",faults,")));
+  EXPECT_THAT(ReadFile(dir_ / "none/report.md"), Not(HasSubstr("## Faults")));
 }
 
 TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
