@@ -153,7 +153,7 @@ TEST_F(CliTest, ReproduceRunsEachFaultFileAndItsFaultFreeTwin) {
          "  - {type: encoder_freeze, t_s: 0.3, duration_s: 0.1, joint: 2}\n";
 
   const Result r = Mmsim(
-      "reproduce --scenarios scenarios --out out --jobs 2 --set duration_s=0.8 --no-progress");
+      "reproduce --scenarios scenarios --out out --jobs 2 --set duration_s=2.6 --no-progress");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("5 runs: 5 ok"));
   const fs::path out = dir_ / "out";
@@ -189,6 +189,13 @@ TEST_F(CliTest, ReproduceRunsEachFaultFileAndItsFaultFreeTwin) {
       const double v = ReadMetrics(out / "faults" / run / "metrics.csv").at("rms_pos_err_mm");
       EXPECT_NEAR(std::stod(Trim(rms[k])), v, 5e-4 * std::abs(v) + 1e-9) << run;
     }
+    // Post-fault RMS (from 2 s after the last fault's end, 0.4 s): the fault run's metric,
+    // and the twin's over the same window, from its timeseries.
+    const auto post = Split(row[11], '/');
+    ASSERT_EQ(post.size(), 2u);
+    const double v = ReadMetrics(out / "faults" / stem / "metrics.csv").at("post_fault_pos_rms_mm");
+    EXPECT_NEAR(std::stod(Trim(post[0])), v, 5e-4 * std::abs(v) + 1e-9);
+    EXPECT_GT(std::stod(Trim(post[1])), 0.0) << row[11];
   }
   EXPECT_THAT(Row(report, "## Faults", "`jitter`")[1], "latency_jitter, encoder_freeze");
   std::string section = report.substr(report.find("## Faults"));
