@@ -188,6 +188,10 @@ if(MMSIM_BUILD_TESTS)
   add_test(NAME tools.mmsim_results
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/mmsim_results_test.py)
   set_tests_properties(tools.mmsim_results PROPERTIES LABELS unit TIMEOUT 60)
+  # The report's Faults section (tools/fault_report.py) on hand-written runs.
+  add_test(NAME tools.fault_report
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_report_test.py)
+  set_tests_properties(tools.fault_report PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 
 # ---- benchmarks --------------------------------------------------------------------------

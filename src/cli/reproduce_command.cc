@@ -93,6 +93,22 @@ struct Batch {
   std::map<std::string, std::string> name_to_file;
 };
 
+// The run of `job`'s file with `overrides` and without its faults, beside it (in runs.csv as
+// job's last row says). Named after the run it mirrors (its scenario name, or the file's stem
+// if it failed to load), so that each pair sits side by side in the run folder.
+void AddFaultFreeTwin(const Job& job, std::vector<std::string> overrides, const std::string& folder,
+                      Batch* batch) {
+  const std::string stem = fs::path(job.file).stem().string();
+  overrides.push_back("faults=[]");
+  overrides.push_back("name=" + (job.scenario ? job.scenario->name : stem) + kFaultFreeSuffix);
+  const PlannedRun run = batch->runs.back();
+  batch->jobs.push_back(LoadJob(job.file, overrides, job.out_root, &batch->name_to_file));
+  Job& twin = *batch->jobs.back();
+  twin.video = job.video;
+  if (twin.scenario) twin.label = folder + "/" + twin.scenario->name;
+  batch->runs.push_back(run);
+}
+
 // The runs of one file under its plan entry: per seed (or once), per grid point (or once).
 void AddEntryRuns(const PlanEntry& entry, const std::string& file, const std::string& rel,
                   const ReproduceArgs& args, Batch* batch) {
@@ -118,19 +134,7 @@ void AddEntryRuns(const PlanEntry& entry, const std::string& file, const std::st
                         : job.scenario ? static_cast<long>(job.scenario->seed)
                                        : -1;
       batch->runs.push_back({rel, entry.group, seed});
-      if (entry.fault_free_twin) {
-        // Named after the run it mirrors (its scenario name, or the file's stem if it failed
-        // to load), so that each pair sits side by side in the run folder.
-        const std::string name = (job.scenario ? job.scenario->name : stem) + kFaultFreeSuffix;
-        std::vector<std::string> twin_overrides = run_overrides;
-        twin_overrides.push_back("faults=[]");
-        twin_overrides.push_back("name=" + name);
-        batch->jobs.push_back(LoadJob(file, twin_overrides, root, &batch->name_to_file));
-        Job& twin = *batch->jobs.back();
-        twin.video = job.video;
-        if (twin.scenario) twin.label = folder + "/" + twin.scenario->name;
-        batch->runs.push_back({rel, entry.group, seed});
-      }
+      if (entry.fault_free_twin) AddFaultFreeTwin(job, run_overrides, folder, batch);
     }
   }
 }
@@ -292,8 +296,9 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   CLI::App* repro = app.add_subcommand(
       "reproduce",
       "Run the paper's experiments as the scenarios folder's reproduce.yaml plans them (Tables I "
-      "and II for each seed, the figures once, the Fig. 10 grid) in parallel, then write "
-      "OUT/report.md with the paper's numbers beside ours, plots and videos");
+      "and II for each seed, the figures once, the Fig. 10 grid) and the fault folder's plan (each "
+      "fault scenario with and without its faults) in parallel, then write OUT/report.md with the "
+      "paper's numbers beside ours, plots and videos");
   repro->add_option("--out,-o", args->out_dir, "Output folder")->capture_default_str();
   repro->add_option("--scenarios,--scenarios-dir", args->scenarios_dir,
                     "Folder of the scenarios and their plan, reproduce.yaml (default: the data "
