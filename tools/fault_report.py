@@ -24,8 +24,9 @@ except ImportError:  # the table still has every metric
 GROUP = "faults"
 TWIN_SUFFIX = "_fault_free"  # kFaultFreeSuffix in src/cli/reproduce_plan.h
 # post_fault_pos_rms_mm counts from the last fault's end plus this (kSettleAfterS in
-# src/scenario/fault_metrics.cc): the twin's RMS is taken over the same window.
-SETTLE_AFTER_S = 2.0
+# src/scenario/fault_metrics.cc): the twin's RMS is taken over the same window, from the
+# latest end + recovery_s of the faults; its max force over [first start, that time).
+RECOVERY_DEFAULT_S = 2.0  # FaultSpec::recovery_s
 SLACK_S = 1e-9
 # Contact forces of the timeseries, as fault_max_force_N takes them (table and barrel).
 FORCE_COLUMNS = ("f_table_true_N", "f_barrel_true_N")
@@ -45,22 +46,23 @@ def pairs(runs):
 
 
 def faults_of(run_dir):
-    """[(type, t_s, duration_s)] of the run's effective scenario.yaml, or None."""
+    """[(type, t_s, duration_s, recovery_s)] of the run's effective scenario.yaml, or None."""
     path = os.path.join(run_dir, "scenario.yaml")
     if yaml is None or not os.path.isfile(path):
         return None
     try:
         with open(path) as f:
             doc = yaml.safe_load(f) or {}
-        return [(f["type"], float(f.get("t_s", 0.0)), float(f.get("duration_s", 0.0)))
+        return [(f["type"], float(f.get("t_s", 0.0)), float(f.get("duration_s", 0.0)),
+                 float(f.get("recovery_s", RECOVERY_DEFAULT_S)))
                 for f in doc.get("faults") or []]
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError, AttributeError):
         return None
 
 
-def twin_series(run_dir, t_from):
-    """(max contact force in N, RMS position error in mm from t_from on) of a run's
-    timeseries.csv; None for what it lacks."""
+def twin_series(run_dir, t_from, force_from=None):
+    """(max contact force in N from force_from to t_from, RMS position error in mm from t_from
+    on) of a run's timeseries.csv; None for what it lacks. force_from None: the whole run."""
     try:
         read = mmsim_results.read_timeseries(os.path.join(run_dir, "timeseries.csv"))
     except mmsim_results.ResultsError:
@@ -69,7 +71,12 @@ def twin_series(run_dir, t_from):
         return None, None
     header, rows = read
     forces = [header.index(c) for c in FORCE_COLUMNS if c in header]
-    force = max((row[i] for row in rows for i in forces), default=0.0)
+    if force_from is not None and t_from is not None and "t_s" in header:
+        t = header.index("t_s")
+        rows_f = [row for row in rows if force_from - SLACK_S <= row[t] < t_from - SLACK_S]
+    else:
+        rows_f = rows
+    force = max((row[i] for row in rows_f for i in forces), default=0.0)
     if t_from is None or "t_s" not in header or "ee_pos_err_m" not in header:
         return force, None
     t, e = header.index("t_s"), header.index("ee_pos_err_m")
@@ -90,7 +97,8 @@ def section(report, fmt):
     w("Each scenario of `scenarios/faults/` as it is and without its faults (its fault-free "
       "twin, same seed). Times are from the first fault's start (detect, safe) or the last "
       "one's end (resume); *post-fault RMS* is the EE position error from "
-      f"{SETTLE_AFTER_S:g} s after the last fault's end, over the same window for both runs. "
+      "the last fault's end plus its recovery time (`recovery_s`, 2 s by default), over the "
+      "same window for both runs; the max force is over the fault and its recovery. "
       "Pairs are *fault / fault-free*; — is a value the run does not have (a fault never "
       "detected, no obstacle to clear).")
     w()
@@ -106,16 +114,16 @@ def section(report, fmt):
         tm = (twin or {}).get("metrics") or {}
         faults = faults_of(os.path.join(report.out, fault["run_dir"])) if fault["run_dir"] else None
         if faults:
-            kinds = ", ".join(dict.fromkeys(k for k, _, _ in faults))
-            t0 = min(t for _, t, _ in faults)
-            t1 = max(t + d for _, t, d in faults)
+            kinds = ", ".join(dict.fromkeys(k for k, _, _, _ in faults))
+            t0 = min(t for _, t, _, _ in faults)
+            t1 = max(t + d for _, t, d, _ in faults)
+            settled = max(t + d + r for _, t, d, r in faults)
             window = f"{t0:g}–{t1:g}"
         else:
-            kinds, window, t1 = "—", "—", None
+            kinds, window, t0, settled = "—", "—", None, None
         force, rms_after = None, None
         if twin and twin["status"] == "ok" and twin["run_dir"]:
-            t_from = t1 + SETTLE_AFTER_S if t1 is not None else None
-            force, rms_after = twin_series(os.path.join(report.out, twin["run_dir"]), t_from)
+            force, rms_after = twin_series(os.path.join(report.out, twin["run_dir"]), settled, t0)
 
         stem = os.path.splitext(os.path.basename(fault["scenario"]))[0]
         status = "" if fault["status"] == "ok" else f" ({fault['status']})"

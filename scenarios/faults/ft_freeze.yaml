@@ -1,7 +1,7 @@
 # Issue 11 fault scenario: Fig. 7 surface tracking with the FT reading frozen for 5 s in the
-# middle of the second lap.
+# first lap (10 N).
 # Everything else as scenarios/paper/fig7_surface_tracking.yaml.
-description: "Issue 11: FT freeze, t = 90 to 95 s, on Fig. 7: a frozen sensor in contact must be detected and the EE back away"
+description: "Issue 11: FT freeze, t = 30 to 35 s (the first lap, 10 N), on Fig. 7: a frozen sensor in contact must be detected and the EE back away"
 duration_s: 180
 robot:
   base: [0, 0, 0]
@@ -20,4 +20,4 @@ task:
 environment:
   table: {enabled: true, center_m: [1.1, 0.15], size_m: [0.8, 1.2], height_m: 0.59, friction: 0.3}
 faults:
-  - {type: ft_freeze, t_s: 90, duration_s: 5}
+  - {type: ft_freeze, t_s: 30, duration_s: 5}
