@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Fig. 6 force regulation with 60 N one-sample spikes on the FT reading
+# Issue 11 fault scenario: Fig. 6 force regulation with 100 N one-sample spikes on the FT reading
 # every 0.5 s during the 20 N step.
 # Everything else as scenarios/paper/fig6_force_regulation.yaml.
-description: "Issue 11: FT spikes of 60 N (pressing), one sample every 0.5 s, t = 18 to 22 s, on Fig. 6: spikes must be rejected, the true force stay near 20 N"
+description: "Issue 11: FT spikes of 100 N (pressing), one sample every 0.5 s, t = 18 to 22 s, on Fig. 6: spikes must be rejected, the true force stay near 20 N"
 duration_s: 40
 robot:
   base: [0, 0, 0]
@@ -22,4 +22,4 @@ task:
 environment:
   table: {enabled: true, center_m: [1.1, 0.15], size_m: [0.8, 1.2], height_m: 0.59, friction: 0.3}
 faults:
-  - {type: ft_spike, t_s: 18, duration_s: 4, force_N: [0, 0, -60], spike_every_s: 0.5}
+  - {type: ft_spike, t_s: 18, duration_s: 4, force_N: [0, 0, -100], spike_every_s: 0.5}

@@ -133,12 +133,12 @@ TEST(Watchdog, ASpikeIsRejectedAndAStepThatPersistsIsAccepted) {
   // A step that lasts longer than spike_samples is real.
   const int n = watchdog.config().spike_samples;
   for (int k = 3; k < 3 + n; ++k) {
-    watchdog.Check(Sample(k, -60.0), u);
+    watchdog.Check(Sample(k, -160.0), u);
     EXPECT_TRUE(watchdog.faults() & kWrenchSpike) << k;
   }
-  const ControllerInput& step = watchdog.Check(Sample(3 + n, -60.0), u);
+  const ControllerInput& step = watchdog.Check(Sample(3 + n, -160.0), u);
   EXPECT_EQ(watchdog.faults(), 0u);
-  EXPECT_EQ(step.w_ee[2], -60.0);
+  EXPECT_EQ(step.w_ee[2], -160.0);
 }
 
 TEST(Watchdog, IdenticalFtSamplesMeanAFrozenSensor) {

@@ -35,9 +35,12 @@ struct WatchdogConfig {
   /// 0.5 mm noise and the dead-reckoning error over a few ticks.
   double jump_m = 0.05;
   double jump_rad = 0.05;
-  /// N/s: a contact force through the foam tip rises far slower (the largest rate in the
-  /// fault-free paper runs is quoted in README "Faults"); plus noise_N for the sensor noise.
-  double max_wrench_rate_N_per_s = 2000.0;
+  /// N/s: a jump of more than rate * dt + noise_N between two samples is a spike. The hardest
+  /// real change in the paper's runs is the barrel impact of Fig. 11, 51 N between two 100 Hz
+  /// samples (5100 N/s); the foam-tipped contacts of Figs. 6 and 7 change by 7 N at most.
+  /// 6000 N/s + 10 N = 70 N per sample leaves room above the impact; a smaller glitch passes
+  /// as a force (and the force bound below still holds the admittance).
+  double max_wrench_rate_N_per_s = 6000.0;
   double wrench_noise_N = 10.0;
   int spike_samples = 2;   ///< a jump that lasts longer than this many samples is real
   int freeze_samples = 5;  ///< identical FT samples in a row that mean frozen; 0: no check
