@@ -51,7 +51,8 @@ struct Stream {
       if (t < 3.2 - 1e-9) x += 0.1 * kDt;
       r.output = &o;
       r.pos_err_m = t >= 7.0 - 1e-9 ? 0.002 : 0.05;
-      r.f_table_N = t == 4 * kDt ? 30.0 : 1.0;
+      // A 50 N impact before the faults (not theirs) and 30 N during them.
+      r.f_table_N = k == 4 ? 50.0 : (k == 560 ? 30.0 : 1.0);
     }
   }
 };
@@ -74,7 +75,7 @@ TEST(FaultMetrics, TimesForcesCommandsAndTracking) {
   // The first tick whose step from the previous one is at rest: the one after x stops.
   EXPECT_NEAR(v.at("fault_safe_s"), 1.2 + kDt, 1e-9);
   EXPECT_NEAR(v.at("fault_resume_s"), 0.6, 1e-9);
-  EXPECT_EQ(v.at("fault_max_force_N"), 30.0);
+  EXPECT_EQ(v.at("fault_max_force_N"), 30.0) << "from t0 to t1 + recovery_s only";
   EXPECT_DOUBLE_EQ(v.at("fault_max_command_ratio"), 0.5);
   EXPECT_EQ(v.at("fault_nan_ticks"), 0.0);
   EXPECT_NEAR(v.at("post_fault_pos_rms_mm"), 2.0, 1e-9);
