@@ -54,6 +54,11 @@ const FaultCase kCases[] = {
     {"encoder_freeze.yaml", 0.2 + 2 * kTick, 0.2 + 0.6, kNaN, true},
     {"command_drop.yaml", kNaN, kNaN, kNaN, true},
     {"latency_jitter.yaml", kNaN, kNaN, kNaN, true},
+    // The same on the wide-gates slalom, where a wrong pose or a late stop meets the posts.
+    {"mocap_dropout_slalom.yaml", 0.05 + kTick, 0.05 + 0.6, kNaN, true},
+    {"mocap_jump_slalom.yaml", kTick, 0.6, kNaN, true},
+    {"encoder_freeze_slalom.yaml", 0.2 + 2 * kTick, 0.2 + 0.6, kNaN, true},
+    {"command_drop_slalom.yaml", kNaN, kNaN, kNaN, true},
 };
 
 std::string FaultScenario(const std::string& name) {

@@ -1,0 +1,22 @@
+# Issue 11 fault scenario: half the commands lost, t = 5 to 9 s, on the wide-gates slalom: the servo holds the previous command, the dampers must still keep d_s
+# Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
+description: "Issue 11: half the commands lost, t = 5 to 9 s, on the wide-gates slalom: the servo holds the previous command, the dampers must still keep d_s"
+duration_s: 17
+robot:
+  base: [-2, 0, 0]
+  arm: standard
+controller:
+  Q: [10, 10, 10, 0, 0, 0]
+  Kp: 1
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+task:
+  trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
+environment:
+  obstacles:
+    - {position_m: [-1, -0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [0, 0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [1, -0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [2, 0.6], radius_m: 0.1, height_m: 1}
+lidar: {method: clusters, inflation_m: 0.01}
+faults:
+  - {type: command_drop, t_s: 5, duration_s: 4, probability: 0.5}
