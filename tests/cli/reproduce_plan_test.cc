@@ -16,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::mm::test::ReadFile;
+using ::mm::test::ScenarioFilesUnder;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -197,8 +198,13 @@ TEST_F(ReproducePlanTest, ThePaperPlanCoversEveryPaperScenario) {
       "reproduce --out out --seeds 1 --no-progress --python /bin/true --set duration_s=0.008");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.err, Not(HasSubstr("not run")));
-  // 19 Table runs, 14 of the Fig. 10 grid, the other 7 figure files once; 11 fault files twice.
-  EXPECT_THAT(r.out, HasSubstr("62 runs: 62 ok"));
+  // 19 Table runs, 14 of the Fig. 10 grid, the other 7 figure files once; each fault file
+  // twice (as it is and its fault-free twin).
+  const int fault_files = static_cast<int>(
+      ScenarioFilesUnder(fs::path(MMSIM_SOURCE_DIR) / "scenarios" / "faults").size());
+  ASSERT_GE(fault_files, 11);  // one per fault type at least
+  const std::string runs = std::to_string(40 + 2 * fault_files);
+  EXPECT_THAT(r.out, HasSubstr(runs + " runs: " + runs + " ok"));
   const Result no_faults = Mmsim(
       "reproduce --out out2 --seeds 1 --no-progress --python /bin/true --set duration_s=0.008 "
       "--no-faults");
