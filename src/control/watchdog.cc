@@ -25,13 +25,6 @@ Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
 
 }  // namespace
 
-std::string_view InputFaultName(int bit) {
-  static constexpr std::string_view kNames[kNumInputFaults] = {
-      "base_stale",   "base_jump",    "joints_stale",  "joint_frozen",
-      "wrench_stale", "wrench_spike", "wrench_frozen", "obstacles_stale"};
-  return bit >= 0 && bit < kNumInputFaults ? kNames[bit] : "?";
-}
-
 void Validate(const WatchdogConfig& c) {
   Require(PositiveOrInf(c.max_age_base_s), "max_age_base_s", "> 0 (inf: off)");
   Require(PositiveOrInf(c.max_age_joints_s), "max_age_joints_s", "> 0 (inf: off)");
@@ -76,16 +69,16 @@ void InputWatchdog::Reset() {
 InputWatchdog::BaseReading InputWatchdog::ReadBase(const ControllerInput& in,
                                                    const Vector9d& u_prev) const {
   const Vector3d reading = in.q.head<3>();
-  if (!started_ || !config_.enabled) return {reading, true};
-  const Vector3d predicted = Odometry(base_, u_prev, in.t - last_t_);
   const bool is_new = in.stamp.base > base_seen_stamp_ || in.stamp.base == in.t;
-  if (!is_new) return {predicted, false};
+  if (!started_ || !config_.enabled) return {reading, is_new, true};
+  const Vector3d predicted = Odometry(base_, u_prev, in.t - last_t_);
+  if (!is_new) return {predicted, false, false};
   const bool gap = in.stamp.base - base_seen_stamp_ > config_.max_age_base_s;
-  if (gap || in.t <= last_t_) return {reading, true};
+  if (gap || in.t <= last_t_) return {reading, true, true};
   const Vector3d d = reading - predicted;
   const bool jump = d.head<2>().norm() > config_.jump_m ||
                     std::abs(std::remainder(d.z(), 2.0 * M_PI)) > config_.jump_rad;
-  return jump ? BaseReading{predicted, false} : BaseReading{reading, true};
+  return {jump ? predicted : reading, true, !jump};
 }
 
 Vector3d InputWatchdog::BaseEstimate(const ControllerInput& in, const Vector9d& u_prev) const {
@@ -121,30 +114,27 @@ void InputWatchdog::CheckWrench(const ControllerInput& in) {
     wrench_good_stamp_ = wrench_seen_stamp_ = in.stamp.wrench;
     return;
   }
-  if (!(in.stamp.wrench > wrench_seen_stamp_)) {
-    if (spike_count_ > 0) faults_ |= kWrenchSpike;
-    if (config_.freeze_samples > 0 && identical_count_ >= config_.freeze_samples) {
-      faults_ |= kWrenchFrozen;
-    }
-    return;
-  }
-  wrench_seen_stamp_ = in.stamp.wrench;
-  identical_count_ = w == wrench_prev_ ? identical_count_ + 1 : 0;
-  wrench_prev_ = w;
+  if (in.stamp.wrench > wrench_seen_stamp_) JudgeWrenchSample(w, in.stamp.wrench);
+  if (spike_count_ > 0) faults_ |= kWrenchSpike;  // a sample held back, still in use
   if (config_.freeze_samples > 0 && identical_count_ >= config_.freeze_samples) {
     faults_ |= kWrenchFrozen;
   }
-  const double elapsed = in.stamp.wrench - wrench_good_stamp_;
-  const double allowed = config_.max_wrench_rate_N_per_s * elapsed + config_.wrench_noise_N;
+}
+
+void InputWatchdog::JudgeWrenchSample(const Vector6d& w, double stamp) {
+  wrench_seen_stamp_ = stamp;
+  identical_count_ = w == wrench_prev_ ? identical_count_ + 1 : 0;
+  wrench_prev_ = w;
+  const double allowed =
+      config_.max_wrench_rate_N_per_s * (stamp - wrench_good_stamp_) + config_.wrench_noise_N;
   const bool jump = (w.head<3>() - wrench_good_.head<3>()).norm() > allowed;
   if (jump && spike_count_ < config_.spike_samples) {
     ++spike_count_;
-    faults_ |= kWrenchSpike;
     return;
   }
   spike_count_ = 0;
   wrench_good_ = w;
-  wrench_good_stamp_ = in.stamp.wrench;
+  wrench_good_stamp_ = stamp;
 }
 
 const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const Vector9d& u_prev) {
@@ -152,12 +142,11 @@ const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const Vec
   faults_ = 0;
   if (!config_.enabled) return checked_;
   const double dt = started_ ? in.t - last_t_ : 0.0;
-  const bool new_base = in.stamp.base > base_seen_stamp_ || in.stamp.base == in.t;
   const BaseReading base = ReadBase(in, u_prev);
-  if (new_base) base_seen_stamp_ = in.stamp.base;
+  if (base.is_new) base_seen_stamp_ = in.stamp.base;
   if (base.accepted) {
     base_good_stamp_ = in.stamp.base;
-  } else if (new_base) {
+  } else if (base.is_new) {
     faults_ |= kBaseJump;
   }
   base_ = base.pose;

@@ -10,16 +10,13 @@
 #include <thread>
 
 #include "mm/scenario/runner.h"
+#include "unit_uniform.h"
 
 namespace mm::scenario {
 namespace {
 
-// A double in [-1, 1] from the generator's raw 64 bits (the top 53 bits, as in any exact
-// uniform draw); std::uniform_real_distribution's algorithm is left to the library.
-double Symmetric(std::mt19937_64& rng) {
-  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
-  return 2.0 * u - 1.0;
-}
+// A double in [-1, 1).
+double Symmetric(std::mt19937_64& rng) { return 2.0 * UnitUniform(rng) - 1.0; }
 
 std::string Label(const std::vector<std::string>& variant, std::uint64_t seed, int p) {
   std::string label;

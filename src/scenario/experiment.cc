@@ -161,8 +161,7 @@ void Experiment::Tick(RunObserver* observer) {
   input_.t = t;
   input_.stamp.base = m.t;
   input_.stamp.joints = m.t;
-  input_.stamp.wrench = m.t_ft;
-  input_.stamp.obstacles = t;
+  input_.stamp.wrench = m.t_ft;  // obstacles: the scan's, below (no lidar: not checked)
   if (faults_) {
     faults_->BeginTick(t);
     faults_->ApplyToMeasurement(&measured_, &input_.stamp);

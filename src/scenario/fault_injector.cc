@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "unit_uniform.h"
+
 namespace mm::scenario {
 namespace {
 
@@ -48,9 +50,7 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, std::uint64_t seed, 
   }
 }
 
-double FaultInjector::Uniform(int i) {
-  return static_cast<double>(streams_[i]() >> 11) * 0x1.0p-53;  // as ensemble.cc: [0, 1)
-}
+double FaultInjector::Uniform(int i) { return UnitUniform(streams_[i]); }
 
 void FaultInjector::BeginTick(double t) {
   t_ = t;

@@ -8,6 +8,12 @@
 namespace mm::scenario {
 namespace {
 
+// A stale input is one that missed more than a couple of its samples, whatever the rate: the
+// max age is at least 2.5 sample periods.
+double AtLeastSamples(double max_age_s, double rate_hz) {
+  return std::max(max_age_s, 2.5 / rate_hz);
+}
+
 control::ControllerConfig DeriveController(const Scenario& s) {
   const ControllerSettings& in = s.controller;
   control::ControllerConfig c;
@@ -45,8 +51,7 @@ control::ControllerConfig DeriveController(const Scenario& s) {
   c.watchdog.brake_accel << act.base_accel_limit, control::Vector6d::Constant(act.arm_accel_limit);
   // A noise-free sensor repeats its value legitimately: identical samples prove nothing.
   if (!s.noise.enabled) c.watchdog.freeze_samples = 0;
-  // A stale input is one that missed more than a couple of its samples, whatever the rate.
-  c.watchdog.max_age_wrench_s = std::max(c.watchdog.max_age_wrench_s, 2.5 / s.sim.ft_rate_hz);
+  c.watchdog.max_age_wrench_s = AtLeastSamples(c.watchdog.max_age_wrench_s, s.sim.ft_rate_hz);
   return c;
 }
 
@@ -77,7 +82,7 @@ RunConfigs DeriveRunConfigs(const Scenario& scenario) {
   c.lidar_enabled =
       scenario.lidar.explicit_enabled.value_or(!scenario.environment.obstacles.empty());
   double& scan_age = c.controller.watchdog.max_age_obstacles_s;
-  scan_age = c.lidar_enabled ? std::max(scan_age, 2.5 / c.lidar.rate_hz)
+  scan_age = c.lidar_enabled ? AtLeastSamples(scan_age, c.lidar.rate_hz)
                              : std::numeric_limits<double>::infinity();  // no scans to age
   return c;
 }

@@ -83,11 +83,14 @@ class InputWatchdog {
  private:
   struct BaseReading {
     Vector3d pose;
-    bool accepted;  // false: a jump, the prediction is used
+    bool is_new;    // a reading that was not there at the last Check
+    bool accepted;  // false: no new reading, or a jump; the prediction is used
   };
   BaseReading ReadBase(const ControllerInput& in, const Vector9d& u_prev) const;
   void CheckJoints(const ControllerInput& in, const Vector9d& u_prev, double dt);
   void CheckWrench(const ControllerInput& in);
+  // A new FT sample: counts identical ones, holds a spike back, else takes it as plausible.
+  void JudgeWrenchSample(const Vector6d& w, double stamp);
 
   WatchdogConfig config_;
   bool started_ = false;
