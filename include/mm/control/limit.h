@@ -23,10 +23,12 @@
 
 namespace mm::control {
 
-/// A world-frame circle: centre (m) and radius (m, >= 0).
+/// A world-frame circle: centre (m), radius (m, >= 0) and the centre's velocity (m/s; zero for
+/// a static obstacle). The obstacle damper bounds the approach speed relative to it.
 struct CircleObstacle {
   Vector2d p_W = Vector2d::Zero();
   double r = 0.0;
+  Vector2d v_W = Vector2d::Zero();
 };
 
 /// What a limit may read this tick. The obstacle array must outlive the Apply calls.
