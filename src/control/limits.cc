@@ -129,7 +129,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
 
   for (int o = 0; o < num_obstacles; ++o) {
     const CircleObstacle& obs = obstacles[o];
-    if (!obs.p_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
+    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
       ++info.num_invalid;
       continue;
     }
@@ -145,7 +145,9 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     info.min_distance_m = std::min(info.min_distance_m, d_o);
 
     const Vector2d n = diff / centre_dist;            // n_o, world frame
-    const double bound = scale * (d_o - c.safety_m);  // right side of (8)
+    // Right side of (8), for the approach speed relative to the obstacle: n_o' (v_b - v_o) <=
+    // scale (d_o - d_s). A static obstacle has v_o = 0, the paper's form.
+    const double bound = scale * (d_o - c.safety_m) + n.dot(obs.v_W);
     // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
     const Vector2d a_b = R_BW * n;
 
