@@ -80,6 +80,10 @@ void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) 
 
 // ---- Obstacle velocity dampers (8) -------------------------------------------------------
 
+double FootprintReach(const ObstacleDamperConfig& c) {
+  return FootprintReach(c.footprint, c.base_radius_m, c.box_size_m, c.box_offset_m, c.circles);
+}
+
 ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
   const ObstacleDamperConfig& c = config_;
   RequireFinite(c.influence_m, "ObstacleDamperConfig.influence_m");
@@ -104,6 +108,32 @@ ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(con
     os << "ObstacleDamperConfig.base_radius_m: expected >= 0 m, found " << c.base_radius_m;
     Throw(os);
   }
+  if (!c.box_size_m.allFinite() || !(c.box_size_m.minCoeff() > 0.0)) {
+    os << "ObstacleDamperConfig.box_size_m: expected two finite sides > 0 m, found ("
+       << c.box_size_m.x() << ", " << c.box_size_m.y() << ")";
+    Throw(os);
+  }
+  if (!c.box_offset_m.allFinite()) {
+    os << "ObstacleDamperConfig.box_offset_m: expected finite, found (" << c.box_offset_m.x()
+       << ", " << c.box_offset_m.y() << ")";
+    Throw(os);
+  }
+  const int num_circles = static_cast<int>(c.circles.size());
+  if (c.footprint == FootprintShape::kCircles &&
+      (num_circles < 1 || num_circles > kMaxFootprintCircles)) {
+    os << "ObstacleDamperConfig.circles: expected 1 to " << kMaxFootprintCircles
+       << " circles for the circles footprint, found " << num_circles;
+    Throw(os);
+  }
+  for (int i = 0; i < num_circles; ++i) {
+    const FootprintCircle& circle = c.circles[i];
+    if (!circle.centre_m.allFinite() || !std::isfinite(circle.radius_m) ||
+        !(circle.radius_m > 0.0)) {
+      os << "ObstacleDamperConfig.circles[" << i
+         << "]: expected a finite centre and a radius > 0 m, found radius " << circle.radius_m;
+      Throw(os);
+    }
+  }
 }
 
 ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
@@ -124,41 +154,27 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     return info;
   }
   const Vector2d p_b = q_b.head<2>();
-  const PlanarRotation R_BW = PlanarRotation(q_b.z()).inverse();
+  const PlanarRotation R_WB(q_b.z());
+  const PlanarRotation R_BW = R_WB.inverse();
   const double scale = c.xi / (c.influence_m - c.safety_m);
 
-  for (int o = 0; o < num_obstacles; ++o) {
-    const CircleObstacle& obs = obstacles[o];
-    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
-      ++info.num_invalid;
-      continue;
-    }
-    const Vector2d diff = obs.p_W - p_b;
-    const double centre_dist = diff.norm();
-    if (!(centre_dist > 0.0)) {  // n_o undefined
-      ++info.num_invalid;
-      continue;
-    }
-    const double d_o = centre_dist - obs.r - c.base_radius_m;  // gap between the circles
-    if (!(d_o < c.influence_m)) continue;
+  // One row a' u <= bound for gap d_o, whose base-input coefficients are (a_b; a_wz), a_b = the
+  // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach. Kept sorted by
+  // bound (= by distance), nearest first, stable for ties; when full, the farthest is dropped.
+  auto add_row = [&](double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
+    if (!(d_o < c.influence_m)) return;
     ++info.num_in_influence;
     info.min_distance_m = std::min(info.min_distance_m, d_o);
-
-    const Vector2d n = diff / centre_dist;            // n_o, world frame
-    // Right side of (8), for the approach speed relative to the obstacle: n_o' (v_b - v_o) <=
+    // Right side of (8), for the approach speed relative to the obstacle: n' (v_p - v_o) <=
     // scale (d_o - d_s). A static obstacle has v_o = 0, the paper's form.
-    const double bound = scale * (d_o - c.safety_m) + n.dot(obs.v_W);
-    // n_o' [I2 0] B u = n_o' R(theta) (vx, vy) = (R(theta)' n_o)' (vx, vy).
-    const Vector2d a_b = R_BW * n;
-
-    // Insert keeping rows sorted by bound (= by distance), nearest first; stable for ties.
+    const double bound = scale * (d_o - c.safety_m) + n_dot_v;
     int k;
     if (info.num_rows < capacity) {
       k = info.num_rows++;
     } else if (capacity > 0 && bound < b[capacity - 1]) {
-      k = capacity - 1;  // drop the farthest kept obstacle
+      k = capacity - 1;
     } else {
-      continue;
+      return;
     }
     for (; k > 0 && b[k - 1] > bound; --k) {
       A.row(k) = A.row(k - 1);
@@ -167,7 +183,49 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     A.row(k).setZero();
     A(k, 0) = a_b.x();
     A(k, 1) = a_b.y();
+    A(k, 2) = a_wz;
     b[k] = bound;
+  };
+  // A circle of radius `radius` centred at o_B in the base frame. Its closest point is
+  // o_B + radius n, and w x (radius n) is normal to n: only the centre's offset couples the yaw.
+  // Returns false when the obstacle's centre is on the circle's (no direction n).
+  auto add_circle = [&](const CircleObstacle& obs, const Vector2d& o_B, double radius) {
+    const bool centred = o_B.isZero();
+    const Vector2d diff = obs.p_W - (centred ? p_b : Vector2d(p_b + R_WB * o_B));
+    const double centre_dist = diff.norm();
+    if (!(centre_dist > 0.0)) return false;
+    const Vector2d n = diff / centre_dist;  // world frame
+    // n' [I2 0] B u = n' R(theta) (vx, vy) = (R(theta)' n)' (vx, vy).
+    const Vector2d a_b = R_BW * n;
+    const double a_wz = centred ? 0.0 : o_B.x() * a_b.y() - o_B.y() * a_b.x();
+    add_row(centre_dist - obs.r - radius, a_b, a_wz, n.dot(obs.v_W));
+    return true;
+  };
+
+  for (int o = 0; o < num_obstacles; ++o) {
+    const CircleObstacle& obs = obstacles[o];
+    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
+      ++info.num_invalid;
+      continue;
+    }
+    switch (c.footprint) {
+      case FootprintShape::kCircle:
+        if (!add_circle(obs, Vector2d::Zero(), c.base_radius_m)) ++info.num_invalid;
+        break;
+      case FootprintShape::kCircles:
+        for (const FootprintCircle& circle : c.circles) {
+          if (!add_circle(obs, circle.centre_m, circle.radius_m)) ++info.num_invalid;
+        }
+        break;
+      case FootprintShape::kBox: {
+        const FootprintContact k =
+            BoxContact(0.5 * c.box_size_m, c.box_offset_m, R_BW * (obs.p_W - p_b), obs.r);
+        const Vector2d& n = k.normal_B;
+        const Vector2d& r_c = k.point_B;
+        add_row(k.distance_m, n, r_c.x() * n.y() - r_c.y() * n.x(), n.dot(R_BW * obs.v_W));
+        break;
+      }
+    }
   }
   output->num_rows = first + info.num_rows;
   return info;

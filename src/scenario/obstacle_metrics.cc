@@ -39,14 +39,17 @@ ClearanceMetrics::ClearanceMetrics(std::vector<sim::ObstacleConfig> posts, doubl
 void ClearanceMetrics::Add(const TickRecord& tick) {
   const Eigen::Vector2d p_base = tick.q.head<2>();
   const control::PlanarRotation R_BW = control::PlanarRotation(tick.q[2]).inverse();
+  double chassis_clearance = kInf;
   for (std::size_t i = 0; i < posts_.size(); ++i) {
     min_clearance_[i] = std::min(min_clearance_[i], PostClearance(posts_[i], base_radius_, p_base));
     // The post's centre in the base frame, its distance to the box, minus its radius.
     const Eigen::Vector2d d_B = R_BW * (posts_[i].position_m - p_base);
     const Eigen::Vector2d outside = (d_B.cwiseAbs() - chassis_half_).cwiseMax(0.0);
-    min_chassis_clearance_ = std::min(min_chassis_clearance_, outside.norm() - posts_[i].radius_m);
+    chassis_clearance = std::min(chassis_clearance, outside.norm() - posts_[i].radius_m);
   }
+  min_chassis_clearance_ = std::min(min_chassis_clearance_, chassis_clearance);
   violation_ticks_ += tick.clearance_m < safety_distance_;
+  chassis_violation_ticks_ += chassis_clearance < safety_distance_;
 }
 
 void ClearanceMetrics::Write(Metrics* out) const {
@@ -58,6 +61,7 @@ void ClearanceMetrics::Write(Metrics* out) const {
   }
   out->emplace_back("clearance_violation_ticks", static_cast<double>(violation_ticks_));
   out->emplace_back("min_chassis_clearance_m", min_chassis_clearance_);
+  out->emplace_back("chassis_violation_ticks", static_cast<double>(chassis_violation_ticks_));
 }
 
 void PerceptionMetrics::Add(const TickRecord& tick) {

@@ -38,6 +38,7 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
 RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o);
+RuleError FootprintHasCircles(const control::ObstacleDamperConfig& o);
 RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j);
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
@@ -62,9 +63,23 @@ void ObstacleDamperFields(A& a, ControllerSettings& c) {
   a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: obstacles nearer get a row"});
   a.Number("safety_m", &o.safety_m, {kPositive, "m", "d_s: the base may not approach past it"});
   a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
+  a.Enum("footprint", &o.footprint, "a footprint", EnumChoices<control::FootprintShape, 3>(),
+         "the base's shape: circle (r_b), box, circles");
   a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
+  a.template Vector<2>("box_size_m", &o.box_size_m,
+                       {kPositive, "m", "box: the chassis' length (x) and width (y)"});
+  a.template Vector<2>("box_offset_m", &o.box_offset_m,
+                       {kAny, "m", "box: its centre in the base frame"});
+  a.List("circles", &o.circles,
+         ListSpec{"circles", "a list of {centre_m: [x, y], radius_m: r} circles",
+                  "circles: the cover, in the base frame", control::kMaxFootprintCircles, false},
+         [](auto& p, control::FootprintCircle& f) {
+           p.template Vector<2>("centre_m", &f.centre_m, {kAny, "m", "base-frame x, y"});
+           p.Number("radius_m", &f.radius_m, {kPositive, "m", "radius"});
+         });
   a.Integer("max_rows", &c.max_obstacle_rows, {0, 256, "QP rows reserved for obstacles"});
   a.Rule("safety_m < influence_m", [&] { return ObstacleSafetyInsideInfluence(o); });
+  a.Rule("circles footprint needs circles", [&] { return FootprintHasCircles(o); });
 }
 
 template <class A>

@@ -21,6 +21,11 @@ RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o) 
                           ", found " + FormatNumber(o.safety_m)};
 }
 
+RuleError FootprintHasCircles(const control::ObstacleDamperConfig& o) {
+  if (o.footprint != control::FootprintShape::kCircles || !o.circles.empty()) return {};
+  return {"circles", "expected at least one circle for footprint: circles, found none"};
+}
+
 RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j) {
   if (!(j.safety < j.influence)) {
     return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +

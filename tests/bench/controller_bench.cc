@@ -1,8 +1,12 @@
 // One full controller tick (kinematics, reference, QP1, and with the Constraint form the
 // manipulability gradient and QP2), closed around the paper's kinematic model
 // q += dt B(q) u while the EE tracks the Figure 8 trajectory, so the warm starts and active
-// sets are those of a real run.
+// sets are those of a real run. The obstacle variants add 8 posts on a ring 1.4 m about the
+// start, all within the dampers' influence, with each base footprint.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
 
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
@@ -10,12 +14,20 @@
 namespace mm::control {
 namespace {
 
-void RunTicks(benchmark::State& state, ManipulabilityMode mode) {
+void RunTicks(benchmark::State& state, ManipulabilityMode mode,
+              FootprintShape footprint = FootprintShape::kCircle, int num_obstacles = 0) {
   const RobotModel model =
       RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
   ControllerConfig config;
   config.manipulability = mode;
   config.manipulability_weight = mode == ManipulabilityMode::kOff ? 0.0 : 10.0;
+  config.obstacles.footprint = footprint;
+  std::vector<CircleObstacle> obstacles(num_obstacles);
+  for (int i = 0; i < num_obstacles; ++i) {
+    const double angle = 2.0 * M_PI * i / num_obstacles;
+    obstacles[i].p_W = 1.4 * Vector2d(std::cos(angle), std::sin(angle));
+    obstacles[i].r = 0.1;
+  }
   Vector9d q0;
   q0 << 0.0, 0.0, 0.0, 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
   KinematicsData kin;
@@ -28,8 +40,10 @@ void RunTicks(benchmark::State& state, ManipulabilityMode mode) {
   WholeBodyController controller(model, config);
   ControllerInput in;
   in.q = q0;
+  in.obstacles = obstacles.data();
+  in.num_obstacles = num_obstacles;
   int tick = 0;
-  long failures = 0;
+  long failures = 0, rows = 0, ticks = 0;
   for (auto _ : state) {
     if (tick == kTicks) {  // start the lap again
       tick = 0;
@@ -41,11 +55,14 @@ void RunTicks(benchmark::State& state, ManipulabilityMode mode) {
     in.V_d = ref.twist;
     const ControllerOutput& out = controller.Update(in);
     failures += out.qp1_status != QpStatus::kOptimal;
+    rows += out.num_obstacle_rows;
+    ++ticks;
     in.q += config.dt * InputMap(in.q[2]) * out.u;
     ++tick;
     benchmark::DoNotOptimize(in.q.data());
   }
   state.counters["qp_failures"] = static_cast<double>(failures);
+  state.counters["obstacle_rows"] = ticks > 0 ? static_cast<double>(rows) / ticks : 0.0;
 }
 
 void BM_ControllerTick(benchmark::State& state) { RunTicks(state, ManipulabilityMode::kOff); }
@@ -55,7 +72,19 @@ void BM_ControllerTickConstraintQp2(benchmark::State& state) {
 void BM_ControllerTickObjective(benchmark::State& state) {
   RunTicks(state, ManipulabilityMode::kObjective);
 }
+void BM_ControllerTickCircle8Obstacles(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kOff, FootprintShape::kCircle, 8);
+}
+void BM_ControllerTickBox8Obstacles(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kOff, FootprintShape::kBox, 8);
+}
+void BM_ControllerTickCircles8Obstacles(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kOff, FootprintShape::kCircles, 8);
+}
 BENCHMARK(BM_ControllerTick);
+BENCHMARK(BM_ControllerTickCircle8Obstacles);
+BENCHMARK(BM_ControllerTickBox8Obstacles);
+BENCHMARK(BM_ControllerTickCircles8Obstacles);
 BENCHMARK(BM_ControllerTickObjective);
 BENCHMARK(BM_ControllerTickConstraintQp2);
 

@@ -1,7 +1,8 @@
 // Regression of the obstacle and manipulability experiments (Sections IV-E, IV-F): the slalom
 // of Fig. 8 with the lidar in the loop, the human-driven slalom of Fig. 9, the Fig. 10 sweep of
-// the manipulability weight, and 100 seeded random courses with lidar noise. The clearance is
-// the sim's ground truth (the base circle of radius r_b to every post), not the lidar's view.
+// the manipulability weight (the random courses are in random_course_experiments_test.cc). The
+// clearance is the sim's ground truth (the base circle of radius r_b to every post), not the
+// lidar's view.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -294,86 +294,6 @@ TEST(ManipulabilitySweep, ConstraintFormKeepsTrackingObjectiveFormTradesIt) {
         << who;
   }
 }
-
-// ---- Robustness: seeded random courses with lidar noise ------------------------------------
-
-// Course k: four posts, one per metre from x = -1 m, each jittered +-0.25 m in x, alternating
-// sides of the line (a random first side) at |y| in [0.5, 1.0] m, radius in [0.05, 0.15] m;
-// lidar noise on, the course's seed for the lidar and the sensors. The Fig. 8 scenario
-// otherwise (line, gains, dampers, lidar settings).
-std::string CourseOverride(int k) {
-  std::mt19937_64 rng(1000 + static_cast<std::uint64_t>(k));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  double side = u(rng) < 0.5 ? -1.0 : 1.0;
-  std::ostringstream o;
-  o.precision(6);
-  o << "environment.obstacles=[";
-  for (int i = 0; i < 4; ++i) {
-    const double x = -1.0 + i + 0.5 * (u(rng) - 0.5);
-    const double y = side * (0.5 + 0.5 * u(rng));
-    const double r = 0.05 + 0.1 * u(rng);
-    o << (i ? ", " : "") << "{position_m: [" << x << ", " << y << "], radius_m: " << r
-      << ", height_m: 1}";
-    side = -side;
-  }
-  o << "]";
-  return o.str();
-}
-
-struct CourseResult {
-  int completed = 0, violations = 0, non_finite = 0;
-  double worst = std::numeric_limits<double>::infinity();
-  double worst_chassis = std::numeric_limits<double>::infinity();
-  int chassis_contacts = 0;
-};
-
-// Each course runs twice: from the file's start and from one moved by 1e-9 (another
-// machine's rounding), so a claim cannot rest on one trajectory.
-CourseResult RunCourses(int first, int count) {
-  CourseResult r;
-  for (int k = first; k < first + count; ++k) {
-    EnsembleSpec spec;
-    spec.seeds = {static_cast<std::uint64_t>(k + 1)};
-    spec.perturbations = 2;
-    const std::vector<EnsembleRun> runs =
-        RunEnsemble(PaperScenario("fig8_slalom.yaml"),
-                    {CourseOverride(k), "lidar.noise=true", "outputs.timeseries=false",
-                     "outputs.metrics=false"},
-                    spec);
-    for (const EnsembleRun& run : runs) {
-      const double clearance = Get(run.metrics, "min_clearance_m");
-      r.worst = std::min(r.worst, clearance);
-      const double chassis = Get(run.metrics, "min_chassis_clearance_m");
-      r.worst_chassis = std::min(r.worst_chassis, chassis);
-      r.chassis_contacts += chassis <= 0.0;
-      r.violations += !(clearance >= kSafety);
-      r.non_finite += Get(run.metrics, "non_finite_ticks") != 0.0;
-      // Completed: the EE ended within 0.1 m of the line's end.
-      r.completed += Get(run.metrics, "final_pos_err_mm") < 100.0;
-      EXPECT_GE(clearance, kSafety)
-          << "course " << k << ", " << run.label << ": " << CourseOverride(k);
-    }
-  }
-  return r;
-}
-
-// 100 courses, 200 runs, in 4 tests of 25 courses (about 10 s each on one core), so ctest -j
-// spreads them.
-class RandomCourses : public ::testing::TestWithParam<int> {};
-
-TEST_P(RandomCourses, NoClearanceViolationsAndNoNaN) {
-  const int block = GetParam();
-  const CourseResult r = RunCourses(25 * block, 25);
-  std::printf(
-      "[random courses %d-%d, 2 starts each] completed %d/50, worst clearance %.4f m, "
-      "violations %d, NaN runs %d; chassis: worst %.4f m, %d runs touched a post\n",
-      25 * block, 25 * block + 24, r.completed, r.worst, r.violations, r.non_finite,
-      r.worst_chassis, r.chassis_contacts);
-  EXPECT_EQ(r.violations, 0);
-  EXPECT_EQ(r.non_finite, 0);
-}
-
-INSTANTIATE_TEST_SUITE_P(HundredCourses, RandomCourses, ::testing::Values(0, 1, 2, 3));
 
 }  // namespace
 }  // namespace mm::scenario

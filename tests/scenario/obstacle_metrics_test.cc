@@ -49,7 +49,8 @@ TEST(ClearanceMetrics, MinimaPerPostViolationsAndTheChassisBox) {
   EXPECT_NEAR(Get(m, "min_clearance_1_m"), 2.4, 1e-12);
   EXPECT_EQ(Get(m, "clearance_violation_ticks"), 1.0);
   EXPECT_NEAR(Get(m, "min_chassis_clearance_m"), 0.8 - 0.3965 - 0.1, 1e-12);
-  EXPECT_EQ(m.size(), 5u);
+  EXPECT_EQ(Get(m, "chassis_violation_ticks"), 0.0);  // 0.3035 m >= d_s = 0.3 m
+  EXPECT_EQ(m.size(), 6u);
   EXPECT_FALSE(Has(m, "min_clearance_2_m"));
 }
 

@@ -12,8 +12,10 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string_view>
+#include <vector>
 
 #include "mm/control/dims.h"
+#include "mm/control/footprint.h"
 #include "mm/control/limit.h"
 #include "mm/control/se3.h"
 
@@ -52,13 +54,24 @@ class VelocityLimit {
 
 // ---- Obstacle velocity dampers (8) -----------------------------------------------------
 
-/// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS.
+/// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS: the circle model.
 struct ObstacleDamperConfig {
   double influence_m = 1.0;    ///< d_i, m: obstacles nearer than this get a row
   double safety_m = 0.1;       ///< d_s, m, 0 < d_s < d_i: the base may not approach past it
   double xi = 1.0;             ///< m/s, > 0: the approach speed allowed at d_o = d_i
-  double base_radius_m = 0.5;  ///< r_b, m, >= 0
+  double base_radius_m = 0.5;  ///< r_b, m, >= 0: the `circle` footprint
+  FootprintShape footprint = FootprintShape::kCircle;  ///< the base's shape (footprint.h)
+  /// `box`: the chassis rectangle (docs/sources.md §2), each side > 0, and its centre in the
+  /// base frame.
+  Vector2d box_size_m = Vector2d(0.96, 0.793);
+  Vector2d box_offset_m = Vector2d::Zero();
+  /// `circles`: 1 to kMaxFootprintCircles circles in the base frame, stated by the user (e.g.
+  /// RidgebackCoverCircles()); none by default, as no cover is the right one for every use.
+  std::vector<FootprintCircle> circles;
 };
+
+/// The radius of the disc about the base centre that holds the configured footprint.
+double FootprintReach(const ObstacleDamperConfig& config);
 
 /// What ObstacleDamper::Apply produced this tick.
 struct ObstacleRowsInfo {
@@ -69,7 +82,8 @@ struct ObstacleRowsInfo {
   double min_distance_m = std::numeric_limits<double>::infinity();  ///< nearest d_o, m
 };
 
-/// Velocity dampers (8) that keep the base circle away from circular obstacles.
+/// Velocity dampers (8) that keep the base's footprint away from circular obstacles. For the
+/// `circle` footprint:
 ///
 /// Distance: d_o = |p_o - p_b| - r_o - r_b, the gap between the base circle and the obstacle
 /// circle. The paper's text prints d_o = |p_o - p_b| - r_o, but it models the base as a circle
@@ -81,6 +95,15 @@ struct ObstacleRowsInfo {
 /// Row: n_o' [I2 0] B(q) u <= xi (d_o - d_s) / (d_i - d_s), with B_b(theta) rotating the
 /// base-frame (vx, vy) into the world frame, so a = [R(theta)' n_o; 0 (wz); 0 (arm)]. (The
 /// authors' code drops B, which is only right at yaw 0.)
+///
+/// For `box` and `circles`, d_o is the gap between the obstacle and the footprint's closest
+/// point r_c (base frame; for `circles`, one row per circle), and the row is the closest
+/// point's approach speed, with the yaw coupling of the base's twist:
+///   n' (v_xy + w x r_c) <= xi (d_o - d_s) / (d_i - d_s) + n' v_o,   n, v_xy in the base frame,
+/// so a = [n_x, n_y, r_c,x n_y - r_c,y n_x, 0 (arm)]: turning moves the corner, and the QP may
+/// turn the base to slip through a gate. (For a centred circle r_c is parallel to n and the
+/// yaw term vanishes, which is why the paper's model never uses the yaw.) Every model bounds
+/// the speed relative to the obstacle's velocity v_o (zero for a static one).
 class ObstacleDamper {
  public:
   explicit ObstacleDamper(const ObstacleDamperConfig& config = {});  ///< validates

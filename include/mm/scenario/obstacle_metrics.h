@@ -32,7 +32,9 @@ class ClearanceMetrics : public MetricAccumulator {
   void Add(const TickRecord& tick) override;
 
   /// min_clearance_m, min_clearance_<i>_m per post, clearance_violation_ticks (ticks with the
-  /// clearance below d_s), min_chassis_clearance_m (< 0: the box touched a post).
+  /// clearance below d_s), min_chassis_clearance_m (< 0: the box touched a post) and
+  /// chassis_violation_ticks (ticks with the box nearer than d_s to a post: what d_s promises
+  /// for a box footprint).
   void Write(Metrics* out) const override;
 
  private:
@@ -42,6 +44,7 @@ class ClearanceMetrics : public MetricAccumulator {
   std::vector<double> min_clearance_;  // per post
   double min_chassis_clearance_;
   long violation_ticks_ = 0;
+  long chassis_violation_ticks_ = 0;
 };
 
 /// What perception delivered: scans taken and obstacles per tick.

@@ -1,0 +1,56 @@
+// The base's footprint in the plane, as the obstacle dampers (8) see it, and the closest point
+// between it and a circular obstacle.
+//
+// - circle: the paper's model, one circle of radius r_b about the base centre. It ignores yaw,
+//   and the Ridgeback's corners reach 0.62 m, past r_b = 0.5 m.
+// - box: the chassis rectangle (docs/sources.md §2: 0.96 x 0.793 m), optionally offset from
+//   the base frame's origin. Its closest point to an obstacle moves with the base's yaw, which
+//   lets the QP turn the base to fit a gate.
+// - circles: a union of circles fixed in the base frame, e.g. a cover of the chassis.
+//
+// Everything is in the BASE frame (x forward, y left), in m; no allocation.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "mm/control/se3.h"
+
+namespace mm::control {
+
+enum class FootprintShape { kCircle, kBox, kCircles };
+std::string_view ToString(FootprintShape shape);
+
+/// One circle of a `circles` footprint, in the base frame.
+struct FootprintCircle {
+  Vector2d centre_m = Vector2d::Zero();
+  double radius_m = 0.5;  ///< > 0
+};
+
+/// The most circles a `circles` footprint may have: each costs a QP row per obstacle.
+constexpr int kMaxFootprintCircles = 8;
+
+/// The Ridgeback chassis covered by three circles along x: each covers a 0.32 x 0.793 m slice,
+/// so its radius is hypot(0.16, 0.3965) = 0.4276 m, 31 mm wider than the chassis' sides.
+std::vector<FootprintCircle> RidgebackCoverCircles();
+
+/// Where a footprint is closest to an obstacle circle (centre c_B, radius r, base frame).
+struct FootprintContact {
+  double distance_m = 0.0;                ///< gap between the shapes; < 0 when they overlap
+  Vector2d point_B = Vector2d::Zero();    ///< the footprint's closest point
+  Vector2d normal_B = Vector2d::UnitX();  ///< unit, from the footprint toward the obstacle
+};
+
+/// The closest point between the rectangle of half extents `half` (> 0) centred at `centre`
+/// (axes along the base frame's) and the circle (c_B, r). With c_B outside the rectangle the
+/// normal is (c_B - p) / |c_B - p| for the rectangle's nearest point p; inside it, the normal
+/// points out through the nearest side and the distance is minus the depth, minus r.
+FootprintContact BoxContact(const Vector2d& half, const Vector2d& centre, const Vector2d& c_B,
+                            double r);
+
+/// The farthest any point of the footprint lies from the base frame's origin (m): the radius
+/// of the disc that holds it, for "is this obstacle near the robot" tests.
+double FootprintReach(FootprintShape shape, double base_radius_m, const Vector2d& box_size_m,
+                      const Vector2d& box_offset_m, const std::vector<FootprintCircle>& circles);
+
+}  // namespace mm::control
