@@ -205,6 +205,9 @@ void Experiment::Tick(RunObserver* observer) {
     observer->OnTick(TickView{t, &world_, &ref, &measured_, &input_, &out,
                               perception_ ? &perception_->scan() : nullptr});
   }
+  // Moving posts where they are when the step ends: the physics meets them there, and the
+  // next tick's scan and metrics see them there.
+  scene_.MoveObstacles(t + dt_, &world_);
   world_.Step();
   ++tick_;
   CheckStable(t + dt_);
@@ -235,7 +238,7 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
     r.perturbation_on = scene_.PerturbationActive(t);
   }
   r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
-                                       configs_.controller.obstacles.base_radius_m, r.q.head<2>());
+                                       configs_.controller.obstacles.base_radius_m, r.q.head<2>(), t);
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
   r.fault_active = faults_ ? faults_->active() : 0;
   r.f_human_N = f_human;

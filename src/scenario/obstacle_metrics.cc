@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "mm/control/planar.h"
+#include "mm/sim/obstacle_motion.h"
 
 namespace mm::scenario {
 namespace {
@@ -14,15 +15,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 double PostClearance(const sim::ObstacleConfig& post, double base_radius_m,
-                     const Eigen::Vector2d& p_base) {
-  return (post.position_m - p_base).norm() - post.radius_m - base_radius_m;
+                     const Eigen::Vector2d& p_base, double t) {
+  return (sim::ObstacleAt(post, t).p_W - p_base).norm() - post.radius_m - base_radius_m;
 }
 
 double NearestPostClearance(const std::vector<sim::ObstacleConfig>& posts, double base_radius_m,
-                            const Eigen::Vector2d& p_base) {
+                            const Eigen::Vector2d& p_base, double t) {
   double clearance = kInf;
   for (const sim::ObstacleConfig& post : posts) {
-    clearance = std::min(clearance, PostClearance(post, base_radius_m, p_base));
+    clearance = std::min(clearance, PostClearance(post, base_radius_m, p_base, t));
   }
   return clearance;
 }
@@ -40,9 +41,11 @@ void ClearanceMetrics::Add(const TickRecord& tick) {
   const Eigen::Vector2d p_base = tick.q.head<2>();
   const control::PlanarRotation R_BW = control::PlanarRotation(tick.q[2]).inverse();
   for (std::size_t i = 0; i < posts_.size(); ++i) {
-    min_clearance_[i] = std::min(min_clearance_[i], PostClearance(posts_[i], base_radius_, p_base));
-    // The post's centre in the base frame, its distance to the box, minus its radius.
-    const Eigen::Vector2d d_B = R_BW * (posts_[i].position_m - p_base);
+    min_clearance_[i] =
+        std::min(min_clearance_[i], PostClearance(posts_[i], base_radius_, p_base, tick.t));
+    // The post's centre (where it is at the tick's time) in the base frame, its distance to the
+    // box, minus its radius.
+    const Eigen::Vector2d d_B = R_BW * (sim::ObstacleAt(posts_[i], tick.t).p_W - p_base);
     const Eigen::Vector2d outside = (d_B.cwiseAbs() - chassis_half_).cwiseMax(0.0);
     min_chassis_clearance_ = std::min(min_chassis_clearance_, outside.norm() - posts_[i].radius_m);
   }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "mm/sim/obstacle_motion.h"
+
 namespace mm::sim {
 namespace {
 
@@ -20,6 +22,34 @@ void Require(bool ok, const std::string& field, const std::string& expected, dou
 }
 
 bool Finite2(const Eigen::Vector2d& v) { return v.allFinite(); }
+
+// A path: finite waypoints at strictly increasing times, and no second start or velocity.
+void ValidatePath(const ObstacleConfig& o, const std::string& f) {
+  for (std::size_t k = 0; k < o.path.size(); ++k) {
+    const ObstacleWaypoint& w = o.path[k];
+    const std::string g = f + "path[" + std::to_string(k) + "].";
+    Require(std::isfinite(w.t_s) && w.t_s >= 0.0, g + "t_s", "a finite number >= 0", w.t_s);
+    if (k > 0) {
+      Require(w.t_s > o.path[k - 1].t_s, g + "t_s",
+              "a time > the previous waypoint's " + Num(o.path[k - 1].t_s) + " (strictly increasing)",
+              w.t_s);
+    }
+    Require(Finite2(w.position_m), g + "position_m", "finite numbers", w.position_m.sum());
+  }
+  if (o.path.empty()) return;
+  if (!o.velocity_mps.isZero(0.0)) {
+    throw std::invalid_argument(f + "velocity_mps: a post with a path takes its velocity from "
+                                "the path; expected [0, 0] (or no velocity_mps), found [" +
+                                Num(o.velocity_mps.x()) + ", " + Num(o.velocity_mps.y()) + "]");
+  }
+  const Eigen::Vector2d start = ObstacleAt(o, 0.0).p_W;
+  if (!o.position_m.isZero(0.0) && o.position_m != start) {
+    throw std::invalid_argument(f + "position_m: with a path, expected it left out or equal to "
+                                "the path's position at t = 0, [" + Num(start.x()) + ", " +
+                                Num(start.y()) + "], found [" + Num(o.position_m.x()) + ", " +
+                                Num(o.position_m.y()) + "]");
+  }
+}
 
 }  // namespace
 
@@ -54,6 +84,8 @@ void ValidateSceneConfig(const SceneConfig& c) {
             o.radius_m);
     Require(std::isfinite(o.height_m) && o.height_m > 0.0, f + "height_m", "a finite number > 0",
             o.height_m);
+    Require(Finite2(o.velocity_mps), f + "velocity_mps", "finite numbers", o.velocity_mps.sum());
+    ValidatePath(o, f);
   }
   const PerturbationConfig& p = c.perturbation;
   Require(std::isfinite(p.time_s) && p.time_s >= 0.0, "perturbation.time_s", "a finite number >= 0",
@@ -93,10 +125,22 @@ std::string SceneXml(const SceneConfig& c) {
   }
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const ObstacleConfig& o = c.obstacles[i];
-    xml += "<geom name=\"obstacle" + std::to_string(i) + "\" type=\"cylinder\" pos=\"" +
-           Num(o.position_m.x()) + " " + Num(o.position_m.y()) + " " + Num(0.5 * o.height_m) +
-           "\" size=\"" + Num(o.radius_m) + " " + Num(0.5 * o.height_m) +
-           "\" rgba=\"0.85 0.45 0.1 1\"" + "/>\n";
+    const std::string name = "obstacle" + std::to_string(i);
+    const std::string size = Num(o.radius_m) + " " + Num(0.5 * o.height_m);
+    if (!ObstacleMoves(o)) {  // the paper's static post: the same MJCF as before moving posts
+      xml += "<geom name=\"" + name + "\" type=\"cylinder\" pos=\"" + Num(o.position_m.x()) +
+             " " + Num(o.position_m.y()) + " " + Num(0.5 * o.height_m) + "\" size=\"" + size +
+             "\" rgba=\"0.85 0.45 0.1 1\"" + "/>\n";
+      continue;
+    }
+    // A mocap body: kinematic, placed by the scene each tick, never pushed by the robot (a
+    // person or cart that does not yield), and it still collides and blocks the lidar's rays.
+    const Eigen::Vector2d p0 = ObstacleAt(o, 0.0).p_W;
+    xml += "<body name=\"" + name + "_body\" mocap=\"true\" pos=\"" + Num(p0.x()) + " " +
+           Num(p0.y()) + " " + Num(0.5 * o.height_m) + "\">\n";
+    xml += "  <geom name=\"" + name + "\" type=\"cylinder\" size=\"" + size +
+           "\" rgba=\"0.85 0.2 0.1 1\"/>\n";
+    xml += "</body>\n";
   }
   if (c.barrel.enabled) {
     const BarrelConfig& b = c.barrel;
@@ -140,6 +184,20 @@ Scene::Scene(const SceneConfig& config, const World& world) : config_(config) {
     barrel_geom_ = need(mjOBJ_GEOM, "barrel");
   }
   robot_root_ = m->body_rootid[need(mjOBJ_BODY, "base_link")];
+  for (std::size_t i = 0; i < config_.obstacles.size(); ++i) {
+    if (!ObstacleMoves(config_.obstacles[i])) continue;
+    const std::string body = "obstacle" + std::to_string(i) + "_body";
+    moving_.push_back(Moving{static_cast<int>(i), m->body_mocapid[need(mjOBJ_BODY, body.c_str())]});
+  }
+}
+
+void Scene::MoveObstacles(double t, World* world) const {
+  mjtNum* mocap_pos = world->data()->mocap_pos;
+  for (const Moving& mv : moving_) {
+    const Eigen::Vector2d p = ObstacleAt(config_.obstacles[mv.post], t).p_W;
+    mocap_pos[3 * mv.mocap] = p.x();
+    mocap_pos[3 * mv.mocap + 1] = p.y();  // z: the body's, from the MJCF
+  }
 }
 
 bool Scene::PerturbationActive(double t) const {

@@ -25,15 +25,15 @@ TickRecord BaseAt(const std::vector<sim::ObstacleConfig>& posts, double x, doubl
                   double base_radius) {
   TickRecord tick;
   tick.q.head<3>() << x, y, yaw;
-  tick.clearance_m = NearestPostClearance(posts, base_radius, Eigen::Vector2d(x, y));
+  tick.clearance_m = NearestPostClearance(posts, base_radius, Eigen::Vector2d(x, y), tick.t);
   return tick;
 }
 
 TEST(PostClearance, IsTheGapBetweenTheBaseCircleAndThePost) {
   const std::vector<sim::ObstacleConfig> posts = {Post(2.0, 0.0, 0.1), Post(0.0, 1.0, 0.2)};
-  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero()), 1.4, 1e-12);
-  EXPECT_NEAR(NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero()), 0.3, 1e-12);
-  EXPECT_EQ(NearestPostClearance({}, 0.5, Eigen::Vector2d::Zero()),
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 0.0), 1.4, 1e-12);
+  EXPECT_NEAR(NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero(), 0.0), 0.3, 1e-12);
+  EXPECT_EQ(NearestPostClearance({}, 0.5, Eigen::Vector2d::Zero(), 0.0),
             std::numeric_limits<double>::infinity());
 }
 

@@ -17,6 +17,16 @@
 //   centre is kept even when a scan does not show it (an occluded sector, a blackout, an
 //   extraction that missed it). The price: an obstacle that really left stays as a phantom
 //   until the base moves away from where it was.
+//
+// Moving obstacles (tracking.enabled, off by default): the memory then keeps TRACKS. Each scan's
+// circles are associated one-to-one with the tracks' predicted centres (gated nearest
+// neighbour, the globally nearest pair first), each track runs a constant-velocity Kalman
+// filter on its centre, writes its velocity into CircleObstacle::v_W (which the damper (8)
+// subtracts), and a track out of view is predicted by its velocity. Nothing is merged: a
+// fresh circle that overlaps a track but is not its match starts its own candidate, so two
+// posts passing close stay two. Off by default because the paper's posts are static: there
+// the filter could only add velocity noise to the dampers, and the paper's figures (and the
+// tests that pin them) are reproduced byte for byte with it off.
 #pragma once
 
 #include <vector>
@@ -24,6 +34,32 @@
 #include "mm/control/obstacle_extraction.h"
 
 namespace mm::control {
+
+/// The tracker of moving obstacles (the top of the file).
+struct ObstacleTrackingConfig {
+  bool enabled = false;  ///< off: the static memory above, v_W = 0 (the paper's posts)
+  /// m: a fresh centre farther than this from a track's prediction is not that track. A post
+  /// at 2 m/s moves 5 cm between scans at 40 Hz and a fit errs by ~1 cm; 0.25 m also rides
+  /// through ~0.1 s of lost scans at 2 m/s, and stays below the 0.4 m between two posts of
+  /// radius 0.1 m that nearly touch (the nearest pair is associated first in any case).
+  double gate_m = 0.25;
+  /// m: std dev of a fitted centre, the filter's measurement noise. ~1 cm: the fit's scatter
+  /// for a 0.1 m post at 1-2 m under the UST-10LX's range noise (obstacle_extraction.h).
+  double noise_m = 0.01;
+  /// m/s^2: std dev of the obstacle's acceleration, the filter's process noise. 0.3: a cart
+  /// changing pace, or a path's corner, is followed within ~0.5 s, while a still post's
+  /// velocity estimate stays within 5 cm/s under 1 cm of fit noise (obstacle_memory_test.cc;
+  /// 0.5 let it reach 6 cm/s).
+  double accel_mps2 = 0.3;
+  /// m/s: estimates are clamped to this speed; a new track starts at rest, its velocity std
+  /// dev half this.
+  /// 2 m/s: beyond a walking person, and beyond what a wrong association could make it.
+  double max_speed_mps = 2.0;
+  /// s: a track out of view is moved by its velocity for at most this long after it was last
+  /// seen, then held (v_W = 0): a few cm/s of estimate noise over the 30 s memory would drift
+  /// a post behind the base by a metre; 2 s carries a post across the blind sector.
+  double predict_s = 2.0;
+};
 
 struct ObstacleMemoryConfig {
   int capacity = 64;       ///< the most obstacles held (>= 0); fresh ones beyond it are dropped
@@ -36,6 +72,9 @@ struct ObstacleMemoryConfig {
   /// ghosts land anywhere in the ~2.4 m^2 the lidar sees within d_i.
   double confirm_gate_m = 0.05;
   double keep_within_m = 0.0;  ///< m, >= 0; 0: off
+
+  /// Tracking of moving obstacles (the top of the file); off by default.
+  ObstacleTrackingConfig tracking;
 };
 
 class ObstacleMemory {
@@ -51,6 +90,9 @@ class ObstacleMemory {
   /// ones are candidates: one within confirm_gate_m of a candidate of the previous scan counts one
   /// more sighting, and is added once it has confirm_scans (one that overlaps an obstacle of the
   /// memory before this scan is confirmed at once); candidates not seen again are dropped.
+  /// With tracking.enabled, (2) is instead the one-to-one association and filter update of the
+  /// tracks (predicted to t first), (1) applies to the unmatched ones, and (3) to the unmatched
+  /// circles without the overlap shortcut.
   int Update(const CircleObstacle* fresh, int num_fresh, const Vector3d& sensor_W,
              const Eigen::Vector2d& base_W, double t);
 
@@ -61,6 +103,18 @@ class ObstacleMemory {
   int num_candidates() const { return num_candidates_; }  ///< seen, not yet confirmed
 
  private:
+  // The filter's state of a track (tracking): centre and velocity when last measured,
+  // the shared 2x2 covariance of each axis (P00 m^2, P01 m^2/s, P11 m^2/s^2) and the time.
+  struct Track {
+    Eigen::Vector2d p = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+    double P00 = 0.0, P01 = 0.0, P11 = 0.0;
+  };
+  int UpdateTracks(const CircleObstacle* fresh, int num_fresh, const Vector3d& sensor_W,
+                   const Eigen::Vector2d& base_W, double t);
+  bool OutOfView(const Eigen::Vector2d& p_W, const Vector3d& sensor_W) const;
+  void Predict(int i, double t);           // obstacles_[i] from tracks_[i] at time t
+  void Measure(int i, const CircleObstacle& f, const Vector3d& sensor_W, double t);
+  void AddCandidate(const CircleObstacle& f, double t);
   enum class Kept { kNo, kOutOfView, kNearInView };
   Kept Keep(int i, const Vector3d& sensor_W, const Eigen::Vector2d& base_W, double t) const;
   // Adds fresh obstacle f unless it refreshes a kept one or is a candidate; kept: the first
@@ -80,6 +134,9 @@ class ObstacleMemory {
   std::vector<CircleObstacle> previous_;  // the memory before this scan
   int num_previous_ = 0;
   std::vector<char> in_view_;  // kept for being near although in view: any fresh fit replaces it
+  std::vector<Track> tracks_;  // tracking: the filter of obstacles_[i]
+  std::vector<int> match_;     // tracking: fresh index matched to track i, or -1
+  std::vector<char> used_;     // tracking: fresh j matched
 };
 
 }  // namespace mm::control

@@ -10,14 +10,14 @@
 
 namespace mm::scenario {
 
-/// d_o = |p_o - p_b| - r_o - r_b (m): the clearance of the base circle (radius r_b about the
-/// base position p_b) to one post.
+/// d_o = |p_o(t) - p_b| - r_o - r_b (m): the clearance of the base circle (radius r_b about the
+/// base position p_b) to one post, where it is at time t (s; sim/obstacle_motion.h).
 double PostClearance(const sim::ObstacleConfig& post, double base_radius_m,
-                     const Eigen::Vector2d& p_base);
+                     const Eigen::Vector2d& p_base, double t);
 
 /// The smallest PostClearance over `posts` (+inf for none): TickRecord::clearance_m.
 double NearestPostClearance(const std::vector<sim::ObstacleConfig>& posts, double base_radius_m,
-                            const Eigen::Vector2d& p_base);
+                            const Eigen::Vector2d& p_base, double t);
 
 /// The clearance of the sim's posts (not the lidar's circles) over the run.
 class ClearanceMetrics : public MetricAccumulator {
@@ -28,7 +28,7 @@ class ClearanceMetrics : public MetricAccumulator {
   ClearanceMetrics(std::vector<sim::ObstacleConfig> posts, double base_radius_m,
                    double safety_distance_m, const Eigen::Vector2d& chassis_half_m);
 
-  /// Reads the true base pose and clearance_m.
+  /// Reads the true base pose, clearance_m, and t (the posts are where they are then).
   void Add(const TickRecord& tick) override;
 
   /// min_clearance_m, min_clearance_<i>_m per post, clearance_violation_ticks (ticks with the

@@ -51,17 +51,32 @@ struct PerturbationConfig {
   Eigen::Vector3d force_N = Eigen::Vector3d(0.0, 60.0, 0.0);  ///< world frame, finite
 };
 
-/// A fixed upright post (the slalom's obstacles, Fig. 8): a static cylinder standing on the
-/// floor, a plain default-group geom (visible to the lidar, colliding with the robot).
-struct ObstacleConfig {
+/// A point of a moving post's path: where its axis is at time t_s.
+struct ObstacleWaypoint {
+  double t_s = 0.0;                                      ///< s, finite, >= 0
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< world x, y of the axis
+};
+
+/// An upright post (the slalom's obstacles, Fig. 8): a cylinder standing on the floor, a plain
+/// default-group geom (visible to the lidar, colliding with the robot). Static by default (a
+/// geom of the worldbody, as in the paper); with a velocity or a path it moves
+/// (obstacle_motion.h) and is a mocap body, placed by Scene::MoveObstacles every tick.
+struct ObstacleConfig {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< world x, y of the axis at t = 0
   double radius_m = 0.1;                                 ///< > 0
   double height_m = 1.0;                                 ///< > 0
+  /// m/s, world x, y: a constant velocity from position_m; zero: static. Not with a path.
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  /// Piecewise-linear path, strictly increasing t_s, held before the first waypoint and after
+  /// the last; empty: none. With a path, position_m must be left out or equal the path's
+  /// position at t = 0 (a second, contradicting start is an error, not silently ignored).
+  std::vector<ObstacleWaypoint> path;
 };
 
 struct SceneConfig {
   TableConfig table;
-  /// Posts, geoms "obstacle0", "obstacle1", ... in list order (static, in the worldbody).
+  /// Posts, geoms "obstacle0", "obstacle1", ... in list order (static ones in the worldbody,
+  /// moving ones each in a mocap body "obstacle<i>_body").
   std::vector<ObstacleConfig> obstacles;
   BarrelConfig barrel;
   PerturbationConfig perturbation;  ///< needs the barrel
@@ -90,6 +105,11 @@ class Scene {
   /// Writes this tick's perturbation into xfrc_applied (the force during the pulse, zero
   /// otherwise). Call every control tick before World::Step(); t is the tick's time (s).
   void ApplyDisturbances(double t, World* world) const;
+  /// Places the moving posts (mocap bodies) where obstacle_motion.h puts them at time t (s).
+  /// Call before World::Step() with the time the step ends at: the step's final kinematics
+  /// then put the geoms there, so the lidar at that tick sees each post where it is.
+  void MoveObstacles(double t, World* world) const;
+  bool has_moving_obstacles() const { return !moving_.empty(); }
   /// Whether the pulse acts at time t.
   bool PerturbationActive(double t) const;
 
@@ -111,6 +131,11 @@ class Scene {
   int barrel_body_ = -1;
   int barrel_geom_ = -1;
   int robot_root_ = -1;  // base_link: robot geoms are in its subtree
+  struct Moving {
+    int post = -1;    // index in config_.obstacles
+    int mocap = -1;   // index in mjData::mocap_pos
+  };
+  std::vector<Moving> moving_;
 };
 
 }  // namespace mm::sim
