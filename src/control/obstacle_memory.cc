@@ -130,21 +130,22 @@ void ObstacleMemory::Measure(int i, const CircleObstacle& f, const Vector3d& sen
   k.P11 += q * dt2;
   CircleObstacle& o = obstacles_[i];
   seen_t_[i] = t;
-  if (OutOfView(f.p_W, sensor_W)) {
-    // A post cut by the edge of the view gives a small circle at the wrong place: no measure
-    // of where it is, only that it is still there (as the static memory's partial view).
-    o.r = std::max(o.r, f.r);
-  } else {
-    const double S = k.P00 + config_.tracking.noise_m * config_.tracking.noise_m;  // > 0
-    const double K0 = k.P00 / S, K1 = k.P01 / S;
-    const Eigen::Vector2d e = f.p_W - k.p;
-    k.p += K0 * e;
-    k.v += K1 * e;
-    k.P11 -= K1 * k.P01;
-    k.P00 *= 1.0 - K0;
-    k.P01 *= 1.0 - K0;
-    o.r = f.r;
-  }
+  // Near the edge of the view a post may be cut, its fit smaller and off by up to its radius:
+  // still a measure (dead reckoning alone drifts by the velocity's error, ~1 cm/s, which over
+  // the seconds a post spends beside the base was 8 cm inside d_s), but a weak one, with
+  // half the radius as its std dev; the radius is then the largest seen (a partial view).
+  const bool partial = OutOfView(f.p_W, sensor_W);
+  const double noise = partial ? std::max(config_.tracking.noise_m, 0.5 * std::max(o.r, f.r))
+                               : config_.tracking.noise_m;
+  const double S = k.P00 + noise * noise;  // > 0
+  const double K0 = k.P00 / S, K1 = k.P01 / S;
+  const Eigen::Vector2d e = f.p_W - k.p;
+  k.p += K0 * e;
+  k.v += K1 * e;
+  k.P11 -= K1 * k.P01;
+  k.P00 *= 1.0 - K0;
+  k.P01 *= 1.0 - K0;
+  o.r = partial ? std::max(o.r, f.r) : f.r;
   const double speed = k.v.norm();
   if (speed > config_.tracking.max_speed_mps) k.v *= config_.tracking.max_speed_mps / speed;
   o.p_W = k.p;

@@ -81,6 +81,7 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
   p.memory_s = scenario.lidar.memory_s;
   p.inflation_m = scenario.lidar.inflation_m;
   p.confirm_scans = scenario.lidar.confirm_scans;
+  p.tracking = scenario.lidar.tracking;
   // Never forget what the dampers (8) act on: an edge within d_i of the base circle.
   const control::ObstacleDamperConfig& damper = configs.controller.obstacles;
   p.keep_within_m = damper.influence_m + damper.base_radius_m;

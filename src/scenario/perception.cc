@@ -15,6 +15,7 @@ control::ObstacleMemoryConfig MemoryOf(const PerceptionConfig& p) {
   m.half_angle_rad = 0.5 * p.sensor.fov_rad - 30.0 * sim::kDeg;
   m.confirm_scans = p.confirm_scans;
   m.keep_within_m = p.keep_within_m;
+  m.tracking = p.tracking;
   return m;
 }
 

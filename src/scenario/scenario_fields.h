@@ -364,6 +364,18 @@ void LidarFields(A& a, Scenario& s) {
   a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
   a.Integer("confirm_scans", &l.confirm_scans,
             {1, 100, "successive scans a return must appear in to become an obstacle"});
+  control::ObstacleTrackingConfig& k = l.tracking;
+  a.Bool("track_velocity", &k.enabled,
+         "track moving obstacles: association, velocity estimate for the dampers, prediction");
+  a.Number("track_gate_m", &k.gate_m,
+           {kPositive, "m", "a fresh centre farther from a track's prediction is not it"});
+  a.Number("track_noise_m", &k.noise_m, {kPositive, "m", "std dev of a fitted centre"});
+  a.Number("track_accel_mps2", &k.accel_mps2,
+           {kNonNegative, "m/s^2", "std dev of an obstacle's acceleration (process noise)"});
+  a.Number("track_max_speed_mps", &k.max_speed_mps,
+           {kPositive, "m/s", "velocity estimates are clamped to this speed"});
+  a.Number("track_predict_s", &k.predict_s,
+           {kNonNegative, "s", "a track out of view moves by its velocity so long, then holds"});
 }
 
 template <class A>

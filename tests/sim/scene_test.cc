@@ -8,6 +8,8 @@
 
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
+#include "mm/sim/lidar.h"
+#include "mm/sim/obstacle_motion.h"
 
 namespace mm::sim {
 namespace {
@@ -82,6 +84,106 @@ TEST(SceneXml, RejectsBadValuesNamingTheField) {
   SceneConfig b;
   b.barrel.mass_kg = -1.0;
   EXPECT_THROW(ValidateSceneConfig(b), std::invalid_argument);
+}
+
+// ---- Moving posts ------------------------------------------------------------------------
+
+ObstacleConfig PostAt(double x, double y) {
+  ObstacleConfig o;
+  o.position_m = Eigen::Vector2d(x, y);
+  return o;
+}
+
+TEST(ObstacleMotion, ConstantVelocityAndAPiecewiseLinearPathHeldAtItsEnds) {
+  ObstacleConfig v = PostAt(1.0, 2.0);
+  EXPECT_FALSE(ObstacleMoves(v));
+  EXPECT_EQ(ObstacleAt(v, 5.0).p_W, Eigen::Vector2d(1.0, 2.0));
+  v.velocity_mps = Eigen::Vector2d(-0.1, 0.2);
+  EXPECT_TRUE(ObstacleMoves(v));
+  EXPECT_TRUE(ObstacleAt(v, 3.0).p_W.isApprox(Eigen::Vector2d(0.7, 2.6), 1e-15));
+  EXPECT_EQ(ObstacleAt(v, 3.0).v_W, v.velocity_mps);
+  ObstacleConfig p;
+  p.path = {{1.0, Eigen::Vector2d(0.0, 0.0)}, {3.0, Eigen::Vector2d(2.0, 0.0)},
+            {4.0, Eigen::Vector2d(2.0, -1.0)}};
+  EXPECT_TRUE(ObstacleMoves(p));
+  EXPECT_EQ(ObstacleAt(p, 0.0).p_W, Eigen::Vector2d(0.0, 0.0));  // held before the first
+  EXPECT_EQ(ObstacleAt(p, 0.0).v_W, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(ObstacleAt(p, 2.0).p_W.isApprox(Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_TRUE(ObstacleAt(p, 2.0).v_W.isApprox(Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_TRUE(ObstacleAt(p, 3.5).p_W.isApprox(Eigen::Vector2d(2.0, -0.5)));
+  EXPECT_TRUE(ObstacleAt(p, 3.5).v_W.isApprox(Eigen::Vector2d(0.0, -1.0)));
+  EXPECT_EQ(ObstacleAt(p, 9.0).p_W, Eigen::Vector2d(2.0, -1.0));  // held after the last
+  EXPECT_EQ(ObstacleAt(p, 9.0).v_W, Eigen::Vector2d::Zero());
+}
+
+TEST(SceneXml, AStaticPostIsTheSameGeomAsBeforeAMovingOneAMocapBody) {
+  SceneConfig c;
+  c.obstacles = {PostAt(1.0, -0.5), PostAt(2.0, 0.5)};
+  c.obstacles[1].velocity_mps = Eigen::Vector2d(-0.1, 0.0);
+  const std::string xml = SceneXml(c);
+  EXPECT_THAT(xml, HasSubstr("<geom name=\"obstacle0\" type=\"cylinder\" pos=\"1 -0.5 0.5\" "
+                             "size=\"0.10000000000000001 0.5\" rgba=\"0.85 0.45 0.1 1\"/>\n"));
+  EXPECT_THAT(xml, HasSubstr("<body name=\"obstacle1_body\" mocap=\"true\" pos=\"2 0.5 0.5\">"));
+  EXPECT_EQ(xml.find("obstacle0_body"), std::string::npos);
+}
+
+TEST(SceneXml, RejectsABadPathNamingTheKey) {
+  auto message = [](const ObstacleConfig& o) {
+    SceneConfig c;
+    c.obstacles = {PostAt(0.0, 0.0), o};
+    try {
+      ValidateSceneConfig(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  ObstacleConfig o;
+  o.path = {{1.0, Eigen::Vector2d(0.0, 1.0)}, {1.0, Eigen::Vector2d(1.0, 1.0)}};
+  EXPECT_THAT(message(o), HasSubstr("obstacles[1].path[1].t_s: expected a time > the previous"));
+  o.path[1].t_s = 2.0;
+  o.velocity_mps = Eigen::Vector2d(0.1, 0.0);
+  EXPECT_THAT(message(o), HasSubstr("obstacles[1].velocity_mps"));
+  o.velocity_mps.setZero();
+  o.position_m = Eigen::Vector2d(0.5, 0.5);
+  EXPECT_THAT(message(o), HasSubstr("obstacles[1].position_m: with a path"));
+  o.position_m = Eigen::Vector2d(0.0, 1.0);  // the path's start: fine
+  EXPECT_EQ(message(o), "no error");
+  o.path[0].position_m.x() = std::nan("");
+  EXPECT_THAT(message(o), HasSubstr("obstacles[1].path[0].position_m"));
+}
+
+// The scene moves a moving post each tick; the physics and the lidar meet it where
+// ObstacleAt puts it at the end of the step.
+TEST(Scene, MovesAMovingPostWhereObstacleAtSaysAndTheLidarSeesIt) {
+  SceneConfig c;
+  c.obstacles = {PostAt(2.0, 0.0)};
+  c.obstacles[0].velocity_mps = Eigen::Vector2d(-0.25, 0.0);
+  WorldConfig w;
+  w.noise.enabled = false;
+  w.scene_xml = SceneXml(c);
+  World world(w);
+  world.Reset(Vector9d::Zero());
+  const Scene scene(c, world);
+  ASSERT_TRUE(scene.has_moving_obstacles());
+  LidarConfig lc;
+  lc.noise_enabled = false;
+  Lidar lidar = world.MakeLidar(lc);
+  const int geom = mj_name2id(world.model(), mjOBJ_GEOM, "obstacle0");
+  double t = 0.0;
+  for (int k = 0; k < 250; ++k) {  // 2 s
+    scene.MoveObstacles(t + 0.008, &world);
+    world.Step();
+    t += 0.008;
+  }
+  const Eigen::Vector2d expected = ObstacleAt(c.obstacles[0], t).p_W;  // (1.5, 0)
+  EXPECT_NEAR(world.data()->geom_xpos[3 * geom], expected.x(), 1e-12);
+  EXPECT_NEAR(world.data()->geom_xpos[3 * geom + 1], expected.y(), 1e-12);
+  // The beam straight ahead hits the post's near face: 1.5 - 0.1 m from the axis, less the
+  // laser's offset ahead of the base centre.
+  const LidarScan& scan = world.UpdateLidar(&lidar, t);
+  const double ahead = scan.ranges[scan.ranges.size() / 2];
+  EXPECT_NEAR(ahead + world.LidarSitePosition().x(), expected.x() - 0.1, 0.01);
 }
 
 TEST(Scene, ThrowsWhenTheWorldLacksAnEnabledPart) {

@@ -23,6 +23,7 @@ struct PerceptionConfig {
   double inflation_m = 0.0;  ///< added to every extracted radius
   int confirm_scans = 5;     ///< scans a return must persist in to be an obstacle (obstacle_memory.h)
   double keep_within_m = 0.0;  ///< m: obstacles this near the base are never forgotten
+  control::ObstacleTrackingConfig tracking;  ///< moving obstacles (obstacle_memory.h); off
 };
 
 /// Allocates at construction; Update never does.

@@ -29,6 +29,7 @@
 
 #include "mm/control/controller.h"
 #include "mm/control/obstacle_extraction.h"
+#include "mm/control/obstacle_memory.h"
 #include "mm/control/trajectory.h"
 #include "mm/scenario/faults.h"
 #include "mm/sim/config.h"
@@ -171,6 +172,10 @@ struct LidarSettings {
   /// Successive scans a return must appear in to become an obstacle: ghosts rarely repeat
   /// (mm/control/obstacle_memory.h); 1: at once.
   int confirm_scans = 5;
+  /// track_velocity and track_*: the memory's tracker of moving obstacles
+  /// (mm/control/obstacle_memory.h). Off by default: the paper's posts are static, and its
+  /// figures are reproduced unchanged with it off; the moving scenarios turn it on.
+  control::ObstacleTrackingConfig tracking;
 };
 
 /// A scenario: every value once. The configs of the controller, the world and the lidar are
