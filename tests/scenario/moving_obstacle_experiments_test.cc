@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/allocation_counter.h"
 #include "common/metrics_lookup.h"
 #include "mm/scenario/ensemble.h"
 #include "mm/scenario/runner.h"
@@ -213,6 +214,22 @@ TEST(MovingObstacles, WithoutAvoidanceEveryPostReachesTheChassis) {
       EXPECT_LT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
     }
   }
+}
+
+// The moving posts (mocap bodies), the tracker and the relative dampers run in the loop
+// without allocating, and the run repeats exactly.
+TEST(MovingObstacles, TheLoopAllocatesNothingAndRepeats) {
+  auto count = [&](const char* duration) {
+    const Scenario s = LoadScenarioFile(MovingScenario("slalom_dynamic.yaml"),
+                                        {duration, "outputs.timeseries=false"});
+    const long before = ::mm::test::AllocationCount();
+    RunScenario(s, RunOptions{});
+    return ::mm::test::AllocationCount() - before;
+  };
+  count("duration_s=1");  // warm-up
+  EXPECT_EQ(count("duration_s=9"), count("duration_s=1"));
+  const Scenario s = LoadScenarioFile(MovingScenario("head_on.yaml"), {"duration_s=8"});
+  EXPECT_EQ(RunScenario(s, RunOptions{}).metrics, RunScenario(s, RunOptions{}).metrics);
 }
 
 }  // namespace

@@ -63,6 +63,25 @@ TEST(ClearanceMetrics, TheChassisCornerReachesFartherThanTheBaseCircle) {
   EXPECT_NEAR(Get(m, "min_clearance_m"), std::sqrt(2.0) - 0.6, 1e-12);
 }
 
+// A moving post is measured where it is at the tick's time (sim/obstacle_motion.h), by the
+// clearance, the chassis clearance and the violation count alike.
+TEST(ClearanceMetrics, AMovingPostIsWhereItIsAtTheTicksTime) {
+  std::vector<sim::ObstacleConfig> posts = {Post(3.0, 0.0, 0.1)};
+  posts[0].velocity_mps = Eigen::Vector2d(-0.5, 0.0);  // at x = 1.0 at t = 4 s
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 0.0), 2.4, 1e-12);
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 4.0), 0.4, 1e-12);
+  ClearanceMetrics metrics(posts, 0.5, 0.3, Eigen::Vector2d(0.48, 0.3965));
+  TickRecord tick = BaseAt(posts, 0.0, 0.0, 0.0, 0.5);  // t = 0: 2.4 m
+  metrics.Add(tick);
+  tick.t = 4.6;  // the post at x = 0.7: 0.1 m from the base circle, 0.12 m from the box
+  tick.clearance_m = NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero(), tick.t);
+  metrics.Add(tick);
+  const Metrics m = metrics.Finish();
+  EXPECT_NEAR(Get(m, "min_clearance_m"), 0.1, 1e-12);
+  EXPECT_NEAR(Get(m, "min_chassis_clearance_m"), 0.7 - 0.48 - 0.1, 1e-12);
+  EXPECT_EQ(Get(m, "clearance_violation_ticks"), 1.0);
+}
+
 TEST(PerceptionMetrics, CountsScansAndAveragesTheObstaclesSeen) {
   PerceptionMetrics metrics;
   EXPECT_EQ(Get(metrics.Finish(), "mean_obstacles_seen"), 0.0);
