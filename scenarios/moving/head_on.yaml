@@ -3,7 +3,9 @@
 #
 # A static-world controller stops the base at d_s and is then run into: the damper (8) with a
 # still obstacle only makes the base back off in proportion to how far inside d_s it is (xi
-# (d_s - d)/(d_i - d_s) = 0.3 m/s at d = d_s - 0.26 m), so the post reaches the chassis. With
+# (d_s - d)/(d_i - d_s) = 0.3 m/s only at d = d_s - 0.26 m); measured with
+# lidar.track_velocity=false, the post pressed the base 5 cm inside d_s and touched the chassis
+# by 7 mm before the base slipped aside, in 10 of 10 runs. With
 # lidar.track_velocity the bound is on the approach speed relative to the post's estimated
 # velocity, so the base backs off (or steps aside) at the post's pace while still outside
 # d_s. safety_m = 0.15 m covers the chassis corners (see slalom_dynamic.yaml).

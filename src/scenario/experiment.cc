@@ -238,8 +238,9 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
     r.n_push = controller_.push_task().n_push();
     r.perturbation_on = scene_.PerturbationActive(t);
   }
-  r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
-                                       configs_.controller.obstacles.base_radius_m, r.q.head<2>(), t);
+  r.clearance_m =
+      NearestPostClearance(scenario_.environment.obstacles,
+                           configs_.controller.obstacles.base_radius_m, r.q.head<2>(), t);
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
   r.fault_active = faults_ ? faults_->active() : 0;
   r.f_human_N = f_human;

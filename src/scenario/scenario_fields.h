@@ -280,28 +280,30 @@ template <class A>
 void EnvironmentFields(A& a, sim::SceneConfig& e) {
   a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { TableFields(t, e.table); });
   a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { BarrelFields(b, e.barrel); });
-  a.List("obstacles", &e.obstacles,
-         ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
-                  "upright posts (Fig. 8), static unless given a velocity or a path",
-                  kMaxListItems, false},
-         [](auto& p, sim::ObstacleConfig& o) {
-           p.template Vector<2>("position_m", &o.position_m,
-                                {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
-           p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
-           p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
-           p.template Vector<2>("velocity_mps", &o.velocity_mps,
-                                {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
-           p.List("path", &o.path,
-                  ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
-                           "piecewise-linear path, t_s strictly increasing, held before the "
-                           "first and after the last; not with velocity_mps",
-                           kMaxListItems, true},
-                  [](auto& w, sim::ObstacleWaypoint& wp) {
-                    w.Number("t_s", &wp.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
-                    w.template Vector<2>("position_m", &wp.position_m,
-                                         {kAny, "m", "world x, y of the axis then"});
-                  });
-         });
+  a.List(
+      "obstacles", &e.obstacles,
+      ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
+               "upright posts (Fig. 8), static unless given a velocity or a path", kMaxListItems,
+               false},
+      [](auto& p, sim::ObstacleConfig& o) {
+        p.template Vector<2>("position_m", &o.position_m,
+                             {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
+        p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
+        p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
+        p.template Vector<2>("velocity_mps", &o.velocity_mps,
+                             {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
+        p.List(
+            "path", &o.path,
+            ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
+                     "piecewise-linear path, t_s strictly increasing, held before the "
+                     "first and after the last; not with velocity_mps",
+                     kMaxListItems, true},
+            [](auto& w, sim::ObstacleWaypoint& wp) {
+              w.Number("t_s", &wp.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
+              w.template Vector<2>("position_m", &wp.position_m,
+                                   {kAny, "m", "world x, y of the axis then"});
+            });
+      });
   a.Section("perturbation", "a force pulse on the barrel", [&](auto& p) {
     sim::PerturbationConfig& q = e.perturbation;
     p.Bool("enabled", &q.enabled, "shove the barrel");

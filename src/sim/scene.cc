@@ -30,24 +30,27 @@ void ValidatePath(const ObstacleConfig& o, const std::string& f) {
     const std::string g = f + "path[" + std::to_string(k) + "].";
     Require(std::isfinite(w.t_s) && w.t_s >= 0.0, g + "t_s", "a finite number >= 0", w.t_s);
     if (k > 0) {
-      Require(w.t_s > o.path[k - 1].t_s, g + "t_s",
-              "a time > the previous waypoint's " + Num(o.path[k - 1].t_s) + " (strictly increasing)",
-              w.t_s);
+      Require(
+          w.t_s > o.path[k - 1].t_s, g + "t_s",
+          "a time > the previous waypoint's " + Num(o.path[k - 1].t_s) + " (strictly increasing)",
+          w.t_s);
     }
     Require(Finite2(w.position_m), g + "position_m", "finite numbers", w.position_m.sum());
   }
   if (o.path.empty()) return;
   if (!o.velocity_mps.isZero(0.0)) {
-    throw std::invalid_argument(f + "velocity_mps: a post with a path takes its velocity from "
+    throw std::invalid_argument(f +
+                                "velocity_mps: a post with a path takes its velocity from "
                                 "the path; expected [0, 0] (or no velocity_mps), found [" +
                                 Num(o.velocity_mps.x()) + ", " + Num(o.velocity_mps.y()) + "]");
   }
   const Eigen::Vector2d start = ObstacleAt(o, 0.0).p_W;
   if (!o.position_m.isZero(0.0) && o.position_m != start) {
-    throw std::invalid_argument(f + "position_m: with a path, expected it left out or equal to "
-                                "the path's position at t = 0, [" + Num(start.x()) + ", " +
-                                Num(start.y()) + "], found [" + Num(o.position_m.x()) + ", " +
-                                Num(o.position_m.y()) + "]");
+    throw std::invalid_argument(f +
+                                "position_m: with a path, expected it left out or equal to "
+                                "the path's position at t = 0, [" +
+                                Num(start.x()) + ", " + Num(start.y()) + "], found [" +
+                                Num(o.position_m.x()) + ", " + Num(o.position_m.y()) + "]");
   }
 }
 
@@ -128,8 +131,8 @@ std::string SceneXml(const SceneConfig& c) {
     const std::string name = "obstacle" + std::to_string(i);
     const std::string size = Num(o.radius_m) + " " + Num(0.5 * o.height_m);
     if (!ObstacleMoves(o)) {  // the paper's static post: the same MJCF as before moving posts
-      xml += "<geom name=\"" + name + "\" type=\"cylinder\" pos=\"" + Num(o.position_m.x()) +
-             " " + Num(o.position_m.y()) + " " + Num(0.5 * o.height_m) + "\" size=\"" + size +
+      xml += "<geom name=\"" + name + "\" type=\"cylinder\" pos=\"" + Num(o.position_m.x()) + " " +
+             Num(o.position_m.y()) + " " + Num(0.5 * o.height_m) + "\" size=\"" + size +
              "\" rgba=\"0.85 0.45 0.1 1\"" + "/>\n";
       continue;
     }

@@ -109,10 +109,9 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
 }
 
 void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs) {
-  for (const char* key :
-       {"min_clearance_m", "min_chassis_clearance_m", "clearance_violation_ticks",
-        "max_path_deviation_m", "mean_velocity_error_mps", "final_ee_x_m", "rms_pos_err_mm",
-        "fallback_ticks"}) {
+  for (const char* key : {"min_clearance_m", "min_chassis_clearance_m", "clearance_violation_ticks",
+                          "max_path_deviation_m", "mean_velocity_error_mps", "final_ee_x_m",
+                          "rms_pos_err_mm", "fallback_ticks"}) {
     std::printf("[%s] %s\n", tag, FormatSpread(key, SpreadOf(runs, key)).c_str());
   }
 }
@@ -152,7 +151,8 @@ TEST(MovingSlalom, TheBaseGivesWayToTwoClosingPostsAndTouchesNone) {
 // Without the velocity estimate the dampers treat the posts as still: the base stops at d_s,
 // the post keeps coming, and it is pressed inside d_s.
 TEST(MovingSlalom, WithoutVelocityTrackingTheBaseIsPressedInsideTheSafetyDistance) {
-  const std::vector<EnsembleRun> runs = TenRuns("slalom_dynamic.yaml", {"lidar.track_velocity=false"});
+  const std::vector<EnsembleRun> runs =
+      TenRuns("slalom_dynamic.yaml", {"lidar.track_velocity=false"});
   PrintSpreads("dynamic slalom, no tracking", runs);
   auto inside = [](const EnsembleRun& r) { return Get(r.metrics, "min_clearance_m") < kSafety; };
   auto touched = [](const EnsembleRun& r) {
@@ -202,7 +202,7 @@ TEST(MovingHeadOn, WithoutVelocityTrackingThePostRunsIntoTheChassis) {
   EXPECT_GE(FractionOf(runs, touched), 0.9);
   for (const EnsembleRun& r : runs) {
     EXPECT_LT(Get(r.metrics, "min_clearance_m"), kSafety) << r.label;
-    EXPECT_EQ(Get(r.metrics, "mean_velocity_error_mps") > 0.1, true) << r.label;  // v_W = 0
+    EXPECT_GT(Get(r.metrics, "mean_velocity_error_mps"), 0.1) << r.label;  // v_W = 0
   }
 }
 

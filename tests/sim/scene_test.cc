@@ -103,7 +103,8 @@ TEST(ObstacleMotion, ConstantVelocityAndAPiecewiseLinearPathHeldAtItsEnds) {
   EXPECT_TRUE(ObstacleAt(v, 3.0).p_W.isApprox(Eigen::Vector2d(0.7, 2.6), 1e-15));
   EXPECT_EQ(ObstacleAt(v, 3.0).v_W, v.velocity_mps);
   ObstacleConfig p;
-  p.path = {{1.0, Eigen::Vector2d(0.0, 0.0)}, {3.0, Eigen::Vector2d(2.0, 0.0)},
+  p.path = {{1.0, Eigen::Vector2d(0.0, 0.0)},
+            {3.0, Eigen::Vector2d(2.0, 0.0)},
             {4.0, Eigen::Vector2d(2.0, -1.0)}};
   EXPECT_TRUE(ObstacleMoves(p));
   EXPECT_EQ(ObstacleAt(p, 0.0).p_W, Eigen::Vector2d(0.0, 0.0));  // held before the first

@@ -112,7 +112,7 @@ class ObstacleMemory {
   int UpdateTracks(const CircleObstacle* fresh, int num_fresh, const Vector3d& sensor_W,
                    const Eigen::Vector2d& base_W, double t);
   bool OutOfView(const Eigen::Vector2d& p_W, const Vector3d& sensor_W) const;
-  void Predict(int i, double t);           // obstacles_[i] from tracks_[i] at time t
+  void Predict(int i, double t);  // obstacles_[i] from tracks_[i] at time t
   void Measure(int i, const CircleObstacle& f, const Vector3d& sensor_W, double t);
   void AddCandidate(const CircleObstacle& f, double t);
   enum class Kept { kNo, kOutOfView, kNearInView };

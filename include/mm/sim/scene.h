@@ -132,8 +132,8 @@ class Scene {
   int barrel_geom_ = -1;
   int robot_root_ = -1;  // base_link: robot geoms are in its subtree
   struct Moving {
-    int post = -1;    // index in config_.obstacles
-    int mocap = -1;   // index in mjData::mocap_pos
+    int post = -1;   // index in config_.obstacles
+    int mocap = -1;  // index in mjData::mocap_pos
   };
   std::vector<Moving> moving_;
 };
