@@ -3,8 +3,10 @@
 // with the lidar and the obstacle memory's tracker in the loop (scenarios/moving/). The
 // clearances are the sim's ground truth against each post where it is at the tick's time
 // (sim/obstacle_motion.h): the base circle (min_clearance_m) and the chassis box
-// (min_chassis_clearance_m). Each finding holds over an ensemble of five noise seeds with two
-// starts each (as obstacle_experiments_test.cc); the figures are printed.
+// (min_chassis_clearance_m), and MuJoCo's contacts between any robot geom and a post
+// (post_contact_ticks, counted here; the contact metric of issue 12 is another part's). Each
+// finding holds over an ensemble of five noise seeds with two starts each (as
+// obstacle_experiments_test.cc); the figures are printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,8 +41,16 @@ constexpr double kSafety = 0.15;  // d_s of the moving scenarios, m
 class Watch : public RunObserver {
  public:
   explicit Watch(std::vector<sim::ObstacleConfig> posts) : posts_(std::move(posts)) {}
+  void OnStart(const Scenario&, const sim::World& world) override {
+    const mjModel* m = world.model();
+    robot_root_ = m->body_rootid[mj_name2id(m, mjOBJ_BODY, "base_link")];
+    for (std::size_t i = 0; i < posts_.size(); ++i) {
+      post_geoms_.push_back(mj_name2id(m, mjOBJ_GEOM, ("obstacle" + std::to_string(i)).c_str()));
+    }
+  }
   void OnTick(const TickView& v) override {
     base_.push_back(v.world->TrueQ().head<2>());
+    contact_ticks_ += TouchesAPost(*v.world);
     for (const sim::ObstacleConfig& post : posts_) {
       const sim::ObstacleState truth = sim::ObstacleAt(post, v.t);
       for (int i = 0; i < v.input->num_obstacles; ++i) {
@@ -54,9 +64,28 @@ class Watch : public RunObserver {
   }
   const std::vector<Eigen::Vector2d>& base() const { return base_; }
   double mean_velocity_error() const { return n_v_ > 0 ? sum_v_err_ / n_v_ : 0.0; }
+  long contact_ticks() const { return contact_ticks_; }
 
  private:
+  // Whether any MuJoCo contact joins a robot geom (chassis, wheels, arm, tool) and a post.
+  bool TouchesAPost(const sim::World& world) const {
+    const mjModel* m = world.model();
+    const mjData* d = world.data();
+    auto is_post = [&](int g) {
+      return std::find(post_geoms_.begin(), post_geoms_.end(), g) != post_geoms_.end();
+    };
+    auto is_robot = [&](int g) { return m->body_rootid[m->geom_bodyid[g]] == robot_root_; };
+    for (int i = 0; i < d->ncon; ++i) {
+      const int a = d->contact[i].geom1, b = d->contact[i].geom2;
+      if ((is_post(a) && is_robot(b)) || (is_post(b) && is_robot(a))) return true;
+    }
+    return false;
+  }
+
   std::vector<sim::ObstacleConfig> posts_;
+  std::vector<int> post_geoms_;
+  int robot_root_ = -1;
+  long contact_ticks_ = 0;
   std::vector<Eigen::Vector2d> base_;
   double sum_v_err_ = 0.0;
   long n_v_ = 0;
@@ -102,6 +131,7 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
       }
       run.metrics.emplace_back("max_path_deviation_m", deviation);
       run.metrics.emplace_back("mean_velocity_error_mps", watch.mean_velocity_error());
+      run.metrics.emplace_back("post_contact_ticks", static_cast<double>(watch.contact_ticks()));
       runs.push_back(std::move(run));
     }
   }
@@ -110,8 +140,8 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
 
 void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs) {
   for (const char* key : {"min_clearance_m", "min_chassis_clearance_m", "clearance_violation_ticks",
-                          "max_path_deviation_m", "mean_velocity_error_mps", "final_ee_x_m",
-                          "rms_pos_err_mm", "fallback_ticks"}) {
+                          "post_contact_ticks", "max_path_deviation_m", "mean_velocity_error_mps",
+                          "final_ee_x_m", "rms_pos_err_mm", "fallback_ticks"}) {
     std::printf("[%s] %s\n", tag, FormatSpread(key, SpreadOf(runs, key)).c_str());
   }
 }
@@ -123,6 +153,7 @@ void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs) {
 void ExpectYieldedWithoutTouching(const std::vector<EnsembleRun>& runs, double yield_m) {
   for (const EnsembleRun& r : runs) {
     EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;  // nor the arm or tool
     EXPECT_GE(Get(r.metrics, "min_clearance_m"), kSafety) << r.label;
     EXPECT_EQ(Get(r.metrics, "clearance_violation_ticks"), 0.0) << r.label;
     EXPECT_EQ(Get(r.metrics, "non_finite_ticks"), 0.0) << r.label;
@@ -202,7 +233,24 @@ TEST(MovingHeadOn, WithoutVelocityTrackingThePostRunsIntoTheChassis) {
   EXPECT_GE(FractionOf(runs, touched), 0.9);
   for (const EnsembleRun& r : runs) {
     EXPECT_LT(Get(r.metrics, "min_clearance_m"), kSafety) << r.label;
+    EXPECT_GT(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;       // MuJoCo agrees
     EXPECT_GT(Get(r.metrics, "mean_velocity_error_mps"), 0.1) << r.label;  // v_W = 0
+  }
+}
+
+// What the base's dampers do not cover: the arm. It reaches 1.7 m ahead of the base along
+// the EE's line, so a post as tall as the slalom's (1 m) coming down that line meets the
+// forearm while the chassis keeps clear; head_on.yaml's post is 0.45 m tall (above the
+// lidar's 0.26 m and the chassis' 0.33 m, below the arm) for that reason. Arm avoidance is
+// another part of issue 12; this pins what it must fix.
+TEST(MovingHeadOn, ATallPostMeetsTheArmThoughTheChassisKeepsClear) {
+  const std::vector<EnsembleRun> runs =
+      TenRuns("head_on.yaml", {"environment.obstacles=[{position_m: [2.5, 0], radius_m: 0.1, "
+                               "height_m: 1, velocity_mps: [-0.3, 0]}]"});
+  PrintSpreads("head-on, 1 m post", runs);
+  for (const EnsembleRun& r : runs) {
+    EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;
   }
 }
 
@@ -212,6 +260,7 @@ TEST(MovingObstacles, WithoutAvoidanceEveryPostReachesTheChassis) {
     const std::vector<EnsembleRun> runs = TenRuns(file, {"controller.obstacles.enabled=false"});
     for (const EnsembleRun& r : runs) {
       EXPECT_LT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+      EXPECT_GT(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;
     }
   }
 }
