@@ -81,6 +81,7 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
   p.memory_s = scenario.lidar.memory_s;
   p.inflation_m = scenario.lidar.inflation_m;
   p.confirm_scans = scenario.lidar.confirm_scans;
+  p.tracking = scenario.lidar.tracking;
   // Never forget what the dampers (8) act on: an edge within d_i of the base's footprint.
   const control::ObstacleDamperConfig& damper = configs.controller.obstacles;
   p.keep_within_m = damper.influence_m + control::FootprintReach(damper);
@@ -205,6 +206,9 @@ void Experiment::Tick(RunObserver* observer) {
     observer->OnTick(TickView{t, &world_, &ref, &measured_, &input_, &out,
                               perception_ ? &perception_->scan() : nullptr});
   }
+  // Moving posts where they are when the step ends: the physics meets them there, and the
+  // next tick's scan and metrics see them there.
+  scene_.MoveObstacles(t + dt_, &world_);
   world_.Step();
   ++tick_;
   CheckStable(t + dt_);
@@ -234,8 +238,9 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
     r.n_push = controller_.push_task().n_push();
     r.perturbation_on = scene_.PerturbationActive(t);
   }
-  r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
-                                       configs_.controller.obstacles.base_radius_m, r.q.head<2>());
+  r.clearance_m =
+      NearestPostClearance(scenario_.environment.obstacles,
+                           configs_.controller.obstacles.base_radius_m, r.q.head<2>(), t);
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
   r.fault_active = faults_ ? faults_->active() : 0;
   r.f_human_N = f_human;

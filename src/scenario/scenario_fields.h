@@ -295,14 +295,30 @@ template <class A>
 void EnvironmentFields(A& a, sim::SceneConfig& e) {
   a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { TableFields(t, e.table); });
   a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { BarrelFields(b, e.barrel); });
-  a.List("obstacles", &e.obstacles,
-         ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
-                  "fixed upright posts (Fig. 8)", kMaxListItems, false},
-         [](auto& p, sim::ObstacleConfig& o) {
-           p.template Vector<2>("position_m", &o.position_m, {kAny, "m", "world x, y"});
-           p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
-           p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
-         });
+  a.List(
+      "obstacles", &e.obstacles,
+      ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
+               "upright posts (Fig. 8), static unless given a velocity or a path", kMaxListItems,
+               false},
+      [](auto& p, sim::ObstacleConfig& o) {
+        p.template Vector<2>("position_m", &o.position_m,
+                             {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
+        p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
+        p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
+        p.template Vector<2>("velocity_mps", &o.velocity_mps,
+                             {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
+        p.List(
+            "path", &o.path,
+            ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
+                     "piecewise-linear path, t_s strictly increasing, held before the "
+                     "first and after the last; not with velocity_mps",
+                     kMaxListItems, true},
+            [](auto& w, sim::ObstacleWaypoint& wp) {
+              w.Number("t_s", &wp.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
+              w.template Vector<2>("position_m", &wp.position_m,
+                                   {kAny, "m", "world x, y of the axis then"});
+            });
+      });
   a.Section("perturbation", "a force pulse on the barrel", [&](auto& p) {
     sim::PerturbationConfig& q = e.perturbation;
     p.Bool("enabled", &q.enabled, "shove the barrel");
@@ -365,6 +381,18 @@ void LidarFields(A& a, Scenario& s) {
   a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
   a.Integer("confirm_scans", &l.confirm_scans,
             {1, 100, "successive scans a return must appear in to become an obstacle"});
+  control::ObstacleTrackingConfig& k = l.tracking;
+  a.Bool("track_velocity", &k.enabled,
+         "track moving obstacles: association, velocity estimate for the dampers, prediction");
+  a.Number("track_gate_m", &k.gate_m,
+           {kPositive, "m", "a fresh centre farther from a track's prediction is not it"});
+  a.Number("track_noise_m", &k.noise_m, {kPositive, "m", "std dev of a fitted centre"});
+  a.Number("track_accel_mps2", &k.accel_mps2,
+           {kNonNegative, "m/s^2", "std dev of an obstacle's acceleration (process noise)"});
+  a.Number("track_max_speed_mps", &k.max_speed_mps,
+           {kPositive, "m/s", "velocity estimates are clamped to this speed"});
+  a.Number("track_predict_s", &k.predict_s,
+           {kNonNegative, "s", "a track out of view moves by its velocity so long, then holds"});
 }
 
 template <class A>

@@ -25,15 +25,15 @@ TickRecord BaseAt(const std::vector<sim::ObstacleConfig>& posts, double x, doubl
                   double base_radius) {
   TickRecord tick;
   tick.q.head<3>() << x, y, yaw;
-  tick.clearance_m = NearestPostClearance(posts, base_radius, Eigen::Vector2d(x, y));
+  tick.clearance_m = NearestPostClearance(posts, base_radius, Eigen::Vector2d(x, y), tick.t);
   return tick;
 }
 
 TEST(PostClearance, IsTheGapBetweenTheBaseCircleAndThePost) {
   const std::vector<sim::ObstacleConfig> posts = {Post(2.0, 0.0, 0.1), Post(0.0, 1.0, 0.2)};
-  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero()), 1.4, 1e-12);
-  EXPECT_NEAR(NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero()), 0.3, 1e-12);
-  EXPECT_EQ(NearestPostClearance({}, 0.5, Eigen::Vector2d::Zero()),
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 0.0), 1.4, 1e-12);
+  EXPECT_NEAR(NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero(), 0.0), 0.3, 1e-12);
+  EXPECT_EQ(NearestPostClearance({}, 0.5, Eigen::Vector2d::Zero(), 0.0),
             std::numeric_limits<double>::infinity());
 }
 
@@ -62,6 +62,25 @@ TEST(ClearanceMetrics, TheChassisCornerReachesFartherThanTheBaseCircle) {
   // The box corner (0.48, 0.3965) to the post centre (1, 1), minus its radius.
   EXPECT_NEAR(Get(m, "min_chassis_clearance_m"), std::hypot(0.52, 0.6035) - 0.1, 1e-12);
   EXPECT_NEAR(Get(m, "min_clearance_m"), std::sqrt(2.0) - 0.6, 1e-12);
+}
+
+// A moving post is measured where it is at the tick's time (sim/obstacle_motion.h), by the
+// clearance, the chassis clearance and the violation count alike.
+TEST(ClearanceMetrics, AMovingPostIsWhereItIsAtTheTicksTime) {
+  std::vector<sim::ObstacleConfig> posts = {Post(3.0, 0.0, 0.1)};
+  posts[0].velocity_mps = Eigen::Vector2d(-0.5, 0.0);  // at x = 1.0 at t = 4 s
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 0.0), 2.4, 1e-12);
+  EXPECT_NEAR(PostClearance(posts[0], 0.5, Eigen::Vector2d::Zero(), 4.0), 0.4, 1e-12);
+  ClearanceMetrics metrics(posts, 0.5, 0.3, Eigen::Vector2d(0.48, 0.3965));
+  TickRecord tick = BaseAt(posts, 0.0, 0.0, 0.0, 0.5);  // t = 0: 2.4 m
+  metrics.Add(tick);
+  tick.t = 4.6;  // the post at x = 0.7: 0.1 m from the base circle, 0.12 m from the box
+  tick.clearance_m = NearestPostClearance(posts, 0.5, Eigen::Vector2d::Zero(), tick.t);
+  metrics.Add(tick);
+  const Metrics m = metrics.Finish();
+  EXPECT_NEAR(Get(m, "min_clearance_m"), 0.1, 1e-12);
+  EXPECT_NEAR(Get(m, "min_chassis_clearance_m"), 0.7 - 0.48 - 0.1, 1e-12);
+  EXPECT_EQ(Get(m, "clearance_violation_ticks"), 1.0);
 }
 
 TEST(PerceptionMetrics, CountsScansAndAveragesTheObstaclesSeen) {
