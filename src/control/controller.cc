@@ -12,6 +12,11 @@
 namespace mm::control {
 namespace {
 
+// QP rows: the base's obstacle rows, then the arm's when its dampers are on.
+int NumRows(const ControllerConfig& c) {
+  return c.max_obstacle_rows + (c.arm_avoidance.enabled ? c.max_arm_rows : 0);
+}
+
 template <typename Enum, size_t N>
 Enum ParseName(std::string_view name, const std::array<std::pair<std::string_view, Enum>, N>& table,
                std::string_view what) {
@@ -99,6 +104,8 @@ void Validate(const ControllerConfig& c) {
           "finite and >= 0, got " + std::to_string(c.manipulability_weight));
   Require(c.max_obstacle_rows >= 0 && c.max_obstacle_rows <= 256, "max_obstacle_rows",
           "in [0, 256], got " + std::to_string(c.max_obstacle_rows));
+  Require(c.max_arm_rows >= 0 && c.max_arm_rows <= 256, "max_arm_rows",
+          "in [0, 256], got " + std::to_string(c.max_arm_rows));
   Require(c.qp.max_iterations > 0, "qp.max_iterations", "> 0");
   Validate(c.bounds);  // the sub-configs validate themselves in their constructors
 }
@@ -111,13 +118,14 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const Controll
       push_(config.push),
       velocity_limit_(config.bounds),
       obstacle_damper_(config.obstacles),
+      arm_damper_(model, config.arm_avoidance),
       joint_damper_(config.joint_limits),
       watchdog_(config.watchdog),
       relevant_faults_(RelevantFaults(config)),
-      qp1_(kNumJoints, config.max_obstacle_rows, 0),
-      qp2_(kNumJoints, config.max_obstacle_rows, 6),
-      solver1_(kNumJoints, config.max_obstacle_rows, 0, config.qp),
-      solver2_(kNumJoints, config.max_obstacle_rows, 6, config.qp) {
+      qp1_(kNumJoints, NumRows(config), 0),
+      qp2_(kNumJoints, NumRows(config), 6),
+      solver1_(kNumJoints, NumRows(config), 0, config.qp),
+      solver2_(kNumJoints, NumRows(config), 6, config.qp) {
   for (auto& m : dJa_dqa_) m.setZero();
   qp2_.H = 2.0 * config_.R_diag.asDiagonal();  // constant: (12) keeps only ||u||_R^2
 }
@@ -208,6 +216,8 @@ bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
   context.dt = config_.dt;
   context.obstacles = in.obstacles;
   context.num_obstacles = in.num_obstacles;
+  context.solids = in.solids;
+  context.num_solids = in.num_solids;
   LimitOutput limits(qp1_.lb, qp1_.ub, qp1_.A_in, qp1_.b_in);
   limits.Clear();
   // The velocity box first: every exit of Update must respect it, and the dampers clamp into
@@ -220,7 +230,17 @@ bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
     out_.joint_dampers_active = info.lower_active | info.upper_active;
   }
   if (config_.avoid_obstacles) {
-    out_.num_obstacle_rows = obstacle_damper_.Apply(context, &limits).num_rows;
+    // The base's rows in their own max_obstacle_rows, so that they leave the arm its rows.
+    LimitOutput base_rows(qp1_.lb, qp1_.ub, qp1_.A_in.topRows(config_.max_obstacle_rows),
+                          qp1_.b_in.head(config_.max_obstacle_rows));
+    base_rows.num_rows = limits.num_rows;
+    out_.num_obstacle_rows = obstacle_damper_.Apply(context, &base_rows).num_rows;
+    limits.num_rows = base_rows.num_rows;
+  }
+  if (config_.arm_avoidance.enabled) {
+    const ArmRowsInfo arm = arm_damper_.Apply(context, &limits);
+    out_.num_arm_rows = arm.num_rows;
+    out_.min_arm_distance_m = arm.min_distance_m;
   }
   qp1_.num_in = limits.num_rows;
   return true;
@@ -271,6 +291,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   out_.qp2_iterations = 0;
   out_.num_active = 0;
   out_.num_obstacle_rows = 0;
+  out_.num_arm_rows = 0;
+  out_.min_arm_distance_m = std::numeric_limits<double>::infinity();
   out_.joint_dampers_active = 0;
 
   if (!ApplyLimits(in)) {

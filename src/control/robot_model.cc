@@ -136,6 +136,48 @@ bool IsRevolute(const urdf::Joint& j) {
   return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
 }
 
+// Each link whose nearest movable ancestor joint is on the chain, with its pose in that joint's
+// moving frame, and the link's collision cylinders and spheres. The moving frame of a joint is
+// its child link's frame times the pre-rotation AxisToZ (see FromUrdfString), so a child-link
+// pose X becomes AxisToZ' X.
+void AttachLinks(const urdf::ModelInterface& urdf,
+                 const std::vector<urdf::JointConstSharedPtr>& movable,
+                 std::vector<LinkFrame>* links, std::vector<LinkCollision>* collisions) {
+  for (const auto& [name, link] : urdf.links_) {
+    Transform X;  // the link in the current ancestor's frame
+    urdf::LinkConstSharedPtr l = link;
+    while (l->parent_joint && l->parent_joint->type == urdf::Joint::FIXED) {
+      X = Compose(ToTransform(l->parent_joint->parent_to_joint_origin_transform), X);
+      l = urdf.getLink(l->parent_joint->parent_link_name);
+      if (!l) break;
+    }
+    if (!l || !l->parent_joint) continue;  // fixed to the world
+    int joint = -1;
+    for (int i = 0; i < static_cast<int>(movable.size()); ++i) {
+      if (movable[i]->name == l->parent_joint->name) joint = i;
+    }
+    if (joint < 0) continue;  // a branch off the chain
+    const urdf::Vector3& a = movable[joint]->axis;
+    X = Compose(Transform{AxisToZ(Vector3d(a.x, a.y, a.z)).transpose(), Vector3d::Zero()}, X);
+    links->push_back({name, joint, X});
+    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      if (!c || !c->geometry) continue;
+      LinkCollision out{name, joint, Compose(X, ToTransform(c->origin))};
+      if (c->geometry->type == urdf::Geometry::CYLINDER) {
+        const auto& cyl = static_cast<const urdf::Cylinder&>(*c->geometry);
+        out.radius = cyl.radius;
+        out.length = cyl.length;
+      } else if (c->geometry->type == urdf::Geometry::SPHERE) {
+        out.sphere = true;
+        out.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+      } else {
+        continue;
+      }
+      collisions->push_back(out);
+    }
+  }
+}
+
 }  // namespace
 
 std::string RobotModel::DefaultUrdfPath() { return DataDir() + "/models/ur10_ridgeback.urdf"; }
@@ -256,7 +298,18 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
     ++index;
   }
   model.joint_to_ee_ = pending;
+  AttachLinks(*urdf, movable, &model.links_, &model.collisions_);
   return model;
+}
+
+const LinkFrame& RobotModel::link(const std::string& name) const {
+  for (const LinkFrame& l : links_) {
+    if (l.link == name) return l;
+  }
+  std::string valid = "[";
+  for (size_t i = 0; i < links_.size(); ++i) valid += (i ? ", " : "") + links_[i].link;
+  throw std::invalid_argument("robot model '" + source_ + "': link '" + name +
+                              "' is not moved by the chain; available: " + valid + "]");
 }
 
 Vector9d RobotModel::lower_limits() const {

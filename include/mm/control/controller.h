@@ -12,8 +12,10 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string_view>
 
+#include "mm/control/arm_collision.h"
 #include "mm/control/controller_input.h"
 #include "mm/control/dims.h"
 #include "mm/control/input_fault.h"
@@ -71,6 +73,11 @@ struct ControllerConfig {
   bool avoid_obstacles = true;
   ObstacleDamperConfig obstacles;
   int max_obstacle_rows = 16;  ///< QP rows reserved for obstacles (nearest kept), in [0, 256]
+  /// The arm's capsule dampers (arm_collision.h); off by default.
+  ArmCollisionConfig arm_avoidance;
+  /// QP rows reserved for them (tightest kept) when enabled, in [0, 256]; none when disabled,
+  /// so the paper's QP is unchanged.
+  int max_arm_rows = 32;
   bool limit_joints = true;
   JointLimitDamperConfig joint_limits;
   ManipulabilityMode manipulability = ManipulabilityMode::kOff;
@@ -96,6 +103,9 @@ struct ControllerOutput {
   int qp2_iterations = 0;
   int num_active = 0;                 ///< active bounds and rows at the emitted solution
   int num_obstacle_rows = 0;          ///< damper rows in the QP this tick
+  int num_arm_rows = 0;               ///< arm capsule damper rows in the QP this tick
+  /// m: the nearest capsule-obstacle distance the arm dampers saw within d_i (+inf: none).
+  double min_arm_distance_m = std::numeric_limits<double>::infinity();
   unsigned joint_dampers_active = 0;  ///< bit j: arm joint j's position damper binds its bounds
   Fallback fallback = Fallback::kNone;
   unsigned input_faults = 0;  ///< bits of InputFault (watchdog.h) the watchdog saw this tick
@@ -147,6 +157,7 @@ class WholeBodyController {
   PushTask push_;
   VelocityLimit velocity_limit_;
   ObstacleDamper obstacle_damper_;
+  ArmCollisionDamper arm_damper_;
   JointLimitDamper joint_damper_;
   InputWatchdog watchdog_;
   unsigned relevant_faults_;  // InputFault bits that matter for this task and these limits

@@ -29,6 +29,9 @@ struct ControllerInput {
   Vector6d w_ee = Vector6d::Zero();  ///< measured wrench the EE applies, world frame
   const CircleObstacle* obstacles = nullptr;
   int num_obstacles = 0;
+  /// Known 3D obstacles for the arm's dampers (arm_collision.h); valid during Update().
+  const SolidObstacle* solids = nullptr;
+  int num_solids = 0;
 };
 
 }  // namespace mm::control

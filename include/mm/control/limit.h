@@ -31,12 +31,30 @@ struct CircleObstacle {
   Vector2d v_W = Vector2d::Zero();
 };
 
+/// A known 3D obstacle for the arm (arm_collision.h): a box or an upright cylinder, given by
+/// the scenario (the table, the barrel), unlike the lidar's circles.
+struct SolidObstacle {
+  enum class Shape { kBox, kUprightCylinder };
+  Shape shape = Shape::kBox;
+  Vector3d p_W = Vector3d::Zero();  ///< m, world: the centre of the box or of the cylinder
+  /// m, box: half extents along its own axes; cylinder: (radius, unused, half height; +inf:
+  /// infinitely tall).
+  Vector3d half = Vector3d::Zero();
+  double yaw = 0.0;                 ///< rad, the box's axes about world z
+  Vector3d v_W = Vector3d::Zero();  ///< m/s, its velocity (zero: static)
+  /// The task's contact target (the table pressed on, the barrel pushed): only the arm's links
+  /// keep away from it, the tool may touch it.
+  bool tool_target = false;
+};
+
 /// What a limit may read this tick. The obstacle array must outlive the Apply calls.
 struct LimitContext {
   Vector9d q = Vector9d::Zero();              ///< [x_b, y_b, theta_b, q_arm] (m, rad), world
   double dt = 0.008;                          ///< s, the control period
   const CircleObstacle* obstacles = nullptr;  ///< world-frame circles (e.g. from the lidar)
   int num_obstacles = 0;                      ///< entries of obstacles; 0 when it is null
+  const SolidObstacle* solids = nullptr;      ///< known 3D obstacles (for the arm)
+  int num_solids = 0;                         ///< entries of solids; 0 when it is null
 };
 
 /// Where limits write: views on the QP's storage (qp.h layout), so writing allocates nothing.

@@ -29,6 +29,23 @@ struct Transform {
   Vector3d p = Vector3d::Zero();
 };
 
+/// A link rigidly attached to one chain joint's moving frame (the pre-rotated frame below).
+struct LinkFrame {
+  std::string link;
+  int joint = 0;  ///< index 0..8 of the movable joint that moves it
+  Transform X_JL;  ///< the link's frame in that joint's moving frame
+};
+
+/// A URDF <collision> cylinder (axis = the geometry frame's z) or sphere of a link in LinkFrame.
+struct LinkCollision {
+  std::string link;
+  int joint = 0;          ///< as LinkFrame::joint
+  Transform X_JG;         ///< the geometry frame in the joint's moving frame
+  bool sphere = false;    ///< a sphere (length 0) instead of a cylinder
+  double radius = 0.0;    ///< m
+  double length = 0.0;    ///< m, the cylinder's full length
+};
+
 /// The chain world -> base x -> base y -> base yaw -> 6 arm joints -> EE frame.
 ///
 /// Each joint's frame is pre-rotated at load time so that its axis is its local z: the chain
@@ -57,6 +74,13 @@ class RobotModel {
   /// Fixed transform from the last joint's moving frame to the EE frame.
   const Transform& joint_to_ee() const { return joint_to_ee_; }
 
+  /// Every link moved by a chain joint (sorted by name), and their collision cylinders and
+  /// spheres (other collision shapes, and links fixed to the world, are not listed).
+  const std::vector<LinkFrame>& links() const { return links_; }
+  const std::vector<LinkCollision>& collisions() const { return collisions_; }
+  /// The link named `name`; throws std::invalid_argument listing links() when it is not one.
+  const LinkFrame& link(const std::string& name) const;
+
   Vector9d lower_limits() const;
   Vector9d upper_limits() const;
 
@@ -68,6 +92,8 @@ class RobotModel {
   std::array<JointInfo, kNumJoints> joints_;
   std::array<Transform, kNumJoints> parent_to_joint_;
   Transform joint_to_ee_;
+  std::vector<LinkFrame> links_;
+  std::vector<LinkCollision> collisions_;
 };
 
 }  // namespace mm::control
