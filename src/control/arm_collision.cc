@@ -98,7 +98,9 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
   assert(output->A.cols() == kNumJoints);
   ArmRowsInfo info;
   if (!config_.enabled) return info;
-  const int num_circles = context.obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
+  const int num_circles = config_.posts && context.obstacles != nullptr
+                              ? std::max(context.num_obstacles, 0)
+                              : 0;
   const int num_solids = context.solids != nullptr ? std::max(context.num_solids, 0) : 0;
   if (num_circles + num_solids == 0 || capsules_.empty()) return info;
   if (!context.q.allFinite()) {

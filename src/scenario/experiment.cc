@@ -103,6 +103,10 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       num_ticks_(std::lround(scenario_.duration_s / dt_)) {
   if (scenario_.human.enabled) human_.emplace(scenario_.human, world_, scenario_.seed);
   if (configs_.lidar_enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
+  const sim::SceneConfig& env = scenario_.environment;
+  if (!env.obstacles.empty() || env.table.enabled || env.barrel.enabled) contacts_.emplace(world_);
+  solids_.reserve(2);
+  UpdateSolids();
   if (!scenario_.faults.empty()) {
     faults_.emplace(scenario_.faults, scenario_.seed, configs_.controller.obstacles.influence_m);
   }
@@ -132,6 +136,7 @@ void Experiment::AddMetrics() {
         posts, configs_.controller.obstacles.base_radius_m, configs_.controller.obstacles.safety_m,
         chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero()));
   }
+  if (contacts_) metrics_.push_back(std::make_unique<ContactMetrics>(contacts_->num_posts() > 0));
   if (perception_) metrics_.push_back(std::make_unique<PerceptionMetrics>());
   if (!posts.empty() || human_) {
     metrics_.push_back(std::make_unique<TravelMetrics>(scenario_.robot.base.head<2>()));
@@ -179,6 +184,7 @@ void Experiment::Tick(RunObserver* observer) {
     input_.num_obstacles = perception_->num_obstacles();
     input_.stamp.obstacles = perception_->stamp();
   }
+  UpdateSolids();
   const control::TrajectorySample ref = trajectory_.Evaluate(t);
   input_.desired = ref.pose;
   input_.V_d = ref.twist;
@@ -237,9 +243,42 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
   r.clearance_m = NearestPostClearance(scenario_.environment.obstacles,
                                        configs_.controller.obstacles.base_radius_m, r.q.head<2>());
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
+  if (contacts_) {
+    const ContactSample contact = contacts_->Measure(world_);
+    r.obstacle_contacts = contact.contacts;
+    r.arm_clearance_m = contact.arm_clearance_m;
+  }
   r.fault_active = faults_ ? faults_->active() : 0;
   r.f_human_N = f_human;
   if (human_) r.leader_m = human_->Leader(t);
+}
+
+// The table (a box from the floor to its top: the arm must not reach under it either) and the
+// barrel where it truly is (tracked, as the paper tracks the base), for the arm's dampers.
+// Both are the contact tasks' targets: the tool may touch them. No allocation (reserved).
+void Experiment::UpdateSolids() {
+  const ControllerSettings& c = scenario_.controller;
+  if (!c.arm_avoidance.enabled) return;
+  solids_.clear();
+  const sim::TableConfig& table = scenario_.environment.table;
+  if (table.enabled && c.arm_avoids_table) {
+    control::SolidObstacle box;
+    box.p_W << table.center_m, 0.5 * table.height_m;
+    box.half << 0.5 * table.size_m, 0.5 * table.height_m;
+    box.tool_target = true;
+    solids_.push_back(box);
+  }
+  const sim::BarrelConfig& barrel = scenario_.environment.barrel;
+  if (barrel.enabled && c.arm_avoids_barrel) {
+    control::SolidObstacle drum;
+    drum.shape = control::SolidObstacle::Shape::kUprightCylinder;
+    drum.p_W = scene_.BarrelPose(world_).p;
+    drum.half << barrel.radius_m, barrel.radius_m, 0.5 * barrel.height_m;
+    drum.tool_target = true;
+    solids_.push_back(drum);
+  }
+  input_.solids = solids_.data();
+  input_.num_solids = static_cast<int>(solids_.size());
 }
 
 // A blown-up simulation is no result: MuJoCo resets a state it finds non-finite or huge (and

@@ -42,6 +42,8 @@ control::ControllerConfig DeriveController(const Scenario& s) {
   c.avoid_obstacles = in.avoid_obstacles;
   c.obstacles = in.obstacles;
   c.max_obstacle_rows = in.max_obstacle_rows;
+  c.arm_avoidance = in.arm_avoidance;
+  c.max_arm_rows = in.max_arm_rows;
   c.limit_joints = in.limit_joints;
   c.joint_limits = in.joint_limits;
   c.qp = in.qp;

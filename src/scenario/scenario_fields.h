@@ -38,6 +38,7 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
 RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o);
+RuleError ArmSafetyInsideInfluence(const control::ArmCollisionConfig& c);
 RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j);
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
@@ -65,6 +66,21 @@ void ObstacleDamperFields(A& a, ControllerSettings& c) {
   a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
   a.Integer("max_rows", &c.max_obstacle_rows, {0, 256, "QP rows reserved for obstacles"});
   a.Rule("safety_m < influence_m", [&] { return ObstacleSafetyInsideInfluence(o); });
+}
+
+template <class A>
+void ArmAvoidanceFields(A& a, ControllerSettings& c) {
+  control::ArmCollisionConfig& o = c.arm_avoidance;
+  a.Bool("enabled", &o.enabled, "arm and tool capsule dampers on (off: the paper's controller)");
+  a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: pairs nearer get a row"});
+  a.Number("safety_m", &o.safety_m, {kNonNegative, "m", "d_s: no link may approach past it"});
+  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
+  a.Bool("tool", &o.tool, "the tool's rod and foam avoid obstacles too");
+  a.Bool("posts", &o.posts, "the lidar's circles, as infinitely tall posts");
+  a.Bool("table", &c.arm_avoids_table, "the scene's table (the tool may touch it)");
+  a.Bool("barrel", &c.arm_avoids_barrel, "the scene's barrel (the tool may touch it)");
+  a.Integer("max_rows", &c.max_arm_rows, {0, 256, "QP rows reserved for the arm when enabled"});
+  a.Rule("safety_m < influence_m", [&] { return ArmSafetyInsideInfluence(o); });
 }
 
 template <class A>
@@ -145,6 +161,8 @@ void ControllerFields(A& a, ControllerSettings& c) {
   });
   a.Section("obstacles", "velocity dampers (8)", [&](auto& o) { ObstacleDamperFields(o, c); });
   a.Section("joint_limits", "arm position dampers", [&](auto& j) { JointLimitFields(j, c); });
+  a.Section("arm_avoidance", "arm and tool collision dampers (mm/control/arm_collision.h)",
+            [&](auto& o) { ArmAvoidanceFields(o, c); });
   a.Section("push", "the pushing task (13)-(15)", [&](auto& p) { PushFields(p, c.push); });
   a.Section("qp", "the active-set QP solver", [&](auto& q) {
     q.Integer("max_iterations", &c.qp.max_iterations, {1, 1000000, "active-set changes"});

@@ -21,6 +21,12 @@ RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o) 
                           ", found " + FormatNumber(o.safety_m)};
 }
 
+RuleError ArmSafetyInsideInfluence(const control::ArmCollisionConfig& c) {
+  if (c.safety_m < c.influence_m) return {};
+  return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(c.influence_m) +
+                          ", found " + FormatNumber(c.safety_m)};
+}
+
 RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j) {
   if (!(j.safety < j.influence)) {
     return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +

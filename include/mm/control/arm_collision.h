@@ -58,6 +58,7 @@ struct ArmCollisionConfig {
   double safety_m = 0.05;    ///< d_s, m, 0 <= d_s < d_i
   double xi = 0.5;           ///< m/s, > 0: the approach speed allowed at d = d_i
   bool tool = true;          ///< the tool's capsules (rod, foam) avoid obstacles too
+  bool posts = true;         ///< the lidar's circles (tall posts) are obstacles for the arm
   /// Capsules (link names) that avoid obstacles; empty: all of ArmCapsules().
   std::vector<std::string> links;
 };

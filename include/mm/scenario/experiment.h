@@ -13,6 +13,7 @@
 #include "mm/control/controller.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/contact_metrics.h"
 #include "mm/scenario/fault_injector.h"
 #include "mm/scenario/metric_accumulator.h"
 #include "mm/scenario/metrics.h"
@@ -78,6 +79,10 @@ class Experiment {
   const control::Trajectory trajectory_;  // relative to the EE's start pose
   std::optional<Perception> perception_;
   std::optional<FaultInjector> faults_;  // only when the scenario has faults
+  std::optional<ContactProbe> contacts_;  // with posts, a table or a barrel
+  // The arm's known obstacles (table, barrel), refreshed each tick: ControllerInput::solids.
+  std::vector<control::SolidObstacle> solids_;
+  void UpdateSolids();
   const double dt_;
   const long num_ticks_;
   long tick_ = 0;

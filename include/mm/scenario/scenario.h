@@ -88,6 +88,13 @@ struct ControllerSettings {
   int max_obstacle_rows = control::ControllerConfig{}.max_obstacle_rows;
   bool limit_joints = control::ControllerConfig{}.limit_joints;
   control::JointLimitDamperConfig joint_limits;
+  /// The arm's capsule dampers (control/arm_collision.h); `links` is not in the schema (all).
+  control::ArmCollisionConfig arm_avoidance;
+  int max_arm_rows = control::ControllerConfig{}.max_arm_rows;
+  /// The scene's table and barrel are known obstacles for the arm (the tool may touch them:
+  /// they are the contact tasks' targets). The posts come from the lidar (arm_avoidance.posts).
+  bool arm_avoids_table = true;
+  bool arm_avoids_barrel = true;
   PushSettings push;
   control::QpSettings qp;
   /// Input freshness and plausibility; brake_accel is not read (the robot's acceleration

@@ -1,0 +1,150 @@
+#include "mm/scenario/contact_metrics.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "mm/control/solid_distance.h"
+
+namespace mm::scenario {
+namespace {
+
+using control::Vector3d;
+
+bool InSubtree(const mjModel* m, int body, int root) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (b == root) return true;
+  }
+  return false;
+}
+
+Vector3d GeomPos(const mjData* d, int g) { return Vector3d(d->geom_xpos + 3 * g); }
+
+// Column 2 of the row-major xmat: the geom's z axis (a cylinder's axis) in the world.
+Vector3d GeomAxis(const mjData* d, int g) {
+  const mjtNum* R = d->geom_xmat + 9 * g;
+  return Vector3d(R[2], R[5], R[8]);
+}
+
+control::SolidObstacle PostSolid(const sim::World& world, int post) {
+  control::SolidObstacle o;
+  o.shape = control::SolidObstacle::Shape::kUprightCylinder;
+  o.p_W = GeomPos(world.data(), post);
+  o.half = Vector3d(world.model()->geom_size[3 * post], 0.0, world.model()->geom_size[3 * post + 1]);
+  return o;
+}
+
+constexpr double kTol = 1e-7;  // m, each search's bracket
+
+}  // namespace
+
+ContactProbe::ContactProbe(const sim::World& world) {
+  const mjModel* m = world.model();
+  const int robot = mj_name2id(m, mjOBJ_BODY, "base_link");
+  const int arm = mj_name2id(m, mjOBJ_BODY, "ur10_base_link");
+  const int table = mj_name2id(m, mjOBJ_BODY, "table");
+  const int barrel = mj_name2id(m, mjOBJ_BODY, "barrel");
+  kind_.assign(m->ngeom, kOther);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name != nullptr ? name : "";
+    if (robot >= 0 && InSubtree(m, body, robot)) {
+      kind_[g] = n == "tool_rod" || n == "foam" ? kTool : kRobot;
+      const int type = m->geom_type[g];
+      if (arm >= 0 && InSubtree(m, body, arm) &&
+          (type == mjGEOM_CYLINDER || type == mjGEOM_SPHERE)) {
+        arm_geoms_.push_back(g);
+      }
+    } else if (n.rfind("obstacle", 0) == 0) {
+      kind_[g] = kPost;
+      if (m->geom_type[g] == mjGEOM_CYLINDER) posts_.push_back(g);
+    } else if ((table >= 0 && body == table) || (barrel >= 0 && body == barrel)) {
+      kind_[g] = kTarget;
+    }
+  }
+  pairs_.resize(arm_geoms_.size() * posts_.size());
+}
+
+double GeomPostDistance(const sim::World& world, int geom, int post) {
+  const control::SolidObstacle o = PostSolid(world, post);
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const Vector3d c = GeomPos(d, geom);
+  const double r = m->geom_size[3 * geom];
+  Vector3d n;
+  if (m->geom_type[geom] == mjGEOM_SPHERE) return control::SignedDistance(o, c, &n) - r;
+  // The cylinder {c + t a + u e1 + v e2 : |t| <= h, u^2 + v^2 <= r^2}.
+  const Vector3d a = GeomAxis(d, geom);
+  const double h = m->geom_size[3 * geom + 1];
+  const Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
+  auto at = [&](double t, double u, double v) {
+    return control::SignedDistance(o, c + t * a + u * e1 + v * e2, &n);
+  };
+  auto across_v = [&](double t, double u) {  // min over the chord at u
+    const double w = std::sqrt(std::max(0.0, r * r - u * u));
+    const double v = control::GoldenMinimum([&](double v) { return at(t, u, v); }, -w, w, kTol);
+    return at(t, u, v);
+  };
+  auto disc = [&](double t) {  // min over the disc at t
+    const double u = control::GoldenMinimum([&](double u) { return across_v(t, u); }, -r, r, kTol);
+    return across_v(t, u);
+  };
+  const double t = control::GoldenMinimum(disc, -h, h, kTol);
+  return disc(t);
+}
+
+ContactSample ContactProbe::Measure(const sim::World& world) const {
+  const mjData* d = world.data();
+  ContactSample s;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist > 0.0) continue;  // within a margin, not touching
+    const Kind k1 = kind_[c.geom1], k2 = kind_[c.geom2];
+    const bool robot1 = k1 == kRobot || k1 == kTool, robot2 = k2 == kRobot || k2 == kTool;
+    if (!robot1 && !robot2) continue;
+    const Kind robot = robot1 ? k1 : k2, other = robot1 ? k2 : k1;
+    s.contacts += other == kPost || (other == kTarget && robot == kRobot);
+  }
+  // Exact distances are costly (~1e4 evaluations): first a cheap lower bound for every pair
+  // (the distance of the geom's capsule, which holds the cylinder), then the exact distance in
+  // ascending order of the bound, until the bound cannot beat the best.
+  const mjModel* m = world.model();
+  int num_pairs = 0;
+  for (const int post : posts_) {
+    const control::SolidObstacle o = PostSolid(world, post);
+    for (const int g : arm_geoms_) {
+      const double h = m->geom_type[g] == mjGEOM_CYLINDER ? m->geom_size[3 * g + 1] : 0.0;
+      const Vector3d c = GeomPos(d, g), a = GeomAxis(d, g);
+      const double lower =
+          control::ClosestOnSegment(c - h * a, c + h * a, o).distance - m->geom_size[3 * g];
+      pairs_[num_pairs++] = {lower, g, post};
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.begin() + num_pairs,
+            [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
+  for (int i = 0; i < num_pairs && pairs_[i].lower < s.arm_clearance_m; ++i) {
+    s.arm_clearance_m =
+        std::min(s.arm_clearance_m, GeomPostDistance(world, pairs_[i].geom, pairs_[i].post));
+  }
+  return s;
+}
+
+void ContactMetrics::Add(const TickRecord& tick) {
+  const bool touching = tick.obstacle_contacts > 0;
+  contacts_ += touching && !touching_;
+  contact_ticks_ += touching;
+  touching_ = touching;
+  min_arm_clearance_ = std::min(min_arm_clearance_, tick.arm_clearance_m);
+}
+
+void ContactMetrics::Write(Metrics* out) const {
+  out->emplace_back("contacts_with_obstacles", static_cast<double>(contacts_));
+  out->emplace_back("obstacle_contact_ticks", static_cast<double>(contact_ticks_));
+  if (has_posts_) out->emplace_back("min_arm_clearance_m", min_arm_clearance_);
+}
+
+}  // namespace mm::scenario
