@@ -388,6 +388,33 @@ class Report:
                 metric_value((r["metrics"] or {}).get(k)) for r in runs) + " |")
         self.w()
 
+    def contacts(self):
+        """Every run in which a robot geom touched an obstacle (MuJoCo's contacts: the posts,
+        and the table or barrel touched by anything but the tool), so that no collision hides
+        in a table of averages."""
+        runs = [r for r in self.runs if r["metrics"] and "contacts_with_obstacles" in r["metrics"]]
+        if not runs:
+            return
+        self.w("## Contacts with obstacles")
+        self.w()
+        touched = [r for r in runs if (r["metrics"]["contacts_with_obstacles"] or 0) > 0]
+        if not touched:
+            self.w(f"No run touched an obstacle ({len(runs)} runs with obstacles).")
+            self.w()
+            return
+        self.w(f"**{len(touched)} of {len(runs)} runs with obstacles touched one:**")
+        self.w()
+        for r in touched:
+            m = r["metrics"]
+            text = (f"- `{r['run_dir']}`: {m['contacts_with_obstacles']:.0f} contacts over "
+                    f"{m.get('obstacle_contact_ticks', math.nan):.0f} ticks")
+            if "min_arm_clearance_m" in m:
+                text += f", min arm clearance {m['min_arm_clearance_m']:.4f} m"
+            if "min_chassis_clearance_m" in m:
+                text += f", min chassis clearance {m['min_chassis_clearance_m']:.4f} m"
+            self.w(text)
+        self.w()
+
     def failures(self):
         bad = [r for r in self.runs if r["status"] != "ok"]
         if not bad:
@@ -414,6 +441,7 @@ class Report:
         self.table2()
         self.figures()
         fault_report.section(self, metric_value_or_dash)
+        self.contacts()
         self.video_list()
         self.failures()
         path = os.path.join(self.out, "report.md")
