@@ -1,0 +1,122 @@
+// Ground-truth contacts and arm clearance: the exact geom-post distance against dense sampling
+// of the geom's surface, MuJoCo's contacts classified, and the metric's counting.
+#include "mm/scenario/contact_metrics.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "mm/control/solid_distance.h"
+#include "mm/scenario/scenario.h"
+#include "mm/sim/scene.h"
+
+namespace mm::scenario {
+namespace {
+
+sim::World WorldWithPost(double x, double y) {
+  sim::SceneConfig scene;
+  scene.obstacles.push_back({Eigen::Vector2d(x, y), 0.1, 2.0});
+  sim::WorldConfig w;
+  w.noise.enabled = false;
+  w.scene_xml = sim::SceneXml(scene);
+  sim::World world(w);
+  control::Vector9d q0;
+  q0 << 0, 0, 0, HomeArm("standard");
+  world.Reset(q0);
+  return world;
+}
+
+// The nearest of a grid of points on the cylinder's surface (side and caps) to the post.
+double SampledDistance(const sim::World& world, int geom, int post) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  control::SolidObstacle o;
+  o.shape = control::SolidObstacle::Shape::kUprightCylinder;
+  o.p_W = Eigen::Vector3d(d->geom_xpos + 3 * post);
+  o.half = Eigen::Vector3d(m->geom_size[3 * post], 0, m->geom_size[3 * post + 1]);
+  const Eigen::Vector3d c(d->geom_xpos + 3 * geom);
+  const mjtNum* R = d->geom_xmat + 9 * geom;
+  const Eigen::Vector3d e1(R[0], R[3], R[6]), e2(R[1], R[4], R[7]), a(R[2], R[5], R[8]);
+  const double r = m->geom_size[3 * geom], h = m->geom_size[3 * geom + 1];
+  double best = INFINITY;
+  Eigen::Vector3d n;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = -h + 2 * h * i / 400.0;
+    for (int k = 0; k < 720; ++k) {
+      const double phi = 2 * M_PI * k / 720.0;
+      for (const double rho : {r, 0.5 * r, 0.0}) {
+        if (rho < r && i != 0 && i != 400) continue;  // the caps' insides only at the ends
+        const Eigen::Vector3d p = c + t * a + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
+        best = std::min(best, control::SignedDistance(o, p, &n));
+      }
+    }
+  }
+  return best;
+}
+
+TEST(GeomPostDistance, MatchesSamplingOfTheGeom) {
+  const sim::World world = WorldWithPost(0.9, 0.3);
+  const mjModel* m = world.model();
+  const int post = mj_name2id(m, mjOBJ_GEOM, "obstacle0");
+  ASSERT_GE(post, 0);
+  for (const char* name : {"upper_arm", "forearm", "wrist_1", "wrist_2", "tool_rod", "shoulder"}) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, name);
+    ASSERT_GE(g, 0) << name;
+    const double exact = GeomPostDistance(world, g, post);
+    const double sampled = SampledDistance(world, g, post);
+    EXPECT_LE(exact, sampled + 1e-9) << name;  // the minimum is below every sample
+    EXPECT_NEAR(exact, sampled, 2e-4) << name;
+    EXPECT_GT(exact, 0.0) << name;
+  }
+  // The foam ball: its centre's distance minus its radius.
+  const int foam = mj_name2id(m, mjOBJ_GEOM, "foam");
+  const Eigen::Vector3d p(world.data()->geom_xpos + 3 * foam);
+  EXPECT_NEAR(GeomPostDistance(world, foam, post),
+              std::hypot(p.x() - 0.9, p.y() - 0.3) - 0.1 - 0.02, 1e-12);
+}
+
+TEST(ContactProbe, ClearArmHasNoContactAndItsNearestGeomsDistance) {
+  const sim::World world = WorldWithPost(0.9, 0.3);
+  const ContactProbe probe(world);
+  EXPECT_EQ(probe.num_posts(), 1);
+  const ContactSample s = probe.Measure(world);
+  EXPECT_EQ(s.contacts, 0);
+  const mjModel* m = world.model();
+  const int post = mj_name2id(m, mjOBJ_GEOM, "obstacle0");
+  double nearest = INFINITY;
+  for (const char* name : {"ur10_base", "shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2",
+                           "wrist_3", "ft300", "tool_rod", "foam"}) {
+    nearest = std::min(nearest, GeomPostDistance(world, mj_name2id(m, mjOBJ_GEOM, name), post));
+  }
+  EXPECT_DOUBLE_EQ(s.arm_clearance_m, nearest);
+  EXPECT_GT(s.arm_clearance_m, 0.1);
+}
+
+TEST(ContactProbe, APostThroughTheForearmIsAContactAndANegativeClearance) {
+  const sim::World world = WorldWithPost(0.9, 0.0);  // the forearm passes x = 0.9 at y = -0.04
+  const ContactSample s = ContactProbe(world).Measure(world);
+  EXPECT_GT(s.contacts, 0);
+  EXPECT_LT(s.arm_clearance_m, -0.01);
+}
+
+TEST(ContactMetrics, CountsContactsAsTheyBeginAndTheTicksInContact) {
+  ContactMetrics metrics(true);
+  TickRecord tick;
+  for (const int contacts : {0, 2, 2, 0, 1, 0}) {
+    tick.obstacle_contacts = contacts;
+    tick.arm_clearance_m = contacts > 0 ? -0.002 * contacts : 0.05;
+    metrics.Add(tick);
+  }
+  const Metrics out = metrics.Finish();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].first, "contacts_with_obstacles");
+  EXPECT_EQ(out[0].second, 2.0);
+  EXPECT_EQ(out[1].second, 3.0);
+  EXPECT_EQ(out[2].first, "min_arm_clearance_m");
+  EXPECT_DOUBLE_EQ(out[2].second, -0.004);
+  EXPECT_EQ(ContactMetrics(false).Finish().size(), 2u);  // no posts: no clearance
+}
+
+}  // namespace
+}  // namespace mm::scenario
