@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/allocation_counter.h"
+#include "mm/control/controller.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/link_kinematics.h"
 #include "mm/control/solid_distance.h"
@@ -408,6 +409,55 @@ TEST(ArmCollisionDamperTest, BadConfigNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("'elbow'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("forearm_link"), std::string::npos);
   }
+}
+
+// In the controller: the arm's rows are reserved beside the base's, the command satisfies them,
+// and a tick allocates nothing.
+TEST(ArmCollisionInController, RowsAreReservedAndTheCommandKeepsThem) {
+  ControllerConfig config;
+  config.arm_avoidance.enabled = true;
+  WholeBodyController controller(Model(), config);
+  CircleObstacle post;  // 0.1 m beside the forearm, which points toward +x
+  post.p_W = Vector2d(0.9, 0.25);
+  post.r = 0.1;
+  ControllerInput in;
+  in.q.tail<6>() << 0.0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;  // the standard home
+  KinematicsData kin;
+  ComputeKinematics(Model(), in.q, &kin);
+  in.desired = kin.X_WE;
+  in.desired.p.y() += 0.3;  // pull the EE (and the arm) toward the post
+  in.obstacles = &post;
+  in.num_obstacles = 1;
+  controller.Update(in);  // warm up
+  const long before = ::mm::test::AllocationCount();
+  const ControllerOutput& out = controller.Update(in);
+  EXPECT_EQ(::mm::test::AllocationCount(), before);
+  EXPECT_EQ(out.qp1_status, QpStatus::kOptimal);
+  EXPECT_GT(out.num_arm_rows, 0);
+  EXPECT_GT(out.num_obstacle_rows, 0);
+  EXPECT_LT(out.min_arm_distance_m, 0.3);
+  ASSERT_TRUE(out.u.allFinite());
+  // The same rows, rebuilt: the command satisfies every one.
+  const ArmCollisionDamper damper(Model(), config.arm_avoidance);
+  LimitContext context;
+  context.q = in.q;
+  context.obstacles = &post;
+  context.num_obstacles = 1;
+  Eigen::VectorXd lb(9), ub(9), b(32);
+  Eigen::MatrixXd A(32, 9);
+  LimitOutput rows(lb, ub, A, b);
+  rows.Clear();
+  const int n = damper.Apply(context, &rows).num_rows;
+  ASSERT_EQ(n, out.num_arm_rows);
+  bool binding = false;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_LE(A.row(k).dot(out.u), b[k] + 1e-7) << k;
+    binding |= A.row(k).dot(out.u) > b[k] - 1e-6;
+  }
+  EXPECT_TRUE(binding);  // the pull toward the post is what the rows stop
+  // Off (the default): no arm rows, and the paper's QP size.
+  WholeBodyController paper(Model(), ControllerConfig{});
+  EXPECT_EQ(paper.Update(in).num_arm_rows, 0);
 }
 
 }  // namespace
