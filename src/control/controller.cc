@@ -44,7 +44,9 @@ void Require(bool ok, const std::string& field, const std::string& expectation) 
 unsigned RelevantFaults(const ControllerConfig& c) {
   unsigned bits = ~0u;
   if (c.task == TaskMode::kPose) bits &= ~(kWrenchStale | kWrenchSpike | kWrenchFrozen);
-  if (!c.avoid_obstacles) bits &= ~kObstaclesStale;
+  if (!c.avoid_obstacles && !(c.arm_avoidance.enabled && c.arm_avoidance.posts)) {
+    bits &= ~kObstaclesStale;
+  }
   return bits;
 }
 
@@ -173,6 +175,8 @@ bool WholeBodyController::SolveQp1WithFallbacks() {
     s = &solver1_.Solve(qp1_);
     iterations += s->iterations;
     if (s->status == QpStatus::kInfeasible) {
+      // b >= 0 lets u = 0 satisfy every row, the arm's too (they touch arm columns): feasible
+      // whenever 0 is in the box, i.e. unless a joint damper is pushing a joint out of its margin.
       RelaxRowsToStop(qp1_.b_in, qp1_.num_in);
       out_.fallback = Fallback::kStopTowardObstacles;
       s = &solver1_.Solve(qp1_);
