@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "common/allocation_counter.h"
 #include "common/metrics_lookup.h"
 #include "mm/scenario/ensemble.h"
+#include "mm/scenario/runner.h"
 
 namespace mm::scenario {
 namespace {
@@ -68,6 +71,29 @@ TEST(ArmAvoidance, TheCircleOnlyControllerHitsThePost) {
     EXPECT_LT(Get(r.metrics, "min_arm_clearance_m"), 0.01) << r.label;  // never clear by much
     EXPECT_GE(Get(r.metrics, "min_clearance_m"), 0.1 - 0.005) << r.label;  // the base is fine
   }
+}
+
+// The arm's dampers, the solids refreshed each tick and the ground-truth probe allocate nothing
+// in the loop: a run's allocations do not grow with its length (with posts and the lidar, and
+// with the barrel as a known solid).
+TEST(ArmAvoidance, TheLoopAllocatesNothingAfterStartUp) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "mmsim_arm_alloc";
+  auto count = [&](const std::string& file, std::vector<std::string> overrides,
+                   const char* duration) {
+    overrides.push_back(duration);
+    const Scenario s = LoadScenarioFile(file, overrides);
+    const long before = ::mm::test::AllocationCount();
+    RunScenario(s, {dir.string(), {}});
+    return ::mm::test::AllocationCount() - before;
+  };
+  const std::string post = SourceDir() + "/scenarios/footprint/arm_tall_post.yaml";
+  const std::string push = ::mm::test::PaperScenario("fig11_pushing.yaml");
+  const std::vector<std::string> on = {"controller.arm_avoidance.enabled=true"};
+  count(post, on, "duration_s=1");  // warm-up
+  EXPECT_EQ(count(post, on, "duration_s=6"), count(post, on, "duration_s=1"));
+  EXPECT_EQ(count(push, on, "duration_s=4"), count(push, on, "duration_s=1"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
