@@ -25,8 +25,8 @@ struct StatedCapsule {
   bool tool;
 };
 constexpr StatedCapsule kStated[] = {
-    {"wrist_1_link", -0.06, 0.06, 0.045, false},    {"wrist_2_link", -0.045, 0.045, 0.045, false},
-    {"wrist_3_link", -0.0305, 0.0, 0.045, false},   {"ft300_link", 0.0, 0.0375, 0.0375, false},
+    {"wrist_1_link", -0.06, 0.06, 0.045, false},  {"wrist_2_link", -0.045, 0.045, 0.045, false},
+    {"wrist_3_link", -0.0305, 0.0, 0.045, false}, {"ft300_link", 0.0, 0.0375, 0.0375, false},
     {"tool_rod", -0.1165, 0.1165, 0.015, true},
 };
 constexpr const char* kToolLinks[] = {"tool_rod", "foam"};
@@ -88,8 +88,8 @@ ArmCollisionDamper::ArmCollisionDamper(const RobotModel& model, const ArmCollisi
     }
   }
   for (const ArmCapsule& a : all) {
-    const bool listed = c.links.empty() ||
-                        std::find(c.links.begin(), c.links.end(), a.name) != c.links.end();
+    const bool listed =
+        c.links.empty() || std::find(c.links.begin(), c.links.end(), a.name) != c.links.end();
     if (listed && (c.tool || !a.tool)) capsules_.push_back(a);
   }
 }
@@ -98,9 +98,8 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
   assert(output->A.cols() == kNumJoints);
   ArmRowsInfo info;
   if (!config_.enabled) return info;
-  const int num_circles = config_.posts && context.obstacles != nullptr
-                              ? std::max(context.num_obstacles, 0)
-                              : 0;
+  const int num_circles =
+      config_.posts && context.obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
   const int num_solids = context.solids != nullptr ? std::max(context.num_solids, 0) : 0;
   if (num_circles + num_solids == 0 || capsules_.empty()) return info;
   if (!context.q.allFinite()) {

@@ -58,8 +58,8 @@ SegmentClosest ClosestOnSegment(const Vector3d& a_W, const Vector3d& b_W,
   Vector3d n;
   SegmentClosest out;
   if (ab.squaredNorm() > 0.0) {
-    out.s = GoldenMinimum(
-        [&](double s) { return SignedDistance(obstacle, a_W + s * ab, &n); }, 0.0, 1.0, 1e-10);
+    out.s = GoldenMinimum([&](double s) { return SignedDistance(obstacle, a_W + s * ab, &n); }, 0.0,
+                          1.0, 1e-10);
   }
   out.p_W = a_W + out.s * ab;
   out.distance = SignedDistance(obstacle, out.p_W, &out.n_W);

@@ -33,7 +33,8 @@ control::SolidObstacle PostSolid(const sim::World& world, int post) {
   control::SolidObstacle o;
   o.shape = control::SolidObstacle::Shape::kUprightCylinder;
   o.p_W = GeomPos(world.data(), post);
-  o.half = Vector3d(world.model()->geom_size[3 * post], 0.0, world.model()->geom_size[3 * post + 1]);
+  o.half =
+      Vector3d(world.model()->geom_size[3 * post], 0.0, world.model()->geom_size[3 * post + 1]);
   return o;
 }
 

@@ -55,9 +55,9 @@ TEST(ArmCapsulesTest, UrdfCylindersAndStatedCapsules) {
   const std::vector<ArmCapsule> caps = ArmCapsules(Model());
   std::vector<std::string> names;
   for (const ArmCapsule& c : caps) names.push_back(c.name);
-  for (const char* want : {"shoulder_link", "upper_arm_link", "forearm_link", "foam",
-                           "wrist_1_link", "wrist_2_link", "wrist_3_link", "ft300_link",
-                           "tool_rod"}) {
+  for (const char* want :
+       {"shoulder_link", "upper_arm_link", "forearm_link", "foam", "wrist_1_link", "wrist_2_link",
+        "wrist_3_link", "ft300_link", "tool_rod"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   }
   for (const ArmCapsule& c : caps) {
@@ -166,9 +166,8 @@ TEST(SolidDistanceTest, PointDistances) {
 TEST(SolidDistanceTest, SegmentClosestPointsMatchSampling) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const SolidObstacle shapes[] = {
-      Post(0.1, -0.2, 0.1), Post(0.0, 0.0, 0.3, 0.4),
-      Box(Vector3d(0.2, 0.1, 0.3), Vector3d(0.4, 0.6, 0.3), 0.4)};
+  const SolidObstacle shapes[] = {Post(0.1, -0.2, 0.1), Post(0.0, 0.0, 0.3, 0.4),
+                                  Box(Vector3d(0.2, 0.1, 0.3), Vector3d(0.4, 0.6, 0.3), 0.4)};
   for (const SolidObstacle& o : shapes) {
     for (int k = 0; k < 200; ++k) {
       const Vector3d a(2 * u(rng), 2 * u(rng), 0.7 + u(rng));
@@ -183,10 +182,10 @@ TEST(SolidDistanceTest, SegmentClosestPointsMatchSampling) {
     }
   }
   // Segment parallel to a post, along its side: the distance is exact.
-  EXPECT_NEAR(ClosestOnSegment(Vector3d(0.5, -0.2, 0.1), Vector3d(0.5, -0.2, 2.0),
-                               Post(0.1, -0.2, 0.1))
-                  .distance,
-              0.3, 1e-12);
+  EXPECT_NEAR(
+      ClosestOnSegment(Vector3d(0.5, -0.2, 0.1), Vector3d(0.5, -0.2, 2.0), Post(0.1, -0.2, 0.1))
+          .distance,
+      0.3, 1e-12);
   // Segment crossing over a box's top edge at 0.1 m.
   EXPECT_NEAR(ClosestOnSegment(Vector3d(-1, 0.0, 0.7), Vector3d(1, 0.0, 0.7),
                                Box(Vector3d(0, 0, 0.3), Vector3d(0.4, 0.6, 0.3), 0.0))
@@ -215,8 +214,8 @@ double CapsuleDistance(const ArmCapsule& cap, const Vector9d& q, const SolidObst
 TEST(ArmCollisionDamperTest, RowIsTheDistanceRate) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(-1.0, 1.0);
-  const SolidObstacle obstacles[] = {Post(1.2, 0.4, 0.15, 0.8),
-                                     Box(Vector3d(-0.9, -0.8, 0.35), Vector3d(0.3, 0.4, 0.35), 0.3)};
+  const SolidObstacle obstacles[] = {
+      Post(1.2, 0.4, 0.15, 0.8), Box(Vector3d(-0.9, -0.8, 0.35), Vector3d(0.3, 0.4, 0.35), 0.3)};
   const std::vector<ArmCapsule> all = ArmCapsules(Model());
   int checked = 0;
   for (double yaw : {0.0, kPi / 2, kPi}) {

@@ -30,9 +30,9 @@ std::vector<EnsembleRun> TenRuns(const std::vector<std::string>& overrides = {})
 }
 
 void Print(const char* tag, const std::vector<EnsembleRun>& runs) {
-  for (const char* key : {"contacts_with_obstacles", "obstacle_contact_ticks", "min_arm_clearance_m",
-                          "min_clearance_m", "min_chassis_clearance_m", "rms_pos_err_mm",
-                          "max_pos_err_mm", "final_ee_x_m"}) {
+  for (const char* key : {"contacts_with_obstacles", "obstacle_contact_ticks",
+                          "min_arm_clearance_m", "min_clearance_m", "min_chassis_clearance_m",
+                          "rms_pos_err_mm", "max_pos_err_mm", "final_ee_x_m"}) {
     std::printf("[%s] %s\n", tag, FormatSpread(key, SpreadOf(runs, key)).c_str());
   }
 }
@@ -68,7 +68,7 @@ TEST(ArmAvoidance, TheCircleOnlyControllerHitsThePost) {
               100 * FractionOf(runs, hit));
   EXPECT_GE(FractionOf(runs, hit), 0.9);
   for (const EnsembleRun& r : runs) {
-    EXPECT_LT(Get(r.metrics, "min_arm_clearance_m"), 0.01) << r.label;  // never clear by much
+    EXPECT_LT(Get(r.metrics, "min_arm_clearance_m"), 0.01) << r.label;     // never clear by much
     EXPECT_GE(Get(r.metrics, "min_clearance_m"), 0.1 - 0.005) << r.label;  // the base is fine
   }
 }

@@ -103,13 +103,14 @@ struct ControllerOutput {
   int qp2_iterations = 0;
   int num_active = 0;                 ///< active bounds and rows at the emitted solution
   int num_obstacle_rows = 0;          ///< damper rows in the QP this tick
-  int num_arm_rows = 0;               ///< arm capsule damper rows in the QP this tick
-  /// m: the nearest capsule-obstacle distance the arm dampers saw within d_i (+inf: none).
-  double min_arm_distance_m = std::numeric_limits<double>::infinity();
   unsigned joint_dampers_active = 0;  ///< bit j: arm joint j's position damper binds its bounds
   Fallback fallback = Fallback::kNone;
   unsigned input_faults = 0;  ///< bits of InputFault (watchdog.h) the watchdog saw this tick
   double solve_time_s = 0.0;  ///< wall time of the QP solve(s)
+  /// Arm capsule damper rows in the QP this tick.
+  int num_arm_rows = 0;
+  /// m: the nearest capsule-obstacle distance the arm dampers saw within d_i (+inf: none).
+  double min_arm_distance_m = std::numeric_limits<double>::infinity();
 };
 
 class WholeBodyController {

@@ -32,18 +32,18 @@ struct Transform {
 /// A link rigidly attached to one chain joint's moving frame (the pre-rotated frame below).
 struct LinkFrame {
   std::string link;
-  int joint = 0;  ///< index 0..8 of the movable joint that moves it
+  int joint = 0;   ///< index 0..8 of the movable joint that moves it
   Transform X_JL;  ///< the link's frame in that joint's moving frame
 };
 
 /// A URDF <collision> cylinder (axis = the geometry frame's z) or sphere of a link in LinkFrame.
 struct LinkCollision {
   std::string link;
-  int joint = 0;          ///< as LinkFrame::joint
-  Transform X_JG;         ///< the geometry frame in the joint's moving frame
-  bool sphere = false;    ///< a sphere (length 0) instead of a cylinder
-  double radius = 0.0;    ///< m
-  double length = 0.0;    ///< m, the cylinder's full length
+  int joint = 0;        ///< as LinkFrame::joint
+  Transform X_JG;       ///< the geometry frame in the joint's moving frame
+  bool sphere = false;  ///< a sphere (length 0) instead of a cylinder
+  double radius = 0.0;  ///< m
+  double length = 0.0;  ///< m, the cylinder's full length
 };
 
 /// The chain world -> base x -> base y -> base yaw -> 6 arm joints -> EE frame.

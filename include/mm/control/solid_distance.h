@@ -17,10 +17,10 @@ double SignedDistance(const SolidObstacle& obstacle, const Vector3d& x_W, Vector
 
 /// The point of a segment nearest to an obstacle.
 struct SegmentClosest {
-  double s = 0.0;                   ///< in [0, 1]: the point is a + s (b - a)
-  Vector3d p_W = Vector3d::Zero();  ///< that point, world
-  double distance = 0.0;            ///< m, its signed distance (< 0: the segment is inside)
-  Vector3d n_W = Vector3d::UnitX(); ///< unit gradient of the distance at p_W
+  double s = 0.0;                    ///< in [0, 1]: the point is a + s (b - a)
+  Vector3d p_W = Vector3d::Zero();   ///< that point, world
+  double distance = 0.0;             ///< m, its signed distance (< 0: the segment is inside)
+  Vector3d n_W = Vector3d::UnitX();  ///< unit gradient of the distance at p_W
 };
 
 /// The minimum of SignedDistance over the segment [a_W, b_W] (a point when a = b).

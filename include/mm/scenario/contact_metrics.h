@@ -33,9 +33,9 @@ class ContactProbe {
 
  private:
   enum Kind : unsigned char { kOther, kRobot, kTool, kPost, kTarget };
-  std::vector<Kind> kind_;     // per geom
-  std::vector<int> arm_geoms_; // cylinders and spheres of the arm and tool
-  std::vector<int> posts_;     // cylinder geoms
+  std::vector<Kind> kind_;      // per geom
+  std::vector<int> arm_geoms_;  // cylinders and spheres of the arm and tool
+  std::vector<int> posts_;      // cylinder geoms
   struct Pair {
     double lower;  // m, a lower bound of the pair's distance
     int geom, post;

@@ -79,7 +79,8 @@ class Experiment {
   const control::Trajectory trajectory_;  // relative to the EE's start pose
   std::optional<Perception> perception_;
   std::optional<FaultInjector> faults_;  // only when the scenario has faults
-  std::optional<ContactProbe> contacts_;  // with posts, a table or a barrel
+  // With posts, a table or a barrel.
+  std::optional<ContactProbe> contacts_;
   // The arm's known obstacles (table, barrel), refreshed each tick: ControllerInput::solids.
   std::vector<control::SolidObstacle> solids_;
   void UpdateSolids();

@@ -43,11 +43,11 @@ struct TickRecord {
   /// m: ground-truth clearance of the base circle to the nearest post (+inf without posts).
   double clearance_m = std::numeric_limits<double>::infinity();
   int obstacles_seen = 0;  ///< obstacles the controller was given (from the lidar)
+  bool new_scan = false;   ///< a lidar scan was taken this tick
   /// Robot-obstacle contacts in MuJoCo's contact list (contact_metrics.h; 0 without obstacles).
   int obstacle_contacts = 0;
   /// m: true clearance of the arm and tool geoms to the nearest post (+inf without posts).
   double arm_clearance_m = std::numeric_limits<double>::infinity();
-  bool new_scan = false;   ///< a lidar scan was taken this tick
 
   /// Injected faults (faults.h): bit i, the scenario's faults[i] is active (0: none).
   std::uint64_t fault_active = 0;
