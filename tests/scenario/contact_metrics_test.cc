@@ -6,7 +6,13 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
 
+#include "mm/control/arm_collision.h"
+#include "mm/control/link_kinematics.h"
 #include "mm/control/solid_distance.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/scene.h"
@@ -98,6 +104,47 @@ TEST(ContactProbe, APostThroughTheForearmIsAContactAndANegativeClearance) {
   const ContactSample s = ContactProbe(world).Measure(world);
   EXPECT_GT(s.contacts, 0);
   EXPECT_LT(s.arm_clearance_m, -0.01);
+}
+
+// The controller's capsules (control/arm_collision.h) are the simulator's geoms: each capsule's
+// segment is its MJCF cylinder's axis (the sphere's centre) and its radius the geom's, at random
+// configurations; so the stated capsules' sizes and frames are the twin's.
+TEST(ArmCapsules, AreTheMjcfGeoms) {
+  const control::RobotModel model = control::RobotModel::FromUrdfFile(
+      control::RobotModel::DefaultUrdfPath(), control::RobotModel::kDefaultEeFrame);
+  sim::World world = WorldWithPost(5.0, 5.0);
+  const mjModel* m = world.model();
+  const std::map<std::string, std::string> geom_of = {
+      {"shoulder_link", "shoulder"}, {"upper_arm_link", "upper_arm"}, {"forearm_link", "forearm"},
+      {"wrist_1_link", "wrist_1"},   {"wrist_2_link", "wrist_2"},     {"wrist_3_link", "wrist_3"},
+      {"ft300_link", "ft300"},       {"tool_rod", "tool_rod"},        {"foam", "foam"}};
+  const std::vector<control::ArmCapsule> capsules = control::ArmCapsules(model);
+  ASSERT_EQ(capsules.size(), geom_of.size());
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 10; ++k) {
+    control::Vector9d q;
+    for (int i = 0; i < 9; ++i) q[i] = u(rng);
+    world.Reset(q);
+    control::LinkFrames frames;
+    control::ComputeLinkFrames(model, world.TrueQ(), &frames);
+    for (const control::ArmCapsule& c : capsules) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, geom_of.at(c.name).c_str());
+      ASSERT_GE(g, 0) << c.name;
+      const Eigen::Vector3d centre(world.data()->geom_xpos + 3 * g);
+      const mjtNum* R = world.data()->geom_xmat + 9 * g;
+      const double h = m->geom_type[g] == mjGEOM_CYLINDER ? m->geom_size[3 * g + 1] : 0.0;
+      const Eigen::Vector3d half = h * Eigen::Vector3d(R[2], R[5], R[8]);
+      const Eigen::Vector3d a = control::LinkPoint(frames, c.joint, c.a_J);
+      const Eigen::Vector3d b = control::LinkPoint(frames, c.joint, c.b_J);
+      // Either end may be the axis's first: compare the unordered pair.
+      const double err = std::min((a - (centre - half)).norm() + (b - (centre + half)).norm(),
+                                  (a - (centre + half)).norm() + (b - (centre - half)).norm());
+      // The foam rides on its slide, which sags under the ball's weight (~0.1 mm at 3000 N/m).
+      EXPECT_LT(err, c.name == "foam" ? 5e-4 : 1e-6) << c.name;
+      EXPECT_DOUBLE_EQ(c.radius, m->geom_size[3 * g]) << c.name;
+    }
+  }
 }
 
 TEST(ContactMetrics, CountsContactsAsTheyBeginAndTheTicksInContact) {
