@@ -57,7 +57,15 @@ SegmentClosest ClosestOnSegment(const Vector3d& a_W, const Vector3d& b_W,
   const Vector3d ab = b_W - a_W;
   Vector3d n;
   SegmentClosest out;
-  if (ab.squaredNorm() > 0.0) {
+  const double ab_xy = ab.head<2>().squaredNorm();
+  if (obstacle.shape == SolidObstacle::Shape::kUprightCylinder && std::isinf(obstacle.half.z())) {
+    // An infinitely tall post (the lidar's): the 2D distance of the axis to the segment's
+    // projection, in closed form (the most common pair, and the cheapest).
+    if (ab_xy > 0.0) {
+      const double s = (obstacle.p_W.head<2>() - a_W.head<2>()).dot(ab.head<2>()) / ab_xy;
+      out.s = std::clamp(s, 0.0, 1.0);
+    }
+  } else if (ab.squaredNorm() > 0.0) {
     out.s = GoldenMinimum([&](double s) { return SignedDistance(obstacle, a_W + s * ab, &n); }, 0.0,
                           1.0, 1e-10);
   }

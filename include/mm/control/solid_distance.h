@@ -23,7 +23,8 @@ struct SegmentClosest {
   Vector3d n_W = Vector3d::UnitX();  ///< unit gradient of the distance at p_W
 };
 
-/// The minimum of SignedDistance over the segment [a_W, b_W] (a point when a = b).
+/// The minimum of SignedDistance over the segment [a_W, b_W] (a point when a = b); in closed
+/// form for an infinitely tall cylinder.
 SegmentClosest ClosestOnSegment(const Vector3d& a_W, const Vector3d& b_W,
                                 const SolidObstacle& obstacle);
 
