@@ -158,6 +158,12 @@ if(MMSIM_BUILD_TESTS)
       if(test_name MATCHES "_experiments_test$")
         set(test_label figures)
       endif()
+      # The 100 random courses per footprint (600 runs) are statistics, not new code paths
+      # (footprint_experiments_test runs every footprint): the normal build runs them, the
+      # sanitizer build (--label-exclude no_sanitize, a regex) does not, to keep CI in budget.
+      if(test_name STREQUAL "random_course_experiments_test")
+        set(test_label figures_no_sanitize)
+      endif()
       # One ENVIRONMENT entry per variable: a ';' inside the value would split the property.
       gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
         PROPERTIES LABELS ${test_label}

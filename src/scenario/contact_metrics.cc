@@ -112,25 +112,34 @@ ContactSample ContactProbe::Measure(const sim::World& world) const {
   }
   // Exact distances are costly (~1e4 evaluations): first a cheap lower bound for every pair
   // (the distance of the geom's capsule, which holds the cylinder), then the exact distance in
-  // ascending order of the bound, until the bound cannot beat the best.
+  // ascending order of the bound, until the bound cannot beat the best of this tick or of the
+  // run so far (floor_). Without an exact one, the tick reports its smallest bound.
   const mjModel* m = world.model();
   int num_pairs = 0;
   for (const int post : posts_) {
     const control::SolidObstacle o = PostSolid(world, post);
     for (const int g : arm_geoms_) {
-      const double h = m->geom_type[g] == mjGEOM_CYLINDER ? m->geom_size[3 * g + 1] : 0.0;
+      const bool sphere = m->geom_type[g] != mjGEOM_CYLINDER;
+      const double h = sphere ? 0.0 : m->geom_size[3 * g + 1];
       const Vector3d c = GeomPos(d, g), a = GeomAxis(d, g);
-      const double lower =
-          control::ClosestOnSegment(c - h * a, c + h * a, o).distance - m->geom_size[3 * g];
-      pairs_[num_pairs++] = {lower, g, post};
+      const control::SegmentClosest k = control::ClosestOnSegment(c - h * a, c + h * a, o);
+      // The capsule's distance is the cylinder's when its nearest axis point is inside the
+      // axis (the gradient is then normal to the axis, and the capsule's nearest point lies on
+      // the cylinder's side); only a nearest end needs the exact search (the flat cap's rim).
+      const bool exact = sphere || (k.s > 1e-6 && k.s < 1.0 - 1e-6);
+      pairs_[num_pairs++] = {k.distance - m->geom_size[3 * g], exact, g, post};
     }
   }
   std::sort(pairs_.begin(), pairs_.begin() + num_pairs,
             [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
-  for (int i = 0; i < num_pairs && pairs_[i].lower < s.arm_clearance_m; ++i) {
+  int i = 0;
+  for (; i < num_pairs && pairs_[i].lower < std::min(s.arm_clearance_m, floor_); ++i) {
+    const Pair& p = pairs_[i];
     s.arm_clearance_m =
-        std::min(s.arm_clearance_m, GeomPostDistance(world, pairs_[i].geom, pairs_[i].post));
+        std::min(s.arm_clearance_m, p.exact ? p.lower : GeomPostDistance(world, p.geom, p.post));
   }
+  floor_ = std::min(floor_, s.arm_clearance_m);
+  if (i == 0 && num_pairs > 0) s.arm_clearance_m = pairs_[0].lower;  // >= floor_
   return s;
 }
 

@@ -95,8 +95,12 @@ TEST(ContactProbe, ClearArmHasNoContactAndItsNearestGeomsDistance) {
                            "wrist_3", "ft300", "tool_rod", "foam"}) {
     nearest = std::min(nearest, GeomPostDistance(world, mj_name2id(m, mjOBJ_GEOM, name), post));
   }
-  EXPECT_DOUBLE_EQ(s.arm_clearance_m, nearest);
+  // The probe takes the capsule's closed form where the nearest axis point is inside the
+  // axis: the same distance as the search, to rounding.
+  EXPECT_NEAR(s.arm_clearance_m, nearest, 1e-9);
   EXPECT_GT(s.arm_clearance_m, 0.1);
+  // A later tick that cannot lower the run's minimum reports a bound that does not either.
+  EXPECT_GE(probe.Measure(world).arm_clearance_m, s.arm_clearance_m - 1e-12);
 }
 
 TEST(ContactProbe, APostThroughTheForearmIsAContactAndANegativeClearance) {

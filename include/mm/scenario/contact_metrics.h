@@ -16,7 +16,8 @@ namespace mm::scenario {
 struct ContactSample {
   int contacts = 0;  ///< robot-obstacle contacts in mjData::contact
   /// m: the smallest signed distance of an arm or tool geom to a post (< 0: penetrating;
-  /// +inf without posts).
+  /// +inf without posts) where it is below every earlier tick's; otherwise a lower bound of
+  /// it that is not, so that the run's minimum is exact.
   double arm_clearance_m = std::numeric_limits<double>::infinity();
 };
 
@@ -38,9 +39,13 @@ class ContactProbe {
   std::vector<int> posts_;      // cylinder geoms
   struct Pair {
     double lower;  // m, a lower bound of the pair's distance
+    bool exact;    // the bound is the distance
     int geom, post;
   };
   mutable std::vector<Pair> pairs_;  // scratch for Measure, one per (arm geom, post)
+  // The smallest exact distance measured so far: a pair whose lower bound is above it cannot
+  // lower the run's minimum, so its costly exact distance is skipped.
+  mutable double floor_ = std::numeric_limits<double>::infinity();
 };
 
 /// The signed distance (m) between an MJCF cylinder or sphere geom of the world (its pose from
