@@ -139,9 +139,10 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
 }
 
 void PrintSpreads(const char* tag, const std::vector<EnsembleRun>& runs) {
-  for (const char* key : {"min_clearance_m", "min_chassis_clearance_m", "clearance_violation_ticks",
-                          "post_contact_ticks", "max_path_deviation_m", "mean_velocity_error_mps",
-                          "final_ee_x_m", "rms_pos_err_mm", "fallback_ticks"}) {
+  for (const char* key :
+       {"min_clearance_m", "min_chassis_clearance_m", "clearance_violation_ticks",
+        "post_contact_ticks", "max_path_deviation_m", "mean_velocity_error_mps", "final_ee_x_m",
+        "rms_pos_err_mm", "fallback_ticks", "min_arm_clearance_m", "contacts_with_obstacles"}) {
     std::printf("[%s] %s\n", tag, FormatSpread(key, SpreadOf(runs, key)).c_str());
   }
 }
@@ -241,16 +242,32 @@ TEST(MovingHeadOn, WithoutVelocityTrackingThePostRunsIntoTheChassis) {
 // What the base's dampers do not cover: the arm. It reaches 1.7 m ahead of the base along
 // the EE's line, so a post as tall as the slalom's (1 m) coming down that line meets the
 // forearm while the chassis keeps clear; head_on.yaml's post is 0.45 m tall (above the
-// lidar's 0.26 m and the chassis' 0.33 m, below the arm) for that reason. Arm avoidance is
-// another part of issue 12; this pins what it must fix.
+// lidar's 0.26 m and the chassis' 0.33 m, below the arm) for that reason.
+constexpr const char* kTallHeadOnPost =
+    "environment.obstacles=[{position_m: [2.5, 0], radius_m: 0.1, height_m: 1, "
+    "velocity_mps: [-0.3, 0]}]";
+
 TEST(MovingHeadOn, ATallPostMeetsTheArmThoughTheChassisKeepsClear) {
-  const std::vector<EnsembleRun> runs =
-      TenRuns("head_on.yaml", {"environment.obstacles=[{position_m: [2.5, 0], radius_m: 0.1, "
-                               "height_m: 1, velocity_mps: [-0.3, 0]}]"});
+  const std::vector<EnsembleRun> runs = TenRuns("head_on.yaml", {kTallHeadOnPost});
   PrintSpreads("head-on, 1 m post", runs);
   for (const EnsembleRun& r : runs) {
     EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
     EXPECT_GT(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;
+  }
+}
+
+// The arm's dampers (controller.arm_avoidance), which bound the approach relative to the
+// tracked post's velocity too, keep every body off it.
+TEST(MovingHeadOn, WithArmAvoidanceATallPostTouchesNothing) {
+  const std::vector<EnsembleRun> runs =
+      TenRuns("head_on.yaml", {kTallHeadOnPost, "controller.arm_avoidance.enabled=true"});
+  PrintSpreads("head-on, 1 m post, arm avoidance", runs);
+  for (const EnsembleRun& r : runs) {
+    EXPECT_EQ(Get(r.metrics, "contacts_with_obstacles"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "post_contact_ticks"), 0.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "min_arm_clearance_m"), 0.0) << r.label;
+    EXPECT_GT(Get(r.metrics, "min_chassis_clearance_m"), 0.0) << r.label;
+    EXPECT_EQ(Get(r.metrics, "non_finite_ticks"), 0.0) << r.label;
   }
 }
 
