@@ -136,18 +136,8 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
     }
     ++info.num_in_influence;
     info.min_distance_m = std::min(info.min_distance_m, d);
-    int k;
-    if (info.num_rows < capacity) {
-      k = info.num_rows++;
-    } else if (capacity > 0 && bound < b[capacity - 1]) {
-      k = capacity - 1;
-    } else {
-      return;
-    }
-    for (; k > 0 && b[k - 1] > bound; --k) {
-      A.row(k) = A.row(k - 1);
-      b[k] = b[k - 1];
-    }
+    const int k = InsertSortedRow(A, b, capacity, &info.num_rows, bound);
+    if (k < 0) return;
     A.row(k) = row;
     b[k] = bound;
   };

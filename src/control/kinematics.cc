@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "joint_step.h"
 #include "mm/control/planar.h"
 
 namespace mm::control {
@@ -10,20 +11,7 @@ void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsDat
   Matrix3d R = Matrix3d::Identity();
   Vector3d p = Vector3d::Zero();
   for (int i = 0; i < kNumJoints; ++i) {
-    const Transform& f = model.parent_to_joint(i);
-    p += R * f.p;
-    R = R * f.R;
-    data->axis_W[i] = R.col(2);
-    data->origin_W[i] = p;
-    if (model.joints()[i].type == JointType::kRevolute) {
-      // R * Rz(q): only the x and y columns turn.
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
-      const Vector3d x = R.col(0), y = R.col(1);
-      R.col(0) = c * x + s * y;
-      R.col(1) = c * y - s * x;
-    } else {
-      p += q[i] * R.col(2);
-    }
+    detail::StepJoint(model, i, q[i], &R, &p, &data->axis_W[i], &data->origin_W[i]);
   }
   const Transform& tail = model.joint_to_ee();
   p += R * tail.p;

@@ -168,18 +168,8 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     // Right side of (8), for the approach speed relative to the obstacle: n' (v_p - v_o) <=
     // scale (d_o - d_s). A static obstacle has v_o = 0, the paper's form.
     const double bound = scale * (d_o - c.safety_m) + n_dot_v;
-    int k;
-    if (info.num_rows < capacity) {
-      k = info.num_rows++;
-    } else if (capacity > 0 && bound < b[capacity - 1]) {
-      k = capacity - 1;
-    } else {
-      return;
-    }
-    for (; k > 0 && b[k - 1] > bound; --k) {
-      A.row(k) = A.row(k - 1);
-      b[k] = b[k - 1];
-    }
+    const int k = InsertSortedRow(A, b, capacity, &info.num_rows, bound);
+    if (k < 0) return;
     A.row(k).setZero();
     A(k, 0) = a_b.x();
     A(k, 1) = a_b.y();

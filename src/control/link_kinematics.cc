@@ -2,25 +2,15 @@
 
 #include <cmath>
 
+#include "joint_step.h"
+
 namespace mm::control {
 
 void ComputeLinkFrames(const RobotModel& model, const Vector9d& q, LinkFrames* frames) {
   Matrix3d R = Matrix3d::Identity();
   Vector3d p = Vector3d::Zero();
   for (int i = 0; i < kNumJoints; ++i) {
-    const Transform& f = model.parent_to_joint(i);
-    p += R * f.p;
-    R = R * f.R;
-    frames->axis_W[i] = R.col(2);
-    frames->origin_W[i] = p;
-    if (model.joints()[i].type == JointType::kRevolute) {
-      const double c = std::cos(q[i]), s = std::sin(q[i]);
-      const Vector3d x = R.col(0), y = R.col(1);
-      R.col(0) = c * x + s * y;
-      R.col(1) = c * y - s * x;
-    } else {
-      p += q[i] * R.col(2);
-    }
+    detail::StepJoint(model, i, q[i], &R, &p, &frames->axis_W[i], &frames->origin_W[i]);
     frames->R_WJ[i] = R;
     frames->p_WJ[i] = p;
   }

@@ -204,7 +204,8 @@ TEST_P(RandomCourses, CircleHoldsItsDistanceButNotTheChassis) {
 // The box stalls where the one-tick-ahead QP turns it the wrong way at a gate
 // (scenarios/footprint/fig8_slalom_box.yaml): no claim on wide gates.
 TEST_P(RandomCourses, BoxNeverTouches) {
-  ExpectOnCourses(GetParam(), "box", {"controller.obstacles.footprint=box"},
+  ExpectOnCourses(GetParam(), "box",
+                  {"controller.obstacles.footprint=box", "controller.arm_avoidance.enabled=true"},
                   {0.02, 0.85, true, 0.0});
 }
 
@@ -212,7 +213,7 @@ TEST_P(RandomCourses, BoxNeverTouches) {
 TEST_P(RandomCourses, CirclesNeverTouchAndPassEveryGateWideEnough) {
   ExpectOnCourses(
       GetParam(), "circles",
-      {"controller.obstacles.footprint=circles",
+      {"controller.obstacles.footprint=circles", "controller.arm_avoidance.enabled=true",
        "controller.obstacles.circles=[{centre_m: [-0.32, 0], radius_m: 0.4276}, "
        "{centre_m: [0, 0], radius_m: 0.4276}, {centre_m: [0.32, 0], radius_m: 0.4276}]"},
       {0.01, 0.95, true, 2 * 0.4276});

@@ -87,6 +87,28 @@ struct LimitOutput {
   int num_rows = 0;  ///< rows of A / b in use
 };
 
+/// Where a row with right side `bound` goes among the `*num_rows` rows of A, b that are kept
+/// sorted by b, tightest first (stable for ties), in at most `capacity` rows: shifts the looser
+/// rows down one and returns the free index (counting the row in *num_rows), or -1 when all
+/// `capacity` rows are tighter. When full, the loosest row is dropped: the tightest bounds are
+/// the likeliest to bind. The caller writes row k.
+template <typename MatA, typename VecB>
+int InsertSortedRow(MatA& A, VecB& b, int capacity, int* num_rows, double bound) {
+  int k;
+  if (*num_rows < capacity) {
+    k = (*num_rows)++;
+  } else if (capacity > 0 && bound < b[capacity - 1]) {
+    k = capacity - 1;
+  } else {
+    return -1;
+  }
+  for (; k > 0 && b[k - 1] > bound; --k) {
+    A.row(k) = A.row(k - 1);
+    b[k] = b[k - 1];
+  }
+  return k;
+}
+
 /// IsLimit<L>::value: L has the limit interface above.
 template <typename L, typename = void>
 struct IsLimit : std::false_type {};
