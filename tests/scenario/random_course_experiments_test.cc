@@ -149,13 +149,14 @@ void Print(const char* model, int first, int count, const CourseResult& r) {
 // The courses in blocks of a quarter.
 int BlockSize() { return (NumCourses() + 3) / 4; }
 
-// Measured over 1000 courses (2000 runs) on one machine, MMSIM_RANDOM_COURSES=1000:
+// Measured over 1000 courses (2000 runs) on one machine, MMSIM_RANDOM_COURSES=1000, the chassis
+// models with the arm's dampers on (whole-body avoidance):
 //   circle:  completed 92.6 %; the circle inside d_s in 38 runs (worst 0.0909 m), the chassis
 //            touched a post in 92 (deepest 1.7 mm): the circle does not hold the chassis,
 //            whose corners reach 0.62 m;
-//   box:     completed 90.4 %; no contact (worst 0.0726 m), the chassis inside d_s in 8 runs;
+//   box:     completed 89.9 %; no robot body touches a post (chassis 0.100 m, arm 0.059 m);
 //            the stalls are the wrong turn of scenarios/footprint/fig8_slalom_box.yaml;
-//   circles: completed 99.3 %; no contact, the chassis never inside d_s (worst 0.1037 m).
+//   circles: completed 99.3 %; no contact, the chassis never inside d_s (worst 0.105 m).
 // Reaching d_s or not is chaotic (lidar noise, the last bits of the state), so what holds in
 // every run is asserted with a margin, and the rest as shares, with room for another machine.
 struct Expect {
