@@ -122,6 +122,14 @@ ContactSample ContactProbe::Measure(const sim::World& world) const {
       const bool sphere = m->geom_type[g] != mjGEOM_CYLINDER;
       const double h = sphere ? 0.0 : m->geom_size[3 * g + 1];
       const Vector3d c = GeomPos(d, g), a = GeomAxis(d, g);
+      // A free bound first: the geom lies within h + r of its centre and the post within its
+      // radius of its axis. A pair it puts at or above the run's minimum cannot lower it, so
+      // the segment search (a golden section for a finite post) is skipped.
+      const double coarse = (c - o.p_W).head<2>().norm() - (h + m->geom_size[3 * g]) - o.half.x();
+      if (coarse >= floor_) {
+        pairs_[num_pairs++] = {coarse, false, g, post};
+        continue;
+      }
       const control::SegmentClosest k = control::ClosestOnSegment(c - h * a, c + h * a, o);
       // The capsule's distance is the cylinder's when its nearest axis point is inside the
       // axis (the gradient is then normal to the axis, and the capsule's nearest point lies on
