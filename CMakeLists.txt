@@ -127,7 +127,16 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   find_package(Threads REQUIRED)
   add_executable(mmsim ${MM_CLI_SOURCES})
   target_link_libraries(mmsim PRIVATE mm::scenario CLI11::CLI11 Threads::Threads)
-  target_compile_definitions(mmsim PRIVATE MMSIM_VERSION="${PROJECT_VERSION}")
+  # The commit a study trial's manifest.json names (read at configure time: reconfigure after
+  # a checkout; "unknown" outside a git checkout, e.g. a source package).
+  execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE MMSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_result ERROR_QUIET)
+  if(NOT git_result EQUAL 0 OR MMSIM_GIT_COMMIT STREQUAL "")
+    set(MMSIM_GIT_COMMIT unknown)
+  endif()
+  target_compile_definitions(mmsim PRIVATE MMSIM_VERSION="${PROJECT_VERSION}"
+                                           MMSIM_GIT_COMMIT="${MMSIM_GIT_COMMIT}")
   set(MMSIM_HAVE_CLI ON)
 endif()
 

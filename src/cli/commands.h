@@ -38,6 +38,10 @@ Subcommand RegisterSweepCommand(CLI::App& app);
 /// for suite; 1 also if the report could not be made. `command_line` goes into the report.
 Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_line);
 
+/// mmsim study run | merge | replay: randomized studies (mm/scenario/study.h), sharded with
+/// --shard K/N, resumed with --resume, merged into one table byte-identical to one process's.
+Subcommand RegisterStudyCommand(CLI::App& app);
+
 /// mmsim schema [--reference]: the JSON Schema of scenario files, or their Markdown reference,
 /// on stdout.
 Subcommand RegisterSchemaCommand(CLI::App& app);

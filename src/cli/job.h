@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -36,6 +37,9 @@ struct Job {
   double stopped_at_s = 0.0;          ///< simulated time reached when interrupted
   long video_frames = 0;
   double video_render_s = 0.0;
+  /// Optional: called in the worker once the run has written its files into `dir` (the
+  /// hidden folder) and before it is renamed into place, e.g. to add a study's manifest.json.
+  std::function<void(const Job& job, const std::string& dir)> before_commit;
   const std::string& Label() const { return label.empty() ? scenario->name : label; }
 };
 

@@ -65,6 +65,7 @@ void RunJob(Job& job, const VideoOptions& video_options) {
       job.video_frames = video->frames();
       job.video_render_s = video->render_seconds();
     }
+    if (job.before_commit) job.before_commit(job, dir->temp_dir());
     dir->Commit();
     job.summary.out_dir = dir->final_dir();
     job.state = JobState::kOk;

@@ -5,6 +5,9 @@
 //   mmsim suite DIR [--out DIR] [--jobs N] [--recursive] [--set key.path=value]... [--video]
 //   mmsim sweep FILE --param key.path=v1,v2,... [--param ...] [--out DIR] [--jobs N] [--set ...]
 //   mmsim reproduce [--out DIR] [--video] [--scenarios DIR] [--seeds 1,2,3] [--jobs N]
+//   mmsim study run FILE [--out DIR] [--shard K/N] [--resume] [--jobs N] [--set ...]
+//   mmsim study merge DIR... [--out DIR]
+//   mmsim study replay FILE --trial I [--out DIR]
 //   mmsim schema [--reference]
 //
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line, scenario file or reproduce plan, or
@@ -70,6 +73,7 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterSuiteCommand(app),
       mm::cli::RegisterSweepCommand(app),
       mm::cli::RegisterReproduceCommand(app, CommandLine(argc, argv)),
+      mm::cli::RegisterStudyCommand(app),
       mm::cli::RegisterSchemaCommand(app),
   };
 
