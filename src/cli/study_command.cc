@@ -143,7 +143,7 @@ int StudyRun(const RunArgs& args) {
     return ExitCode(counts);
   }
   if (shard.n == 1) {
-    const MergeCounts merged = MergeStudy({study_dir}, "", args.quiet);
+    const MergeCounts merged = MergeStudy({study_dir}, "", false);
     if (merged.ok != merged.trials && counts.failed == 0 && counts.bad_files == 0) {
       return kExitRunFailed;  // e.g. a resumed trial's folder went missing meanwhile
     }

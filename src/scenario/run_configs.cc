@@ -64,6 +64,7 @@ sim::WorldConfig DeriveWorld(const Scenario& s) {
   w.timestep_s = s.sim.timestep_s;
   w.control_period_s = ControlPeriodS(s);
   w.ft_rate_hz = s.sim.ft_rate_hz;
+  w.foam_stiffness_N_per_m = s.sim.foam_stiffness_N_per_m;
   w.actuation = s.sim.actuation;
   w.noise = s.noise;
   w.seed = s.seed;

@@ -272,6 +272,8 @@ void SimFields(A& a, SimSettings& w) {
   a.Number("servo_damping_ratio", &w.actuation.servo_damping_ratio,
            {kPositive, "", "joint servo damping ratio (1: critical)"});
   a.Number("ft_rate_hz", &w.ft_rate_hz, {kPositive, "Hz", "FT sensor output rate", kSensorRate});
+  a.Number("foam_stiffness_N_per_m", &w.foam_stiffness_N_per_m,
+           {kNonNegative, "N/m", "the foam tip's spring; 0: the model's (3000 N/m)"});
 }
 
 template <class A>

@@ -34,8 +34,9 @@ bool ParseStudyPredicate(const std::string& name, const std::string& text, Study
   in >> metric >> op >> number >> rest;
   *error = "expected 'metric OP number' with OP one of < <= > >= == !=, found '" + text + "'";
   if (metric.empty() || number.empty() || !rest.empty()) return false;
-  if (metric.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
-    *error = "expected a metric name (lower case, digits, '_'), found '" + metric + "'";
+  if (metric.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+      std::string::npos) {
+    *error = "expected a metric name (letters, digits, '_'), found '" + metric + "'";
     return false;
   }
   bool op_ok = false;

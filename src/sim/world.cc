@@ -17,6 +17,7 @@
 #include "mm/control/data_dir.h"
 #include "mm/control/planar.h"
 #include "mm/sim/lidar.h"
+#include "model_cache.h"
 
 namespace mm::sim {
 namespace {
@@ -85,8 +86,7 @@ std::string ReadFile(const std::string& path) {
 // The model file, with `scene_xml` inserted before its last </worldbody>. The combined text is
 // loaded from a virtual file of the same name, so that relative asset paths still resolve from
 // the model's folder.
-mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
-  std::string text = ReadFile(path);  // also gives a clear message for a missing file
+mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std::string text) {
   char error[1024] = "";
   mjModel* model = nullptr;
   if (scene_xml.empty()) {
@@ -115,6 +115,13 @@ mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
                              ": " + error);
   }
   return model;
+}
+
+// The model file with the scene inserted, compiled once per process (model_cache.h).
+mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
+  std::string text = ReadFile(path);  // also gives a clear message for a missing file
+  const std::string key = text + '\0' + scene_xml;
+  return detail::CachedModelCopy(path, key, [&] { return CompileModel(path, scene_xml, text); });
 }
 
 Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
@@ -178,6 +185,9 @@ void ValidateWorldConfig(const WorldConfig& c) {
          Num(c.timestep_s) + " s gives omega h = " + Num(wh) + " > " + Num(kMaxServoOmegaH) +
          ": the explicit servo may go unstable; lower the timestep or the servo frequency");
   }
+  if (!(c.foam_stiffness_N_per_m >= 0.0) || !std::isfinite(c.foam_stiffness_N_per_m))
+    fail("foam_stiffness_N_per_m must be finite and >= 0 (0: the model's), got " +
+         Num(c.foam_stiffness_N_per_m));
   const NoiseConfig& z = c.noise;
   Eigen::Matrix<double, 10, 1> sigma;
   sigma << z.mocap_position_m, z.mocap_yaw_rad, z.ft_force_N, z.ft_torque_Nm, z.ft_bias_force_N,
@@ -292,6 +302,12 @@ void World::ResolveIds(const std::string& source) {
     }
     foam_qpos_adr_ = m->jnt_qposadr[foam];
     foam_dof_adr_ = m->jnt_dofadr[foam];
+    if (config_.foam_stiffness_N_per_m > 0.0) {
+      model_->jnt_stiffness[foam] = config_.foam_stiffness_N_per_m;
+    }
+  } else if (config_.foam_stiffness_N_per_m > 0.0) {
+    throw std::runtime_error("mujoco model '" + source +
+                             "': foam_stiffness_N_per_m is set but the model has no foam_joint");
   }
 }
 

@@ -132,6 +132,7 @@ struct SimSettings {
   std::string scene_xml;   ///< extra MJCF before </worldbody> (see sim::WorldConfig)
   double timestep_s = sim::WorldConfig{}.timestep_s;  ///< s, divides the control period
   double ft_rate_hz = sim::WorldConfig{}.ft_rate_hz;  ///< Hz
+  double foam_stiffness_N_per_m = 0.0;                ///< N/m; 0: the model's
   sim::ActuationConfig actuation;
 };
 

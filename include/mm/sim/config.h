@@ -73,6 +73,10 @@ struct WorldConfig {
   double control_period_s = kControlPeriodS;  ///< 125 Hz
   /// Hz, FT 300 output rate (held between samples), in [kMinSensorRateHz, kMaxSensorRateHz].
   double ft_rate_hz = 100.0;
+  /// N/m, the foam tip's spring (foam_joint's stiffness), > 0; 0: the model's own (3000 N/m in
+  /// models/ur10_ridgeback.xml). Set on the compiled model, so a study of stiffnesses compiles
+  /// the MJCF once (model_cache.h).
+  double foam_stiffness_N_per_m = 0.0;
   ActuationConfig actuation;
   NoiseConfig noise;
   std::uint64_t seed = 1;
