@@ -112,7 +112,7 @@ int BlockSize() { return (NumCourses() + 3) / 4; }
 
 // The study's 1000 trials, measured on one machine (mmsim study run, see the README's
 // "Studies"), the chassis models with the arm's dampers on (whole-body avoidance):
-RANDOM_COURSE_FIGURES
+//   RANDOM_COURSE_FIGURES
 // Reaching d_s or finishing is chaotic (lidar noise, the last bits of the state), so those are
 // claims about rates: a block fails only when its Wilson 99.9 % interval excludes the rate
 // measured over the 1000 trials (a false alarm in about 1 block in 2000 per claim, whatever
