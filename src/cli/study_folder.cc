@@ -1,5 +1,7 @@
 #include "study_folder.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -73,7 +75,25 @@ void ClaimStudyDir(const std::string& study_dir, const std::string& record) {
                      " holds the trials of another study (its study.json differs: another file, "
                      "seed, trial count or --set); choose another --out");
   }
-  scenario::WriteFileAtomically(path, record);
+  // Array tasks start together: each writes its own temporary file (the same text) and renames
+  // it into place, so no task can see a half-written study.json or lose a rename race.
+  const std::string temp = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << record;
+    if (!out.flush()) {
+      fs::remove(temp, ec);
+      throw std::runtime_error("cannot write '" + temp + "'");
+    }
+  }
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw std::runtime_error("cannot rename '" + temp + "' to '" + path + "'");
+  }
+  if (ReadAll(path) != record) {  // another study claimed it at the same moment
+    throw UsageError(study_dir + " holds the trials of another study; choose another --out");
+  }
 }
 
 }  // namespace mm::cli
