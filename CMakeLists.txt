@@ -190,6 +190,8 @@ if(MMSIM_BUILD_TESTS)
   if(MMSIM_HAVE_CLI)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).
     mm_add_tests(cli mm::scenario)
+    # tools/slurm/study.sbatch on a single-node Slurm cluster started by the test.
+    add_subdirectory(tests/slurm)
   endif()
   # The install and the Debian package, used from outside this tree (tests/install/). Not in
   # sanitized builds: their installed libraries would need the sanitizers' link flags.

@@ -12,6 +12,8 @@ MMSIM_PACKAGES=(
   python3-jsonschema
   # tools/fuzz.sh: clang 14 with libFuzzer and the sanitizer runtimes
   clang libfuzzer-14-dev libclang-rt-14-dev
+  # tests/slurm: a single-node Slurm cluster (munged, slurmctld, slurmd) for tools/slurm/study.sbatch
+  slurm-wlm munge
 )
 
 missing=()
