@@ -1,7 +1,7 @@
 # shellcheck shell=bash
 # A throw-away single-node Slurm cluster on this machine, for tests. Source this file, then
 #   slurm_cluster_start DIR   # DIR: an empty private folder (mktemp -d); exports SLURM_CONF
-#   ...sbatch, squeue...      # the cluster has one node, localhost, with 2 CPUs
+#   ...sbatch, squeue...      # the cluster has one node, localhost, with 2 CPUs (1 if that is all)
 #   slurm_cluster_stop        # cancels what is left, stops the daemons by pid; safe to repeat
 # slurm_cluster_start must run in the shell that later calls slurm_cluster_stop (not in a
 # $(...) subshell): the daemons are that shell's background children, and it owns their pids.
@@ -87,6 +87,9 @@ slurm_cluster_wait() {
 
 slurm_cluster_write_conf() {
   local dir=$1 ctld_port=$2 slurmd_port=$3
+  # 2 CPUs, or 1 on a 1-CPU machine: slurmd drains a node that claims more CPUs than it has.
+  local cpus=2
+  (($(nproc) < 2)) && cpus=1
   # The cgroup plugins are never loaded (proctrack/linuxproc, task/none); an empty cgroup.conf
   # beside slurm.conf keeps slurmd from looking for the system's.
   : >"$dir/etc/cgroup.conf"
@@ -118,7 +121,7 @@ JobCompType=jobcomp/none
 MpiDefault=none
 SwitchType=switch/none
 MailProg=/bin/true
-# One CPU per array task, two tasks at once on the 2-CPU node.
+# One CPU per array task, as many tasks at once as the node has CPUs.
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 # A node that was down (a slow first registration) comes back by itself.
@@ -129,7 +132,7 @@ MinJobAge=3600
 SchedulerParameters=sched_interval=1
 KillWait=5
 SlurmdTimeout=60
-NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
 }
@@ -146,6 +149,12 @@ slurm_cluster_start() {
     fi
   done
   # slurmd wants its spool folder (SlurmdSpoolDir, per node) to exist.
+  # A Unix socket's path has at most 107 bytes; slurmstepd's sockets in the spool folder are
+  # about 30 bytes longer than the folder.
+  if ((${#dir} > 60)); then
+    slurm_cluster_log "$dir is too long for the daemons' sockets: use a shorter TMPDIR"
+    return 1
+  fi
   mkdir -p "$dir"/{etc,munge,state,spool/localhost,run,log}
   # munged refuses a key or socket folder that others could write. It warns that the socket is
   # out of other users' reach: it is, on purpose; the jobs run as root.
