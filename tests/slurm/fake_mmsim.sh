@@ -2,7 +2,7 @@
 # A stand-in for `mmsim study run` and `mmsim study merge`, for study_array_test.sh
 # --self-check: it checks the cluster and tools/slurm/study.sbatch without building mmsim.
 # It follows the real command line and layout (trials i with i % N == K into
-# OUT/<study>/trials/<NNNNN>/, tables in OUT/<study>/), but a "trial" is one line of text.
+# OUT/<study>/trials/<study>_<iiiii>/, tables in OUT/<study>/), but a trial is one line of text.
 # The study file holds two lines: `name: NAME` and `trials: COUNT`.
 set -euo pipefail
 
@@ -19,7 +19,7 @@ tables() {
   local dir=$1/$2 i trial missing=0
   : >"$dir/trials.csv"
   for ((i = 0; i < $3; i++)); do
-    trial=$dir/trials/$(printf %05d "$i")/metrics.csv
+    trial=$dir/trials/$2_$(printf %05d "$i")/metrics.csv
     if [[ -f $trial ]]; then
       cat "$trial" >>"$dir/trials.csv"
     else
@@ -53,7 +53,7 @@ case $command in
     k=${shard%/*} n=${shard#*/}
     name=$(key "$study" name) count=$(key "$study" trials)
     for ((i = k; i < count; i += n)); do
-      trial=$out/$name/trials/$(printf %05d "$i")
+      trial=$out/$name/trials/${name}_$(printf %05d "$i")
       mkdir -p "$trial"
       # The shard must not show in a trial's result: merged and local tables are compared.
       echo "$i,$((i * i % 97))" >"$trial/metrics.csv"
