@@ -17,7 +17,7 @@ key() { sed -n "s/^$2: *//p" "$1"; }
 # tables OUT NAME COUNT: what merge writes, from the trials on disk; exit 1 if one is missing.
 tables() {
   local dir=$1/$2 i trial missing=0
-  : >"$dir/trials.csv"
+  echo "trial,value" >"$dir/trials.csv"
   for ((i = 0; i < $3; i++)); do
     trial=$dir/trials/$2_$(printf %05d "$i")/metrics.csv
     if [[ -f $trial ]]; then

@@ -12,7 +12,7 @@
 #    trials.csv and summary.csv must equal those of `mmsim study run` in one process, byte
 #    for byte.
 # --self-check runs tests/slurm/fake_mmsim.sh on a generated study file in place of mmsim: it
-# checks the cluster and the template without a build, in about 10 s.
+# checks the cluster and the template without a build, in about 7 s.
 # Every daemon started is stopped by its pid, and the temporary folder removed, on every exit.
 set -euo pipefail
 
@@ -30,7 +30,7 @@ else
   exit 2
 fi
 shards=4
-# Seconds for the array and the merge to finish; 40 trials on 2 CPUs take about a minute.
+# Seconds for the array and the merge to finish; they take about 10 s here (2 CPUs).
 job_timeout=${MMSIM_SLURM_JOB_TIMEOUT:-300}
 
 # shellcheck source=tests/slurm/cluster.sh
@@ -137,4 +137,5 @@ for table in trials.csv summary.csv; do
     fail "the merged $table differs from the single-process one (diff above)"
   fi
 done
-step "OK: merged trials.csv and summary.csv of '$name' equal the single-process run's"
+rows=$(($(wc -l <"$tmp/local/$name/trials.csv") - 1))
+step "OK: merged trials.csv ($rows trials) and summary.csv of '$name' equal the single-process run's"
