@@ -12,11 +12,12 @@
 # (proctrack/linuxproc, task/none), no accounting daemon; the daemons run as root.
 # On a failure slurm_cluster_start prints the daemons' logs and returns 1.
 
-# The pids of the daemons this shell started, and the cluster's folder.
-SLURM_CLUSTER_DIR=
-SLURM_CLUSTER_PIDS=()
-# The daemons' names in SLURM_CLUSTER_PIDS' order, for messages.
-SLURM_CLUSTER_NAMES=()
+# The pids of the daemons this shell started, and the cluster's folder. Not SLURM_*: those
+# are unset at the start.
+MM_SLURM_DIR=
+MM_SLURM_PIDS=()
+# The daemons' names in MM_SLURM_PIDS' order, for messages.
+MM_SLURM_NAMES=()
 
 slurm_cluster_log() { echo "slurm_cluster: $*" >&2; }
 
@@ -25,7 +26,7 @@ slurm_cluster_log() { echo "slurm_cluster: $*" >&2; }
 # file was opened (a bad slurm.conf, a missing plugin).
 slurm_cluster_dump_logs() {
   local f lines
-  for f in "$SLURM_CLUSTER_DIR"/log/*; do
+  for f in "$MM_SLURM_DIR"/log/*; do
     [[ -s $f ]] || continue
     lines=100
     [[ $f == *.out ]] && lines=20
@@ -51,17 +52,17 @@ EOF
 slurm_cluster_spawn() {
   local name=$1
   shift
-  "$@" >"$SLURM_CLUSTER_DIR/log/$name.out" 2>&1 &
-  SLURM_CLUSTER_PIDS+=($!)
-  SLURM_CLUSTER_NAMES+=("$name")
+  "$@" >"$MM_SLURM_DIR/log/$name.out" 2>&1 &
+  MM_SLURM_PIDS+=($!)
+  MM_SLURM_NAMES+=("$name")
 }
 
 # Fails (with the logs) if one of the daemons has exited.
 slurm_cluster_check_alive() {
   local i
-  for i in "${!SLURM_CLUSTER_PIDS[@]}"; do
-    if ! kill -0 "${SLURM_CLUSTER_PIDS[$i]}" 2>/dev/null; then
-      slurm_cluster_log "${SLURM_CLUSTER_NAMES[$i]} (pid ${SLURM_CLUSTER_PIDS[$i]}) has exited"
+  for i in "${!MM_SLURM_PIDS[@]}"; do
+    if ! kill -0 "${MM_SLURM_PIDS[$i]}" 2>/dev/null; then
+      slurm_cluster_log "${MM_SLURM_NAMES[$i]} (pid ${MM_SLURM_PIDS[$i]}) has exited"
       slurm_cluster_dump_logs
       return 1
     fi
@@ -140,7 +141,7 @@ EOF
 slurm_cluster_start() {
   local dir
   dir=$(realpath "$1")
-  SLURM_CLUSTER_DIR=$dir
+  MM_SLURM_DIR=$dir
   local tool
   for tool in munged slurmctld slurmd sinfo sbatch; do
     if ! command -v "$tool" >/dev/null; then
@@ -166,6 +167,9 @@ slurm_cluster_start() {
   ports=$(slurm_cluster_free_ports) || return 1
   # shellcheck disable=SC2086  # two words on purpose
   slurm_cluster_write_conf "$dir" $ports
+  # Only this cluster: a caller inside another Slurm job (or with a site's SBATCH_* defaults)
+  # would otherwise pass its job's settings on to sbatch and squeue.
+  unset "${!SLURM_@}" "${!SBATCH_@}" "${!SQUEUE_@}" "${!SINFO_@}" "${!SCONTROL_@}"
   export SLURM_CONF=$dir/etc/slurm.conf
 
   # --force: munged checks that every folder above its socket is writable by root only, and
@@ -190,7 +194,7 @@ slurm_cluster_node_idle() {
 slurm_cluster_stop() {
   # Jobs first, while slurmctld and slurmd still run: their slurmstepd processes are not our
   # children, and only slurmd can end them.
-  if ((${#SLURM_CLUSTER_PIDS[@]})) && scontrol ping >/dev/null 2>&1; then
+  if ((${#MM_SLURM_PIDS[@]})) && scontrol ping >/dev/null 2>&1; then
     local jobs
     jobs=$(squeue -h -o %A 2>/dev/null | sort -u)
     if [[ -n $jobs ]]; then
@@ -204,19 +208,19 @@ slurm_cluster_stop() {
   fi
   # Then the daemons, newest first: slurmd, slurmctld, munged.
   local i pid
-  for ((i = ${#SLURM_CLUSTER_PIDS[@]} - 1; i >= 0; i--)); do
-    pid=${SLURM_CLUSTER_PIDS[$i]}
+  for ((i = ${#MM_SLURM_PIDS[@]} - 1; i >= 0; i--)); do
+    pid=${MM_SLURM_PIDS[$i]}
     kill -TERM "$pid" 2>/dev/null || continue
     local deadline=$((SECONDS + 15))
     while kill -0 "$pid" 2>/dev/null && ((SECONDS < deadline)); do
       sleep 0.2
     done
     if kill -0 "$pid" 2>/dev/null; then
-      slurm_cluster_log "${SLURM_CLUSTER_NAMES[$i]} (pid $pid) ignored SIGTERM; killing it"
+      slurm_cluster_log "${MM_SLURM_NAMES[$i]} (pid $pid) ignored SIGTERM; killing it"
       kill -KILL "$pid" 2>/dev/null || true
     fi
     wait "$pid" 2>/dev/null || true
   done
-  SLURM_CLUSTER_PIDS=()
-  SLURM_CLUSTER_NAMES=()
+  MM_SLURM_PIDS=()
+  MM_SLURM_NAMES=()
 }
