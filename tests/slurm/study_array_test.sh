@@ -29,7 +29,11 @@ else
   echo "usage: $0 MMSIM SOURCE_DIR | --self-check [SOURCE_DIR]" >&2
   exit 2
 fi
-shards=4
+# The issue's check runs any study with any N; e.g. the 1000 random courses as 2 shards,
+# against a single-process run made before (its --out folder):
+#   MMSIM_SLURM_STUDY=scenarios/studies/random_courses.yaml MMSIM_SLURM_SHARDS=2 \
+#   MMSIM_SLURM_LOCAL=results MMSIM_SLURM_JOB_TIMEOUT=3600 bash tests/slurm/study_array_test.sh MMSIM .
+shards=${MMSIM_SLURM_SHARDS:-4}
 # Seconds for the array and the merge to finish; they take about 10 s here (2 CPUs).
 job_timeout=${MMSIM_SLURM_JOB_TIMEOUT:-300}
 
@@ -54,7 +58,7 @@ if ((self_check)); then
   study=$tmp/study_40.yaml
   printf 'name: self_check\ntrials: 40\n' >"$study"
 else
-  study=$source/tests/slurm/study_40.yaml
+  study=$(realpath "${MMSIM_SLURM_STUDY:-$source/tests/slurm/study_40.yaml}")
   [[ -f $study ]] || fail "no study file $study"
 fi
 sbatch_file=$source/tools/slurm/study.sbatch
@@ -117,11 +121,16 @@ if ((tasks_ok != shards + 1)); then
 fi
 step "the $shards shards and the merge completed in ${cluster_s} s"
 
-step "the same study in one process"
-t0=$SECONDS
-"$mmsim" study run "$study" --out "$tmp/local" --jobs 2 --no-progress >"$tmp/local.log" 2>&1 ||
-  { cat "$tmp/local.log" >&2; fail "the single-process run failed"; }
-step "single-process run in $((SECONDS - t0)) s"
+if [[ -n ${MMSIM_SLURM_LOCAL:-} ]]; then
+  step "the single-process run: $MMSIM_SLURM_LOCAL"
+  ln -s "$(realpath "$MMSIM_SLURM_LOCAL")" "$tmp/local"
+else
+  step "the same study in one process"
+  t0=$SECONDS
+  "$mmsim" study run "$study" --out "$tmp/local" --jobs 2 --no-progress >"$tmp/local.log" 2>&1 ||
+    { cat "$tmp/local.log" >&2; fail "the single-process run failed"; }
+  step "single-process run in $((SECONDS - t0)) s"
+fi
 
 # The study's folder, named after the study: the only one the local run made.
 names=("$tmp"/local/*/)
