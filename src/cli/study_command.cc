@@ -135,9 +135,12 @@ int StudyRun(const RunArgs& args) {
     }
   }
   const JobCounts counts = CountJobs(jobs);
-  std::printf("Shard %d/%d of %s: %d ok, %d failed, %d bad, %d resumed%s; %.1f s wall\n", shard.k,
-              shard.n, study.name.c_str(), counts.ok, counts.failed, counts.bad_files, resumed,
-              InterruptedNote(counts).c_str(), SecondsSince(start));
+  const double wall = SecondsSince(start);
+  std::printf("Shard %d/%d of %s: %d ok, %d failed, %d bad, %d resumed%s; %.1f s wall, %.2f "
+              "trials/s\n",
+              shard.k, shard.n, study.name.c_str(), counts.ok, counts.failed, counts.bad_files,
+              resumed, InterruptedNote(counts).c_str(), wall,
+              wall > 0 ? (counts.ok + counts.failed) / wall : 0.0);
   if (Interrupted()) {
     ReportInterruptedBatch(jobs);
     return ExitCode(counts);

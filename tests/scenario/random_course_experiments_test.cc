@@ -19,7 +19,6 @@
 #include "common/metrics_lookup.h"
 #include "mm/scenario/study.h"
 #include "mm/scenario/study_run.h"
-#include "mm/scenario/study_summary.h"
 
 namespace mm::scenario {
 namespace {
@@ -112,20 +111,44 @@ int BlockSize() { return (NumCourses() + 3) / 4; }
 
 // The study's 1000 trials, measured on one machine (mmsim study run, see the README's
 // "Studies"), the chassis models with the arm's dampers on (whole-body avoidance):
-//   RANDOM_COURSE_FIGURES
+//   circle:  completed 92.7 %; the circle inside d_s in 21 trials (worst 0.0907 m), the
+//            chassis inside d_s in 452 and touching a post in 47 (deepest 2.0 mm): the circle
+//            does not hold the chassis, whose corners reach 0.62 m;
+//   box:     completed 89.1 %; no robot body touches a post (chassis worst 0.0988 m, inside
+//            d_s in 1 trial; arm worst 0.0586 m); the stalls are the wrong turn of
+//            scenarios/footprint/fig8_slalom_box.yaml;
+//   circles: completed 98.9 %; no contact, the chassis never inside d_s (worst 0.1004 m; arm
+//            worst 0.0712 m).
 // Reaching d_s or finishing is chaotic (lidar noise, the last bits of the state), so those are
-// claims about rates: a block fails only when its Wilson 99.9 % interval excludes the rate
-// measured over the 1000 trials (a false alarm in about 1 block in 2000 per claim, whatever
-// machine rounds differently). What held in every one of the 1000 trials is asserted for
-// every run.
+// claims about rates: a block fails only when its count would be a 1-in-10^4 event (exact
+// one-sided binomial tail) at the rate measured over the 1000 trials, so a machine that rounds
+// differently, and draws other trajectories, still passes with near certainty (24 claims: a
+// false alarm in about 1 CI run of 400). What held in every one of the 1000 trials is
+// asserted for every run.
+constexpr double kAlpha = 1e-4;
+
+// P(X >= k) and P(X <= k) for X ~ Binomial(n, p), summed from the pmf in logs.
+double LogPmf(int k, int n, double p) {
+  return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+         k * std::log(p) + (n - k) * std::log1p(-p);
+}
+double UpperTail(int k, int n, double p) {
+  double sum = 0.0;
+  for (int i = k; i <= n; ++i) sum += std::exp(LogPmf(i, n, p));
+  return sum;
+}
+double LowerTail(int k, int n, double p) {
+  double sum = 0.0;
+  for (int i = 0; i <= k; ++i) sum += std::exp(LogPmf(i, n, p));
+  return sum;
+}
+
 struct Expect {
   double rate_inside_d_s;  // of the model's own clearance (circle or chassis), over 1000
   double rate_completed;   // over 1000
   bool no_chassis_contact;   // in every run
   double footprint_width_m;  // what a gate must fit, with 2 (d_s + lidar inflation)
 };
-
-constexpr double kZ999 = 3.2905;  // the normal's 99.95 % point: a two-sided 99.9 % interval
 
 void ExpectOnCourses(int block, const char* model, const std::vector<std::string>& footprint,
                      const Expect& e) {
@@ -134,12 +157,16 @@ void ExpectOnCourses(int block, const char* model, const std::vector<std::string
   Print(model, first, count, r);
   const bool circle = std::string(model) == "circle";
   const int inside = circle ? r.circle_violations : r.chassis_violations;
-  const RateInterval inside_rate = WilsonInterval(inside, r.runs, kZ999);
-  EXPECT_LE(inside_rate.lo, e.rate_inside_d_s)
-      << model << ": " << inside << "/" << r.runs << " runs inside d_s";
-  const RateInterval completed = WilsonInterval(r.completed, r.runs, kZ999);
-  EXPECT_GE(completed.hi, e.rate_completed)
-      << model << ": " << r.completed << "/" << r.runs << " completed";
+  if (e.rate_inside_d_s == 0.0) {
+    EXPECT_EQ(inside, 0) << model << ": never inside d_s in the 1000 trials";
+  } else {
+    EXPECT_GT(UpperTail(inside, r.runs, e.rate_inside_d_s), kAlpha)
+        << model << ": " << inside << "/" << r.runs << " runs inside d_s, against "
+        << e.rate_inside_d_s << " over the 1000 trials";
+  }
+  EXPECT_GT(LowerTail(r.completed, r.runs, e.rate_completed), kAlpha)
+      << model << ": " << r.completed << "/" << r.runs << " completed, against "
+      << e.rate_completed << " over the 1000 trials";
   // Even where it goes inside d_s, the model's clearance stays above half of it.
   EXPECT_GT(circle ? r.worst_circle : r.worst_chassis, 0.5 * kSafety);
   if (e.no_chassis_contact) {
@@ -166,7 +193,7 @@ void ExpectOnCourses(int block, const char* model, const std::vector<std::string
 class RandomCourses : public ::testing::TestWithParam<int> {};
 
 TEST_P(RandomCourses, CircleHoldsItsDistanceButNotTheChassis) {
-  ExpectOnCourses(GetParam(), "circle", {}, {0.05, 0.85, false, 0.0});
+  ExpectOnCourses(GetParam(), "circle", {}, {0.021, 0.927, false, 0.0});
 }
 
 // The box stalls where the one-tick-ahead QP turns it the wrong way at a gate
@@ -174,7 +201,7 @@ TEST_P(RandomCourses, CircleHoldsItsDistanceButNotTheChassis) {
 TEST_P(RandomCourses, BoxNeverTouches) {
   ExpectOnCourses(GetParam(), "box",
                   {"controller.obstacles.footprint=box", "controller.arm_avoidance.enabled=true"},
-                  {0.02, 0.85, true, 0.0});
+                  {0.001, 0.891, true, 0.0});
 }
 
 // The cover of scenarios/footprint/fig8_slalom_circles.yaml, 2 x 0.4276 m wide.
@@ -184,7 +211,7 @@ TEST_P(RandomCourses, CirclesNeverTouchAndPassEveryGateWideEnough) {
       {"controller.obstacles.footprint=circles", "controller.arm_avoidance.enabled=true",
        "controller.obstacles.circles=[{centre_m: [-0.32, 0], radius_m: 0.4276}, "
        "{centre_m: [0, 0], radius_m: 0.4276}, {centre_m: [0.32, 0], radius_m: 0.4276}]"},
-      {0.01, 0.95, true, 2 * 0.4276});
+      {0.0, 0.989, true, 2 * 0.4276});
 }
 
 INSTANTIATE_TEST_SUITE_P(Blocks, RandomCourses, ::testing::Values(0, 1, 2, 3));
