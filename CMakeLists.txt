@@ -267,3 +267,39 @@ endforeach()
 if(MMSIM_BUILD_FUZZERS)
   add_custom_target(fuzzers DEPENDS ${MMSIM_FUZZERS})
 endif()
+
+# ---- Python module `mmsim` (src/python, pybind11; tests/python) ---------------------------
+# On by default when Debian's pybind11 is found and the scenario layer is built. The module
+# links the static libraries, so they are compiled position-independent (mm_control already is).
+# Debian's python3, not a pyenv one that may come first on PATH (pybind11 would build for it).
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND MMSIM_HAVE_SCENARIO)
+  option(MMSIM_BUILD_PYTHON "Build the Python module mmsim (pybind11)" ON)
+else()
+  set(MMSIM_BUILD_PYTHON OFF)
+  message(STATUS "pybind11 (pybind11-dev) or the scenario layer not found: no Python module")
+endif()
+if(MMSIM_BUILD_PYTHON)
+  set_target_properties(mm_sim mm_scenario PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  file(GLOB MM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cc)
+  pybind11_add_module(mmsim_python ${MM_PYTHON_SOURCES})
+  set_target_properties(mmsim_python PROPERTIES OUTPUT_NAME mmsim
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(mmsim_python PRIVATE mm::scenario)
+  # Where Debian's python3 looks (/usr/lib/python3/dist-packages under the /usr prefix).
+  set(MMSIM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+      "Install folder of the Python module, under the prefix")
+  install(TARGETS mmsim_python LIBRARY DESTINATION ${MMSIM_PYTHON_INSTALL_DIR})
+  # Not in sanitized builds (label *no_sanitize): an instrumented module cannot be loaded
+  # into an uninstrumented python.
+  if(MMSIM_BUILD_TESTS AND NOT MMSIM_BUILD_FUZZERS)
+    add_test(NAME python.bindings
+             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python.bindings PROPERTIES LABELS python_no_sanitize TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MMSIM_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  endif()
+endif()

@@ -14,6 +14,8 @@ MMSIM_PACKAGES=(
   clang libfuzzer-14-dev libclang-rt-14-dev
   # tests/slurm: a single-node Slurm cluster (munged, slurmctld, slurmd) for tools/slurm/study.sbatch
   slurm-wlm munge
+  # src/python: the `mmsim` Python module (pybind11) and its tests (tests/python, pytest)
+  pybind11-dev python3-pytest
 )
 
 missing=()

@@ -60,6 +60,9 @@ class Experiment {
   double dt() const { return dt_; }              ///< s, the control period
   const Scenario& scenario() const { return scenario_; }
   const sim::World& world() const { return world_; }
+  /// The last Tick's row (what timeseries.csv gets), valid until the next Tick: an in-memory
+  /// recorder (the Python module) evaluates the column registry on it without a CSV.
+  const TickRecord& last_record() const { return record_; }
 
  private:
   void AddMetrics();

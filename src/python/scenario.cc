@@ -1,0 +1,131 @@
+// Scenarios from Python: load (with --set style overrides), print, run to the end. The run is
+// the scenario layer's Experiment driven exactly as RunScenario drives it (the same metrics
+// as `mmsim run`), with the timeseries.csv columns kept in memory instead of written.
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "mm/scenario/experiment.h"
+#include "mm/scenario/runner.h"
+#include "mm/scenario/scenario.h"
+#include "mm/scenario/timeseries.h"
+
+namespace mm::python {
+namespace {
+
+using scenario::Scenario;
+
+struct Result {
+  py::dict metrics;     // name -> float, in metrics.csv's order
+  py::dict timeseries;  // column name -> (rows,) float64
+  std::string status;   // "ok", or "qp_failures" when some QP1 was not optimal
+  long ticks = 0, qp_failures = 0;
+  double sim_time_s = 0.0, wall_time_s = 0.0;
+};
+
+// Calls a Python observer(t, q, u) each tick, with the GIL taken only for the call.
+class PyObserver : public scenario::RunObserver {
+ public:
+  explicit PyObserver(py::object fn) : fn_(std::move(fn)) {}
+  void OnTick(const scenario::TickView& view) override {
+    py::gil_scoped_acquire gil;
+    fn_(view.t, Eigen::VectorXd(view.world->TrueQ()), Eigen::VectorXd(view.output->u));
+  }
+
+ private:
+  py::object fn_;
+};
+
+Result Run(const Scenario& s, py::object observer) {
+  const std::vector<scenario::TimeseriesColumn> columns =
+      scenario::TimeseriesColumns(scenario::GroupsOf(s));
+  std::vector<std::vector<double>> values(columns.size());
+  scenario::RunSummary summary;
+  std::optional<PyObserver> py_observer;
+  if (!observer.is_none()) py_observer.emplace(observer);
+  const auto start = std::chrono::steady_clock::now();
+  {
+    py::gil_scoped_release release;
+    scenario::Experiment run(s, "");
+    const long rows = run.num_ticks() / s.outputs.timeseries_every + 1;
+    for (std::vector<double>& v : values) v.reserve(rows);
+    while (!run.done()) {
+      const bool keep = run.tick() % s.outputs.timeseries_every == 0;
+      run.Tick(py_observer ? &*py_observer : nullptr);
+      if (keep) {
+        const scenario::TickRecord& record = run.last_record();
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+          values[c].push_back(columns[c].get(record, columns[c].i));
+        }
+      }
+      // Ctrl-C: Python's handler only sets a flag; look at it every simulated second or so.
+      if (run.tick() % 128 == 0) {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      }
+    }
+    summary = run.Finish();
+  }
+  Result r;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& [name, value] : summary.metrics) r.metrics[py::str(name)] = value;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    r.timeseries[py::str(columns[c].name)] =
+        py::array_t<double>(static_cast<py::ssize_t>(values[c].size()), values[c].data());
+  }
+  r.ticks = summary.ticks;
+  r.qp_failures = summary.qp_failures;
+  r.sim_time_s = summary.sim_time_s;
+  r.status = summary.qp_failures == 0 ? "ok" : "qp_failures";
+  return r;
+}
+
+}  // namespace
+
+void BindScenario(py::module_& m) {
+  // The CLI prints ScenarioError::what() alone: the same text, file:line: key: what was wrong.
+  static py::exception<scenario::ScenarioError> error(m, "ScenarioError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const scenario::ScenarioError& e) {
+      error(e.what());
+    }
+  });
+
+  py::class_<Scenario>(m, "Scenario",
+                       "A scenario: defaults + file + overrides, validated (scenario.h).")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("duration_s", [](const Scenario& s) { return s.duration_s; })
+      .def_property_readonly("seed", [](const Scenario& s) { return s.seed; })
+      .def("to_yaml", &scenario::ToYaml,
+           "The effective scenario as YAML (what a run directory's scenario.yaml holds).")
+      .def("timeseries_columns", &scenario::TimeseriesColumnNames,
+           "The names of the timeseries.csv columns (Result.timeseries's keys), in order.")
+      .def("__repr__", [](const Scenario& s) { return "<mmsim.Scenario '" + s.name + "'>"; });
+
+  m.def("load_scenario", &scenario::LoadScenarioFile, py::arg("path"),
+        py::arg("overrides") = std::vector<std::string>{},
+        "Loads a scenario file; overrides are 'key.path=value' strings as for `mmsim run --set`. "
+        "Raises ScenarioError (file:line: key: message, as the CLI prints it).");
+  m.def("load_scenario_string", &scenario::LoadScenarioString, py::arg("yaml"),
+        py::arg("source_name") = "<string>", py::arg("overrides") = std::vector<std::string>{},
+        "Loads a scenario from YAML text; errors name source_name as the file.");
+
+  py::class_<Result>(m, "Result", "What mmsim.run returns.")
+      .def_readonly("metrics", &Result::metrics, "dict name -> float, as metrics.csv")
+      .def_readonly("timeseries", &Result::timeseries,
+                    "dict column -> (rows,) float64 array, as timeseries.csv's columns")
+      .def_readonly("status", &Result::status, "'ok', or 'qp_failures' (see qp_failures)")
+      .def_readonly("ticks", &Result::ticks)
+      .def_readonly("qp_failures", &Result::qp_failures)
+      .def_readonly("sim_time_s", &Result::sim_time_s)
+      .def_readonly("wall_time_s", &Result::wall_time_s);
+
+  m.def("run", &Run, py::arg("scenario"), py::arg("observer") = py::none(),
+        "Runs the scenario to its end (GIL released). observer: None or a callable "
+        "observer(t, q, u) called every tick with the true q (9,) and the command u (9,).");
+}
+
+}  // namespace mm::python

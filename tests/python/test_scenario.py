@@ -1,0 +1,79 @@
+# mmsim.load_scenario / mmsim.run against the command line: the same metrics and timeseries to
+# the last printed digit, the same error text.
+import csv
+import subprocess
+
+import numpy as np
+import pytest
+
+import mmsim
+
+SHORT = ["duration_s=4"]  # 500 ticks: enough to compare, quick enough for ctest
+
+
+def cli_run(cli, path, overrides, out_dir):
+    sets = [a for o in overrides for a in ("--set", o)]
+    subprocess.run([str(cli), "run", str(path), "--out", str(out_dir), "--no-progress", *sets],
+                   check=True, capture_output=True, text=True)
+    (run_dir,) = [p for p in out_dir.iterdir() if p.is_dir()]
+    return run_dir
+
+
+def test_load_attributes_and_yaml_round_trip(figure8):
+    s = mmsim.load_scenario(str(figure8), overrides=["seed=7"])
+    assert s.name == "figure8_pose"
+    assert s.seed == 7
+    assert s.duration_s == 30.0
+    again = mmsim.load_scenario_string(s.to_yaml(), "round_trip")
+    assert again.to_yaml() == s.to_yaml()
+    assert s.timeseries_columns()[0] == "t_s"
+
+
+def test_run_matches_cli_to_the_last_digit(figure8, mmsim_cli, tmp_path):
+    run_dir = cli_run(mmsim_cli, figure8, SHORT, tmp_path)
+    result = mmsim.run(mmsim.load_scenario(str(figure8), overrides=SHORT))
+    assert result.status == "ok"
+    assert result.ticks == 500
+    with open(run_dir / "metrics.csv") as f:
+        rows = list(csv.reader(f))
+    cli_metrics = dict(zip(rows[0], rows[1])) if len(rows) == 2 else dict(rows[1:])
+    assert list(cli_metrics) == list(result.metrics)
+    for name, value in result.metrics.items():
+        assert "%.9g" % value == cli_metrics[name], name
+    with open(run_dir / "timeseries.csv") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        table = list(reader)
+    assert header == list(result.timeseries)
+    for j, name in enumerate(header):
+        column = result.timeseries[name]
+        assert column.dtype == np.float64 and column.shape == (len(table),)
+        assert ["%.9g" % v for v in column] == [row[j] for row in table], name
+
+
+def test_observer_sees_every_tick(figure8):
+    seen = []
+    result = mmsim.run(mmsim.load_scenario(str(figure8), overrides=["duration_s=0.08"]),
+                       observer=lambda t, q, u: seen.append((t, q.shape, u.shape)))
+    assert len(seen) == result.ticks == 10
+    assert seen[0] == (0.0, (9,), (9,))
+
+
+def test_scenario_error_has_the_cli_message(mmsim_cli, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("controller:\n  Q: 100\n  gian: 3\n")
+    cli = subprocess.run([str(mmsim_cli), "run", str(bad), "--out", str(tmp_path / "o")],
+                         capture_output=True, text=True)
+    assert cli.returncode != 0
+    with pytest.raises(mmsim.ScenarioError) as error:
+        mmsim.load_scenario(str(bad))
+    assert str(error.value) == cli.stderr.strip()
+    assert f"{bad}:3" in str(error.value) and "gian" in str(error.value)
+    assert isinstance(error.value, ValueError)
+
+
+def test_bad_override_and_missing_file(figure8):
+    with pytest.raises(mmsim.ScenarioError, match="duration_s"):
+        mmsim.load_scenario(str(figure8), overrides=["duration_s=-1"])
+    with pytest.raises(Exception):
+        mmsim.load_scenario("/nonexistent/scenario.yaml")
