@@ -293,6 +293,14 @@ if(MMSIM_BUILD_PYTHON)
   set(MMSIM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
       "Install folder of the Python module, under the prefix")
   install(TARGETS mmsim_python LIBRARY DESTINATION ${MMSIM_PYTHON_INSTALL_DIR})
+  # models/ and scenarios/ for the module: python3 is the running program, so DataDir()'s
+  # rule by executable does not apply; data_dir.cc applies it to the module's own file.
+  file(RELATIVE_PATH MMSIM_PYTHON_TO_DATA ${CMAKE_INSTALL_PREFIX}/${MMSIM_PYTHON_INSTALL_DIR}
+       ${CMAKE_INSTALL_FULL_DATADIR}/mmsim)
+  set_property(SOURCE src/python/data_dir.cc APPEND PROPERTY COMPILE_DEFINITIONS
+    MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" MMSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    MMSIM_PYTHON_TO_DATA="${MMSIM_PYTHON_TO_DATA}"
+    MMSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mmsim")
   # Not in sanitized builds (label *no_sanitize): an instrumented module cannot be loaded
   # into an uninstrumented python.
   if(MMSIM_BUILD_TESTS AND NOT MMSIM_BUILD_FUZZERS)

@@ -25,7 +25,7 @@ py::array_t<double> AsFloat64(py::handle obj, const char* name, int rows, int co
   const std::string expected = "float64 array of shape " + ShapeText(rows, cols);
   if (py::isinstance<py::array>(obj)) {
     py::array a = py::reinterpret_borrow<py::array>(obj);
-    if (!a.dtype().is(py::dtype::of<double>())) {
+    if (!py::isinstance<py::array_t<double>>(a)) {  // ints are refused, not converted
       throw py::value_error(std::string(name) + ": expected a " + expected + ", got dtype " +
                             py::str(a.dtype()).cast<std::string>());
     }

@@ -16,6 +16,9 @@ namespace mm::python {
 
 namespace py = pybind11;
 
+/// Points mm::control::DataDir() at the data beside this module (data_dir.cc).
+void SetDataDir();
+
 void BindScenario(py::module_& m);    // scenario.cc: Scenario, load_scenario, run, Result
 void BindModel(py::module_& m);       // model.cc: RobotModel, kinematics, manipulability
 void BindQp(py::module_& m);          // qp.cc: solve

@@ -5,10 +5,11 @@
 
 PYBIND11_MODULE(mmsim, m) {
   m.doc() = "mmsim: the whole-body controller, the MuJoCo testbed and the scenarios from numpy";
+  mm::python::SetDataDir();
   mm::python::BindScenario(m);
   mm::python::BindModel(m);
   mm::python::BindQp(m);
   mm::python::BindTrajectory(m);
-  mm::python::BindController(m);
   mm::python::BindWorld(m);
+  mm::python::BindController(m);
 }

@@ -2,6 +2,7 @@
 // the scenario layer's Experiment driven exactly as RunScenario drives it (the same metrics
 // as `mmsim run`), with the timeseries.csv columns kept in memory instead of written.
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bindings.h"
 #include "mm/control/kinematics.h"
@@ -112,7 +113,7 @@ class World {
       py::gil_scoped_release release;
       renderer_->Render(world_->data(), view, sim::SceneOverlay{});
     }
-    py::array_t<std::uint8_t> image({height, width, 3});
+    py::array_t<std::uint8_t> image(std::vector<py::ssize_t>{height, width, 3});
     std::memcpy(image.mutable_data(), renderer_->rgb().data(), renderer_->rgb().size());
     return image;
   }

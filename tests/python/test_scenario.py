@@ -25,7 +25,9 @@ def test_load_attributes_and_yaml_round_trip(figure8):
     assert s.seed == 7
     assert s.duration_s == 30.0
     again = mmsim.load_scenario_string(s.to_yaml(), "round_trip")
-    assert again.to_yaml() == s.to_yaml()
+    def body(text):  # without the header comment, which names the source
+        return [line for line in text.splitlines() if not line.startswith("#")]
+    assert body(again.to_yaml()) == body(s.to_yaml())
     assert s.timeseries_columns()[0] == "t_s"
 
 
