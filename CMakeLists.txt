@@ -276,23 +276,31 @@ if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(PYTHON_EXECUTABLE /usr/bin/python3)
 endif()
 find_package(pybind11 CONFIG QUIET)
-if(pybind11_FOUND AND MMSIM_HAVE_SCENARIO)
+if(pybind11_FOUND AND MMSIM_HAVE_SCENARIO AND NOT MMSIM_BUILD_FUZZERS)
   option(MMSIM_BUILD_PYTHON "Build the Python module mmsim (pybind11)" ON)
 else()
   set(MMSIM_BUILD_PYTHON OFF)
-  message(STATUS "pybind11 (pybind11-dev) or the scenario layer not found: no Python module")
+  message(STATUS "pybind11 (pybind11-dev) or the scenario layer not found, or a fuzzer "
+                 "build: no Python module")
 endif()
 if(MMSIM_BUILD_PYTHON)
   set_target_properties(mm_sim mm_scenario PROPERTIES POSITION_INDEPENDENT_CODE ON)
   file(GLOB MM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cc)
-  pybind11_add_module(mmsim_python ${MM_PYTHON_SOURCES})
+  # NO_EXTRAS: no LTO or strip; the hot code is in the libraries, and LTO doubles the link time.
+  pybind11_add_module(mmsim_python NO_EXTRAS ${MM_PYTHON_SOURCES})
   set_target_properties(mmsim_python PROPERTIES OUTPUT_NAME mmsim
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(mmsim_python PRIVATE mm::scenario)
-  # Where Debian's python3 looks (/usr/lib/python3/dist-packages under the /usr prefix).
-  set(MMSIM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+  # Where Debian's python3 looks: /usr/lib/python3/dist-packages for the /usr prefix (the
+  # Debian package), /usr/local/lib/python3.X/dist-packages for the default /usr/local.
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(mmsim_python_dir lib/python3/dist-packages)
+  else()
+    set(mmsim_python_dir lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/dist-packages)
+  endif()
+  set(MMSIM_PYTHON_INSTALL_DIR ${mmsim_python_dir} CACHE STRING
       "Install folder of the Python module, under the prefix")
-  install(TARGETS mmsim_python LIBRARY DESTINATION ${MMSIM_PYTHON_INSTALL_DIR})
+  install(TARGETS mmsim_python LIBRARY DESTINATION ${MMSIM_PYTHON_INSTALL_DIR} COMPONENT Runtime)
   # models/ and scenarios/ for the module: python3 is the running program, so DataDir()'s
   # rule by executable does not apply; data_dir.cc applies it to the module's own file.
   file(RELATIVE_PATH MMSIM_PYTHON_TO_DATA ${CMAKE_INSTALL_PREFIX}/${MMSIM_PYTHON_INSTALL_DIR}

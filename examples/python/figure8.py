@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Table I's Figure 8 (full pose) from Python, and a plot of its path.
+"""Table I's Figure 8 (full pose) from Python, and a plot of its path (the y-z plane).
 
   PYTHONPATH=build/python /usr/bin/python3 examples/python/figure8.py [out.png]
 """
@@ -22,10 +22,10 @@ for name in ("rms_pos_err_mm", "rms_ori_err_rad", "mean_effort"):
 
 ts = result.timeseries
 fig, ax = plt.subplots(figsize=(5, 5))
-ax.plot(ts["ee_des_x_m"], ts["ee_des_y_m"], "--", color="0.6", label="desired")
-ax.plot(ts["ee_x_m"], ts["ee_y_m"], color="C0", label="simulated")
-ax.set_xlabel("x (m)")
-ax.set_ylabel("y (m)")
+ax.plot(ts["ee_des_y_m"], ts["ee_des_z_m"], "--", color="0.6", label="desired")
+ax.plot(ts["ee_y_m"], ts["ee_z_m"], color="C0", label="simulated")
+ax.set_xlabel("y (m)")
+ax.set_ylabel("z (m)")
 ax.set_aspect("equal")
 ax.legend()
 ax.set_title("Table I: Figure 8, full pose")

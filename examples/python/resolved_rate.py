@@ -37,17 +37,23 @@ def resolved_rate(m, ref):
 
 def drive(policy):
     world = mmsim.World(scenario)
-    errors = []
+    errors, effort = [], []
     while not world.done:
         m, ref = world.measure(), world.reference()
-        world.apply(policy(m, ref))
+        u = policy(m, ref)
+        world.apply(u)
         errors.append(np.linalg.norm(world.true_ee_pose()[0] - ref.p))
+        effort.append(np.linalg.norm(u))
         world.step()
-    return np.sqrt(np.mean(np.square(errors)))
+    return 1e3 * np.sqrt(np.mean(np.square(errors))), np.mean(effort)
 
 
 ours = mmsim.Controller(model, scenario)
-rms_ours = drive(lambda m, ref: ours.update(mmsim.ControllerInput.from_measurement(m, ref)).u)
-rms_python = drive(resolved_rate)
-print(f"RMS EE position error over 10 s: ours {1e3 * rms_ours:.2f} mm, "
-      f"Python resolved-rate {1e3 * rms_python:.2f} mm")
+results = {
+    "ours (QP (4), bounds)": drive(
+        lambda m, ref: ours.update(mmsim.ControllerInput.from_measurement(m, ref)).u),
+    "Python resolved-rate": drive(resolved_rate),
+}
+print("10 s of the Figure 8:    RMS EE position error   mean ||u||")
+for name, (rms_mm, effort) in results.items():
+    print(f"  {name:22s} {rms_mm:10.2f} mm {effort:16.3f}")
