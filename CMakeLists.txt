@@ -291,6 +291,7 @@ if(MMSIM_BUILD_PYTHON)
   set_target_properties(mmsim_python PROPERTIES OUTPUT_NAME mmsim
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(mmsim_python PRIVATE mm::scenario)
+  target_compile_definitions(mmsim_python PRIVATE MMSIM_VERSION="${PROJECT_VERSION}")
   # Where Debian's python3 looks: /usr/lib/python3/dist-packages for the /usr prefix (the
   # Debian package), /usr/local/lib/python3.X/dist-packages for the default /usr/local.
   if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")

@@ -5,6 +5,7 @@
 
 PYBIND11_MODULE(mmsim, m) {
   m.doc() = "mmsim: the whole-body controller, the MuJoCo testbed and the scenarios from numpy";
+  m.attr("__version__") = MMSIM_VERSION;
   mm::python::SetDataDir();
   mm::python::BindScenario(m);
   mm::python::BindModel(m);

@@ -86,3 +86,28 @@ def test_render(short):
     assert image.std() > 0
     with pytest.raises(ValueError, match="even"):
         mmsim.World(short).render("fixed", 63, 48)
+
+
+def test_odd_input_never_crashes(short):
+    world = mmsim.World(short)
+    world.apply(np.full(9, np.nan))  # the drivers' rule: a non-finite axis stops
+    world.step()
+    assert np.all(np.isfinite(world.true_q()))
+    with pytest.raises(ValueError, match="u: "):
+        world.apply(None)
+    controller = mmsim.Controller(short)
+    out = controller.update(mmsim.ControllerInput())  # t = 0, q = 0, identity target
+    assert out.u.shape == (9,) and np.all(np.isfinite(out.u))
+    bad = mmsim.ControllerInput()
+    bad.q = np.full(9, np.inf)
+    out = controller.update(bad)  # a per-tick problem is a status, not an exception
+    assert np.all(np.isfinite(out.u))
+    with pytest.raises(TypeError):
+        controller.update("input")
+
+
+def test_observer_errors_propagate(figure8):
+    def observer(t, q, u):
+        raise RuntimeError("stop here")
+    with pytest.raises(RuntimeError, match="stop here"):
+        mmsim.run(mmsim.load_scenario(str(figure8), overrides=["duration_s=0.08"]), observer=observer)
