@@ -47,6 +47,20 @@ TEST(Experiment, DrivenTickByTickItGivesWhatRunScenarioGives) {
   EXPECT_EQ(manual.name, scenario.name);
 }
 
+// last_record() is the row timeseries.csv gets: the tick's time and the command it applied.
+TEST(Experiment, LastRecordIsTheTicksRow) {
+  const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=0.08"});
+  Experiment experiment(scenario, "");
+  while (!experiment.done()) {
+    const long k = experiment.tick();
+    experiment.Tick();
+    const TickRecord& row = experiment.last_record();
+    EXPECT_DOUBLE_EQ(row.t, k * experiment.dt());
+    ASSERT_NE(row.output, nullptr);
+    EXPECT_TRUE(row.output->u.allFinite());
+  }
+}
+
 TEST(Experiment, FilesAppearOnlyAtFinishAndAnUnfinishedRunLeavesNone) {
   const Scenario scenario = LoadScenarioString(kFigure8, "fig8.yaml", {"duration_s=1"});
   const fs::path dir = ::mm::test::CleanTempPath("mmsim_experiment_test_", "files");
