@@ -43,11 +43,25 @@ inline std::vector<std::string> SplitLines(const std::string& text) {
 }
 
 /// Every scenario file under `root` (recursively, sorted): the *.yaml files except the
-/// reproduce plans (reproduce.yaml, which says what `mmsim reproduce` runs, is not a scenario).
+/// reproduce plans (reproduce.yaml, which says what `mmsim reproduce` runs, is not a scenario)
+/// and the study files of a studies/ folder (StudyFilesUnder).
 inline std::vector<std::filesystem::path> ScenarioFilesUnder(const std::filesystem::path& root) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    if (e.path().extension() == ".yaml" && e.path().filename() != "reproduce.yaml") {
+    if (e.path().extension() == ".yaml" && e.path().filename() != "reproduce.yaml" &&
+        e.path().parent_path().filename() != "studies") {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The study files (mm/scenario/study.h) under `root`: the *.yaml of its studies/ folders.
+inline std::vector<std::filesystem::path> StudyFilesUnder(const std::filesystem::path& root) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() == ".yaml" && e.path().parent_path().filename() == "studies") {
       files.push_back(e.path());
     }
   }

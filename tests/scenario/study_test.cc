@@ -188,6 +188,19 @@ TEST(StudySummary, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_TRUE(std::isnan(Quantile({}, 0.5)));
 }
 
+// Every study that comes with mmsim loads, and its first trials' scenarios too.
+TEST(StudyFiles, EveryShippedStudyLoads) {
+  const auto files = test::StudyFilesUnder(test::SourceDir() + "/scenarios");
+  EXPECT_EQ(files.size(), 3u);
+  for (const fs::path& f : files) {
+    SCOPED_TRACE(f.string());
+    const Study s = LoadStudyFile(f.string());
+    EXPECT_GE(s.trials, 200);
+    EXPECT_FALSE(s.predicates.empty());
+    for (int i = 0; i < 5; ++i) EXPECT_NO_THROW(TrialScenario(s, DrawTrial(s, i)));
+  }
+}
+
 // The same trial twice in one process: the second World is built from the cached compiled
 // model (model_cache.h), and the run is the same to the last bit.
 TEST_F(StudyTest, ATrialRunsTheSameFromTheCachedModel) {
