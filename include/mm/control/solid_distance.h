@@ -1,9 +1,12 @@
 // Distances to the known 3D obstacles (SolidObstacle, limit.h): the signed distance of a point
 // and the point of a segment nearest the obstacle, for the arm's capsules (arm_collision.h).
 //
-// Both shapes are convex, so their signed distance f is convex, and so is f along a segment:
-// its minimum is found by golden-section search, to 1e-10 of the segment's length, with no
-// case analysis of which face or edge is nearest. No allocation.
+// Both shapes are convex, so their signed distance f is convex, and so is f along a segment.
+// For an upright cylinder its minimum is exact (to rounding): f is smooth between a few
+// breakpoints (the crossings of the radius and the cap planes), so the minimum is one of a
+// short list of candidates (ClosestOnSegment). For a box, a golden-section search finds it to
+// 1e-10 of the segment's length, with no case analysis of which face or edge is nearest. No
+// allocation.
 #pragma once
 
 #include "mm/control/limit.h"
@@ -23,8 +26,11 @@ struct SegmentClosest {
   Vector3d n_W = Vector3d::UnitX();  ///< unit gradient of the distance at p_W
 };
 
-/// The minimum of SignedDistance over the segment [a_W, b_W] (a point when a = b); in closed
-/// form for an infinitely tall cylinder.
+/// The minimum of SignedDistance over the segment [a_W, b_W] (a point when a = b). For an upright
+/// cylinder, exact: in closed form when infinitely tall; when finite, the best of the
+/// breakpoints (the crossings of z = 0, +-h and of the radius, where the inside's faces tie),
+/// the radial closest approach and each rim piece's minimum (Newton's method on a convex
+/// piece, to rounding); of equal minima, the smallest s. For a box, to 1e-10 in s.
 SegmentClosest ClosestOnSegment(const Vector3d& a_W, const Vector3d& b_W,
                                 const SolidObstacle& obstacle);
 
