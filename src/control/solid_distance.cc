@@ -105,7 +105,7 @@ double RimPieceMinimum(const AxialSegment& g, double R, double H, double sigma, 
   auto slope = [&](double s, double* curvature) {
     const Eigen::Vector2d xy = g.A + s * g.B;
     const double rho = xy.norm();
-    const double rho_d = xy.dot(g.B) / rho;                        // d rho / ds
+    const double rho_d = xy.dot(g.B) / rho;                           // d rho / ds
     const double rho_dd = (g.B.squaredNorm() - rho_d * rho_d) / rho;  // d^2 rho / ds^2
     const double h = sigma * g.Z(s) - H;
     *curvature = 2.0 * (rho_d * rho_d + (rho - R) * rho_dd + g.dz * g.dz);

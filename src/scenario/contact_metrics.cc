@@ -38,7 +38,9 @@ control::SolidObstacle PostSolid(const sim::World& world, int post) {
   return o;
 }
 
-constexpr double kTol = 1e-7;  // m, each search's bracket
+constexpr double kTol = 1e-7;        // m, the search along a cylinder's axis
+constexpr double kAngleTol = 1e-9;   // rad, the search over a disc's chords
+constexpr double kEndMargin = 1e-9;  // of the axis: a nearest point this near an end is at it
 
 }  // namespace
 
@@ -70,6 +72,20 @@ ContactProbe::ContactProbe(const sim::World& world) {
   pairs_.resize(arm_geoms_.size() * posts_.size());
 }
 
+// The minimum of the post's signed distance over the disc {e + u e1 + v e2 : u^2 + v^2 <= r^2}.
+// Each chord (fixed u) is exact (ClosestOnSegment), and the chord's minimum is convex in u (a
+// partial minimum of a convex function over a convex set), so unimodal in theta, u = r sin
+// theta: a golden-section search over theta, whose slope stays finite at the disc's edge.
+double DiscPostDistance(const control::SolidObstacle& post, const Vector3d& e, const Vector3d& e1,
+                        const Vector3d& e2, double r) {
+  auto chord = [&](double theta) {
+    const Vector3d mid = e + r * std::sin(theta) * e1, half = r * std::cos(theta) * e2;
+    return control::ClosestOnSegment(mid - half, mid + half, post).distance;
+  };
+  constexpr double kHalfPi = 1.5707963267948966;
+  return chord(control::GoldenMinimum(chord, -kHalfPi, kHalfPi, kAngleTol));
+}
+
 double GeomPostDistance(const sim::World& world, int geom, int post) {
   const control::SolidObstacle o = PostSolid(world, post);
   const mjModel* m = world.model();
@@ -82,20 +98,20 @@ double GeomPostDistance(const sim::World& world, int geom, int post) {
   const Vector3d a = GeomAxis(d, geom);
   const double h = m->geom_size[3 * geom + 1];
   const Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
-  auto at = [&](double t, double u, double v) {
-    return control::SignedDistance(o, c + t * a + u * e1 + v * e2, &n);
-  };
-  auto across_v = [&](double t, double u) {  // min over the chord at u
-    const double w = std::sqrt(std::max(0.0, r * r - u * u));
-    const double v = control::GoldenMinimum([&](double v) { return at(t, u, v); }, -w, w, kTol);
-    return at(t, u, v);
-  };
-  auto disc = [&](double t) {  // min over the disc at t
-    const double u = control::GoldenMinimum([&](double u) { return across_v(t, u); }, -r, r, kTol);
-    return across_v(t, u);
-  };
-  const double t = control::GoldenMinimum(disc, -h, h, kTol);
-  return disc(t);
+  const control::SegmentClosest axis = control::ClosestOnSegment(c - h * a, c + h * a, o);
+  if (axis.distance > r) {
+    // Clear of the post (so is the capsule around the axis), so the nearest point is on the
+    // boundary. On the side, inside the axis, the post's support plane there is parallel to
+    // the axis: the axis's nearest point is then inside it and exactly r farther. Otherwise it
+    // is on a cap (an end's disc, the rim included).
+    if (axis.s > kEndMargin && axis.s < 1.0 - kEndMargin) return axis.distance - r;
+    return std::min(DiscPostDistance(o, c - h * a, e1, e2, r),
+                    DiscPostDistance(o, c + h * a, e1, e2, r));
+  }
+  // Touching or inside: the minimum may be anywhere in the solid. The discs' minimum is convex
+  // along the axis (a partial minimum again).
+  auto disc = [&](double t) { return DiscPostDistance(o, c + t * a, e1, e2, r); };
+  return disc(control::GoldenMinimum(disc, -h, h, kTol));
 }
 
 ContactSample ContactProbe::Measure(const sim::World& world) const {

@@ -73,10 +73,22 @@ TEST(ClosestOnSegmentFiniteCylinder, MatchesBruteForceOnRandomSegments) {
     Vector3d b = point();
     const char* kind = "random";
     switch (k % 8) {
-      case 1: b.head<2>() = a.head<2>(); kind = "vertical"; break;
-      case 2: b.z() = a.z(); kind = "horizontal"; break;
-      case 3: b = a; kind = "point"; break;
-      case 4: a.z() = b.z() = o.p_W.z() + (u(rng) < 0 ? -H : H); kind = "in a cap's plane"; break;
+      case 1:
+        b.head<2>() = a.head<2>();
+        kind = "vertical";
+        break;
+      case 2:
+        b.z() = a.z();
+        kind = "horizontal";
+        break;
+      case 3:
+        b = a;
+        kind = "point";
+        break;
+      case 4:
+        a.z() = b.z() = o.p_W.z() + (u(rng) < 0 ? -H : H);
+        kind = "in a cap's plane";
+        break;
       case 5: {  // through the axis (in xy)
         const Vector3d d = a - o.p_W;
         b.head<2>() = o.p_W.head<2>() - 0.7 * d.head<2>();
@@ -95,7 +107,8 @@ TEST(ClosestOnSegmentFiniteCylinder, MatchesBruteForceOnRandomSegments) {
         kind = "long";
         break;
       }
-      default: break;
+      default:
+        break;
     }
     ExpectExact(o, a, b, kind);
   }

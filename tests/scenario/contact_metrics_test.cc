@@ -20,9 +20,13 @@
 namespace mm::scenario {
 namespace {
 
-sim::World WorldWithPost(double x, double y) {
+sim::World WorldWithPost(double x, double y, double radius = 0.1, double height = 2.0) {
   sim::SceneConfig scene;
-  scene.obstacles.push_back({Eigen::Vector2d(x, y), 0.1, 2.0});
+  sim::ObstacleConfig post;
+  post.position_m = Eigen::Vector2d(x, y);
+  post.radius_m = radius;
+  post.height_m = height;
+  scene.obstacles.push_back(post);
   sim::WorldConfig w;
   w.noise.enabled = false;
   w.scene_xml = sim::SceneXml(scene);
@@ -80,6 +84,94 @@ TEST(GeomPostDistance, MatchesSamplingOfTheGeom) {
   const Eigen::Vector3d p(world.data()->geom_xpos + 3 * foam);
   EXPECT_NEAR(GeomPostDistance(world, foam, post),
               std::hypot(p.x() - 0.9, p.y() - 0.3) - 0.1 - 0.02, 1e-12);
+}
+
+control::SolidObstacle PostOf(const sim::World& world, int post) {
+  control::SolidObstacle o;
+  o.shape = control::SolidObstacle::Shape::kUprightCylinder;
+  o.p_W = Eigen::Vector3d(world.data()->geom_xpos + 3 * post);
+  o.half = Eigen::Vector3d(world.model()->geom_size[3 * post], 0,
+                           world.model()->geom_size[3 * post + 1]);
+  return o;
+}
+
+// An independent reference: the minimum of the post's signed distance over the cylinder geom
+// by three nested golden-section searches (along the axis, across the disc, along the chord),
+// each over a convex partial minimum, to 1e-10 m.
+double NestedSearchDistance(const sim::World& world, int geom, int post) {
+  const control::SolidObstacle o = PostOf(world, post);
+  const mjModel* m = world.model();
+  const Eigen::Vector3d c(world.data()->geom_xpos + 3 * geom);
+  const mjtNum* R = world.data()->geom_xmat + 9 * geom;
+  const Eigen::Vector3d e1(R[0], R[3], R[6]), e2(R[1], R[4], R[7]), a(R[2], R[5], R[8]);
+  const double r = m->geom_size[3 * geom], h = m->geom_size[3 * geom + 1];
+  constexpr double kTol = 1e-10;
+  Eigen::Vector3d n;
+  auto chord = [&](double t, double u) {
+    const double w = std::sqrt(std::max(0.0, r * r - u * u));
+    auto f = [&](double v) { return control::SignedDistance(o, c + t * a + u * e1 + v * e2, &n); };
+    return f(control::GoldenMinimum(f, -w, w, kTol));
+  };
+  auto disc = [&](double t) {
+    auto f = [&](double u) { return chord(t, u); };
+    return f(control::GoldenMinimum(f, -r, r, kTol));
+  };
+  return disc(control::GoldenMinimum(disc, -h, h, kTol));
+}
+
+// Random arm configurations beside posts of several heights (the caps and rims matter when
+// short), clear, touching or through the geom: the exact distance is never above the reference
+// and agrees with it to its accuracy.
+TEST(GeomPostDistance, MatchesANestedSearchAtRandomConfigurations) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int num_near = 0, num_cap_nearest = 0, num_touching = 0;
+  const char* kGeoms[] = {"shoulder", "upper_arm", "forearm", "wrist_1",
+                          "wrist_2",  "wrist_3",   "ft300",   "tool_rod"};
+  for (int k = 0; k < 16; ++k) {
+    control::Vector9d q;
+    q << 0, 0, 0, HomeArm("standard");
+    for (int i = 3; i < 9; ++i) q[i] += 1.2 * u(rng);
+    // The post at a random geom of this configuration, its top near the geom's height.
+    sim::World probe = WorldWithPost(5.0, 5.0);
+    probe.Reset(q);
+    const int near = mj_name2id(probe.model(), mjOBJ_GEOM, kGeoms[k % 8]);
+    const Eigen::Vector3d p(probe.data()->geom_xpos + 3 * near);
+    const double radius = 0.1 + 0.05 * u(rng);
+    const double offset = k % 2 == 0 ? 0.08 : 0.25;  // m: through the geom or beside it
+    sim::World world = WorldWithPost(p.x() + offset * u(rng), p.y() + offset * u(rng), radius,
+                                     std::max(0.2, p.z() + 0.15 * u(rng)));
+    world.Reset(q);
+    const mjModel* m = world.model();
+    const int post = mj_name2id(m, mjOBJ_GEOM, "obstacle0");
+    for (const char* name : kGeoms) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, name);
+      // Far (the centre's xy distance less both sizes): not worth the reference's time.
+      const Eigen::Vector3d c(world.data()->geom_xpos + 3 * g);
+      if (std::hypot(c.x() - world.data()->geom_xpos[3 * post],
+                     c.y() - world.data()->geom_xpos[3 * post + 1]) -
+              m->geom_size[3 * g] - m->geom_size[3 * g + 1] - radius >
+          0.2) {
+        continue;
+      }
+      const double reference = NestedSearchDistance(world, g, post);
+      ++num_near;
+      const double exact = GeomPostDistance(world, g, post);
+      const mjtNum* R = world.data()->geom_xmat + 9 * g;
+      const Eigen::Vector3d half = m->geom_size[3 * g + 1] * Eigen::Vector3d(R[2], R[5], R[8]);
+      const control::SegmentClosest axis =
+          control::ClosestOnSegment(c - half, c + half, PostOf(world, post));
+      num_cap_nearest += reference > 0.0 && (axis.s == 0.0 || axis.s == 1.0);
+      const bool touching = axis.distance <= m->geom_size[3 * g];  // the capsule touches the post
+      num_touching += touching;
+      // With the capsule clear of the post the distance is exact; else both are searches.
+      EXPECT_LE(exact, reference + (touching ? 1e-10 : 1e-12)) << name << " at " << k;
+      EXPECT_NEAR(exact, reference, 1e-8) << name << " at " << k;
+    }
+  }
+  EXPECT_GT(num_near, 40);
+  EXPECT_GT(num_cap_nearest, 20);  // clear, nearest on a cap or rim
+  EXPECT_GT(num_touching, 10);     // the capsule (and maybe the geom) touching or through it
 }
 
 TEST(ContactProbe, ClearArmHasNoContactAndItsNearestGeomsDistance) {

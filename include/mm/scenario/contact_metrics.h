@@ -49,9 +49,11 @@ class ContactProbe {
 };
 
 /// The signed distance (m) between an MJCF cylinder or sphere geom of the world (its pose from
-/// mjData) and a post geom (an upright cylinder). Exact to ~1e-6 m: the post's signed distance
-/// is convex, so its minimum over the geom's solid is found by nested golden-section searches
-/// (along the axis, then across the disc), each over a convex partial minimum.
+/// mjData) and a post geom (an upright cylinder): the minimum of the post's signed distance over
+/// the geom's solid. With the geom's capsule clear of the post, exact to ~1e-12 m: the nearest
+/// point is on the side (then the axis's, r nearer) or on a cap, whose minimum is a search over
+/// its chords, each exact (control::ClosestOnSegment). Touching or inside, a search over the
+/// discs along the axis as well, to ~1e-10 m.
 double GeomPostDistance(const sim::World& world, int geom, int post);
 
 /// contacts_with_obstacles: distinct contacts, i.e. ticks at which a robot-obstacle contact
