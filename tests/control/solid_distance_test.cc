@@ -27,9 +27,10 @@ double At(const SolidObstacle& o, const Vector3d& a, const Vector3d& b, double s
   return SignedDistance(o, a + s * (b - a), &n);
 }
 
-// The brute-force minimum: 4000 samples, then the bracket around the best one to 1e-14.
+// The brute-force minimum: 1000 samples, then the bracket around the best one (which holds
+// the minimum, f being convex) to 1e-14.
 double BruteForceMinimum(const SolidObstacle& o, const Vector3d& a, const Vector3d& b) {
-  constexpr int kSamples = 4000;
+  constexpr int kSamples = 1000;
   int best = 0;
   double f_best = At(o, a, b, 0.0);
   for (int i = 1; i <= kSamples; ++i) {
