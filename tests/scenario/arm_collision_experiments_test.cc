@@ -90,7 +90,10 @@ TEST(ArmAvoidance, TheLoopAllocatesNothingAfterStartUp) {
   const std::string post = SourceDir() + "/scenarios/footprint/arm_tall_post.yaml";
   const std::string push = ::mm::test::PaperScenario("fig11_pushing.yaml");
   const std::vector<std::string> on = {"controller.arm_avoidance.enabled=true"};
-  count(post, on, "duration_s=1");  // warm-up
+  // Warm-ups: the first World of a scene compiles its MJCF, later ones copy the process's
+  // cached model (src/sim/model_cache.h), which allocates differently; both counts below copy.
+  count(post, on, "duration_s=1");
+  count(push, on, "duration_s=1");
   EXPECT_EQ(count(post, on, "duration_s=6"), count(post, on, "duration_s=1"));
   EXPECT_EQ(count(push, on, "duration_s=4"), count(push, on, "duration_s=1"));
   fs::remove_all(dir);
