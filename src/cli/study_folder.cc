@@ -11,27 +11,8 @@
 #include "study_manifest.h"
 
 namespace mm::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
 
 std::string StudyDir(const std::string& out_dir, const scenario::Study& study) {
   return (fs::path(out_dir) / study.name).string();
@@ -44,19 +25,19 @@ std::string TrialsDir(const std::string& study_dir) {
 std::string StudyRecord(const scenario::Study& study) {
   // The file and the overrides decide every trial (with the base scenario, whose effect each
   // trial's scenario_hash records).
-  std::string identity = ReadAll(study.source);
+  std::string identity = ReadFileText(study.source);
   for (const std::string& o : study.overrides) identity += "\n--set " + o;
   std::ostringstream o;
-  o << "{\n  \"study\": " << Quoted(study.name) << ",\n  \"trials\": " << study.trials
-    << ",\n  \"seed\": " << study.seed << ",\n  \"study_hash\": " << Quoted(Fnv1a64Hex(identity))
+  o << "{\n  \"study\": " << JsonString(study.name) << ",\n  \"trials\": " << study.trials
+    << ",\n  \"seed\": " << study.seed << ",\n  \"study_hash\": " << JsonString(Fnv1a64Hex(identity))
     << ",\n  \"pass\": {";
   for (std::size_t i = 0; i < study.predicates.size(); ++i) {
-    o << (i ? ", " : "") << Quoted(study.predicates[i].name) << ": "
-      << Quoted(study.predicates[i].text);
+    o << (i ? ", " : "") << JsonString(study.predicates[i].name) << ": "
+      << JsonString(study.predicates[i].text);
   }
   o << "},\n  \"metrics\": [";
   for (std::size_t i = 0; i < study.metrics.size(); ++i) {
-    o << (i ? ", " : "") << Quoted(study.metrics[i]);
+    o << (i ? ", " : "") << JsonString(study.metrics[i]);
   }
   o << "]\n}\n";
   return o.str();
@@ -70,7 +51,7 @@ void ClaimStudyDir(const std::string& study_dir, const std::string& record) {
   }
   const std::string path = (fs::path(study_dir) / "study.json").string();
   if (fs::exists(path)) {
-    if (ReadAll(path) == record) return;
+    if (ReadFileText(path) == record) return;
     throw UsageError(study_dir +
                      " holds the trials of another study (its study.json differs: another file, "
                      "seed, trial count or --set); choose another --out");
@@ -91,7 +72,7 @@ void ClaimStudyDir(const std::string& study_dir, const std::string& record) {
     fs::remove(temp, ec);
     throw std::runtime_error("cannot rename '" + temp + "' to '" + path + "'");
   }
-  if (ReadAll(path) != record) {  // another study claimed it at the same moment
+  if (ReadFileText(path) != record) {  // another study claimed it at the same moment
     throw UsageError(study_dir + " holds the trials of another study; choose another --out");
   }
 }

@@ -18,10 +18,8 @@
 #endif
 
 namespace mm::cli {
-namespace {
 
-// A JSON string literal.
-std::string Json(const std::string& s) {
+std::string JsonString(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     if (c == '"' || c == '\\') {
@@ -38,8 +36,6 @@ std::string Json(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
-
 std::string Fnv1a64Hex(const std::string& text) {
   unsigned long long h = 14695981039346656037ull;
   for (const char c : text) {
@@ -51,12 +47,18 @@ std::string Fnv1a64Hex(const std::string& text) {
   return hex;
 }
 
-std::string FileHash(const std::string& path) {
+std::string ReadFileText(const std::string& path, bool* readable) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
+  if (readable != nullptr) *readable = static_cast<bool>(in);
   std::ostringstream text;
-  text << in.rdbuf();
-  return Fnv1a64Hex(text.str());
+  if (in) text << in.rdbuf();
+  return text.str();
+}
+
+std::string FileHash(const std::string& path) {
+  bool readable = false;
+  const std::string text = ReadFileText(path, &readable);
+  return readable ? Fnv1a64Hex(text) : "";
 }
 
 TrialManifest ThisBuildManifest() {
@@ -73,17 +75,17 @@ void WriteManifest(const std::string& dir, const TrialManifest& m) {
   std::ostringstream o;
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.3f", m.wall_time_s);
-  o << "{\n  \"trial\": " << m.trial << ",\n  \"name\": " << Json(m.name)
-    << ",\n  \"seed\": " << m.seed << ",\n  \"status\": " << Json(m.status)
-    << ",\n  \"error\": " << Json(m.error) << ",\n  \"mmsim_version\": " << Json(m.mmsim_version)
-    << ",\n  \"git_commit\": " << Json(m.git_commit)
-    << ",\n  \"mujoco_version\": " << Json(m.mujoco_version)
-    << ",\n  \"scenario_hash\": " << Json(m.scenario_hash)
-    << ",\n  \"metrics_hash\": " << Json(m.metrics_hash) << ",\n  \"host\": " << Json(m.host)
+  o << "{\n  \"trial\": " << m.trial << ",\n  \"name\": " << JsonString(m.name)
+    << ",\n  \"seed\": " << m.seed << ",\n  \"status\": " << JsonString(m.status)
+    << ",\n  \"error\": " << JsonString(m.error) << ",\n  \"mmsim_version\": " << JsonString(m.mmsim_version)
+    << ",\n  \"git_commit\": " << JsonString(m.git_commit)
+    << ",\n  \"mujoco_version\": " << JsonString(m.mujoco_version)
+    << ",\n  \"scenario_hash\": " << JsonString(m.scenario_hash)
+    << ",\n  \"metrics_hash\": " << JsonString(m.metrics_hash) << ",\n  \"host\": " << JsonString(m.host)
     << ",\n  \"wall_time_s\": " << wall << ",\n  \"values\": {";
   for (std::size_t i = 0; i < m.values.size(); ++i) {
-    o << (i ? ",\n" : "\n") << "    " << Json(m.values[i].first) << ": "
-      << Json(m.values[i].second);
+    o << (i ? ",\n" : "\n") << "    " << JsonString(m.values[i].first) << ": "
+      << JsonString(m.values[i].second);
   }
   o << (m.values.empty() ? "}\n}\n" : "\n  }\n}\n");
   scenario::WriteFileAtomically(dir + "/manifest.json", o.str());

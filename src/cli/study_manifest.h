@@ -28,8 +28,14 @@ struct TrialManifest {
 /// a torn write), not against tampering.
 std::string Fnv1a64Hex(const std::string& text);
 
+/// The whole file's text, or "" if it cannot be read (*readable, if given, says which).
+std::string ReadFileText(const std::string& path, bool* readable = nullptr);
+
 /// The whole file's Fnv1a64Hex, or "" if it cannot be read.
 std::string FileHash(const std::string& path);
+
+/// `s` as a JSON string literal (quotes, backslashes and control characters escaped).
+std::string JsonString(const std::string& s);
 
 /// This build's manifest fields: version, git commit (at configure time), MuJoCo, host.
 TrialManifest ThisBuildManifest();

@@ -25,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using scenario::CsvQuoted;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // DIR itself when it holds study.json, else its one subfolder that does.
 std::string ResolveStudyDir(const std::string& dir) {
   if (fs::exists(fs::path(dir) / "study.json")) return dir;
@@ -68,7 +61,7 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
 // manifest's hash.
 bool ReadMetrics(Trial* t) {
   const std::string path = t->dir + "/metrics.csv";
-  const std::string text = ReadAll(path);
+  const std::string text = ReadFileText(path);
   if (text.empty() || Fnv1a64Hex(text) != t->manifest.metrics_hash) return false;
   std::istringstream in(text);
   std::string names, values;
@@ -216,9 +209,9 @@ MergeCounts MergeStudy(const std::vector<std::string>& dirs, const std::string& 
   if (dirs.empty()) throw UsageError("study merge: give at least one folder");
   std::vector<std::string> study_dirs;
   for (const std::string& d : dirs) study_dirs.push_back(ResolveStudyDir(d));
-  const std::string record_text = ReadAll(study_dirs.front() + "/study.json");
+  const std::string record_text = ReadFileText(study_dirs.front() + "/study.json");
   for (const std::string& d : study_dirs) {
-    if (ReadAll(d + "/study.json") != record_text) {
+    if (ReadFileText(d + "/study.json") != record_text) {
       throw UsageError("study merge: " + d + " holds another study than " + study_dirs.front() +
                        " (their study.json differ)");
     }

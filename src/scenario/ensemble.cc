@@ -1,13 +1,9 @@
 #include "mm/scenario/ensemble.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <random>
-#include <thread>
 
 #include "mm/scenario/runner.h"
 #include "unit_uniform.h"
@@ -67,26 +63,8 @@ std::vector<EnsembleRun> RunEnsemble(const std::string& file,
     }
   }
 
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (std::size_t i = next++; i < members.size(); i = next++) {
-      try {
-        runs[i].metrics = RunScenario(members[i], RunOptions{}).metrics;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = members.size();  // stop handing out runs
-      }
-    }
-  };
-  const int threads = std::clamp(spec.threads, 1, static_cast<int>(members.size()));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  std::vector<Metrics> metrics = RunAllMetrics(members, spec.threads);
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].metrics = std::move(metrics[i]);
   return runs;
 }
 

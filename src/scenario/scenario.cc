@@ -64,32 +64,43 @@ ScenarioError::ScenarioError(const std::string& message, std::string file, int l
       column_(column),
       key_path_(std::move(key_path)) {}
 
-Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+namespace detail {
+
+std::string ReadInputFile(const std::string& path, const std::string& what) {
   // A scenario is a few kB; a device (/dev/zero) or a huge file would be read until memory
   // ran out. A path whose status cannot be read falls through to the open's message.
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (fs::is_directory(status)) {
-    throw ScenarioError(path + ": expected a scenario file, found a directory", path, 0, 0, "");
+    throw ScenarioError(path + ": expected a " + what + " file, found a directory", path, 0, 0,
+                        "");
   }
   if (fs::exists(status) && !fs::is_regular_file(status)) {
-    throw ScenarioError(path + ": expected a scenario file, found a special file", path, 0, 0, "");
+    throw ScenarioError(path + ": expected a " + what + " file, found a special file", path, 0, 0,
+                        "");
   }
-  constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;
-  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxScenarioBytes) {
-    throw ScenarioError(path + ": " + std::to_string(size) +
-                            " bytes is too large for a scenario file (at most 16 MiB)",
+  constexpr std::uintmax_t kMaxInputBytes = 16u << 20;
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > kMaxInputBytes) {
+    throw ScenarioError(path + ": " + std::to_string(size) + " bytes is too large for a " +
+                            what + " file (at most 16 MiB)",
                         path, 0, 0, "");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw ScenarioError(
-        path + ": cannot open scenario file (" + std::string(std::strerror(errno)) + ")", path, 0,
-        0, "");
+    throw ScenarioError(path + ": cannot open " + what + " file (" +
+                            std::string(std::strerror(errno)) + ")",
+                        path, 0, 0, "");
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return detail::LoadFromText(text.str(), path, overrides, fs::path(path).parent_path());
+  return text.str();
+}
+
+}  // namespace detail
+
+Scenario LoadScenarioFile(const std::string& path, const std::vector<std::string>& overrides) {
+  return detail::LoadFromText(detail::ReadInputFile(path, "scenario"), path, overrides,
+                              fs::path(path).parent_path());
 }
 
 Scenario LoadScenarioString(const std::string& yaml, const std::string& source_name,

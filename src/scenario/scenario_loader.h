@@ -196,6 +196,10 @@ class Loader {
 
 // Parses `yaml` (from `source`, which names it in messages) and `override_texts`, applies the
 // overrides and loads the result. Throws ScenarioError.
+// The text of an input file (`what`: "scenario", "study"), refusing folders, devices and
+// files over 16 MiB with a ScenarioError naming the file.
+std::string ReadInputFile(const std::string& path, const std::string& what);
+
 Scenario LoadFromText(const std::string& yaml, const std::string& source,
                       const std::vector<std::string>& override_texts,
                       const std::filesystem::path& base_dir);

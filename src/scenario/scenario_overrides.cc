@@ -19,7 +19,8 @@ bool IsKeyChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
-// "a.b[2][0].c" -> a, b, [2], [0], c. False for anything else (empty keys, "[x]", "a[", ...).
+}  // namespace
+
 bool ParseKeyPath(const std::string& path, std::vector<PathStep>* steps) {
   std::size_t i = 0;
   while (true) {
@@ -39,8 +40,6 @@ bool ParseKeyPath(const std::string& path, std::vector<PathStep>* steps) {
     ++i;
   }
 }
-
-}  // namespace
 
 void FailOverride(const std::string& text, const std::string& message, const std::string& source,
                   const std::string& path) {

@@ -23,6 +23,9 @@ struct Override {
   YAML::Node value;
 };
 
+// "a.b[2][0].c" -> a, b, [2], [0], c. False for anything else (empty keys, "[x]", "a[", ...).
+bool ParseKeyPath(const std::string& path, std::vector<PathStep>* steps);
+
 // Throws the ScenarioError for a bad override: "--set TEXT: MESSAGE", with `source` as the file.
 [[noreturn]] void FailOverride(const std::string& text, const std::string& message,
                                const std::string& source, const std::string& path = "");

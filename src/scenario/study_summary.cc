@@ -7,12 +7,9 @@
 namespace mm::scenario {
 
 RateInterval Wilson95(long passed, long n) {
-  return WilsonInterval(passed, n, 1.959963984540054);  // the normal's 97.5 % point
-}
-
-RateInterval WilsonInterval(long passed, long n, double z) {
   RateInterval out;
   if (n <= 0) return out;
+  constexpr double z = 1.959963984540054;  // the normal's 97.5 % point
   const double nd = static_cast<double>(n), p = static_cast<double>(passed) / nd;
   const double z2n = z * z / nd;
   const double centre = (p + 0.5 * z2n) / (1.0 + z2n);

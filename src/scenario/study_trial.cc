@@ -44,11 +44,17 @@ void SetAt(YAML::Node root, const std::vector<PathStep>& steps, const YAML::Node
   }
 }
 
+// The steps of a key path without wildcards (LoadStudyFile checked its syntax).
+std::vector<PathStep> Steps(const std::string& path) {
+  std::vector<PathStep> steps;
+  detail::ParseKeyPath(path, &steps);
+  return steps;
+}
+
 // The node at `path` (no wildcards), or an undefined node.
 YAML::Node Lookup(const YAML::Node& root, const std::string& path) {
-  std::vector<PathStep> steps = detail::ParseOverrides({path + "=0"}, "").front().steps;
   YAML::Node node = root;
-  for (const PathStep& step : steps) {
+  for (const PathStep& step : Steps(path)) {
     const YAML::Node& c = node;
     if (step.index >= 0) {
       if (!c.IsSequence() || static_cast<std::size_t>(step.index) >= c.size()) return YAML::Node(YAML::NodeType::Undefined);
@@ -130,7 +136,7 @@ TrialDraw DrawTrial(const Study& study, int index) {
     for (const std::string& path : paths) {
       const std::string value = detail::DrawStudyValue(p.value, rng);
       if (tree) {
-        SetAt(tree, detail::ParseOverrides({path + "=0"}, "").front().steps, YAML::Load(value));
+        SetAt(tree, Steps(path), YAML::Load(value));
       }
       d.values.emplace_back(path, value);
       d.parameter_of.push_back(static_cast<int>(k));

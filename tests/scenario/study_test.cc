@@ -136,7 +136,8 @@ TEST_F(StudyTest, WildcardsExpandOverTheListAsDrawnSoFar) {
 
 TEST_F(StudyTest, BadFilesNameTheLineAndTheKey) {
   EXPECT_THAT(LoadError("trails: 3\n"),
-              HasSubstr("s.yaml:2:1: trails: unknown key; did you mean 'trials'?"));
+              HasSubstr("s.yaml:2:1: trails: unknown key 'trails' at the top level; did you "
+                        "mean 'trials'?"));
   EXPECT_THAT(LoadError("trials: 0\n"), HasSubstr("s.yaml:2:9: trials: expected an integer in [1,"));
   EXPECT_THAT(LoadError("vary:\n  environment.obstacles[0].radius_m: {uniform: [0.2, 0.1]}\n"),
               HasSubstr("s.yaml:3:48: vary.environment.obstacles[0].radius_m: expected uniform: "

@@ -90,6 +90,12 @@ sim::World MakeWorld(const Scenario& scenario);
 /// follow the parts the scenario enables: table, barrel, human, obstacles).
 std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario);
 
+/// Runs every scenario to its end without writing files, on `threads` threads (each run is
+/// independent and deterministic); result i is scenarios[i]'s metrics whatever the thread
+/// count. The first run that throws stops the handing out of runs, and is rethrown once the
+/// runs under way have ended. For ensembles and studies (ensemble.h, study_run.h).
+std::vector<Metrics> RunAllMetrics(const std::vector<Scenario>& scenarios, int threads);
+
 /// Runs the scenario to its end (or until options.stop: RunInterrupted). Throws std::runtime_error
 /// on a set-up problem (model file, output folder); per-tick problems are counted, never thrown.
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);

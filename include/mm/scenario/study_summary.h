@@ -16,9 +16,6 @@ struct RateInterval {
 /// a robustness study's rates usually are. n = 0 gives [0, 1].
 RateInterval Wilson95(long passed, long n);
 
-/// The same for another normal quantile z (e.g. 3.29 for a two-sided 99.9 % interval).
-RateInterval WilsonInterval(long passed, long n, double z);
-
 /// The q-quantile (0 <= q <= 1) of `sorted` (ascending, finite), by linear interpolation
 /// between order statistics (Hyndman and Fan's type 7, R's and numpy's default). NaN if empty.
 double Quantile(const std::vector<double>& sorted, double q);
