@@ -157,13 +157,9 @@ void ExpectOnCourses(int block, const char* model, const std::vector<std::string
   Print(model, first, count, r);
   const bool circle = std::string(model) == "circle";
   const int inside = circle ? r.circle_violations : r.chassis_violations;
-  if (e.rate_inside_d_s == 0.0) {
-    EXPECT_EQ(inside, 0) << model << ": never inside d_s in the 1000 trials";
-  } else {
-    EXPECT_GT(UpperTail(inside, r.runs, e.rate_inside_d_s), kAlpha)
-        << model << ": " << inside << "/" << r.runs << " runs inside d_s, against "
-        << e.rate_inside_d_s << " over the 1000 trials";
-  }
+  EXPECT_GT(UpperTail(inside, r.runs, e.rate_inside_d_s), kAlpha)
+      << model << ": " << inside << "/" << r.runs << " runs inside d_s, against "
+      << e.rate_inside_d_s << " over the 1000 trials";
   EXPECT_GT(LowerTail(r.completed, r.runs, e.rate_completed), kAlpha)
       << model << ": " << r.completed << "/" << r.runs << " completed, against "
       << e.rate_completed << " over the 1000 trials";
@@ -211,7 +207,9 @@ TEST_P(RandomCourses, CirclesNeverTouchAndPassEveryGateWideEnough) {
       {"controller.obstacles.footprint=circles", "controller.arm_avoidance.enabled=true",
        "controller.obstacles.circles=[{centre_m: [-0.32, 0], radius_m: 0.4276}, "
        "{centre_m: [0, 0], radius_m: 0.4276}, {centre_m: [0.32, 0], radius_m: 0.4276}]"},
-      {0.0, 0.989, true, 2 * 0.4276});
+      // Never inside d_s in the 1000 trials, but by 0.4 mm at worst: whether a trial dips
+      // below is chaotic, so the claim is the rate's 95 % bound for 0 of 1000 (3/1000).
+      {0.003, 0.989, true, 2 * 0.4276});
 }
 
 INSTANTIATE_TEST_SUITE_P(Blocks, RandomCourses, ::testing::Values(0, 1, 2, 3));
