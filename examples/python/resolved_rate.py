@@ -36,16 +36,16 @@ def resolved_rate(m, ref):
 
 
 def drive(policy):
+    """Runs the scenario under policy(m, ref) -> u; scored by the metrics of `mmsim run`."""
     world = mmsim.World(scenario)
-    errors, effort = [], []
+    effort = []
     while not world.done:
-        m, ref = world.measure(), world.reference()
-        u = policy(m, ref)
+        u = policy(world.measure(), world.reference())
         world.apply(u)
-        errors.append(np.linalg.norm(world.true_ee_pose()[0] - ref.p))
         effort.append(np.linalg.norm(u))
         world.step()
-    return 1e3 * np.sqrt(np.mean(np.square(errors))), np.mean(effort)
+    metrics = world.finish().metrics
+    return metrics["rms_pos_err_mm"], metrics["rms_ori_err_rad"], np.mean(effort)
 
 
 ours = mmsim.Controller(model, scenario)
@@ -54,6 +54,6 @@ results = {
         lambda m, ref: ours.update(mmsim.ControllerInput.from_measurement(m, ref)).u),
     "Python resolved-rate": drive(resolved_rate),
 }
-print("10 s of the Figure 8:    RMS EE position error   mean ||u||")
-for name, (rms_mm, effort) in results.items():
-    print(f"  {name:22s} {rms_mm:10.2f} mm {effort:16.3f}")
+print("10 s of the Figure 8:    RMS EE position error   RMS orientation error   mean ||u||")
+for name, (rms_mm, rms_rad, effort) in results.items():
+    print(f"  {name:22s} {rms_mm:10.2f} mm {rms_rad:16.4f} rad {effort:16.3f}")

@@ -146,8 +146,12 @@ Vector6d WholeBodyController::ComputeReference(const ControllerInput& in) {
       return pose_task_.Reference(out_.pose_error, in.V_d);
     case TaskMode::kAdmittance:
       return admittance_task_.Reference(out_.pose_error, in.V_d, in.w_d, in.w_ee).V_ref;
-    case TaskMode::kPush:
-      return push_.Update(out_.X_WE.p, out_.pose_error, in.w_ee.head<3>());
+    case TaskMode::kPush: {
+      const Vector6d V = push_.Update(out_.X_WE.p, out_.pose_error, in.w_ee.head<3>());
+      out_.push_contact = push_.in_contact();
+      out_.n_push = push_.n_push();
+      return V;
+    }
   }
   return Vector6d::Zero();
 }
@@ -298,6 +302,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   out_.num_arm_rows = 0;
   out_.min_arm_distance_m = std::numeric_limits<double>::infinity();
   out_.joint_dampers_active = 0;
+  out_.push_contact = push_.in_contact();  // kept through a fallback tick
+  out_.n_push = push_.n_push();
 
   if (!ApplyLimits(in)) {
     out_.qp1_status = QpStatus::kBadInput;

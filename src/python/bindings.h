@@ -9,8 +9,18 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/experiment.h"
+#include "mm/scenario/runner.h"
+#include "mm/scenario/scenario.h"
+#include "mm/sim/lidar.h"
+#include "mm/sim/world.h"
 
 namespace mm::python {
 
@@ -32,6 +42,71 @@ struct Reference {
   control::TrajectorySample sample;
   control::Vector6d w_d = control::Vector6d::Zero();
 };
+
+/// What World.measure() returns: one tick as the controller sees it, after the scenario's
+/// faults, with the obstacles perception extracted and the arm's known solids.
+struct Measurement {
+  sim::Measurement m;
+  control::InputStamps stamps;
+  std::vector<control::CircleObstacle> obstacles;
+  std::vector<control::SolidObstacle> solids;
+  std::optional<sim::LidarScan> scan;  // the latest scan as taken; none without a lidar
+  std::uint64_t faults_active = 0;
+};
+
+/// A ControllerInput with the storage its obstacle and solid pointers point at.
+struct Input {
+  control::ControllerInput in;
+  std::vector<control::CircleObstacle> obstacles;
+  std::vector<control::SolidObstacle> solids;
+  /// `in` with its pointers set to this object's vectors (valid while it is not changed).
+  const control::ControllerInput& Bound() {
+    in.obstacles = obstacles.data();
+    in.num_obstacles = static_cast<int>(obstacles.size());
+    in.solids = solids.data();
+    in.num_solids = static_cast<int>(solids.size());
+    return in;
+  }
+};
+
+/// The whole-body controller of a scenario (controller.cc).
+class Controller {
+ public:
+  Controller(const control::RobotModel& model, const scenario::Scenario& s);
+  control::ControllerOutput Update(Input& input);
+  void Reset() { controller_.Reset(); }
+  double dt() const { return controller_.config().dt; }
+
+ private:
+  control::WholeBodyController controller_;
+};
+
+/// What mmsim.run and World.finish return.
+struct Result {
+  py::dict metrics;     // name -> float, in metrics.csv's order
+  py::dict timeseries;  // column name -> (rows,) float64
+  std::string status;   // "ok", or "qp_failures" when some QP1 was not optimal
+  long ticks = 0, qp_failures = 0;
+  double sim_time_s = 0.0, wall_time_s = 0.0;
+};
+
+/// timeseries.csv's columns kept in memory (scenario.cc): Add after each tick.
+class TimeseriesRecorder {
+ public:
+  TimeseriesRecorder(const scenario::Scenario& s, long num_ticks);
+  /// The tick just taken (`tick` is its index): kept every outputs.timeseries_every ticks.
+  void Add(long tick, const scenario::TickRecord& record);
+  /// Fills r.timeseries (and the rest of r from the summary).
+  Result ToResult(const scenario::RunSummary& summary, double wall_time_s) const;
+
+ private:
+  std::vector<scenario::TimeseriesColumn> columns_;
+  std::vector<std::vector<double>> values_;
+  long every_ = 1;
+};
+
+/// Circles as an (n, 5) [x, y, r, vx, vy] array, world frame (controller.cc).
+py::array_t<double> ObstacleArray(const std::vector<control::CircleObstacle>& obstacles);
 
 /// `obj` as a float64 vector of length n (n < 0: any length). Lists of numbers are accepted;
 /// an ndarray must already be float64. Throws py::value_error naming `name`.

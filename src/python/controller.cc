@@ -16,91 +16,116 @@ namespace {
 using control::ControllerInput;
 using control::ControllerOutput;
 
-// The controller refers to nothing outside itself (it copies the model), so a plain holder.
-class Controller {
- public:
-  Controller(const control::RobotModel& model, const scenario::Scenario& s)
-      : controller_(model, scenario::DeriveRunConfigs(s).controller) {
-    if (s.controller.arm_avoidance.enabled) {
-      // The arm's dampers need the scene's solids, which only the scenario run provides.
-      throw py::value_error("mmsim.Controller: controller.arm_avoidance is not supported from "
-                            "Python yet; run the scenario with mmsim.run");
-    }
-  }
-  ControllerOutput Update(const ControllerInput& input) {
-    py::gil_scoped_release release;
-    return controller_.Update(input);
-  }
-  void Reset() { controller_.Reset(); }
-  double dt() const { return controller_.config().dt; }
-
- private:
-  control::WholeBodyController controller_;
-};
-
 // Array attributes with checked setters: a wrong shape is a ValueError, not a TypeError.
 template <int N, typename Get>
 auto Setter(const char* name, Get get) {
-  return [name, get](ControllerInput& in, py::handle v) { get(in) = ToVector(v, name, N); };
+  return [name, get](Input& in, py::handle v) { get(in.in) = ToVector(v, name, N); };
 }
 
-ControllerInput FromMeasurement(const sim::Measurement& m, const Reference& ref) {
-  ControllerInput in;  // as the scenario's Experiment fills it (experiment.cc, Tick)
+std::vector<control::CircleObstacle> ToObstacles(py::handle v) {
+  const bool five = py::isinstance<py::array>(v) &&
+                    py::reinterpret_borrow<py::array>(v).ndim() == 2 &&
+                    py::reinterpret_borrow<py::array>(v).shape(1) == 5;
+  const Eigen::MatrixXd M = ToMatrix(v, five ? "obstacles (n, 5)" : "obstacles", -1, five ? 5 : 3);
+  std::vector<control::CircleObstacle> obstacles(M.rows());
+  for (Eigen::Index k = 0; k < M.rows(); ++k) {
+    if (!M.row(k).allFinite() || !(M(k, 2) >= 0.0)) {
+      throw py::value_error("obstacles: row " + std::to_string(k) +
+                            " must be finite with a radius >= 0");
+    }
+    obstacles[k].p_W = M.row(k).head<2>().transpose();
+    obstacles[k].r = M(k, 2);
+    if (five) obstacles[k].v_W = M.row(k).tail<2>().transpose();
+  }
+  return obstacles;
+}
+
+Input FromMeasurement(const Measurement& ms, const Reference& ref) {
+  Input input;  // as the scenario's Experiment fills it (experiment.cc, Sense)
+  control::ControllerInput& in = input.in;
   in.t = ref.t;
-  in.stamp.base = m.t;
-  in.stamp.joints = m.t;
-  in.stamp.wrench = m.t_ft;
-  in.q = m.q;
-  in.w_ee = m.w_ee;
+  in.stamp = ms.stamps;
+  in.q = ms.m.q;
+  in.w_ee = ms.m.w_ee;
   in.desired = ref.sample.pose;
   in.V_d = ref.sample.twist;
   in.w_d = ref.w_d;
-  return in;
+  input.obstacles = ms.obstacles;
+  input.solids = ms.solids;
+  return input;
 }
 
 }  // namespace
 
+py::array_t<double> ObstacleArray(const std::vector<control::CircleObstacle>& obstacles) {
+  py::array_t<double> a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(obstacles.size()), 5});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const control::CircleObstacle& o = obstacles[k];
+    const double row[5] = {o.p_W.x(), o.p_W.y(), o.r, o.v_W.x(), o.v_W.y()};
+    for (int c = 0; c < 5; ++c) w(k, c) = row[c];
+  }
+  return a;
+}
+
+Controller::Controller(const control::RobotModel& model, const scenario::Scenario& s)
+    : controller_(model, scenario::DeriveRunConfigs(s).controller) {}
+
+control::ControllerOutput Controller::Update(Input& input) {
+  const control::ControllerInput& in = input.Bound();
+  py::gil_scoped_release release;
+  return controller_.Update(in);
+}
+
 void BindController(py::module_& m) {
-  py::class_<ControllerInput>(m, "ControllerInput",
-                              "One control period's input: measurements and the reference. "
-                              "Obstacles are not settable from Python yet.")
+  py::class_<Input>(m, "ControllerInput",
+                    "One control period's input: measurements, obstacles and the reference.")
       .def(py::init<>())
       .def_static("from_measurement", &FromMeasurement, py::arg("measurement"),
                   py::arg("reference"),
                   "The input the scenario runner builds from World.measure() and "
-                  "World.reference() (stamps from the measurement).")
-      .def_readwrite("t", &ControllerInput::t, "s, the controller's clock")
-      .def_property("q", [](const ControllerInput& in) { return in.q; },
-                    Setter<9>("q", [](ControllerInput& in) -> auto& { return in.q; }),
+                  "World.reference(): stamps, obstacles and the arm's solids from the "
+                  "measurement.")
+      .def_property("t", [](const Input& in) { return in.in.t; },
+                    [](Input& in, double t) { in.in.t = t; }, "s, the controller's clock")
+      .def_property("q", [](const Input& in) { return in.in.q; },
+                    Setter<9>("q", [](control::ControllerInput& in) -> auto& { return in.q; }),
                     "(9,) [x_b, y_b, theta_b, q_arm] m, rad")
-      .def_property("w_ee", [](const ControllerInput& in) { return in.w_ee; },
-                    Setter<6>("w_ee", [](ControllerInput& in) -> auto& { return in.w_ee; }),
+      .def_property("w_ee", [](const Input& in) { return in.in.w_ee; },
+                    Setter<6>("w_ee", [](control::ControllerInput& in) -> auto& { return in.w_ee; }),
                     "(6,) measured wrench, world frame")
-      .def_property("V_d", [](const ControllerInput& in) { return in.V_d; },
-                    Setter<6>("V_d", [](ControllerInput& in) -> auto& { return in.V_d; }),
+      .def_property("V_d", [](const Input& in) { return in.in.V_d; },
+                    Setter<6>("V_d", [](control::ControllerInput& in) -> auto& { return in.V_d; }),
                     "(6,) feed-forward twist [v; omega], world frame")
-      .def_property("w_d", [](const ControllerInput& in) { return in.w_d; },
-                    Setter<6>("w_d", [](ControllerInput& in) -> auto& { return in.w_d; }),
+      .def_property("w_d", [](const Input& in) { return in.in.w_d; },
+                    Setter<6>("w_d", [](control::ControllerInput& in) -> auto& { return in.w_d; }),
                     "(6,) desired wrench")
-      .def_property("desired_p", [](const ControllerInput& in) { return in.desired.p; },
-                    Setter<3>("desired_p", [](ControllerInput& in) -> auto& { return in.desired.p; }),
+      .def_property("desired_p", [](const Input& in) { return in.in.desired.p; },
+                    Setter<3>("desired_p", [](control::ControllerInput& in) -> auto& { return in.desired.p; }),
                     "(3,) desired EE position, world frame")
       .def_property(
           "desired_quat", [](const ControllerInput& in) { return Wxyz(in.desired.q); },
-          [](ControllerInput& in, py::handle v) { in.desired.q = ToQuaternion(v, "desired_quat"); },
+          [](Input& in, py::handle v) { in.in.desired.q = ToQuaternion(v, "desired_quat"); },
           "(4,) desired EE orientation [w, x, y, z]")
       .def_property(
           "stamps",
-          [](const ControllerInput& in) {
-            return py::make_tuple(in.stamp.base, in.stamp.joints, in.stamp.wrench,
-                                  in.stamp.obstacles);
+          [](const Input& in) {
+            return py::make_tuple(in.in.stamp.base, in.in.stamp.joints, in.in.stamp.wrench,
+                                  in.in.stamp.obstacles);
           },
-          [](ControllerInput& in, py::handle v) {
+          [](Input& in, py::handle v) {
             const Eigen::VectorXd s = ToVector(v, "stamps", 4);
-            in.stamp = {s[0], s[1], s[2], s[3]};
+            in.in.stamp = {s[0], s[1], s[2], s[3]};
           },
           "(base, joints, wrench, obstacles) s: when each measurement was taken; the watchdog "
-          "holds stale ones against t");
+          "holds stale ones against t")
+      .def_property(
+          "obstacles", [](const Input& in) { return ObstacleArray(in.obstacles); },
+          [](Input& in, py::handle v) { in.obstacles = ToObstacles(v); },
+          "(n, 5) [x, y, r, vx, vy] world-frame circles for the base's dampers (8); set (n, 3) "
+          "[x, y, r] or (n, 5)")
+      .def_property_readonly("num_solids", [](const Input& in) { return in.solids.size(); },
+                             "the arm's known solids (table, barrel) from the measurement");
 
   py::class_<ControllerOutput>(m, "ControllerOutput", "u and the diagnostics of one Update.")
       .def_readonly("u", &ControllerOutput::u, "(9,) base (vx, vy, wz) in the base frame, arm rates")
@@ -117,7 +142,15 @@ void BindController(py::module_& m) {
       .def_readonly("num_active", &ControllerOutput::num_active)
       .def_property_readonly("fallback", [](const ControllerOutput& o) {
         return std::string(ToString(o.fallback)); }, "'none' or the safe command used")
-      .def_readonly("input_faults", &ControllerOutput::input_faults)
+      .def_readonly("input_faults", &ControllerOutput::input_faults,
+                    "bits of the watchdog's InputFault (watchdog.h) seen this tick")
+      .def_readonly("num_obstacle_rows", &ControllerOutput::num_obstacle_rows,
+                    "base damper rows (8) in the QP")
+      .def_readonly("num_arm_rows", &ControllerOutput::num_arm_rows, "arm damper rows")
+      .def_readonly("min_arm_distance_m", &ControllerOutput::min_arm_distance_m,
+                    "m, the nearest arm-solid distance within d_i (inf: none)")
+      .def_readonly("push_contact", &ControllerOutput::push_contact, "the push task's contact")
+      .def_readonly("n_push", &ControllerOutput::n_push, "(2,) the push direction")
       .def_readonly("solve_time_s", &ControllerOutput::solve_time_s);
 
   py::class_<Controller>(m, "Controller",

@@ -17,14 +17,6 @@ namespace {
 
 using scenario::Scenario;
 
-struct Result {
-  py::dict metrics;     // name -> float, in metrics.csv's order
-  py::dict timeseries;  // column name -> (rows,) float64
-  std::string status;   // "ok", or "qp_failures" when some QP1 was not optimal
-  long ticks = 0, qp_failures = 0;
-  double sim_time_s = 0.0, wall_time_s = 0.0;
-};
-
 // Calls a Python observer(t, q, u) each tick, with the GIL taken only for the call.
 class PyObserver : public scenario::RunObserver {
  public:
@@ -39,27 +31,19 @@ class PyObserver : public scenario::RunObserver {
 };
 
 Result Run(const Scenario& s, py::object observer) {
-  const std::vector<scenario::TimeseriesColumn> columns =
-      scenario::TimeseriesColumns(scenario::GroupsOf(s));
-  std::vector<std::vector<double>> values(columns.size());
-  scenario::RunSummary summary;
   std::optional<PyObserver> py_observer;
   if (!observer.is_none()) py_observer.emplace(observer);
   const auto start = std::chrono::steady_clock::now();
+  std::optional<TimeseriesRecorder> recorder;
+  scenario::RunSummary summary;
   {
     py::gil_scoped_release release;
     scenario::Experiment run(s, "");
-    const long rows = run.num_ticks() / s.outputs.timeseries_every + 1;
-    for (std::vector<double>& v : values) v.reserve(rows);
+    recorder.emplace(s, run.num_ticks());
     while (!run.done()) {
-      const bool keep = run.tick() % s.outputs.timeseries_every == 0;
+      const long k = run.tick();
       run.Tick(py_observer ? &*py_observer : nullptr);
-      if (keep) {
-        const scenario::TickRecord& record = run.last_record();
-        for (std::size_t c = 0; c < columns.size(); ++c) {
-          values[c].push_back(columns[c].get(record, columns[c].i));
-        }
-      }
+      recorder->Add(k, run.last_record());
       // Ctrl-C: Python's handler only sets a flag; look at it every simulated second or so.
       if (run.tick() % 128 == 0) {
         py::gil_scoped_acquire gil;
@@ -68,12 +52,34 @@ Result Run(const Scenario& s, py::object observer) {
     }
     summary = run.Finish();
   }
+  return recorder->ToResult(
+      summary, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace
+
+TimeseriesRecorder::TimeseriesRecorder(const Scenario& s, long num_ticks)
+    : columns_(scenario::TimeseriesColumns(scenario::GroupsOf(s))),
+      values_(columns_.size()),
+      every_(s.outputs.timeseries_every) {
+  for (std::vector<double>& v : values_) v.reserve(num_ticks / every_ + 1);
+}
+
+void TimeseriesRecorder::Add(long tick, const scenario::TickRecord& record) {
+  if (tick % every_ != 0) return;
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    values_[c].push_back(columns_[c].get(record, columns_[c].i));
+  }
+}
+
+Result TimeseriesRecorder::ToResult(const scenario::RunSummary& summary,
+                                    double wall_time_s) const {
   Result r;
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_time_s = wall_time_s;
   for (const auto& [name, value] : summary.metrics) r.metrics[py::str(name)] = value;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    r.timeseries[py::str(columns[c].name)] =
-        py::array_t<double>(static_cast<py::ssize_t>(values[c].size()), values[c].data());
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    r.timeseries[py::str(columns_[c].name)] =
+        py::array_t<double>(static_cast<py::ssize_t>(values_[c].size()), values_[c].data());
   }
   r.ticks = summary.ticks;
   r.qp_failures = summary.qp_failures;
@@ -81,8 +87,6 @@ Result Run(const Scenario& s, py::object observer) {
   r.status = summary.qp_failures == 0 ? "ok" : "qp_failures";
   return r;
 }
-
-}  // namespace
 
 void BindScenario(py::module_& m) {
   // The CLI prints ScenarioError::what() alone: the same text, file:line: key: what was wrong.
@@ -114,7 +118,7 @@ void BindScenario(py::module_& m) {
         py::arg("source_name") = "<string>", py::arg("overrides") = std::vector<std::string>{},
         "Loads a scenario from YAML text; errors name source_name as the file.");
 
-  py::class_<Result>(m, "Result", "What mmsim.run returns.")
+  py::class_<Result>(m, "Result", "What mmsim.run and World.finish return.")
       .def_readonly("metrics", &Result::metrics, "dict name -> float, as metrics.csv")
       .def_readonly("timeseries", &Result::timeseries,
                     "dict column -> (rows,) float64 array, as timeseries.csv's columns")

@@ -101,7 +101,8 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       controller_(model_, configs_.controller),
       trajectory_(scenario_.task.trajectory, StartPose(model_, StartQ(scenario_))),
       dt_(configs_.world.control_period_s),
-      num_ticks_(std::lround(scenario_.duration_s / dt_)) {
+      num_ticks_(std::lround(scenario_.duration_s / dt_)),
+      base_estimator_(configs_.controller.watchdog) {
   if (scenario_.human.enabled) human_.emplace(scenario_.human, world_, scenario_.seed);
   if (configs_.lidar_enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
   const sim::SceneConfig& env = scenario_.environment;
@@ -160,6 +161,13 @@ void Experiment::OpenOutputs() {
 }
 
 void Experiment::Tick(RunObserver* observer) {
+  Sense();
+  Act(controller_.Update(input_), observer);
+}
+
+const control::ControllerInput& Experiment::Sense() {
+  if (sensed_tick_ == tick_) return input_;
+  sensed_tick_ = tick_;
   const double t = tick_ * dt_;
   const sim::Measurement& m = world_.Measure();
   // What the controller sees: the measurement, stamped, after the injected faults.
@@ -178,19 +186,26 @@ void Experiment::Tick(RunObserver* observer) {
   if (perception_) {
     // The scan is placed where the controller believes the base is: the motion capture when
     // it is fresh and plausible, else the odometry (mm/control/watchdog.h).
-    const control::Vector3d base = controller_.BaseEstimate(input_);
+    const control::Vector3d base = base_estimator_.BaseEstimate(input_, last_u_);
     FaultInjector* faults = faults_ ? &*faults_ : nullptr;
     record_.new_scan = perception_->Update(&world_, base, t, faults);
     input_.obstacles = perception_->obstacles();
     input_.num_obstacles = perception_->num_obstacles();
     input_.stamp.obstacles = perception_->stamp();
+    base_estimator_.Check(input_, last_u_);  // as the controller's watchdog will
   }
   UpdateSolids();
-  const control::TrajectorySample ref = trajectory_.Evaluate(t);
-  input_.desired = ref.pose;
-  input_.V_d = ref.twist;
+  ref_ = trajectory_.Evaluate(t);
+  input_.desired = ref_.pose;
+  input_.V_d = ref_.twist;
   input_.w_d = DesiredWrench(scenario_.task, t);
-  const control::ControllerOutput& out = controller_.Update(input_);
+  return input_;
+}
+
+void Experiment::Act(const control::ControllerOutput& out, RunObserver* observer) {
+  if (sensed_tick_ != tick_) Sense();
+  const double t = tick_ * dt_;
+  last_u_ = out.u;
   if (!faults_) {
     world_.SetCommand(out.u);
   } else if (!faults_->DropCommand()) {  // a lost command: the servo keeps the previous one
@@ -202,14 +217,14 @@ void Experiment::Tick(RunObserver* observer) {
   const Eigen::Vector3d f_human =
       human_ ? human_->Apply(t, dt_, &world_) : Eigen::Vector3d::Zero().eval();
 
-  Record(t, measured_, ref, out, f_human);
+  Record(t, measured_, ref_, out, f_human);
   for (const std::unique_ptr<MetricAccumulator>& metric : metrics_) metric->Add(record_);
   if (timeseries_ && tick_ % scenario_.outputs.timeseries_every == 0) {
     timeseries_->Append(record_);
     timing_->Append(record_);
   }
   if (observer) {
-    observer->OnTick(TickView{t, &world_, &ref, &measured_, &input_, &out,
+    observer->OnTick(TickView{t, &world_, &ref_, &measured_, &input_, &out,
                               perception_ ? &perception_->scan() : nullptr});
   }
   // Moving posts where they are when the step ends: the physics meets them there, and the
@@ -240,8 +255,8 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
   if (scene_.has_barrel()) {
     r.barrel_yaw_rad = scene_.BarrelYaw(world_);
     r.f_barrel_N = scene_.BarrelContactForce(world_);
-    r.push_contact = controller_.push_task().in_contact();
-    r.n_push = controller_.push_task().n_push();
+    r.push_contact = out.push_contact;
+    r.n_push = out.n_push;
     r.perturbation_on = scene_.PerturbationActive(t);
   }
   r.clearance_m =

@@ -10,7 +10,8 @@
 #    namespace, where the kernel allows one), then: the consumer computes the EE pose from the
 #    installed URDF, the testbed consumer loads the installed MJCF; mmsim from the moved prefix
 #    reads its own model (a broken copy makes it fail, naming that copy), runs an installed
-#    scenario and `reproduce --seeds 1`; the mmsim unpacked from the DEB runs the scenario too.
+#    scenario and `reproduce --seeds 1`; the mmsim unpacked from the DEB runs the scenario too;
+#    the installed Python module imports and runs it.
 # The temporary folder is removed on every exit, failures included.
 set -euo pipefail
 
@@ -200,10 +201,35 @@ run_mmsim() {
     fail "no metrics.csv from the DEB's mmsim"
 }
 
+# The Python module, when the build made one: importable from the moved prefix with Debian's
+# python3, reading the installed data (the source tree is hidden), and in the DEB.
+run_python() {
+  [[ -n $(find "$build/python" -maxdepth 1 -name 'mmsim*.so' 2>/dev/null) ]] || {
+    step "no Python module in this build (MMSIM_BUILD_PYTHON off): not checked"
+    return
+  }
+  local so
+  so=$(find "$prefix" -name 'mmsim*.so' -path '*dist-packages*')
+  [[ -n $so ]] || fail "the Python module is not installed under $prefix/*/dist-packages"
+  grep -qE '/dist-packages/mmsim\..*\.so$' "$tmp/deb.list" || fail "the DEB has no Python module"
+  step "import mmsim from $(dirname "$so") and run an installed scenario"
+  run python.log env PYTHONPATH="$(dirname "$so")" /usr/bin/python3 -c "
+import os, sys, mmsim
+data = sys.argv[1]
+assert os.environ['MMSIM_DATA_DIR'] == data, os.environ['MMSIM_DATA_DIR']
+s = mmsim.load_scenario(data + '/$scenario_rel', overrides=['duration_s=0.4'])
+r = mmsim.run(s)
+assert r.status == 'ok' and r.ticks == 50, (r.status, r.ticks)
+print('python: ok,', r.ticks, 'ticks, rms', r.metrics['rms_pos_err_mm'], 'mm')
+" "$data"
+  cat "$tmp/python.log"
+}
+
 install_and_move
 check_debs
 build_consumer
 hide_source_data
 run_consumer
 run_mmsim
+run_python
 step "ok"

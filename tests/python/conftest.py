@@ -20,5 +20,5 @@ def figure8():
 def mmsim_cli():
     cli = BINARY_DIR / "mmsim"
     if not cli.exists():
-        pytest.skip("the mmsim CLI is not built")
+        pytest.fail(f"the mmsim CLI is not built: {cli} (build the project first)")
     return cli

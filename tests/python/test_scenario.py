@@ -79,3 +79,24 @@ def test_bad_override_and_missing_file(figure8):
         mmsim.load_scenario(str(figure8), overrides=["duration_s=-1"])
     with pytest.raises(Exception):
         mmsim.load_scenario("/nonexistent/scenario.yaml")
+
+
+def test_run_releases_the_gil(figure8):
+    # While a run is under way in another thread, this thread keeps running Python. With the
+    # GIL held, it would stand still for the whole run: its longest pause would be the run's
+    # wall time. Released, its pauses are the scheduler's (milliseconds).
+    import threading
+    import time
+    scenario = mmsim.load_scenario(str(figure8), overrides=["duration_s=40"])
+    results = []
+    worker = threading.Thread(target=lambda: results.append(mmsim.run(scenario)))
+    worker.start()
+    last = time.perf_counter()
+    longest = 0.0
+    while worker.is_alive():
+        now = time.perf_counter()
+        longest = max(longest, now - last)
+        last = now
+    worker.join()
+    assert results and results[0].ticks == 5000
+    assert longest < 0.5 * results[0].wall_time_s, (longest, results[0].wall_time_s)

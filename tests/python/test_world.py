@@ -74,9 +74,118 @@ def test_bad_input_is_a_value_error(short):
         inp.desired_quat = np.zeros(4)
 
 
-def test_unsupported_scenario_parts_are_refused(figure8):
-    with pytest.raises(ValueError, match="virtual human"):
-        mmsim.World(mmsim.load_scenario(str(figure8), overrides=["human.enabled=true"]))
+# Every part the runner puts between the world and the controller: lidar perception and
+# faults on the scan, a mocap jump (the scan is placed at the controller's base estimate), the
+# virtual human, the arm's solids (the barrel), moving posts.
+EVERY_PART = {
+    "lidar_ghosts": ("scenarios/faults/lidar_ghosts.yaml", ["duration_s=6"]),
+    "mocap_jump_slalom": ("scenarios/faults/mocap_jump_slalom.yaml", ["duration_s=8"]),
+    "command_drop": ("scenarios/faults/command_drop.yaml", ["duration_s=4"]),
+    "human": ("scenarios/paper/fig9_admittance_slalom.yaml", ["duration_s=3"]),
+    "arm_solids": ("scenarios/paper/fig11_pushing.yaml",
+                   ["duration_s=9", "controller.arm_avoidance.enabled=true"]),
+    "moving_posts": ("scenarios/moving/crossing.yaml", ["duration_s=5"]),
+}
+
+
+def drive(scenario, policy):
+    """Steps a World with policy(world, measurement, reference) -> what apply() takes."""
+    world = mmsim.World(scenario)
+    while not world.done:
+        world.apply(policy(world, world.measure(), world.reference()))
+        world.step()
+    return world.finish()
+
+
+@pytest.mark.parametrize("part", sorted(EVERY_PART))
+def test_every_scenario_part_reproduces_run_exactly(part):
+    from conftest import SOURCE_DIR
+    path, overrides = EVERY_PART[part]
+    scenario = mmsim.load_scenario(str(SOURCE_DIR / path), overrides=overrides)
+    expected = mmsim.run(scenario)
+    controller = mmsim.Controller(scenario)
+
+    def ours(world, m, ref):
+        assert world.measure().t == m.t  # a second call: the same readings
+        return controller.update(mmsim.ControllerInput.from_measurement(m, ref))
+
+    got = drive(scenario, ours)
+    assert got.metrics.keys() == expected.metrics.keys()
+    for name, value in expected.metrics.items():
+        assert got.metrics[name] == value or (np.isnan(value) and np.isnan(got.metrics[name])), name
+    assert got.timeseries.keys() == expected.timeseries.keys()
+    for column, values in expected.timeseries.items():
+        assert np.array_equal(got.timeseries[column], values, equal_nan=True), column
+
+
+def test_measurement_carries_the_scan_and_the_obstacles():
+    from conftest import SOURCE_DIR
+    scenario = mmsim.load_scenario(str(SOURCE_DIR / "scenarios/paper/fig8_slalom.yaml"))
+    world = mmsim.World(scenario)
+    controller = mmsim.Controller(scenario)
+    seen = 0
+    for _ in range(400):
+        m = world.measure()
+        seen = max(seen, m.obstacles.shape[0])
+        world.apply(controller.update(mmsim.ControllerInput.from_measurement(m, world.reference())))
+        world.step()
+    scan = m.scan
+    assert scan.ranges.shape == scan.angles.shape and scan.ranges.ndim == 1
+    finite = scan.ranges[np.isfinite(scan.ranges)]
+    assert finite.size > 0 and np.all((finite >= scan.range_min) & (finite <= scan.range_max))
+    assert seen > 0 and m.obstacles.shape[1] == 5
+    assert np.all(m.obstacles[:, 2] > 0)  # radii
+    assert m.stamps[3] <= m.t  # the obstacles' stamp: the scan they came from
+
+
+def test_a_python_controller_is_scored_like_ours(short):
+    # A plain u is recorded as a tick without QP failures, so the metrics compare directly.
+    result = drive(short, lambda world, m, ref: np.zeros(9))
+    assert result.metrics["qp_failures"] == 0
+    ours = mmsim.run(short).metrics["rms_pos_err_mm"]
+    assert result.metrics["rms_pos_err_mm"] > 5 * ours  # standing still misses the figure 8
+    assert result.ticks == 250
+    world = mmsim.World(short)
+    world.finish()
+    with pytest.raises(ValueError, match="finish"):
+        world.step()
+    world.reset()
+    world.step()
+    assert world.tick == 1
+
+
+def test_stepping_past_the_end_is_refused(figure8):
+    world = mmsim.World(mmsim.load_scenario(str(figure8), overrides=["duration_s=0.016"]))
+    world.step()
+    world.step()
+    assert world.done
+    with pytest.raises(ValueError, match="ticks are done"):
+        world.step()
+
+
+def test_obstacles_set_from_python_bend_the_command(short):
+    controller = mmsim.Controller(short)
+    world = mmsim.World(short)
+    m, ref = world.measure(), world.reference()
+    free = controller.update(mmsim.ControllerInput.from_measurement(m, ref)).u
+    inp = mmsim.ControllerInput.from_measurement(m, ref)
+    x, y, yaw = m.base_pose
+    c, s = np.cos(yaw), np.sin(yaw)
+    direction = np.array([[c, -s], [s, c]]) @ free[:2]  # u's base velocity is in the base frame
+    direction /= np.linalg.norm(direction)
+    # A post ahead of the base, its gap (0.05 m) inside d_s = 0.1 m: the damper (8) must
+    # turn the approach into a retreat.
+    ahead = np.array([x, y]) + (0.5 + 0.1 + 0.05) * direction
+    inp.obstacles = np.array([[ahead[0], ahead[1], 0.1]])
+    assert inp.obstacles.shape == (1, 5)
+    controller.reset()
+    damped = controller.update(inp)
+    speed = lambda u: (np.array([[c, -s], [s, c]]) @ u[:2]) @ direction
+    assert speed(free) > 0 and speed(damped.u) < 0
+    with pytest.raises(ValueError, match=r"obstacles: expected a float64 array of shape \(n, 3\)"):
+        inp.obstacles = np.zeros((2, 4))
+    with pytest.raises(ValueError, match="radius"):
+        inp.obstacles = np.array([[0.0, 0.0, np.nan]])
 
 
 @pytest.mark.skipif(not mmsim.HAVE_RENDERER, reason="built without the renderer")

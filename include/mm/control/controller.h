@@ -111,6 +111,9 @@ struct ControllerOutput {
   int num_arm_rows = 0;
   /// m: the nearest capsule-obstacle distance the arm dampers saw within d_i (+inf: none).
   double min_arm_distance_m = std::numeric_limits<double>::infinity();
+  /// The push task's (push.h) contact flag and direction after this tick (kPush only).
+  bool push_contact = false;
+  Vector2d n_push = Vector2d::UnitX();
 };
 
 class WholeBodyController {

@@ -5,6 +5,7 @@
 // directly.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,12 +44,32 @@ class Experiment {
   Experiment(const Experiment&) = delete;
   Experiment& operator=(const Experiment&) = delete;
 
-  /// One control period at t = tick() dt: measure, inject the scenario's faults into what the
-  /// controller sees, perceive, control, apply (unless a fault drops the command), record
-  /// (ground truth, and the measurement as the controller saw it), step.
-  /// `observer` (may be null) sees the tick before the step. Throws std::runtime_error when
-  /// the simulation becomes unstable; per-tick problems of the controller are counted.
+  /// One control period at t = tick() dt: Sense, Update the run's controller, Act on its
+  /// output. `observer` (may be null) sees the tick before the step. Throws
+  /// std::runtime_error when the simulation becomes unstable; per-tick problems of the
+  /// controller are counted.
   void Tick(RunObserver* observer = nullptr);
+
+  /// The first half of a tick, for a caller with its own controller (the Python World):
+  /// measure, inject the scenario's faults into what the controller sees, perceive, and build
+  /// the controller's input (obstacles, solids, reference). Idempotent within a tick: later
+  /// calls return the same input.
+  const control::ControllerInput& Sense();
+  /// The second half: apply `out.u` (unless a fault drops it), scripted forces and the
+  /// human, record (ground truth, and the measurement as the controller saw it), step.
+  /// Senses first if the tick was not sensed. `out` must stay valid until the next Act
+  /// (last_record() points at it).
+  void Act(const control::ControllerOutput& out, RunObserver* observer = nullptr);
+
+  /// This tick's measurement as the controller sees it (after the faults); valid after Sense.
+  const sim::Measurement& measured() const { return measured_; }
+  /// The latest lidar scan as the sensor took it; null without a lidar.
+  const sim::LidarScan* scan() const { return perception_ ? &perception_->scan() : nullptr; }
+  /// Bit i: the scenario's fault i is active this tick (after Sense).
+  std::uint64_t active_faults() const { return faults_ ? faults_->active() : 0; }
+  /// The task's reference at time t: the trajectory's sample and the desired wrench.
+  control::TrajectorySample ReferenceAt(double t) const { return trajectory_.Evaluate(t); }
+  control::Vector6d DesiredWrenchAt(double t) const { return DesiredWrench(scenario_.task, t); }
 
   /// The metrics of the ticks so far and the state after the last step; commits the output
   /// files. Call once, normally when done(). wall_time_s is left 0 (the caller times).
@@ -95,6 +116,14 @@ class Experiment {
   const TrackingMetrics* tracking_ = nullptr;                // in metrics_, for the summary
   std::optional<Timeseries> timeseries_, timing_;
   control::ControllerInput input_;
+  control::TrajectorySample ref_;  // this tick's reference (Sense)
+  // Where perception places the scan: the base pose the controller's watchdog would use
+  // (motion capture when fresh and plausible, else odometry). A watchdog of the same config
+  // fed the same inputs and commands as the controller's, so that it is the same estimate
+  // for our controller and a sensible one for any other (the Python World).
+  control::InputWatchdog base_estimator_;
+  control::Vector9d last_u_ = control::Vector9d::Zero();  // the command of the last Act
+  long sensed_tick_ = -1;          // the tick Sense last ran for
   sim::Measurement measured_;  // what the controller sees: the measurement after the faults
   TickRecord record_;
 };
