@@ -216,7 +216,7 @@ run_python() {
   run python.log env PYTHONPATH="$(dirname "$so")" /usr/bin/python3 -c "
 import os, sys, mmsim
 data = sys.argv[1]
-assert os.environ['MMSIM_DATA_DIR'] == data, os.environ['MMSIM_DATA_DIR']
+assert mmsim.data_dir() == data, mmsim.data_dir()
 s = mmsim.load_scenario(data + '/$scenario_rel', overrides=['duration_s=0.4'])
 r = mmsim.run(s)
 assert r.status == 'ok' and r.ticks == 50, (r.status, r.ticks)

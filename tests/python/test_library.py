@@ -107,3 +107,10 @@ def test_trajectory(model, figure8):
         mmsim.Trajectory("zigzag", 10.0, np.zeros(3))
     with pytest.raises(ValueError, match="start_p"):
         mmsim.Trajectory("line", 10.0, np.zeros(2))
+
+
+def test_data_dir_is_the_source_tree_in_a_build():
+    from conftest import SOURCE_DIR
+    import pathlib
+    assert pathlib.Path(mmsim.data_dir()).resolve() == SOURCE_DIR.resolve()
+    assert mmsim.__version__.count(".") == 2
