@@ -94,6 +94,10 @@ VideoWriter::VideoWriter(const VideoConfig& config) : config_(config) {
   if (config_.crf < 0 || config_.crf > 51) {
     throw std::invalid_argument("video: crf " + std::to_string(config_.crf) + ": expected 0..51");
   }
+  if (config_.threads < 0 || config_.threads > 64) {
+    throw std::invalid_argument("video: threads " + std::to_string(config_.threads) +
+                                ": expected 0..64");
+  }
   const std::string ffmpeg = FindExecutable(config_.ffmpeg);
   if (ffmpeg.empty()) {
     throw std::runtime_error("video: " + config_.ffmpeg +
@@ -122,6 +126,7 @@ VideoWriter::VideoWriter(const VideoConfig& config) : config_(config) {
       "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", Number(config_.fps), "-i", "pipe:0",
       // output: H.264 in yuv420p (plays everywhere), moov atom first for streaming
       "-an", "-c:v", "libx264", "-preset", "veryfast", "-crf", std::to_string(config_.crf),
+      "-threads", std::to_string(config_.threads),  // 0: ffmpeg's choice
       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

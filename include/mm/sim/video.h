@@ -18,6 +18,9 @@ struct VideoConfig {
   int height = 480;               ///< pixels, even
   double fps = 30.0;              ///< frames per second of the video clock, (0, 240]
   int crf = 23;                   ///< x264 quality (0 best .. 51 worst)
+  /// x264's threads, 0..64; 0 lets ffmpeg choose (about 1.5 a core: too many when several
+  /// videos are encoded at once, see render_quality.h ThreadsPerRender)
+  int threads = 0;
   std::string ffmpeg = "ffmpeg";  ///< executable, looked up on $PATH
 };
 
