@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "interrupt.h"
+#include "mm/sim/render_quality.h"
 #include "progress.h"
 #include "run_dir.h"
 #include "wall_clock.h"
@@ -145,18 +146,40 @@ void RunPool(const Jobs& jobs, int jobs_wanted, bool progress, const VideoOption
       jobs_wanted > 0 ? jobs_wanted : static_cast<int>(std::thread::hardware_concurrency());
   threads_n = std::max(1, std::min<int>(threads_n, static_cast<int>(runnable.size())));
 
+  // With videos the renders are the work (a frame costs as much as 3-10 s of simulation): the
+  // runs with a video go first, longest first, so that no long video starts last on one core
+  // while the others idle. Each of the threads_n parallel renders gets an equal share of the
+  // cores for llvmpipe's rasteriser and for x264, instead of each taking every core.
+  VideoOptions video = video_options;
+  const bool any_video =
+      std::any_of(runnable.begin(), runnable.end(), [](const Job* j) { return j->video; });
+  std::string video_note;
+  if (any_video) {
+    std::stable_sort(runnable.begin(), runnable.end(), [](const Job* a, const Job* b) {
+      if (a->video != b->video) return a->video;
+      return a->scenario->duration_s > b->scenario->duration_s;
+    });
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int share = sim::ThreadsPerRender(threads_n, cores);
+    const std::string lp = sim::UseRendererThreads(share);  // before any GL context exists
+    if (video.encoder_threads == 0) video.encoder_threads = share;
+    video_note = Format("; videos %dx%d, %s; LP_NUM_THREADS=%s, %d x264 thread%s each",
+                        video.width, video.height, DescribeLook(video).c_str(), lp.c_str(),
+                        video.encoder_threads, video.encoder_threads == 1 ? "" : "s");
+  }
+
   PoolReporter reporter(runnable, progress);
   std::atomic<std::size_t> next{0};
   std::atomic<int> workers_done{0};
   auto worker = [&] {
     // After SIGINT/SIGTERM no new run starts.
     for (std::size_t i = next++; i < runnable.size() && !Interrupted(); i = next++) {
-      RunJob(*runnable[i], video_options);
+      RunJob(*runnable[i], video);
     }
     ++workers_done;
   };
-  std::printf("Running %zu scenarios on %d threads into %s/\n", runnable.size(), threads_n,
-              out_dir.c_str());
+  std::printf("Running %zu scenarios on %d threads into %s/%s\n", runnable.size(), threads_n,
+              out_dir.c_str(), video_note.c_str());
   std::fflush(stdout);
   std::vector<std::thread> threads;
   for (int i = 0; i < threads_n; ++i) threads.emplace_back(worker);

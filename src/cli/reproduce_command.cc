@@ -317,7 +317,7 @@ Subcommand RegisterReproduceCommand(CLI::App& app, const std::string& command_li
   repro->add_flag("--video", args->video,
                   "Also record video.mp4 for the runs the plan says (the paper's: every figure "
                   "run but Fig. 10's, and the first seed's Table runs)");
-  args->video_flags.Register(repro, "640x360");
+  args->video_flags.Register(repro, sim::RenderQuality::kStandard);
   repro->add_option("--python", args->python,
                     "Python 3 with matplotlib for tools/report.py (default: $MMSIM_PYTHON, else "
                     "/usr/bin/python3)");

@@ -120,9 +120,11 @@ int RunCommand(const RunArgs& args, const VideoOptions& video_options) {
   PrintSummary(summary);
   if (video) {
     const double fps = video->render_seconds() > 0 ? video->frames() / video->render_seconds() : 0;
-    std::printf("Video: %s (%ld frames at %g fps, %dx%d, camera %s; rendering %.1f frames/s)\n",
-                video_options.path.c_str(), video->frames(), video_options.fps, video_options.width,
-                video_options.height, video_options.camera.c_str(), fps);
+    std::printf(
+        "Video: %s (%ld frames at %g fps, %dx%d, %s, camera %s; rendering %.1f frames/s)\n",
+        video_options.path.c_str(), video->frames(), video_options.fps, video_options.width,
+        video_options.height, DescribeLook(video_options).c_str(), video_options.camera.c_str(),
+        fps);
   }
   return kExitOk;
 }
@@ -140,7 +142,7 @@ Subcommand RegisterRunCommand(CLI::App& app) {
   run->add_option("--video", args->video_path,
                   "Also render the run off-screen (OSMesa) into this H.264 MP4 (needs ffmpeg); "
                   "the CSVs are the same with and without it");
-  args->video_flags.Register(run, "1280x720");
+  args->video_flags.Register(run, sim::RenderQuality::kHigh);
   return {run, [args] {
             VideoOptions video = args->video_flags.Options();  // checked even without --video
             video.path = args->video_path;

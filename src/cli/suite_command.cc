@@ -157,7 +157,7 @@ Subcommand RegisterSuiteCommand(CLI::App& app) {
   AddSetOption(suite, &args->overrides, " (every scenario)");
   AddNoProgressFlag(suite, &args->quiet);
   suite->add_flag("--video", args->video, "Also record OUT/<name>/video.mp4 for every run");
-  args->video_flags.Register(suite, "640x360");
+  args->video_flags.Register(suite, sim::RenderQuality::kStandard);
   return {suite, [args] { return SuiteCommand(*args, args->video_flags.Options()); }};
 }
 

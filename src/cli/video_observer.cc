@@ -34,6 +34,12 @@ void AppendTrail(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& p) 
 
 }  // namespace
 
+std::string DescribeLook(const VideoOptions& options) {
+  return options.quality + ": " + (options.shadows ? "shadows" : "no shadows") + ", " +
+         (options.samples > 0 ? std::to_string(options.samples) + "x anti-aliasing"
+                              : std::string("no anti-aliasing"));
+}
+
 void ParseSize(const std::string& text, int* width, int* height) {
   static const std::regex re("([0-9]{1,5})x([0-9]{1,5})");
   std::smatch m;
@@ -112,12 +118,16 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
   sim::RendererConfig config;
   config.width = options_.width;
   config.height = options_.height;
+  config.samples = options_.samples;
+  config.shadows = options_.shadows;
+  config.shadow_size = options_.shadow_size;
   renderer_ = std::make_unique<sim::Renderer>(world.model(), config);
   sim::VideoConfig video;
   video.path = options_.path;
   video.width = options_.width;
   video.height = options_.height;
   video.fps = options_.fps;
+  video.threads = options_.encoder_threads;
   writer_ = std::make_unique<sim::VideoWriter>(video);
 }
 

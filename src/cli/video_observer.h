@@ -23,7 +23,17 @@ struct VideoOptions {
   int width = 1280;
   int height = 720;
   std::string camera = "follow";  ///< a preset (fixed, follow, top) or an MJCF camera name
+  // The renderer's look (sim::RendererConfig), as --quality sets it; the defaults are "high".
+  std::string quality = "high";
+  int samples = 4;  ///< multisampling, 0: none
+  bool shadows = true;
+  int shadow_size = 2048;
+  int encoder_threads = 0;  ///< x264 threads (sim::VideoConfig::threads), 0: ffmpeg's choice
 };
+
+/// "draft: no shadows, no anti-aliasing", "high: shadows, 4x anti-aliasing": what the output
+/// lines say of a video's look.
+std::string DescribeLook(const VideoOptions& options);
 
 /// Parses "WIDTHxHEIGHT" (e.g. "1280x720"); throws std::invalid_argument.
 void ParseSize(const std::string& text, int* width, int* height);
