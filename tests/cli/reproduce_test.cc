@@ -221,7 +221,8 @@ TEST_F(CliTest, VideoDoesNotChangeTheCsvs) {
             "' --out video --set duration_s=1 --no-progress --video v.mp4 --fps 20 --size 320x240 "
             "--camera fixed");
   ASSERT_EQ(r.code, 0) << r.err << "\nOUT:" << r.out;
-  EXPECT_THAT(r.out, HasSubstr("Video: v.mp4 (20 frames at 20 fps, 320x240, camera fixed"));
+  EXPECT_THAT(r.out, HasSubstr("Video: v.mp4 (20 frames at 20 fps, 320x240, high: shadows, 4x "
+                               "anti-aliasing, camera fixed"));
   for (const char* file : {"timeseries.csv", "metrics.csv"}) {
     const std::string a = ReadFile(dir_ / "plain" / "figure8_pose" / file);
     const std::string b = ReadFile(dir_ / "video" / "figure8_pose" / file);
@@ -273,11 +274,83 @@ TEST_F(CliTest, VideoErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "s" / "line_pose" / "timeseries.csv"));
 }
 
+// --quality sets the renderer's look and the video's size; --size overrides the size only.
+TEST_F(CliTest, VideoQualityLevels) {
+  ASSERT_TRUE(Have("ffmpeg") && Have("ffprobe")) << "run tools/setup.sh";
+  const std::string scenario = (source_ / "scenarios/paper/table1/line_pose.yaml").string();
+  const std::string base =
+      "run '" + scenario + "' --out o --set duration_s=0.4 --fps 5 --no-progress --camera fixed";
+  struct Case {
+    std::string flags, line, width;
+  };
+  const Case cases[] = {
+      {"--quality draft", "640x480, draft: no shadows, no anti-aliasing", "640"},
+      {"--quality standard", "960x540, standard: no shadows, no anti-aliasing", "960"},
+      {"--quality high", "1280x720, high: shadows, 4x anti-aliasing", "1280"},
+      {"", "1280x720, high: shadows, 4x anti-aliasing", "1280"},  // run's default
+      {"--quality draft --size 320x240", "320x240, draft: no shadows, no anti-aliasing", "320"},
+      {"--size 320x240 --quality high", "320x240, high: shadows, 4x anti-aliasing", "320"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const std::string video = "q" + std::to_string(k++) + ".mp4";
+    const Result r = Mmsim(base + " --video " + video + " " + c.flags);
+    ASSERT_EQ(r.code, 0) << c.flags << ": " << r.err;
+    EXPECT_THAT(r.out, HasSubstr("Video: " + video + " (2 frames at 5 fps, " + c.line))
+        << c.flags;
+    const fs::path probe = dir_ / "probe.txt";
+    std::system(("ffprobe -v error -select_streams v:0 -show_entries stream=width -of "
+                 "default=nw=1 '" +
+                 (dir_ / video).string() + "' > '" + probe.string() + "'")
+                    .c_str());
+    EXPECT_THAT(ReadFile(probe), HasSubstr("width=" + c.width)) << c.flags;
+  }
+}
+
+// suite (and reproduce, through the same pool) default to standard, and share the cores out:
+// LP_NUM_THREADS and x264's threads per parallel video are on the first line.
+TEST_F(CliTest, SuiteVideosDefaultToStandardAndShareTheCores) {
+  ASSERT_TRUE(Have("ffmpeg")) << "run tools/setup.sh";
+  const fs::path suite = dir_ / "suite";
+  fs::create_directories(suite);
+  fs::copy(source_ / "scenarios/paper/table1/line_pose.yaml", suite / "line_pose.yaml");
+  fs::copy(source_ / "scenarios/paper/table1/line_position.yaml", suite / "line_position.yaml");
+  const Result r =
+      Mmsim("suite suite --out s --set duration_s=0.2 --fps 5 --video --jobs 2 --no-progress");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("on 2 threads into s/; videos 960x540, standard: no shadows, no "
+                               "anti-aliasing; LP_NUM_THREADS="));
+  EXPECT_THAT(r.out, HasSubstr("x264 thread"));
+  EXPECT_TRUE(fs::exists(dir_ / "s/line_pose/video.mp4"));
+  EXPECT_TRUE(fs::exists(dir_ / "s/line_position/video.mp4"));
+}
+
+TEST_F(CliTest, BadQualityNamesTheFlagAndTheChoices) {
+  const std::string scenario = (source_ / "scenarios/paper/table1/line_pose.yaml").string();
+  const fs::path suite = dir_ / "suite";
+  fs::create_directories(suite);
+  fs::copy(scenario, suite / "line_pose.yaml");
+  for (const std::string& command :
+       {"run '" + scenario + "' --out o --video v.mp4 --quality ultra",
+        std::string("suite suite --out s --video --quality ultra --no-progress"),
+        std::string("reproduce --out r --video --quality ultra --no-progress")}) {
+    const Result r = Mmsim(command);
+    EXPECT_EQ(r.code, 2) << command;
+    EXPECT_THAT(r.err, HasSubstr("--quality ultra: expected one of draft, standard, high"))
+        << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  EXPECT_FALSE(fs::exists(dir_ / "s"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
 TEST_F(CliTest, ReproduceHelp) {
   const Result r = Mmsim("reproduce --help");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("--out"));
   EXPECT_THAT(r.out, HasSubstr("--video"));
+  EXPECT_THAT(r.out, HasSubstr("--quality"));
   EXPECT_THAT(r.out, HasSubstr("--seeds"));
   EXPECT_THAT(r.out, HasSubstr("--scenarios"));
 }

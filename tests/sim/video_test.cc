@@ -152,8 +152,30 @@ TEST_F(VideoTest, BadConfigsAreRejected) {
   config.fps = 0;
   EXPECT_THROW(VideoWriter{config}, std::invalid_argument);
   config.fps = 30;
+  config.threads = 65;
+  EXPECT_THROW(VideoWriter{config}, std::invalid_argument);
+  config.threads = -1;
+  EXPECT_THROW(VideoWriter{config}, std::invalid_argument);
+  config.threads = 0;
   config.path = "";
   EXPECT_THROW(VideoWriter{config}, std::invalid_argument);
+}
+
+// x264 on one thread (as each of two parallel videos on two cores) makes the same kind of file.
+TEST_F(VideoTest, OneEncoderThread) {
+  ASSERT_FALSE(FindExecutable("ffmpeg").empty()) << "run tools/setup.sh";
+  VideoConfig config;
+  config.path = (dir_ / "one.mp4").string();
+  config.width = 160;
+  config.height = 120;
+  config.threads = 1;
+  {
+    VideoWriter video(config);
+    for (int k = 0; k < 10; ++k) video.AddFrame(Frame(160, 120, k).data());
+    video.Close();
+  }
+  ASSERT_TRUE(fs::exists(config.path));
+  EXPECT_GT(fs::file_size(config.path), 100u);
 }
 
 TEST(FindExecutableTest, SearchesPath) {
