@@ -7,6 +7,8 @@
 #   tools/run.sh                 results in ./results/{seed1,seed2,seed3,figures}/<scenario>/
 #   OUT=/tmp/r tools/run.sh
 #   tools/run.sh --video         also renders an MP4 of every figure run and of seed 1's Table runs
+#                                (--quality standard, the default; draft is quicker, high is the
+#                                look of `mmsim run --video`)
 # Extra arguments go to `mmsim reproduce` (see `mmsim reproduce --help`). The plots use Debian's
 # /usr/bin/python3 with python3-matplotlib (a pyenv python3 on PATH may lack it).
 set -euo pipefail
