@@ -87,7 +87,7 @@ def test_run_releases_the_gil(figure8):
     # wall time. Released, its pauses are the scheduler's (milliseconds).
     import threading
     import time
-    scenario = mmsim.load_scenario(str(figure8), overrides=["duration_s=40"])
+    scenario = mmsim.load_scenario(str(figure8), overrides=["duration_s=120"])  # ~0.5 s wall
     results = []
     worker = threading.Thread(target=lambda: results.append(mmsim.run(scenario)))
     worker.start()
@@ -98,5 +98,5 @@ def test_run_releases_the_gil(figure8):
         longest = max(longest, now - last)
         last = now
     worker.join()
-    assert results and results[0].ticks == 5000
+    assert results and results[0].ticks == 15000
     assert longest < 0.5 * results[0].wall_time_s, (longest, results[0].wall_time_s)
