@@ -64,7 +64,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 
 # ---- mm::control: Eigen + urdfdom only, never MuJoCo ------------------------------------
-file(GLOB MM_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cc)
+file(GLOB MM_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/control/*.cc
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/src/control/qp/*.cc)
 add_library(mm_control ${MM_CONTROL_SOURCES})
 add_library(mm::control ALIAS mm_control)
 set_target_properties(mm_control PROPERTIES EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)

@@ -18,74 +18,29 @@
 
 #include "mm/control/qp.h"
 
+#include "qp/qp_internal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 namespace mm::control {
-namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The size compiled in (N > 0) or the runtime one.
-template <int N>
-inline int Dim(int n) {
-  return N > 0 ? N : n;
-}
-
-// A constraint counts as violated when its slack is below -kFeasTol times its scale
-// (1 + |b| / ||n|| + ||x||_inf, all in the units of the normalised constraint). Rounding in the
-// slack of a constraint that the step just made active is about 1e-16 times that scale, so
-// 1e-10 leaves six orders of margin (no spurious re-adding of degenerate constraints) while
-// staying two orders below the 1e-8 accuracy the controller needs.
-constexpr double kFeasTol = 1e-10;
-
-// A new normal is linearly dependent on the working set when the part of L^-1 n outside the
-// span of the working set's (||d2||) is below kDepTol times ||L^-1 n||. Exactly dependent rows
-// (duplicates, lb == ub, bounds spanned by equalities) come out near 1e-16.
-constexpr double kDepTol = 1e-10;
-
-// Entries of the dual step r below kDualTol times ||r||_inf are rounding, not a direction in
-// which a multiplier decreases.
-constexpr double kDualTol = 1e-12;
-
-// Equalities that are linearly dependent on earlier ones are redundant when their residual is
-// below this times their scale, and inconsistent otherwise.
-constexpr double kEqTol = 1e-9;
-
-// True if every entry is finite: v * 0 is 0 for finite v and NaN for +-inf and NaN, and the
-// sum is a single vectorisable pass without branches.
-inline bool AllFinite(const double* v, int count) {
-  double acc = 0.0;
-  for (int i = 0; i < count; ++i) acc += v[i] * 0.0;
-  return acc == 0.0;
-}
-
-// in_work_ value of a constraint found redundant with the current working set.
-constexpr unsigned char kSetAside = 2;
-
-// a' b over len entries with four partial sums. g++ keeps a floating-point sum in source order
-// (no -ffast-math), so a plain loop is one chain of dependent adds; four chains let the
-// vectoriser pack them and keep the FMA units busy. With len known at compile time (N = 9)
-// the loop unrolls completely.
-inline double Dot(const double* __restrict a, const double* __restrict b, int len) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  int i = 0;
-  for (; i + 4 <= len; i += 4) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-    s2 += a[i + 2] * b[i + 2];
-    s3 += a[i + 3] * b[i + 3];
-  }
-  for (; i < len; ++i) s0 += a[i] * b[i];
-  return (s0 + s1) + (s2 + s3);
-}
-
-// The controller's size, the one worth a dedicated instantiation.
-constexpr int kFixedN = 9;
-
-}  // namespace
+using qp_internal::AllFinite;
+using qp_internal::ConstraintKind;
+using qp_internal::ConstraintRef;
+using qp_internal::DecodeConstraint;
+using qp_internal::Dim;
+using qp_internal::Dot;
+using qp_internal::kDepTol;
+using qp_internal::kDualTol;
+using qp_internal::kEqTol;
+using qp_internal::kFeasTol;
+using qp_internal::kFixedN;
+using qp_internal::kInf;
+using qp_internal::kSetAside;
+using qp_internal::SolveR;
 
 std::string_view ToString(QpStatus status) {
   switch (status) {
@@ -254,76 +209,6 @@ QpStatus QpSolver::Prepare(const QpProblem& p) {
 }
 
 template <int N>
-void QpSolver::FormJ() {
-  const int n = Dim<N>(n_);
-  EnsureJ0<N>();
-  std::memcpy(J_.data(), J0_.data(), sizeof(double) * n * n);
-  // The equalities' reflectors, if any: J = L^-T P_0 ... P_{r-1}.
-  for (int j = 0; j < refl_count_; ++j) ApplyReflectorToJ<N>(j, &V_[j * n], tau_[j]);
-  refl_count_ = 0;
-  j_ready_ = true;
-}
-
-template <int N>
-void QpSolver::EnsureJ0() {
-  const int n = Dim<N>(n_);
-  if (!j0_valid_) {
-    // J0 = L^-T: column j solves L' c = e_j, upper triangular.
-    const double* __restrict L = L_.data();
-    double* __restrict J = J0_.data();
-    for (int i = 0; i < n * n; ++i) J[i] = 0.0;
-    for (int j = 0; j < n; ++j) {
-      double* c = &J[j * n];
-      c[j] = l_inv_diag_[j];
-      for (int i = j - 1; i >= 0; --i) {
-        double v = 0.0;
-        for (int k = i + 1; k <= j; ++k) v -= L[i * n + k] * c[k];
-        c[i] = v * l_inv_diag_[i];
-      }
-    }
-    j0_valid_ = true;
-  }
-}
-
-template <int N>
-void QpSolver::ApplyReflectorToJ(int q, const double* v, double tau) {
-  // J2 <- J2 (I - tau v v') on columns q..n-1: w = J2 v column by column (contiguous), then
-  // J2 -= tau w v'.
-  const int n = Dim<N>(n_);
-  double* __restrict J = J_.data();
-  double* __restrict w = w_.data();
-  for (int i = 0; i < n; ++i) w[i] = 0.0;
-  for (int k = q; k < n; ++k) {
-    const double vk = v[k];
-    const double* ck = &J[k * n];
-    for (int i = 0; i < n; ++i) w[i] += ck[i] * vk;
-  }
-  for (int k = q; k < n; ++k) {
-    double* ck = &J[k * n];
-    const double f = tau * v[k];
-    for (int i = 0; i < n; ++i) ck[i] -= f * w[i];
-  }
-}
-
-template <int N>
-double QpSolver::MakeReflector(int q, double* tau) {
-  // The Householder reflection P = I - tau v v' on positions q..n-1 that maps d2 to beta e1;
-  // v overwrites d[q..n-1]. tau = 0 when d2 already is a multiple of e1.
-  const int n = Dim<N>(n_);
-  double* __restrict d = d_.data();
-  const double sigma = Dot(d + q + 1, d + q + 1, n - q - 1);
-  if (!(sigma > 0.0)) {
-    *tau = 0.0;
-    return d[q];
-  }
-  const double norm = std::sqrt(d[q] * d[q] + sigma);
-  const double alpha = d[q] >= 0.0 ? -norm : norm;  // no cancellation in v0
-  d[q] -= alpha;
-  *tau = 2.0 / (d[q] * d[q] + sigma);
-  return alpha;
-}
-
-template <int N>
 void QpSolver::ResetActive() {
   const int n = Dim<N>(n_);
   // x0 = -H^-1 g by forward and back substitution with L.
@@ -353,15 +238,44 @@ void QpSolver::ResetActive() {
 template <int N>
 double QpSolver::NormalDot(int c, const double* v) const {
   const int n = Dim<N>(n_);
-  if (c < n) return v[c];
-  if (c < 2 * n) return -v[c - n];
-  return Dot(&normals_[static_cast<size_t>(c - 2 * n) * n], v, n);
+  const ConstraintRef ref = DecodeConstraint(c, n);
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return v[ref.index];
+    case ConstraintKind::kUpper:
+      return -v[ref.index];
+    case ConstraintKind::kRow:
+      break;
+  }
+  return Dot(&normals_[static_cast<size_t>(ref.index) * n], v, n);
 }
 
 template <int N>
 double QpSolver::Rhs(int c) const {
-  const int n = Dim<N>(n_);
-  return c < n ? lb_[c] : (c < 2 * n ? -ub_[c - n] : rhs_[c - 2 * n]);
+  const ConstraintRef ref = DecodeConstraint(c, Dim<N>(n_));
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return lb_[ref.index];
+    case ConstraintKind::kUpper:
+      return -ub_[ref.index];
+    case ConstraintKind::kRow:
+      break;
+  }
+  return rhs_[ref.index];
+}
+
+template <int N>
+bool QpSolver::IsVacuous(int c) const {
+  const ConstraintRef ref = DecodeConstraint(c, Dim<N>(n_));
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return lb_[ref.index] == -kInf;
+    case ConstraintKind::kUpper:
+      return ub_[ref.index] == kInf;
+    case ConstraintKind::kRow:
+      break;
+  }
+  return sq_norm_[ref.index] == 0.0;
 }
 
 template <int N>
@@ -369,14 +283,15 @@ void QpSolver::ComputeD(int c) {
   const int n = Dim<N>(n_);
   const double* __restrict J = J_.data();
   double* __restrict d = d_.data();
-  if (c < 2 * n) {
+  const ConstraintRef ref = DecodeConstraint(c, n);
+  if (ref.is_bound()) {
     // A bound's normal is +-e_i, so J' n is +- row i of J.
-    const int i = c < n ? c : c - n;
-    const double sign = c < n ? 1.0 : -1.0;
+    const int i = ref.index;
+    const double sign = ref.kind == ConstraintKind::kLower ? 1.0 : -1.0;
     for (int j = 0; j < n; ++j) d[j] = sign * J[j * n + i];
     return;
   }
-  const double* __restrict a = &normals_[static_cast<size_t>(c - 2 * n) * n];
+  const double* __restrict a = &normals_[static_cast<size_t>(ref.index) * n];
   for (int j = 0; j < n; ++j) d[j] = Dot(&J[j * n], a, n);
 }
 
@@ -386,73 +301,6 @@ double QpSolver::D2Squared(double* d1sq) const {
   const double* d = d_.data();
   *d1sq = Dot(d, d, q_);
   return Dot(d + q_, d + q_, n - q_);
-}
-
-// ---- factor updates --------------------------------------------------------------------
-
-template <int N>
-void QpSolver::AddToFactor(int c) {
-  const int n = Dim<N>(n_);
-  const int q = q_;
-  const double* __restrict d = d_.data();
-  double* __restrict R = R_.data();
-  // One Householder reflection P on positions q..n-1 maps d2 to beta e1; J2 <- J2 P keeps
-  // J' n = [d1; beta; 0], so R gains the column [d1; beta]. A reflection costs about 4n(n-q)
-  // flops against 6n(n-q-1) for the equivalent chain of Givens rotations.
-  double tau;
-  const double beta = MakeReflector<N>(q, &tau);
-  if (tau != 0.0) ApplyReflectorToJ<N>(q, d, tau);
-  double* rc = &R[q * n];
-  for (int i = 0; i < q; ++i) rc[i] = d[i];
-  rc[q] = beta;
-  work_[q] = c;
-  in_work_[c] = 1;
-  q_ = q + 1;
-}
-
-template <int N>
-void QpSolver::DropFromFactor(int k) {
-  const int n = Dim<N>(n_);
-  double* __restrict J = J_.data();
-  double* __restrict R = R_.data();
-  in_work_[work_[k]] = 0;
-  if (set_aside_) {
-    // Constraints set aside as redundant were spanned by a working set that now shrinks.
-    const int total = 2 * n + num_in_ + num_eq_;
-    for (int c = 0; c < total; ++c)
-      if (in_work_[c] == kSetAside) in_work_[c] = 0;
-    set_aside_ = false;
-  }
-  const int q = q_ - 1;
-  for (int j = k; j < q; ++j) {
-    work_[j] = work_[j + 1];
-    u_[j] = u_[j + 1];
-    std::memcpy(&R[j * n], &R[(j + 1) * n], sizeof(double) * (j + 2));
-  }
-  q_ = q;
-  // Columns k..q-1 now carry one subdiagonal entry each; Givens rotations on rows (j, j+1)
-  // restore the triangle, and the same rotations on J's columns keep J = L^-T Q.
-  for (int j = k; j < q; ++j) {
-    const double a = R[j * n + j];
-    const double b = R[j * n + j + 1];
-    if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h, s = b / h;
-    R[j * n + j] = h;
-    R[j * n + j + 1] = 0.0;
-    for (int l = j + 1; l < q; ++l) {
-      const double ra = R[l * n + j], rb = R[l * n + j + 1];
-      R[l * n + j] = c * ra + s * rb;
-      R[l * n + j + 1] = -s * ra + c * rb;
-    }
-    double* ja = &J[j * n];
-    double* jb = &J[(j + 1) * n];
-    for (int i = 0; i < n; ++i) {
-      const double va = ja[i], vb = jb[i];
-      ja[i] = c * va + s * vb;
-      jb[i] = -s * va + c * vb;
-    }
-  }
 }
 
 template <int N>
@@ -469,11 +317,9 @@ void QpSolver::SolveOnWorkingSet() {
   double* __restrict u = u_.data();
   for (int j = 0; j < q; ++j) {
     const int c = work_[j];
-    double v = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
-    const double* rc = &R[j * n];
-    for (int i = 0; i < j; ++i) v -= rc[i] * w[i];
-    w[j] = v / rc[j];
+    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
   }
+  SolveR<true>(R, n, q, w);
   double* __restrict x = x_.data();
   std::memcpy(x, x0_.data(), sizeof(double) * n);
   for (int j = 0; j < q; ++j) {
@@ -481,11 +327,8 @@ void QpSolver::SolveOnWorkingSet() {
     const double wj = w[j];
     for (int i = 0; i < n; ++i) x[i] += wj * col[i];
   }
-  for (int j = q - 1; j >= 0; --j) {
-    double v = w[j];
-    for (int l = j + 1; l < q; ++l) v -= R[l * n + j] * u[l];
-    u[j] = v / R[j * n + j];
-  }
+  std::memcpy(u, w, sizeof(double) * q);
+  SolveR<false>(R, n, q, u);
 }
 
 // ---- the method --------------------------------------------------------------------------
@@ -510,7 +353,7 @@ bool QpSolver::AddEqualities() {
       skipped = true;
       continue;
     }
-    const int c = 2 * n + row;
+    const int c = qp_internal::RowId(row, n);
     const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
     // d = J0' a with J0 upper triangular. The explicit inverse, not a substitution with L:
     // R must come from the same L^-1 as the J that x and later steps are built from, or the
@@ -552,16 +395,11 @@ bool QpSolver::AddEqualities() {
     double* __restrict u = u_.data();
     for (int j = 0; j < q; ++j) {
       const int c = work_[j];
-      double v = rhs_[c - 2 * n] - NormalDot<N>(c, x0_.data());
-      const double* rc = &R[j * n];
-      for (int i = 0; i < j; ++i) v -= rc[i] * w[i];
-      w[j] = v / rc[j];
+      w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
     }
-    for (int j = q - 1; j >= 0; --j) {
-      double v = w[j];
-      for (int l = j + 1; l < q; ++l) v -= R[l * n + j] * u[l];
-      u[j] = v / R[j * n + j];
-    }
+    SolveR<true>(R, n, q, w);
+    std::memcpy(u, w, sizeof(double) * q);
+    SolveR<false>(R, n, q, u);
     double* __restrict y = z_.data();
     for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
     for (int j = q - 1; j >= 0; --j) {
@@ -582,7 +420,7 @@ bool QpSolver::AddEqualities() {
   for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x_[i]));
   for (int k = 0; k < num_eq_; ++k) {
     const int row = num_in_ + k;
-    const int c = 2 * n + row;
+    const int c = qp_internal::RowId(row, n);
     if (in_work_[c]) continue;
     const double r = NormalDot<N>(c, x_.data()) - rhs_[row];
     // Residual relative to the row's size: |r| <= tol (|b| + ||a|| (1 + ||x||)).
@@ -598,8 +436,7 @@ bool QpSolver::LoadWarmSet() {
   for (int idx = 0; idx < warm_count_; ++idx) {
     const int c = warm_active_[idx];
     if (in_work_[c] || q_ >= n) continue;
-    if (c < n ? lb_[c] == -kInf : c < 2 * n ? ub_[c - n] == kInf : sq_norm_[c - 2 * n] == 0.0)
-      continue;
+    if (IsVacuous<N>(c)) continue;
     if (!j_ready_) FormJ<N>();
     ComputeD<N>(c);
     double d1sq;
@@ -653,18 +490,19 @@ QpSolver::Outcome QpSolver::Iterate() {
       const double s_hi = ub[i] - x[i];
       if (s_hi < -(base_tol + kFeasTol * std::abs(ub[i])) && s_hi < worst && !in_work_[n + i]) {
         worst = s_hi;
-        p = n + i;
+        p = qp_internal::UpperBoundId(i, n);
       }
     }
     for (int j = 0; j < num_in_; ++j) {
-      const double s = NormalDot<N>(2 * n + j, x) - rhs_[j];
-      if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[2 * n + j]) continue;
+      const int c = qp_internal::RowId(j, n);
+      const double s = NormalDot<N>(c, x) - rhs_[j];
+      if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[c]) continue;
       // Normalise only the (rare) rows with negative slack.
       const double inv = 1.0 / std::sqrt(sq_norm_[j]);
       const double sn = s * inv;
       if (sn < -(base_tol + kFeasTol * std::abs(rhs_[j]) * inv) && sn < worst) {
         worst = sn;
-        p = 2 * n + j;
+        p = c;
       }
     }
     if (p < 0) return Outcome::kOptimal;
@@ -680,13 +518,10 @@ QpSolver::Outcome QpSolver::Iterate() {
       const double d2sq = D2Squared<N>(&d1sq);
       const bool dependent = d2sq <= kDepTol * kDepTol * (d1sq + d2sq);
       // Dual step r = R^-1 d1: moving along z changes the working set's multipliers by -t r.
+      std::memcpy(r_.data(), d_.data(), sizeof(double) * q);
+      SolveR<false>(R_.data(), n, q, r_.data());
       double rmax = 0.0;
-      for (int j = q - 1; j >= 0; --j) {
-        double v = d_[j];
-        for (int l = j + 1; l < q; ++l) v -= R_[l * n + j] * r_[l];
-        r_[j] = v / R_[j * n + j];
-        if (j >= q_eq_) rmax = std::max(rmax, std::abs(r_[j]));
-      }
+      for (int j = q_eq_; j < q; ++j) rmax = std::max(rmax, std::abs(r_[j]));
       // Partial step t1: the first inequality multiplier to reach zero.
       double t1 = kInf;
       int k = -1;
@@ -710,7 +545,8 @@ QpSolver::Outcome QpSolver::Iterate() {
           rb_abs += std::abs(v);
         }
         const double bp = Rhs<N>(p);
-        const double inv = p < 2 * n ? 1.0 : 1.0 / std::sqrt(sq_norm_[p - 2 * n]);
+        const ConstraintRef pref = DecodeConstraint(p, n);
+        const double inv = pref.is_bound() ? 1.0 : 1.0 / std::sqrt(sq_norm_[pref.index]);
         const double dep_tol = kEqTol * (1.0 + xnorm + (std::abs(bp) + rb_abs) * inv);
         if ((rb - bp) * inv >= -dep_tol) {
           // Redundant with the working set: set it aside until the working set shrinks. A
@@ -847,17 +683,18 @@ void QpSolver::WriteSolution(QpStatus status) {
     const int c = work_[j];
     const double u = u_[j];
     ub_sum += u * Rhs<N>(c);
-    if (c < n) {
-      s.y_bounds[c] = -u;
-      s.active_set.push_back(c);
-    } else if (c < 2 * n) {
-      s.y_bounds[c - n] = u;
-      s.active_set.push_back(c - n);
-    } else if (c - 2 * n < num_in_) {
-      s.y_in[c - 2 * n] = u;
-      s.active_set.push_back(n + c - 2 * n);
+    const ConstraintRef ref = DecodeConstraint(c, n);
+    if (ref.kind == ConstraintKind::kLower) {
+      s.y_bounds[ref.index] = -u;
+      s.active_set.push_back(ref.index);
+    } else if (ref.kind == ConstraintKind::kUpper) {
+      s.y_bounds[ref.index] = u;
+      s.active_set.push_back(ref.index);
+    } else if (ref.index < num_in_) {
+      s.y_in[ref.index] = u;
+      s.active_set.push_back(n + ref.index);
     } else {
-      s.y_eq[c - 2 * n - num_in_] = -u;
+      s.y_eq[ref.index - num_in_] = -u;
     }
   }
   double gx = 0.0;

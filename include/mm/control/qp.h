@@ -102,7 +102,9 @@ class QpSolver {
  private:
   // Goldfarb-Idnani dual active set (Math. Programming 27, 1983). All constraints are held in
   // the form n_c' x >= b_c; internal ids: [0, n) lower bounds, [n, 2n) upper bounds,
-  // 2n + j the general row j of normals_ (inequality rows first, then equalities).
+  // 2n + j the general row j of normals_ (inequality rows first, then equalities), decoded
+  // in one place (src/control/qp/qp_internal.h). The factor's update and downdate live in
+  // src/control/qp/factor.cc.
   // Active constraints' normals N (n x q) are factored as L^-1 N = Q [R; 0] with H = L L', and
   // J = L^-T Q is kept explicitly, so the primal step is z = J2 J2' n_p and the dual step
   // r = R^-1 J1' n_p. All buffers below are raw arrays sized in Setup, so Solve never
@@ -135,6 +137,8 @@ class QpSolver {
   double NormalDot(int c, const double* v) const;  // n_c' v
   template <int N>
   double Rhs(int c) const;  // b_c
+  template <int N>
+  bool IsVacuous(int c) const;  // an infinite bound or a zero row: never binds
   template <int N>
   double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
   template <int N>
