@@ -40,6 +40,7 @@ using qp_internal::kFeasTol;
 using qp_internal::kFixedN;
 using qp_internal::kInf;
 using qp_internal::kSetAside;
+using qp_internal::MakeReflector;
 using qp_internal::SolveR;
 
 std::string_view ToString(QpStatus status) {
@@ -125,7 +126,33 @@ void QpSolver::ResetWarmStart() {
   warm_num_in_ = warm_num_eq_ = -1;
 }
 
+namespace {
+
+// Asks for every cache line of an array the solve is about to read. The problem's arrays are
+// separate heap blocks that a caller fills and then hands over, often cold in the cache (a
+// benchmark walking through recorded problems, a controller between ticks); the reads in
+// Prepare form dependent chains, so without this each miss waits for the previous one.
+inline void Prefetch(const double* p, Eigen::Index count) {
+  const char* c = reinterpret_cast<const char*>(p);
+  const char* end = reinterpret_cast<const char*>(p + count);
+  for (; c < end; c += 64) __builtin_prefetch(c);
+}
+
+}  // namespace
+
 const QpSolution& QpSolver::Solve(const QpProblem& problem) {
+  Prefetch(problem.H.data(), problem.H.size());
+  Prefetch(problem.g.data(), problem.g.size());
+  Prefetch(problem.lb.data(), problem.lb.size());
+  Prefetch(problem.ub.data(), problem.ub.size());
+  if (problem.num_in > 0) {
+    Prefetch(problem.A_in.data(), problem.A_in.size());
+    Prefetch(problem.b_in.data(), problem.b_in.size());
+  }
+  if (problem.num_eq > 0) {
+    Prefetch(problem.A_eq.data(), problem.A_eq.size());
+    Prefetch(problem.b_eq.data(), problem.b_eq.size());
+  }
   if (n_ == kFixedN)
     SolveImpl<kFixedN>(problem);
   else
@@ -203,6 +230,13 @@ QpStatus QpSolver::Prepare(const QpProblem& p) {
       L[j * n + i] = v * inv;
     }
   }
+  // A diagonal H (the hierarchical stage's 2 R) gives a diagonal L and J0 = L^-T: the products
+  // with them below then skip the zeros, with the same values (adding exact zeros changes
+  // nothing).
+  bool diagonal = true;
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) diagonal &= H[j * n + i] == 0.0;
+  h_diagonal_ = diagonal;
   std::memcpy(h_cache_.data(), H, sizeof(double) * n * n);
   h_cache_valid_ = true;
   return QpStatus::kOptimal;
@@ -215,15 +249,19 @@ void QpSolver::ResetActive() {
   const double* __restrict L = L_.data();
   const double* __restrict dinv = l_inv_diag_.data();
   double* __restrict x0 = x0_.data();
-  for (int i = 0; i < n; ++i) {
-    double v = -g_[i];
-    for (int k = 0; k < i; ++k) v -= L[k * n + i] * x0[k];
-    x0[i] = v * dinv[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double v = x0[i];
-    for (int k = i + 1; k < n; ++k) v -= L[i * n + k] * x0[k];
-    x0[i] = v * dinv[i];
+  if (h_diagonal_) {
+    for (int i = 0; i < n; ++i) x0[i] = (-g_[i] * dinv[i]) * dinv[i];
+  } else {
+    for (int i = 0; i < n; ++i) {
+      double v = -g_[i];
+      for (int k = 0; k < i; ++k) v -= L[k * n + i] * x0[k];
+      x0[i] = v * dinv[i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      double v = x0[i];
+      for (int k = i + 1; k < n; ++k) v -= L[i * n + k] * x0[k];
+      x0[i] = v * dinv[i];
+    }
   }
   std::memcpy(x_.data(), x0, sizeof(double) * n);
   q_ = q_eq_ = 0;
@@ -360,7 +398,11 @@ bool QpSolver::AddEqualities() {
     // equalities' residuals grow with cond(L).
     // (J0 is stored in full, zeros included: a full-length dot of known size is cheaper
     // than a triangular one of varying size.)
-    for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
+    if (h_diagonal_) {
+      for (int j = 0; j < n; ++j) d[j] = J0[j * n + j] * a[j];
+    } else {
+      for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
+    }
     const int q = q_;
     for (int j = 0; j < q; ++j) {
       const double* __restrict v = &V_[j * n];
@@ -374,7 +416,7 @@ bool QpSolver::AddEqualities() {
       continue;
     }
     double tau;
-    const double beta = MakeReflector<N>(q, &tau);
+    const double beta = MakeReflector(d, q, n, &tau);
     double* __restrict v = &V_[q * n];
     for (int i = q; i < n; ++i) v[i] = d[i];
     tau_[q] = tau;
@@ -409,10 +451,14 @@ bool QpSolver::AddEqualities() {
     }
     double* __restrict x = x_.data();  // x = x0 + J0 y
     std::memcpy(x, x0_.data(), sizeof(double) * n);
-    for (int j = 0; j < n; ++j) {
-      const double* __restrict col = &J0[j * n];
-      const double yj = y[j];
-      for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
+    if (h_diagonal_) {
+      for (int i = 0; i < n; ++i) x[i] += J0[i * n + i] * y[i];
+    } else {
+      for (int j = 0; j < n; ++j) {
+        const double* __restrict col = &J0[j * n];
+        const double yj = y[j];
+        for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
+      }
     }
   }
   if (!skipped) return true;

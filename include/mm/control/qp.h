@@ -144,8 +144,6 @@ class QpSolver {
   template <int N>
   void AddToFactor(int c);  // appends c; d_ must hold J' n_c
   template <int N>
-  double MakeReflector(int q, double* tau);  // on d_[q..n): returns beta
-  template <int N>
   void ApplyReflectorToJ(int q, const double* v, double tau);
   template <int N>
   void DropFromFactor(int k);  // removes working-set position k
@@ -161,6 +159,7 @@ class QpSolver {
 
   std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
   bool h_cache_valid_ = false;
+  bool h_diagonal_ = false;         // H (so L and J0) diagonal: the hierarchical stage's 2 R
   std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
   std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
   std::vector<double> J0_;          // n x n, L^-T (upper triangular), valid if j0_valid_

@@ -15,6 +15,7 @@ namespace mm::control {
 using qp_internal::Dim;
 using qp_internal::Dot;
 using qp_internal::kSetAside;
+using qp_internal::MakeReflector;
 
 template <int N>
 void QpSolver::EnsureJ0() {
@@ -69,34 +70,16 @@ void QpSolver::ApplyReflectorToJ(int q, const double* v, double tau) {
 }
 
 template <int N>
-double QpSolver::MakeReflector(int q, double* tau) {
-  // The Householder reflection P = I - tau v v' on positions q..n-1 that maps d2 to beta e1;
-  // v overwrites d[q..n-1]. tau = 0 when d2 already is a multiple of e1.
-  const int n = Dim<N>(n_);
-  double* __restrict d = d_.data();
-  const double sigma = Dot(d + q + 1, d + q + 1, n - q - 1);
-  if (!(sigma > 0.0)) {
-    *tau = 0.0;
-    return d[q];
-  }
-  const double norm = std::sqrt(d[q] * d[q] + sigma);
-  const double alpha = d[q] >= 0.0 ? -norm : norm;  // no cancellation in v0
-  d[q] -= alpha;
-  *tau = 2.0 / (d[q] * d[q] + sigma);
-  return alpha;
-}
-
-template <int N>
 void QpSolver::AddToFactor(int c) {
   const int n = Dim<N>(n_);
   const int q = q_;
-  const double* __restrict d = d_.data();
   double* __restrict R = R_.data();
   // One Householder reflection P on positions q..n-1 maps d2 to beta e1; J2 <- J2 P keeps
   // J' n = [d1; beta; 0], so R gains the column [d1; beta]. A reflection costs about 4n(n-q)
   // flops against 6n(n-q-1) for the equivalent chain of Givens rotations.
   double tau;
-  const double beta = MakeReflector<N>(q, &tau);
+  const double beta = MakeReflector(d_.data(), q, n, &tau);
+  const double* __restrict d = d_.data();
   if (tau != 0.0) ApplyReflectorToJ<N>(q, d, tau);
   double* rc = &R[q * n];
   for (int i = 0; i < q; ++i) rc[i] = d[i];
@@ -156,7 +139,6 @@ void QpSolver::DropFromFactor(int k) {
   template void QpSolver::EnsureJ0<N>();                         \
   template void QpSolver::FormJ<N>();                            \
   template void QpSolver::ApplyReflectorToJ<N>(int, const double*, double); \
-  template double QpSolver::MakeReflector<N>(int, double*);      \
   template void QpSolver::AddToFactor<N>(int);                   \
   template void QpSolver::DropFromFactor<N>(int);
 MM_QP_INSTANTIATE_FACTOR(qp_internal::kFixedN)

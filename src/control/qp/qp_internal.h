@@ -9,6 +9,7 @@
 // Goldfarb-Idnani (Math. Programming 27, 1983), not from any other code.
 #pragma once
 
+#include <cmath>
 #include <limits>
 
 #include "mm/control/qp.h"
@@ -72,6 +73,21 @@ inline double Dot(const double* __restrict a, const double* __restrict b, int le
   }
   for (; i < len; ++i) s0 += a[i] * b[i];
   return (s0 + s1) + (s2 + s3);
+}
+
+// The Householder reflection P = I - tau v v' on positions q..n-1 of d that maps d[q..n) to
+// beta e1; v overwrites d[q..n). Returns beta; tau = 0 when d[q..n) already is a multiple of e1.
+inline double MakeReflector(double* __restrict d, int q, int n, double* tau) {
+  const double sigma = Dot(d + q + 1, d + q + 1, n - q - 1);
+  if (!(sigma > 0.0)) {
+    *tau = 0.0;
+    return d[q];
+  }
+  const double norm = std::sqrt(d[q] * d[q] + sigma);
+  const double alpha = d[q] >= 0.0 ? -norm : norm;  // no cancellation in v0
+  d[q] -= alpha;
+  *tau = 2.0 / (d[q] * d[q] + sigma);
+  return alpha;
 }
 
 // ---- constraint ids ----------------------------------------------------------------------
