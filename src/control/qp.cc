@@ -107,6 +107,7 @@ void QpSolver::Setup(int n, int max_in, int max_eq, QpSettings settings) {
   u_.assign(n, 0.0);
   work_.assign(n, 0);
   in_work_.assign(2 * n + m, 0);
+  eq_d_.assign(static_cast<size_t>(n) * max_eq, 0.0);
   warm_active_.assign(n, 0);
   warm_count_ = 0;
   warm_num_in_ = warm_num_eq_ = -1;
@@ -383,7 +384,25 @@ bool QpSolver::AddEqualities() {
   const int n = Dim<N>(n_);
   EnsureJ0<N>();
   const double* __restrict J0 = J0_.data();
-  double* __restrict d = d_.data();
+  double* __restrict D = eq_d_.data();  // column k: J0' a_k, then reflected as the factor grows
+  // d_k = J0' a_k with J0 upper triangular. The explicit inverse, not a substitution with L:
+  // R must come from the same L^-1 as the J that x and later steps are built from, or the
+  // equalities' residuals grow with cond(L). (J0 is stored in full, zeros included: a
+  // full-length dot of known size is cheaper than a triangular one of varying size.)
+  for (int k = 0; k < num_eq_; ++k) {
+    const int row = num_in_ + k;
+    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
+    double* __restrict d = &D[k * n];
+    if (h_diagonal_) {
+      for (int j = 0; j < n; ++j) d[j] = J0[j * n + j] * a[j];
+    } else {
+      for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
+    }
+  }
+  // Householder QR of [d_0 .. d_k], right-looking: each new reflector is applied at once to
+  // every later column, whose dots are independent of each other (the left-looking order, one
+  // column through all earlier reflectors, is one long dependent chain). Each column still
+  // meets the same reflectors in the same order, so the values are the same.
   bool skipped = false;
   for (int k = 0; k < num_eq_; ++k) {
     const int row = num_in_ + k;
@@ -392,25 +411,10 @@ bool QpSolver::AddEqualities() {
       continue;
     }
     const int c = qp_internal::RowId(row, n);
-    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
-    // d = J0' a with J0 upper triangular. The explicit inverse, not a substitution with L:
-    // R must come from the same L^-1 as the J that x and later steps are built from, or the
-    // equalities' residuals grow with cond(L).
-    // (J0 is stored in full, zeros included: a full-length dot of known size is cheaper
-    // than a triangular one of varying size.)
-    if (h_diagonal_) {
-      for (int j = 0; j < n; ++j) d[j] = J0[j * n + j] * a[j];
-    } else {
-      for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
-    }
+    double* __restrict d = &D[k * n];
     const int q = q_;
-    for (int j = 0; j < q; ++j) {
-      const double* __restrict v = &V_[j * n];
-      const double t = tau_[j] * Dot(v + j, d + j, n - j);
-      for (int i = j; i < n; ++i) d[i] -= t * v[i];
-    }
-    double d1sq;
-    const double d2sq = D2Squared<N>(&d1sq);
+    const double d1sq = Dot(d, d, q);
+    const double d2sq = Dot(d + q, d + q, n - q);
     if (d2sq <= kDepTol * kDepTol * (d1sq + d2sq)) {
       skipped = true;
       continue;
@@ -428,6 +432,11 @@ bool QpSolver::AddEqualities() {
     q_ = q + 1;
     ++q_eq_;
     refl_count_ = q_;
+    for (int k2 = k + 1; k2 < num_eq_; ++k2) {
+      double* __restrict d2 = &D[k2 * n];
+      const double t = tau * Dot(v + q, d2 + q, n - q);
+      for (int i = q; i < n; ++i) d2[i] -= t * v[i];
+    }
   }
   if (q_ > 0) {
     // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].

@@ -169,6 +169,7 @@ class QpSolver {
   std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
   std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
   std::vector<double> tau_;          // n: its scale
+  std::vector<double> eq_d_;         // n x max_eq: the equality phase's columns J0' a_k
   int refl_count_ = 0;               // reflectors not yet applied to J (J not formed)
   std::vector<double> normals_;      // (max_in + max_eq) x n, row-major, n' x >= b form
   std::vector<double> rhs_;          // max_in + max_eq
