@@ -268,6 +268,7 @@ void QpSolver::ResetActive() {
   q_ = q_eq_ = 0;
   refl_count_ = 0;
   j_ready_ = false;
+  ws_solved_ = false;
   std::memset(in_work_.data(), 0, 2 * n + num_in_ + num_eq_);
   set_aside_ = false;
 }
@@ -368,6 +369,7 @@ void QpSolver::SolveOnWorkingSet() {
   }
   std::memcpy(u, w, sizeof(double) * q);
   SolveR<false>(R, n, q, u);
+  ws_solved_ = true;
 }
 
 // ---- the method --------------------------------------------------------------------------
@@ -561,6 +563,7 @@ QpSolver::Outcome QpSolver::Iterate() {
       }
     }
     if (p < 0) return Outcome::kOptimal;
+    ws_solved_ = false;  // x and u move from here on
     if (!j_ready_) FormJ<N>();
 
     double up = 0.0;  // multiplier of p while it is being added
@@ -657,7 +660,8 @@ QpSolver::Outcome QpSolver::Run(bool warm) {
   if (warm && !LoadWarmSet<N>()) return Outcome::kIterationLimit;
   const Outcome out = Iterate<N>();
   // Without J only x0 or the equalities' direct solve was used: x is exact already.
-  if (out == Outcome::kOptimal && j_ready_) SolveOnWorkingSet<N>();
+  // After a warm set that needed no change, x and u are that direct solve's already.
+  if (out == Outcome::kOptimal && j_ready_ && !ws_solved_) SolveOnWorkingSet<N>();
   return out;
 }
 

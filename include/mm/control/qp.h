@@ -166,6 +166,7 @@ class QpSolver {
   bool j0_valid_ = false;
   std::vector<double> J_;            // n x n, L^-T Q for the current working set
   bool j_ready_ = false;             // J_ formed in this Solve
+  bool ws_solved_ = false;           // x_, u_ are SolveOnWorkingSet's for the current factor
   std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
   std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
   std::vector<double> tau_;          // n: its scale
