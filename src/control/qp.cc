@@ -38,6 +38,8 @@ using qp_internal::kDualTol;
 using qp_internal::kEqTol;
 using qp_internal::kFeasTol;
 using qp_internal::kFixedN;
+using qp_internal::kGramPivotTol;
+using qp_internal::kGramRefineTol;
 using qp_internal::kInf;
 using qp_internal::kSetAside;
 using qp_internal::MakeReflector;
@@ -269,6 +271,7 @@ void QpSolver::ResetActive() {
   refl_count_ = 0;
   j_ready_ = false;
   ws_solved_ = false;
+  eq_solve_pending_ = false;
   std::memset(in_work_.data(), 0, 2 * n + num_in_ + num_eq_);
   set_aside_ = false;
 }
@@ -375,7 +378,45 @@ void QpSolver::SolveOnWorkingSet() {
 // ---- the method --------------------------------------------------------------------------
 
 template <int N>
-bool QpSolver::AddEqualities() {
+void QpSolver::SolveEqualities() {
+  const int n = Dim<N>(n_);
+  const double* __restrict J0 = J0_.data();
+  eq_solve_pending_ = false;
+  if (q_ == 0) return;
+  // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].
+  const int q = q_;
+  const double* __restrict R = R_.data();
+  double* __restrict w = w_.data();
+  double* __restrict u = u_.data();
+  for (int j = 0; j < q; ++j) {
+    const int c = work_[j];
+    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
+  }
+  SolveR<true>(R, n, q, w);
+  std::memcpy(u, w, sizeof(double) * q);
+  SolveR<false>(R, n, q, u);
+  double* __restrict y = z_.data();
+  for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
+  for (int j = q - 1; j >= 0; --j) {
+    const double* __restrict v = &V_[j * n];
+    const double t = tau_[j] * Dot(v + j, y + j, n - j);
+    for (int i = j; i < n; ++i) y[i] -= t * v[i];
+  }
+  double* __restrict x = x_.data();  // x = x0 + J0 y
+  std::memcpy(x, x0_.data(), sizeof(double) * n);
+  if (h_diagonal_) {
+    for (int i = 0; i < n; ++i) x[i] += J0[i * n + i] * y[i];
+  } else {
+    for (int j = 0; j < n; ++j) {
+      const double* __restrict col = &J0[j * n];
+      const double yj = y[j];
+      for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
+    }
+  }
+}
+
+template <int N>
+bool QpSolver::AddEqualities(bool defer_solve) {
   // All independent equalities go into the factor first and x follows in one direct solve;
   // an equality spanned by earlier ones is left out and only has to be consistent with them.
   // J is not formed here: with J = L^-T P_0 ... P_{q-1}, d = J' a is J0' a reflected by
@@ -440,38 +481,13 @@ bool QpSolver::AddEqualities() {
       for (int i = q; i < n; ++i) d2[i] -= t * v[i];
     }
   }
-  if (q_ > 0) {
-    // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].
-    const int q = q_;
-    const double* __restrict R = R_.data();
-    double* __restrict w = w_.data();
-    double* __restrict u = u_.data();
-    for (int j = 0; j < q; ++j) {
-      const int c = work_[j];
-      w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
-    }
-    SolveR<true>(R, n, q, w);
-    std::memcpy(u, w, sizeof(double) * q);
-    SolveR<false>(R, n, q, u);
-    double* __restrict y = z_.data();
-    for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
-    for (int j = q - 1; j >= 0; --j) {
-      const double* __restrict v = &V_[j * n];
-      const double t = tau_[j] * Dot(v + j, y + j, n - j);
-      for (int i = j; i < n; ++i) y[i] -= t * v[i];
-    }
-    double* __restrict x = x_.data();  // x = x0 + J0 y
-    std::memcpy(x, x0_.data(), sizeof(double) * n);
-    if (h_diagonal_) {
-      for (int i = 0; i < n; ++i) x[i] += J0[i * n + i] * y[i];
-    } else {
-      for (int j = 0; j < n; ++j) {
-        const double* __restrict col = &J0[j * n];
-        const double yj = y[j];
-        for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
-      }
-    }
+  // A warm start that adds a constraint solves on the whole working set (SolveOnWorkingSet),
+  // so the equalities' own direct solve waits until LoadWarmSet knows it is needed.
+  if (!skipped && defer_solve) {
+    eq_solve_pending_ = true;
+    return true;
   }
+  SolveEqualities<N>();
   if (!skipped) return true;
   double xnorm = 0.0;
   for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x_[i]));
@@ -484,6 +500,115 @@ bool QpSolver::AddEqualities() {
     const double norm = std::sqrt(sq_norm_[row]);
     if (std::abs(r) > kEqTol * (std::abs(rhs_[row]) + norm * (1.0 + xnorm))) return false;
   }
+  return true;
+}
+
+template <int N>
+bool QpSolver::EqualitiesByGram() {
+  // With H diagonal (the hierarchical stage's H = 2 R), the minimiser on the equalities alone
+  // is x = x0 + H^-1 A' lambda with M lambda = b - A x0, M = A H^-1 A' (num_eq x num_eq), and
+  // lambda is then the equalities' multiplier u. An LDL' factor of M has short dependency
+  // chains (one reciprocal per column) where the Householder QR of L^-1 A' has a square root,
+  // a division and a dot per column in series, so on a tick that ends with the equalities
+  // alone this is about twice as fast. It does not give the factor the active-set steps need:
+  // if any inequality is violated, Run starts over with AddEqualities.
+  // M squares the conditioning of A, so one step of iterative refinement brings the
+  // equalities' residual back to rounding, and rows that are dependent or nearly so (a pivot
+  // below kGramPivotTol of its diagonal: cond(M) past ~1e10) go to the QR path, which sets
+  // redundant ones aside and detects inconsistent ones.
+  const int n = Dim<N>(n_);
+  const int m = num_eq_;
+  if (m == 0 || m >= n) return false;
+  const double* __restrict dinv = l_inv_diag_.data();
+  double* __restrict W = eq_d_.data();  // column k: H^-1 a_k
+  double* __restrict hinv = r_.data();
+  for (int i = 0; i < n; ++i) hinv[i] = dinv[i] * dinv[i];
+  for (int k = 0; k < m; ++k) {
+    const int row = num_in_ + k;
+    if (sq_norm_[row] == 0.0) return false;
+    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
+    double* __restrict w = &W[k * n];
+    for (int i = 0; i < n; ++i) w[i] = a[i] * hinv[i];
+  }
+  // M's lower triangle (column-major, leading dimension n) in R_, which AddEqualities
+  // rewrites if this path is left.
+  double* __restrict M = R_.data();
+  for (int j = 0; j < m; ++j)
+    for (int i = j; i < m; ++i)
+      M[j * n + i] = Dot(&W[j * n], &normals_[static_cast<size_t>(num_in_ + i) * n], n);
+  // LDL' in place: L unit lower below the diagonal, D on it; 1 / D in tau_.
+  double* __restrict ldinv = tau_.data();
+  double* __restrict t = z_.data();  // L(j, k) D(k)
+  for (int j = 0; j < m; ++j) {
+    double dj = M[j * n + j];
+    for (int k = 0; k < j; ++k) {
+      t[k] = M[k * n + j] * M[k * n + k];
+      dj -= M[k * n + j] * t[k];
+    }
+    if (!(dj > kGramPivotTol * M[j * n + j])) return false;
+    M[j * n + j] = dj;
+    const double inv = 1.0 / dj;
+    ldinv[j] = inv;
+    for (int i = j + 1; i < m; ++i) {
+      double v = M[j * n + i];
+      for (int k = 0; k < j; ++k) v -= M[k * n + i] * t[k];
+      M[j * n + i] = v * inv;
+    }
+  }
+  double* __restrict x = x_.data();
+  double* __restrict lambda = u_.data();
+  double* __restrict r = w_.data();
+  std::memcpy(x, x0_.data(), sizeof(double) * n);
+  for (int k = 0; k < m; ++k) lambda[k] = 0.0;
+  // r = b - A x, then M delta = r: x += H^-1 A' delta, lambda += delta. A second pass (one
+  // step of iterative refinement) only when the first leaves a residual above rounding.
+  double* __restrict res = d_.data();
+  for (int k = 0; k < m; ++k) {
+    const int row = num_in_ + k;
+    r[k] = rhs_[row] - Dot(&normals_[static_cast<size_t>(row) * n], x, n);
+  }
+  for (int pass = 0;; ++pass) {
+    for (int j = 0; j < m; ++j) {  // L y = r
+      double v = r[j];
+      for (int k = 0; k < j; ++k) v -= M[k * n + j] * r[k];
+      r[j] = v;
+    }
+    for (int j = 0; j < m; ++j) r[j] *= ldinv[j];
+    for (int j = m - 1; j >= 0; --j) {  // L' delta = D^-1 y
+      double v = r[j];
+      for (int i = j + 1; i < m; ++i) v -= M[j * n + i] * r[i];
+      r[j] = v;
+    }
+    for (int k = 0; k < m; ++k) {
+      lambda[k] += r[k];
+      const double* __restrict w = &W[k * n];
+      const double rk = r[k];
+      for (int i = 0; i < n; ++i) x[i] += w[i] * rk;
+    }
+    // The residual, against the scale AddEqualities uses for redundant rows.
+    double xnorm = 0.0;
+    for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
+    bool rounding = true, within = true;
+    for (int k = 0; k < m; ++k) {
+      const int row = num_in_ + k;
+      res[k] = rhs_[row] - Dot(&normals_[static_cast<size_t>(row) * n], x, n);
+      const double scale = std::abs(rhs_[row]) + std::sqrt(sq_norm_[row]) * (1.0 + xnorm);
+      rounding &= std::abs(res[k]) <= kGramRefineTol * scale;
+      within &= std::abs(res[k]) <= kEqTol * scale;
+    }
+    if (rounding) break;
+    if (pass == 1) {
+      if (within) break;
+      return false;
+    }
+    std::memcpy(r, res, sizeof(double) * m);
+  }
+  for (int k = 0; k < m; ++k) {
+    const int c = qp_internal::RowId(num_in_ + k, n);
+    work_[k] = c;
+    in_work_[c] = 1;
+  }
+  q_ = q_eq_ = m;
   return true;
 }
 
@@ -501,8 +626,12 @@ bool QpSolver::LoadWarmSet() {
     if (d2sq <= kDepTol * kDepTol * (d1sq + d2sq)) continue;  // dependent now: leave it out
     AddToFactor<N>(c);
   }
-  if (q_ == q_eq_) return true;
+  if (q_ == q_eq_) {
+    if (eq_solve_pending_) SolveEqualities<N>();
+    return true;
+  }
   SolveOnWorkingSet<N>();
+  eq_solve_pending_ = false;
   // The warm set is the right one only if every multiplier is still >= 0; while one is not,
   // drop the most negative and re-solve. The result minimises f on its working set with
   // u >= 0, the pair the dual method may start from.
@@ -524,44 +653,53 @@ bool QpSolver::LoadWarmSet() {
 }
 
 template <int N>
+int QpSolver::MostViolated(double* xnorm_out) const {
+  const int n = Dim<N>(n_);
+  const double* __restrict lb = lb_.data();
+  const double* __restrict ub = ub_.data();
+  // The most violated constraint, each measured in its own normalised units.
+  const double* __restrict x = x_.data();
+  double xnorm = 0.0;
+  for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
+  const double base_tol = kFeasTol * (1.0 + xnorm);
+  int p = -1;
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    // Infinite bounds give +inf slack, never below the (finite, negative) threshold.
+    const double s_lo = x[i] - lb[i];
+    if (s_lo < -(base_tol + kFeasTol * std::abs(lb[i])) && s_lo < worst && !in_work_[i]) {
+      worst = s_lo;
+      p = i;
+    }
+    const double s_hi = ub[i] - x[i];
+    if (s_hi < -(base_tol + kFeasTol * std::abs(ub[i])) && s_hi < worst && !in_work_[n + i]) {
+      worst = s_hi;
+      p = qp_internal::UpperBoundId(i, n);
+    }
+  }
+  for (int j = 0; j < num_in_; ++j) {
+    const int c = qp_internal::RowId(j, n);
+    const double s = NormalDot<N>(c, x) - rhs_[j];
+    if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[c]) continue;
+    // Normalise only the (rare) rows with negative slack.
+    const double inv = 1.0 / std::sqrt(sq_norm_[j]);
+    const double sn = s * inv;
+    if (sn < -(base_tol + kFeasTol * std::abs(rhs_[j]) * inv) && sn < worst) {
+      worst = sn;
+      p = c;
+    }
+  }
+  *xnorm_out = xnorm;
+  return p;
+}
+
+template <int N>
 QpSolver::Outcome QpSolver::Iterate() {
   const int n = Dim<N>(n_);
   const int max_changes = settings_.max_iterations;
-  const double* __restrict lb = lb_.data();
-  const double* __restrict ub = ub_.data();
   for (;;) {
-    // The most violated constraint, each measured in its own normalised units.
-    const double* __restrict x = x_.data();
-    double xnorm = 0.0;
-    for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
-    const double base_tol = kFeasTol * (1.0 + xnorm);
-    int p = -1;
-    double worst = 0.0;
-    for (int i = 0; i < n; ++i) {
-      // Infinite bounds give +inf slack, never below the (finite, negative) threshold.
-      const double s_lo = x[i] - lb[i];
-      if (s_lo < -(base_tol + kFeasTol * std::abs(lb[i])) && s_lo < worst && !in_work_[i]) {
-        worst = s_lo;
-        p = i;
-      }
-      const double s_hi = ub[i] - x[i];
-      if (s_hi < -(base_tol + kFeasTol * std::abs(ub[i])) && s_hi < worst && !in_work_[n + i]) {
-        worst = s_hi;
-        p = qp_internal::UpperBoundId(i, n);
-      }
-    }
-    for (int j = 0; j < num_in_; ++j) {
-      const int c = qp_internal::RowId(j, n);
-      const double s = NormalDot<N>(c, x) - rhs_[j];
-      if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[c]) continue;
-      // Normalise only the (rare) rows with negative slack.
-      const double inv = 1.0 / std::sqrt(sq_norm_[j]);
-      const double sn = s * inv;
-      if (sn < -(base_tol + kFeasTol * std::abs(rhs_[j]) * inv) && sn < worst) {
-        worst = sn;
-        p = c;
-      }
-    }
+    double xnorm;
+    const int p = MostViolated<N>(&xnorm);
     if (p < 0) return Outcome::kOptimal;
     ws_solved_ = false;  // x and u move from here on
     if (!j_ready_) FormJ<N>();
@@ -656,7 +794,13 @@ QpSolver::Outcome QpSolver::Iterate() {
 template <int N>
 QpSolver::Outcome QpSolver::Run(bool warm) {
   ResetActive<N>();
-  if (!AddEqualities<N>()) return Outcome::kInfeasible;
+  if (h_diagonal_ && !warm && num_eq_ > 0) {
+    // The equalities alone, by their Gram matrix; kept only if no inequality is violated.
+    double xnorm;
+    if (EqualitiesByGram<N>() && MostViolated<N>(&xnorm) < 0) return Outcome::kOptimal;
+    ResetActive<N>();
+  }
+  if (!AddEqualities<N>(warm)) return Outcome::kInfeasible;
   if (warm && !LoadWarmSet<N>()) return Outcome::kIterationLimit;
   const Outcome out = Iterate<N>();
   // Without J only x0 or the equalities' direct solve was used: x is exact already.

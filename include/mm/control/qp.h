@@ -126,9 +126,15 @@ class QpSolver {
   template <int N>
   Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
   template <int N>
-  bool AddEqualities();  // false: inconsistent equalities
+  bool AddEqualities(bool defer_solve);  // false: inconsistent equalities
+  template <int N>
+  void SolveEqualities();  // x, u on the equalities alone, from their factor
+  template <int N>
+  bool EqualitiesByGram();  // H diagonal: the equalities' minimiser by LDL' of A H^-1 A'
   template <int N>
   bool LoadWarmSet();  // previous working set, repaired; false: limit hit
+  template <int N>
+  int MostViolated(double* xnorm) const;  // -1 if none; xnorm = ||x||_inf
   template <int N>
   Outcome Iterate();  // the dual active-set loop
   template <int N>
@@ -166,6 +172,7 @@ class QpSolver {
   bool j0_valid_ = false;
   std::vector<double> J_;            // n x n, L^-T Q for the current working set
   bool j_ready_ = false;             // J_ formed in this Solve
+  bool eq_solve_pending_ = false;    // the equalities are factored but x, u not yet solved
   bool ws_solved_ = false;           // x_, u_ are SolveOnWorkingSet's for the current factor
   std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
   std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
