@@ -794,7 +794,7 @@ QpSolver::Outcome QpSolver::Iterate() {
 template <int N>
 QpSolver::Outcome QpSolver::Run(bool warm) {
   ResetActive<N>();
-  if (h_diagonal_ && !warm && num_eq_ > 0) {
+  if (gram_path_ && h_diagonal_ && !warm && num_eq_ > 0) {
     // The equalities alone, by their Gram matrix; kept only if no inequality is violated.
     double xnorm;
     if (EqualitiesByGram<N>() && MostViolated<N>(&xnorm) < 0) return Outcome::kOptimal;

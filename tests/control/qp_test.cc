@@ -23,8 +23,17 @@
 #include <string>
 
 #include "common/allocation_counter.h"
+#include "common/qp_instances.h"
 
 namespace mm::control {
+
+// Switches QpSolver's fast path for diagonal H off, so that a test can compare it with the
+// general path (the Householder factor of the equalities) on the same problems.
+class QpSolverTester {
+ public:
+  static void UseGramPath(QpSolver* solver, bool on) { solver->gram_path_ = on; }
+};
+
 namespace {
 
 using Eigen::MatrixXd;
@@ -784,6 +793,150 @@ TEST(QpSolverTest, ChangedRowCountsStartCold) {
     const QpProblem p = RandomProblem(rnd, rnd.Int(0, kMaxIn), rnd.Int(0, kMaxEq));
     ExpectKkt(p, solver.Solve(p), "trial " + std::to_string(trial));
   }
+}
+
+// ---- the hierarchical stage: H diagonal, equalities, fast paths ------------------------------
+
+// Both solutions optimal and equal: x to tol (absolute, these x are O(1)), the multipliers to
+// tol relative to their size; the fast one carries its own KKT certificate.
+void ExpectSameSolution(const QpProblem& p, const QpSolution& fast, const QpSolution& plain,
+                        double tol, const std::string& what) {
+  ASSERT_EQ(fast.status, plain.status) << what;
+  if (fast.status != QpStatus::kOptimal) return;
+  ExpectKkt(p, fast, what);
+  EXPECT_LE((fast.x - plain.x).lpNorm<Eigen::Infinity>(), tol) << what;
+  const double ysize = 1.0 + plain.y_eq.lpNorm<Eigen::Infinity>() +
+                       plain.y_bounds.lpNorm<Eigen::Infinity>() +
+                       plain.y_in.lpNorm<Eigen::Infinity>();
+  EXPECT_LE((fast.y_eq - plain.y_eq).lpNorm<Eigen::Infinity>(), tol * ysize) << what;
+  EXPECT_LE((fast.y_bounds - plain.y_bounds).lpNorm<Eigen::Infinity>(), tol * ysize) << what;
+  EXPECT_LE((fast.y_in - plain.y_in).lpNorm<Eigen::Infinity>(), tol * ysize) << what;
+  EXPECT_NEAR(fast.objective, plain.objective, tol * (1.0 + std::abs(plain.objective))) << what;
+}
+
+// The controller's stage 2 on the recorded instances (tests/data, 2 x 500): the Gram path for
+// the equalities alone and the deferred equality solve of a warm start give the general
+// path's solution to 1e-9, cold and warm, each with a KKT certificate.
+TEST(QpSolverTest, HierarchicalStageFastPathsMatchTheGeneralPathOnTheInstanceSets) {
+  for (const char* set : {"nominal", "stress"}) {
+    const std::string path =
+        std::string(MMSIM_SOURCE_DIR) + "/tests/data/qp_" + set + "_500.txt";
+    const std::vector<mm::testing::QpInstance> instances = mm::testing::ReadQpInstances(path);
+    ASSERT_EQ(instances.size(), 500u) << path;
+    for (bool warm : {false, true}) {
+      QpSolver fast(mm::testing::kQpN, mm::testing::kQpMaxObs, mm::testing::kQpTaskDim);
+      QpSolver plain(mm::testing::kQpN, mm::testing::kQpMaxObs, mm::testing::kQpTaskDim);
+      QpSolverTester::UseGramPath(&plain, false);
+      fast.mutable_settings().warm_start = warm;
+      plain.mutable_settings().warm_start = warm;
+      QpProblem p = mm::testing::MakeQpProblem();
+      int active = 0;
+      for (const auto& [begin, end] : mm::testing::Trajectories(instances)) {
+        fast.ResetWarmStart();
+        plain.ResetWarmStart();
+        for (int i = begin; i < end; ++i) {
+          mm::testing::BuildQp2(instances[i], instances[i].u1, &p);
+          const QpSolution& a = fast.Solve(p);
+          const QpSolution& b = plain.Solve(p);
+          ASSERT_EQ(a.status, QpStatus::kOptimal) << set << " " << i;
+          ExpectSameSolution(p, a, b, 1e-9,
+                             std::string(set) + (warm ? " warm " : " cold ") + std::to_string(i));
+          EXPECT_EQ(a.active_set, b.active_set) << set << " " << i;
+          active += !a.active_set.empty();
+        }
+      }
+      // Both paths are exercised: ticks with the equalities alone and ticks with bounds.
+      EXPECT_GT(active, 50) << set;
+      EXPECT_LT(active, 450) << set;
+    }
+  }
+}
+
+// H = 2 R diagonal, as in the hierarchical stage, on random problems with 1 to 6 equalities and
+// the degenerate cases the Gram path must hand over to the general one: duplicate, nearly
+// dependent, zero and inconsistent equality rows, and more equalities than the Gram path takes.
+TEST(QpSolverTest, DiagonalHessianMatchesTheGeneralPathOnRandomAndDegenerateProblems) {
+  Random rnd(20261216);
+  QpSolver fast(kN, kMaxIn, kN + 1);
+  QpSolver plain(kN, kMaxIn, kN + 1);
+  QpSolverTester::UseGramPath(&plain, false);
+  int optimal = 0, infeasible = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int kind = trial % 8;
+    const int num_eq = kind == 7 ? kN : rnd.Int(1, kMaxEq);
+    QpProblem base = RandomProblem(rnd, rnd.Int(0, kMaxIn), std::min(num_eq, kMaxEq));
+    QpProblem p(kN, kMaxIn, kN + 1);
+    p.H.setZero();
+    for (int i = 0; i < kN; ++i) p.H(i, i) = 2.0 * std::pow(10.0, rnd.Uniform(-2.0, 2.0));
+    p.g = base.g;
+    p.lb = base.lb;
+    p.ub = base.ub;
+    p.num_in = base.num_in;
+    p.A_in = base.A_in;
+    p.b_in = base.b_in;
+    p.num_eq = std::min(num_eq, kMaxEq);
+    p.A_eq.topRows(kMaxEq) = base.A_eq;
+    p.b_eq.head(kMaxEq) = base.b_eq;
+    const int last = p.num_eq - 1;
+    switch (kind) {
+      case 1:  // a duplicate row
+        if (p.num_eq > 1) {
+          p.A_eq.row(last) = p.A_eq.row(0);
+          p.b_eq[last] = p.b_eq[0];
+        }
+        break;
+      case 2:  // a nearly dependent row: a combination of two others, perturbed by 1e-2
+               // (at 1e-4 to 1e-7 the general path itself misses the 1e-9 KKT or objective tolerance on
+               // some: the multipliers are ill-conditioned)
+        if (p.num_eq > 2) {
+          p.A_eq.row(last) = p.A_eq.row(0) - 2.0 * p.A_eq.row(1);
+          p.A_eq(last, rnd.Int(0, kN - 1)) += 1e-2;
+          p.b_eq[last] = p.A_eq.row(last).dot(
+              p.A_eq.topRows(2).colPivHouseholderQr().solve(p.b_eq.head(2)));
+        }
+        break;
+      case 3:  // a zero row
+        p.A_eq.row(last).setZero();
+        p.b_eq[last] = 0.0;
+        break;
+      case 4:  // an inconsistent duplicate
+        if (p.num_eq > 1) {
+          p.A_eq.row(last) = p.A_eq.row(0);
+          p.b_eq[last] = p.b_eq[0] + 1.0;
+        }
+        break;
+      case 5:  // rows of very different sizes
+        p.A_eq.row(0) *= 1e4;
+        p.b_eq[0] *= 1e4;
+        break;
+      case 7:  // n equalities: the point is fixed
+        for (int j = kMaxEq; j < kN; ++j) {
+          p.A_eq.row(j) = rnd.Vector(kN).transpose();
+          p.b_eq[j] = 0.0;
+        }
+        p.num_eq = kN;
+        break;
+      default:
+        break;
+    }
+    for (bool warm : {false, true}) {
+      fast.mutable_settings().warm_start = warm;
+      plain.mutable_settings().warm_start = warm;
+      const QpSolution& a = fast.Solve(p);
+      const QpSolution& b = plain.Solve(p);
+      const double tol = 1e-9;
+      ExpectSameSolution(p, a, b, tol, "trial " + std::to_string(trial) + " kind " +
+                                           std::to_string(kind) + (warm ? " warm" : " cold"));
+      if (kind != 2 && kind != 4 && kind != 7) {
+        EXPECT_EQ(a.status, QpStatus::kOptimal) << "trial " << trial;
+      }
+      optimal += a.status == QpStatus::kOptimal;
+      infeasible += a.status == QpStatus::kInfeasible;
+    }
+  }
+  std::printf("    %d optimal, %d infeasible of 8000\n", optimal, infeasible);
+  EXPECT_GT(optimal, 5000);
+  EXPECT_GT(infeasible, 1000);  // the inconsistent duplicates and most fixed points
 }
 
 // ---- no allocation in Solve --------------------------------------------------------------------

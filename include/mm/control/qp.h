@@ -100,6 +100,7 @@ class QpSolver {
   QpSettings& mutable_settings() { return settings_; }
 
  private:
+  friend class QpSolverTester;  // tests/control/qp_test.cc: switches the fast paths off
   // Goldfarb-Idnani dual active set (Math. Programming 27, 1983). All constraints are held in
   // the form n_c' x >= b_c; internal ids: [0, n) lower bounds, [n, 2n) upper bounds,
   // 2n + j the general row j of normals_ (inequality rows first, then equalities), decoded
@@ -165,6 +166,7 @@ class QpSolver {
 
   std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
   bool h_cache_valid_ = false;
+  bool gram_path_ = true;            // EqualitiesByGram allowed (off only in tests)
   bool h_diagonal_ = false;         // H (so L and J0) diagonal: the hierarchical stage's 2 R
   std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
   std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
