@@ -110,6 +110,10 @@ void QpSolver::Setup(int n, int max_in, int max_eq, QpSettings settings) {
   work_.assign(n, 0);
   in_work_.assign(2 * n + m, 0);
   eq_d_.assign(static_cast<size_t>(n) * max_eq, 0.0);
+  gram_n_.assign(nn, 0.0);
+  gram_ptr_.assign(n, nullptr);
+  gram_norm_.assign(n, 0.0);
+  gram_w_.assign(nn, 0.0);
   warm_active_.assign(n, 0);
   warm_count_ = 0;
   warm_num_in_ = warm_num_eq_ = -1;
@@ -504,38 +508,66 @@ bool QpSolver::AddEqualities(bool defer_solve) {
 }
 
 template <int N>
-bool QpSolver::EqualitiesByGram() {
-  // With H diagonal (the hierarchical stage's H = 2 R), the minimiser on the equalities alone
-  // is x = x0 + H^-1 A' lambda with M lambda = b - A x0, M = A H^-1 A' (num_eq x num_eq), and
-  // lambda is then the equalities' multiplier u. An LDL' factor of M has short dependency
-  // chains (one reciprocal per column) where the Householder QR of L^-1 A' has a square root,
-  // a division and a dot per column in series, so on a tick that ends with the equalities
-  // alone this is about twice as fast. It does not give the factor the active-set steps need:
-  // if any inequality is violated, Run starts over with AddEqualities.
-  // M squares the conditioning of A, so one step of iterative refinement brings the
-  // equalities' residual back to rounding, and rows that are dependent or nearly so (a pivot
-  // below kGramPivotTol of its diagonal: cond(M) past ~1e10) go to the QR path, which sets
+bool QpSolver::WorkingSetByGram(bool warm) {
+  // With H diagonal (the hierarchical stage's H = 2 R), the minimiser on a working set of
+  // independent constraints N' x = b (the equalities, then the warm set's inequalities) is
+  // x = x0 + H^-1 N lambda with M lambda = b - N' x0, M = N' H^-1 N, and lambda is the working
+  // set's multiplier u. An LDL' factor of M has short dependency chains (one reciprocal per
+  // column) where the Householder QR of L^-1 N has a square root, a division and a dot per
+  // column in series, so a tick whose working set is the equalities alone, or the previous
+  // tick's (most warm ticks), costs about half. It does not give the factor that active-set
+  // steps need: if an inequality multiplier is negative or a constraint is violated, Run
+  // starts over with AddEqualities and LoadWarmSet.
+  // M squares the conditioning of N, so one step of iterative refinement follows when the
+  // residual is above rounding, and rows that are dependent or nearly so (a pivot below
+  // kGramPivotTol of its diagonal: cond(M) past ~1e10) go to the QR path, which sets
   // redundant ones aside and detects inconsistent ones.
   const int n = Dim<N>(n_);
-  const int m = num_eq_;
-  if (m == 0 || m >= n) return false;
+  const int m_eq = num_eq_;
+  if (m_eq == 0 || m_eq > n) return false;
+  int* __restrict ids = work_.data();
+  int m = 0;
+  for (int k = 0; k < m_eq; ++k) {
+    const int row = num_in_ + k;
+    if (sq_norm_[row] == 0.0) return false;
+    ids[m++] = qp_internal::RowId(row, n);
+  }
+  if (warm) {
+    for (int idx = 0; idx < warm_count_; ++idx) {
+      const int c = warm_active_[idx];
+      if (IsVacuous<N>(c)) continue;
+      if (m >= n) return false;
+      ids[m++] = c;
+    }
+  }
   const double* __restrict dinv = l_inv_diag_.data();
-  double* __restrict W = eq_d_.data();  // column k: H^-1 a_k
+  // Normal k: a row of normals_, or for a bound +-e_i written out in gram_n_; its norm.
+  const double** nc = gram_ptr_.data();
+  double* __restrict norm = gram_norm_.data();
+  double* __restrict W = gram_w_.data();  // column k: H^-1 times normal k
   double* __restrict hinv = r_.data();
   for (int i = 0; i < n; ++i) hinv[i] = dinv[i] * dinv[i];
   for (int k = 0; k < m; ++k) {
-    const int row = num_in_ + k;
-    if (sq_norm_[row] == 0.0) return false;
-    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
+    const ConstraintRef ref = DecodeConstraint(ids[k], n);
+    if (ref.is_bound()) {
+      double* __restrict e = &gram_n_[k * n];
+      for (int i = 0; i < n; ++i) e[i] = 0.0;
+      e[ref.index] = ref.kind == ConstraintKind::kLower ? 1.0 : -1.0;
+      nc[k] = e;
+      norm[k] = 1.0;
+    } else {
+      nc[k] = &normals_[static_cast<size_t>(ref.index) * n];
+      norm[k] = std::sqrt(sq_norm_[ref.index]);
+    }
+    const double* __restrict nk = nc[k];
     double* __restrict w = &W[k * n];
-    for (int i = 0; i < n; ++i) w[i] = a[i] * hinv[i];
+    for (int i = 0; i < n; ++i) w[i] = nk[i] * hinv[i];
   }
   // M's lower triangle (column-major, leading dimension n) in R_, which AddEqualities
   // rewrites if this path is left.
   double* __restrict M = R_.data();
   for (int j = 0; j < m; ++j)
-    for (int i = j; i < m; ++i)
-      M[j * n + i] = Dot(&W[j * n], &normals_[static_cast<size_t>(num_in_ + i) * n], n);
+    for (int i = j; i < m; ++i) M[j * n + i] = Dot(&W[j * n], nc[i], n);
   // LDL' in place: L unit lower below the diagonal, D on it; 1 / D in tau_.
   double* __restrict ldinv = tau_.data();
   double* __restrict t = z_.data();  // L(j, k) D(k)
@@ -558,15 +590,16 @@ bool QpSolver::EqualitiesByGram() {
   double* __restrict x = x_.data();
   double* __restrict lambda = u_.data();
   double* __restrict r = w_.data();
+  double* __restrict b = d_.data();
   std::memcpy(x, x0_.data(), sizeof(double) * n);
-  for (int k = 0; k < m; ++k) lambda[k] = 0.0;
-  // r = b - A x, then M delta = r: x += H^-1 A' delta, lambda += delta. A second pass (one
-  // step of iterative refinement) only when the first leaves a residual above rounding.
-  double* __restrict res = d_.data();
   for (int k = 0; k < m; ++k) {
-    const int row = num_in_ + k;
-    r[k] = rhs_[row] - Dot(&normals_[static_cast<size_t>(row) * n], x, n);
+    lambda[k] = 0.0;
+    b[k] = Rhs<N>(ids[k]);
   }
+  // r = b - N' x, then M delta = r: x += H^-1 N delta, lambda += delta. A second pass (one
+  // step of iterative refinement) only when the first leaves a residual above rounding.
+  double* __restrict res = z_.data();
+  for (int k = 0; k < m; ++k) r[k] = b[k] - Dot(nc[k], x, n);
   for (int pass = 0;; ++pass) {
     for (int j = 0; j < m; ++j) {  // L y = r
       double v = r[j];
@@ -590,9 +623,8 @@ bool QpSolver::EqualitiesByGram() {
     for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
     bool rounding = true, within = true;
     for (int k = 0; k < m; ++k) {
-      const int row = num_in_ + k;
-      res[k] = rhs_[row] - Dot(&normals_[static_cast<size_t>(row) * n], x, n);
-      const double scale = std::abs(rhs_[row]) + std::sqrt(sq_norm_[row]) * (1.0 + xnorm);
+      res[k] = b[k] - Dot(nc[k], x, n);
+      const double scale = std::abs(b[k]) + norm[k] * (1.0 + xnorm);
       rounding &= std::abs(res[k]) <= kGramRefineTol * scale;
       within &= std::abs(res[k]) <= kEqTol * scale;
     }
@@ -603,12 +635,13 @@ bool QpSolver::EqualitiesByGram() {
     }
     std::memcpy(r, res, sizeof(double) * m);
   }
-  for (int k = 0; k < m; ++k) {
-    const int c = qp_internal::RowId(num_in_ + k, n);
-    work_[k] = c;
-    in_work_[c] = 1;
-  }
-  q_ = q_eq_ = m;
+  // The warm set is the optimal one only if its multipliers are still >= 0 (LoadWarmSet
+  // repairs it otherwise).
+  for (int k = m_eq; k < m; ++k)
+    if (lambda[k] < 0.0) return false;
+  for (int k = 0; k < m; ++k) in_work_[ids[k]] = 1;
+  q_ = m;
+  q_eq_ = m_eq;
   return true;
 }
 
@@ -794,10 +827,10 @@ QpSolver::Outcome QpSolver::Iterate() {
 template <int N>
 QpSolver::Outcome QpSolver::Run(bool warm) {
   ResetActive<N>();
-  if (gram_path_ && h_diagonal_ && !warm && num_eq_ > 0) {
-    // The equalities alone, by their Gram matrix; kept only if no inequality is violated.
+  if (gram_path_ && h_diagonal_ && num_eq_ > 0) {
+    // The equalities and the warm set by their Gram matrix; kept only if it is optimal.
     double xnorm;
-    if (EqualitiesByGram<N>() && MostViolated<N>(&xnorm) < 0) return Outcome::kOptimal;
+    if (WorkingSetByGram<N>(warm) && MostViolated<N>(&xnorm) < 0) return Outcome::kOptimal;
     ResetActive<N>();
   }
   if (!AddEqualities<N>(warm)) return Outcome::kInfeasible;

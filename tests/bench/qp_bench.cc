@@ -10,6 +10,8 @@
 //   raw_median_us  the median without the clock-cost correction
 //   failures    solves not kOptimal or off the reference by more than 1e-8 (must be 0)
 //   mean_iters  mean QpSolution::iterations (working-set changes)
+//   kkt_max     the worst scaled KKT residual (stationarity, primal and dual feasibility,
+//               complementarity, each relative to its own scale), over the first pass
 // The benchmark's own Time column is one whole pass, clock reads included.
 // Cold: settings.warm_start = false. Warm: the solver keeps its active set across the
 // consecutive ticks of a trajectory and is reset (untimed) at each trajectory's start.
@@ -18,6 +20,11 @@
 //
 // Instances: $MMSIM_QP_INSTANCES, else MMSIM_SOURCE_DIR "/../shared/qp_instances"; if neither
 // holds the files, the 500-instance subsets in tests/data (announced on stderr).
+//
+// At the end, the warm solves' figures are printed in the units of the reference table in
+// tests/bench/README.md (median / p99 us, failures, worst KKT residual), next to the reference
+// solvers' rows and the targets scaled by this machine's QP1 (ratios are what carry over
+// between machines). With --benchmark_repetitions, each figure is the median over repetitions.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -25,6 +32,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -101,6 +110,62 @@ double ClockOverheadNs() {
   return overhead;
 }
 
+// The worst of the scaled KKT residuals of s for p (the certificate tests/control/qp_test.cc
+// asserts): H x + g + y_b + A_in' y_in + A_eq' y_eq = 0 relative to its terms; slacks relative to
+// 1 + |b| + |a|.|x|; multiplier signs; |y| * slack relative to (1 + |y|)(1 + scale).
+double KktResidual(const QpProblem& p, const mm::control::QpSolution& s) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int n = p.n();
+  const Eigen::VectorXd& x = s.x;
+  Eigen::VectorXd r = p.H * x + p.g + s.y_bounds;
+  Eigen::VectorXd scale = p.H.cwiseAbs() * x.cwiseAbs() + p.g.cwiseAbs() + s.y_bounds.cwiseAbs();
+  for (int j = 0; j < p.num_in; ++j) {
+    r += p.A_in.row(j).transpose() * s.y_in[j];
+    scale += p.A_in.row(j).transpose().cwiseAbs() * std::abs(s.y_in[j]);
+  }
+  for (int j = 0; j < p.num_eq; ++j) {
+    r += p.A_eq.row(j).transpose() * s.y_eq[j];
+    scale += p.A_eq.row(j).transpose().cwiseAbs() * std::abs(s.y_eq[j]);
+  }
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(r[i]) / (1.0 + scale[i]));
+  auto slack = [&](double violation, double size) {
+    worst = std::max(worst, std::max(violation, 0.0) / (1.0 + size));
+  };
+  auto comp = [&](double y, double sl, double size) {
+    worst = std::max(worst, std::abs(y * sl) / ((1.0 + std::abs(y)) * (1.0 + size)));
+  };
+  for (int i = 0; i < n; ++i) {
+    const double y = s.y_bounds[i];
+    if (p.lb[i] > -kInf) slack(p.lb[i] - x[i], std::abs(p.lb[i]) + std::abs(x[i]));
+    if (p.ub[i] < kInf) slack(x[i] - p.ub[i], std::abs(p.ub[i]) + std::abs(x[i]));
+    if (y > 0.0) comp(y, p.ub[i] - x[i], std::abs(p.ub[i]) + std::abs(x[i]));
+    if (y < 0.0) comp(y, x[i] - p.lb[i], std::abs(p.lb[i]) + std::abs(x[i]));
+  }
+  for (int j = 0; j < p.num_in; ++j) {
+    const double ax = p.A_in.row(j).dot(x);
+    const double size = std::abs(p.b_in[j]) + p.A_in.row(j).cwiseAbs().dot(x.cwiseAbs());
+    slack(ax - p.b_in[j], size);
+    worst = std::max(worst, std::max(-s.y_in[j], 0.0));
+    comp(s.y_in[j], p.b_in[j] - ax, size);
+  }
+  for (int j = 0; j < p.num_eq; ++j) {
+    const double ax = p.A_eq.row(j).dot(x);
+    slack(std::abs(ax - p.b_eq[j]),
+          std::abs(p.b_eq[j]) + p.A_eq.row(j).cwiseAbs().dot(x.cwiseAbs()));
+  }
+  return worst;
+}
+
+// Per benchmark name, each repetition's counters, for the closing table.
+struct Figures {
+  std::vector<double> median_us, p99_us, failures, kkt_max;
+};
+std::map<std::string, Figures>& Collected() {
+  static std::map<std::string, Figures> figures;
+  return figures;
+}
+
 double Quantile(std::vector<double>* v, double q) {
   const size_t k = std::min(v->size() - 1, static_cast<size_t>(q * v->size()));
   std::nth_element(v->begin(), v->begin() + k, v->end());
@@ -117,6 +182,8 @@ void BM_Qp(benchmark::State& state, const char* set, int stage, bool warm) {
   std::vector<double> times;
   times.reserve(static_cast<size_t>(kPasses) * problems.size());
   long failures = 0, iterations = 0, solves = 0;
+  double kkt_max = 0.0;
+  bool first_pass = true;
   for (auto _ : state) {
     for (size_t i = 0; i < problems.size(); ++i) {
       if (c.first_of_trajectory[i]) solver.ResetWarmStart();
@@ -131,7 +198,13 @@ void BM_Qp(benchmark::State& state, const char* set, int stage, bool warm) {
         ++failures;
       iterations += s.iterations;
       ++solves;
+      if (first_pass) {
+        state.PauseTiming();
+        kkt_max = std::max(kkt_max, KktResidual(problems[i], s));
+        state.ResumeTiming();
+      }
     }
+    first_pass = false;
   }
   std::vector<double> corrected(times);
   for (double& t : corrected) t -= overhead;
@@ -144,6 +217,62 @@ void BM_Qp(benchmark::State& state, const char* set, int stage, bool warm) {
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["mean_iters"] = static_cast<double>(iterations) / std::max(solves, 1L);
   state.counters["solves"] = static_cast<double>(solves);
+  state.counters["kkt_max"] = kkt_max;
+  Figures& f = Collected()[std::string(stage == 1 ? "Qp1_" : "Qp2_") + set +
+                           (warm ? "_warm" : "_cold")];
+  f.median_us.push_back(state.counters["median_us"]);
+  f.p99_us.push_back(state.counters["p99_us"]);
+  f.failures.push_back(static_cast<double>(failures));
+  f.kkt_max.push_back(kkt_max);
+}
+
+double MedianOf(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// The reference rows (tests/bench/README.md): median / p99 us on a 2-vCPU Intel Xeon, Debian 12,
+// g++ 12 -O3 -march=native -mno-avx512f, interleaved in one process, 40 rounds of both sets.
+void PrintComparison() {
+  const auto& figures = Collected();
+  auto find = [&](const std::string& key) -> const Figures* {
+    for (const auto& [name, f] : figures)
+      if (name.find(key) != std::string::npos) return &f;
+    return nullptr;
+  };
+  const char* keys[4] = {"Qp1_nominal_warm", "Qp2_nominal_warm", "Qp1_stress_warm",
+                         "Qp2_stress_warm"};
+  const Figures* f[4];
+  for (int k = 0; k < 4; ++k) {
+    f[k] = find(keys[k]);
+    if (f[k] == nullptr) return;  // filtered out: no table
+  }
+  std::printf("\nWarm solves, median / p99 us (the units of tests/bench/README.md):\n");
+  std::printf("| solver | nominal QP1 | nominal QP2 | stress QP1 | stress QP2 |\n");
+  std::printf("|---|---|---|---|---|\n");
+  std::printf("| ours, this machine |");
+  for (int k = 0; k < 4; ++k)
+    std::printf(" %.2f / %.2f |", MedianOf(f[k]->median_us), MedianOf(f[k]->p99_us));
+  std::printf("\n| ours before the issue-15 work, issue machine | 0.68 / 1.9 | 1.33 / 3.0 | 0.89 / 2.3 | 1.61 / 3.3 |\n");
+  std::printf("| DAQP, issue machine | 0.78 / 2.6 | 1.00 / 2.2 | 1.05 / 3.0 | 1.14 / 2.8 |\n");
+  std::printf("| eiquadprog, issue machine | 0.92 / 3.1 | 2.01 / 6.3 | 1.04 / 3.7 | 2.14 / 7.1 |\n");
+  std::printf("| qpOASES, issue machine | 3.13 / 31 | 5.67 / 56 | 3.39 / 32 | 5.93 / 62 |\n");
+  std::printf("failures (must be 0):");
+  for (int k = 0; k < 4; ++k) std::printf(" %s %.0f", keys[k], MedianOf(f[k]->failures));
+  std::printf("\nworst scaled KKT residual:");
+  for (int k = 0; k < 4; ++k) std::printf(" %s %.1e", keys[k], MedianOf(f[k]->kkt_max));
+  // Absolute times differ between machines; the issue's targets, as ratios to our QP1 nominal
+  // on the issue machine (0.68 us), carry over.
+  const double qp1 = MedianOf(f[0]->median_us);
+  const double qp2n = MedianOf(f[1]->median_us), qp2s = MedianOf(f[3]->median_us);
+  std::printf("\nQP2 / our QP1 nominal: nominal %.2f (target <= %.2f, DAQP's 1.00 / 0.68), "
+              "stress %.2f (target <= %.2f, DAQP's 1.14 / 0.68)\n",
+              qp2n / qp1, 1.00 / 0.68, qp2s / qp1, 1.14 / 0.68);
+  std::printf("so on this machine: QP2 nominal %.2f us (target %.2f), stress %.2f us (target "
+              "%.2f)\n",
+              qp2n, qp1 * 1.00 / 0.68, qp2s, qp1 * 1.14 / 0.68);
 }
 
 #define MMSIM_QP_BENCH(name, set, stage, warm)     \
@@ -161,3 +290,12 @@ MMSIM_QP_BENCH(Qp2_stress_cold, "stress", 2, false);
 MMSIM_QP_BENCH(Qp2_stress_warm, "stress", 2, true);
 
 }  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  PrintComparison();
+  benchmark::Shutdown();
+  return 0;
+}

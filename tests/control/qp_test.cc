@@ -814,9 +814,10 @@ void ExpectSameSolution(const QpProblem& p, const QpSolution& fast, const QpSolu
   EXPECT_NEAR(fast.objective, plain.objective, tol * (1.0 + std::abs(plain.objective))) << what;
 }
 
-// The controller's stage 2 on the recorded instances (tests/data, 2 x 500): the Gram path for
-// the equalities alone and the deferred equality solve of a warm start give the general
-// path's solution to 1e-9, cold and warm, each with a KKT certificate.
+// The controller's stage 2 on the recorded instances (tests/data, 2 x 500): the Gram path (the
+// equalities alone when cold, with the warm set when warm) and the deferred equality solve of a
+// warm start that falls back give the general path's solution to 1e-9, cold and warm, each
+// with a KKT certificate.
 TEST(QpSolverTest, HierarchicalStageFastPathsMatchTheGeneralPathOnTheInstanceSets) {
   for (const char* set : {"nominal", "stress"}) {
     const std::string path =

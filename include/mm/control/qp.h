@@ -131,7 +131,7 @@ class QpSolver {
   template <int N>
   void SolveEqualities();  // x, u on the equalities alone, from their factor
   template <int N>
-  bool EqualitiesByGram();  // H diagonal: the equalities' minimiser by LDL' of A H^-1 A'
+  bool WorkingSetByGram(bool warm);  // H diagonal: equalities + warm set by LDL' of N'H^-1 N
   template <int N>
   bool LoadWarmSet();  // previous working set, repaired; false: limit hit
   template <int N>
@@ -166,7 +166,7 @@ class QpSolver {
 
   std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
   bool h_cache_valid_ = false;
-  bool gram_path_ = true;            // EqualitiesByGram allowed (off only in tests)
+  bool gram_path_ = true;            // WorkingSetByGram allowed (off only in tests)
   bool h_diagonal_ = false;         // H (so L and J0) diagonal: the hierarchical stage's 2 R
   std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
   std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
@@ -180,6 +180,9 @@ class QpSolver {
   std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
   std::vector<double> tau_;          // n: its scale
   std::vector<double> eq_d_;         // n x max_eq: the equality phase's columns J0' a_k
+  std::vector<double> gram_n_, gram_w_;  // n x n: WorkingSetByGram's bound normals, H^-1 N
+  std::vector<const double*> gram_ptr_;  // n: its normals
+  std::vector<double> gram_norm_;        // n: their norms
   int refl_count_ = 0;               // reflectors not yet applied to J (J not formed)
   std::vector<double> normals_;      // (max_in + max_eq) x n, row-major, n' x >= b form
   std::vector<double> rhs_;          // max_in + max_eq

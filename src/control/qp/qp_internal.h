@@ -47,13 +47,14 @@ constexpr double kDualTol = 1e-12;
 // below this times their scale, and inconsistent otherwise.
 constexpr double kEqTol = 1e-9;
 
-// The Gram path for equalities (QpSolver::EqualitiesByGram) gives a row up to the QR path when
-// its LDL' pivot falls below this fraction of its diagonal: that row's part outside the span
-// of the earlier ones (in the H^-1 metric) is below 1e-5 of its length, where squaring the
-// conditioning starts to cost digits the refinement step may not recover.
-constexpr double kGramPivotTol = 1e-10;
-// ... and refines its solution once when the equalities' residual after the first solve is
-// above this times their scale (rounding is about 1e-16 of it).
+// The Gram path (QpSolver::WorkingSetByGram) gives the working set up to the QR path when an
+// LDL' pivot falls below this fraction of its diagonal: that constraint's part outside the span
+// of the earlier ones (in the H^-1 metric) is below 1e-2 of its length. Squaring the
+// conditioning then costs digits: at 1e-10 the stress set's degenerate warm sets came out
+// with KKT residuals near 3e-12, at 1e-4 as the QR path's (1e-14), at the same speed.
+constexpr double kGramPivotTol = 1e-4;
+// ... and refines its solution once when the working set's residual after the first solve is
+// above this times its scale (rounding is about 1e-16 of it).
 constexpr double kGramRefineTol = 1e-14;
 
 // in_work_ value of a constraint found redundant with the current working set.
