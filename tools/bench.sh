@@ -19,5 +19,5 @@ for program in "${programs[@]}"; do
   echo "== $program"
   "$BUILD_DIR/$program" --benchmark_repetitions="${BENCH_REPETITIONS:-10}" \
     --benchmark_report_aggregates_only=true --benchmark_filter="${BENCH_FILTER:-.}" 2>&1 |
-    grep -E '^(Benchmark|-+$)|_median|Running|Run on|CPU Caches|Load Average|\*\*\*'
+    grep -E '^(Benchmark|-+$)|_median|Running|Run on|CPU Caches|Load Average|\*\*\*|^[|]|^(Warm solves|failures|worst|QP2 /|so on)'
 done

@@ -15,6 +15,11 @@
 // public sign convention is recovered in WriteSolution. Equalities enter first and are never
 // dropped; a constraint linearly dependent on the working set is either redundant (set aside)
 // or, with no multiplier left to decrease, a certificate of infeasibility.
+//
+// Layout: this file holds the method (prepare, the equality phase, the warm start, the dual
+// loop, the solution); src/control/qp/factor.cc the factor's update and downdate;
+// src/control/qp/qp_internal.h the constants, the constraint-id decoder and the triangular
+// solve they share. WorkingSetByGram is the fast path for a diagonal H (see there).
 
 #include "mm/control/qp.h"
 

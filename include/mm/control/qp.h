@@ -8,6 +8,10 @@
 // dual active set, so a tick whose unconstrained minimiser is feasible costs one Cholesky
 // factorisation; degenerate data (duplicate or zero rows, lb == ub, bounds or rows spanned by
 // the equalities, redundant consistent equalities) is handled, not rejected.
+// With a diagonal H and equalities (the controller's hierarchical stage, H = 2 R), a tick whose
+// working set is the equalities alone or the previous tick's is solved directly from the Gram
+// matrix of that working set, and the active-set machinery runs only when it is not optimal;
+// the answers agree with the general path to rounding (tests/control/qp_test.cc).
 #pragma once
 
 #include <Eigen/Core>
