@@ -138,33 +138,7 @@ void QpSolver::ResetWarmStart() {
   warm_num_in_ = warm_num_eq_ = -1;
 }
 
-namespace {
-
-// Asks for every cache line of an array the solve is about to read. The problem's arrays are
-// separate heap blocks that a caller fills and then hands over, often cold in the cache (a
-// benchmark walking through recorded problems, a controller between ticks); the reads in
-// Prepare form dependent chains, so without this each miss waits for the previous one.
-inline void Prefetch(const double* p, Eigen::Index count) {
-  const char* c = reinterpret_cast<const char*>(p);
-  const char* end = reinterpret_cast<const char*>(p + count);
-  for (; c < end; c += 64) __builtin_prefetch(c);
-}
-
-}  // namespace
-
 const QpSolution& QpSolver::Solve(const QpProblem& problem) {
-  Prefetch(problem.H.data(), problem.H.size());
-  Prefetch(problem.g.data(), problem.g.size());
-  Prefetch(problem.lb.data(), problem.lb.size());
-  Prefetch(problem.ub.data(), problem.ub.size());
-  if (problem.num_in > 0) {
-    Prefetch(problem.A_in.data(), problem.A_in.size());
-    Prefetch(problem.b_in.data(), problem.b_in.size());
-  }
-  if (problem.num_eq > 0) {
-    Prefetch(problem.A_eq.data(), problem.A_eq.size());
-    Prefetch(problem.b_eq.data(), problem.b_eq.size());
-  }
   if (n_ == kFixedN)
     SolveImpl<kFixedN>(problem);
   else
