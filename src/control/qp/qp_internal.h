@@ -54,8 +54,10 @@ constexpr double kEqTol = 1e-9;
 // with KKT residuals near 3e-12, at 1e-4 as the QR path's (1e-14), at the same speed.
 constexpr double kGramPivotTol = 1e-4;
 // ... and refines its solution once when the working set's residual after the first solve is
-// above this times its scale (rounding is about 1e-16 of it).
-constexpr double kGramRefineTol = 1e-14;
+// above this times its scale (rounding is about 1e-16 of it). At 1e-14 the nominal set's
+// worst KKT residual was 4e-14 against the QR path's 1e-15; at 3e-16 it is 5e-16, for about
+// 4 % more time on the stress set.
+constexpr double kGramRefineTol = 3e-16;
 
 // in_work_ value of a constraint found redundant with the current working set.
 constexpr unsigned char kSetAside = 2;
