@@ -957,6 +957,12 @@ TEST(QpSolverTest, SolveDoesNotAllocate) {
   std::vector<QpProblem> problems;
   for (int i = 0; i < 300; ++i)
     problems.push_back(RandomProblem(rnd, rnd.Int(0, kMaxIn), rnd.Int(0, kMaxEq)));
+  for (int i = 0; i < 100; ++i) {  // diagonal H with equalities: the Gram path
+    QpProblem p = RandomProblem(rnd, rnd.Int(0, kMaxIn), rnd.Int(1, kMaxEq));
+    const VectorXd d = p.H.diagonal();
+    p.H = d.asDiagonal();
+    problems.push_back(p);
+  }
   QpProblem bad = problems[0];
   bad.H(0, 0) = kNaN;
   problems.push_back(bad);
