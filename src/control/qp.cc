@@ -15,8 +15,15 @@
 // public sign convention is recovered in WriteSolution. Equalities enter first and are never
 // dropped; a constraint linearly dependent on the working set is either redundant (set aside)
 // or, with no multiplier left to decrease, a certificate of infeasibility.
+//
+// Layout: this file holds the method (prepare, the equality phase, the warm start, the dual
+// loop, the solution); src/control/qp/factor.cc the factor's update and downdate;
+// src/control/qp/qp_internal.h the constants, the constraint-id decoder and the triangular
+// solve they share. WorkingSetByGram is the fast path for a diagonal H (see there).
 
 #include "mm/control/qp.h"
+
+#include "qp/qp_internal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,68 +31,24 @@
 #include <limits>
 
 namespace mm::control {
-namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The size compiled in (N > 0) or the runtime one.
-template <int N>
-inline int Dim(int n) {
-  return N > 0 ? N : n;
-}
-
-// A constraint counts as violated when its slack is below -kFeasTol times its scale
-// (1 + |b| / ||n|| + ||x||_inf, all in the units of the normalised constraint). Rounding in the
-// slack of a constraint that the step just made active is about 1e-16 times that scale, so
-// 1e-10 leaves six orders of margin (no spurious re-adding of degenerate constraints) while
-// staying two orders below the 1e-8 accuracy the controller needs.
-constexpr double kFeasTol = 1e-10;
-
-// A new normal is linearly dependent on the working set when the part of L^-1 n outside the
-// span of the working set's (||d2||) is below kDepTol times ||L^-1 n||. Exactly dependent rows
-// (duplicates, lb == ub, bounds spanned by equalities) come out near 1e-16.
-constexpr double kDepTol = 1e-10;
-
-// Entries of the dual step r below kDualTol times ||r||_inf are rounding, not a direction in
-// which a multiplier decreases.
-constexpr double kDualTol = 1e-12;
-
-// Equalities that are linearly dependent on earlier ones are redundant when their residual is
-// below this times their scale, and inconsistent otherwise.
-constexpr double kEqTol = 1e-9;
-
-// True if every entry is finite: v * 0 is 0 for finite v and NaN for +-inf and NaN, and the
-// sum is a single vectorisable pass without branches.
-inline bool AllFinite(const double* v, int count) {
-  double acc = 0.0;
-  for (int i = 0; i < count; ++i) acc += v[i] * 0.0;
-  return acc == 0.0;
-}
-
-// in_work_ value of a constraint found redundant with the current working set.
-constexpr unsigned char kSetAside = 2;
-
-// a' b over len entries with four partial sums. g++ keeps a floating-point sum in source order
-// (no -ffast-math), so a plain loop is one chain of dependent adds; four chains let the
-// vectoriser pack them and keep the FMA units busy. With len known at compile time (N = 9)
-// the loop unrolls completely.
-inline double Dot(const double* __restrict a, const double* __restrict b, int len) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  int i = 0;
-  for (; i + 4 <= len; i += 4) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-    s2 += a[i + 2] * b[i + 2];
-    s3 += a[i + 3] * b[i + 3];
-  }
-  for (; i < len; ++i) s0 += a[i] * b[i];
-  return (s0 + s1) + (s2 + s3);
-}
-
-// The controller's size, the one worth a dedicated instantiation.
-constexpr int kFixedN = 9;
-
-}  // namespace
+using qp_internal::AllFinite;
+using qp_internal::ConstraintKind;
+using qp_internal::ConstraintRef;
+using qp_internal::DecodeConstraint;
+using qp_internal::Dim;
+using qp_internal::Dot;
+using qp_internal::kDepTol;
+using qp_internal::kDualTol;
+using qp_internal::kEqTol;
+using qp_internal::kFeasTol;
+using qp_internal::kFixedN;
+using qp_internal::kGramPivotTol;
+using qp_internal::kGramRefineTol;
+using qp_internal::kInf;
+using qp_internal::kSetAside;
+using qp_internal::MakeReflector;
+using qp_internal::SolveR;
 
 std::string_view ToString(QpStatus status) {
   switch (status) {
@@ -151,6 +114,11 @@ void QpSolver::Setup(int n, int max_in, int max_eq, QpSettings settings) {
   u_.assign(n, 0.0);
   work_.assign(n, 0);
   in_work_.assign(2 * n + m, 0);
+  eq_d_.assign(static_cast<size_t>(n) * max_eq, 0.0);
+  gram_n_.assign(nn, 0.0);
+  gram_ptr_.assign(n, nullptr);
+  gram_norm_.assign(n, 0.0);
+  gram_w_.assign(nn, 0.0);
   warm_active_.assign(n, 0);
   warm_count_ = 0;
   warm_num_in_ = warm_num_eq_ = -1;
@@ -248,79 +216,16 @@ QpStatus QpSolver::Prepare(const QpProblem& p) {
       L[j * n + i] = v * inv;
     }
   }
+  // A diagonal H (the hierarchical stage's 2 R) gives a diagonal L and J0 = L^-T: the products
+  // with them below then skip the zeros, with the same values (adding exact zeros changes
+  // nothing).
+  bool diagonal = true;
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) diagonal &= H[j * n + i] == 0.0;
+  h_diagonal_ = diagonal;
   std::memcpy(h_cache_.data(), H, sizeof(double) * n * n);
   h_cache_valid_ = true;
   return QpStatus::kOptimal;
-}
-
-template <int N>
-void QpSolver::FormJ() {
-  const int n = Dim<N>(n_);
-  EnsureJ0<N>();
-  std::memcpy(J_.data(), J0_.data(), sizeof(double) * n * n);
-  // The equalities' reflectors, if any: J = L^-T P_0 ... P_{r-1}.
-  for (int j = 0; j < refl_count_; ++j) ApplyReflectorToJ<N>(j, &V_[j * n], tau_[j]);
-  refl_count_ = 0;
-  j_ready_ = true;
-}
-
-template <int N>
-void QpSolver::EnsureJ0() {
-  const int n = Dim<N>(n_);
-  if (!j0_valid_) {
-    // J0 = L^-T: column j solves L' c = e_j, upper triangular.
-    const double* __restrict L = L_.data();
-    double* __restrict J = J0_.data();
-    for (int i = 0; i < n * n; ++i) J[i] = 0.0;
-    for (int j = 0; j < n; ++j) {
-      double* c = &J[j * n];
-      c[j] = l_inv_diag_[j];
-      for (int i = j - 1; i >= 0; --i) {
-        double v = 0.0;
-        for (int k = i + 1; k <= j; ++k) v -= L[i * n + k] * c[k];
-        c[i] = v * l_inv_diag_[i];
-      }
-    }
-    j0_valid_ = true;
-  }
-}
-
-template <int N>
-void QpSolver::ApplyReflectorToJ(int q, const double* v, double tau) {
-  // J2 <- J2 (I - tau v v') on columns q..n-1: w = J2 v column by column (contiguous), then
-  // J2 -= tau w v'.
-  const int n = Dim<N>(n_);
-  double* __restrict J = J_.data();
-  double* __restrict w = w_.data();
-  for (int i = 0; i < n; ++i) w[i] = 0.0;
-  for (int k = q; k < n; ++k) {
-    const double vk = v[k];
-    const double* ck = &J[k * n];
-    for (int i = 0; i < n; ++i) w[i] += ck[i] * vk;
-  }
-  for (int k = q; k < n; ++k) {
-    double* ck = &J[k * n];
-    const double f = tau * v[k];
-    for (int i = 0; i < n; ++i) ck[i] -= f * w[i];
-  }
-}
-
-template <int N>
-double QpSolver::MakeReflector(int q, double* tau) {
-  // The Householder reflection P = I - tau v v' on positions q..n-1 that maps d2 to beta e1;
-  // v overwrites d[q..n-1]. tau = 0 when d2 already is a multiple of e1.
-  const int n = Dim<N>(n_);
-  double* __restrict d = d_.data();
-  const double sigma = Dot(d + q + 1, d + q + 1, n - q - 1);
-  if (!(sigma > 0.0)) {
-    *tau = 0.0;
-    return d[q];
-  }
-  const double norm = std::sqrt(d[q] * d[q] + sigma);
-  const double alpha = d[q] >= 0.0 ? -norm : norm;  // no cancellation in v0
-  d[q] -= alpha;
-  *tau = 2.0 / (d[q] * d[q] + sigma);
-  return alpha;
 }
 
 template <int N>
@@ -330,20 +235,26 @@ void QpSolver::ResetActive() {
   const double* __restrict L = L_.data();
   const double* __restrict dinv = l_inv_diag_.data();
   double* __restrict x0 = x0_.data();
-  for (int i = 0; i < n; ++i) {
-    double v = -g_[i];
-    for (int k = 0; k < i; ++k) v -= L[k * n + i] * x0[k];
-    x0[i] = v * dinv[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double v = x0[i];
-    for (int k = i + 1; k < n; ++k) v -= L[i * n + k] * x0[k];
-    x0[i] = v * dinv[i];
+  if (h_diagonal_) {
+    for (int i = 0; i < n; ++i) x0[i] = (-g_[i] * dinv[i]) * dinv[i];
+  } else {
+    for (int i = 0; i < n; ++i) {
+      double v = -g_[i];
+      for (int k = 0; k < i; ++k) v -= L[k * n + i] * x0[k];
+      x0[i] = v * dinv[i];
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      double v = x0[i];
+      for (int k = i + 1; k < n; ++k) v -= L[i * n + k] * x0[k];
+      x0[i] = v * dinv[i];
+    }
   }
   std::memcpy(x_.data(), x0, sizeof(double) * n);
   q_ = q_eq_ = 0;
   refl_count_ = 0;
   j_ready_ = false;
+  ws_solved_ = false;
+  eq_solve_pending_ = false;
   std::memset(in_work_.data(), 0, 2 * n + num_in_ + num_eq_);
   set_aside_ = false;
 }
@@ -353,15 +264,44 @@ void QpSolver::ResetActive() {
 template <int N>
 double QpSolver::NormalDot(int c, const double* v) const {
   const int n = Dim<N>(n_);
-  if (c < n) return v[c];
-  if (c < 2 * n) return -v[c - n];
-  return Dot(&normals_[static_cast<size_t>(c - 2 * n) * n], v, n);
+  const ConstraintRef ref = DecodeConstraint(c, n);
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return v[ref.index];
+    case ConstraintKind::kUpper:
+      return -v[ref.index];
+    case ConstraintKind::kRow:
+      break;
+  }
+  return Dot(&normals_[static_cast<size_t>(ref.index) * n], v, n);
 }
 
 template <int N>
 double QpSolver::Rhs(int c) const {
-  const int n = Dim<N>(n_);
-  return c < n ? lb_[c] : (c < 2 * n ? -ub_[c - n] : rhs_[c - 2 * n]);
+  const ConstraintRef ref = DecodeConstraint(c, Dim<N>(n_));
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return lb_[ref.index];
+    case ConstraintKind::kUpper:
+      return -ub_[ref.index];
+    case ConstraintKind::kRow:
+      break;
+  }
+  return rhs_[ref.index];
+}
+
+template <int N>
+bool QpSolver::IsVacuous(int c) const {
+  const ConstraintRef ref = DecodeConstraint(c, Dim<N>(n_));
+  switch (ref.kind) {
+    case ConstraintKind::kLower:
+      return lb_[ref.index] == -kInf;
+    case ConstraintKind::kUpper:
+      return ub_[ref.index] == kInf;
+    case ConstraintKind::kRow:
+      break;
+  }
+  return sq_norm_[ref.index] == 0.0;
 }
 
 template <int N>
@@ -369,14 +309,15 @@ void QpSolver::ComputeD(int c) {
   const int n = Dim<N>(n_);
   const double* __restrict J = J_.data();
   double* __restrict d = d_.data();
-  if (c < 2 * n) {
+  const ConstraintRef ref = DecodeConstraint(c, n);
+  if (ref.is_bound()) {
     // A bound's normal is +-e_i, so J' n is +- row i of J.
-    const int i = c < n ? c : c - n;
-    const double sign = c < n ? 1.0 : -1.0;
+    const int i = ref.index;
+    const double sign = ref.kind == ConstraintKind::kLower ? 1.0 : -1.0;
     for (int j = 0; j < n; ++j) d[j] = sign * J[j * n + i];
     return;
   }
-  const double* __restrict a = &normals_[static_cast<size_t>(c - 2 * n) * n];
+  const double* __restrict a = &normals_[static_cast<size_t>(ref.index) * n];
   for (int j = 0; j < n; ++j) d[j] = Dot(&J[j * n], a, n);
 }
 
@@ -386,73 +327,6 @@ double QpSolver::D2Squared(double* d1sq) const {
   const double* d = d_.data();
   *d1sq = Dot(d, d, q_);
   return Dot(d + q_, d + q_, n - q_);
-}
-
-// ---- factor updates --------------------------------------------------------------------
-
-template <int N>
-void QpSolver::AddToFactor(int c) {
-  const int n = Dim<N>(n_);
-  const int q = q_;
-  const double* __restrict d = d_.data();
-  double* __restrict R = R_.data();
-  // One Householder reflection P on positions q..n-1 maps d2 to beta e1; J2 <- J2 P keeps
-  // J' n = [d1; beta; 0], so R gains the column [d1; beta]. A reflection costs about 4n(n-q)
-  // flops against 6n(n-q-1) for the equivalent chain of Givens rotations.
-  double tau;
-  const double beta = MakeReflector<N>(q, &tau);
-  if (tau != 0.0) ApplyReflectorToJ<N>(q, d, tau);
-  double* rc = &R[q * n];
-  for (int i = 0; i < q; ++i) rc[i] = d[i];
-  rc[q] = beta;
-  work_[q] = c;
-  in_work_[c] = 1;
-  q_ = q + 1;
-}
-
-template <int N>
-void QpSolver::DropFromFactor(int k) {
-  const int n = Dim<N>(n_);
-  double* __restrict J = J_.data();
-  double* __restrict R = R_.data();
-  in_work_[work_[k]] = 0;
-  if (set_aside_) {
-    // Constraints set aside as redundant were spanned by a working set that now shrinks.
-    const int total = 2 * n + num_in_ + num_eq_;
-    for (int c = 0; c < total; ++c)
-      if (in_work_[c] == kSetAside) in_work_[c] = 0;
-    set_aside_ = false;
-  }
-  const int q = q_ - 1;
-  for (int j = k; j < q; ++j) {
-    work_[j] = work_[j + 1];
-    u_[j] = u_[j + 1];
-    std::memcpy(&R[j * n], &R[(j + 1) * n], sizeof(double) * (j + 2));
-  }
-  q_ = q;
-  // Columns k..q-1 now carry one subdiagonal entry each; Givens rotations on rows (j, j+1)
-  // restore the triangle, and the same rotations on J's columns keep J = L^-T Q.
-  for (int j = k; j < q; ++j) {
-    const double a = R[j * n + j];
-    const double b = R[j * n + j + 1];
-    if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h, s = b / h;
-    R[j * n + j] = h;
-    R[j * n + j + 1] = 0.0;
-    for (int l = j + 1; l < q; ++l) {
-      const double ra = R[l * n + j], rb = R[l * n + j + 1];
-      R[l * n + j] = c * ra + s * rb;
-      R[l * n + j + 1] = -s * ra + c * rb;
-    }
-    double* ja = &J[j * n];
-    double* jb = &J[(j + 1) * n];
-    for (int i = 0; i < n; ++i) {
-      const double va = ja[i], vb = jb[i];
-      ja[i] = c * va + s * vb;
-      jb[i] = -s * va + c * vb;
-    }
-  }
 }
 
 template <int N>
@@ -469,11 +343,9 @@ void QpSolver::SolveOnWorkingSet() {
   double* __restrict u = u_.data();
   for (int j = 0; j < q; ++j) {
     const int c = work_[j];
-    double v = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
-    const double* rc = &R[j * n];
-    for (int i = 0; i < j; ++i) v -= rc[i] * w[i];
-    w[j] = v / rc[j];
+    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
   }
+  SolveR<true>(R, n, q, w);
   double* __restrict x = x_.data();
   std::memcpy(x, x0_.data(), sizeof(double) * n);
   for (int j = 0; j < q; ++j) {
@@ -481,17 +353,53 @@ void QpSolver::SolveOnWorkingSet() {
     const double wj = w[j];
     for (int i = 0; i < n; ++i) x[i] += wj * col[i];
   }
-  for (int j = q - 1; j >= 0; --j) {
-    double v = w[j];
-    for (int l = j + 1; l < q; ++l) v -= R[l * n + j] * u[l];
-    u[j] = v / R[j * n + j];
-  }
+  std::memcpy(u, w, sizeof(double) * q);
+  SolveR<false>(R, n, q, u);
+  ws_solved_ = true;
 }
 
 // ---- the method --------------------------------------------------------------------------
 
 template <int N>
-bool QpSolver::AddEqualities() {
+void QpSolver::SolveEqualities() {
+  const int n = Dim<N>(n_);
+  const double* __restrict J0 = J0_.data();
+  eq_solve_pending_ = false;
+  if (q_ == 0) return;
+  // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].
+  const int q = q_;
+  const double* __restrict R = R_.data();
+  double* __restrict w = w_.data();
+  double* __restrict u = u_.data();
+  for (int j = 0; j < q; ++j) {
+    const int c = work_[j];
+    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
+  }
+  SolveR<true>(R, n, q, w);
+  std::memcpy(u, w, sizeof(double) * q);
+  SolveR<false>(R, n, q, u);
+  double* __restrict y = z_.data();
+  for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
+  for (int j = q - 1; j >= 0; --j) {
+    const double* __restrict v = &V_[j * n];
+    const double t = tau_[j] * Dot(v + j, y + j, n - j);
+    for (int i = j; i < n; ++i) y[i] -= t * v[i];
+  }
+  double* __restrict x = x_.data();  // x = x0 + J0 y
+  std::memcpy(x, x0_.data(), sizeof(double) * n);
+  if (h_diagonal_) {
+    for (int i = 0; i < n; ++i) x[i] += J0[i * n + i] * y[i];
+  } else {
+    for (int j = 0; j < n; ++j) {
+      const double* __restrict col = &J0[j * n];
+      const double yj = y[j];
+      for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
+    }
+  }
+}
+
+template <int N>
+bool QpSolver::AddEqualities(bool defer_solve) {
   // All independent equalities go into the factor first and x follows in one direct solve;
   // an equality spanned by earlier ones is left out and only has to be consistent with them.
   // J is not formed here: with J = L^-T P_0 ... P_{q-1}, d = J' a is J0' a reflected by
@@ -502,7 +410,25 @@ bool QpSolver::AddEqualities() {
   const int n = Dim<N>(n_);
   EnsureJ0<N>();
   const double* __restrict J0 = J0_.data();
-  double* __restrict d = d_.data();
+  double* __restrict D = eq_d_.data();  // column k: J0' a_k, then reflected as the factor grows
+  // d_k = J0' a_k with J0 upper triangular. The explicit inverse, not a substitution with L:
+  // R must come from the same L^-1 as the J that x and later steps are built from, or the
+  // equalities' residuals grow with cond(L). (J0 is stored in full, zeros included: a
+  // full-length dot of known size is cheaper than a triangular one of varying size.)
+  for (int k = 0; k < num_eq_; ++k) {
+    const int row = num_in_ + k;
+    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
+    double* __restrict d = &D[k * n];
+    if (h_diagonal_) {
+      for (int j = 0; j < n; ++j) d[j] = J0[j * n + j] * a[j];
+    } else {
+      for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
+    }
+  }
+  // Householder QR of [d_0 .. d_k], right-looking: each new reflector is applied at once to
+  // every later column, whose dots are independent of each other (the left-looking order, one
+  // column through all earlier reflectors, is one long dependent chain). Each column still
+  // meets the same reflectors in the same order, so the values are the same.
   bool skipped = false;
   for (int k = 0; k < num_eq_; ++k) {
     const int row = num_in_ + k;
@@ -510,28 +436,17 @@ bool QpSolver::AddEqualities() {
       skipped = true;
       continue;
     }
-    const int c = 2 * n + row;
-    const double* __restrict a = &normals_[static_cast<size_t>(row) * n];
-    // d = J0' a with J0 upper triangular. The explicit inverse, not a substitution with L:
-    // R must come from the same L^-1 as the J that x and later steps are built from, or the
-    // equalities' residuals grow with cond(L).
-    // (J0 is stored in full, zeros included: a full-length dot of known size is cheaper
-    // than a triangular one of varying size.)
-    for (int j = 0; j < n; ++j) d[j] = Dot(&J0[j * n], a, n);
+    const int c = qp_internal::RowId(row, n);
+    double* __restrict d = &D[k * n];
     const int q = q_;
-    for (int j = 0; j < q; ++j) {
-      const double* __restrict v = &V_[j * n];
-      const double t = tau_[j] * Dot(v + j, d + j, n - j);
-      for (int i = j; i < n; ++i) d[i] -= t * v[i];
-    }
-    double d1sq;
-    const double d2sq = D2Squared<N>(&d1sq);
+    const double d1sq = Dot(d, d, q);
+    const double d2sq = Dot(d + q, d + q, n - q);
     if (d2sq <= kDepTol * kDepTol * (d1sq + d2sq)) {
       skipped = true;
       continue;
     }
     double tau;
-    const double beta = MakeReflector<N>(q, &tau);
+    const double beta = MakeReflector(d, q, n, &tau);
     double* __restrict v = &V_[q * n];
     for (int i = q; i < n; ++i) v[i] = d[i];
     tau_[q] = tau;
@@ -543,46 +458,25 @@ bool QpSolver::AddEqualities() {
     q_ = q + 1;
     ++q_eq_;
     refl_count_ = q_;
-  }
-  if (q_ > 0) {
-    // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].
-    const int q = q_;
-    const double* __restrict R = R_.data();
-    double* __restrict w = w_.data();
-    double* __restrict u = u_.data();
-    for (int j = 0; j < q; ++j) {
-      const int c = work_[j];
-      double v = rhs_[c - 2 * n] - NormalDot<N>(c, x0_.data());
-      const double* rc = &R[j * n];
-      for (int i = 0; i < j; ++i) v -= rc[i] * w[i];
-      w[j] = v / rc[j];
-    }
-    for (int j = q - 1; j >= 0; --j) {
-      double v = w[j];
-      for (int l = j + 1; l < q; ++l) v -= R[l * n + j] * u[l];
-      u[j] = v / R[j * n + j];
-    }
-    double* __restrict y = z_.data();
-    for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
-    for (int j = q - 1; j >= 0; --j) {
-      const double* __restrict v = &V_[j * n];
-      const double t = tau_[j] * Dot(v + j, y + j, n - j);
-      for (int i = j; i < n; ++i) y[i] -= t * v[i];
-    }
-    double* __restrict x = x_.data();  // x = x0 + J0 y
-    std::memcpy(x, x0_.data(), sizeof(double) * n);
-    for (int j = 0; j < n; ++j) {
-      const double* __restrict col = &J0[j * n];
-      const double yj = y[j];
-      for (int i = 0; i <= j; ++i) x[i] += col[i] * yj;
+    for (int k2 = k + 1; k2 < num_eq_; ++k2) {
+      double* __restrict d2 = &D[k2 * n];
+      const double t = tau * Dot(v + q, d2 + q, n - q);
+      for (int i = q; i < n; ++i) d2[i] -= t * v[i];
     }
   }
+  // A warm start that adds a constraint solves on the whole working set (SolveOnWorkingSet),
+  // so the equalities' own direct solve waits until LoadWarmSet knows it is needed.
+  if (!skipped && defer_solve) {
+    eq_solve_pending_ = true;
+    return true;
+  }
+  SolveEqualities<N>();
   if (!skipped) return true;
   double xnorm = 0.0;
   for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x_[i]));
   for (int k = 0; k < num_eq_; ++k) {
     const int row = num_in_ + k;
-    const int c = 2 * n + row;
+    const int c = qp_internal::RowId(row, n);
     if (in_work_[c]) continue;
     const double r = NormalDot<N>(c, x_.data()) - rhs_[row];
     // Residual relative to the row's size: |r| <= tol (|b| + ||a|| (1 + ||x||)).
@@ -593,13 +487,150 @@ bool QpSolver::AddEqualities() {
 }
 
 template <int N>
+bool QpSolver::WorkingSetByGram(bool warm) {
+  // With H diagonal (the hierarchical stage's H = 2 R), the minimiser on a working set of
+  // independent constraints N' x = b (the equalities, then the warm set's inequalities) is
+  // x = x0 + H^-1 N lambda with M lambda = b - N' x0, M = N' H^-1 N, and lambda is the working
+  // set's multiplier u. An LDL' factor of M has short dependency chains (one reciprocal per
+  // column) where the Householder QR of L^-1 N has a square root, a division and a dot per
+  // column in series, so a tick whose working set is the equalities alone, or the previous
+  // tick's (most warm ticks), costs about half. It does not give the factor that active-set
+  // steps need: if an inequality multiplier is negative or a constraint is violated, Run
+  // starts over with AddEqualities and LoadWarmSet.
+  // M squares the conditioning of N, so one step of iterative refinement follows when the
+  // residual is above rounding, and rows that are dependent or nearly so (a pivot below
+  // kGramPivotTol of its diagonal: cond(M) past ~1e10) go to the QR path, which sets
+  // redundant ones aside and detects inconsistent ones.
+  const int n = Dim<N>(n_);
+  const int m_eq = num_eq_;
+  if (m_eq == 0 || m_eq > n) return false;
+  int* __restrict ids = work_.data();
+  int m = 0;
+  for (int k = 0; k < m_eq; ++k) {
+    const int row = num_in_ + k;
+    if (sq_norm_[row] == 0.0) return false;
+    ids[m++] = qp_internal::RowId(row, n);
+  }
+  if (warm) {
+    for (int idx = 0; idx < warm_count_; ++idx) {
+      const int c = warm_active_[idx];
+      if (IsVacuous<N>(c)) continue;
+      if (m >= n) return false;
+      ids[m++] = c;
+    }
+  }
+  const double* __restrict dinv = l_inv_diag_.data();
+  // Normal k: a row of normals_, or for a bound +-e_i written out in gram_n_; its norm.
+  const double** nc = gram_ptr_.data();
+  double* __restrict norm = gram_norm_.data();
+  double* __restrict W = gram_w_.data();  // column k: H^-1 times normal k
+  double* __restrict hinv = r_.data();
+  for (int i = 0; i < n; ++i) hinv[i] = dinv[i] * dinv[i];
+  for (int k = 0; k < m; ++k) {
+    const ConstraintRef ref = DecodeConstraint(ids[k], n);
+    if (ref.is_bound()) {
+      double* __restrict e = &gram_n_[k * n];
+      for (int i = 0; i < n; ++i) e[i] = 0.0;
+      e[ref.index] = ref.kind == ConstraintKind::kLower ? 1.0 : -1.0;
+      nc[k] = e;
+      norm[k] = 1.0;
+    } else {
+      nc[k] = &normals_[static_cast<size_t>(ref.index) * n];
+      norm[k] = std::sqrt(sq_norm_[ref.index]);
+    }
+    const double* __restrict nk = nc[k];
+    double* __restrict w = &W[k * n];
+    for (int i = 0; i < n; ++i) w[i] = nk[i] * hinv[i];
+  }
+  // M's lower triangle (column-major, leading dimension n) in R_, which AddEqualities
+  // rewrites if this path is left.
+  double* __restrict M = R_.data();
+  for (int j = 0; j < m; ++j)
+    for (int i = j; i < m; ++i) M[j * n + i] = Dot(&W[j * n], nc[i], n);
+  // LDL' in place: L unit lower below the diagonal, D on it; 1 / D in tau_.
+  double* __restrict ldinv = tau_.data();
+  double* __restrict t = z_.data();  // L(j, k) D(k)
+  for (int j = 0; j < m; ++j) {
+    double dj = M[j * n + j];
+    for (int k = 0; k < j; ++k) {
+      t[k] = M[k * n + j] * M[k * n + k];
+      dj -= M[k * n + j] * t[k];
+    }
+    if (!(dj > kGramPivotTol * M[j * n + j])) return false;
+    M[j * n + j] = dj;
+    const double inv = 1.0 / dj;
+    ldinv[j] = inv;
+    for (int i = j + 1; i < m; ++i) {
+      double v = M[j * n + i];
+      for (int k = 0; k < j; ++k) v -= M[k * n + i] * t[k];
+      M[j * n + i] = v * inv;
+    }
+  }
+  double* __restrict x = x_.data();
+  double* __restrict lambda = u_.data();
+  double* __restrict r = w_.data();
+  double* __restrict b = d_.data();
+  std::memcpy(x, x0_.data(), sizeof(double) * n);
+  for (int k = 0; k < m; ++k) {
+    lambda[k] = 0.0;
+    b[k] = Rhs<N>(ids[k]);
+  }
+  // r = b - N' x, then M delta = r: x += H^-1 N delta, lambda += delta. A second pass (one
+  // step of iterative refinement) only when the first leaves a residual above rounding.
+  double* __restrict res = z_.data();
+  for (int k = 0; k < m; ++k) r[k] = b[k] - Dot(nc[k], x, n);
+  for (int pass = 0;; ++pass) {
+    for (int j = 0; j < m; ++j) {  // L y = r
+      double v = r[j];
+      for (int k = 0; k < j; ++k) v -= M[k * n + j] * r[k];
+      r[j] = v;
+    }
+    for (int j = 0; j < m; ++j) r[j] *= ldinv[j];
+    for (int j = m - 1; j >= 0; --j) {  // L' delta = D^-1 y
+      double v = r[j];
+      for (int i = j + 1; i < m; ++i) v -= M[j * n + i] * r[i];
+      r[j] = v;
+    }
+    for (int k = 0; k < m; ++k) {
+      lambda[k] += r[k];
+      const double* __restrict w = &W[k * n];
+      const double rk = r[k];
+      for (int i = 0; i < n; ++i) x[i] += w[i] * rk;
+    }
+    // The residual, against the scale AddEqualities uses for redundant rows.
+    double xnorm = 0.0;
+    for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
+    bool rounding = true, within = true;
+    for (int k = 0; k < m; ++k) {
+      res[k] = b[k] - Dot(nc[k], x, n);
+      const double scale = std::abs(b[k]) + norm[k] * (1.0 + xnorm);
+      rounding &= std::abs(res[k]) <= kGramRefineTol * scale;
+      within &= std::abs(res[k]) <= kEqTol * scale;
+    }
+    if (rounding) break;
+    if (pass == 1) {
+      if (within) break;
+      return false;
+    }
+    std::memcpy(r, res, sizeof(double) * m);
+  }
+  // The warm set is the optimal one only if its multipliers are still >= 0 (LoadWarmSet
+  // repairs it otherwise).
+  for (int k = m_eq; k < m; ++k)
+    if (lambda[k] < 0.0) return false;
+  for (int k = 0; k < m; ++k) in_work_[ids[k]] = 1;
+  q_ = m;
+  q_eq_ = m_eq;
+  return true;
+}
+
+template <int N>
 bool QpSolver::LoadWarmSet() {
   const int n = Dim<N>(n_);
   for (int idx = 0; idx < warm_count_; ++idx) {
     const int c = warm_active_[idx];
     if (in_work_[c] || q_ >= n) continue;
-    if (c < n ? lb_[c] == -kInf : c < 2 * n ? ub_[c - n] == kInf : sq_norm_[c - 2 * n] == 0.0)
-      continue;
+    if (IsVacuous<N>(c)) continue;
     if (!j_ready_) FormJ<N>();
     ComputeD<N>(c);
     double d1sq;
@@ -607,8 +638,12 @@ bool QpSolver::LoadWarmSet() {
     if (d2sq <= kDepTol * kDepTol * (d1sq + d2sq)) continue;  // dependent now: leave it out
     AddToFactor<N>(c);
   }
-  if (q_ == q_eq_) return true;
+  if (q_ == q_eq_) {
+    if (eq_solve_pending_) SolveEqualities<N>();
+    return true;
+  }
   SolveOnWorkingSet<N>();
+  eq_solve_pending_ = false;
   // The warm set is the right one only if every multiplier is still >= 0; while one is not,
   // drop the most negative and re-solve. The result minimises f on its working set with
   // u >= 0, the pair the dual method may start from.
@@ -630,44 +665,55 @@ bool QpSolver::LoadWarmSet() {
 }
 
 template <int N>
+int QpSolver::MostViolated(double* xnorm_out) const {
+  const int n = Dim<N>(n_);
+  const double* __restrict lb = lb_.data();
+  const double* __restrict ub = ub_.data();
+  // The most violated constraint, each measured in its own normalised units.
+  const double* __restrict x = x_.data();
+  double xnorm = 0.0;
+  for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
+  const double base_tol = kFeasTol * (1.0 + xnorm);
+  int p = -1;
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    // Infinite bounds give +inf slack, never below the (finite, negative) threshold.
+    const double s_lo = x[i] - lb[i];
+    if (s_lo < -(base_tol + kFeasTol * std::abs(lb[i])) && s_lo < worst && !in_work_[i]) {
+      worst = s_lo;
+      p = i;
+    }
+    const double s_hi = ub[i] - x[i];
+    if (s_hi < -(base_tol + kFeasTol * std::abs(ub[i])) && s_hi < worst && !in_work_[n + i]) {
+      worst = s_hi;
+      p = qp_internal::UpperBoundId(i, n);
+    }
+  }
+  for (int j = 0; j < num_in_; ++j) {
+    const int c = qp_internal::RowId(j, n);
+    const double s = NormalDot<N>(c, x) - rhs_[j];
+    if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[c]) continue;
+    // Normalise only the (rare) rows with negative slack.
+    const double inv = 1.0 / std::sqrt(sq_norm_[j]);
+    const double sn = s * inv;
+    if (sn < -(base_tol + kFeasTol * std::abs(rhs_[j]) * inv) && sn < worst) {
+      worst = sn;
+      p = c;
+    }
+  }
+  *xnorm_out = xnorm;
+  return p;
+}
+
+template <int N>
 QpSolver::Outcome QpSolver::Iterate() {
   const int n = Dim<N>(n_);
   const int max_changes = settings_.max_iterations;
-  const double* __restrict lb = lb_.data();
-  const double* __restrict ub = ub_.data();
   for (;;) {
-    // The most violated constraint, each measured in its own normalised units.
-    const double* __restrict x = x_.data();
-    double xnorm = 0.0;
-    for (int i = 0; i < n; ++i) xnorm = std::max(xnorm, std::abs(x[i]));
-    const double base_tol = kFeasTol * (1.0 + xnorm);
-    int p = -1;
-    double worst = 0.0;
-    for (int i = 0; i < n; ++i) {
-      // Infinite bounds give +inf slack, never below the (finite, negative) threshold.
-      const double s_lo = x[i] - lb[i];
-      if (s_lo < -(base_tol + kFeasTol * std::abs(lb[i])) && s_lo < worst && !in_work_[i]) {
-        worst = s_lo;
-        p = i;
-      }
-      const double s_hi = ub[i] - x[i];
-      if (s_hi < -(base_tol + kFeasTol * std::abs(ub[i])) && s_hi < worst && !in_work_[n + i]) {
-        worst = s_hi;
-        p = n + i;
-      }
-    }
-    for (int j = 0; j < num_in_; ++j) {
-      const double s = NormalDot<N>(2 * n + j, x) - rhs_[j];
-      if (s >= 0.0 || sq_norm_[j] == 0.0 || in_work_[2 * n + j]) continue;
-      // Normalise only the (rare) rows with negative slack.
-      const double inv = 1.0 / std::sqrt(sq_norm_[j]);
-      const double sn = s * inv;
-      if (sn < -(base_tol + kFeasTol * std::abs(rhs_[j]) * inv) && sn < worst) {
-        worst = sn;
-        p = 2 * n + j;
-      }
-    }
+    double xnorm;
+    const int p = MostViolated<N>(&xnorm);
     if (p < 0) return Outcome::kOptimal;
+    ws_solved_ = false;  // x and u move from here on
     if (!j_ready_) FormJ<N>();
 
     double up = 0.0;  // multiplier of p while it is being added
@@ -680,13 +726,10 @@ QpSolver::Outcome QpSolver::Iterate() {
       const double d2sq = D2Squared<N>(&d1sq);
       const bool dependent = d2sq <= kDepTol * kDepTol * (d1sq + d2sq);
       // Dual step r = R^-1 d1: moving along z changes the working set's multipliers by -t r.
+      std::memcpy(r_.data(), d_.data(), sizeof(double) * q);
+      SolveR<false>(R_.data(), n, q, r_.data());
       double rmax = 0.0;
-      for (int j = q - 1; j >= 0; --j) {
-        double v = d_[j];
-        for (int l = j + 1; l < q; ++l) v -= R_[l * n + j] * r_[l];
-        r_[j] = v / R_[j * n + j];
-        if (j >= q_eq_) rmax = std::max(rmax, std::abs(r_[j]));
-      }
+      for (int j = q_eq_; j < q; ++j) rmax = std::max(rmax, std::abs(r_[j]));
       // Partial step t1: the first inequality multiplier to reach zero.
       double t1 = kInf;
       int k = -1;
@@ -710,7 +753,8 @@ QpSolver::Outcome QpSolver::Iterate() {
           rb_abs += std::abs(v);
         }
         const double bp = Rhs<N>(p);
-        const double inv = p < 2 * n ? 1.0 : 1.0 / std::sqrt(sq_norm_[p - 2 * n]);
+        const ConstraintRef pref = DecodeConstraint(p, n);
+        const double inv = pref.is_bound() ? 1.0 : 1.0 / std::sqrt(sq_norm_[pref.index]);
         const double dep_tol = kEqTol * (1.0 + xnorm + (std::abs(bp) + rb_abs) * inv);
         if ((rb - bp) * inv >= -dep_tol) {
           // Redundant with the working set: set it aside until the working set shrinks. A
@@ -762,11 +806,18 @@ QpSolver::Outcome QpSolver::Iterate() {
 template <int N>
 QpSolver::Outcome QpSolver::Run(bool warm) {
   ResetActive<N>();
-  if (!AddEqualities<N>()) return Outcome::kInfeasible;
+  if (gram_path_ && h_diagonal_ && num_eq_ > 0) {
+    // The equalities and the warm set by their Gram matrix; kept only if it is optimal.
+    double xnorm;
+    if (WorkingSetByGram<N>(warm) && MostViolated<N>(&xnorm) < 0) return Outcome::kOptimal;
+    ResetActive<N>();
+  }
+  if (!AddEqualities<N>(warm)) return Outcome::kInfeasible;
   if (warm && !LoadWarmSet<N>()) return Outcome::kIterationLimit;
   const Outcome out = Iterate<N>();
   // Without J only x0 or the equalities' direct solve was used: x is exact already.
-  if (out == Outcome::kOptimal && j_ready_) SolveOnWorkingSet<N>();
+  // After a warm set that needed no change, x and u are that direct solve's already.
+  if (out == Outcome::kOptimal && j_ready_ && !ws_solved_) SolveOnWorkingSet<N>();
   return out;
 }
 
@@ -847,17 +898,18 @@ void QpSolver::WriteSolution(QpStatus status) {
     const int c = work_[j];
     const double u = u_[j];
     ub_sum += u * Rhs<N>(c);
-    if (c < n) {
-      s.y_bounds[c] = -u;
-      s.active_set.push_back(c);
-    } else if (c < 2 * n) {
-      s.y_bounds[c - n] = u;
-      s.active_set.push_back(c - n);
-    } else if (c - 2 * n < num_in_) {
-      s.y_in[c - 2 * n] = u;
-      s.active_set.push_back(n + c - 2 * n);
+    const ConstraintRef ref = DecodeConstraint(c, n);
+    if (ref.kind == ConstraintKind::kLower) {
+      s.y_bounds[ref.index] = -u;
+      s.active_set.push_back(ref.index);
+    } else if (ref.kind == ConstraintKind::kUpper) {
+      s.y_bounds[ref.index] = u;
+      s.active_set.push_back(ref.index);
+    } else if (ref.index < num_in_) {
+      s.y_in[ref.index] = u;
+      s.active_set.push_back(n + ref.index);
     } else {
-      s.y_eq[c - 2 * n - num_in_] = -u;
+      s.y_eq[ref.index - num_in_] = -u;
     }
   }
   double gx = 0.0;

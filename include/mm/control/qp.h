@@ -8,6 +8,10 @@
 // dual active set, so a tick whose unconstrained minimiser is feasible costs one Cholesky
 // factorisation; degenerate data (duplicate or zero rows, lb == ub, bounds or rows spanned by
 // the equalities, redundant consistent equalities) is handled, not rejected.
+// With a diagonal H and equalities (the controller's hierarchical stage, H = 2 R), a tick whose
+// working set is the equalities alone or the previous tick's is solved directly from the Gram
+// matrix of that working set, and the active-set machinery runs only when it is not optimal;
+// the answers agree with the general path to rounding (tests/control/qp_test.cc).
 #pragma once
 
 #include <Eigen/Core>
@@ -100,9 +104,12 @@ class QpSolver {
   QpSettings& mutable_settings() { return settings_; }
 
  private:
+  friend class QpSolverTester;  // tests/control/qp_test.cc: switches the fast paths off
   // Goldfarb-Idnani dual active set (Math. Programming 27, 1983). All constraints are held in
   // the form n_c' x >= b_c; internal ids: [0, n) lower bounds, [n, 2n) upper bounds,
-  // 2n + j the general row j of normals_ (inequality rows first, then equalities).
+  // 2n + j the general row j of normals_ (inequality rows first, then equalities), decoded
+  // in one place (src/control/qp/qp_internal.h). The factor's update and downdate live in
+  // src/control/qp/factor.cc.
   // Active constraints' normals N (n x q) are factored as L^-1 N = Q [R; 0] with H = L L', and
   // J = L^-T Q is kept explicitly, so the primal step is z = J2 J2' n_p and the dual step
   // r = R^-1 J1' n_p. All buffers below are raw arrays sized in Setup, so Solve never
@@ -124,9 +131,15 @@ class QpSolver {
   template <int N>
   Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
   template <int N>
-  bool AddEqualities();  // false: inconsistent equalities
+  bool AddEqualities(bool defer_solve);  // false: inconsistent equalities
+  template <int N>
+  void SolveEqualities();  // x, u on the equalities alone, from their factor
+  template <int N>
+  bool WorkingSetByGram(bool warm);  // H diagonal: equalities + warm set by LDL' of N'H^-1 N
   template <int N>
   bool LoadWarmSet();  // previous working set, repaired; false: limit hit
+  template <int N>
+  int MostViolated(double* xnorm) const;  // -1 if none; xnorm = ||x||_inf
   template <int N>
   Outcome Iterate();  // the dual active-set loop
   template <int N>
@@ -136,11 +149,11 @@ class QpSolver {
   template <int N>
   double Rhs(int c) const;  // b_c
   template <int N>
+  bool IsVacuous(int c) const;  // an infinite bound or a zero row: never binds
+  template <int N>
   double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
   template <int N>
   void AddToFactor(int c);  // appends c; d_ must hold J' n_c
-  template <int N>
-  double MakeReflector(int q, double* tau);  // on d_[q..n): returns beta
   template <int N>
   void ApplyReflectorToJ(int q, const double* v, double tau);
   template <int N>
@@ -157,15 +170,23 @@ class QpSolver {
 
   std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
   bool h_cache_valid_ = false;
+  bool gram_path_ = true;            // WorkingSetByGram allowed (off only in tests)
+  bool h_diagonal_ = false;         // H (so L and J0) diagonal: the hierarchical stage's 2 R
   std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
   std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
   std::vector<double> J0_;          // n x n, L^-T (upper triangular), valid if j0_valid_
   bool j0_valid_ = false;
   std::vector<double> J_;            // n x n, L^-T Q for the current working set
   bool j_ready_ = false;             // J_ formed in this Solve
+  bool eq_solve_pending_ = false;    // the equalities are factored but x, u not yet solved
+  bool ws_solved_ = false;           // x_, u_ are SolveOnWorkingSet's for the current factor
   std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
   std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
   std::vector<double> tau_;          // n: its scale
+  std::vector<double> eq_d_;         // n x max_eq: the equality phase's columns J0' a_k
+  std::vector<double> gram_n_, gram_w_;  // n x n: WorkingSetByGram's bound normals, H^-1 N
+  std::vector<const double*> gram_ptr_;  // n: its normals
+  std::vector<double> gram_norm_;        // n: their norms
   int refl_count_ = 0;               // reflectors not yet applied to J (J not formed)
   std::vector<double> normals_;      // (max_in + max_eq) x n, row-major, n' x >= b form
   std::vector<double> rhs_;          // max_in + max_eq
