@@ -337,15 +337,9 @@ void QpSolver::SolveOnWorkingSet() {
   // that the incremental steps accumulate (so cold and warm agree to rounding).
   const int n = Dim<N>(n_);
   const int q = q_;
-  const double* __restrict R = R_.data();
   const double* __restrict J = J_.data();
-  double* __restrict w = w_.data();
-  double* __restrict u = u_.data();
-  for (int j = 0; j < q; ++j) {
-    const int c = work_[j];
-    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
-  }
-  SolveR<true>(R, n, q, w);
+  WorkingSetMultipliers<N>();
+  const double* __restrict w = w_.data();
   double* __restrict x = x_.data();
   std::memcpy(x, x0_.data(), sizeof(double) * n);
   for (int j = 0; j < q; ++j) {
@@ -353,9 +347,23 @@ void QpSolver::SolveOnWorkingSet() {
     const double wj = w[j];
     for (int i = 0; i < n; ++i) x[i] += wj * col[i];
   }
+  ws_solved_ = true;
+}
+
+template <int N>
+void QpSolver::WorkingSetMultipliers() {
+  const int n = Dim<N>(n_);
+  const int q = q_;
+  const double* __restrict R = R_.data();
+  double* __restrict w = w_.data();
+  double* __restrict u = u_.data();
+  for (int j = 0; j < q; ++j) {
+    const int c = work_[j];
+    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
+  }
+  SolveR<true>(R, n, q, w);
   std::memcpy(u, w, sizeof(double) * q);
   SolveR<false>(R, n, q, u);
-  ws_solved_ = true;
 }
 
 // ---- the method --------------------------------------------------------------------------
@@ -368,16 +376,8 @@ void QpSolver::SolveEqualities() {
   if (q_ == 0) return;
   // w = R^-T (b - N' x0), u = R^-1 w, x = x0 + J1 w = x0 + L^-T P_0 .. P_{q-1} [w; 0].
   const int q = q_;
-  const double* __restrict R = R_.data();
-  double* __restrict w = w_.data();
-  double* __restrict u = u_.data();
-  for (int j = 0; j < q; ++j) {
-    const int c = work_[j];
-    w[j] = Rhs<N>(c) - NormalDot<N>(c, x0_.data());
-  }
-  SolveR<true>(R, n, q, w);
-  std::memcpy(u, w, sizeof(double) * q);
-  SolveR<false>(R, n, q, u);
+  WorkingSetMultipliers<N>();
+  const double* __restrict w = w_.data();
   double* __restrict y = z_.data();
   for (int i = 0; i < n; ++i) y[i] = i < q ? w[i] : 0.0;
   for (int j = q - 1; j >= 0; --j) {

@@ -25,33 +25,26 @@ RenderQuality ParseRenderQuality(const std::string& name) {
 }
 
 RendererConfig RendererConfigFor(RenderQuality quality) {
-  RendererConfig c;  // its defaults are the high look, at 640x480
-  switch (quality) {
-    case RenderQuality::kDraft:
-      c.width = 640;
-      c.height = 480;
-      c.samples = 0;
-      c.shadows = false;
-      break;
-    case RenderQuality::kStandard:
-      // In llvmpipe shadows (a second pass over every geom, and the shadow-map lookups) and
-      // 2x multisampling each about double a frame's cost, and a 960x540 frame costs 1.3x a
-      // 640x480 one (sim_render_bench, README.md Videos): the size is the cheap way to make the
-      // paths, the force arrow and the caption sharper, the other two are not, for a batch of
-      // 27 000 frames on two cores.
-      c.width = 960;
-      c.height = 540;
-      c.samples = 0;
-      c.shadows = false;
-      break;
-    case RenderQuality::kHigh:
-      c.width = 1280;
-      c.height = 720;
-      c.samples = 4;
-      c.shadows = true;
-      c.shadow_size = 2048;
-      break;
-  }
+  // In llvmpipe shadows (a second pass over every geom, and the shadow-map lookups) and 2x
+  // multisampling each about double a frame's cost, and a 960x540 frame costs 1.3x a 640x480
+  // one (sim_render_bench, README.md Videos): for `standard` the size is the cheap way to make
+  // the paths, the force arrow and the caption sharper, the other two are not, for a batch of
+  // 27 000 frames on two cores. `high` keeps RendererConfig's shadow map (2048 texels).
+  struct Look {
+    int width, height, samples;
+    bool shadows;
+  };
+  static constexpr Look kLooks[] = {
+      {640, 480, 0, false},   // draft
+      {960, 540, 0, false},   // standard
+      {1280, 720, 4, true},   // high
+  };
+  const Look& look = kLooks[static_cast<int>(quality)];
+  RendererConfig c;
+  c.width = look.width;
+  c.height = look.height;
+  c.samples = look.samples;
+  c.shadows = look.shadows;
   return c;
 }
 

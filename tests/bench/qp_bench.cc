@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "common/qp_instances.h"
+#include "common/qp_kkt.h"
 #include "mm/control/qp.h"
 
 namespace {
@@ -110,53 +111,6 @@ double ClockOverheadNs() {
   return overhead;
 }
 
-// The worst of the scaled KKT residuals of s for p (the certificate tests/control/qp_test.cc
-// asserts): H x + g + y_b + A_in' y_in + A_eq' y_eq = 0 relative to its terms; slacks relative to
-// 1 + |b| + |a|.|x|; multiplier signs; |y| * slack relative to (1 + |y|)(1 + scale).
-double KktResidual(const QpProblem& p, const mm::control::QpSolution& s) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const int n = p.n();
-  const Eigen::VectorXd& x = s.x;
-  Eigen::VectorXd r = p.H * x + p.g + s.y_bounds;
-  Eigen::VectorXd scale = p.H.cwiseAbs() * x.cwiseAbs() + p.g.cwiseAbs() + s.y_bounds.cwiseAbs();
-  for (int j = 0; j < p.num_in; ++j) {
-    r += p.A_in.row(j).transpose() * s.y_in[j];
-    scale += p.A_in.row(j).transpose().cwiseAbs() * std::abs(s.y_in[j]);
-  }
-  for (int j = 0; j < p.num_eq; ++j) {
-    r += p.A_eq.row(j).transpose() * s.y_eq[j];
-    scale += p.A_eq.row(j).transpose().cwiseAbs() * std::abs(s.y_eq[j]);
-  }
-  double worst = 0.0;
-  for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(r[i]) / (1.0 + scale[i]));
-  auto slack = [&](double violation, double size) {
-    worst = std::max(worst, std::max(violation, 0.0) / (1.0 + size));
-  };
-  auto comp = [&](double y, double sl, double size) {
-    worst = std::max(worst, std::abs(y * sl) / ((1.0 + std::abs(y)) * (1.0 + size)));
-  };
-  for (int i = 0; i < n; ++i) {
-    const double y = s.y_bounds[i];
-    if (p.lb[i] > -kInf) slack(p.lb[i] - x[i], std::abs(p.lb[i]) + std::abs(x[i]));
-    if (p.ub[i] < kInf) slack(x[i] - p.ub[i], std::abs(p.ub[i]) + std::abs(x[i]));
-    if (y > 0.0) comp(y, p.ub[i] - x[i], std::abs(p.ub[i]) + std::abs(x[i]));
-    if (y < 0.0) comp(y, x[i] - p.lb[i], std::abs(p.lb[i]) + std::abs(x[i]));
-  }
-  for (int j = 0; j < p.num_in; ++j) {
-    const double ax = p.A_in.row(j).dot(x);
-    const double size = std::abs(p.b_in[j]) + p.A_in.row(j).cwiseAbs().dot(x.cwiseAbs());
-    slack(ax - p.b_in[j], size);
-    worst = std::max(worst, std::max(-s.y_in[j], 0.0));
-    comp(s.y_in[j], p.b_in[j] - ax, size);
-  }
-  for (int j = 0; j < p.num_eq; ++j) {
-    const double ax = p.A_eq.row(j).dot(x);
-    slack(std::abs(ax - p.b_eq[j]),
-          std::abs(p.b_eq[j]) + p.A_eq.row(j).cwiseAbs().dot(x.cwiseAbs()));
-  }
-  return worst;
-}
-
 // Per benchmark name, each repetition's counters, for the closing table.
 struct Figures {
   std::vector<double> median_us, p99_us, failures, kkt_max;
@@ -200,7 +154,7 @@ void BM_Qp(benchmark::State& state, const char* set, int stage, bool warm) {
       ++solves;
       if (first_pass) {
         state.PauseTiming();
-        kkt_max = std::max(kkt_max, KktResidual(problems[i], s));
+        kkt_max = std::max(kkt_max, mm::testing::CheckKkt(problems[i], s).Worst());
         state.ResumeTiming();
       }
     }

@@ -161,6 +161,8 @@ class QpSolver {
   template <int N>
   void SolveOnWorkingSet();  // x, u from the current factors directly
   template <int N>
+  void WorkingSetMultipliers();  // w = R^-T (b - N' x0), u = R^-1 w
+  template <int N>
   void WriteSolution(QpStatus status);
 
   QpSettings settings_;
