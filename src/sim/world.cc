@@ -203,6 +203,10 @@ World::World(const WorldConfig& config) : config_(config) {
   const std::string path = config_.model_path.empty() ? DefaultModelPath() : config_.model_path;
   model_.reset(LoadModel(path, config_.scene_xml));
   model_->opt.timestep = config_.timestep_s;
+  // The FT sensors are the model's only sensors and are read only at the FT rate (SampleFt): the
+  // acceleration stage they need (mj_rnePostConstraint) would otherwise run in every physics
+  // step. ComputeFtSensors evaluates them on demand; no other state depends on them.
+  model_->opt.disableflags |= mjDSBL_SENSOR;
   substeps_ = static_cast<int>(std::lround(config_.control_period_s / config_.timestep_s));
   ResolveIds(path);
   data_.reset(mj_makeData(model_.get()));
@@ -369,6 +373,7 @@ void World::Reset(const Vector9d& q0) {
     d->ctrl[actuator_[i]] = d->qfrc_bias[dof];  // gravity held from the start: at rest, qacc = 0
   }
   mj_forward(m, d);  // static state: the FT reading below is the tool's weight alone
+  ComputeFtSensors();
 
   tick_ = 0;
   for (auto& u : pending_) u.setZero();
@@ -491,7 +496,7 @@ void World::Step() {
       // acceleration of the tool (up to several times the real one in the coupled modes).
       // Recompute them at t0 with the acceleration actually integrated.
       for (int k = 0; k < m->nv; ++k) d->qacc[k] = (d->qvel[k] - qvel_scratch_[k]) / h;
-      mj_sensorAcc(m, d);
+      ComputeFtSensors();
       SampleFt(t0);
     }
   }
@@ -501,6 +506,13 @@ void World::Step() {
   d->time = tick_ * config_.control_period_s;
   mj_kinematics(m, d);
   mj_comPos(m, d);
+}
+
+void World::ComputeFtSensors() {
+  mjModel* m = model_.get();
+  m->opt.disableflags &= ~mjDSBL_SENSOR;
+  mj_sensorAcc(m, data_.get());
+  m->opt.disableflags |= mjDSBL_SENSOR;
 }
 
 Vector6d World::RawFtReading() const {

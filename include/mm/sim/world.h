@@ -155,6 +155,7 @@ class World {
   void ResolveIds(const std::string& source);
   void ValidateStability() const;
   void SampleFt(double t);
+  void ComputeFtSensors();  // the FT sensors at the current state (sensors are off otherwise)
   control::Vector6d RawFtReading() const;  // sensor frame, sign of the real FT 300
 
   WorldConfig config_;
