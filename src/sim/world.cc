@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include "mm/control/data_dir.h"
 #include "mm/control/planar.h"
 #include "mm/sim/lidar.h"
+#include "contact_pairs.h"
 #include "model_cache.h"
 
 namespace mm::sim {
@@ -83,38 +85,57 @@ std::string ReadFile(const std::string& path) {
   return text.str();
 }
 
-// The model file, with `scene_xml` inserted before its last </worldbody>. The combined text is
-// loaded from a virtual file of the same name, so that relative asset paths still resolve from
-// the model's folder.
+// Compiles MJCF `text` as if it were the file `path`: a virtual file of the same name, so that
+// relative asset paths still resolve from the model's folder. nullptr and `error` on failure.
+mjModel* CompileText(const std::string& path, const std::string& text, char* error, int size) {
+  // mjVFS holds 2000 file names of 1000 chars: too big for the stack.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), path.c_str(), static_cast<int>(text.size())) != 0) {
+    throw std::runtime_error("mujoco model '" + path + "': cannot create a virtual file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), path.c_str());
+  std::memcpy(vfs->filedata[index], text.data(), text.size());
+  mjModel* model = mj_loadXML(path.c_str(), vfs.get(), error, size);
+  mj_deleteVFS(vfs.get());
+  return model;
+}
+
+// The model file, with `scene_xml` inserted before its last </worldbody>; then compiled once
+// more with its collision pairs listed explicitly (contact_pairs.h), where that reproduces
+// MuJoCo's dynamic detection.
 mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std::string text) {
   char error[1024] = "";
-  mjModel* model = nullptr;
-  if (scene_xml.empty()) {
-    model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  } else {
+  if (!scene_xml.empty()) {
     const size_t at = text.rfind("</worldbody>");
     if (at == std::string::npos) {
       throw std::runtime_error("mujoco model '" + path +
                                "': no </worldbody> to insert WorldConfig::scene_xml before");
     }
     text.insert(at, scene_xml + "\n");
-    // mjVFS holds 2000 file names of 1000 chars: too big for the stack.
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    if (mj_makeEmptyFileVFS(vfs.get(), path.c_str(), static_cast<int>(text.size())) != 0) {
-      throw std::runtime_error("mujoco model '" + path + "': cannot create a virtual file");
-    }
-    const int index = mj_findFileVFS(vfs.get(), path.c_str());
-    std::memcpy(vfs->filedata[index], text.data(), text.size());
-    model = mj_loadXML(path.c_str(), vfs.get(), error, sizeof error);
-    mj_deleteVFS(vfs.get());
   }
+  mjModel* model = scene_xml.empty() ? mj_loadXML(path.c_str(), nullptr, error, sizeof error)
+                                     : CompileText(path, text, error, sizeof error);
   if (model == nullptr) {
     throw std::runtime_error("mujoco model '" + path + "'" +
                              (scene_xml.empty() ? "" : " (with WorldConfig::scene_xml inserted)") +
                              ": " + error);
   }
-  return model;
+  const std::string pairs = detail::ExplicitPairsXml(model, text);
+  const size_t end = text.rfind("</mujoco>");
+  if (pairs.empty() || end == std::string::npos) return model;
+  text.insert(end, pairs);
+  mjModel* listed = CompileText(path, text, error, sizeof error);
+  // Neither can fail for pairs of named geoms of a model that compiled; if one did, dynamic
+  // detection is still right, only slower.
+  if (listed == nullptr) return model;
+  if (!detail::MatchDynamicDetection(listed)) {
+    mj_deleteModel(listed);
+    return model;
+  }
+  mj_deleteModel(model);
+  listed->opt.collision = mjCOL_PAIR;
+  return listed;
 }
 
 // The model file with the scene inserted, compiled once per process (model_cache.h).
