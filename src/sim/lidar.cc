@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "fan_raycast.h"
+
 namespace mm::sim {
 namespace {
 
@@ -82,6 +84,9 @@ Lidar::Lidar(const mjModel* model, int site_id, const LidarConfig& config) : con
   scan_.ranges.assign(n, kNoReturn);
   cos_.resize(n);
   sin_.resize(n);
+  dirs_.resize(3 * static_cast<std::size_t>(n));
+  first_x_.resize(n);
+  first_geom_.resize(n);
   for (int i = 0; i < n; ++i) {
     const double a = scan_.angle_min + i * scan_.angle_increment;
     cos_[i] = std::cos(a);
@@ -114,12 +119,11 @@ const LidarScan& Lidar::Update(const mjModel* model, mjData* data, double t) {
 }
 
 double Lidar::CastBeam(const mjModel* m, const mjData* d, const mjtNum origin[3],
-                       const mjtNum dir[3]) const {
+                       const mjtNum dir[3], mjtNum x, int geom) const {
   mjtNum p[3] = {origin[0], origin[1], origin[2]};
   double travelled = 0.0;
   for (int pass = 0; pass <= kMaxPassThrough; ++pass) {
-    int geom = -1;
-    const mjtNum x = mj_ray(m, d, p, dir, geom_group_, 1, site_body_, &geom);
+    if (pass > 0) x = mj_ray(m, d, p, dir, geom_group_, 1, site_body_, &geom);
     if (x < 0.0) return -1.0;
     // A hit on the robot itself (a geom left out of the robot group): continue behind it.
     if (robot_root_ >= 0 && geom >= 0 && m->body_rootid[m->geom_bodyid[geom]] == robot_root_) {
@@ -140,12 +144,31 @@ void Lidar::Capture(const mjModel* m, mjData* d, double t) {
   const mjtNum x_axis[3] = {R[0], R[3], R[6]};
   const mjtNum y_axis[3] = {R[1], R[4], R[7]};
   const bool noisy = config_.noise_enabled && config_.noise_std_m > 0.0;
-  for (int i = 0; i < scan_.num_beams; ++i) {
+  const int n = scan_.num_beams;
+  for (int i = 0; i < n; ++i) {
     // Unit length: x_axis and y_axis are orthonormal (mj_ray does not normalise).
-    const mjtNum dir[3] = {cos_[i] * x_axis[0] + sin_[i] * y_axis[0],
-                           cos_[i] * x_axis[1] + sin_[i] * y_axis[1],
-                           cos_[i] * x_axis[2] + sin_[i] * y_axis[2]};
-    const double r = CastBeam(m, d, origin, dir);
+    mjtNum* dir = dirs_.data() + 3 * i;
+    for (int k = 0; k < 3; ++k) dir[k] = cos_[i] * x_axis[k] + sin_[i] * y_axis[k];
+  }
+  // The first hit of every beam: geom by geom (fan_raycast.h), or by mj_ray where the scene has
+  // meshes or height fields. Both give mj_ray's hits to the last bit.
+  detail::Fan fan;
+  fan.origin = origin;
+  fan.x_axis = x_axis;
+  fan.y_axis = y_axis;
+  fan.dirs = dirs_.data();
+  fan.num_rays = n;
+  fan.angle_min = scan_.angle_min;
+  fan.angle_increment = scan_.angle_increment;
+  fan.max_distance = config_.range_max_m;
+  if (!detail::CastFan(m, d, fan, geom_group_, site_body_, first_x_.data(), first_geom_.data())) {
+    for (int i = 0; i < n; ++i) {
+      first_x_[i] = mj_ray(m, d, origin, dirs_.data() + 3 * i, geom_group_, 1, site_body_,
+                           &first_geom_[i]);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double r = CastBeam(m, d, origin, dirs_.data() + 3 * i, first_x_[i], first_geom_[i]);
     // Detection is decided by the true distance (too near or too far: no echo); the reported
     // range then carries the noise, kept inside [range_min, range_max] so that every finite
     // range is valid to a LaserScan consumer.

@@ -98,8 +98,10 @@ class Lidar {
 
  private:
   void Capture(const mjModel* m, mjData* d, double t);
-  double CastBeam(const mjModel* m, const mjData* d, const mjtNum origin[3],
-                  const mjtNum dir[3]) const;
+  // The beam's range (or -1) from its first hit (x, geom) as mj_ray gives it from `origin`,
+  // continued past hits on the robot's own tree.
+  double CastBeam(const mjModel* m, const mjData* d, const mjtNum origin[3], const mjtNum dir[3],
+                  mjtNum x, int geom) const;
 
   LidarConfig config_;
   int site_id_ = -1;
@@ -107,6 +109,9 @@ class Lidar {
   int robot_root_ = -1;  // root body of the robot's tree: hits on it are cast through
   mjtByte geom_group_[mjNGROUP] = {};
   std::vector<double> cos_, sin_;  // per beam, in the sensor frame
+  std::vector<mjtNum> dirs_;       // 3 per beam, in the world, this scan
+  std::vector<mjtNum> first_x_;    // per beam: mj_ray's first hit distance, or -1
+  std::vector<int> first_geom_;    // and its geom, or -1
   long next_scan_ = 0;             // index k of the next due scan, at k / rate_hz
   long rays_cast_ = 0;
   LidarScan scan_;
