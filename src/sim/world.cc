@@ -504,8 +504,14 @@ void World::Step() {
       // Reference at t0 + h, semi-implicit like MuJoCo's Euler. Anti-windup: while blocked
       // (contact), the target stops where the servo saturates instead of integrating on
       // (docs/sources.md §4, the intvelocity pitfall), so the arm does not jump when released.
+      // The bound is on the servo's error at t0, before the target advances: bounding
+      // q_target(t0 + h) - q(t0) instead also capped the reference speed at max_error / h in
+      // free motion (the base's 0.75 m/s at h = 2 ms, under its 1.1 m/s limit; 0.38 at 4 ms).
+      const double error = q_target_[i] - q;
       q_target_[i] += h * qdot_next[i];
-      q_target_[i] = q + std::clamp(q_target_[i] - q, -max_error_[i], max_error_[i]);
+      if (std::abs(error) > max_error_[i]) {
+        q_target_[i] = q + std::copysign(max_error_[i], error) + h * qdot_next[i];
+      }
     }
     qdot_ref_ = qdot_next;
     const bool sample_ft = t0 >= ft_next_sample_ * ft_period - 1e-9;

@@ -267,6 +267,33 @@ TEST(Actuation, StableAndTrackingAtRandomConfigurations) {
   }
 }
 
+// The servo's anti-windup bound must not cap a free joint's speed: it once bounded the target
+// one step ahead, which held the base to max_error / h (0.75 m/s at h = 2 ms) under its
+// 1.1 m/s limit. At every step, the base and the shoulder follow their limits (no yaw rate:
+// the rotation of B(yaw) within a step would add a first-order lag of its own).
+TEST(Actuation, FreeJointsReachTheirVelocityLimits) {
+  for (double h : {0.004, 0.002, 0.001}) {
+    WorldConfig config = Quiet();
+    config.timestep_s = h;
+    World world(config);
+    world.Reset(StandardHome());
+    Vector9d u = Vector9d::Zero();
+    u << 1.1, 1.1, 0.0, 2.094, 0.0, 0.0, 0.0, 0.0, 0.0;  // the Ridgeback's and UR10's limits
+    double worst = 0.0;
+    for (int n = 0; n < 250; ++n) {  // 2 s: the 1 m/s^2 ramp ends at 1.1 s
+      world.SetCommand(u);
+      world.Step();
+      if (n < 150) continue;
+      Vector9d v = world.FollowedVelocity();
+      v.head<2>() = Eigen::Rotation2Dd(world.TrueQ()[2]) * v.head<2>();
+      worst = std::max(worst, (world.TrueQdot() - v).cwiseAbs().maxCoeff());
+    }
+    std::printf("h = %g s: at the velocity limits, worst |qdot - B v| %.3g\n", h, worst);
+    EXPECT_NEAR(world.FollowedVelocity()[0], 1.1, 1e-12) << "h " << h;
+    EXPECT_LT(worst, 1e-3) << "h " << h;
+  }
+}
+
 TEST(Actuation, CommandsAreClampedToHardwareVelocityLimits) {
   World world(Quiet());
   world.Reset(StandardHome());
