@@ -5,3 +5,7 @@ controller:
   Q: [100, 100, 100, 0, 0, 0]
 task:
   trajectory: {type: square}
+# Free motion: a 4 ms physics step (2 per tick), as accurate here as 2 ms (every metric
+# within 0.4 % of it, nearer than 1 ms is: tests/scenario/timestep_test.cc). The scenarios
+# with contact keep 2 ms for the foam's spring.
+sim: {timestep_s: 0.004}
