@@ -1,5 +1,6 @@
-// Cost of one control period of the robot alone: Step() (4 physics steps of 2 ms, or 8 of 1 ms)
-// + Measure(), with noise on and a moving command so the servo and the base rotation work.
+// Cost of one control period of the robot alone: Step() (4 physics steps of 2 ms, 2 of 4 ms as
+// in the free-motion scenarios of Tables I and II, or 8 of 1 ms) + Measure(), with noise on and
+// a moving command so the servo and the base rotation work.
 // Counter sim_x_realtime = simulated seconds per wall-clock second (target >= 100 on one core).
 #include <benchmark/benchmark.h>
 
@@ -39,7 +40,7 @@ void BM_ControlPeriod(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * config.control_period_s,
                          benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ControlPeriod)->Arg(2)->Arg(1)->ArgName("timestep_ms")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlPeriod)->Arg(4)->Arg(2)->Arg(1)->ArgName("timestep_ms")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace mm::sim
