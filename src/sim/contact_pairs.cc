@@ -71,8 +71,8 @@ bool MatchDynamicDetection(mjModel* m) {
     m->pair_geom1[i] = pairs[i].geom1;
     m->pair_geom2[i] = pairs[i].geom2;
     // The compiler's signature (only mjCOL_ALL's merge reads it; kept consistent).
-    m->pair_signature[i] = ((m->geom_bodyid[pairs[i].geom1] + 1) << 16) +
-                           m->geom_bodyid[pairs[i].geom2] + 1;
+    m->pair_signature[i] =
+        ((m->geom_bodyid[pairs[i].geom1] + 1) << 16) + m->geom_bodyid[pairs[i].geom2] + 1;
   }
   for (int i = 0; i < m->npair; ++i) {
     int g1 = m->pair_geom1[i], g2 = m->pair_geom2[i];
@@ -120,11 +120,9 @@ bool MatchDynamicDetection(mjModel* m) {
   return true;
 }
 
-std::string ExplicitPairsXml(const mjModel* m, const std::string& xml) {
+std::string ExplicitPairsXml(const mjModel* m) {
   // The model's own choice of detection (the default is mjCOL_ALL) and its own pairs stay.
   if (m->opt.collision != mjCOL_ALL || m->npair > 0 || m->nexclude > 0) return "";
-  if (xml.find("<pair") != std::string::npos || xml.find("<exclude") != std::string::npos)
-    return "";  // a <default> pair class would change what an omitted attribute means
   const std::vector<GeomPair> pairs = DynamicGeomPairs(m);
   if (pairs.size() > kMaxExplicitPairs) return "";
   std::string out = "<contact>\n";

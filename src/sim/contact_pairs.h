@@ -7,7 +7,14 @@
 // a pair its own defaults (friction 1, not the geoms' maximum), so SetDynamicContactParams
 // then writes each pair's parameters as the engine mixes them for a dynamic contact (priority,
 // maxima, solmix). Every contact, its parameters and its place in mjData::contact are then the
-// broadphase's, and runs are bit-identical (tests/sim/contact_pairs_test.cc).
+// broadphase's, and runs are bit-identical (tests/sim/contact_pairs_test.cc), with one
+// exception: two geoms that touch within rounding (a distance of -1e-17) get a contact, where
+// the broadphase's bounding boxes may have let them pass as apart.
+//
+// The list is fixed when the model is compiled: with collision = predefined MuJoCo no longer
+// reads geom_contype / geom_conaffinity, the geoms' friction, priority, solref and solimp, the
+// filterparent flag or mjcb_contactfilter. Code that changes one of them on a World's model at
+// run time must set model->opt.collision back to mjCOL_ALL (nothing in mmsim does).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -34,9 +41,11 @@ std::vector<GeomPair> DynamicGeomPairs(const mjModel* m);
 constexpr std::size_t kMaxExplicitPairs = 256;
 
 /// The <contact> block that lists DynamicGeomPairs(m) as <pair geom1 geom2/>, or "" where that
-/// would not reproduce dynamic detection: a candidate geom without a name, excludes or pairs
-/// already in the model (`xml` has "<pair" or "<exclude"), or more than kMaxExplicitPairs.
-std::string ExplicitPairsXml(const mjModel* m, const std::string& xml);
+/// would not reproduce dynamic detection or would not pay: a model's own collision option,
+/// pairs or excludes; a candidate geom without a name (or one that would need escaping); more
+/// than kMaxExplicitPairs. (A <default> pair class does not matter: MatchDynamicDetection
+/// rewrites every parameter a pair has.)
+std::string ExplicitPairsXml(const mjModel* m);
 
 /// Makes the pairs of `m`, compiled from ExplicitPairsXml(...), those of dynamic detection:
 /// - the order of DynamicGeomPairs(m) (the compiler sorts pairs by body pair, and not stably);

@@ -14,7 +14,7 @@ constexpr double kSlack = 1e-9;
 bool Eliminated(const mjModel* m, int g, const mjtByte* geomgroup, int bodyexclude) {
   if (m->geom_bodyid[g] == bodyexclude) return true;
   const int mat = m->geom_matid[g];
-  if (mat < 0 && m->geom_rgba[4 * g + 3] == 0) return true;   // invisible geom
+  if (mat < 0 && m->geom_rgba[4 * g + 3] == 0) return true;    // invisible geom
   if (mat >= 0 && m->mat_rgba[4 * mat + 3] == 0) return true;  // invisible material
   if (geomgroup == nullptr) return false;
   const int group = std::clamp(m->geom_group[g], 0, mjNGROUP - 1);
@@ -48,15 +48,17 @@ void ForRaysInArc(const Fan& fan, double lo, double hi, F&& cast) {
 
 bool CastFan(const mjModel* m, const mjData* d, const Fan& fan, const mjtByte* geomgroup,
              int bodyexclude, mjtNum* dist, int* geom) {
-  std::fill(dist, dist + fan.num_rays, -1.0);
-  std::fill(geom, geom + fan.num_rays, -1);
   const double reach = fan.max_distance * (1 + kSlack) + kSlack;
   const mjtNum* o = fan.origin;
+  for (int g = 0; g < m->ngeom; ++g) {  // before casting anything: is this our case?
+    if (!Eliminated(m, g, geomgroup, bodyexclude) && !Primitive(m->geom_type[g])) return false;
+  }
+  std::fill(dist, dist + fan.num_rays, -1.0);
+  std::fill(geom, geom + fan.num_rays, -1);
   // Geoms in id order and a strictly nearer hit replaces: mj_ray's rule for ties.
   for (int g = 0; g < m->ngeom; ++g) {
     if (Eliminated(m, g, geomgroup, bodyexclude)) continue;
     const int type = m->geom_type[g];
-    if (!Primitive(type)) return false;
     const mjtNum* pos = d->geom_xpos + 3 * g;
     auto cast = [&](int i) {
       const mjtNum* dir = fan.dirs + 3 * i;

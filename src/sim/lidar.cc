@@ -163,8 +163,8 @@ void Lidar::Capture(const mjModel* m, mjData* d, double t) {
   fan.max_distance = config_.range_max_m;
   if (!detail::CastFan(m, d, fan, geom_group_, site_body_, first_x_.data(), first_geom_.data())) {
     for (int i = 0; i < n; ++i) {
-      first_x_[i] = mj_ray(m, d, origin, dirs_.data() + 3 * i, geom_group_, 1, site_body_,
-                           &first_geom_[i]);
+      first_x_[i] =
+          mj_ray(m, d, origin, dirs_.data() + 3 * i, geom_group_, 1, site_body_, &first_geom_[i]);
     }
   }
   for (int i = 0; i < n; ++i) {

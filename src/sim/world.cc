@@ -92,7 +92,8 @@ mjModel* CompileText(const std::string& path, const std::string& text, char* err
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), path.c_str(), static_cast<int>(text.size())) != 0) {
-    throw std::runtime_error("mujoco model '" + path + "': cannot create a virtual file");
+    std::snprintf(error, size, "cannot create a virtual file (a path of 1000 chars or more?)");
+    return nullptr;
   }
   const int index = mj_findFileVFS(vfs.get(), path.c_str());
   std::memcpy(vfs->filedata[index], text.data(), text.size());
@@ -121,7 +122,7 @@ mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std
                              (scene_xml.empty() ? "" : " (with WorldConfig::scene_xml inserted)") +
                              ": " + error);
   }
-  const std::string pairs = detail::ExplicitPairsXml(model, text);
+  const std::string pairs = detail::ExplicitPairsXml(model);
   const size_t end = text.rfind("</mujoco>");
   if (pairs.empty() || end == std::string::npos) return model;
   text.insert(end, pairs);
@@ -143,6 +144,13 @@ mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
   std::string text = ReadFile(path);  // also gives a clear message for a missing file
   const std::string key = text + '\0' + scene_xml;
   return detail::CachedModelCopy(path, key, [&] { return CompileModel(path, scene_xml, text); });
+}
+
+bool OnlyForceTorqueSensors(const mjModel* m) {
+  for (int i = 0; i < m->nsensor; ++i) {
+    if (m->sensor_type[i] != mjSENS_FORCE && m->sensor_type[i] != mjSENS_TORQUE) return false;
+  }
+  return true;
 }
 
 Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
@@ -224,10 +232,10 @@ World::World(const WorldConfig& config) : config_(config) {
   const std::string path = config_.model_path.empty() ? DefaultModelPath() : config_.model_path;
   model_.reset(LoadModel(path, config_.scene_xml));
   model_->opt.timestep = config_.timestep_s;
-  // The FT sensors are the model's only sensors and are read only at the FT rate (SampleFt): the
-  // acceleration stage they need (mj_rnePostConstraint) would otherwise run in every physics
-  // step. ComputeFtSensors evaluates them on demand; no other state depends on them.
-  model_->opt.disableflags |= mjDSBL_SENSOR;
+  // The FT sensors, read only at the FT rate (SampleFt), are evaluated then (ComputeFtSensors):
+  // the acceleration stage they need (mj_rnePostConstraint) would otherwise run in every physics
+  // step. Only where they are the model's only sensors (ours): no other state depends on them.
+  if (OnlyForceTorqueSensors(model_.get())) model_->opt.disableflags |= mjDSBL_SENSOR;
   substeps_ = static_cast<int>(std::lround(config_.control_period_s / config_.timestep_s));
   ResolveIds(path);
   data_.reset(mj_makeData(model_.get()));
@@ -537,6 +545,10 @@ void World::Step() {
 
 void World::ComputeFtSensors() {
   mjModel* m = model_.get();
+  if (!(m->opt.disableflags & mjDSBL_SENSOR)) {
+    mj_sensorAcc(m, data_.get());  // a model with other sensors: every step computes them all
+    return;
+  }
   m->opt.disableflags &= ~mjDSBL_SENSOR;
   mj_sensorAcc(m, data_.get());
   m->opt.disableflags |= mjDSBL_SENSOR;

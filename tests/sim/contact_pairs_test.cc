@@ -87,22 +87,26 @@ TEST(ContactPairs, WorldListsThePairsTheBroadphaseWouldTest) {
   EXPECT_FALSE(listed("forearm", "wrist_1")) << "robot geoms have conaffinity 0";
 }
 
-// Two worlds, one switched back to MuJoCo's broadphase: the chassis shoves the crate, the arm
-// sweeps down through the wall and the crate to the floor. Every tick, every contact and the
-// whole state must agree to the last bit.
+// Two worlds, one compiled without the list: the chassis shoves the crate, the arm sweeps down
+// through the wall and the crate to the floor. Every tick, every contact and the whole state
+// must agree to the last bit. The reference keeps the broadphase because of one unnamed geom
+// (far below the floor, touching nothing); the listed world has the same geom, named.
 TEST(ContactPairs, SameContactsAndStateAsTheBroadphaseToTheLastBit) {
-  World listed(SceneConfig(kScene)), dynamic(SceneConfig(kScene));
-  // World owns its model; the test flips the detection mode of the reference copy.
-  const_cast<mjModel*>(dynamic.model())->opt.collision = mjCOL_DYNAMIC;
+  const std::string far = R"(type="sphere" size="0.01" pos="0 0 -50"/>)";
+  World listed(SceneConfig(std::string(kScene) + "<geom name=\"far\" " + far));
+  World dynamic(SceneConfig(std::string(kScene) + "<geom " + far));
+  ASSERT_EQ(listed.model()->opt.collision, mjCOL_PAIR);
+  ASSERT_EQ(dynamic.model()->opt.collision, mjCOL_ALL);
+  ASSERT_EQ(dynamic.model()->npair, 0);
   listed.Reset(Home());
   dynamic.Reset(Home());
   const mjModel* m = listed.model();
   int contacts = 0, max_ncon = 0, ordered_ticks = 0;
   for (int tick = 0; tick < 500; ++tick) {
     Vector9d u = Vector9d::Zero();
-    if (tick < 200) u[0] = 0.4;           // chassis into the crate
-    if (tick >= 100) u[3] = -0.6;         // pan toward the wall
-    if (tick >= 150) u[4] = 0.5;          // lift: the arm comes down
+    if (tick < 200) u[0] = 0.4;    // chassis into the crate
+    if (tick >= 100) u[3] = -0.6;  // pan toward the wall
+    if (tick >= 150) u[4] = 0.5;   // lift: the arm comes down
     listed.SetCommand(u);
     dynamic.SetCommand(u);
     listed.Step();
@@ -111,8 +115,7 @@ TEST(ContactPairs, SameContactsAndStateAsTheBroadphaseToTheLastBit) {
     const mjData* b = dynamic.data();
     ASSERT_EQ(a->ncon, b->ncon) << "tick " << tick;
     for (int c = 0; c < a->ncon; ++c) {
-      ASSERT_TRUE(SameContact(a->contact[c], b->contact[c])) << "tick " << tick << " contact "
-                                                             << c;
+      ASSERT_TRUE(SameContact(a->contact[c], b->contact[c])) << "tick " << tick << " contact " << c;
     }
     ASSERT_EQ(std::memcmp(a->qpos, b->qpos, sizeof(mjtNum) * m->nq), 0) << "tick " << tick;
     ASSERT_EQ(std::memcmp(a->qvel, b->qvel, sizeof(mjtNum) * m->nv), 0) << "tick " << tick;
@@ -135,7 +138,8 @@ TEST(ContactPairs, SameContactsAndStateAsTheBroadphaseToTheLastBit) {
 
 TEST(ContactPairs, DynamicDetectionStaysWhereAListCouldNotReproduceIt) {
   // An unnamed collider cannot be named in a <pair>.
-  World unnamed(SceneConfig("<body pos=\"2 0 0.5\"><geom type=\"box\" size=\"0.1 0.1 0.5\"/></body>"));
+  World unnamed(
+      SceneConfig("<body pos=\"2 0 0.5\"><geom type=\"box\" size=\"0.1 0.1 0.5\"/></body>"));
   EXPECT_EQ(unnamed.model()->opt.collision, mjCOL_ALL);
   EXPECT_EQ(unnamed.model()->npair, 0);
   // Too many candidate pairs: each robot geom against each of 30 mocap posts.
@@ -149,9 +153,10 @@ TEST(ContactPairs, DynamicDetectionStaysWhereAListCouldNotReproduceIt) {
   EXPECT_GT(detail::DynamicGeomPairs(crowded.model()).size(), detail::kMaxExplicitPairs);
   EXPECT_EQ(crowded.model()->opt.collision, mjCOL_ALL);
   // A model's own pairs (and so any <default> pair class) are left as they are.
-  World own(SceneConfig("<geom name=\"a\" type=\"box\" pos=\"2 0 0.5\" size=\"0.1 0.1 0.5\"/>"
-                        "</worldbody><contact><pair geom1=\"a\" geom2=\"chassis\"/></contact>"
-                        "<worldbody>"));
+  World own(
+      SceneConfig("<geom name=\"a\" type=\"box\" pos=\"2 0 0.5\" size=\"0.1 0.1 0.5\"/>"
+                  "</worldbody><contact><pair geom1=\"a\" geom2=\"chassis\"/></contact>"
+                  "<worldbody>"));
   EXPECT_EQ(own.model()->opt.collision, mjCOL_ALL);
   EXPECT_EQ(own.model()->npair, 1);
 }

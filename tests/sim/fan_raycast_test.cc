@@ -66,7 +66,8 @@ FanRays MakeFan(const mjtNum origin[3], double yaw, double roll, double pitch, i
   f.dirs.resize(3 * n);
   for (int i = 0; i < n; ++i) {
     const double a = -0.5 * fov + i * inc;
-    for (int k = 0; k < 3; ++k) f.dirs[3 * i + k] = std::cos(a) * f.x_axis[k] + std::sin(a) * f.y_axis[k];
+    for (int k = 0; k < 3; ++k)
+      f.dirs[3 * i + k] = std::cos(a) * f.x_axis[k] + std::sin(a) * f.y_axis[k];
   }
   f.fan.origin = f.origin;
   f.fan.x_axis = f.x_axis;
@@ -94,15 +95,16 @@ TEST(CastFan, EveryRayIsMjRaysHitToTheLastBit) {
     const double fov = trial % 3 == 0 ? 2 * M_PI * (1 - 1e-9) : 4.71238898;
     const FanRays f = MakeFan(origin, M_PI * u(rng), tilt * u(rng), tilt * u(rng), 1081, fov,
                               trial % 2 ? 10.0 : 2.0);
-    for (const mjtByte* group : {static_cast<const mjtByte*>(no_robot), static_cast<const mjtByte*>(nullptr)}) {
+    for (const mjtByte* group :
+         {static_cast<const mjtByte*>(no_robot), static_cast<const mjtByte*>(nullptr)}) {
       for (int exclude : {-1, mj_name2id(m, mjOBJ_BODY, "laser")}) {
         std::vector<mjtNum> dist(f.fan.num_rays);
         std::vector<int> geom(f.fan.num_rays);
         ASSERT_TRUE(detail::CastFan(m, d, f.fan, group, exclude, dist.data(), geom.data()));
         for (int i = 0; i < f.fan.num_rays; ++i) {
           int want_geom = -1;
-          const mjtNum want = mj_ray(m, d, f.origin, f.dirs.data() + 3 * i, group, 1, exclude,
-                                     &want_geom);
+          const mjtNum want =
+              mj_ray(m, d, f.origin, f.dirs.data() + 3 * i, group, 1, exclude, &want_geom);
           ++rays;
           // Nearest hit beyond reach: a miss or any farther hit is allowed (the lidar reports
           // no return for both).
@@ -129,8 +131,8 @@ TEST(CastFan, AMeshLeavesTheScanToMjRay) {
   const FanRays f = MakeFan(origin, 0, 0, 0, 11, 1.0, 10.0);
   std::vector<mjtNum> dist(11);
   std::vector<int> geom(11);
-  EXPECT_FALSE(detail::CastFan(world.model(), world.data(), f.fan, nullptr, -1, dist.data(),
-                               geom.data()));
+  EXPECT_FALSE(
+      detail::CastFan(world.model(), world.data(), f.fan, nullptr, -1, dist.data(), geom.data()));
 }
 
 }  // namespace

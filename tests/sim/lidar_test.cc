@@ -415,6 +415,43 @@ TEST(Lidar, TimeGoingBackRestartsTheSchedule) {
   EXPECT_EQ(lidar.Update(rig.model.get(), rig.data.get(), 1.025).sequence, 5);
 }
 
+// The scan is mj_ray's, beam for beam, to the last bit: cast geom by geom (fan_raycast.h) in a
+// scene of primitives, by mj_ray itself where there is a mesh.
+TEST(Lidar, EveryRangeIsMjRaysWithOrWithoutAMesh) {
+  const std::string primitives =
+      "<geom type='cylinder' pos='1.5 0.4 0.5' size='0.1 0.5'/>"
+      "<geom type='box' pos='-1 1 0.3' size='0.3 0.1 0.3' euler='0 0 0.5'/>"
+      "<geom type='sphere' pos='0.5 -2 0.3' size='0.2'/>";
+  const std::string mesh =
+      "</worldbody><asset><mesh name='tetra' vertex='0 0 0 0.5 0 0 0 0.5 0 0 0 0.5'/></asset>"
+      "<worldbody><geom type='mesh' mesh='tetra' pos='-1.5 -0.5 0.1'/>";
+  for (const std::string& scene : {primitives, primitives + mesh}) {
+    Rig rig(scene);
+    Lidar lidar(rig.model.get(), rig.site, Quiet());
+    const mjtByte groups[mjNGROUP] = {1, 1, 0, 1, 1, 1};  // Quiet()'s robot group 2 left out
+    const int body = rig.model->site_bodyid[rig.site];
+    for (double yaw : {0.0, 0.7}) {
+      rig.SetYaw(yaw);
+      lidar.Reset();
+      const LidarScan& scan = lidar.Update(rig.model.get(), rig.data.get(), 0.0);
+      const mjtNum* o = rig.data->site_xpos + 3 * rig.site;
+      const mjtNum* R = rig.data->site_xmat + 9 * rig.site;
+      int seen = 0;
+      for (int i = 0; i < scan.num_beams; ++i) {
+        const double a = BeamAngle(scan, i);
+        mjtNum dir[3];
+        for (int k = 0; k < 3; ++k) dir[k] = std::cos(a) * R[3 * k] + std::sin(a) * R[3 * k + 1];
+        int geom = -1;
+        const mjtNum r = mj_ray(rig.model.get(), rig.data.get(), o, dir, groups, 1, body, &geom);
+        const double want = r < scan.range_min || r > scan.range_max ? kNoReturn : r;
+        ASSERT_EQ(scan.ranges[i], want) << "beam " << i << ", yaw " << yaw;
+        seen += want != kNoReturn;
+      }
+      EXPECT_GT(seen, 50) << "the posts are in view";
+    }
+  }
+}
+
 TEST(Lidar, UpdateDoesNotAllocate) {
   World world(WorldConfig{});
   Lidar lidar(world.model(), world.lidar_site_id());

@@ -294,6 +294,38 @@ TEST(Actuation, FreeJointsReachTheirVelocityLimits) {
   }
 }
 
+// And while a joint is blocked, the bound keeps the target within max_error of it: the base,
+// pushed into a post for 1 s and then commanded back, follows its (acceleration-limited)
+// reversed command as a free base would, instead of first unwinding 0.3 m of target.
+TEST(Actuation, ABlockedJointDoesNotWindUp) {
+  WorldConfig config = Quiet();
+  config.scene_xml =
+      "<body name=\"post\" pos=\"0.7 0 0.5\"><geom type=\"box\" size=\"0.1 0.1 0.5\"/></body>";
+  World world(config);
+  world.Reset(StandardHome());  // chassis front at 0.48, post face at 0.6
+  Vector9d u = Vector9d::Zero();
+  u[0] = 0.3;
+  for (int n = 0; n < 125; ++n) {
+    world.SetCommand(u);
+    world.Step();
+  }
+  const double blocked_at = world.TrueQ()[0];
+  EXPECT_LT(blocked_at, 0.13) << "stopped by the post";
+  u[0] = -0.3;
+  double worst = 0.0;
+  for (int n = 0; n < 125; ++n) {
+    world.SetCommand(u);
+    world.Step();
+    // From 0.1 s past the ramp's zero crossing (0.3 s at 1 m/s^2, then off the post's contact)
+    // the base moves with its command; without the bound it stays on the post.
+    if (n > 60) {
+      worst = std::max(worst, std::abs(world.TrueQdot()[0] - world.FollowedVelocity()[0]));
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(world.TrueQ()[0], blocked_at - 0.05) << "moved back off the post";
+}
+
 TEST(Actuation, CommandsAreClampedToHardwareVelocityLimits) {
   World world(Quiet());
   world.Reset(StandardHome());

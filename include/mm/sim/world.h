@@ -101,6 +101,10 @@ class World {
   int substeps() const { return substeps_; }
 
   const WorldConfig& config() const { return config_; }
+  /// The compiled model. Its collision pairs are listed explicitly where that reproduces
+  /// MuJoCo's broadphase (opt.collision = predefined; src/sim/contact_pairs.h): code that
+  /// changes geoms' collision bitmasks or contact parameters at run time must set
+  /// opt.collision back to mjCOL_ALL first.
   const mjModel* model() const { return model_.get(); }
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
