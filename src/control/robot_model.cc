@@ -78,6 +78,35 @@ std::string DescribeChain(const std::vector<urdf::JointConstSharedPtr>& movable)
   return out + "]";
 }
 
+// The 1-based line and the byte offset of the first byte of `text` that does not start a
+// complete UTF-8 sequence (or is a NUL), or line 0. TinyXML 2.6 (under urdfdom too) trusts a
+// lead byte's length: a truncated sequence at the end of the text makes it read past the
+// terminating NUL (found by tests/fuzz/urdf_loader_fuzz). XML is UTF-8 text, so such input
+// is rejected before any parser sees it.
+std::pair<int, size_t> FirstBadUtf8(const std::string& text) {
+  int line = 1;
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    int extra = -1;  // continuation bytes; -1: a NUL or not a lead byte
+    if (c != 0 && c < 0x80) {
+      extra = 0;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      extra = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      extra = 2;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      extra = 3;
+    }
+    if (extra < 0 || i + extra >= text.size()) return {line, i};
+    for (int k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return {line, i};
+    }
+    if (c == '\n') ++line;
+    i += 1 + extra;
+  }
+  return {0, 0};
+}
+
 // urdfdom 3.0 (Debian 12) accepts joints that close a loop (a link that is its own
 // ancestor): its links then own each other through shared_ptr and are never freed, even when
 // it goes on to reject the model, and the walk to the root below would never end. So loops
@@ -193,6 +222,11 @@ RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
                                       const std::string& source_name) {
   const std::string where = "robot model '" + source_name + "'";
+  if (const auto [line, offset] = FirstBadUtf8(urdf_xml); line > 0) {
+    throw std::runtime_error(where + ":" + std::to_string(line) +
+                             ": not a valid URDF: not UTF-8 text (byte " +
+                             std::to_string(offset) + ")");
+  }
   RejectJointLoops(urdf_xml, where);
   CollectingOutputHandler collector;
   urdf::ModelInterfaceSharedPtr urdf;

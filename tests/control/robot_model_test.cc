@@ -77,6 +77,29 @@ TEST(RobotModel, BadXmlNamesTheSource) {
   }
 }
 
+// TinyXML reads past the end of a text that ends inside a UTF-8 sequence (found by the
+// fuzzer: "<mass value=\"4" then 0xF2 bytes): such text is refused before any parser sees it.
+TEST(RobotModel, TextThatIsNotUtf8IsRefusedWithItsLine) {
+  for (const std::string& tail : {std::string("4\xF2\xF2\xF2"), std::string("\xC3"),
+                                  std::string("\x80x"), std::string("a\0b", 3)}) {
+    try {
+      RobotModel::FromUrdfString("<robot name='x'>\n<link name='a'>\n<mass value=\"" + tail, "a",
+                                 "bad.urdf");
+      FAIL() << "expected an exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("'bad.urdf':3: not a valid URDF: not UTF-8 text"));
+    }
+  }
+  // Well-formed multi-byte text is fine (it then fails as XML, not as UTF-8).
+  try {
+    RobotModel::FromUrdfString("<robot name='\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80'>", "a",
+                               "ok.urdf");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), Not(HasSubstr("UTF-8")));
+  }
+}
+
 TEST(RobotModel, UnknownFrameListsTheValidFrames) {
   try {
     RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "gripper");
