@@ -19,6 +19,7 @@
 #include <string>
 
 #include "common/metrics_lookup.h"
+#include "common/paper_table_files.h"
 #include "mm/scenario/runner.h"
 #include "mm/scenario/scenario.h"
 
@@ -82,18 +83,8 @@ TEST_P(GoldenMetrics, MatchTheRecordedValues) {
   EXPECT_NEAR(got.mean_effort, want.mean_effort, 0.01 * want.mean_effort) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    PaperScenarios, GoldenMetrics,
-    ::testing::Values("table1/line_position", "table1/line_pose", "table1/sine_position",
-                      "table1/sine_pose", "table1/figure8_position", "table1/figure8_pose",
-                      "table1/square_position", "table1/square_pose", "table1/ellipse_position",
-                      "table1/ellipse_pose", "table1/spiral_position", "table1/spiral_pose",
-                      "table1/rotate_pose", "table2/figure8_arm_only", "table2/ellipse_arm_only",
-                      "table2/line_base_only", "table2/sine_base_only", "table2/square_base_only",
-                      "table2/ellipse_base_only"),
-    [](const ::testing::TestParamInfo<std::string>& info) {
-      return info.param.substr(info.param.find('/') + 1);
-    });
+INSTANTIATE_TEST_SUITE_P(PaperScenarios, GoldenMetrics, ::mm::test::PaperTableFiles(),
+                         ::mm::test::PaperTableTestName);
 
 // ---- the paper's findings -----------------------------------------------------------------
 

@@ -9,10 +9,13 @@
 #include <cstring>
 #include <string>
 
+#include "common/quiet_scene.h"
 #include "mm/sim/world.h"
 
 namespace mm::sim {
 namespace {
+
+using ::mm::test::QuietScene;
 
 using control::Vector9d;
 
@@ -43,13 +46,6 @@ constexpr const char* kScene = R"(
       friction="0.8 0.005 0.0001" solimp="0.8 0.9 0.002 0.5 2"/>
 )";
 
-WorldConfig SceneConfig(const std::string& scene) {
-  WorldConfig c;
-  c.noise.enabled = false;
-  c.scene_xml = scene;
-  return c;
-}
-
 bool SameContact(const mjContact& a, const mjContact& b) {
   return a.geom1 == b.geom1 && a.geom2 == b.geom2 && a.dim == b.dim && a.exclude == b.exclude &&
          a.dist == b.dist && a.includemargin == b.includemargin &&
@@ -61,7 +57,7 @@ bool SameContact(const mjContact& a, const mjContact& b) {
 }
 
 TEST(ContactPairs, WorldListsThePairsTheBroadphaseWouldTest) {
-  World world(SceneConfig(kScene));
+  World world(QuietScene(kScene));
   const mjModel* m = world.model();
   ASSERT_EQ(m->opt.collision, mjCOL_PAIR);
   const auto pairs = detail::DynamicGeomPairs(m);
@@ -93,8 +89,8 @@ TEST(ContactPairs, WorldListsThePairsTheBroadphaseWouldTest) {
 // (far below the floor, touching nothing); the listed world has the same geom, named.
 TEST(ContactPairs, SameContactsAndStateAsTheBroadphaseToTheLastBit) {
   const std::string far = R"(type="sphere" size="0.01" pos="0 0 -50"/>)";
-  World listed(SceneConfig(std::string(kScene) + "<geom name=\"far\" " + far));
-  World dynamic(SceneConfig(std::string(kScene) + "<geom " + far));
+  World listed(QuietScene(std::string(kScene) + "<geom name=\"far\" " + far));
+  World dynamic(QuietScene(std::string(kScene) + "<geom " + far));
   ASSERT_EQ(listed.model()->opt.collision, mjCOL_PAIR);
   ASSERT_EQ(dynamic.model()->opt.collision, mjCOL_ALL);
   ASSERT_EQ(dynamic.model()->npair, 0);
@@ -139,7 +135,7 @@ TEST(ContactPairs, SameContactsAndStateAsTheBroadphaseToTheLastBit) {
 TEST(ContactPairs, DynamicDetectionStaysWhereAListCouldNotReproduceIt) {
   // An unnamed collider cannot be named in a <pair>.
   World unnamed(
-      SceneConfig("<body pos=\"2 0 0.5\"><geom type=\"box\" size=\"0.1 0.1 0.5\"/></body>"));
+      QuietScene("<body pos=\"2 0 0.5\"><geom type=\"box\" size=\"0.1 0.1 0.5\"/></body>"));
   EXPECT_EQ(unnamed.model()->opt.collision, mjCOL_ALL);
   EXPECT_EQ(unnamed.model()->npair, 0);
   // Too many candidate pairs: each robot geom against each of 30 mocap posts.
@@ -149,14 +145,14 @@ TEST(ContactPairs, DynamicDetectionStaysWhereAListCouldNotReproduceIt) {
             std::to_string(3 + i) + " 3 0.5\"><geom name=\"p" + std::to_string(i) +
             "\" type=\"cylinder\" size=\"0.1 0.5\"/></body>";
   }
-  World crowded(SceneConfig(many));
+  World crowded(QuietScene(many));
   EXPECT_GT(detail::DynamicGeomPairs(crowded.model()).size(), detail::kMaxExplicitPairs);
   EXPECT_EQ(crowded.model()->opt.collision, mjCOL_ALL);
   // A model's own pairs (and so any <default> pair class) are left as they are.
   World own(
-      SceneConfig("<geom name=\"a\" type=\"box\" pos=\"2 0 0.5\" size=\"0.1 0.1 0.5\"/>"
-                  "</worldbody><contact><pair geom1=\"a\" geom2=\"chassis\"/></contact>"
-                  "<worldbody>"));
+      QuietScene("<geom name=\"a\" type=\"box\" pos=\"2 0 0.5\" size=\"0.1 0.1 0.5\"/>"
+                 "</worldbody><contact><pair geom1=\"a\" geom2=\"chassis\"/></contact>"
+                 "<worldbody>"));
   EXPECT_EQ(own.model()->opt.collision, mjCOL_ALL);
   EXPECT_EQ(own.model()->npair, 1);
 }

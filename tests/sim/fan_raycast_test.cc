@@ -10,10 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "common/quiet_scene.h"
 #include "mm/sim/world.h"
 
 namespace mm::sim {
 namespace {
+
+using ::mm::test::QuietScene;
 
 // Every primitive mj_ray knows, around the robot: upright and tilted, static and on a free
 // body, one invisible (mj_ray skips it), one in group 3, a tilted plane besides the floor.
@@ -31,13 +34,6 @@ constexpr const char* kScene = R"(
   <geom name="crate" type="box" size="0.2 0.2 0.2" euler="0.1 0.2 0.3"/>
 </body>
 )";
-
-WorldConfig SceneConfig(const std::string& scene) {
-  WorldConfig c;
-  c.noise.enabled = false;
-  c.scene_xml = scene;
-  return c;
-}
 
 struct FanRays {
   mjtNum origin[3], x_axis[3], y_axis[3];
@@ -81,7 +77,7 @@ FanRays MakeFan(const mjtNum origin[3], double yaw, double roll, double pitch, i
 }
 
 TEST(CastFan, EveryRayIsMjRaysHitToTheLastBit) {
-  World world(SceneConfig(kScene));
+  World world(QuietScene(kScene));
   const mjModel* m = world.model();
   const mjData* d = world.data();
   std::mt19937_64 rng(7);
@@ -124,7 +120,7 @@ TEST(CastFan, EveryRayIsMjRaysHitToTheLastBit) {
 }
 
 TEST(CastFan, AMeshLeavesTheScanToMjRay) {
-  World world(SceneConfig(
+  World world(QuietScene(
       "</worldbody><asset><mesh name=\"tetra\" vertex=\"0 0 0 0.3 0 0 0 0.3 0 0 0 0.3\"/></asset>"
       "<worldbody><geom name=\"rock\" type=\"mesh\" mesh=\"tetra\" pos=\"2 0 0.1\"/>"));
   const mjtNum origin[3] = {0, 0, 0.25};
