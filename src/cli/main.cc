@@ -10,6 +10,10 @@
 //   mmsim study replay FILE --trial I [--out DIR]
 //   mmsim schema [--reference]
 //
+// MMSIM_PARSE_ONLY=1 (any non-empty value) in the environment: parse the command line, then exit
+// 0 without running it. tools/check_docs.py uses it to check the docs' command lines against the
+// real flags, which `--help` cannot do (CLI11 stops at --help before looking at the rest).
+//
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line, scenario file or reproduce plan, or
 // outputs that will not fit on the disk; 130 / 143 interrupted by SIGINT / SIGTERM (the runs
 // that were under way leave nothing; see interrupt.h and run_dir.h). Each subcommand registers
@@ -19,6 +23,7 @@
 // anything else as "mmsim: error: ...".
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -88,6 +93,9 @@ int Main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and "Run with --help for more information."
     return mm::cli::kExitUsage;
+  }
+  if (const char* parse_only = std::getenv("MMSIM_PARSE_ONLY"); parse_only && *parse_only) {
+    return mm::cli::kExitOk;
   }
   for (const mm::cli::Subcommand& command : commands) {
     if (*command.app) return RunCatching(command);
