@@ -210,6 +210,22 @@ if(MMSIM_BUILD_TESTS)
   add_test(NAME tools.fault_report
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_report_test.py)
   set_tests_properties(tools.fault_report PROPERTIES LABELS unit TIMEOUT 60)
+  # README.md and docs/: links, images and anchors resolve; mmsim command lines parse with the
+  # built mmsim (MMSIM_PARSE_ONLY, src/cli/main.cc). tools/check_docs.py is the check itself.
+  if(MMSIM_HAVE_CLI)
+    add_test(NAME Docs.LinksAndCommands
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_docs.py
+                     --mmsim $<TARGET_FILE:mmsim>)
+    add_test(NAME Docs.CheckerSelfTest
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/check_docs_test.py)
+    set_tests_properties(Docs.CheckerSelfTest PROPERTIES ENVIRONMENT "MMSIM_BINARY=$<TARGET_FILE:mmsim>")
+  else()
+    add_test(NAME Docs.LinksAndCommands
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_docs.py --links-only)
+    add_test(NAME Docs.CheckerSelfTest
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs/check_docs_test.py)
+  endif()
+  set_tests_properties(Docs.LinksAndCommands Docs.CheckerSelfTest PROPERTIES LABELS docs TIMEOUT 120)
 endif()
 
 # ---- benchmarks --------------------------------------------------------------------------

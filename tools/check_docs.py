@@ -211,6 +211,10 @@ class Mmsim:
         return done.returncode, message
 
     @functools.lru_cache(maxsize=None)
+    def parse(self, args):
+        return self.run(list(args))
+
+    @functools.lru_cache(maxsize=None)
     def subcommands(self, path):
         """The subcommands `mmsim PATH... --help` lists."""
         done = subprocess.run([self.binary, *path, "--help"], env=self.env, cwd=REPO,
@@ -240,7 +244,7 @@ def check_command(mmsim, page, number, args, inline, problems):
         path.append(arg)
     if inline and path == args:
         return  # a mention of (sub)commands, each listed by --help
-    code, message = mmsim.run(args)
+    code, message = mmsim.parse(tuple(args))
     if code != 0:
         problems.append(f"{where}: `{shown}` does not parse (exit {code}): {message}")
 
@@ -250,14 +254,19 @@ def rel(path):
 
 
 def main():
+    global REPO
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("files", nargs="*", help="Markdown files (default: README.md, docs/*.md)")
+    parser.add_argument("--root", default=REPO,
+                        help="the repository links must stay inside, and whose README.md and "
+                             "docs/*.md are the default files (default: this script's tree)")
     parser.add_argument("--mmsim", default=os.path.join(REPO, "build", "mmsim"),
                         help="the mmsim binary that parses the command lines (default: build/mmsim)")
     parser.add_argument("--links-only", action="store_true", help="check the links only")
     parser.add_argument("--verbose", "-v", action="store_true",
                         help="print each command line checked")
     args = parser.parse_args()
+    REPO = os.path.abspath(args.root)
     files = args.files or [os.path.join(REPO, "README.md"),
                            *sorted(glob.glob(os.path.join(REPO, "docs", "*.md")))]
     files = [os.path.abspath(f) for f in files]
