@@ -1,6 +1,6 @@
-# Issue 11 fault scenario: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop
+# Fault scenario: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop"
+description: "Elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop"
 duration_s: 20
 robot:
   base: [-2, 0, 0]

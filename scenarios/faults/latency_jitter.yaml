@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: the wide-gates slalom with each command delayed 1 to 8 control periods
+# Fault scenario: the wide-gates slalom with each command delayed 1 to 8 control periods
 # for 5 s.
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: latency jitter, 1 to 8 ticks, t = 5 to 10 s, on the wide-gates slalom: the base must still keep d_s from the posts"
+description: "Latency jitter, 1 to 8 ticks, t = 5 to 10 s, on the wide-gates slalom: the base must still keep d_s from the posts"
 duration_s: 17
 robot:
   base: [-2, 0, 0]

@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: the wide-gates slalom (fig8_slalom_wide_gates.yaml) with the lidar dark
+# Fault scenario: the wide-gates slalom (fig8_slalom_wide_gates.yaml) with the lidar dark
 # for 1 s as the base passes the second post.
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: lidar blackout, t = 6 to 7 s, on the wide-gates slalom: the controller must keep the posts it remembers, stop once the scan is stale, and not drive into them"
+description: "Lidar blackout, t = 6 to 7 s, on the wide-gates slalom: the controller must keep the posts it remembers, stop once the scan is stale, and not drive into them"
 duration_s: 17
 robot:
   base: [-2, 0, 0]

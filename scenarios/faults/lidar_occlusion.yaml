@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: the wide-gates slalom with the lidar's left front sector (0 to 90 deg)
+# Fault scenario: the wide-gates slalom with the lidar's left front sector (0 to 90 deg)
 # blind for 4 s.
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: lidar occlusion of the sector [0, 1.571] rad, t = 5 to 9 s, on the wide-gates slalom: posts on the left vanish from the scan"
+description: "Lidar occlusion of the sector [0, 1.571] rad, t = 5 to 9 s, on the wide-gates slalom: posts on the left vanish from the scan"
 duration_s: 17
 robot:
   base: [-2, 0, 0]

@@ -1,6 +1,6 @@
-# Issue 11 fault scenario: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are
+# Fault scenario: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are"
+description: "Mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are"
 duration_s: 20
 robot:
   base: [-2, 0, 0]

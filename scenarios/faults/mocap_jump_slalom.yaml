@@ -1,6 +1,6 @@
-# Issue 11 fault scenario: mocap jump of 0.3 m sideways, t = 6 to 7 s, on the wide-gates slalom: the jump must be rejected and the base stop, not swerve into a post
+# Fault scenario: mocap jump of 0.3 m sideways, t = 6 to 7 s, on the wide-gates slalom: the jump must be rejected and the base stop, not swerve into a post
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: mocap jump of 0.3 m sideways, t = 6 to 7 s, on the wide-gates slalom: the jump must be rejected and the base stop, not swerve into a post"
+description: "Mocap jump of 0.3 m sideways, t = 6 to 7 s, on the wide-gates slalom: the jump must be rejected and the base stop, not swerve into a post"
 duration_s: 20
 robot:
   base: [-2, 0, 0]

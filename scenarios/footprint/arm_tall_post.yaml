@@ -1,4 +1,4 @@
-# Arm and tool collision avoidance (issue 12, part 2; not in the paper): the EE follows a 2 m
+# Arm and tool collision avoidance (ours, not in the paper): the EE follows a 2 m
 # line in +x at the standard arm's height, and a tall post (2 m, r 0.1 m) stands 0.22 m beside
 # the line, on the side of the arm's plane. The base circle passes it with room to spare until
 # the base nears it, but the forearm, which runs 0.12 m to the left of the tool, reaches the post

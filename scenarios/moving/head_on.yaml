@@ -1,9 +1,9 @@
 # A post approaching head-on: the Fig. 8 line (4 m in +x in 15 s from (-2, 0, 0)), and a post of
 # radius 0.1 m coming down the same line from (2.5, 0) m at 0.3 m/s, towards the robot.
 # It is 0.45 m tall: seen by the lidar (0.26 m up) and above the chassis (0.33 m), but below
-# the arm, which reaches 1.7 m ahead of the base along the EE's line. Nothing in the
-# controller keeps the arm off a post yet (arm avoidance is another part of issue 12): a 1 m
-# post coming down the line meets the forearm while the chassis keeps clear
+# the arm, which reaches 1.7 m ahead of the base along the EE's line. Only the arm's own
+# dampers (controller.arm_avoidance, off here as by default) keep the arm off a post: without
+# them a 1 m post coming down the line meets the forearm while the chassis keeps clear
 # (moving_obstacle_experiments_test.cc pins it).
 #
 # A static-world controller stops the base at d_s and is then run into: the damper (8) with a
