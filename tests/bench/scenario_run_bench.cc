@@ -22,8 +22,9 @@ void BM_Figure8FullPoseRun(benchmark::State& state) {
   double sim_s = 0.0;
   for (auto _ : state) sim_s += RunScenario(scenario, {}).sim_time_s;
   state.counters["x_real_time"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
-  // Issue 15's figure, from a 2-vCPU Xeon (Debian 12, g++ 12), at the 2 ms step of then.
-  state.SetLabel("issue 15 reference: 160-200x real time, target 2x");
+  // The reference figure (tests/bench/README.md), from a 2-vCPU Xeon (Debian 12, g++ 12), at the
+  // 2 ms step it had then.
+  state.SetLabel("reference: 160-200x real time, target 2x");
 }
 BENCHMARK(BM_Figure8FullPoseRun)
     ->Unit(benchmark::kMillisecond)

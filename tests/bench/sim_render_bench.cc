@@ -86,10 +86,11 @@ void BM_RenderFrame(benchmark::State& state) {
     renderer.Render(world.data(), camera, overlay);
     benchmark::DoNotOptimize(renderer.rgb().data());
   }
-  // Issue 15's figure (2-vCPU Xeon, llvmpipe): 13 frames/s at 640x480, shadows and 4x AA.
+  // The reference figure (tests/bench/README.md; 2-vCPU Xeon, llvmpipe): 13 frames/s at 640x480,
+  // shadows and 4x AA.
   state.SetLabel(RenderQualityName(quality) + " " + std::to_string(renderer.width()) + "x" +
                  std::to_string(renderer.height()) +
-                 (quality == RenderQuality::kHigh ? "; issue 15 reference: 13 frames/s at "
+                 (quality == RenderQuality::kHigh ? "; reference: 13 frames/s at "
                                                     "640x480 with shadows and 4x AA"
                                                   : ""));
   state.counters["frames_per_s"] =

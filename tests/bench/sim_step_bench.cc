@@ -36,8 +36,9 @@ void BM_ControlPeriod(benchmark::State& state) {
       n = 0;
     }
   }
-  // Issue 15's figure, from a 2-vCPU Xeon (Debian 12, g++ 12), before this project sped it up.
-  if (state.range(0) == 2) state.SetLabel("issue 15 reference: 37.7 us (4 x 2 ms), target 2x");
+  // The reference figure (tests/bench/README.md), from a 2-vCPU Xeon (Debian 12, g++ 12), before
+  // this project sped the simulation up.
+  if (state.range(0) == 2) state.SetLabel("reference: 37.7 us (4 x 2 ms), target 2x");
   state.counters["sim_x_realtime"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * config.control_period_s,
                          benchmark::Counter::kIsRate);

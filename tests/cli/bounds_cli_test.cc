@@ -1,4 +1,4 @@
-// Issue 9: a number beyond a scenario limit is a bad scenario (exit 2, one message naming the key
+// A number beyond a scenario limit is a bad scenario (exit 2, one message naming the key
 // and the limit), not a run of 0 ticks with all-zero metrics and exit 0.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Arm and tool collision avoidance (issue 12, part 2) over an ensemble: scenarios/footprint/
+// Arm and tool collision avoidance over an ensemble: scenarios/footprint/
 // arm_tall_post.yaml, where the EE line passes so close to a tall post that the forearm would
 // hit it. Five noise seeds with two starts each (the file's, and one moved by 1e-9 per
 // coordinate), as in obstacle_experiments_test.cc. Contact and clearance are MuJoCo's ground

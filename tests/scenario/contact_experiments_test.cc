@@ -121,7 +121,7 @@ TEST(Fig6ForceRegulation, SameScenarioAndSeedGiveIdenticalCsvs) {
 
 // ---- Fig. 7 ----------------------------------------------------------------------------------
 
-// The target, an RMS path error within 5 mm per lap, is NOT met with the paper's
+// The target of an RMS path error within 5 mm per lap is NOT met with the paper's
 // weights, and no test pretends it is: with Q = I6 against R = I9 the QP (4) is a strongly
 // damped least-squares solve, so the EE realises only part of V_d + Kp dP and lags the 60 s
 // ellipse by 25-40 mm, which cuts the tight ends of the ellipse (radius of curvature

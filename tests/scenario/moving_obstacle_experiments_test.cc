@@ -1,12 +1,12 @@
-// Moving obstacles (issue 12, part 4): the authors' dynamic slalom (two posts closing at
-// 0.1 m/s on the Fig. 8 line), a post crossing the robot's path, and a post coming head-on,
-// with the lidar and the obstacle memory's tracker in the loop (scenarios/moving/). The
-// clearances are the sim's ground truth against each post where it is at the tick's time
-// (sim/obstacle_motion.h): the base circle (min_clearance_m) and the chassis box
-// (min_chassis_clearance_m), and MuJoCo's contacts between any robot geom and a post
-// (post_contact_ticks, counted here; the contact metric of issue 12 is another part's). Each
-// finding holds over an ensemble of five noise seeds with two starts each (as
-// obstacle_experiments_test.cc); the figures are printed.
+// Moving obstacles: the authors' dynamic slalom (two posts closing at 0.1 m/s on the Fig. 8
+// line), a post crossing the robot's path, and a post coming head-on, with the lidar and the
+// obstacle memory's tracker in the loop (scenarios/moving/). The clearances are the sim's
+// ground truth against each post where it is at the tick's time (sim/obstacle_motion.h): the
+// base circle (min_clearance_m) and the chassis box (min_chassis_clearance_m), and MuJoCo's
+// contacts between any robot geom and a post (post_contact_ticks, counted here by an observer
+// of the run, independently of the run's contact metrics). Each finding holds over an ensemble
+// of five noise seeds with two starts each (as obstacle_experiments_test.cc); the figures are
+// printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -92,8 +92,9 @@ void ExpectSafeInEveryRun(const std::vector<EnsembleRun>& runs) {
 // and the chassis corner, which reaches past r_b + d_s, touches a post by a few mm: measured
 // over ten runs, d_s held in 10 (Fig. 8) and 7 (Fig. 9, the human pulling 30 N into the gate),
 // the chassis stayed clear in 7 and 6; the deepest were 4.1 mm inside d_s and a 1.9 mm touch.
-// The circle model with a 1 cm margin is no guarantee on an impassable course (the issue "The
-// real footprint" takes that on), so these shares are printed, not claimed. What every run
+// The circle model with a 1 cm margin is no guarantee on an impassable course (the box and
+// circles footprints of footprint_experiments_test.cc take that on), so these shares are
+// printed, not claimed. What every run
 // holds: the circle stays more than 9 cm from every post, the chassis touches by less than
 // 5 mm (a guard on how deep the known violation goes), and the EE never gets past the gate.
 void ExpectStoppedAtTheGate(const std::vector<EnsembleRun>& runs) {

@@ -29,7 +29,7 @@ else
   echo "usage: $0 MMSIM SOURCE_DIR | --self-check [SOURCE_DIR]" >&2
   exit 2
 fi
-# The check runs any study with any N; e.g. the 1000 random courses as 2 shards,
+# The same check runs any study with any N; e.g. the 1000 random courses as 2 shards,
 # against a single-process run made before (its --out folder):
 #   MMSIM_SLURM_STUDY=scenarios/studies/random_courses.yaml MMSIM_SLURM_SHARDS=2 \
 #   MMSIM_SLURM_LOCAL=results MMSIM_SLURM_JOB_TIMEOUT=3600 bash tests/slurm/study_array_test.sh MMSIM .
