@@ -174,7 +174,7 @@ TEST(Fig7Diagnosis, AHeavierTrackingWeightMeetsThePathTargetInEveryRun) {
 // ---- Fig. 11 ---------------------------------------------------------------------------------
 
 // Whether the EE slips off after the shove turns on the last bits of the state: at 25 N a
-// 1e-9 change of the start flips it (README, "What is reproducible"). So the paper's findings
+// 1e-9 change of the start flips it (docs/reproducibility.md). So the paper's findings
 // are asserted over an ensemble: shoves of 15-35 N at 6, 8 and 10 s, three noise seeds and two
 // starts each (the file's, and one moved by 1e-9 m / 1e-9 rad), 90 runs. The thresholds leave
 // room for the binomial spread of the bistable cells (the comments give the counts measured

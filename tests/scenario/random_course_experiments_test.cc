@@ -109,8 +109,8 @@ void Print(const char* model, int first, int count, const CourseResult& r) {
 // The courses in blocks of a quarter.
 int BlockSize() { return (NumCourses() + 3) / 4; }
 
-// The study's 1000 trials, measured on one machine (mmsim study run, see the README's
-// "Studies"), the chassis models with the arm's dampers on (whole-body avoidance):
+// The study's 1000 trials, measured on one machine (mmsim study run, see
+// docs/studies.md), the chassis models with the arm's dampers on (whole-body avoidance):
 //   circle:  completed 92.7 %; the circle inside d_s in 21 trials (worst 0.0907 m), the
 //            chassis inside d_s in 452 and touching a post in 47 (deepest 2.0 mm): the circle
 //            does not hold the chassis, whose corners reach 0.62 m;

@@ -1,4 +1,4 @@
-// The scenario limits (src/scenario/scenario_loader_limits.h, README "Scenario limits"): for each
+// The scenario limits (src/scenario/scenario_loader_limits.h, docs/scenario-reference.md): for each
 // bound, an override just beyond it fails with a message naming the key and the bound, and one
 // at the bound loads. And every numeric key refuses NaN and infinities.
 #include <gmock/gmock.h>
