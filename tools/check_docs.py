@@ -5,6 +5,7 @@ heading of its page, and every `mmsim ...` command line parses with the real bin
     tools/check_docs.py                          # README.md and docs/*.md, with build/mmsim
     tools/check_docs.py --mmsim out/mmsim FILE.md ...
     tools/check_docs.py --links-only             # no binary needed
+    tools/check_docs.py -v                       # and print each command line it checks
 
 Links: inline links and images `[text](target)`, `![alt](target)` and reference definitions
 `[label]: target`, outside code. A target with a scheme (https:, mailto:) is not checked; any
