@@ -27,7 +27,7 @@ RenderQuality ParseRenderQuality(const std::string& name) {
 RendererConfig RendererConfigFor(RenderQuality quality) {
   // In llvmpipe shadows (a second pass over every geom, and the shadow-map lookups) and 2x
   // multisampling each about double a frame's cost, and a 960x540 frame costs 1.3x a 640x480
-  // one (sim_render_bench, README.md Videos): for `standard` the size is the cheap way to make
+  // one (sim_render_bench, docs/running-scenarios.md, Videos): for `standard` the size is the cheap way to make
   // the paths, the force arrow and the caption sharper, the other two are not, for a batch of
   // 27 000 frames on two cores. `high` keeps RendererConfig's shadow map (2048 texels).
   struct Look {

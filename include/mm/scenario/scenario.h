@@ -14,7 +14,7 @@
 // (schema.h). Every run folder holds the full scenario.yaml it ran.
 //
 // Values that become a count, a period or an allocation have scenario limits far beyond any
-// experiment (README "Scenario limits"; stated at each field below and in the config structs):
+// experiment (docs/scenario-reference.md; stated at each field below and in the config structs):
 //
 //   fig8.yaml: --set duration_s=1e300: expected a value in [0.008, 1000000] s (...), found 1e300
 #pragma once

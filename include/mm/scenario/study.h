@@ -1,5 +1,5 @@
 // Randomized studies: one base scenario, distributions over its keys, and pass/fail predicates
-// over each trial's metrics (README, "Studies"). A study file reads
+// over each trial's metrics (docs/studies.md). A study file reads
 //
 //   study: random_courses                  # the output folder's name (default: the file stem)
 //   scenario: ../paper/fig8_slalom.yaml    # relative to the study file

@@ -14,7 +14,7 @@
 
 namespace mm::sim {
 
-/// The levels (frames/s of each: `sim_render_bench`, README.md, Videos):
+/// The levels (frames/s of each: `sim_render_bench`, docs/running-scenarios.md, Videos):
 ///   kDraft     640x480, no shadows, no anti-aliasing;
 ///   kStandard  960x540, no shadows, no anti-aliasing (the default of suite and reproduce);
 ///   kHigh      1280x720, shadows (2048 texels), 4x multisampling: the look of `mmsim run`.
