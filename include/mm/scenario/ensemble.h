@@ -1,8 +1,8 @@
 // Ensembles: one scenario run over seeds, variants and tiny perturbations of the start.
 //
 // A contact experiment is chaotic: whether the EE slips off the barrel after a shove turns on
-// the last bits of the state, so another CPU's or libm's rounding can flip it (docs/reproducibility.md,
-// "What is reproducible"). Its findings are therefore claims about an ensemble, e.g. "contact
+// the last bits of the state, so another CPU's or libm's rounding can flip it
+// (docs/reproducibility.md). Its findings are therefore claims about an ensemble, e.g. "contact
 // was lost in at least half of the runs", not about one trajectory. A member is the scenario
 // file with a variant's overrides (a shove size, a shove time, ...), one seed (the sensors'
 // noise), and its start q0 moved by up to perturbation_m / perturbation_rad per coordinate:
