@@ -141,9 +141,8 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   set(MMSIM_HAVE_CLI ON)
 endif()
 
-# ---- install, find_package(mmsim), the Debian package (cmake/mmsimInstall.cmake) -----------
+# ---- install, find_package(mmsim), man pages (cmake/mmsimInstall.cmake); the DEBs at the end --
 include(mmsimInstall)
-include(mmsimPackage)
 
 # ---- tests: one executable per tests/<layer>/<file>_test.cc ------------------------------
 if(MMSIM_BUILD_TESTS)
@@ -293,24 +292,8 @@ if(MMSIM_BUILD_PYTHON)
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
   target_link_libraries(mmsim_python PRIVATE mm::scenario)
   target_compile_definitions(mmsim_python PRIVATE MMSIM_VERSION="${PROJECT_VERSION}")
-  # Where Debian's python3 looks: /usr/lib/python3/dist-packages for the /usr prefix (the
-  # Debian package), /usr/local/lib/python3.X/dist-packages for the default /usr/local.
-  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-    set(mmsim_python_dir lib/python3/dist-packages)
-  else()
-    set(mmsim_python_dir lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/dist-packages)
-  endif()
-  set(MMSIM_PYTHON_INSTALL_DIR ${mmsim_python_dir} CACHE STRING
-      "Install folder of the Python module, under the prefix")
-  install(TARGETS mmsim_python LIBRARY DESTINATION ${MMSIM_PYTHON_INSTALL_DIR} COMPONENT Runtime)
-  # models/ and scenarios/ for the module: python3 is the running program, so DataDir()'s
-  # rule by executable does not apply; data_dir.cc applies it to the module's own file.
-  file(RELATIVE_PATH MMSIM_PYTHON_TO_DATA ${CMAKE_INSTALL_PREFIX}/${MMSIM_PYTHON_INSTALL_DIR}
-       ${CMAKE_INSTALL_FULL_DATADIR}/mmsim)
-  set_property(SOURCE src/python/data_dir.cc APPEND PROPERTY COMPILE_DEFINITIONS
-    MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" MMSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
-    MMSIM_PYTHON_TO_DATA="${MMSIM_PYTHON_TO_DATA}"
-    MMSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mmsim")
+  # Its install and its data folder: cmake/mmsimPythonInstall.cmake.
+  include(mmsimPythonInstall)
   # Not in sanitized builds (label *no_sanitize): an instrumented module cannot be loaded
   # into an uninstrumented python.
   if(MMSIM_BUILD_TESTS AND NOT MMSIM_BUILD_FUZZERS)
@@ -321,3 +304,6 @@ if(MMSIM_BUILD_PYTHON)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MMSIM_BINARY_DIR=${CMAKE_BINARY_DIR}")
   endif()
 endif()
+
+# ---- the Debian packages (`cpack -G DEB`): after every install rule and target ---------------
+include(mmsimPackage)

@@ -1,6 +1,10 @@
 # Install rules and the exported package: `cmake --install` puts
 #   bin/mmsim                                   the CLI (component Runtime)
+#   share/man/man1/mmsim*.1.gz                  its man pages (Runtime; mmsimManPages.cmake)
 #   share/mmsim/{models,scenarios,tools}        its data: DataDir() finds it from bin/ (Runtime)
+#   share/doc/mmsim{,-dev}/                     README.md, copyright, changelog.Debian.gz
+#                                               (Runtime, Development; mmsimDebianDocs.cmake)
+#   lib/python3*/dist-packages/mmsim*.so        the Python module (Runtime; mmsimPythonInstall)
 #   include/mm/, lib/libmm_*.a                  the libraries (component Development)
 #   lib/cmake/mmsim/                            find_package(mmsim): mm::control, mm::sim and
 #                                               mm::scenario when built (Development)
@@ -42,6 +46,10 @@ if(MMSIM_HAVE_CLI)
           PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE)
 endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)
+include(mmsimDebianDocs)
+if(MMSIM_HAVE_CLI)
+  include(mmsimManPages)
+endif()
 
 # mmsimConfig.cmake finds the dependencies of the exported targets' link interface: Eigen and
 # urdfdom for mm::control, MuJoCo (and OSMesa) for mm::sim, yaml-cpp for mm::scenario.
