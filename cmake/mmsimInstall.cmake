@@ -43,13 +43,29 @@ if(MMSIM_HAVE_CLI)
           COMPONENT Runtime)
   install(DIRECTORY tools/ DESTINATION ${MMSIM_DATA_INSTALL_DIR}/tools COMPONENT Runtime
           USE_SOURCE_PERMISSIONS FILES_MATCHING PATTERN "*.py" PATTERN "*_test.py" EXCLUDE
-          PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE)
+          PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE PATTERN "slurm" EXCLUDE)
 endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)
 include(mmsimDebianDocs)
 if(MMSIM_HAVE_CLI)
   include(mmsimManPages)
 endif()
+
+# After the programs and libraries above: the rest of the strip Debian does (the DEBs strip).
+set(mmsim_strip_programs)
+if(MMSIM_HAVE_CLI)
+  set(mmsim_strip_programs ${CMAKE_INSTALL_BINDIR}/$<TARGET_FILE_NAME:mmsim>)
+endif()
+set(mmsim_strip_archives)
+foreach(lib IN LISTS mmsim_libraries)
+  list(APPEND mmsim_strip_archives ${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:${lib}>)
+endforeach()
+foreach(component Runtime Development)
+  install(CODE "set(MMSIM_STRIP \"${CMAKE_STRIP}\")
+set(MMSIM_STRIP_PROGRAMS \"${mmsim_strip_programs}\")
+set(MMSIM_STRIP_ARCHIVES \"${mmsim_strip_archives}\")" COMPONENT ${component})
+  install(SCRIPT ${CMAKE_CURRENT_LIST_DIR}/mmsimStripLikeDebian.cmake COMPONENT ${component})
+endforeach()
 
 # mmsimConfig.cmake finds the dependencies of the exported targets' link interface: Eigen and
 # urdfdom for mm::control, MuJoCo (and OSMesa) for mm::sim, yaml-cpp for mm::scenario.

@@ -17,9 +17,10 @@ file(INSTALL DESTINATION "${mmsim_prefix}/${mmsim_python_dir}" TYPE MODULE
      PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ FILES "${MMSIM_PYTHON_MODULE}")
 get_filename_component(mmsim_module_name "${MMSIM_PYTHON_MODULE}" NAME)
 if(CMAKE_INSTALL_DO_STRIP AND MMSIM_STRIP)
-  # --strip-unneeded, as Debian's dh_strip strips shared objects: the symbols it keeps are
-  # the dynamic ones python3 needs.
-  execute_process(COMMAND ${MMSIM_STRIP} --strip-unneeded
+  # As Debian's dh_strip strips shared objects: the symbols --strip-unneeded keeps are the
+  # dynamic ones python3 needs.
+  execute_process(COMMAND ${MMSIM_STRIP} --strip-unneeded --remove-section=.comment
+                          --remove-section=.note
                   "$ENV{DESTDIR}${mmsim_prefix}/${mmsim_python_dir}/${mmsim_module_name}"
                   RESULT_VARIABLE mmsim_strip_rc)
   if(NOT mmsim_strip_rc EQUAL 0)

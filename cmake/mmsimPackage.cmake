@@ -21,8 +21,8 @@ endif()
 
 set(CPACK_PACKAGE_NAME mmsim)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
-    "Whole-body differential-IK controller for a mobile manipulator, with a MuJoCo testbed")
+# No CPACK_PACKAGE_DESCRIPTION_SUMMARY: CPackDeb would put it before every package's own
+# synopsis (the first line of CPACK_DEBIAN_<COMPONENT>_DESCRIPTION); under 80 characters.
 set(CPACK_PACKAGE_CONTACT ${MMSIM_PACKAGE_MAINTAINER})
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # Debian Policy 10.9: directories 0755, whatever the umask of the user who runs cpack.
@@ -41,7 +41,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME mmsim)
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION
-    "whole-body differential-IK control of a mobile manipulator in MuJoCo
+    "whole-body controller for mobile manipulators, with a MuJoCo testbed
 The mmsim command line, with the robot's models (a UR10 on a Ridgeback), the
 paper's scenarios and the report scripts, runs the controller against a MuJoCo
 2.2 simulation and writes per-tick and summary tables; the Python module mmsim
@@ -73,7 +73,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "ffmpeg")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME mmsim-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION
-    "whole-body differential-IK controller for a mobile manipulator (development)
+    "whole-body controller for mobile manipulators - development files
 Headers, static libraries and the CMake package of mmsim: find_package(mmsim)
 gives mm::control (Eigen and urdfdom only), mm::sim (the MuJoCo testbed) and
 mm::scenario (scenario files and the experiment loop).")

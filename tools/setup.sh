@@ -16,6 +16,9 @@ MMSIM_PACKAGES=(
   slurm-wlm munge
   # src/python: the `mmsim` Python module (pybind11) and its tests (tests/python, pytest)
   pybind11-dev python3-pytest
+  # tests/install: the DEBs are checked by lintian (Debian's package checker), and their man
+  # pages are generated from `mmsim --help` by help2man at build time
+  lintian help2man
 )
 
 missing=()
