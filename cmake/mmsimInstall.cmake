@@ -47,7 +47,11 @@ if(MMSIM_HAVE_CLI)
 endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)
 include(mmsimDebianDocs)
-if(MMSIM_HAVE_CLI)
+# The pages are made by running mmsim: not in a cross build, nor in a sanitized one (never
+# installed or packaged, and a sanitizer's report at exit would fail the build).
+get_directory_property(mmsim_compile_options COMPILE_OPTIONS)
+if(MMSIM_HAVE_CLI AND NOT CMAKE_CROSSCOMPILING
+   AND NOT "${mmsim_compile_options} ${CMAKE_CXX_FLAGS}" MATCHES "-fsanitize")
   include(mmsimManPages)
 endif()
 
