@@ -179,6 +179,21 @@ build_consumer() {
     fail "the consumer failed on the source tree's URDF"
 }
 
+# mmsim-dev from the throw-away root: find_package(mmsim) finds every component there, whose
+# imported libraries exist (CMake checks at generate time), and its data in the root's
+# /usr/share/mmsim (configured only: building is what build_consumer checks).
+configure_consumer_on_deb() {
+  step "find_package(mmsim) from the DEBs' /usr (mmsim-dev)"
+  run deb_consumer.log cmake -S "$source/tests/install/consumer" -B "$tmp/deb_consumer" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root/usr"
+  # flags.make spells the definition's quotes \".
+  tr -d '\\' <"$tmp/deb_consumer/CMakeFiles/consumer.dir/flags.make" |
+    grep -qF "CONSUMER_DATA_DIR=\"$root/usr/share/mmsim\"" ||
+    fail "find_package(mmsim) from the DEBs does not give $root/usr/share/mmsim as mmsim_DATA_DIR"
+  [[ -f $tmp/deb_consumer/CMakeFiles/testbed.dir/flags.make ]] ||
+    fail "find_package(mmsim) from the DEBs gave no mm::scenario"
+}
+
 # Step 4 runs without the source tree's data: hidden under empty, read-only folders.
 hide_source_data() {
   if [[ ${MMSIM_INSTALL_TEST_NAMESPACE:-} == 1 ]]; then
@@ -307,6 +322,7 @@ check_debs
 run_lintian
 unpack_debs
 build_consumer
+configure_consumer_on_deb
 hide_source_data
 run_consumer
 run_mmsim
