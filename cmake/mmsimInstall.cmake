@@ -1,6 +1,10 @@
 # Install rules and the exported package: `cmake --install` puts
 #   bin/mmsim                                   the CLI (component Runtime)
+#   share/man/man1/mmsim*.1.gz                  its man pages (Runtime; mmsimManPages.cmake)
 #   share/mmsim/{models,scenarios,tools}        its data: DataDir() finds it from bin/ (Runtime)
+#   share/doc/mmsim{,-dev}/                     README.md, copyright, changelog.Debian.gz
+#                                               (Runtime, Development; mmsimDebianDocs.cmake)
+#   lib/python3*/dist-packages/mmsim*.so        the Python module (Runtime; mmsimPythonInstall)
 #   include/mm/, lib/libmm_*.a                  the libraries (component Development)
 #   lib/cmake/mmsim/                            find_package(mmsim): mm::control, mm::sim and
 #                                               mm::scenario when built (Development)
@@ -39,9 +43,33 @@ if(MMSIM_HAVE_CLI)
           COMPONENT Runtime)
   install(DIRECTORY tools/ DESTINATION ${MMSIM_DATA_INSTALL_DIR}/tools COMPONENT Runtime
           USE_SOURCE_PERMISSIONS FILES_MATCHING PATTERN "*.py" PATTERN "*_test.py" EXCLUDE
-          PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE)
+          PATTERN "__pycache__" EXCLUDE PATTERN "figures" EXCLUDE PATTERN "slurm" EXCLUDE)
 endif()
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT Runtime)
+include(mmsimDebianDocs)
+# The pages are made by running mmsim: not in a cross build, nor in a sanitized one (never
+# installed or packaged, and a sanitizer's report at exit would fail the build).
+get_directory_property(mmsim_compile_options COMPILE_OPTIONS)
+if(MMSIM_HAVE_CLI AND NOT CMAKE_CROSSCOMPILING
+   AND NOT "${mmsim_compile_options} ${CMAKE_CXX_FLAGS}" MATCHES "-fsanitize")
+  include(mmsimManPages)
+endif()
+
+# After the programs and libraries above: the rest of the strip Debian does (the DEBs strip).
+set(mmsim_strip_programs)
+if(MMSIM_HAVE_CLI)
+  set(mmsim_strip_programs ${CMAKE_INSTALL_BINDIR}/$<TARGET_FILE_NAME:mmsim>)
+endif()
+set(mmsim_strip_archives)
+foreach(lib IN LISTS mmsim_libraries)
+  list(APPEND mmsim_strip_archives ${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:${lib}>)
+endforeach()
+foreach(component Runtime Development)
+  install(CODE "set(MMSIM_STRIP \"${CMAKE_STRIP}\")
+set(MMSIM_STRIP_PROGRAMS \"${mmsim_strip_programs}\")
+set(MMSIM_STRIP_ARCHIVES \"${mmsim_strip_archives}\")" COMPONENT ${component})
+  install(SCRIPT ${CMAKE_CURRENT_LIST_DIR}/mmsimStripLikeDebian.cmake COMPONENT ${component})
+endforeach()
 
 # mmsimConfig.cmake finds the dependencies of the exported targets' link interface: Eigen and
 # urdfdom for mm::control, MuJoCo (and OSMesa) for mm::sim, yaml-cpp for mm::scenario.
