@@ -141,6 +141,30 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   set(MMSIM_HAVE_CLI ON)
 endif()
 
+# ---- mmsim view (src/view): the live window, GLFW 3.3 + MuJoCo's renderer -----------------
+# The window shows frames of the off-screen renderer (the videos' scene and overlays), so it
+# needs OSMesa as well as GLFW (Debian: libglfw3-dev); xvfb runs its tests without a display.
+if(MMSIM_HAVE_CLI AND MMSIM_HAVE_RENDERER)
+  find_package(glfw3 3.3 QUIET)
+  find_package(ZLIB QUIET)
+endif()
+if(glfw3_FOUND AND ZLIB_FOUND)
+  option(MMSIM_BUILD_VIEW "Build `mmsim view`, the live window (GLFW 3)" ON)
+else()
+  set(MMSIM_BUILD_VIEW OFF)
+  message(STATUS "GLFW 3.3 (libglfw3-dev), zlib or the off-screen renderer not found: "
+                 "mmsim without `view`")
+endif()
+if(MMSIM_BUILD_VIEW)
+  file(GLOB MM_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/view/*.cc)
+  # Internal to the executable (not installed or exported): linked into mmsim and its tests.
+  add_library(mm_view STATIC ${MM_VIEW_SOURCES})
+  target_include_directories(mm_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(mm_view PUBLIC mm::scenario PRIVATE glfw ZLIB::ZLIB)
+  target_link_libraries(mmsim PRIVATE mm_view)
+  target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_VIEW=1)
+endif()
+
 # ---- install, find_package(mmsim), the Debian package (cmake/mmsimInstall.cmake) -----------
 include(mmsimInstall)
 include(mmsimPackage)
@@ -191,6 +215,23 @@ if(MMSIM_BUILD_TESTS)
   if(MMSIM_HAVE_CLI)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).
     mm_add_tests(cli mm::scenario)
+    # The viewer's tests run mmsim view under an Xvfb server they start themselves.
+    if(MMSIM_BUILD_VIEW)
+      file(GLOB view_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/view/*_test.cc)
+      foreach(test_src ${view_tests})
+        get_filename_component(test_name ${test_src} NAME_WE)
+        add_executable(${test_name} ${test_src})
+        target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+        target_link_libraries(${test_name} PRIVATE mm_view ZLIB::ZLIB GTest::gtest
+                                                   GTest::gtest_main GTest::gmock)
+        target_compile_definitions(${test_name} PRIVATE
+          MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+        gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
+          PROPERTIES LABELS view TIMEOUT 300
+                     ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+                     ENVIRONMENT_MODIFICATION "MMSIM_BINARY_DIR=set:${CMAKE_BINARY_DIR}")
+      endforeach()
+    endif()
     # tools/slurm/study.sbatch on a single-node Slurm cluster started by the test.
     add_subdirectory(tests/slurm)
   endif()

@@ -46,4 +46,8 @@ Subcommand RegisterStudyCommand(CLI::App& app);
 /// on stdout.
 Subcommand RegisterSchemaCommand(CLI::App& app);
 
+/// mmsim view FILE: the scenario in a window, ticked by the runner's Experiment (src/view/);
+/// exit 2 without a display, with nothing written.
+Subcommand RegisterViewCommand(CLI::App& app);
+
 }  // namespace mm::cli

@@ -9,6 +9,7 @@
 //   mmsim study merge DIR... [--out DIR]
 //   mmsim study replay FILE --trial I [--out DIR]
 //   mmsim schema [--reference]
+//   mmsim view FILE [--set ...] [--out DIR] [--script FILE] [--exit-after S]
 //
 // MMSIM_PARSE_ONLY=1 (any non-empty value) in the environment: parse the command line, then exit
 // 0 without running it. tools/check_docs.py uses it to check the docs' command lines against the
@@ -80,6 +81,7 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterReproduceCommand(app, CommandLine(argc, argv)),
       mm::cli::RegisterStudyCommand(app),
       mm::cli::RegisterSchemaCommand(app),
+      mm::cli::RegisterViewCommand(app),
   };
 
   try {

@@ -1,0 +1,122 @@
+#include "view/script.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "view/speed.h"
+
+namespace mm::view {
+namespace {
+
+using Action = ScriptEvent::Action;
+
+struct ActionName {
+  const char* name;
+  Action action;
+  bool takes_argument;
+};
+constexpr ActionName kActions[] = {
+    {"pause", Action::kPause, false},   {"resume", Action::kResume, false},
+    {"step", Action::kStep, true},      {"speed", Action::kSpeed, true},
+    {"screenshot", Action::kScreenshot, true}, {"report", Action::kReport, false},
+    {"wait", Action::kWait, true},      {"quit", Action::kQuit, false},
+};
+
+std::string Choices() {
+  std::string out;
+  for (const ActionName& a : kActions) out += (out.empty() ? "" : ", ") + std::string(a.name);
+  return out;
+}
+
+// A whole-token number, or NaN.
+double Number(const std::string& token) {
+  std::size_t used = 0;
+  try {
+    const double v = std::stod(token, &used);
+    return used == token.size() ? v : std::nan("");
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
+}  // namespace
+
+std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string& source) {
+  std::vector<ScriptEvent> events;
+  std::istringstream in(text);
+  std::string raw;
+  int line = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    const std::string where = source + ":" + std::to_string(line) + ": ";
+    if (const auto hash = raw.find('#'); hash != std::string::npos) raw.erase(hash);
+    std::istringstream words(raw);
+    std::string time, name, argument, extra;
+    if (!(words >> time)) continue;  // blank or comment
+    if (!(words >> name)) throw std::invalid_argument(where + "expected TIME ACTION, found '" + time + "'");
+    ScriptEvent e;
+    e.line = line;
+    if (time == "end") {
+      e.t_s = kAtEnd;
+    } else {
+      e.t_s = Number(time);
+      if (!std::isfinite(e.t_s) || e.t_s < 0.0) {
+        throw std::invalid_argument(where + "time '" + time +
+                                    "': expected seconds >= 0 or 'end'");
+      }
+    }
+    const ActionName* found = nullptr;
+    for (const ActionName& a : kActions) {
+      if (name == a.name) found = &a;
+    }
+    if (found == nullptr) {
+      throw std::invalid_argument(where + "action '" + name + "' not known; available: [" +
+                                  Choices() + "]");
+    }
+    e.action = found->action;
+    if (found->takes_argument && !(words >> argument)) {
+      throw std::invalid_argument(where + "'" + name + "' needs an argument");
+    }
+    if (words >> extra) {
+      throw std::invalid_argument(where + "unexpected '" + extra + "' after '" + name + "'");
+    }
+    if (e.action == Action::kStep) {
+      const double n = Number(argument);
+      if (!(n >= 1.0) || n != std::floor(n) || n > 1e9) {
+        throw std::invalid_argument(where + "step '" + argument + "': expected a whole number >= 1");
+      }
+      e.count = static_cast<long>(n);
+    } else if (e.action == Action::kWait) {
+      e.seconds = Number(argument);
+      if (!(e.seconds >= 0.0) || e.seconds > 3600.0) {
+        throw std::invalid_argument(where + "wait '" + argument + "': expected 0..3600 seconds");
+      }
+    } else if (e.action == Action::kSpeed) {
+      try {
+        Speed::Parse(argument);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(where + error.what());
+      }
+      e.text = argument;
+    } else {
+      e.text = argument;
+    }
+    if (!events.empty() && e.t_s < events.back().t_s) {
+      throw std::invalid_argument(where + "time " + time + " is before the previous event's");
+    }
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
+std::vector<ScriptEvent> LoadScript(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("--script " + path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScript(text.str(), path);
+}
+
+}  // namespace mm::view

@@ -1,0 +1,40 @@
+// `mmsim view --script FILE`: timed input for tests and demos. One event a line,
+//   TIME ACTION [ARGUMENT]      # comment
+// TIME is simulated seconds, or `end` (when the run has reached its duration). An event fires
+// once the run's time is at or past TIME and the events before it have fired, so a list of
+// events at the same time runs in order even while the view is paused. Actions:
+//   pause | resume              stop or restart simulated time
+//   step N                      take N control ticks (N >= 1), then stay paused
+//   speed S                     1/8 .. 8 or max (speed.h)
+//   screenshot PATH             save what the window shows as a PNG
+//   report                      print "view: t=... tick=... window=WxH" on stdout
+//   wait S                      let S wall seconds pass (the window keeps drawing)
+//   quit                        close the window
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mm::view {
+
+struct ScriptEvent {
+  enum class Action { kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kWait, kQuit };
+  double t_s = 0.0;  ///< +inf for `end`
+  Action action = Action::kPause;
+  long count = 0;        ///< kStep: ticks
+  double seconds = 0.0;  ///< kWait: wall seconds
+  std::string text;      ///< kScreenshot: the path; kSpeed: the speed
+  int line = 0;          ///< in the file, for messages
+};
+
+/// Parses a script's text; `source` names it in errors. Throws std::invalid_argument
+/// "FILE:LINE: ..." naming what was expected. Events must be in non-decreasing time.
+std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string& source);
+
+/// Reads and parses a script file (a missing file is an std::invalid_argument naming it).
+std::vector<ScriptEvent> LoadScript(const std::string& path);
+
+constexpr double kAtEnd = std::numeric_limits<double>::infinity();
+
+}  // namespace mm::view

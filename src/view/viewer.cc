@@ -1,0 +1,252 @@
+#include "view/viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "mm/scenario/experiment.h"
+#include "view/mouse_camera.h"
+#include "view/panel.h"
+#include "view/png.h"
+#include "view/tick_state.h"
+#include "view/window.h"
+
+namespace mm::view {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr double kFramePeriodS = 1.0 / 60.0;  // the most frames a second worth drawing
+constexpr double kIdleWaitS = 0.25;           // paused: wake this often at the least
+
+}  // namespace
+
+// The state of one Run: the experiment on screen and what drives it.
+struct Viewer::Loop {
+  const scenario::Scenario& scenario;
+  const ViewOptions& options;
+  Window& window;
+  std::unique_ptr<scenario::Experiment> experiment;
+  std::optional<sim::Renderer> renderer;
+  TickState state;
+  MouseCamera mouse;
+  Speed speed;
+  TickPacer pacer{0.008};
+  bool paused = false, finished = false, quit = false;
+  long steps_left = 0;
+  std::size_t next_event = 0;
+  Clock::time_point wait_until = Clock::now();
+  std::string message;
+  std::vector<std::uint8_t> pixels;
+
+  Loop(const scenario::Scenario& s, const ViewOptions& o, Window& w)
+      : scenario(s), options(o), window(w), speed(o.speed), paused(o.start_paused) {}
+
+  void Start(const std::string& out_dir) {
+    experiment.reset();  // its unfinished output files go with it
+    experiment = std::make_unique<scenario::Experiment>(scenario, out_dir);
+    state.Start(*experiment);
+    pacer = TickPacer(experiment->dt());
+    finished = false;
+    steps_left = 0;
+    if (!renderer) {
+      sim::RendererConfig config = options.look;
+      config.width = options.width;
+      config.height = options.height;
+      renderer.emplace(experiment->world().model(), config);
+    }
+  }
+
+  double t() const { return experiment->tick() * experiment->dt(); }
+
+  bool EventDue() const {
+    if (next_event >= options.script.size() || Clock::now() < wait_until) return false;
+    const ScriptEvent& e = options.script[next_event];
+    return e.t_s == kAtEnd ? experiment->done() : t() >= e.t_s - 1e-9;
+  }
+
+  // One control tick; the end of the run commits its outputs.
+  void Tick(const std::function<void(const scenario::RunSummary&)>& on_finish, bool* first_run) {
+    if (experiment->done()) return;
+    experiment->Tick(&state);
+    if (experiment->done() && !finished) {
+      finished = true;
+      const scenario::RunSummary summary = experiment->Finish();
+      if (*first_run && on_finish) on_finish(summary);
+      *first_run = false;
+    }
+  }
+
+  // `shown`: also read back what the window shows.
+  void Draw(std::vector<std::uint8_t>* shown = nullptr) {
+    sim::SceneOverlay overlay;
+    const sim::World& world = experiment->world();
+    state.FillOverlay(world, &overlay);
+    PanelStatus status;
+    status.name = scenario.name;
+    status.t_s = t();
+    status.duration_s = scenario.duration_s;
+    status.speed = speed.label();
+    status.paused = paused || steps_left > 0;
+    status.done = experiment->done();
+    status.active_faults = experiment->active_faults();
+    status.message = message;
+    FillPanel(status, state, &overlay);
+    const sim::CameraView preset =
+        sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
+                           static_cast<double>(options.width) / options.height);
+    renderer->Render(world.data(), mouse.Adjust(preset), overlay);
+    window.Present(renderer->rgb().data(), shown);
+  }
+
+  void Screenshot(const std::string& path) {
+    Draw(&pixels);
+    int w = 0, h = 0;
+    window.Size(&w, &h);
+    WritePng(path, w, h, pixels.data());
+    std::printf("view: screenshot %s (%dx%d, t=%.3f)\n", path.c_str(), w, h, t());
+    std::fflush(stdout);
+  }
+
+  void Report() {
+    int w = 0, h = 0;
+    window.Size(&w, &h);
+    std::printf("view: t=%.3f tick=%ld window=%dx%d %s\n", t(), experiment->tick(), w, h,
+                paused ? "paused" : "running");
+    std::fflush(stdout);
+  }
+
+  void Fire(const ScriptEvent& e) {
+    using Action = ScriptEvent::Action;
+    switch (e.action) {
+      case Action::kPause: paused = true; break;
+      case Action::kResume: paused = false; pacer.Reset(); break;
+      case Action::kStep: paused = true; steps_left += e.count; break;
+      case Action::kSpeed: speed = Speed::Parse(e.text); break;
+      case Action::kScreenshot: Screenshot(e.text); break;
+      case Action::kReport: Report(); break;
+      case Action::kWait:
+        wait_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(e.seconds));
+        break;
+      case Action::kQuit: quit = true; break;
+    }
+  }
+};
+
+Viewer::Viewer(const scenario::Scenario& scenario, ViewOptions options)
+    : scenario_(scenario), options_(std::move(options)) {
+  window_ = std::make_unique<Window>(options_.width, options_.height,
+                                     "mmsim view: " + scenario_.name);
+}
+
+Viewer::~Viewer() = default;
+
+long Viewer::Run(const std::string& out_dir,
+                 const std::function<void(const scenario::RunSummary&)>& on_finish,
+                 const std::atomic<bool>* stop) {
+  Loop loop(scenario_, options_, *window_);
+  loop.Start(out_dir);
+  bool first_run = true;
+  const auto start = Clock::now();
+  auto last = Clock::now();
+  bool dirty = true;
+  while (!loop.quit) {
+    // Input: the window's keys and mouse, then the script's events that are due.
+    for (const Key key : window_->TakeKeys()) {
+      dirty = true;
+      switch (key) {
+        case Key::kPause: loop.paused = !loop.paused; loop.pacer.Reset(); break;
+        case Key::kStep: loop.paused = true; ++loop.steps_left; break;
+        case Key::kReset:
+          loop.Start("");  // a restarted run writes nothing (the first run's folder stays)
+          first_run = false;
+          loop.message = "restarted (this run is not saved)";
+          break;
+        case Key::kFaster: loop.speed.Faster(); break;
+        case Key::kSlower: loop.speed.Slower(); break;
+        case Key::kScreenshot: {
+          char path[96];
+          std::snprintf(path, sizeof path, "%s-t%.3f.png", scenario_.name.c_str(), loop.t());
+          loop.Screenshot(path);
+          break;
+        }
+        case Key::kCameraReset: loop.mouse.Reset(); break;
+        case Key::kQuit: loop.quit = true; break;
+      }
+    }
+    const MouseDrag drag = window_->TakeMouse();
+    if (drag.any()) {
+      loop.mouse.Apply(drag, options_.height);
+      dirty = true;
+    }
+    while (!loop.quit && loop.steps_left == 0 && loop.EventDue()) {
+      loop.Fire(options_.script[loop.next_event++]);
+      dirty = true;
+    }
+    if (window_->should_close() || (stop != nullptr && stop->load(std::memory_order_relaxed)) ||
+        (options_.exit_after_s > 0.0 && Since(start) >= options_.exit_after_s)) {
+      loop.quit = true;
+    }
+    if (loop.quit) break;
+
+    // Simulation: the steps asked for, or what the speed owes since the last frame; a script
+    // event that falls due stops the batch at its tick.
+    const double wall = Since(last);
+    last = Clock::now();
+    long ticked = 0;
+    if (loop.steps_left > 0) {
+      while (loop.steps_left > 0 && !loop.experiment->done()) {
+        loop.Tick(on_finish, &first_run);
+        --loop.steps_left;
+        ++ticked;
+      }
+      loop.steps_left = 0;
+    } else if (!loop.paused && !loop.experiment->done()) {
+      if (loop.speed.max()) {
+        const auto batch_start = Clock::now();
+        while (!loop.experiment->done() && !loop.EventDue() && Since(batch_start) < kFramePeriodS) {
+          loop.Tick(on_finish, &first_run);
+          ++ticked;
+        }
+      } else {
+        for (long n = loop.pacer.Due(wall, loop.speed); n > 0 && !loop.experiment->done() &&
+                                                       !loop.EventDue();
+             --n) {
+          loop.Tick(on_finish, &first_run);
+          ++ticked;
+        }
+      }
+    }
+
+    // Drawing: when something changed, at most at the frame rate.
+    const auto frame_start = Clock::now();
+    if (ticked > 0 || dirty) {
+      loop.Draw();
+      dirty = false;
+    }
+    // Waiting: until the next frame is due while running, else until an event (or a script's
+    // wait ends).
+    const bool running = !loop.paused && !loop.experiment->done();
+    double timeout = running ? std::max(0.0, kFramePeriodS - Since(frame_start)) : kIdleWaitS;
+    if (loop.EventDue()) timeout = 0.0;
+    if (loop.next_event < options_.script.size() && !running) {
+      const double wait_left = std::chrono::duration<double>(loop.wait_until - Clock::now()).count();
+      if (wait_left > 0.0) timeout = std::min(timeout, wait_left);
+    }
+    if (options_.exit_after_s > 0.0) {
+      timeout = std::min(timeout, std::max(0.0, options_.exit_after_s - Since(start)));
+    }
+    if (timeout > 0.0) {
+      window_->Poll(timeout);
+    } else {
+      window_->Poll(0.0);
+    }
+  }
+  return loop.experiment->tick();
+}
+
+}  // namespace mm::view
