@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -18,6 +19,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 constexpr double kFramePeriodS = 1.0 / 60.0;  // the most frames a second worth drawing
 constexpr double kIdleWaitS = 0.25;           // paused: wake this often at the least
@@ -41,6 +48,9 @@ struct Viewer::Loop {
   Clock::time_point wait_until = Clock::now();
   std::string message;
   std::vector<std::uint8_t> pixels;
+  long frames = 0;  // drawn since the start, for the frame rate in a report
+  double draw_cpu_s = 0.0;  // this thread's CPU time in Draw (all of it with LP_NUM_THREADS=0)
+  Clock::time_point started = Clock::now();
 
   Loop(const scenario::Scenario& s, const ViewOptions& o, Window& w)
       : scenario(s), options(o), window(w), speed(o.speed), paused(o.start_paused) {}
@@ -82,6 +92,7 @@ struct Viewer::Loop {
 
   // `shown`: also read back what the window shows.
   void Draw(std::vector<std::uint8_t>* shown = nullptr) {
+    const double cpu_start = ThreadCpuSeconds();
     sim::SceneOverlay overlay;
     const sim::World& world = experiment->world();
     state.FillOverlay(world, &overlay);
@@ -100,6 +111,8 @@ struct Viewer::Loop {
                            static_cast<double>(options.width) / options.height);
     renderer->Render(world.data(), mouse.Adjust(preset), overlay);
     window.Present(renderer->rgb().data(), shown);
+    ++frames;
+    draw_cpu_s += ThreadCpuSeconds() - cpu_start;
   }
 
   void Screenshot(const std::string& path) {
@@ -114,8 +127,11 @@ struct Viewer::Loop {
   void Report() {
     int w = 0, h = 0;
     window.Size(&w, &h);
-    std::printf("view: t=%.3f tick=%ld window=%dx%d %s\n", t(), experiment->tick(), w, h,
-                paused ? "paused" : "running");
+    const double wall = Since(started);
+    std::printf("view: t=%.3f tick=%ld window=%dx%d %s frames=%ld wall=%.2f fps=%.1f "
+                "draw_cpu_ms=%.1f\n",
+                t(), experiment->tick(), w, h, paused ? "paused" : "running", frames, wall,
+                wall > 0 ? frames / wall : 0.0, frames > 0 ? 1e3 * draw_cpu_s / frames : 0.0);
     std::fflush(stdout);
   }
 
