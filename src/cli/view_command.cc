@@ -58,6 +58,9 @@ int ViewCommand(const ViewArgs& args) {
   options.camera = args.camera;
   options.start_paused = args.paused;
   options.exit_after_s = args.exit_after_s;
+  options.reload = [file = args.file, overrides = args.overrides] {
+    return scenario::LoadScenarioFile(file, overrides);
+  };
   CheckCameraOrThrowUsage(options.camera, s);
   if (!args.out_dir.empty()) CheckOutputSpace(s.name, RunBytesBound(s, nullptr), args.out_dir);
 

@@ -21,6 +21,7 @@ constexpr ActionName kActions[] = {
     {"pause", Action::kPause, false},   {"resume", Action::kResume, false},
     {"step", Action::kStep, true},      {"speed", Action::kSpeed, true},
     {"screenshot", Action::kScreenshot, true}, {"report", Action::kReport, false},
+    {"reload", Action::kReload, false},
     {"wait", Action::kWait, true},      {"quit", Action::kQuit, false},
 };
 

@@ -1,12 +1,14 @@
 // `mmsim view --script FILE`: timed input for tests and demos. One event a line,
 //   TIME ACTION [ARGUMENT]      # comment
 // TIME is simulated seconds, or `end` (when the run has reached its duration). An event fires
-// once the run's time is at or past TIME and the events before it have fired, so a list of
-// events at the same time runs in order even while the view is paused. Actions:
+// once the run's time is at or past TIME and the events before it have fired; the events at
+// the time of the last one fired follow it in order, also while paused and after a reload
+// took the run back to t = 0. Actions:
 //   pause | resume              stop or restart simulated time
 //   step N                      take N control ticks (N >= 1), then stay paused
 //   speed S                     1/8 .. 8 or max (speed.h)
 //   screenshot PATH             save what the window shows as a PNG
+//   reload                      read the scenario file again and restart (as F5)
 //   report                      print "view: t=... tick=... window=WxH" on stdout
 //   wait S                      let S wall seconds pass (the window keeps drawing)
 //   quit                        close the window
@@ -19,7 +21,7 @@
 namespace mm::view {
 
 struct ScriptEvent {
-  enum class Action { kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kWait, kQuit };
+  enum class Action { kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit };
   double t_s = 0.0;  ///< +inf for `end`
   Action action = Action::kPause;
   long count = 0;        ///< kStep: ticks

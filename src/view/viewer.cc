@@ -5,7 +5,6 @@
 #include <ctime>
 #include <cstdio>
 #include <iostream>
-#include <optional>
 
 #include "mm/scenario/experiment.h"
 #include "view/mouse_camera.h"
@@ -33,16 +32,17 @@ constexpr double kIdleWaitS = 0.25;           // paused: wake this often at the 
 
 // The state of one Run: the experiment on screen and what drives it.
 struct Viewer::Loop {
-  const scenario::Scenario& scenario;
+  scenario::Scenario scenario;  // a reload replaces it
   const ViewOptions& options;
   Window& window;
   std::unique_ptr<scenario::Experiment> experiment;
-  std::optional<sim::Renderer> renderer;
+  std::unique_ptr<sim::Renderer> renderer;
   TickState state;
   MouseCamera mouse;
   Speed speed;
   TickPacer pacer{0.008};
   bool paused = false, finished = false, quit = false;
+  bool saving = true;  // this run writes its outputs (the first one, until a reset or reload)
   long steps_left = 0;
   std::size_t next_event = 0;
   Clock::time_point wait_until = Clock::now();
@@ -62,11 +62,40 @@ struct Viewer::Loop {
     pacer = TickPacer(experiment->dt());
     finished = false;
     steps_left = 0;
-    if (!renderer) {
-      sim::RendererConfig config = options.look;
-      config.width = options.width;
-      config.height = options.height;
-      renderer.emplace(experiment->world().model(), config);
+    if (!renderer) renderer = MakeRenderer(*experiment);
+  }
+
+  std::unique_ptr<sim::Renderer> MakeRenderer(const scenario::Experiment& e) const {
+    sim::RendererConfig config = options.look;
+    config.width = options.width;
+    config.height = options.height;
+    return std::make_unique<sim::Renderer>(e.world().model(), config);
+  }
+
+  // F5: the file again. Everything new is built before anything old is dropped, so that a
+  // file with an error (or a model MuJoCo refuses) leaves the old run as it was.
+  void Reload() {
+    if (!options.reload) return;
+    try {
+      scenario::Scenario fresh = options.reload();
+      sim::CheckCameraName(options.camera, scenario::MakeWorld(fresh).model());
+      auto fresh_experiment = std::make_unique<scenario::Experiment>(fresh, "");
+      auto fresh_renderer = MakeRenderer(*fresh_experiment);
+      scenario = std::move(fresh);
+      experiment = std::move(fresh_experiment);
+      renderer = std::move(fresh_renderer);
+      state.Start(*experiment);
+      pacer = TickPacer(experiment->dt());
+      finished = false;
+      steps_left = 0;
+      saving = false;
+      message = "reloaded (this run is not saved)";
+    } catch (const std::exception& e) {
+      std::string what = e.what();
+      std::fprintf(stderr, "view: reload failed, the old run goes on: %s\n", what.c_str());
+      if (const auto nl = what.find('\n'); nl != std::string::npos) what.erase(nl);
+      if (what.size() > 110) what = what.substr(0, 107) + "...";
+      message = "reload failed: " + what;
     }
   }
 
@@ -75,18 +104,21 @@ struct Viewer::Loop {
   bool EventDue() const {
     if (next_event >= options.script.size() || Clock::now() < wait_until) return false;
     const ScriptEvent& e = options.script[next_event];
+    // The events at the time of the last one fired follow it in order, also when a reset or
+    // reload has taken the run's time back.
+    if (next_event > 0 && e.t_s <= options.script[next_event - 1].t_s) return true;
     return e.t_s == kAtEnd ? experiment->done() : t() >= e.t_s - 1e-9;
   }
 
   // One control tick; the end of the run commits its outputs.
-  void Tick(const std::function<void(const scenario::RunSummary&)>& on_finish, bool* first_run) {
+  void Tick(const std::function<void(const scenario::RunSummary&)>& on_finish) {
     if (experiment->done()) return;
     experiment->Tick(&state);
     if (experiment->done() && !finished) {
       finished = true;
       const scenario::RunSummary summary = experiment->Finish();
-      if (*first_run && on_finish) on_finish(summary);
-      *first_run = false;
+      if (saving && on_finish) on_finish(summary);
+      saving = false;
     }
   }
 
@@ -129,9 +161,10 @@ struct Viewer::Loop {
     window.Size(&w, &h);
     const double wall = Since(started);
     std::printf("view: t=%.3f tick=%ld window=%dx%d %s frames=%ld wall=%.2f fps=%.1f "
-                "draw_cpu_ms=%.1f\n",
+                "draw_cpu_ms=%.1f duration=%g message=\"%s\"\n",
                 t(), experiment->tick(), w, h, paused ? "paused" : "running", frames, wall,
-                wall > 0 ? frames / wall : 0.0, frames > 0 ? 1e3 * draw_cpu_s / frames : 0.0);
+                wall > 0 ? frames / wall : 0.0, frames > 0 ? 1e3 * draw_cpu_s / frames : 0.0,
+                scenario.duration_s, message.c_str());
     std::fflush(stdout);
   }
 
@@ -144,6 +177,7 @@ struct Viewer::Loop {
       case Action::kSpeed: speed = Speed::Parse(e.text); break;
       case Action::kScreenshot: Screenshot(e.text); break;
       case Action::kReport: Report(); break;
+      case Action::kReload: Reload(); break;
       case Action::kWait:
         wait_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(e.seconds));
@@ -166,7 +200,6 @@ long Viewer::Run(const std::string& out_dir,
                  const std::atomic<bool>* stop) {
   Loop loop(scenario_, options_, *window_);
   loop.Start(out_dir);
-  bool first_run = true;
   const auto start = Clock::now();
   auto last = Clock::now();
   bool dirty = true;
@@ -179,14 +212,15 @@ long Viewer::Run(const std::string& out_dir,
         case Key::kStep: loop.paused = true; ++loop.steps_left; break;
         case Key::kReset:
           loop.Start("");  // a restarted run writes nothing (the first run's folder stays)
-          first_run = false;
+          loop.saving = false;
           loop.message = "restarted (this run is not saved)";
           break;
+        case Key::kReload: loop.Reload(); break;
         case Key::kFaster: loop.speed.Faster(); break;
         case Key::kSlower: loop.speed.Slower(); break;
         case Key::kScreenshot: {
           char path[96];
-          std::snprintf(path, sizeof path, "%s-t%.3f.png", scenario_.name.c_str(), loop.t());
+          std::snprintf(path, sizeof path, "%s-t%.3f.png", loop.scenario.name.c_str(), loop.t());
           loop.Screenshot(path);
           break;
         }
@@ -216,7 +250,7 @@ long Viewer::Run(const std::string& out_dir,
     long ticked = 0;
     if (loop.steps_left > 0) {
       while (loop.steps_left > 0 && !loop.experiment->done()) {
-        loop.Tick(on_finish, &first_run);
+        loop.Tick(on_finish);
         --loop.steps_left;
         ++ticked;
       }
@@ -225,14 +259,14 @@ long Viewer::Run(const std::string& out_dir,
       if (loop.speed.max()) {
         const auto batch_start = Clock::now();
         while (!loop.experiment->done() && !loop.EventDue() && Since(batch_start) < kFramePeriodS) {
-          loop.Tick(on_finish, &first_run);
+          loop.Tick(on_finish);
           ++ticked;
         }
       } else {
         for (long n = loop.pacer.Due(wall, loop.speed); n > 0 && !loop.experiment->done() &&
                                                        !loop.EventDue();
              --n) {
-          loop.Tick(on_finish, &first_run);
+          loop.Tick(on_finish);
           ++ticked;
         }
       }

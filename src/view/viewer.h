@@ -8,6 +8,7 @@
 // window's event queue until a key, a mouse move or a script's wait wakes it.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,6 +33,9 @@ struct ViewOptions {
   std::vector<ScriptEvent> script;
   double exit_after_s = 0.0;  ///< > 0: close after this many wall seconds
   sim::RendererConfig look;   ///< samples, shadows (width and height are the window's)
+  /// F5: reads the scenario file again (with the same --set). Throws on a bad file: the old
+  /// run stays and the panel shows the error. Null: F5 does nothing.
+  std::function<scenario::Scenario()> reload;
 };
 
 class Viewer {

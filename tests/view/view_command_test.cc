@@ -159,6 +159,38 @@ TEST_F(ViewTest, BadScriptExits2NamingTheLine) {
   EXPECT_THAT(r.err, AllOf(HasSubstr("script.txt:2:"), HasSubstr("'jump'")));
 }
 
+// F5 (a script's reload) reads the file again: an edit restarts the run with it; a broken
+// edit keeps the old run going and shows the error.
+TEST_F(ViewTest, ReloadPicksUpAnEditAndABrokenEditKeepsTheOldRun) {
+  const std::string original = ::mm::test::ReadFile(Slalom());
+  ASSERT_NE(original.find("duration_s: 17\n"), std::string::npos);
+  auto edited = [&](const std::string& line) {
+    std::string text = original;
+    text.replace(text.find("duration_s: 17\n"), 15, line + "\n");
+    return text;
+  };
+  const std::string file = Write("slalom.yaml", original);
+  const std::string script = Write("script.txt",
+                                   "0.2 pause\n0.2 report\n0.2 wait 3\n0.2 reload\n0.2 report\n"
+                                   "0.2 wait 3\n0.2 reload\n0.2 report\n0.2 quit\n");
+  auto child = Start({"view", file, "--script", script, "--exit-after", "60"}, server_->env());
+  ASSERT_TRUE(child->started());
+  auto reports = [&] { return Ticks(child->Out()).size(); };
+  ASSERT_TRUE(::mm::test::WaitFor([&] { return reports() >= 1 || child->Exited(); }, 60.0));
+  Write("slalom.yaml", edited("duration_s: 7"));
+  ASSERT_TRUE(::mm::test::WaitFor([&] { return reports() >= 2 || child->Exited(); }, 60.0));
+  Write("slalom.yaml", edited("duration_s: [7"));
+  ASSERT_TRUE(child->Wait(60.0));
+  EXPECT_EQ(child->code(), 0) << child->Err();
+  const std::vector<std::string> lines = ::mm::test::SplitLines(child->Out());
+  ASSERT_EQ(Ticks(child->Out()).size(), 3u) << child->Out();
+  EXPECT_THAT(lines[0], AllOf(HasSubstr("tick=25 "), HasSubstr("duration=17 ")));
+  EXPECT_THAT(lines[1], AllOf(HasSubstr("tick=0 "), HasSubstr("duration=7 "), HasSubstr("reloaded")));
+  EXPECT_THAT(lines[2], AllOf(HasSubstr("tick=0 "), HasSubstr("duration=7 "),
+                              HasSubstr("reload failed"), HasSubstr("slalom.yaml")));
+  EXPECT_THAT(child->Err(), HasSubstr("the old run goes on"));
+}
+
 // CPU time of a process (user + system, s) from /proc/PID/stat.
 double CpuSeconds(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
