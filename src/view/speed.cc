@@ -10,8 +10,9 @@ namespace {
 
 constexpr int kRungs = 8;
 const char* const kNames[kRungs] = {"1/8", "1/4", "1/2", "1", "2", "4", "8", "max"};
-// A frame may owe at most this much simulated time: the catch-up after a stall stays short.
-constexpr double kMaxCreditWallS = 0.1;
+// A frame may owe at most this much wall time: slow frames (software GL, high quality) still
+// keep real time, and the catch-up after a stall stays short.
+constexpr double kMaxCreditWallS = 0.25;
 
 }  // namespace
 

@@ -43,8 +43,10 @@ TEST(TickPacer, SpeedScalesAndAStallDoesNotRace) {
   pacer.Reset();
   EXPECT_EQ(pacer.Due(0.08, Speed::Parse("2")), 20);
   pacer.Reset();
-  // A 5 s stall (a paused debugger, a slow frame) is owed as 0.1 s, not 5 s.
-  EXPECT_LE(pacer.Due(5.0, Speed()), 14);
+  // A 5 s stall (a stopped debugger) is owed as 0.25 s, not 5 s; a slow 0.2 s frame in full.
+  EXPECT_LE(pacer.Due(5.0, Speed()), 32);
+  pacer.Reset();
+  EXPECT_EQ(pacer.Due(0.2, Speed()), 25);
   EXPECT_EQ(pacer.Due(1.0, Speed::Parse("max")), 0);  // max: the caller's frame budget decides
 }
 
