@@ -27,6 +27,14 @@ std::string WatchdogText(unsigned faults) {
 }  // namespace
 
 void FillPanel(const PanelStatus& status, const TickState& state, sim::SceneOverlay* overlay) {
+  if (status.help) {
+    overlay->caption =
+        "space\nright arrow\n+ / -\nbackspace\nF5\np, F12\nleft / right drag, scroll\nc\nq, Esc\nF1";
+    overlay->caption_values =
+        "pause / run\none control tick\nspeed x1/8 .. max\nrestart\nreload the file\nscreenshot (PNG)\n"
+        "orbit / pan, zoom\ncamera preset\nclose\nthis help";
+    return;
+  }
   std::string run = status.done ? "finished" : status.paused ? "paused" : "running";
   std::string left = status.name + "\nt\nspeed";
   std::string right = run + "\n" + Printf("%.3f / %.1f s", status.t_s, status.duration_s) + "\n" +
@@ -45,6 +53,8 @@ void FillPanel(const PanelStatus& status, const TickState& state, sim::SceneOver
     left += "\nfaults";
     right += "\n" + std::to_string(std::bitset<64>(status.active_faults).count()) + " active";
   }
+  left += "\nF1";
+  right += "\nkeys";
   if (!status.message.empty()) {
     left += "\n" + status.message;
     right += "\n";

@@ -19,6 +19,7 @@ struct PanelStatus {
   bool done = false;
   std::uint64_t active_faults = 0;  ///< bits of the scenario's faults active now
   std::string message;              ///< one line for the user ("" for none)
+  bool help = false;                ///< F1: the keys instead of the values
 };
 
 /// Fills overlay->caption and caption_values.

@@ -42,6 +42,7 @@ struct Viewer::Loop {
   Speed speed;
   TickPacer pacer{0.008};
   bool paused = false, finished = false, quit = false;
+  bool help = false;   // F1
   bool saving = true;  // this run writes its outputs (the first one, until a reset or reload)
   long steps_left = 0;
   std::size_t next_event = 0;
@@ -137,6 +138,7 @@ struct Viewer::Loop {
     status.done = experiment->done();
     status.active_faults = experiment->active_faults();
     status.message = message;
+    status.help = help;
     FillPanel(status, state, &overlay);
     const sim::CameraView preset =
         sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
@@ -225,6 +227,7 @@ long Viewer::Run(const std::string& out_dir,
           break;
         }
         case Key::kCameraReset: loop.mouse.Reset(); break;
+        case Key::kHelp: loop.help = !loop.help; break;
         case Key::kQuit: loop.quit = true; break;
       }
     }

@@ -164,6 +164,7 @@ void Window::OnKey(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_RIGHT: self->keys_.push_back(Key::kStep); break;
     case GLFW_KEY_BACKSPACE: self->keys_.push_back(Key::kReset); break;
     case GLFW_KEY_F5: self->keys_.push_back(Key::kReload); break;
+    case GLFW_KEY_F1: self->keys_.push_back(Key::kHelp); break;
     case GLFW_KEY_KP_ADD: self->keys_.push_back(Key::kFaster); break;
     case GLFW_KEY_KP_SUBTRACT: self->keys_.push_back(Key::kSlower); break;
     case GLFW_KEY_P:

@@ -26,7 +26,7 @@ class NoDisplayError : public std::runtime_error {
 /// WAYLAND_DISPLAY) is set. Cheap: call it before anything is written.
 void CheckDisplay();
 
-enum class Key { kPause, kStep, kReset, kReload, kFaster, kSlower, kScreenshot, kQuit, kCameraReset };
+enum class Key { kPause, kStep, kReset, kReload, kFaster, kSlower, kScreenshot, kQuit, kCameraReset, kHelp };
 
 struct MouseDrag {
   double orbit_dx = 0.0, orbit_dy = 0.0;  ///< pixels moved with the left button held
