@@ -19,6 +19,8 @@ MMSIM_PACKAGES=(
   # tests/install: the DEBs are checked by lintian (Debian's package checker), and their man
   # pages are generated from `mmsim --help` by help2man at build time
   lintian help2man
+  # src/view: `mmsim view`, a GLFW 3 window; tests/view run it under an Xvfb server of their own
+  libglfw3-dev xvfb xauth
 )
 
 missing=()
