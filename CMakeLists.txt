@@ -25,17 +25,8 @@ if(MMSIM_NATIVE_ARCH)
   add_compile_options(-march=native -mno-avx512f)
 endif()
 
-# ---- sanitizers (tools/test.sh --sanitize) ------------------------------------------------
-# AddressSanitizer (with LeakSanitizer, its default on x86-64 Linux) and UndefinedBehavior-
-# Sanitizer on every target, stopping at the first report: a test run is clean or it fails.
-# -g1 gives the reports file:line; frame pointers give them whole stacks.
-option(MMSIM_SANITIZE "Build with -fsanitize=address,undefined (no recovery)" OFF)
-if(MMSIM_SANITIZE)
-  set(MMSIM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
-                            -fno-omit-frame-pointer -g1)
-  add_compile_options(${MMSIM_SANITIZER_FLAGS})
-  add_link_options(-fsanitize=address,undefined)
-endif()
+# ---- sanitizers (tools/test.sh --sanitize, --tsan): cmake/mmsimSanitizers.cmake ----------
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/mmsimSanitizers.cmake)
 
 # ---- libFuzzer targets (tools/fuzz.sh) ----------------------------------------------------
 # -DMMSIM_BUILD_FUZZERS=ON, with clang: every library is instrumented for coverage
@@ -48,8 +39,9 @@ if(MMSIM_BUILD_FUZZERS)
       "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a separate build folder with "
       "-DCMAKE_CXX_COMPILER=clang++ (tools/fuzz.sh does)")
   endif()
-  if(MMSIM_SANITIZE)
-    message(FATAL_ERROR "MMSIM_BUILD_FUZZERS already sanitizes; leave MMSIM_SANITIZE off")
+  if(MMSIM_SANITIZE OR MMSIM_TSAN)
+    message(FATAL_ERROR "MMSIM_BUILD_FUZZERS already sanitizes; leave MMSIM_SANITIZE and "
+                        "MMSIM_TSAN off")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -gline-tables-only)
@@ -150,6 +142,15 @@ if(MMSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The tests that start threads (the job pool of suite, sweep, study and reproduce; ensembles;
+  # two renders at once; the Python module's released GIL, below): their labels end in
+  # "_threads", and `ctest -L threads` runs them (tools/test.sh --tsan, under ThreadSanitizer).
+  # The *_experiments_test ensembles run the same RunAllMetrics as ensemble_test, with tens to
+  # hundreds of runs each: statistics, not more thread code, so they stay out of this set.
+  # `thread_tests` builds these and what they run (mmsim, the Python module), nothing else.
+  set(MMSIM_THREAD_TESTS ensemble_test renderer_test mmsim_test reproduce_test study_cli_test
+                         interrupt_test)
+  add_custom_target(thread_tests)
   # mm_add_tests(<layer> <library>): one executable per tests/<layer>/*_test.cc.
   function(mm_add_tests layer library)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/*_test.cc)
@@ -174,6 +175,10 @@ if(MMSIM_BUILD_TESTS)
       if(test_name STREQUAL "random_course_experiments_test")
         set(test_label figures_no_sanitize)
       endif()
+      if(test_name IN_LIST MMSIM_THREAD_TESTS)
+        set(test_label ${test_label}_threads)
+        add_dependencies(thread_tests ${test_name})
+      endif()
       # One ENVIRONMENT entry per variable: a ';' inside the value would split the property.
       gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
         PROPERTIES LABELS ${test_label}
@@ -191,6 +196,7 @@ if(MMSIM_BUILD_TESTS)
   if(MMSIM_HAVE_CLI)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).
     mm_add_tests(cli mm::scenario)
+    add_dependencies(thread_tests mmsim)
     # tools/slurm/study.sbatch on a single-node Slurm cluster started by the test.
     add_subdirectory(tests/slurm)
   endif()
@@ -210,6 +216,14 @@ if(MMSIM_BUILD_TESTS)
   add_test(NAME tools.fault_report
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_report_test.py)
   set_tests_properties(tools.fault_report PROPERTIES LABELS unit TIMEOUT 60)
+  # No function in src/ over 80 lines but those in the allowlist, which only shrinks.
+  add_test(NAME tools.function_lengths
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths.py
+                   --check ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths_allowlist.txt)
+  add_test(NAME tools.function_lengths_scanner
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_lengths_test.py)
+  set_tests_properties(tools.function_lengths tools.function_lengths_scanner
+                       PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 
 # ---- benchmarks --------------------------------------------------------------------------
@@ -312,12 +326,22 @@ if(MMSIM_BUILD_PYTHON)
     MMSIM_PYTHON_TO_DATA="${MMSIM_PYTHON_TO_DATA}"
     MMSIM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mmsim")
   # Not in sanitized builds (label *no_sanitize): an instrumented module cannot be loaded
-  # into an uninstrumented python.
-  if(MMSIM_BUILD_TESTS AND NOT MMSIM_BUILD_FUZZERS)
+  # into an uninstrumented python (python.threads below preloads ThreadSanitizer's runtime).
+  if(MMSIM_BUILD_TESTS AND NOT MMSIM_BUILD_FUZZERS AND NOT MMSIM_TSAN)
     add_test(NAME python.bindings
              COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
     set_tests_properties(python.bindings PROPERTIES LABELS python_no_sanitize TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MMSIM_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  endif()
+  # The tests in which the module runs C++ in another Python thread with the GIL released,
+  # under ThreadSanitizer: its runtime must be loaded before python3 starts (LD_PRELOAD).
+  if(MMSIM_BUILD_TESTS AND MMSIM_TSAN)
+    add_dependencies(thread_tests mmsim_python)
+    add_test(NAME python.threads
+             COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider -k releases_the_gil
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/python/test_scenario.py)
+    set_tests_properties(python.threads PROPERTIES LABELS python_threads TIMEOUT 600
+      ENVIRONMENT "LD_PRELOAD=${MMSIM_LIBTSAN};PYTHONPATH=${CMAKE_BINARY_DIR}/python;MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};MMSIM_BINARY_DIR=${CMAKE_BINARY_DIR}")
   endif()
 endif()
