@@ -289,19 +289,28 @@ void WholeBodyController::BoundForce(const ControllerInput& in, Vector6d* V_ref)
   if (into > 0.0) V_ref->head<3>() -= into * n;
 }
 
+namespace {
+
+// Cleared at the start of each tick: a tick that ends early (a fallback) reports them so.
+void ClearTickDiagnostics(ControllerOutput* out) {
+  out->fallback = Fallback::kNone;
+  out->qp2_solved = false;
+  out->qp2_iterations = 0;
+  out->num_active = 0;
+  out->num_obstacle_rows = 0;
+  out->num_arm_rows = 0;
+  out->min_arm_distance_m = std::numeric_limits<double>::infinity();
+  out->joint_dampers_active = 0;
+}
+
+}  // namespace
+
 const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) {
   using Clock = std::chrono::steady_clock;
   const Vector9d u_prev = out_.u;
   const ControllerInput& in = watchdog_.Check(raw, u_prev);
   out_.input_faults = watchdog_.faults() & relevant_faults_;
-  out_.fallback = Fallback::kNone;
-  out_.qp2_solved = false;
-  out_.qp2_iterations = 0;
-  out_.num_active = 0;
-  out_.num_obstacle_rows = 0;
-  out_.num_arm_rows = 0;
-  out_.min_arm_distance_m = std::numeric_limits<double>::infinity();
-  out_.joint_dampers_active = 0;
+  ClearTickDiagnostics(&out_);
   out_.push_contact = push_.in_contact();  // kept through a fallback tick
   out_.n_push = push_.n_push();
 

@@ -207,21 +207,9 @@ void AttachLinks(const urdf::ModelInterface& urdf,
   }
 }
 
-}  // namespace
-
-std::string RobotModel::DefaultUrdfPath() { return DataDir() + "/models/ur10_ridgeback.urdf"; }
-
-RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& ee_frame) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("robot model '" + path + "': cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromUrdfString(text.str(), ee_frame, path);
-}
-
-RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
-                                      const std::string& source_name) {
-  const std::string where = "robot model '" + source_name + "'";
+// The URDF text parsed, after the checks urdfdom does not make (UTF-8, joint loops); its
+// parse errors, which urdfdom logs, in the exception.
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::string& where) {
   if (const auto [line, offset] = FirstBadUtf8(urdf_xml); line > 0) {
     throw std::runtime_error(where + ":" + std::to_string(line) +
                              ": not a valid URDF: not UTF-8 text (byte " +
@@ -238,20 +226,39 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
     throw std::runtime_error(where + ": not a valid URDF" +
                              (collector.messages().empty() ? "" : ": " + collector.messages()));
   }
-  const urdf::LinkConstSharedPtr ee_link = urdf->getLink(ee_frame);
+  return urdf;
+}
+
+// The joints from the root to `ee_frame`, in world-to-EE order (fixed ones included).
+std::vector<urdf::JointConstSharedPtr> ChainTo(const urdf::ModelInterface& urdf,
+                                               const std::string& ee_frame,
+                                               const std::string& where) {
+  const urdf::LinkConstSharedPtr ee_link = urdf.getLink(ee_frame);
   if (!ee_link) {
     throw std::runtime_error(where + ": frame '" + ee_frame +
-                             "' not in model; available: " + ListFrames(*urdf));
+                             "' not in model; available: " + ListFrames(urdf));
   }
-
-  // Walk from the EE up to the root, then reverse: the chain in world-to-EE order.
+  // Walk from the EE up to the root, then reverse.
   std::vector<urdf::JointConstSharedPtr> chain;
   for (urdf::LinkConstSharedPtr link = ee_link; link->parent_joint;
-       link = urdf->getLink(link->parent_joint->parent_link_name)) {
+       link = urdf.getLink(link->parent_joint->parent_link_name)) {
     chain.push_back(link->parent_joint);
   }
   std::reverse(chain.begin(), chain.end());
+  return chain;
+}
 
+std::string ExpectedChain(const std::string& ee_frame) {
+  return "expected 9 movable joints from the root to '" + ee_frame +
+         "': prismatic x, prismatic y, revolute yaw (the planar base), then 6 revolute arm "
+         "joints";
+}
+
+// The chain's movable joints: the planar base's two prismatic and one revolute joint, then
+// the arm's six revolute ones.
+std::vector<urdf::JointConstSharedPtr> MovableJoints(
+    const std::vector<urdf::JointConstSharedPtr>& chain, const std::string& ee_frame,
+    const std::string& where) {
   std::vector<urdf::JointConstSharedPtr> movable;
   for (const auto& j : chain) {
     if (j->type == urdf::Joint::FIXED) continue;
@@ -261,9 +268,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
     }
     movable.push_back(j);
   }
-  const std::string expected =
-      "expected 9 movable joints from the root to '" + ee_frame +
-      "': prismatic x, prismatic y, revolute yaw (the planar base), then 6 revolute arm joints";
+  const std::string expected = ExpectedChain(ee_frame);
   if (movable.size() != kNumJoints) {
     throw std::runtime_error(where + ": " + expected + "; found " + std::to_string(movable.size()) +
                              ": " + DescribeChain(movable));
@@ -276,6 +281,62 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
                                DescribeChain(movable));
     }
   }
+  return movable;
+}
+
+// The base joints must move along / about the world axes so that B(q) of (1) applies.
+void CheckBaseAxis(int index, const Vector3d& world_axis, const urdf::Joint& j,
+                   const std::string& expected, const std::string& where) {
+  const Vector3d want = index == 0   ? Vector3d::UnitX()
+                        : index == 1 ? Vector3d::UnitY()
+                                     : Vector3d::UnitZ();
+  if ((world_axis - want).norm() > 1e-9) {
+    throw std::runtime_error(where + ": " + expected + "; base joint '" + j.name +
+                             "' does not move along the world " +
+                             (index == 0   ? "x"
+                              : index == 1 ? "y"
+                                           : "z") +
+                             " axis");
+  }
+}
+
+// The name, type and limits of a movable joint (a continuous joint has no position limits).
+JointInfo JointInfoOf(const urdf::Joint& j) {
+  JointInfo info;
+  info.name = j.name;
+  info.type = j.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+  const double inf = std::numeric_limits<double>::infinity();
+  info.lower = -inf;
+  info.upper = inf;
+  if (j.limits) {
+    info.velocity = j.limits->velocity;
+    info.effort = j.limits->effort;
+    if (j.type != urdf::Joint::CONTINUOUS) {
+      info.lower = j.limits->lower;
+      info.upper = j.limits->upper;
+    }
+  }
+  return info;
+}
+
+}  // namespace
+
+std::string RobotModel::DefaultUrdfPath() { return DataDir() + "/models/ur10_ridgeback.urdf"; }
+
+RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& ee_frame) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("robot model '" + path + "': cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return FromUrdfString(text.str(), ee_frame, path);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
+                                      const std::string& source_name) {
+  const std::string where = "robot model '" + source_name + "'";
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(urdf_xml, where);
+  const std::vector<urdf::JointConstSharedPtr> chain = ChainTo(*urdf, ee_frame, where);
+  const std::vector<urdf::JointConstSharedPtr> movable = MovableJoints(chain, ee_frame, where);
 
   RobotModel model;
   model.source_ = source_name;
@@ -296,38 +357,11 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
     const Matrix3d R_axis = AxisToZ(axis);
     pending.R = pending.R * R_axis;
     model.parent_to_joint_[index] = pending;
-
-    // The base joints must move along / about the world axes so that B(q) of (1) applies.
     world_rotation_at_zero = Compose(world_rotation_at_zero, pending);
     if (index < kNumBaseJoints) {
-      const Vector3d world_axis = world_rotation_at_zero.R.col(2);
-      const Vector3d want = index == 0   ? Vector3d::UnitX()
-                            : index == 1 ? Vector3d::UnitY()
-                                         : Vector3d::UnitZ();
-      if ((world_axis - want).norm() > 1e-9) {
-        throw std::runtime_error(where + ": " + expected + "; base joint '" + j->name +
-                                 "' does not move along the world " +
-                                 (index == 0   ? "x"
-                                  : index == 1 ? "y"
-                                               : "z") +
-                                 " axis");
-      }
+      CheckBaseAxis(index, world_rotation_at_zero.R.col(2), *j, ExpectedChain(ee_frame), where);
     }
-
-    JointInfo& info = model.joints_[index];
-    info.name = j->name;
-    info.type = j->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-    const double inf = std::numeric_limits<double>::infinity();
-    info.lower = -inf;
-    info.upper = inf;
-    if (j->limits) {
-      info.velocity = j->limits->velocity;
-      info.effort = j->limits->effort;
-      if (j->type != urdf::Joint::CONTINUOUS) {
-        info.lower = j->limits->lower;
-        info.upper = j->limits->upper;
-      }
-    }
+    model.joints_[index] = JointInfoOf(*j);
     pending = Transform{R_axis.transpose(), Vector3d::Zero()};
     ++index;
   }

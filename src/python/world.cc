@@ -147,9 +147,7 @@ class World {
 #endif
 };
 
-}  // namespace
-
-void BindWorld(py::module_& m) {
+void BindScan(py::module_& m) {
   py::class_<sim::LidarScan>(m, "Scan", "One planar lidar scan, as the sensor took it.")
       .def_readonly("t", &sim::LidarScan::t, "s, when it was taken")
       .def_property_readonly(
@@ -171,7 +169,9 @@ void BindWorld(py::module_& m) {
       .def_readonly("range_max", &sim::LidarScan::range_max, "m")
       .def_readonly("sensor_pose", &sim::LidarScan::sensor_pose_W,
                     "(3,) x, y, yaw of the sensor in the world (the true pose)");
+}
 
+void BindMeasurement(py::module_& m) {
   py::class_<Measurement>(m, "Measurement",
                           "One tick as the controller sees it: the sensor readings after the "
                           "scenario's faults, the obstacles perception extracted.")
@@ -202,7 +202,9 @@ void BindWorld(py::module_& m) {
       .def_property_readonly("faults_active",
                              [](const Measurement& ms) { return ms.faults_active; },
                              "bit i: the scenario's fault i is active this tick");
+}
 
+void BindWorldClass(py::module_& m) {
   py::class_<World>(m, "World",
                     "The scenario's MuJoCo world at the robot's start, stepped by hand.")
       .def(py::init<const Scenario&>(), py::arg("scenario"))
@@ -243,6 +245,14 @@ void BindWorld(py::module_& m) {
       .def_property_readonly("num_ticks", &World::num_ticks, "ticks in the scenario's duration")
       .def_property_readonly("done", [](const World& w) { return w.tick() >= w.num_ticks(); })
       .def_property_readonly("dt", &World::dt, "s, the control period");
+}
+
+}  // namespace
+
+void BindWorld(py::module_& m) {
+  BindScan(m);
+  BindMeasurement(m);
+  BindWorldClass(m);
   m.attr("HAVE_RENDERER") =
 #ifdef MMSIM_HAVE_RENDERER
       true;

@@ -255,6 +255,42 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
+namespace {
+
+// World writes joint torques into ctrl: a unit-gear motor on joint `j`.
+void CheckMotor(const mjModel* m, int act, int j, const char* joint, const std::string& source) {
+  if (m->actuator_trntype[act] != mjTRN_JOINT || m->actuator_trnid[2 * act] != j ||
+      m->actuator_gear[6 * act] != 1.0 || m->actuator_dyntype[act] != mjDYN_NONE ||
+      m->actuator_gaintype[act] != mjGAIN_FIXED || m->actuator_gainprm[mjNGAIN * act] != 1.0 ||
+      m->actuator_biastype[act] != mjBIAS_NONE) {
+    throw std::runtime_error("mujoco model '" + source + "': actuator '" + joint +
+                             "' must be <motor joint=\"" + joint + "\"/> with gear 1");
+  }
+}
+
+[[noreturn]] void ThrowMissing(const std::vector<std::string>& missing,
+                               const std::string& source) {
+  std::string list;
+  for (size_t i = 0; i < missing.size(); ++i) list += (i ? ", " : "") + missing[i];
+  throw std::runtime_error(
+      "mujoco model '" + source + "': missing " + list +
+      "; mm::sim needs the 9 joints of the URDF, a unit-gear <motor> named like each joint, "
+      "sites tool_tip, ft_sensor and lidar, sensors ft_force (force) and ft_torque (torque) "
+      "at site ft_sensor, and <numeric name=\"mm_velocity_limit\"> with 9 values");
+}
+
+void CheckFtSensors(const mjModel* m, int force, int torque, int site_ft,
+                    const std::string& source) {
+  if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
+      m->sensor_objid[force] != site_ft || m->sensor_objid[torque] != site_ft) {
+    throw std::runtime_error("mujoco model '" + source +
+                             "': ft_force / ft_torque must be force / torque sensors at site "
+                             "ft_sensor");
+  }
+}
+
+}  // namespace
+
 void World::ResolveIds(const std::string& source) {
   const mjModel* m = model_.get();
   std::vector<std::string> missing;
@@ -276,14 +312,7 @@ void World::ResolveIds(const std::string& source) {
       missing.push_back(std::string("actuator '") + kJointNames[i] + "'");
       continue;
     }
-    // World writes joint torques into ctrl: a unit-gear motor on this joint.
-    if (m->actuator_trntype[act] != mjTRN_JOINT || m->actuator_trnid[2 * act] != j ||
-        m->actuator_gear[6 * act] != 1.0 || m->actuator_dyntype[act] != mjDYN_NONE ||
-        m->actuator_gaintype[act] != mjGAIN_FIXED || m->actuator_gainprm[mjNGAIN * act] != 1.0 ||
-        m->actuator_biastype[act] != mjBIAS_NONE) {
-      throw std::runtime_error("mujoco model '" + source + "': actuator '" + kJointNames[i] +
-                               "' must be <motor joint=\"" + kJointNames[i] + "\"/> with gear 1");
-    }
+    CheckMotor(m, act, j, kJointNames[i], source);
     actuator_[i] = act;
     // The MJCF's ctrlrange is the joint's effort. World saturates the servo torque itself (see
     // Step: ctrl also carries the kd v term that cancels the implicit damping), so MuJoCo must
@@ -304,21 +333,8 @@ void World::ResolveIds(const std::string& source) {
   const int force = find(mjOBJ_SENSOR, kForceSensor, "force sensor");
   const int torque = find(mjOBJ_SENSOR, kTorqueSensor, "torque sensor");
   const int limit = find(mjOBJ_NUMERIC, kVelocityLimit, "custom numeric");
-  if (!missing.empty()) {
-    std::string list;
-    for (size_t i = 0; i < missing.size(); ++i) list += (i ? ", " : "") + missing[i];
-    throw std::runtime_error(
-        "mujoco model '" + source + "': missing " + list +
-        "; mm::sim needs the 9 joints of the URDF, a unit-gear <motor> named like each joint, "
-        "sites tool_tip, ft_sensor and lidar, sensors ft_force (force) and ft_torque (torque) "
-        "at site ft_sensor, and <numeric name=\"mm_velocity_limit\"> with 9 values");
-  }
-  if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
-      m->sensor_objid[force] != site_ft_ || m->sensor_objid[torque] != site_ft_) {
-    throw std::runtime_error("mujoco model '" + source +
-                             "': ft_force / ft_torque must be force / torque sensors at site "
-                             "ft_sensor");
-  }
+  if (!missing.empty()) ThrowMissing(missing, source);
+  CheckFtSensors(m, force, torque, site_ft_, source);
   force_adr_ = m->sensor_adr[force];
   torque_adr_ = m->sensor_adr[torque];
   if (m->numeric_size[limit] != kNumJoints) {
@@ -452,22 +468,38 @@ void World::SetLatencyTicks(int ticks) {
   latency_ = std::clamp(ticks, kMinLatencyTicks, kMaxLatencyTicks);
 }
 
+namespace {
+
+constexpr int kCommandRing = World::kMaxLatencyTicks + 1;
+
+// The newest command that has arrived: set `age` ticks ago with a delay <= age. With one
+// constant delay L that is the command of tick - L (zero before it).
+Vector9d ArrivedCommand(const std::array<Vector9d, kCommandRing>& pending,
+                        const std::array<int, kCommandRing>& delays, long tick) {
+  for (long age = kMinLatencyTicks; age <= World::kMaxLatencyTicks && age <= tick; ++age) {
+    const long slot = (tick - age) % kCommandRing;
+    if (delays[slot] <= age) return pending[slot];
+  }
+  return Vector9d::Zero();
+}
+
+// mj_step2 computed the acceleration-stage sensors with the explicit qacc, before Euler's
+// implicit damping correction; with the servo's stiff damping they would see a wrong
+// acceleration of the tool (up to several times the real one in the coupled modes). This sets
+// qacc to the acceleration actually integrated from qvel_before over h, to recompute them.
+void SetIntegratedAcceleration(const mjModel* m, mjData* d, const double* qvel_before,
+                               double h) {
+  for (int k = 0; k < m->nv; ++k) d->qacc[k] = (d->qvel[k] - qvel_before[k]) / h;
+}
+
+}  // namespace
+
 void World::Step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  constexpr int kRing = kMaxLatencyTicks + 1;
-  pending_[tick_ % kRing] = command_;
-  pending_latency_[tick_ % kRing] = latency_;
-  // The newest command that has arrived: set `age` ticks ago with a delay <= age. With one
-  // constant delay L that is the command of tick - L (zero before it), as it always was.
-  Vector9d u = Vector9d::Zero();
-  for (long age = kMinLatencyTicks; age <= kMaxLatencyTicks && age <= tick_; ++age) {
-    const long slot = (tick_ - age) % kRing;
-    if (pending_latency_[slot] <= age) {
-      u = pending_[slot];
-      break;
-    }
-  }
+  pending_[tick_ % kCommandRing] = command_;
+  pending_latency_[tick_ % kCommandRing] = latency_;
+  const Vector9d u = ArrivedCommand(pending_, pending_latency_, tick_);
 
   const double h = m->opt.timestep;
   const double ft_period = 1.0 / config_.ft_rate_hz;
@@ -526,11 +558,7 @@ void World::Step() {
     if (sample_ft) std::copy(d->qvel, d->qvel + m->nv, qvel_scratch_.begin());
     mj_step2(m, d);  // integrate to t0 + h
     if (sample_ft) {
-      // mj_step2 computed the acceleration-stage sensors with the explicit qacc, before Euler's
-      // implicit damping correction; with the servo's stiff damping they would see a wrong
-      // acceleration of the tool (up to several times the real one in the coupled modes).
-      // Recompute them at t0 with the acceleration actually integrated.
-      for (int k = 0; k < m->nv; ++k) d->qacc[k] = (d->qvel[k] - qvel_scratch_[k]) / h;
+      SetIntegratedAcceleration(m, d, qvel_scratch_.data(), h);
       ComputeFtSensors();
       SampleFt(t0);
     }
