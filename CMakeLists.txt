@@ -142,14 +142,16 @@ if(MMSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # The tests that start threads (the job pool of suite, sweep, study and reproduce; ensembles;
-  # two renders at once; the Python module's released GIL, below): their labels end in
-  # "_threads", and `ctest -L threads` runs them (tools/test.sh --tsan, under ThreadSanitizer).
-  # The *_experiments_test ensembles run the same RunAllMetrics as ensemble_test, with tens to
-  # hundreds of runs each: statistics, not more thread code, so they stay out of this set.
-  # `thread_tests` builds these and what they run (mmsim, the Python module), nothing else.
-  set(MMSIM_THREAD_TESTS ensemble_test renderer_test mmsim_test reproduce_test study_cli_test
-                         interrupt_test)
+  # The tests that start threads: the CLI tests that run suite, sweep, study or reproduce (the
+  # job pool), ensembles (RunAllMetrics), two renders at once, and the Python module's released
+  # GIL (below). Their labels end in "_threads": `ctest -L threads` runs them (tools/test.sh
+  # --tsan, under ThreadSanitizer). The *_experiments_test ensembles run the same RunAllMetrics
+  # as ensemble_test, with tens to hundreds of runs each: statistics, not more thread code, so
+  # they stay out of this set. `thread_tests` builds these and what they run (mmsim, the Python
+  # module), nothing else.
+  set(MMSIM_THREAD_TESTS ensemble_test renderer_test count_bounds_test interrupt_test mmsim_test
+                         output_space_test reproduce_plan_test reproduce_test results_table_test
+                         study_cli_test)
   add_custom_target(thread_tests)
   # mm_add_tests(<layer> <library>): one executable per tests/<layer>/*_test.cc.
   function(mm_add_tests layer library)
