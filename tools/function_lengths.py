@@ -72,6 +72,18 @@ def blank_literals(text):
     return "".join(out)
 
 
+def blank_directives(code):
+    """`code` with preprocessor lines (and their continuations) blanked: a macro's braces are
+    not code."""
+    lines = code.split("\n")
+    continued = False
+    for k, line in enumerate(lines):
+        if continued or line.lstrip().startswith("#"):
+            continued = line.endswith("\\")
+            lines[k] = " " * len(line)
+    return "\n".join(lines)
+
+
 def _ident_char(text, i):
     return i >= 0 and (text[i].isalnum() or text[i] == "_")
 
@@ -145,7 +157,7 @@ def _is_member_brace_init(head):
 
 def functions(text):
     """(name, first line, last line) of every function defined in C++ `text`."""
-    code = blank_literals(text)
+    code = blank_directives(blank_literals(text))
     line_starts = [0] + [i + 1 for i, c in enumerate(code) if c == "\n"]
 
     def line_of(pos):
@@ -174,8 +186,7 @@ def functions(text):
             head_start = i + 1
         elif c == "{":
             head = code[head_start:i]
-            # An access label ("public:") or a preprocessor line is not part of a declaration.
-            head = re.sub(r"(?m)^\s*#.*$", "", head)
+            # An access label ("public:") is not part of a declaration.
             head = re.sub(r"\b(public|private|protected)\s*:(?!:)", "", head)
             if _is_member_brace_init(head):
                 i = _matching_brace(code, i) + 1
@@ -207,9 +218,8 @@ def functions(text):
 def _first_line(code, head_start, brace, line_of):
     """The line of a declaration's first token after its template clauses."""
     head = code[head_start:brace]
-    cleaned = re.sub(r"(?m)^\s*#.*$", lambda m: " " * len(m.group(0)), head)
     cleaned = re.sub(r"\b(public|private|protected)\s*:(?!:)",
-                     lambda m: " " * len(m.group(0)), cleaned)
+                     lambda m: " " * len(m.group(0)), head)
     rest = _strip_template_prefix(cleaned)
     offset = len(cleaned) - len(rest)
     m = re.search(r"\S", rest)

@@ -76,6 +76,20 @@ class FunctionsTest(unittest.TestCase):
             ''')
         self.assertEqual(found, {"Text": (1, 8), "After": (9, 9)})
 
+    def test_braces_in_macros_are_not_code(self):
+        found = spans("""\
+            #define OPEN_SCOPE namespace x {
+            #define BLOCK(x) \\
+              do { x; } while (0) {
+            int F() {
+            #ifdef A
+              return 1;
+            #endif
+              return 2;
+            }
+            """)
+        self.assertEqual(found, {"F": (4, 9)})
+
     def test_constructor_with_brace_initialised_members(self):
         found = spans("""\
             Foo::Foo(int n)
