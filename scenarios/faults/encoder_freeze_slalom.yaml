@@ -1,6 +1,6 @@
-# Issue 11 fault scenario: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop
+# Fault scenario: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop"
+description: "Elbow encoder frozen, t = 6 to 8 s, on the wide-gates slalom: the frozen joint must be detected and the robot stop"
 duration_s: 20
 robot:
   base: [-2, 0, 0]
@@ -8,7 +8,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Fig. 11 pushing with a force bias growing at 2 N/s against the push (x)
+# Fault scenario: Fig. 11 pushing with a force bias growing at 2 N/s against the push (x)
 # for 6 s.
 # Everything else as scenarios/paper/fig11_pushing.yaml.
-description: "Issue 11: FT bias drift of 2 N/s along -x (12 N at the end), t = 12 to 18 s, on Fig. 11 pushing: the contact estimate drifts"
+description: "FT bias drift of 2 N/s along -x (12 N at the end), t = 12 to 18 s, on Fig. 11 pushing: the contact estimate drifts"
 duration_s: 35
 robot:
   base: [-3.5, 0.154, 0]

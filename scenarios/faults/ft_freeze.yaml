@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Fig. 7 surface tracking with the FT reading frozen for 5 s in the
+# Fault scenario: Fig. 7 surface tracking with the FT reading frozen for 5 s in the
 # first lap (10 N).
 # Everything else as scenarios/paper/fig7_surface_tracking.yaml.
-description: "Issue 11: FT freeze, t = 30 to 35 s (the first lap, 10 N), on Fig. 7: a frozen sensor in contact must be detected and the EE back away"
+description: "FT freeze, t = 30 to 35 s (the first lap, 10 N), on Fig. 7: a frozen sensor in contact must be detected and the EE back away"
 duration_s: 180
 robot:
   base: [0, 0, 0]

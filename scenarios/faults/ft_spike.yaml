@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Fig. 6 force regulation with 100 N one-sample spikes on the FT reading
+# Fault scenario: Fig. 6 force regulation with 100 N one-sample spikes on the FT reading
 # every 0.5 s during the 20 N step.
 # Everything else as scenarios/paper/fig6_force_regulation.yaml.
-description: "Issue 11: FT spikes of 100 N (pressing), one sample every 0.5 s, t = 18 to 22 s, on Fig. 6: spikes must be rejected, the true force stay near 20 N"
+description: "FT spikes of 100 N (pressing), one sample every 0.5 s, t = 18 to 22 s, on Fig. 6: spikes must be rejected, the true force stay near 20 N"
 duration_s: 40
 robot:
   base: [0, 0, 0]

@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: the wide-gates slalom (fig8_slalom_wide_gates.yaml) with the lidar dark
+# Fault scenario: the wide-gates slalom (fig8_slalom_wide_gates.yaml) with the lidar dark
 # for 1 s as the base passes the second post.
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: lidar blackout, t = 6 to 7 s, on the wide-gates slalom: the controller must keep the posts it remembers, stop once the scan is stale, and not drive into them"
+description: "Lidar blackout, t = 6 to 7 s, on the wide-gates slalom: the controller must keep the posts it remembers, stop once the scan is stale, and not drive into them"
 duration_s: 17
 robot:
   base: [-2, 0, 0]
@@ -9,7 +9,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -1,8 +1,8 @@
-# Issue 11 fault scenario: random course 0 of the robustness test (CourseOverride(0) in
+# Fault scenario: random course 0 of the robustness test (CourseOverride(0) in
 # tests/scenario/obstacle_experiments_test.cc, written out as posts), lidar noise on, with 8
 # ghost returns per scan inside the influence distance for 4 s. Everything else as
 # scenarios/paper/fig8_slalom.yaml.
-description: "Issue 11: lidar ghosts, 8 spurious returns per scan, t = 5 to 9 s, on a random course: ghosts must not stop the robot for long"
+description: "Lidar ghosts, 8 spurious returns per scan, t = 5 to 9 s, on a random course: ghosts must not stop the robot for long"
 duration_s: 17
 robot:
   base: [-2, 0, 0]
@@ -10,7 +10,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

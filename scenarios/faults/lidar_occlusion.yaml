@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: the wide-gates slalom with the lidar's left front sector (0 to 90 deg)
+# Fault scenario: the wide-gates slalom with the lidar's left front sector (0 to 90 deg)
 # blind for 4 s.
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: lidar occlusion of the sector [0, 1.571] rad, t = 5 to 9 s, on the wide-gates slalom: posts on the left vanish from the scan"
+description: "Lidar occlusion of the sector [0, 1.571] rad, t = 5 to 9 s, on the wide-gates slalom: posts on the left vanish from the scan"
 duration_s: 17
 robot:
   base: [-2, 0, 0]
@@ -9,7 +9,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Table I Figure 8 (full pose) with the motion-capture base pose frozen
+# Fault scenario: Table I Figure 8 (full pose) with the motion-capture base pose frozen
 # for 2 s.
 # Everything else as scenarios/paper/table1/figure8_pose.yaml.
-description: "Issue 11: mocap dropout, t = 12 to 14 s, on the Table I Figure 8: the stale base pose must bring the robot to a safe stop"
+description: "Mocap dropout, t = 12 to 14 s, on the Table I Figure 8: the stale base pose must bring the robot to a safe stop"
 controller:
   Q: 100
 task:

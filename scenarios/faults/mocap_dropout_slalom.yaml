@@ -1,6 +1,6 @@
-# Issue 11 fault scenario: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are
+# Fault scenario: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are
 # Everything else as scenarios/paper/fig8_slalom_wide_gates.yaml.
-description: "Issue 11: mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are"
+description: "Mocap dropout, t = 6 to 8 s, on the wide-gates slalom between the posts: the base must stop on odometry, the remembered posts staying where they are"
 duration_s: 20
 robot:
   base: [-2, 0, 0]
@@ -8,7 +8,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -1,7 +1,7 @@
-# Issue 11 fault scenario: Table I Figure 8 (full pose) with the reported base pose off by 0.2 m
+# Fault scenario: Table I Figure 8 (full pose) with the reported base pose off by 0.2 m
 # in x and 0.1 rad for 1 s.
 # Everything else as scenarios/paper/table1/figure8_pose.yaml.
-description: "Issue 11: mocap jump of (0.2 m, 0, 0.1 rad), t = 12 to 13 s, on the Table I Figure 8: an impossible jump must be refused, not followed"
+description: "Mocap jump of (0.2 m, 0, 0.1 rad), t = 12 to 13 s, on the Table I Figure 8: an impossible jump must be refused, not followed"
 controller:
   Q: 100
 task:

@@ -1,4 +1,4 @@
-# Arm and tool collision avoidance (issue 12, part 2; not in the paper): the EE follows a 2 m
+# Arm and tool collision avoidance (not in the paper): the EE follows a 2 m
 # line in +x at the standard arm's height, and a tall post (2 m, r 0.1 m) stands 0.22 m beside
 # the line, on the side of the arm's plane. The base circle passes it with room to spare until
 # the base nears it, but the forearm, which runs 0.12 m to the left of the tool, reaches the post
@@ -16,8 +16,8 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
-  arm_avoidance: {enabled: true, influence_m: 0.3, safety_m: 0.05, xi: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
+  arm_avoidance: {enabled: true, influence_m: 0.3, safety_m: 0.05, xi_mps: 0.5}
 task:
   trajectory: {type: line, duration_s: 10, line: {offset_m: [2, 0, 0], segments: 1}}
 environment:

@@ -24,7 +24,7 @@ controller:
     enabled: true
     influence_m: 1
     safety_m: 0.1
-    xi: 1
+    xi_mps: 1
     footprint: box
     box_size_m: [0.96, 0.793]
 task:

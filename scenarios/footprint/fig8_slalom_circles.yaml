@@ -20,7 +20,7 @@ controller:
     enabled: true
     influence_m: 1
     safety_m: 0.1
-    xi: 1
+    xi_mps: 1
     footprint: circles
     circles:
       - {centre_m: [-0.32, 0], radius_m: 0.4276}

@@ -2,7 +2,7 @@
 # radius 0.1 m coming down the same line from (2.5, 0) m at 0.3 m/s, towards the robot.
 # It is 0.45 m tall: seen by the lidar (0.26 m up) and above the chassis (0.33 m), but below
 # the arm, which reaches 1.7 m ahead of the base along the EE's line. Nothing in the
-# controller keeps the arm off a post yet (arm avoidance is another part of issue 12): a 1 m
+# controller keeps the arm off a post here (controller.arm_avoidance is off): a 1 m
 # post coming down the line meets the forearm while the chassis keeps clear
 # (moving_obstacle_experiments_test.cc pins it).
 #
@@ -22,7 +22,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.15, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.15, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -9,7 +9,7 @@
 # it, so the base yields: it gives way, backing off as the gate comes on, and no post touches
 # it. safety_m = 0.15 m instead of the paper's 0.1 m: the chassis corners reach 0.62 m from the
 # centre, beyond r_b + 0.1 m, and a post that keeps coming presses the base onto d_s (with the
-# circle model, the footprint work of issue 12 aside, d_s must cover the corners).
+# circle model, not the chassis footprint, d_s must cover the corners).
 description: "Authors' dynamic slalom: two posts closing at 0.1 m/s on the Fig. 8 line"
 duration_s: 17
 robot:
@@ -18,7 +18,7 @@ robot:
 controller:
   Q: [10, 10, 10, 0, 0, 0]
   Kp: 1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.15, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.15, xi_mps: 1, base_radius_m: 0.5}
 task:
   trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
 environment:

@@ -20,7 +20,7 @@ controller:
   Q: 1
   Kp: 0
   Kf: 0.1
-  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi: 1, base_radius_m: 0.5}
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
 environment:
   obstacles:
     - {position_m: [-1, -0.5], radius_m: 0.1, height_m: 1}

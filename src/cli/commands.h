@@ -46,4 +46,9 @@ Subcommand RegisterStudyCommand(CLI::App& app);
 /// on stdout.
 Subcommand RegisterSchemaCommand(CLI::App& app);
 
+/// mmsim upgrade FILE... [--check]: renamed keys rewritten to today's names, in place
+/// (mm/scenario/upgrade.h). Exit code: 2 if any file was bad, else 1 if --check found keys to
+/// upgrade, else 0.
+Subcommand RegisterUpgradeCommand(CLI::App& app);
+
 }  // namespace mm::cli

@@ -9,6 +9,7 @@
 //   mmsim study merge DIR... [--out DIR]
 //   mmsim study replay FILE --trial I [--out DIR]
 //   mmsim schema [--reference]
+//   mmsim upgrade FILE... [--check]
 //
 // Exit codes: 0 ok; 1 a run failed; 2 bad command line, scenario file or reproduce plan, or
 // outputs that will not fit on the disk; 130 / 143 interrupted by SIGINT / SIGTERM (the runs
@@ -75,6 +76,7 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterReproduceCommand(app, CommandLine(argc, argv)),
       mm::cli::RegisterStudyCommand(app),
       mm::cli::RegisterSchemaCommand(app),
+      mm::cli::RegisterUpgradeCommand(app),
   };
 
   try {

@@ -15,7 +15,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Separates the fault streams from the world's, the lidar's and the human's, which are seeded
 // from the same scenario seed.
-constexpr std::uint64_t kFaultStream = 0x6661756c74730b11ULL;  // "faults", issue 11
+constexpr std::uint64_t kFaultStream = 0x6661756c74730b11ULL;  // "faults" in ASCII, 0x0b11
 
 std::mt19937_64 StreamOf(std::uint64_t seed, std::size_t index) {
   // seed_seq and mt19937_64's seeding are specified exactly by the standard: the same numbers
@@ -39,13 +39,15 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, std::uint64_t seed, 
   }
   streams_.reserve(faults_.size());
   for (std::size_t i = 0; i < faults_.size(); ++i) {
-    streams_.push_back(StreamOf(seed, i));
-    const FaultType type = faults_[i].type;
-    if (type == FaultType::kLidarBlackout) blackout_mask_ |= Bit(i);
-    if (type == FaultType::kLidarGhosts || type == FaultType::kLidarOcclusion) {
-      scan_mask_ |= Bit(i);
+    const FaultSpec& f = faults_[i];
+    if (!f.has_type()) {
+      throw std::invalid_argument("FaultInjector: fault " + std::to_string(i) +
+                                  " has no type (its params hold std::monostate)");
     }
-    spike_next_t_.push_back(faults_[i].t_s);
+    streams_.push_back(StreamOf(seed, i));
+    if (f.If<LidarBlackoutParams>()) blackout_mask_ |= Bit(i);
+    if (f.If<LidarGhostsParams>() || f.If<LidarOcclusionParams>()) scan_mask_ |= Bit(i);
+    spike_next_t_.push_back(f.t_s);
     spike_stamp_.push_back(kNaN);
   }
 }
@@ -70,37 +72,20 @@ void FaultInjector::ApplyToMeasurement(sim::Measurement* m, control::InputStamps
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (!(active_ & Bit(i))) continue;
     const FaultSpec& f = faults_[i];
-    switch (f.type) {
-      case FaultType::kMocapDropout:
-        m->q.head<3>() = last_q_.head<3>();
-        stamp->base = last_base_stamp_;
-        break;
-      case FaultType::kMocapJump:
-        m->q.head<3>() += f.offset;
-        break;
-      case FaultType::kEncoderFreeze:
-        m->q[2 + f.joint] = last_q_[2 + f.joint];
-        break;
-      case FaultType::kFtSpike:
-        // One FT sample (held by the sensor for the ticks until the next) per spike time.
-        if (m->t_ft >= spike_next_t_[i] - 1e-9 && !(m->t_ft == spike_stamp_[i])) {
-          spike_stamp_[i] = m->t_ft;
-          if (f.spike_every_s > 0.0) {
-            while (spike_next_t_[i] <= m->t_ft + 1e-9) spike_next_t_[i] += f.spike_every_s;
-          } else {
-            spike_next_t_[i] = std::numeric_limits<double>::infinity();
-          }
-        }
-        if (m->t_ft == spike_stamp_[i]) m->w_ee.head<3>() += f.force_N;
-        break;
-      case FaultType::kFtFreeze:
-        m->w_ee = last_w_;
-        break;
-      case FaultType::kFtBiasDrift:
-        m->w_ee.head<3>() += f.drift_N_per_s * (t_ - f.t_s);
-        break;
-      default:  // the lidar's and the command's faults act elsewhere
-        break;
+    // The lidar's and the command's faults act elsewhere.
+    if (f.If<MocapDropoutParams>()) {
+      m->q.head<3>() = last_q_.head<3>();
+      stamp->base = last_base_stamp_;
+    } else if (const auto* jump = f.If<MocapJumpParams>()) {
+      m->q.head<3>() += jump->offset;
+    } else if (const auto* freeze = f.If<EncoderFreezeParams>()) {
+      m->q[2 + freeze->joint] = last_q_[2 + freeze->joint];
+    } else if (const auto* spike = f.If<FtSpikeParams>()) {
+      ApplySpike(i, *spike, m);
+    } else if (f.If<FtFreezeParams>()) {
+      m->w_ee = last_w_;
+    } else if (const auto* drift = f.If<FtBiasDriftParams>()) {
+      m->w_ee.head<3>() += drift->drift_N_per_s * (t_ - f.t_s);
     }
   }
   last_q_ = m->q;
@@ -108,17 +93,31 @@ void FaultInjector::ApplyToMeasurement(sim::Measurement* m, control::InputStamps
   last_base_stamp_ = stamp->base;
 }
 
+void FaultInjector::ApplySpike(std::size_t i, const FtSpikeParams& spike, sim::Measurement* m) {
+  // One FT sample (held by the sensor for the ticks until the next) per spike time.
+  if (m->t_ft >= spike_next_t_[i] - 1e-9 && !(m->t_ft == spike_stamp_[i])) {
+    spike_stamp_[i] = m->t_ft;
+    if (spike.spike_every_s > 0.0) {
+      while (spike_next_t_[i] <= m->t_ft + 1e-9) spike_next_t_[i] += spike.spike_every_s;
+    } else {
+      spike_next_t_[i] = std::numeric_limits<double>::infinity();
+    }
+  }
+  if (m->t_ft == spike_stamp_[i]) m->w_ee.head<3>() += spike.force_N;
+}
+
 void FaultInjector::ApplyToScan(const sim::LidarScan& scan, double* ranges) {
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (!(active_ & Bit(i))) continue;
     const FaultSpec& f = faults_[i];
-    if (f.type == FaultType::kLidarOcclusion) {
+    if (const auto* occlusion = f.If<LidarOcclusionParams>()) {
+      const Eigen::Vector2d& sector = occlusion->sector_rad;
       for (int b = 0; b < scan.num_beams; ++b) {
         const double bearing = scan.angle_min + b * scan.angle_increment;
-        if (bearing >= f.sector_rad[0] && bearing <= f.sector_rad[1]) ranges[b] = sim::kNoReturn;
+        if (bearing >= sector[0] && bearing <= sector[1]) ranges[b] = sim::kNoReturn;
       }
-    } else if (f.type == FaultType::kLidarGhosts && scan.num_beams > 0) {
-      for (int k = 0; k < f.count; ++k) {
+    } else if (const auto* ghosts = f.If<LidarGhostsParams>(); ghosts && scan.num_beams > 0) {
+      for (int k = 0; k < ghosts->count; ++k) {
         const int beam = std::min(static_cast<int>(Uniform(static_cast<int>(i)) * scan.num_beams),
                                   scan.num_beams - 1);
         const double range = scan.range_min + Uniform(static_cast<int>(i)) * influence_m_;
@@ -131,8 +130,9 @@ void FaultInjector::ApplyToScan(const sim::LidarScan& scan, double* ranges) {
 bool FaultInjector::DropCommand() {
   bool drop = false;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
-    if (!(active_ & Bit(i)) || faults_[i].type != FaultType::kCommandDrop) continue;
-    if (Uniform(static_cast<int>(i)) < faults_[i].probability) drop = true;
+    const auto* p = faults_[i].If<CommandDropParams>();
+    if (!(active_ & Bit(i)) || p == nullptr) continue;
+    if (Uniform(static_cast<int>(i)) < p->probability) drop = true;
   }
   return drop;
 }
@@ -140,8 +140,9 @@ bool FaultInjector::DropCommand() {
 int FaultInjector::LatencyTicks(int nominal) {
   int latency = nominal;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
-    if (!(active_ & Bit(i)) || faults_[i].type != FaultType::kLatencyJitter) continue;
-    const int n = faults_[i].max_ticks;
+    const auto* p = faults_[i].If<LatencyJitterParams>();
+    if (!(active_ & Bit(i)) || p == nullptr) continue;
+    const int n = p->max_ticks;
     latency = 1 + std::min(static_cast<int>(Uniform(static_cast<int>(i)) * n), n - 1);
   }
   return latency;

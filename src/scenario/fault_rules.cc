@@ -8,23 +8,23 @@
 
 namespace mm::scenario::detail {
 
-const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices() {
-  static const std::vector<std::pair<std::string, FaultType>> choices = [] {
-    std::vector<std::pair<std::string, FaultType>> out;
-    for (int i = 0; i < kNumFaultTypes; ++i) {
-      const FaultType type = static_cast<FaultType>(i);
-      out.emplace_back(std::string(ToString(type)), type);
-    }
-    return out;
-  }();
-  return choices;
+std::vector<std::pair<std::string, FaultParams>> FaultTypeChoices(const FaultParams& current) {
+  std::vector<std::pair<std::string, FaultParams>> out;
+  out.reserve(kNumFaultTypes);
+  for (int i = 0; i < kNumFaultTypes; ++i) {
+    const FaultType type = static_cast<FaultType>(i);
+    const bool own = current.index() == static_cast<std::size_t>(i) + 1;
+    out.emplace_back(std::string(ToString(type)), own ? current : DefaultParams(type));
+  }
+  return out;
 }
 
 RuleError SectorIncreases(const FaultSpec& f) {
-  if (f.sector_rad[0] < f.sector_rad[1]) return {};
+  const LidarOcclusionParams* p = f.If<LidarOcclusionParams>();
+  if (p == nullptr || p->sector_rad[0] < p->sector_rad[1]) return {};
   return {"sector_rad[1]",
-          "expected sector_rad[1] > sector_rad[0] = " + FormatNumber(f.sector_rad[0]) + ", found " +
-              FormatNumber(f.sector_rad[1])};
+          "expected sector_rad[1] > sector_rad[0] = " + FormatNumber(p->sector_rad[0]) +
+              ", found " + FormatNumber(p->sector_rad[1])};
 }
 
 }  // namespace mm::scenario::detail

@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "field_spec.h"
@@ -63,7 +65,7 @@ void ObstacleDamperFields(A& a, ControllerSettings& c) {
   a.Bool("enabled", &c.avoid_obstacles, "obstacle velocity dampers (8) on");
   a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: obstacles nearer get a row"});
   a.Number("safety_m", &o.safety_m, {kPositive, "m", "d_s: the base may not approach past it"});
-  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
+  a.Number("xi_mps", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
   a.Enum("footprint", &o.footprint, "a footprint", EnumChoices<control::FootprintShape, 3>(),
          "the base's shape: circle (r_b), box, circles");
   a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
@@ -89,7 +91,7 @@ void ArmAvoidanceFields(A& a, ControllerSettings& c) {
   a.Bool("enabled", &o.enabled, "arm and tool capsule dampers on (off: the paper's controller)");
   a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: pairs nearer get a row"});
   a.Number("safety_m", &o.safety_m, {kNonNegative, "m", "d_s: no link may approach past it"});
-  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
+  a.Number("xi_mps", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
   a.Bool("tool", &o.tool, "the tool's rod and foam avoid obstacles too");
   a.Bool("posts", &o.posts, "the lidar's circles, as infinitely tall posts");
   a.Bool("table", &c.arm_avoids_table, "the scene's table (the tool may touch it)");
@@ -104,7 +106,7 @@ void JointLimitFields(A& a, ControllerSettings& c) {
   a.Bool("enabled", &c.limit_joints, "arm position dampers on");
   a.Number("influence_rad", &j.influence, {kPositive, "rad", "the damper acts within this"});
   a.Number("safety_rad", &j.safety, {kNonNegative, "rad", "margin the joint may not enter"});
-  a.Number("xi", &j.xi, {kPositive, "rad/s", "approach speed allowed at the influence edge"});
+  a.Number("xi_radps", &j.xi, {kPositive, "rad/s", "approach speed allowed at the influence edge"});
   a.template Vector<6>("q_min_rad", &j.q_min, {kAny, "rad", "lower position limits"});
   a.template Vector<6>("q_max_rad", &j.q_max, {kAny, "rad", "upper position limits"});
   a.Rule("safety_rad < influence_rad and q_max_rad > q_min_rad + 2 safety_rad",
@@ -424,34 +426,130 @@ void OutputFields(A& a, OutputSettings& o) {
 
 // ---- Faults (fault_rules.cc holds their choices and rules) ----------------------------------
 
-const std::vector<std::pair<std::string, FaultType>>& FaultTypeChoices();
+// Each type's name and parameters, `current`'s own for its type (so that the writer and the
+// reference find the current type by ==), defaults for the others.
+std::vector<std::pair<std::string, FaultParams>> FaultTypeChoices(const FaultParams& current);
 RuleError SectorIncreases(const FaultSpec& f);
 
-// One fault of the `faults:` list (faults.h); only its type's parameters are used.
+template <class A>
+void ParamFields(A&, LidarBlackoutParams&) {}
+template <class A>
+void ParamFields(A& a, LidarGhostsParams& p) {
+  a.Integer("count", &p.count, {1, 1081, "lidar_ghosts: spurious returns per scan"});
+}
+template <class A>
+void ParamFields(A& a, LidarOcclusionParams& p) {
+  a.template Vector<2>(
+      "sector_rad", &p.sector_rad,
+      {Between(-M_PI, M_PI), "rad",
+       "lidar_occlusion: [from, to] beam bearings (0 ahead, ccw) giving no return"});
+}
+template <class A>
+void ParamFields(A& a, FtSpikeParams& p) {
+  a.template Vector<3>("force_N", &p.force_N,
+                       {kAny, "N", "ft_spike: impulse on w_ee (world frame, w_ee's convention)"});
+  a.Number("spike_every_s", &p.spike_every_s,
+           {kNonNegative, "s", "ft_spike: one-sample impulse every so long; 0: only at t_s"});
+}
+template <class A>
+void ParamFields(A&, FtFreezeParams&) {}
+template <class A>
+void ParamFields(A& a, FtBiasDriftParams& p) {
+  a.template Vector<3>("drift_N_per_s", &p.drift_N_per_s,
+                       {kAny, "N/s", "ft_bias_drift: force offset rate (world frame)"});
+}
+template <class A>
+void ParamFields(A&, MocapDropoutParams&) {}
+template <class A>
+void ParamFields(A& a, MocapJumpParams& p) {
+  a.template Vector<3>("offset", &p.offset,
+                       {kAny, "m, m, rad", "mocap_jump: dx, dy, dyaw added to the base pose"});
+}
+template <class A>
+void ParamFields(A& a, EncoderFreezeParams& p) {
+  a.Integer("joint", &p.joint, {1, 6, "encoder_freeze: the arm joint whose reading holds"});
+}
+template <class A>
+void ParamFields(A& a, CommandDropParams& p) {
+  a.Number("probability", &p.probability,
+           {Between(0.0, 1.0), "", "command_drop: chance that a period's command is lost"});
+}
+template <class A>
+void ParamFields(A& a, LatencyJitterParams& p) {
+  a.Integer("max_ticks", &p.max_ticks,
+            {1, sim::kMaxLatencyTicks, "latency_jitter: command delay drawn in [1, max_ticks]"});
+}
+
+class Loader;  // the reader (scenario_loader.h)
+
+// The FaultType whose parameters P holds.
+template <typename P, std::size_t I = 1>
+constexpr FaultType FaultTypeOf() {
+  if constexpr (std::is_same_v<P, std::variant_alternative_t<I, FaultParams>>) {
+    return static_cast<FaultType>(I - 1);
+  } else {
+    return FaultTypeOf<P, I + 1>();
+  }
+}
+
+// Shows the reader another type's parameter keys as keys it refuses, naming whose they are:
+// a fault takes its own type's parameters only, and its type comes first.
+template <class A, typename P>
+class OtherTypeKeys {
+ public:
+  OtherTypeKeys(A& a, const FaultSpec& f) : a_(a), f_(f) {}
+  void Integer(const char* k, int*, const IntSpec&) { Refuse(k); }
+  void Number(const char* k, double*, const NumberSpec&) { Refuse(k); }
+  template <int N>
+  void Vector(const char* k, Eigen::Matrix<double, N, 1>*, const VectorSpec&) {
+    Refuse(k);
+  }
+
+ private:
+  void Refuse(const char* k) {
+    static const std::vector<std::pair<std::string, int>> kNoChoice;
+    const std::string owner(ToString(FaultTypeOf<P>()));
+    const std::string what =
+        f_.has_type() ? "no " + std::string(k) + " in a " + std::string(ToString(f_.type())) +
+                            " fault (" + k + " is a parameter of " + owner + ")"
+                      : "type before " + std::string(k) + " (the type decides the parameters)";
+    int unused = 0;
+    a_.Enum(k, &unused, what.c_str(), kNoChoice, "");
+  }
+  A& a_;
+  const FaultSpec& f_;
+};
+
+// The keys of P's type: bound to f's parameters when f is of that type; refused by the reader
+// otherwise; every type's, with their defaults, for a FaultSpec with no type yet (the key list
+// of the reader, the JSON Schema, the reference). The writer writes f's own only.
+template <class A, typename P>
+void TypeParamFields(A& a, FaultSpec& f) {
+  if (P* own = std::get_if<P>(&f.params)) {
+    ParamFields(a, *own);
+  } else if constexpr (std::is_same_v<A, Loader>) {
+    OtherTypeKeys<A, P> refuse(a, f);
+    P unused;
+    ParamFields(refuse, unused);
+  } else if (!f.has_type()) {
+    P defaults;
+    ParamFields(a, defaults);
+  }
+}
+
+template <class A, std::size_t... I>
+void EveryTypeParamFields(A& a, FaultSpec& f, std::index_sequence<I...>) {
+  (TypeParamFields<A, std::variant_alternative_t<I + 1, FaultParams>>(a, f), ...);
+}
+
+// One fault of the `faults:` list (faults.h): its type, window and its type's parameters.
 template <class A>
 void FaultFields(A& a, FaultSpec& f) {
-  a.Enum("type", &f.type, "a fault type", FaultTypeChoices(), "what goes wrong");
+  a.Enum("type", &f.params, "a fault type", FaultTypeChoices(f.params), "what goes wrong");
   a.Number("t_s", &f.t_s, {kNonNegative, "s", "start", kScheduleTime});
   a.Number("duration_s", &f.duration_s,
            {kPositive, "s", "active for t in [t_s, t_s + duration_s)", kScheduleTime});
-  a.Integer("count", &f.count, {1, 1081, "lidar_ghosts: spurious returns per scan"});
-  a.template Vector<2>(
-      "sector_rad", &f.sector_rad,
-      {Between(-M_PI, M_PI), "rad",
-       "lidar_occlusion: [from, to] beam bearings (0 ahead, ccw) giving no return"});
-  a.template Vector<3>("force_N", &f.force_N,
-                       {kAny, "N", "ft_spike: impulse on w_ee (world frame, w_ee's convention)"});
-  a.Number("spike_every_s", &f.spike_every_s,
-           {kNonNegative, "s", "ft_spike: one-sample impulse every so long; 0: only at t_s"});
-  a.template Vector<3>("drift_N_per_s", &f.drift_N_per_s,
-                       {kAny, "N/s", "ft_bias_drift: force offset rate (world frame)"});
-  a.template Vector<3>("offset", &f.offset,
-                       {kAny, "m, m, rad", "mocap_jump: dx, dy, dyaw added to the base pose"});
-  a.Integer("joint", &f.joint, {1, 6, "encoder_freeze: the arm joint whose reading holds"});
-  a.Number("probability", &f.probability,
-           {Between(0.0, 1.0), "", "command_drop: chance that a period's command is lost"});
-  a.Integer("max_ticks", &f.max_ticks,
-            {1, sim::kMaxLatencyTicks, "latency_jitter: command delay drawn in [1, max_ticks]"});
+  EveryTypeParamFields(a, f, std::make_index_sequence<kNumFaultTypes>());
   a.Number("recovery_s", &f.recovery_s,
            {kNonNegative, "s", "allowed after the end to recover (post_fault_pos_rms_mm)"});
   a.Rule("sector_rad[0] < sector_rad[1]", [&] { return SectorIncreases(f); });

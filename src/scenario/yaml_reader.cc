@@ -4,6 +4,7 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "key_renames.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::scenario::detail {
@@ -200,12 +201,7 @@ void YamlReader::CheckMap(const YAML::Node& n, const std::string& path, const Ke
     seen.emplace(key, k.Mark());
     key_marks_[child] = k.Mark();
     if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
-      std::string msg = "unknown key '" + key + "' " +
-                        (path.empty() ? std::string("at the top level") : "in " + path);
-      const std::string hint = Suggest(key, valid);
-      if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
-      msg += " [valid: " + Join(valid) + "]";
-      FailAt(k.Mark(), child, msg);
+      FailAt(k.Mark(), child, UnknownKeyMessage(key, path, valid));
     }
   }
 }

@@ -2,22 +2,32 @@
 // draws repeat for a seed.
 #include "mm/scenario/fault_injector.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "common/thrown_message.h"
 
 namespace mm::scenario {
 namespace {
 
 constexpr double kDt = 0.008;
 
+// A fault of `type` with its default parameters.
 FaultSpec Fault(FaultType type, double t_s, double duration_s) {
   FaultSpec f;
-  f.type = type;
+  f.params = DefaultParams(type);
   f.t_s = t_s;
   f.duration_s = duration_s;
   return f;
+}
+
+// kWindow's interval with `params`.
+template <typename P>
+FaultSpec InWindow(P params) {
+  return MakeFault(params, 0.08, 0.08);
 }
 
 // A measurement at tick k whose every value changes from tick to tick.
@@ -86,25 +96,20 @@ TEST(FaultInjector, MocapDropoutHoldsThePoseAndItsStamp) {
 }
 
 TEST(FaultInjector, MocapJumpAddsTheOffsetWithAFreshStamp) {
-  FaultSpec jump = kWindow;
-  jump.type = FaultType::kMocapJump;
-  jump.offset = Eigen::Vector3d(0.2, -0.1, 0.05);
-  FaultInjector f({jump}, 1, 1.0);
+  const Eigen::Vector3d offset(0.2, -0.1, 0.05);
+  FaultInjector f({InWindow(MocapJumpParams{offset})}, 1, 1.0);
   const std::vector<Seen> seen = RunTicks(&f, 30);
   for (int k = 0; k < 30; ++k) {
     const sim::Measurement truth = MeasurementAt(k);
     const Eigen::Vector3d expected =
-        truth.q.head<3>() + (k >= 10 && k < 20 ? jump.offset : Eigen::Vector3d::Zero());
+        truth.q.head<3>() + (k >= 10 && k < 20 ? offset : Eigen::Vector3d::Zero());
     EXPECT_TRUE(seen[k].m.q.head<3>().isApprox(expected, 1e-15)) << k;
     EXPECT_EQ(seen[k].stamp.base, truth.t) << k;
   }
 }
 
 TEST(FaultInjector, EncoderFreezeHoldsOneJoint) {
-  FaultSpec freeze = kWindow;
-  freeze.type = FaultType::kEncoderFreeze;
-  freeze.joint = 3;  // q[5]
-  FaultInjector f({freeze}, 1, 1.0);
+  FaultInjector f({InWindow(EncoderFreezeParams{3})}, 1, 1.0);  // q[5]
   const std::vector<Seen> seen = RunTicks(&f, 30);
   for (int k = 0; k < 30; ++k) {
     const sim::Measurement truth = MeasurementAt(k);
@@ -117,9 +122,7 @@ TEST(FaultInjector, EncoderFreezeHoldsOneJoint) {
 }
 
 TEST(FaultInjector, FtFreezeHoldsTheWrenchNotItsStamp) {
-  FaultSpec freeze = kWindow;
-  freeze.type = FaultType::kFtFreeze;
-  FaultInjector f({freeze}, 1, 1.0);
+  FaultInjector f({InWindow(FtFreezeParams{})}, 1, 1.0);
   const std::vector<Seen> seen = RunTicks(&f, 30);
   for (int k = 0; k < 30; ++k) {
     const sim::Measurement truth = MeasurementAt(k);
@@ -129,9 +132,7 @@ TEST(FaultInjector, FtFreezeHoldsTheWrenchNotItsStamp) {
 }
 
 TEST(FaultInjector, FtBiasDriftGrowsWhileActiveAndIsGoneAfter) {
-  FaultSpec drift = kWindow;
-  drift.type = FaultType::kFtBiasDrift;
-  drift.drift_N_per_s = Eigen::Vector3d(1.0, 0.0, -10.0);
+  const FaultSpec drift = InWindow(FtBiasDriftParams{Eigen::Vector3d(1.0, 0.0, -10.0)});
   FaultInjector f({drift}, 1, 1.0);
   const std::vector<Seen> seen = RunTicks(&f, 30);
   for (int k = 0; k < 30; ++k) {
@@ -144,9 +145,8 @@ TEST(FaultInjector, FtBiasDriftGrowsWhileActiveAndIsGoneAfter) {
 }
 
 TEST(FaultInjector, FtSpikeOnSingleSamples) {
-  FaultSpec spike = Fault(FaultType::kFtSpike, 0.05, 0.1);  // samples 0.05 .. 0.14
-  spike.force_N = Eigen::Vector3d(0.0, 0.0, -50.0);
-  spike.spike_every_s = 0.04;  // at 0.05, 0.09, 0.13
+  // Samples 0.05 .. 0.14, spiked at 0.05, 0.09, 0.13.
+  const FaultSpec spike = MakeFault(FtSpikeParams{Eigen::Vector3d(0.0, 0.0, -50.0), 0.04}, 0.05, 0.1);
   FaultInjector f({spike}, 1, 1.0);
   const std::vector<Seen> seen = RunTicks(&f, 40);
   std::vector<double> spiked;  // the FT stamps that carried the spike
@@ -186,9 +186,7 @@ sim::LidarScan Scan() {
 }
 
 TEST(FaultInjector, LidarBlackoutOnlyInside) {
-  FaultSpec blackout = kWindow;
-  blackout.type = FaultType::kLidarBlackout;
-  FaultInjector f({blackout}, 1, 1.0);
+  FaultInjector f({InWindow(LidarBlackoutParams{})}, 1, 1.0);
   f.BeginTick(0.072);
   EXPECT_FALSE(f.LidarBlackout());
   f.BeginTick(0.08);
@@ -199,10 +197,7 @@ TEST(FaultInjector, LidarBlackoutOnlyInside) {
 }
 
 TEST(FaultInjector, LidarOcclusionBlanksTheSector) {
-  FaultSpec occlusion = kWindow;
-  occlusion.type = FaultType::kLidarOcclusion;
-  occlusion.sector_rad = Eigen::Vector2d(0.0, 0.5);
-  FaultInjector f({occlusion}, 1, 1.0);
+  FaultInjector f({InWindow(LidarOcclusionParams{Eigen::Vector2d(0.0, 0.5)})}, 1, 1.0);
   const sim::LidarScan scan = Scan();
   f.BeginTick(0.1);
   ASSERT_TRUE(f.AltersScan());
@@ -221,10 +216,7 @@ TEST(FaultInjector, LidarOcclusionBlanksTheSector) {
 }
 
 TEST(FaultInjector, LidarGhostsInsideTheInfluenceBand) {
-  FaultSpec ghosts = kWindow;
-  ghosts.type = FaultType::kLidarGhosts;
-  ghosts.count = 7;
-  FaultInjector f({ghosts}, 3, 0.8);
+  FaultInjector f({InWindow(LidarGhostsParams{7})}, 3, 0.8);
   const sim::LidarScan scan = Scan();
   f.BeginTick(0.1);
   ASSERT_TRUE(f.AltersScan());
@@ -244,8 +236,7 @@ TEST(FaultInjector, LidarGhostsInsideTheInfluenceBand) {
 }
 
 TEST(FaultInjector, CommandDropWithItsProbabilityOnlyInside) {
-  FaultSpec drop = Fault(FaultType::kCommandDrop, 1.0, 8.0);
-  drop.probability = 0.3;
+  const FaultSpec drop = MakeFault(CommandDropParams{0.3}, 1.0, 8.0);
   FaultInjector f({drop}, 5, 1.0);
   int dropped = 0, inside = 0;
   for (int k = 0; k < 1500; ++k) {
@@ -260,10 +251,8 @@ TEST(FaultInjector, CommandDropWithItsProbabilityOnlyInside) {
   }
   EXPECT_EQ(inside, 1000);
   EXPECT_NEAR(dropped / 1000.0, 0.3, 0.05);
-  drop.probability = 0.0;
-  FaultInjector never({drop}, 5, 1.0);
-  drop.probability = 1.0;
-  FaultInjector always({drop}, 5, 1.0);
+  FaultInjector never({MakeFault(CommandDropParams{0.0}, 1.0, 8.0)}, 5, 1.0);
+  FaultInjector always({MakeFault(CommandDropParams{1.0}, 1.0, 8.0)}, 5, 1.0);
   never.BeginTick(2.0);
   always.BeginTick(2.0);
   EXPECT_FALSE(never.DropCommand());
@@ -271,8 +260,7 @@ TEST(FaultInjector, CommandDropWithItsProbabilityOnlyInside) {
 }
 
 TEST(FaultInjector, LatencyJitterCoversOneToMaxTicks) {
-  FaultSpec jitter = Fault(FaultType::kLatencyJitter, 1.0, 8.0);
-  jitter.max_ticks = 5;
+  const FaultSpec jitter = MakeFault(LatencyJitterParams{5}, 1.0, 8.0);
   FaultInjector f({jitter}, 5, 1.0);
   std::vector<int> hits(6, 0);
   for (int k = 0; k < 1500; ++k) {
@@ -312,7 +300,28 @@ TEST(FaultInjector, SameSeedSameDraws) {
 }
 
 TEST(FaultInjector, RefusesMoreThan32Faults) {
-  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(33), 1, 1.0), std::invalid_argument);
+  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(33, kWindow), 1, 1.0),
+               std::invalid_argument);
+  EXPECT_NO_THROW(FaultInjector(std::vector<FaultSpec>(32, kWindow), 1, 1.0));
+}
+
+TEST(FaultInjector, RefusesAFaultWithNoType) {
+  EXPECT_THAT(ThrownMessage([] { FaultInjector f({kWindow, FaultSpec{}}, 1, 1.0); }),
+              ::testing::HasSubstr("fault 1 has no type"));
+}
+
+// Each type's parameters are its own struct: the variant's alternative 1 + FaultType.
+TEST(FaultSpec, ItsTypeIsTheAlternativeItHolds) {
+  EXPECT_FALSE(FaultSpec{}.has_type());
+  for (int i = 0; i < kNumFaultTypes; ++i) {
+    const FaultSpec f = Fault(static_cast<FaultType>(i), 0.0, 1.0);
+    ASSERT_TRUE(f.has_type());
+    EXPECT_EQ(f.type(), static_cast<FaultType>(i));
+  }
+  const FaultSpec ghosts = MakeFault(LidarGhostsParams{9}, 0.0, 1.0);
+  ASSERT_NE(ghosts.If<LidarGhostsParams>(), nullptr);
+  EXPECT_EQ(ghosts.If<LidarGhostsParams>()->count, 9);
+  EXPECT_EQ(ghosts.If<CommandDropParams>(), nullptr);
 }
 
 }  // namespace

@@ -15,11 +15,7 @@ namespace {
 constexpr double kDt = 0.008;
 
 FaultSpec Fault(double t_s, double duration_s) {
-  FaultSpec f;
-  f.type = FaultType::kMocapDropout;
-  f.t_s = t_s;
-  f.duration_s = duration_s;
-  return f;
+  return MakeFault(MocapDropoutParams{}, t_s, duration_s);
 }
 
 std::map<std::string, double> AsMap(const Metrics& m) {

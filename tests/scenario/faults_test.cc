@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/metrics_lookup.h"
 #include "mm/scenario/runner.h"
@@ -22,9 +23,9 @@ using ::testing::HasSubstr;
 
 Scenario Load(const std::string& yaml) { return LoadScenarioString(yaml, "test.yaml"); }
 
-std::string Error(const std::string& yaml) {
+std::string Error(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   try {
-    Load(yaml);
+    LoadScenarioString(yaml, "test.yaml", overrides);
   } catch (const ScenarioError& e) {
     return e.what();
   }
@@ -59,32 +60,67 @@ TEST(FaultsSchema, ReadsEveryParameterAndKeepsDefaults) {
       "  - {type: lidar_occlusion, t_s: 2, duration_s: 3, sector_rad: [-0.2, 0.4]}\n"
       "  - {type: ft_spike, t_s: 1, duration_s: 1, force_N: [1, 2, 3], spike_every_s: 0.1}\n"
       "  - {type: encoder_freeze, t_s: 0, duration_s: 0.5, joint: 6}\n"
-      "  - {type: latency_jitter, t_s: 4, duration_s: 1, max_ticks: 16}\n");
-  ASSERT_EQ(s.faults.size(), 4u);
-  EXPECT_EQ(s.faults[0].type, FaultType::kLidarOcclusion);
+      "  - {type: latency_jitter, t_s: 4, duration_s: 1, max_ticks: 16}\n"
+      "  - {type: ft_spike, recovery_s: 3}\n");
+  ASSERT_EQ(s.faults.size(), 5u);
+  EXPECT_EQ(s.faults[0].type(), FaultType::kLidarOcclusion);
   EXPECT_EQ(s.faults[0].t_s, 2.0);
   EXPECT_EQ(s.faults[0].duration_s, 3.0);
-  EXPECT_EQ(s.faults[0].sector_rad, Eigen::Vector2d(-0.2, 0.4));
-  EXPECT_EQ(s.faults[0].count, FaultSpec{}.count);  // another type's parameter: its default
-  EXPECT_EQ(s.faults[1].force_N, Eigen::Vector3d(1, 2, 3));
-  EXPECT_EQ(s.faults[1].spike_every_s, 0.1);
-  EXPECT_EQ(s.faults[2].joint, 6);
-  EXPECT_EQ(s.faults[3].max_ticks, 16);
+  ASSERT_NE(s.faults[0].If<LidarOcclusionParams>(), nullptr);
+  EXPECT_EQ(s.faults[0].If<LidarOcclusionParams>()->sector_rad, Eigen::Vector2d(-0.2, 0.4));
+  ASSERT_NE(s.faults[1].If<FtSpikeParams>(), nullptr);
+  EXPECT_EQ(s.faults[1].If<FtSpikeParams>()->force_N, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(s.faults[1].If<FtSpikeParams>()->spike_every_s, 0.1);
+  ASSERT_NE(s.faults[2].If<EncoderFreezeParams>(), nullptr);
+  EXPECT_EQ(s.faults[2].If<EncoderFreezeParams>()->joint, 6);
+  ASSERT_NE(s.faults[3].If<LatencyJitterParams>(), nullptr);
+  EXPECT_EQ(s.faults[3].If<LatencyJitterParams>()->max_ticks, 16);
+  // Left out: the type's defaults.
+  EXPECT_TRUE(s.faults[4].params == FaultParams(FtSpikeParams{}));
+  EXPECT_EQ(s.faults[4].t_s, FaultSpec{}.t_s);
+  EXPECT_EQ(s.faults[4].duration_s, FaultSpec{}.duration_s);
+  EXPECT_EQ(s.faults[4].recovery_s, 3.0);
 }
 
+// Every type in a file, written and read back: the writer gives each fault its own keys.
 TEST(FaultsSchema, RoundTrip) {
   const Scenario a = Load(
       "faults:\n"
       "  - {type: mocap_jump, t_s: 2, duration_s: 1, offset: [0.1, -0.2, 0.05]}\n"
-      "  - {type: command_drop, t_s: 3, duration_s: 2, probability: 0.25}\n");
+      "  - {type: command_drop, t_s: 3, duration_s: 2, probability: 0.25}\n"
+      "  - {type: lidar_blackout}\n  - {type: lidar_ghosts, count: 2}\n"
+      "  - {type: lidar_occlusion, sector_rad: [0, 1]}\n  - {type: ft_spike, force_N: [1, 2, 3]}\n"
+      "  - {type: ft_freeze}\n  - {type: ft_bias_drift, drift_N_per_s: [3, 2, 1]}\n"
+      "  - {type: mocap_dropout}\n  - {type: encoder_freeze, joint: 4}\n"
+      "  - {type: latency_jitter, max_ticks: 3}\n");
   const std::string written = ToYaml(a);
-  EXPECT_THAT(written, HasSubstr("faults:"));
+  EXPECT_THAT(written, HasSubstr("{type: command_drop, t_s: 3, duration_s: 2, probability: 0.25, "
+                                 "recovery_s: 2}"));
+  EXPECT_THAT(written, HasSubstr("{type: ft_freeze, t_s: 0, duration_s: 1, recovery_s: 2}"));
   const Scenario b = LoadScenarioString(written, "test.yaml");
-  ASSERT_EQ(b.faults.size(), 2u);
-  EXPECT_EQ(b.faults[0].type, FaultType::kMocapJump);
-  EXPECT_EQ(b.faults[0].offset, a.faults[0].offset);
-  EXPECT_EQ(b.faults[1].probability, 0.25);
+  ASSERT_EQ(b.faults.size(), 11u);
+  for (std::size_t i = 0; i < b.faults.size(); ++i) {
+    EXPECT_TRUE(b.faults[i].params == a.faults[i].params) << i;
+  }
+  EXPECT_EQ(b.faults[0].type(), FaultType::kMocapJump);
+  EXPECT_EQ(b.faults[1].If<CommandDropParams>()->probability, 0.25);
   EXPECT_EQ(ToYaml(b), written);
+}
+
+// A fault takes its own type's parameters only, and its type comes first: a key of another
+// type is refused, naming whose it is, not ignored.
+TEST(FaultsSchema, AnotherTypesParameterIsAnError) {
+  EXPECT_THAT(Error("faults:\n  - {type: ft_freeze, t_s: 1, count: 3}\n"),
+              AllOf(HasSubstr("test.yaml:2:33: faults[0].count: expected no count in a ft_freeze "
+                              "fault (count is a parameter of lidar_ghosts), found 3")));
+  EXPECT_THAT(Error("faults:\n  - {count: 3, type: lidar_ghosts}\n"),
+              HasSubstr("test.yaml:2:6: faults[0].count: expected type before count"));
+  EXPECT_THAT(Error("faults:\n  - {type: mocap_jump, sector_rad: [0, 1]}\n"),
+              HasSubstr("faults[0].sector_rad: expected no sector_rad in a mocap_jump fault "
+                        "(sector_rad is a parameter of lidar_occlusion), found a list"));
+  // --set that changes the type leaves the old type's parameter behind: refused too.
+  EXPECT_THAT(Error("faults:\n  - {type: lidar_ghosts, count: 3}\n", {"faults[0].type=ft_freeze"}),
+              HasSubstr("faults[0].count: expected no count in a ft_freeze fault"));
 }
 
 TEST(FaultsSchema, BadTypeSuggestsTheNearestName) {
@@ -158,7 +194,7 @@ TEST(FaultScenarioFiles, OnePerTypeAndEachRunsThroughItsFaults) {
     ASSERT_FALSE(file.faults.empty());
     double t1 = 0.0;
     for (const FaultSpec& f : file.faults) {
-      EXPECT_EQ(ToString(f.type), type);
+      EXPECT_EQ(ToString(f.type()), type);
       EXPECT_GT(f.t_s, 0.0) << "a fault in the middle of the run";
       t1 = std::max(t1, f.t_end_s());
     }

@@ -63,7 +63,7 @@ TEST(Perception, ScansAtTheLidarsRateAndFindsThePost) {
 
 FaultSpec LidarFault(FaultType type, double t_s, double duration_s) {
   FaultSpec f;
-  f.type = type;
+  f.params = DefaultParams(type);
   f.t_s = t_s;
   f.duration_s = duration_s;
   return f;
@@ -101,9 +101,8 @@ TEST(Perception, OcclusionHidesThePostAheadOnACopy) {
   PerceptionConfig config = Quiet();
   config.memory_s = 0.0;
   Perception perception(config, world);
-  FaultSpec occlusion = LidarFault(FaultType::kLidarOcclusion, 0.0, 1.0);
-  occlusion.sector_rad = Eigen::Vector2d(-0.3, 0.3);
-  FaultInjector faults({occlusion}, 1, 1.0);
+  FaultInjector faults({MakeFault(LidarOcclusionParams{Eigen::Vector2d(-0.3, 0.3)}, 0.0, 1.0)}, 1,
+                       1.0);
   faults.BeginTick(0.0);
   EXPECT_TRUE(perception.Update(&world, control::Vector3d::Zero(), 0.0, &faults));
   EXPECT_EQ(perception.num_obstacles(), 0);

@@ -98,18 +98,10 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   ASSERT_EQ(a.faults.size(), b.faults.size());
   for (std::size_t i = 0; i < a.faults.size(); ++i) {
     const FaultSpec &p = a.faults[i], &q = b.faults[i];
-    EXPECT_EQ(p.type, q.type);
     EXPECT_EQ(p.t_s, q.t_s);
     EXPECT_EQ(p.duration_s, q.duration_s);
-    EXPECT_EQ(p.count, q.count);
-    EXPECT_EQ(p.sector_rad, q.sector_rad);
-    EXPECT_EQ(p.force_N, q.force_N);
-    EXPECT_EQ(p.spike_every_s, q.spike_every_s);
-    EXPECT_EQ(p.drift_N_per_s, q.drift_N_per_s);
-    EXPECT_EQ(p.offset, q.offset);
-    EXPECT_EQ(p.joint, q.joint);
-    EXPECT_EQ(p.probability, q.probability);
-    EXPECT_EQ(p.max_ticks, q.max_ticks);
+    EXPECT_EQ(p.recovery_s, q.recovery_s);
+    EXPECT_TRUE(p.params == q.params);  // the type and each of its parameters
   }
   const sim::SceneConfig &e = a.environment, &f = b.environment;
   EXPECT_EQ(e.table.enabled, f.table.enabled);

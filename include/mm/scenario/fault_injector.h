@@ -18,9 +18,9 @@ namespace mm::scenario {
 /// Allocates at construction; the per-tick calls never do.
 class FaultInjector {
  public:
-  /// `faults`: at most kMaxFaults (throws std::invalid_argument otherwise). influence_m: the
-  /// obstacle dampers' influence distance (m), the range band of lidar_ghosts' returns beyond
-  /// the lidar's range_min.
+  /// `faults`: at most kMaxFaults, each with a type (throws std::invalid_argument otherwise).
+  /// influence_m: the obstacle dampers' influence distance (m), the range band of lidar_ghosts'
+  /// returns beyond the lidar's range_min.
   FaultInjector(std::vector<FaultSpec> faults, std::uint64_t seed, double influence_m);
 
   /// Starts the tick at time t (s): which faults are active. Call first, once per tick.
@@ -51,6 +51,7 @@ class FaultInjector {
 
  private:
   double Uniform(int i);  // [0, 1) from fault i's stream
+  void ApplySpike(std::size_t i, const FtSpikeParams& spike, sim::Measurement* m);
 
   std::vector<FaultSpec> faults_;
   std::vector<std::mt19937_64> streams_;  // one per fault
