@@ -88,11 +88,10 @@ int RunUpgrade(const std::vector<std::string>& files, bool check) {
       ++bad;
     }
   }
-  std::printf("%zu %s in %zu of %zu %s %s%s\n", keys, keys == 1 ? "key" : "keys", changed,
-              files.size(), files.size() == 1 ? "file" : "files",
-              check ? "to upgrade" : "upgraded",
-              bad ? (", " + std::to_string(bad) + " not readable as YAML or not upgradable").c_str()
-                  : "");
+  std::printf(
+      "%zu %s in %zu of %zu %s %s%s\n", keys, keys == 1 ? "key" : "keys", changed, files.size(),
+      files.size() == 1 ? "file" : "files", check ? "to upgrade" : "upgraded",
+      bad ? (", " + std::to_string(bad) + " not readable as YAML or not upgradable").c_str() : "");
   if (bad) return kExitUsage;
   return check && keys > 0 ? kExitRunFailed : kExitOk;
 }
@@ -109,9 +108,10 @@ Subcommand RegisterUpgradeCommand(CLI::App& app) {
   upgrade->add_option("files", *files, "Scenario files")->required();
   upgrade->add_flag("--check", *check,
                     "Write nothing: print what would change; exit 1 if anything would");
-  upgrade->footer("Exit codes: 0 done (or up to date), 1 --check found keys to upgrade (or a "
-                  "file could not be written), 2 a file is not YAML or has a key that cannot be "
-                  "rewritten exactly (FILE:LINE:COL: key: why).");
+  upgrade->footer(
+      "Exit codes: 0 done (or up to date), 1 --check found keys to upgrade (or a "
+      "file could not be written), 2 a file is not YAML or has a key that cannot be "
+      "rewritten exactly (FILE:LINE:COL: key: why).");
   return {upgrade, [files, check] { return RunUpgrade(*files, *check); }};
 }
 

@@ -545,7 +545,8 @@ void EveryTypeParamFields(A& a, FaultSpec& f, std::index_sequence<I...>) {
 // One fault of the `faults:` list (faults.h): its type, window and its type's parameters.
 template <class A>
 void FaultFields(A& a, FaultSpec& f) {
-  a.Enum("type", &f.params, "a fault type", FaultTypeChoices(f.params), "what goes wrong");
+  a.Enum("type", &f.params, "a fault type", FaultTypeChoices(f.params),
+         "what goes wrong; given first, it decides which parameters below the fault takes");
   a.Number("t_s", &f.t_s, {kNonNegative, "s", "start", kScheduleTime});
   a.Number("duration_s", &f.duration_s,
            {kPositive, "s", "active for t in [t_s, t_s + duration_s)", kScheduleTime});

@@ -113,8 +113,10 @@ std::size_t Upgrader::KeyBegin(const Occurrence& o) const {
   const std::string& name = o.key.Scalar();
   const bool quoted = at < text_.size() && (text_[at] == '"' || text_[at] == '\'');
   if (text_.compare(at + (quoted ? 1 : 0), name.size(), name) != 0) {
-    Fail(o, "cannot find the key's text at its position (an escaped or multi-line key?); rename "
-            "it to " + NewPath(o) + " by hand");
+    Fail(o,
+         "cannot find the key's text at its position (an escaped or multi-line key?); rename "
+         "it to " +
+             NewPath(o) + " by hand");
   }
   return at;
 }
@@ -126,16 +128,16 @@ void Upgrader::Rename(const Occurrence& o, const std::string& new_name) {
   }
   const std::size_t at = KeyBegin(o);
   const bool quoted = text_[at] == '"' || text_[at] == '\'';
-  edits_.push_back({at + (quoted ? 1 : 0), at + (quoted ? 1 : 0) + o.key.Scalar().size(),
-                    new_name});
+  edits_.push_back(
+      {at + (quoted ? 1 : 0), at + (quoted ? 1 : 0) + o.key.Scalar().size(), new_name});
   edited_.push_back(&o);
 }
 
 std::size_t Upgrader::ValueEnd(const Occurrence& o) const {
   const YAML::Node& v = o.value;
   if (!v.IsDefined() || v.IsNull()) Fail(o, "no value to move to " + NewPath(o));
-  const bool block_collection = (v.IsMap() || v.IsSequence()) &&
-                                v.Style() != YAML::EmitterStyle::Flow;
+  const bool block_collection =
+      (v.IsMap() || v.IsSequence()) && v.Style() != YAML::EmitterStyle::Flow;
   if (block_collection || v.Mark().line != o.key.Mark().line) {
     Fail(o, "its value is not on the key's line: move it to " + NewPath(o) + " by hand");
   }
@@ -149,8 +151,7 @@ std::size_t Upgrader::ValueEnd(const Occurrence& o) const {
 }
 
 std::string Upgrader::ValueText(const Occurrence& o) const {
-  const std::size_t begin =
-      detail::OffsetOf(lines_, o.value.Mark().line, o.value.Mark().column);
+  const std::size_t begin = detail::OffsetOf(lines_, o.value.Mark().line, o.value.Mark().column);
   return text_.substr(begin, ValueEnd(o) - begin);
 }
 
@@ -161,8 +162,10 @@ detail::TextEdit Upgrader::Removal(const Occurrence& o) const {
       in_flow ? detail::RemoveFlowEntry(text_, begin, end)
               : detail::RemoveBlockEntry(text_, lines_, o.key.Mark().line, begin, end);
   if (!edit) {
-    Fail(o, "a line edit cannot remove it from its map (it starts a list item or shares its "
-            "line): move it to " + NewPath(o) + " by hand");
+    Fail(o,
+         "a line edit cannot remove it from its map (it starts a list item or shares its "
+         "line): move it to " +
+             NewPath(o) + " by hand");
   }
   return *edit;
 }
@@ -292,8 +295,9 @@ UpgradedText UpgradeScenarioText(const std::string& yaml, const std::string& sou
   }
   out.text = upgrader.Apply();
   if (!(Build(Parse(out.text, source), "", false) == Build(root, "", true))) {
-    throw std::logic_error(source + ": the upgraded text would not hold the same values under "
-                                    "the new keys; nothing written (a bug in mmsim upgrade)");
+    throw std::logic_error(source +
+                           ": the upgraded text would not hold the same values under "
+                           "the new keys; nothing written (a bug in mmsim upgrade)");
   }
   return out;
 }

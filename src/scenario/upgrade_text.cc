@@ -82,16 +82,18 @@ std::size_t ScanValueEnd(const std::string& text, std::size_t begin, bool in_flo
 
 std::optional<TextEdit> RemoveFlowEntry(const std::string& text, std::size_t begin,
                                         std::size_t end) {
+  // The comma before it ("prev, k: v" -> "prev"), so that removing two neighbours takes two
+  // different commas; the one after it for a first entry ("{k: v, next" -> "{next").
+  std::size_t before = begin;
+  while (before > 0 && (Blank(text[before - 1]) || text[before - 1] == '\n')) --before;
+  if (before > 0 && text[before - 1] == ',') return TextEdit{before - 1, end, ""};
   std::size_t after = end;
   while (after < text.size() && Blank(text[after])) ++after;
-  if (after < text.size() && text[after] == ',') {  // "k: v, next" -> "next"
+  if (after < text.size() && text[after] == ',') {
     ++after;
     while (after < text.size() && Blank(text[after])) ++after;
     return TextEdit{begin, after, ""};
   }
-  std::size_t before = begin;  // the last entry: "prev, k: v}" -> "prev}"
-  while (before > 0 && (Blank(text[before - 1]) || text[before - 1] == '\n')) --before;
-  if (before > 0 && text[before - 1] == ',') return TextEdit{before - 1, end, ""};
   return std::nullopt;
 }
 

@@ -27,8 +27,8 @@ std::size_t OffsetOf(const std::vector<std::size_t>& lines, int line, int column
 /// comment, or (in a flow map) a ',', '}' or ']'. npos when a bracket or quote never closes.
 std::size_t ScanValueEnd(const std::string& text, std::size_t begin, bool in_flow);
 
-/// Removes the entry text[begin, end) of a flow map with the comma that separates it from its
-/// neighbour; nullopt when there is none.
+/// Removes the entry text[begin, end) of a flow map with the comma before it (after it, for a
+/// first entry); nullopt when there is none.
 std::optional<TextEdit> RemoveFlowEntry(const std::string& text, std::size_t begin,
                                         std::size_t end);
 

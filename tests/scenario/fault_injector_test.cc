@@ -146,7 +146,8 @@ TEST(FaultInjector, FtBiasDriftGrowsWhileActiveAndIsGoneAfter) {
 
 TEST(FaultInjector, FtSpikeOnSingleSamples) {
   // Samples 0.05 .. 0.14, spiked at 0.05, 0.09, 0.13.
-  const FaultSpec spike = MakeFault(FtSpikeParams{Eigen::Vector3d(0.0, 0.0, -50.0), 0.04}, 0.05, 0.1);
+  const FaultSpec spike =
+      MakeFault(FtSpikeParams{Eigen::Vector3d(0.0, 0.0, -50.0), 0.04}, 0.05, 0.1);
   FaultInjector f({spike}, 1, 1.0);
   const std::vector<Seen> seen = RunTicks(&f, 40);
   std::vector<double> spiked;  // the FT stamps that carried the spike
@@ -300,13 +301,14 @@ TEST(FaultInjector, SameSeedSameDraws) {
 }
 
 TEST(FaultInjector, RefusesMoreThan32Faults) {
-  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(33, kWindow), 1, 1.0),
-               std::invalid_argument);
+  EXPECT_THROW(FaultInjector(std::vector<FaultSpec>(33, kWindow), 1, 1.0), std::invalid_argument);
   EXPECT_NO_THROW(FaultInjector(std::vector<FaultSpec>(32, kWindow), 1, 1.0));
 }
 
 TEST(FaultInjector, RefusesAFaultWithNoType) {
-  EXPECT_THAT(ThrownMessage([] { FaultInjector f({kWindow, FaultSpec{}}, 1, 1.0); }),
+  EXPECT_THAT(::mm::test::ThrownMessage([] {
+                FaultInjector f({kWindow, FaultSpec{}}, 1, 1.0);
+              }),
               ::testing::HasSubstr("fault 1 has no type"));
 }
 

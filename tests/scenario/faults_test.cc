@@ -111,10 +111,12 @@ TEST(FaultsSchema, RoundTrip) {
 // type is refused, naming whose it is, not ignored.
 TEST(FaultsSchema, AnotherTypesParameterIsAnError) {
   EXPECT_THAT(Error("faults:\n  - {type: ft_freeze, t_s: 1, count: 3}\n"),
-              AllOf(HasSubstr("test.yaml:2:33: faults[0].count: expected no count in a ft_freeze "
+              AllOf(HasSubstr("test.yaml:2:38: faults[0].count: expected no count in a ft_freeze "
                               "fault (count is a parameter of lidar_ghosts), found 3")));
-  EXPECT_THAT(Error("faults:\n  - {count: 3, type: lidar_ghosts}\n"),
-              HasSubstr("test.yaml:2:6: faults[0].count: expected type before count"));
+  EXPECT_THAT(
+      Error("faults:\n  - {count: 3, type: lidar_ghosts}\n"),
+      HasSubstr("test.yaml:2:13: faults[0].count: expected type before count (the type decides "
+                "the parameters), found 3"));
   EXPECT_THAT(Error("faults:\n  - {type: mocap_jump, sector_rad: [0, 1]}\n"),
               HasSubstr("faults[0].sector_rad: expected no sector_rad in a mocap_jump fault "
                         "(sector_rad is a parameter of lidar_occlusion), found a list"));

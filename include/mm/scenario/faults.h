@@ -49,7 +49,7 @@ struct LidarOcclusionParams {
 };
 struct FtSpikeParams {
   Eigen::Vector3d force_N{0.0, 0.0, -50.0};  ///< N, world frame, sim::Measurement::w_ee's sign
-  double spike_every_s = 0.0;  ///< s, >= 0: one-sample impulse period; 0: only at t_s
+  double spike_every_s = 0.0;                ///< s, >= 0: one-sample impulse period; 0: only at t_s
   bool operator==(const FtSpikeParams& o) const {
     return force_N == o.force_N && spike_every_s == o.spike_every_s;
   }
