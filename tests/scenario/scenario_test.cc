@@ -302,12 +302,12 @@ controller:
   max_torque_error_Nm: 3
   bounds: {base: [0.4, 0.3, 0.2], arm: 0.1}
   manipulability: {mode: constraint, weight: 0.5}
-  obstacles: {enabled: false, influence_m: 1.5, safety_m: 0.2, xi: 0.5, base_radius_m: 0.55, max_rows: 10}
+  obstacles: {enabled: false, influence_m: 1.5, safety_m: 0.2, xi_mps: 0.5, base_radius_m: 0.55, max_rows: 10}
   joint_limits:
     enabled: false
     influence_rad: 0.4
     safety_rad: 0.1
-    xi: 0.2
+    xi_radps: 0.2
     q_min_rad: [-2, -4, -3, -6, -6, -6]
     q_max_rad: [2, -0.5, 3, 6, 6, 6]
   push: {v_push: 0.1, alpha_push: -1, alpha_f: 0.02, f_threshold_N: 3, goal: [4, 1], goal_tolerance_m: 0.05}
@@ -502,8 +502,8 @@ TEST(ScenarioOverrides, ScalarsListsAndNewSections) {
 }
 
 TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
-  const Scenario s = Load("controller: {obstacles: {influence_m: 2, xi: 0.5}}",
-                          {"controller.obstacles={xi: 0.7}", "seed=3", "seed=4"});
+  const Scenario s = Load("controller: {obstacles: {influence_m: 2, xi_mps: 0.5}}",
+                          {"controller.obstacles={xi_mps: 0.7}", "seed=3", "seed=4"});
   EXPECT_EQ(s.controller.obstacles.influence_m, 2);  // kept from the file
   EXPECT_EQ(s.controller.obstacles.xi, 0.7);
   EXPECT_EQ(s.seed, 4u);
@@ -845,9 +845,9 @@ TEST(ScenarioErrors, BadSetKeyOrValueNamesTheOverride) {
                         "level; did you mean 'controller'?"));
   EXPECT_THAT(Error("", {"controller.R=0"}),
               HasSubstr("--set controller.R=0: expected a finite number > 0, found 0"));
-  EXPECT_THAT(Error("", {"controller.obstacles={xi: -1}"}),
-              HasSubstr("--set controller.obstacles={xi: -1}: controller.obstacles.xi: expected "
-                        "a finite number > 0, found -1"));
+  EXPECT_THAT(Error("", {"controller.obstacles={xi_mps: -1}"}),
+              HasSubstr("--set controller.obstacles={xi_mps: -1}: controller.obstacles.xi_mps: "
+                        "expected a finite number > 0, found -1"));
   EXPECT_THAT(Error("duration_s: 3\n", {"duration_s.x=1"}),
               HasSubstr("--set duration_s.x=1: duration_s: expected a map to set 'x' in, found 3"));
 }
