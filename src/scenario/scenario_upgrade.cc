@@ -112,7 +112,7 @@ std::size_t Upgrader::KeyBegin(const Occurrence& o) const {
   const std::size_t at = detail::OffsetOf(lines_, o.key.Mark().line, o.key.Mark().column);
   const std::string& name = o.key.Scalar();
   const bool quoted = at < text_.size() && (text_[at] == '"' || text_[at] == '\'');
-  if (text_.compare(at + (quoted ? 1 : 0), name.size(), name) != 0) {
+  if (at >= text_.size() || text_.compare(at + (quoted ? 1 : 0), name.size(), name) != 0) {
     Fail(o,
          "cannot find the key's text at its position (an escaped or multi-line key?); rename "
          "it to " +

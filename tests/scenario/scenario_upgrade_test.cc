@@ -82,6 +82,14 @@ TEST(UpgradeScenarioText, MovesIntoOneSubMapPerMapKeepingComments) {
             "rotate}}\n");
 }
 
+// Marks count bytes: UTF-8 text before a key on its line does not shift the edit.
+TEST(UpgradeScenarioText, Utf8BeforeTheKey) {
+  EXPECT_EQ(Upgraded("description: \"caf\xc3\xa9\"  # d\xc3\xa9j\xc3\xa0\n"
+                     "controller: {joint_limits: {q_min_rad: \"\xc3\xa9\xc3\xa9\", xi: 1}}\n"),
+            "description: \"caf\xc3\xa9\"  # d\xc3\xa9j\xc3\xa0\n"
+            "controller: {joint_limits: {q_min_rad: \"\xc3\xa9\xc3\xa9\", xi_radps: 1}}\n");
+}
+
 // The upgraded old file and the same file written with today's keys load the same.
 TEST(UpgradeScenarioText, LoadsAsItsNewKeyTwin) {
   const std::string old_file =
