@@ -50,4 +50,9 @@ Subcommand RegisterSchemaCommand(CLI::App& app);
 /// exit 2 without a display, with nothing written.
 Subcommand RegisterViewCommand(CLI::App& app);
 
+/// mmsim upgrade FILE... [--check]: renamed keys rewritten to today's names, in place
+/// (mm/scenario/upgrade.h). Exit code: 2 if any file was bad, else 1 if --check found keys to
+/// upgrade, else 0.
+Subcommand RegisterUpgradeCommand(CLI::App& app);
+
 }  // namespace mm::cli

@@ -10,6 +10,7 @@
 //   mmsim study replay FILE --trial I [--out DIR]
 //   mmsim schema [--reference]
 //   mmsim view FILE [--set ...] [--out DIR] [--script FILE] [--exit-after S]
+//   mmsim upgrade FILE... [--check]
 //
 // MMSIM_PARSE_ONLY=1 (any non-empty value) in the environment: parse the command line, then exit
 // 0 without running it. tools/check_docs.py uses it to check the docs' command lines against the
@@ -82,6 +83,7 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterStudyCommand(app),
       mm::cli::RegisterSchemaCommand(app),
       mm::cli::RegisterViewCommand(app),
+      mm::cli::RegisterUpgradeCommand(app),
   };
 
   try {

@@ -197,6 +197,81 @@ Viewer::Viewer(const scenario::Scenario& scenario, ViewOptions options)
 
 Viewer::~Viewer() = default;
 
+namespace {
+
+// One key of the window, acted on.
+void OnKey(Key key, Loop* loop) {
+  switch (key) {
+    case Key::kPause: loop->paused = !loop->paused; loop->pacer.Reset(); break;
+    case Key::kStep: loop->paused = true; ++loop->steps_left; break;
+    case Key::kReset:
+      loop->Start("");  // a restarted run writes nothing (the first run's folder stays)
+      loop->saving = false;
+      loop->message = "restarted (this run is not saved)";
+      break;
+    case Key::kReload: loop->Reload(); break;
+    case Key::kFaster: loop->speed.Faster(); break;
+    case Key::kSlower: loop->speed.Slower(); break;
+    case Key::kScreenshot: {
+      char path[96];
+      std::snprintf(path, sizeof path, "%s-t%.3f.png", loop->scenario.name.c_str(), loop->t());
+      loop->Screenshot(path);
+      break;
+    }
+    case Key::kCameraReset: loop->mouse.Reset(); break;
+    case Key::kHelp: loop->help = !loop->help; break;
+    case Key::kQuit: loop->quit = true; break;
+  }
+}
+
+// The ticks of one frame: the steps asked for, or what the speed owes for `wall` seconds since
+// the last frame; a script event that falls due stops the batch at its tick. Returns the count.
+long TickFrame(double wall, const std::function<void(const scenario::RunSummary&)>& on_finish,
+               Loop* loop) {
+  long ticked = 0;
+  if (loop->steps_left > 0) {
+    for (; loop->steps_left > 0 && !loop->experiment->done(); --loop->steps_left, ++ticked) {
+      loop->Tick(on_finish);
+    }
+    loop->steps_left = 0;
+  } else if (!loop->paused && !loop->experiment->done()) {
+    if (loop->speed.max()) {
+      const auto batch_start = Clock::now();
+      while (!loop->experiment->done() && !loop->EventDue() &&
+             Since(batch_start) < kFramePeriodS) {
+        loop->Tick(on_finish);
+        ++ticked;
+      }
+    } else {
+      for (long n = loop->pacer.Due(wall, loop->speed);
+           n > 0 && !loop->experiment->done() && !loop->EventDue(); --n) {
+        loop->Tick(on_finish);
+        ++ticked;
+      }
+    }
+  }
+  return ticked;
+}
+
+// How long to wait for input after a frame drawn at frame_start: until the next frame is due
+// while running, else until an event, a script's wait ending or --exit-after.
+double WaitTimeout(const Loop& loop, const ViewOptions& options, Clock::time_point frame_start,
+                   Clock::time_point start) {
+  const bool running = !loop.paused && !loop.experiment->done();
+  double timeout = running ? std::max(0.0, kFramePeriodS - Since(frame_start)) : kIdleWaitS;
+  if (loop.EventDue()) timeout = 0.0;
+  if (loop.next_event < options.script.size() && !running) {
+    const double wait_left = std::chrono::duration<double>(loop.wait_until - Clock::now()).count();
+    if (wait_left > 0.0) timeout = std::min(timeout, wait_left);
+  }
+  if (options.exit_after_s > 0.0) {
+    timeout = std::min(timeout, std::max(0.0, options.exit_after_s - Since(start)));
+  }
+  return std::max(0.0, timeout);
+}
+
+}  // namespace
+
 long Viewer::Run(const std::string& out_dir,
                  const std::function<void(const scenario::RunSummary&)>& on_finish,
                  const std::atomic<bool>* stop) {
@@ -208,28 +283,8 @@ long Viewer::Run(const std::string& out_dir,
   while (!loop.quit) {
     // Input: the window's keys and mouse, then the script's events that are due.
     for (const Key key : window_->TakeKeys()) {
+      OnKey(key, &loop);
       dirty = true;
-      switch (key) {
-        case Key::kPause: loop.paused = !loop.paused; loop.pacer.Reset(); break;
-        case Key::kStep: loop.paused = true; ++loop.steps_left; break;
-        case Key::kReset:
-          loop.Start("");  // a restarted run writes nothing (the first run's folder stays)
-          loop.saving = false;
-          loop.message = "restarted (this run is not saved)";
-          break;
-        case Key::kReload: loop.Reload(); break;
-        case Key::kFaster: loop.speed.Faster(); break;
-        case Key::kSlower: loop.speed.Slower(); break;
-        case Key::kScreenshot: {
-          char path[96];
-          std::snprintf(path, sizeof path, "%s-t%.3f.png", loop.scenario.name.c_str(), loop.t());
-          loop.Screenshot(path);
-          break;
-        }
-        case Key::kCameraReset: loop.mouse.Reset(); break;
-        case Key::kHelp: loop.help = !loop.help; break;
-        case Key::kQuit: loop.quit = true; break;
-      }
     }
     const MouseDrag drag = window_->TakeMouse();
     if (drag.any()) {
@@ -246,58 +301,16 @@ long Viewer::Run(const std::string& out_dir,
     }
     if (loop.quit) break;
 
-    // Simulation: the steps asked for, or what the speed owes since the last frame; a script
-    // event that falls due stops the batch at its tick.
     const double wall = Since(last);
     last = Clock::now();
-    long ticked = 0;
-    if (loop.steps_left > 0) {
-      while (loop.steps_left > 0 && !loop.experiment->done()) {
-        loop.Tick(on_finish);
-        --loop.steps_left;
-        ++ticked;
-      }
-      loop.steps_left = 0;
-    } else if (!loop.paused && !loop.experiment->done()) {
-      if (loop.speed.max()) {
-        const auto batch_start = Clock::now();
-        while (!loop.experiment->done() && !loop.EventDue() && Since(batch_start) < kFramePeriodS) {
-          loop.Tick(on_finish);
-          ++ticked;
-        }
-      } else {
-        for (long n = loop.pacer.Due(wall, loop.speed); n > 0 && !loop.experiment->done() &&
-                                                       !loop.EventDue();
-             --n) {
-          loop.Tick(on_finish);
-          ++ticked;
-        }
-      }
-    }
-
+    const long ticked = TickFrame(wall, on_finish, &loop);
     // Drawing: when something changed, at most at the frame rate.
     const auto frame_start = Clock::now();
     if (ticked > 0 || dirty) {
       loop.Draw();
       dirty = false;
     }
-    // Waiting: until the next frame is due while running, else until an event (or a script's
-    // wait ends).
-    const bool running = !loop.paused && !loop.experiment->done();
-    double timeout = running ? std::max(0.0, kFramePeriodS - Since(frame_start)) : kIdleWaitS;
-    if (loop.EventDue()) timeout = 0.0;
-    if (loop.next_event < options_.script.size() && !running) {
-      const double wait_left = std::chrono::duration<double>(loop.wait_until - Clock::now()).count();
-      if (wait_left > 0.0) timeout = std::min(timeout, wait_left);
-    }
-    if (options_.exit_after_s > 0.0) {
-      timeout = std::min(timeout, std::max(0.0, options_.exit_after_s - Since(start)));
-    }
-    if (timeout > 0.0) {
-      window_->Poll(timeout);
-    } else {
-      window_->Poll(0.0);
-    }
+    window_->Poll(WaitTimeout(loop, options_, frame_start, start));
   }
   return loop.experiment->tick();
 }
