@@ -56,6 +56,10 @@ struct Viewer::Loop {
   Loop(const scenario::Scenario& s, const ViewOptions& o, Window& w)
       : scenario(s), options(o), window(w), speed(o.speed), paused(o.start_paused) {}
 
+  void OnKey(Key key);
+  long TickFrame(double wall, const std::function<void(const scenario::RunSummary&)>& on_finish);
+  double WaitTimeout(Clock::time_point frame_start, Clock::time_point start) const;
+
   void Start(const std::string& out_dir) {
     experiment.reset();  // its unfinished output files go with it
     experiment = std::make_unique<scenario::Experiment>(scenario, out_dir);
@@ -197,55 +201,53 @@ Viewer::Viewer(const scenario::Scenario& scenario, ViewOptions options)
 
 Viewer::~Viewer() = default;
 
-namespace {
-
 // One key of the window, acted on.
-void OnKey(Key key, Loop* loop) {
+void Viewer::Loop::OnKey(Key key) {
   switch (key) {
-    case Key::kPause: loop->paused = !loop->paused; loop->pacer.Reset(); break;
-    case Key::kStep: loop->paused = true; ++loop->steps_left; break;
+    case Key::kPause: paused = !paused; pacer.Reset(); break;
+    case Key::kStep: paused = true; ++steps_left; break;
     case Key::kReset:
-      loop->Start("");  // a restarted run writes nothing (the first run's folder stays)
-      loop->saving = false;
-      loop->message = "restarted (this run is not saved)";
+      Start("");  // a restarted run writes nothing (the first run's folder stays)
+      saving = false;
+      message = "restarted (this run is not saved)";
       break;
-    case Key::kReload: loop->Reload(); break;
-    case Key::kFaster: loop->speed.Faster(); break;
-    case Key::kSlower: loop->speed.Slower(); break;
+    case Key::kReload: Reload(); break;
+    case Key::kFaster: speed.Faster(); break;
+    case Key::kSlower: speed.Slower(); break;
     case Key::kScreenshot: {
       char path[96];
-      std::snprintf(path, sizeof path, "%s-t%.3f.png", loop->scenario.name.c_str(), loop->t());
-      loop->Screenshot(path);
+      std::snprintf(path, sizeof path, "%s-t%.3f.png", scenario.name.c_str(), t());
+      Screenshot(path);
       break;
     }
-    case Key::kCameraReset: loop->mouse.Reset(); break;
-    case Key::kHelp: loop->help = !loop->help; break;
-    case Key::kQuit: loop->quit = true; break;
+    case Key::kCameraReset: mouse.Reset(); break;
+    case Key::kHelp: help = !help; break;
+    case Key::kQuit: quit = true; break;
   }
 }
 
 // The ticks of one frame: the steps asked for, or what the speed owes for `wall` seconds since
 // the last frame; a script event that falls due stops the batch at its tick. Returns the count.
-long TickFrame(double wall, const std::function<void(const scenario::RunSummary&)>& on_finish,
-               Loop* loop) {
+long Viewer::Loop::TickFrame(double wall,
+                             const std::function<void(const scenario::RunSummary&)>& on_finish) {
   long ticked = 0;
-  if (loop->steps_left > 0) {
-    for (; loop->steps_left > 0 && !loop->experiment->done(); --loop->steps_left, ++ticked) {
-      loop->Tick(on_finish);
+  if (steps_left > 0) {
+    for (; steps_left > 0 && !experiment->done(); --steps_left, ++ticked) {
+      Tick(on_finish);
     }
-    loop->steps_left = 0;
-  } else if (!loop->paused && !loop->experiment->done()) {
-    if (loop->speed.max()) {
+    steps_left = 0;
+  } else if (!paused && !experiment->done()) {
+    if (speed.max()) {
       const auto batch_start = Clock::now();
-      while (!loop->experiment->done() && !loop->EventDue() &&
+      while (!experiment->done() && !EventDue() &&
              Since(batch_start) < kFramePeriodS) {
-        loop->Tick(on_finish);
+        Tick(on_finish);
         ++ticked;
       }
     } else {
-      for (long n = loop->pacer.Due(wall, loop->speed);
-           n > 0 && !loop->experiment->done() && !loop->EventDue(); --n) {
-        loop->Tick(on_finish);
+      for (long n = pacer.Due(wall, speed);
+           n > 0 && !experiment->done() && !EventDue(); --n) {
+        Tick(on_finish);
         ++ticked;
       }
     }
@@ -255,13 +257,12 @@ long TickFrame(double wall, const std::function<void(const scenario::RunSummary&
 
 // How long to wait for input after a frame drawn at frame_start: until the next frame is due
 // while running, else until an event, a script's wait ending or --exit-after.
-double WaitTimeout(const Loop& loop, const ViewOptions& options, Clock::time_point frame_start,
-                   Clock::time_point start) {
-  const bool running = !loop.paused && !loop.experiment->done();
+double Viewer::Loop::WaitTimeout(Clock::time_point frame_start, Clock::time_point start) const {
+  const bool running = !paused && !experiment->done();
   double timeout = running ? std::max(0.0, kFramePeriodS - Since(frame_start)) : kIdleWaitS;
-  if (loop.EventDue()) timeout = 0.0;
-  if (loop.next_event < options.script.size() && !running) {
-    const double wait_left = std::chrono::duration<double>(loop.wait_until - Clock::now()).count();
+  if (EventDue()) timeout = 0.0;
+  if (next_event < options.script.size() && !running) {
+    const double wait_left = std::chrono::duration<double>(wait_until - Clock::now()).count();
     if (wait_left > 0.0) timeout = std::min(timeout, wait_left);
   }
   if (options.exit_after_s > 0.0) {
@@ -269,8 +270,6 @@ double WaitTimeout(const Loop& loop, const ViewOptions& options, Clock::time_poi
   }
   return std::max(0.0, timeout);
 }
-
-}  // namespace
 
 long Viewer::Run(const std::string& out_dir,
                  const std::function<void(const scenario::RunSummary&)>& on_finish,
@@ -283,7 +282,7 @@ long Viewer::Run(const std::string& out_dir,
   while (!loop.quit) {
     // Input: the window's keys and mouse, then the script's events that are due.
     for (const Key key : window_->TakeKeys()) {
-      OnKey(key, &loop);
+      loop.OnKey(key);
       dirty = true;
     }
     const MouseDrag drag = window_->TakeMouse();
@@ -303,14 +302,14 @@ long Viewer::Run(const std::string& out_dir,
 
     const double wall = Since(last);
     last = Clock::now();
-    const long ticked = TickFrame(wall, on_finish, &loop);
+    const long ticked = loop.TickFrame(wall, on_finish);
     // Drawing: when something changed, at most at the frame rate.
     const auto frame_start = Clock::now();
     if (ticked > 0 || dirty) {
       loop.Draw();
       dirty = false;
     }
-    window_->Poll(WaitTimeout(loop, options_, frame_start, start));
+    window_->Poll(loop.WaitTimeout(frame_start, start));
   }
   return loop.experiment->tick();
 }
