@@ -25,6 +25,10 @@ namespace {
 namespace fs = std::filesystem;
 using scenario::CsvQuoted;
 
+const std::vector<std::string> kSummaryHeader = {
+    "quantity", "n",   "passed", "rate", "wilson95_lo", "wilson95_hi", "min",
+    "p05",      "p25", "p50",    "p75",  "p95",         "max",         "mean"};
+
 // DIR itself when it holds study.json, else its one subfolder that does.
 std::string ResolveStudyDir(const std::string& dir) {
   if (fs::exists(fs::path(dir) / "study.json")) return dir;
@@ -45,7 +49,7 @@ std::string ResolveStudyDir(const std::string& dir) {
 struct Trial {
   TrialManifest manifest;
   std::string dir;
-  std::string status;  // ok, FAILED, torn, missing
+  std::string status;                      // ok, FAILED, torn, missing
   std::vector<std::string> names, values;  // metrics.csv's two lines
 };
 
@@ -91,114 +95,112 @@ void Collect(const std::string& study_dir, int trials, std::map<int, Trial>* out
     auto [it, inserted] = out->emplace(m->trial, t);
     if (inserted) continue;
     if (it->second.manifest.scenario_hash != t.manifest.scenario_hash) {
-      throw UsageError("study merge: trial " + std::to_string(m->trial) + " ran two different "
-                       "scenarios (" + it->second.dir + ", " + t.dir + ")");
+      throw UsageError("study merge: trial " + std::to_string(m->trial) +
+                       " ran two different "
+                       "scenarios (" +
+                       it->second.dir + ", " + t.dir + ")");
     }
     if (it->second.status != "ok" && t.status == "ok") it->second = t;  // a rerun that finished
   }
 }
 
-std::string Number(double v) { return CsvNumber(v); }
-
 struct Tables {
-  std::string trials_csv, summary_csv;
+  CsvTable trials{{}}, summary{{}};
   std::vector<std::vector<std::string>> console;  // the summary's rows for stdout
 };
 
-Tables Build(const std::vector<Trial>& trials, const YAML::Node& record) {
-  // The columns: the draws' key paths, then the metrics, each in the order first seen.
-  std::vector<std::string> params, metrics;
-  for (const Trial& t : trials) {
-    for (const auto& kv : t.manifest.values) {
-      if (std::find(params.begin(), params.end(), kv.first) == params.end()) params.push_back(kv.first);
-    }
-    for (const std::string& n : t.names) {
-      if (std::find(metrics.begin(), metrics.end(), n) == metrics.end()) metrics.push_back(n);
-    }
-  }
-  std::ostringstream csv;
-  csv << "trial,name,seed,status";
-  for (const std::string& p : params) csv << "," << CsvQuoted(p);
-  for (const std::string& m : metrics) csv << "," << m;
-  csv << "\n";
+// trials.csv: one row per trial; the draws' key paths, then the metrics, each in the order
+// first seen. A trial's metric cells are its metrics.csv's own text.
+CsvTable TrialsTable(const std::vector<Trial>& trials) {
+  CsvTable table({"trial", "name", "seed", "status"});
+  table.AddGroup({}, /*quote_names=*/true);
+  table.AddGroup();
   for (const Trial& t : trials) {
     if (t.status == "missing") {  // nothing is known of it but its index
-      csv << t.manifest.trial << ",,,missing" << std::string(params.size() + metrics.size(), ',')
-          << "\n";
+      table.AddRow({std::to_string(t.manifest.trial), "", "", "missing"});
       continue;
     }
-    csv << t.manifest.trial << "," << t.manifest.name << "," << t.manifest.seed << "," << t.status;
-    for (const std::string& p : params) {
-      csv << ",";
-      for (const auto& kv : t.manifest.values) {
-        if (kv.first == p) csv << CsvQuoted(kv.second);
-      }
-    }
-    for (const std::string& m : metrics) {
-      csv << ",";
-      for (std::size_t k = 0; k < t.names.size(); ++k) {
-        if (t.names[k] == m) csv << t.values[k];
-      }
-    }
-    csv << "\n";
+    CsvTable::Named params, metrics;
+    for (const auto& kv : t.manifest.values) params.emplace_back(kv.first, CsvQuoted(kv.second));
+    for (std::size_t k = 0; k < t.names.size(); ++k) metrics.emplace_back(t.names[k], t.values[k]);
+    table.AddRow({std::to_string(t.manifest.trial), t.manifest.name,
+                  std::to_string(t.manifest.seed), t.status},
+                 {std::move(params), std::move(metrics)});
   }
+  return table;
+}
 
-  Tables out;
-  out.trials_csv = csv.str();
-  std::ostringstream sum;
-  sum << "quantity,n,passed,rate,wilson95_lo,wilson95_hi,min,p05,p25,p50,p75,p95,max,mean\n";
-  auto rate_row = [&](const std::string& what, long passed) {
-    const long n = static_cast<long>(trials.size());
-    const scenario::RateInterval r = scenario::Wilson95(passed, n);
-    sum << CsvQuoted(what) << "," << n << "," << passed << "," << Number(r.rate) << ","
-        << Number(r.lo) << "," << Number(r.hi) << ",,,,,,,,\n";
-    out.console.push_back({what, std::to_string(passed) + "/" + std::to_string(n),
-                           Format("%.1f %%  [%.1f, %.1f]", 100 * r.rate, 100 * r.lo, 100 * r.hi)});
-  };
-  long ok = 0;
-  for (const Trial& t : trials) ok += t.status == "ok";
-  rate_row("status == ok", ok);
+// Each trial's metrics as numbers, for the predicates and the quantiles.
+std::vector<scenario::Metrics> TrialMetrics(const std::vector<Trial>& trials) {
   std::vector<scenario::Metrics> values(trials.size());
   for (std::size_t i = 0; i < trials.size(); ++i) {
     for (std::size_t k = 0; k < trials[i].names.size(); ++k) {
       values[i].emplace_back(trials[i].names[k], std::strtod(trials[i].values[k].c_str(), nullptr));
     }
   }
+  return values;
+}
+
+// A pass rate with its Wilson interval: a row of summary.csv and one of the console table.
+void AddRate(const std::string& what, long passed, long n, Tables* out) {
+  const scenario::RateInterval r = scenario::Wilson95(passed, n);
+  std::vector<std::string> row = {CsvQuoted(what),   std::to_string(n), std::to_string(passed),
+                                  CsvNumber(r.rate), CsvNumber(r.lo),   CsvNumber(r.hi)};
+  row.resize(kSummaryHeader.size());  // no quantiles
+  out->summary.AddRow(std::move(row));
+  out->console.push_back({what, std::to_string(passed) + "/" + std::to_string(n),
+                          Format("%.1f %%  [%.1f, %.1f]", 100 * r.rate, 100 * r.lo, 100 * r.hi)});
+}
+
+// A metric's finite values over the trials: quantiles and mean.
+void AddDistribution(const std::string& metric, const std::vector<scenario::Metrics>& values,
+                     Tables* out) {
+  std::vector<double> v;
+  for (const scenario::Metrics& m : values) {
+    const auto x = FindMetric(m, metric);
+    if (x && std::isfinite(*x)) v.push_back(*x);
+  }
+  std::sort(v.begin(), v.end());
+  double mean = 0;
+  for (const double x : v) mean += x;
+  mean = v.empty() ? NAN : mean / static_cast<double>(v.size());
+  std::vector<std::string> row = {CsvQuoted(metric), std::to_string(v.size()), "", "", "", ""};
+  for (const double q : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0}) {
+    row.push_back(CsvNumber(scenario::Quantile(v, q)));
+  }
+  row.push_back(CsvNumber(mean));
+  out->summary.AddRow(std::move(row));
+  out->console.push_back({metric, std::to_string(v.size()),
+                          v.empty()
+                              ? "-"
+                              : Format("p05 %.4g  median %.4g  p95 %.4g  (min %.4g, max %.4g)",
+                                       scenario::Quantile(v, 0.05), scenario::Quantile(v, 0.5),
+                                       scenario::Quantile(v, 0.95), v.front(), v.back())});
+}
+
+// summary.csv: the rate of ok trials, each pass predicate's rate, each listed metric's spread.
+Tables Build(const std::vector<Trial>& trials, const YAML::Node& record) {
+  Tables out;
+  out.trials = TrialsTable(trials);
+  out.summary = CsvTable(kSummaryHeader);
+  const long n = static_cast<long>(trials.size());
+  long ok = 0;
+  for (const Trial& t : trials) ok += t.status == "ok";
+  AddRate("status == ok", ok, n, &out);
+  const std::vector<scenario::Metrics> values = TrialMetrics(trials);
   for (const auto& kv : record["pass"]) {
     scenario::StudyPredicate p;
     std::string error;
     if (!scenario::ParseStudyPredicate(kv.first.as<std::string>(), kv.second.as<std::string>(), &p,
                                        &error)) {
-      throw UsageError("study merge: study.json: pass." + kv.first.as<std::string>() + ": " + error);
+      throw UsageError("study merge: study.json: pass." + kv.first.as<std::string>() + ": " +
+                       error);
     }
     long passed = 0;
     for (const scenario::Metrics& m : values) passed += p.Holds(m);
-    rate_row(p.name + ": " + p.text, passed);
+    AddRate(p.name + ": " + p.text, passed, n, &out);
   }
-  for (const auto& node : record["metrics"]) {
-    const std::string metric = node.as<std::string>();
-    std::vector<double> v;
-    for (const scenario::Metrics& m : values) {
-      const auto x = FindMetric(m, metric);
-      if (x && std::isfinite(*x)) v.push_back(*x);
-    }
-    std::sort(v.begin(), v.end());
-    double mean = 0;
-    for (const double x : v) mean += x;
-    mean = v.empty() ? NAN : mean / static_cast<double>(v.size());
-    sum << CsvQuoted(metric) << "," << v.size() << ",,,,";
-    for (const double q : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0}) {
-      sum << "," << Number(scenario::Quantile(v, q));
-    }
-    sum << "," << Number(mean) << "\n";
-    out.console.push_back(
-        {metric, std::to_string(v.size()),
-         v.empty() ? "-"
-                   : Format("p05 %.4g  median %.4g  p95 %.4g  (min %.4g, max %.4g)",
-                            scenario::Quantile(v, 0.05), scenario::Quantile(v, 0.5),
-                            scenario::Quantile(v, 0.95), v.front(), v.back())});
-  }
-  out.summary_csv = sum.str();
+  for (const auto& node : record["metrics"]) AddDistribution(node.as<std::string>(), values, &out);
   return out;
 }
 
@@ -246,13 +248,15 @@ MergeCounts MergeStudy(const std::vector<std::string>& dirs, const std::string& 
     if (t.status != "ok") {
       std::fprintf(stderr, "study %s: trial %d %s%s\n", name.c_str(), i, t.status.c_str(),
                    t.status == "FAILED" ? (": " + t.manifest.error).c_str()
-                   : t.status == "torn" ? " (metrics.csv does not match its manifest; rerun with --resume)"
-                                        : " (no trial folder with a manifest: rerun its shard with --resume)");
+                   : t.status == "torn"
+                       ? " (metrics.csv does not match its manifest; rerun with --resume)"
+                       : " (no trial folder with a manifest: rerun its shard with --resume)");
     }
     trials.push_back(std::move(t));
   }
   const Tables tables = Build(trials, record);
-  const std::string target = out_dir.empty() ? study_dirs.front() : (fs::path(out_dir) / name).string();
+  const std::string target =
+      out_dir.empty() ? study_dirs.front() : (fs::path(out_dir) / name).string();
   std::error_code ec;
   fs::create_directories(target, ec);
   if (ec) throw std::runtime_error("cannot create output folder '" + target + "': " + ec.message());
@@ -261,8 +265,8 @@ MergeCounts MergeStudy(const std::vector<std::string>& dirs, const std::string& 
   }
   counts.table_path = target + "/trials.csv";
   counts.summary_path = target + "/summary.csv";
-  scenario::WriteFileAtomically(counts.table_path, tables.trials_csv);
-  scenario::WriteFileAtomically(counts.summary_path, tables.summary_csv);
+  tables.trials.Write(counts.table_path);
+  tables.summary.Write(counts.summary_path);
   if (!quiet) {
     std::printf("\nStudy %s: %d trials, %d ok, %d failed, %d missing, %d torn\n%s", name.c_str(), n,
                 counts.ok, counts.failed, counts.missing, counts.torn,
