@@ -17,25 +17,6 @@ int NumRows(const ControllerConfig& c) {
   return c.max_obstacle_rows + (c.arm_avoidance.enabled ? c.max_arm_rows : 0);
 }
 
-template <typename Enum, size_t N>
-Enum ParseName(std::string_view name, const std::array<std::pair<std::string_view, Enum>, N>& table,
-               std::string_view what) {
-  std::string valid;
-  for (const auto& [text, value] : table) {
-    if (text == name) return value;
-    valid += (valid.empty() ? "" : ", ") + std::string(text);
-  }
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + std::string(name) +
-                              "'; valid: [" + valid + "]");
-}
-
-constexpr std::array<std::pair<std::string_view, TaskMode>, 3> kTaskModes{
-    {{"pose", TaskMode::kPose}, {"admittance", TaskMode::kAdmittance}, {"push", TaskMode::kPush}}};
-constexpr std::array<std::pair<std::string_view, ManipulabilityMode>, 3> kManipulabilityModes{
-    {{"off", ManipulabilityMode::kOff},
-     {"objective", ManipulabilityMode::kObjective},
-     {"constraint", ManipulabilityMode::kConstraint}}};
-
 void Require(bool ok, const std::string& field, const std::string& expectation) {
   if (!ok) throw std::invalid_argument("ControllerConfig." + field + ": expected " + expectation);
 }
@@ -56,39 +37,17 @@ constexpr unsigned kStopFaults =
 
 }  // namespace
 
-std::string_view ToString(TaskMode mode) {
-  for (const auto& [text, value] : kTaskModes)
-    if (value == mode) return text;
-  return "?";
-}
-TaskMode ParseTaskMode(std::string_view name) { return ParseName(name, kTaskModes, "task mode"); }
+std::string_view ToString(TaskMode mode) { return kTaskModeNames.ToString(mode); }
+TaskMode ParseTaskMode(std::string_view name) { return kTaskModeNames.Parse(name); }
 
 std::string_view ToString(ManipulabilityMode mode) {
-  for (const auto& [text, value] : kManipulabilityModes)
-    if (value == mode) return text;
-  return "?";
+  return kManipulabilityModeNames.ToString(mode);
 }
 ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
-  return ParseName(name, kManipulabilityModes, "manipulability mode");
+  return kManipulabilityModeNames.Parse(name);
 }
 
-std::string_view ToString(Fallback fallback) {
-  switch (fallback) {
-    case Fallback::kNone:
-      return "none";
-    case Fallback::kRelaxedObstacleRows:
-      return "relaxed_obstacle_rows";
-    case Fallback::kStopTowardObstacles:
-      return "stop_toward_obstacles";
-    case Fallback::kZeroCommand:
-      return "zero_command";
-    case Fallback::kSafeStop:
-      return "safe_stop";
-    case Fallback::kBackAway:
-      return "back_away";
-  }
-  return "?";
-}
+std::string_view ToString(Fallback fallback) { return kFallbackNames.ToString(fallback); }
 
 void Validate(const ControllerConfig& c) {
   Require(std::isfinite(c.dt) && c.dt > 0.0, "dt",

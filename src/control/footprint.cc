@@ -5,17 +5,7 @@
 
 namespace mm::control {
 
-std::string_view ToString(FootprintShape shape) {
-  switch (shape) {
-    case FootprintShape::kCircle:
-      return "circle";
-    case FootprintShape::kBox:
-      return "box";
-    case FootprintShape::kCircles:
-      return "circles";
-  }
-  return "?";
-}
+std::string_view ToString(FootprintShape shape) { return kFootprintShapeNames.ToString(shape); }
 
 std::vector<FootprintCircle> RidgebackCoverCircles() {
   const double r = std::hypot(0.16, 0.3965);

@@ -10,27 +10,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct NamedType {
-  std::string_view name;
-  TrajectoryType type;
-};
-
-constexpr NamedType kTypeNames[] = {
-    {"line", TrajectoryType::kLine},       {"sine", TrajectoryType::kSine},
-    {"figure8", TrajectoryType::kFigure8}, {"square", TrajectoryType::kSquare},
-    {"ellipse", TrajectoryType::kEllipse}, {"spiral", TrajectoryType::kSpiral},
-    {"rotate", TrajectoryType::kRotate},   {"point", TrajectoryType::kPoint},
-};
-
-std::string ValidNames() {
-  std::string names = "[";
-  for (const NamedType& entry : kTypeNames) {
-    if (names.size() > 1) names += ", ";
-    names += entry.name;
-  }
-  return names + "]";
-}
-
 [[noreturn]] void ThrowField(std::string_view field, std::string_view expected, double got) {
   std::ostringstream msg;
   msg << "TrajectoryConfig." << field << ": expected " << expected << ", got " << got;
@@ -70,25 +49,16 @@ void SetLinear(const Vector3d& p0, const Vector3d& f, const Vector3d& f1, const 
 
 }  // namespace
 
-std::string_view ToString(TrajectoryType type) {
-  for (const NamedType& entry : kTypeNames) {
-    if (entry.type == type) return entry.name;
-  }
-  return "unknown";
-}
+std::string_view ToString(TrajectoryType type) { return kTrajectoryTypeNames.ToString(type); }
 
 TrajectoryType ParseTrajectoryType(std::string_view name) {
-  for (const NamedType& entry : kTypeNames) {
-    if (entry.name == name) return entry.type;
-  }
-  throw std::invalid_argument("unknown trajectory type '" + std::string(name) +
-                              "'; valid types: " + ValidNames());
+  return kTrajectoryTypeNames.Parse(name);
 }
 
 void ValidateTrajectoryConfig(const TrajectoryConfig& c) {
-  bool known = false;
-  for (const NamedType& entry : kTypeNames) known = known || entry.type == c.type;
-  if (!known) ThrowField("type", "one of " + ValidNames(), static_cast<double>(c.type));
+  if (!kTrajectoryTypeNames.Contains(c.type)) {
+    ThrowField("type", "one of " + kTrajectoryTypeNames.List(), static_cast<double>(c.type));
+  }
 
   CheckPositive("duration_s", c.duration_s);
   if (c.laps < 1) ThrowField("laps", "an integer >= 1", c.laps);

@@ -18,6 +18,7 @@
 #include "mm/control/arm_collision.h"
 #include "mm/control/controller_input.h"
 #include "mm/control/dims.h"
+#include "mm/control/enum_names.h"
 #include "mm/control/input_fault.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/limits.h"
@@ -35,6 +36,10 @@ enum class TaskMode {
   kAdmittance,  ///< admittance (7)
   kPush,        ///< pushing (13)-(15)
 };
+/// The scenario file's `task.mode` names.
+inline constexpr auto kTaskModeNames = MakeEnumNames<TaskMode>(
+    "task mode",
+    {{TaskMode::kPose, "pose"}, {TaskMode::kAdmittance, "admittance"}, {TaskMode::kPush, "push"}});
 std::string_view ToString(TaskMode mode);
 TaskMode ParseTaskMode(std::string_view name);  ///< throws std::invalid_argument listing names
 
@@ -43,6 +48,11 @@ enum class ManipulabilityMode {
   kObjective,   ///< (11) added to the objective of (4)
   kConstraint,  ///< the second QP (12)
 };
+/// The scenario file's `controller.manipulability` names.
+inline constexpr auto kManipulabilityModeNames = MakeEnumNames<ManipulabilityMode>(
+    "manipulability mode", {{ManipulabilityMode::kOff, "off"},
+                            {ManipulabilityMode::kObjective, "objective"},
+                            {ManipulabilityMode::kConstraint, "constraint"}});
 std::string_view ToString(ManipulabilityMode mode);
 ManipulabilityMode ParseManipulabilityMode(std::string_view name);
 
@@ -57,6 +67,14 @@ enum class Fallback {
   kSafeStop,  ///< an input is stale or implausible (watchdog.h): brake to rest at the accel limits
   kBackAway,  ///< the FT sensor froze in contact: the EE backs away along the last contact normal
 };
+/// The names of ControllerOutput::fallback (Python's `fallback`, the metrics' column names).
+inline constexpr auto kFallbackNames =
+    MakeEnumNames<Fallback>("fallback", {{Fallback::kNone, "none"},
+                                         {Fallback::kRelaxedObstacleRows, "relaxed_obstacle_rows"},
+                                         {Fallback::kStopTowardObstacles, "stop_toward_obstacles"},
+                                         {Fallback::kZeroCommand, "zero_command"},
+                                         {Fallback::kSafeStop, "safe_stop"},
+                                         {Fallback::kBackAway, "back_away"}});
 std::string_view ToString(Fallback fallback);
 
 /// Defaults are the paper's values: R = I9 (all experiments), Q = 100 I6 and Kp = I6 (full-pose

@@ -14,11 +14,17 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/enum_names.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
 
 enum class FootprintShape { kCircle, kBox, kCircles };
+/// The scenario file's `controller.obstacles.footprint` names.
+inline constexpr auto kFootprintShapeNames =
+    MakeEnumNames<FootprintShape>("footprint", {{FootprintShape::kCircle, "circle"},
+                                                {FootprintShape::kBox, "box"},
+                                                {FootprintShape::kCircles, "circles"}});
 std::string_view ToString(FootprintShape shape);
 
 /// One circle of a `circles` footprint, in the base frame.

@@ -11,6 +11,7 @@
 #include <array>
 #include <string_view>
 
+#include "mm/control/enum_names.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -19,8 +20,18 @@ namespace mm::control {
 /// drive the EE by force or pushing alone).
 enum class TrajectoryType { kLine, kSine, kFigure8, kSquare, kEllipse, kSpiral, kRotate, kPoint };
 
-/// Lower-case name: "line", "sine", "figure8", "square", "ellipse", "spiral", "rotate",
-/// "point".
+/// The scenario file's `task.trajectory.type` names.
+inline constexpr auto kTrajectoryTypeNames =
+    MakeEnumNames<TrajectoryType>("trajectory type", {{TrajectoryType::kLine, "line"},
+                                                      {TrajectoryType::kSine, "sine"},
+                                                      {TrajectoryType::kFigure8, "figure8"},
+                                                      {TrajectoryType::kSquare, "square"},
+                                                      {TrajectoryType::kEllipse, "ellipse"},
+                                                      {TrajectoryType::kSpiral, "spiral"},
+                                                      {TrajectoryType::kRotate, "rotate"},
+                                                      {TrajectoryType::kPoint, "point"}});
+
+/// Lower-case name (kTrajectoryTypeNames).
 std::string_view ToString(TrajectoryType type);
 
 /// Inverse of ToString. Throws std::invalid_argument naming the valid choices.

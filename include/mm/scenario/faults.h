@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <string_view>
 
+#include "mm/control/enum_names.h"
 #include "mm/sim/config.h"
 
 namespace mm::scenario {
@@ -23,9 +24,22 @@ enum class FaultType {
   kCommandDrop,     ///< each control period's command is lost with `probability`
   kLatencyJitter,   ///< each command's delay drawn in [1, max_ticks] control periods
 };
-inline constexpr int kNumFaultTypes = 11;
+/// The scenario file's `faults[].type` names.
+inline constexpr auto kFaultTypeNames = control::MakeEnumNames<FaultType>(
+    "fault type", {{FaultType::kLidarBlackout, "lidar_blackout"},
+                   {FaultType::kLidarGhosts, "lidar_ghosts"},
+                   {FaultType::kLidarOcclusion, "lidar_occlusion"},
+                   {FaultType::kFtSpike, "ft_spike"},
+                   {FaultType::kFtFreeze, "ft_freeze"},
+                   {FaultType::kFtBiasDrift, "ft_bias_drift"},
+                   {FaultType::kMocapDropout, "mocap_dropout"},
+                   {FaultType::kMocapJump, "mocap_jump"},
+                   {FaultType::kEncoderFreeze, "encoder_freeze"},
+                   {FaultType::kCommandDrop, "command_drop"},
+                   {FaultType::kLatencyJitter, "latency_jitter"}});
+inline constexpr int kNumFaultTypes = static_cast<int>(kFaultTypeNames.size());
 
-/// "lidar_blackout", ... (the scenario file's names).
+/// kFaultTypeNames' name of the type.
 std::string_view ToString(FaultType type);
 
 /// One fault: active for t in [t_s, t_s + duration_s). Only the parameters of its type are used.
