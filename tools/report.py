@@ -90,7 +90,8 @@ FIGURES = {
 # The per-tick health and tracking metrics every run has; figure tables show these last.
 GENERIC = ["rms_pos_err_mm", "max_pos_err_mm", "rms_ori_err_rad", "max_ori_err_rad",
            "mean_effort", "mean_manipulability", "qp_failures", "fallback_ticks",
-           "obstacle_row_ticks", "mean_qp_iterations", "max_qp_iterations", "ticks",
+           "relaxed_obstacle_rows_ticks", "stop_toward_obstacles_ticks", "watchdog_stop_ticks",
+           "back_away_ticks", "non_finite_q_ticks", "obstacle_row_ticks", "mean_qp_iterations", "max_qp_iterations", "ticks",
            "mujoco_warnings"]
 GENERIC_SHOWN = ["rms_pos_err_mm", "rms_ori_err_rad", "mean_manipulability", "qp_failures"]
 

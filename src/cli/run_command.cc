@@ -36,9 +36,12 @@ struct RunArgs {
 
 // The one-line summary and the metrics table of a finished run, on stdout.
 void PrintSummary(const RunSummary& r) {
-  std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, %ld QP failures\n",
-              r.name.c_str(), r.sim_time_s, r.wall_time_s,
-              RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.qp_failures);
+  std::printf(
+      "%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, status %s (%ld QP "
+      "failures, %ld watchdog stops)\n",
+      r.name.c_str(), r.sim_time_s, r.wall_time_s,
+      RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.status.c_str(), r.qp_failures,
+      r.watchdog_stops);
   if (!r.metrics.empty()) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& [name, value] : r.metrics) rows.push_back({name, FormatValue(value)});

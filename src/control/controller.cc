@@ -146,6 +146,7 @@ bool WholeBodyController::SolveQp1WithFallbacks() {
       iterations += s->iterations;
     }
   }
+  out_.qp1_solved = true;
   out_.qp1_status = s->status;
   out_.qp1_iterations = iterations;
   if (s->status != QpStatus::kOptimal || !s->x.allFinite()) return false;
@@ -254,6 +255,7 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   const ControllerInput& in = watchdog_.Check(raw, u_prev);
   out_.input_faults = watchdog_.faults() & relevant_faults_;
   out_.fallback = Fallback::kNone;
+  out_.qp1_solved = false;
   out_.qp2_solved = false;
   out_.qp2_iterations = 0;
   out_.num_active = 0;

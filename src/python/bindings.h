@@ -85,8 +85,8 @@ class Controller {
 struct Result {
   py::dict metrics;     // name -> float, in metrics.csv's order
   py::dict timeseries;  // column name -> (rows,) float64
-  std::string status;   // "ok", or "qp_failures" when some QP1 was not optimal
-  long ticks = 0, qp_failures = 0;
+  std::string status;   // RunSummary::status: "ok", "qp_failures", "watchdog_stop", ...
+  long ticks = 0, qp_failures = 0, watchdog_stops = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
 };
 

@@ -135,6 +135,8 @@ void BindController(py::module_& m) {
       .def_property_readonly("qp_status", [](const ControllerOutput& o) {
         return std::string(ToString(o.qp1_status)); }, "QP (4)'s status")
       .def_readonly("qp_iterations", &ControllerOutput::qp1_iterations)
+      .def_readonly("qp_solved", &ControllerOutput::qp1_solved,
+                    "QP (4) ran this tick (False: the watchdog's safe stop, or q not finite)")
       .def_readonly("qp2_solved", &ControllerOutput::qp2_solved)
       .def_property_readonly("qp2_status", [](const ControllerOutput& o) {
         return std::string(ToString(o.qp2_status)); })

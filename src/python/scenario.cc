@@ -83,8 +83,9 @@ Result TimeseriesRecorder::ToResult(const scenario::RunSummary& summary,
   }
   r.ticks = summary.ticks;
   r.qp_failures = summary.qp_failures;
+  r.watchdog_stops = summary.watchdog_stops;
   r.sim_time_s = summary.sim_time_s;
-  r.status = summary.qp_failures == 0 ? "ok" : "qp_failures";
+  r.status = summary.status;
   return r;
 }
 
@@ -122,9 +123,17 @@ void BindScenario(py::module_& m) {
       .def_readonly("metrics", &Result::metrics, "dict name -> float, as metrics.csv")
       .def_readonly("timeseries", &Result::timeseries,
                     "dict column -> (rows,) float64 array, as timeseries.csv's columns")
-      .def_readonly("status", &Result::status, "'ok', or 'qp_failures' (see qp_failures)")
+      .def_readonly("status", &Result::status,
+                    "'ok' when every tick solved the QP as posed; else the worst that happened: "
+                    "'qp_failures' (the solver was asked and failed), 'non_finite_q', "
+                    "'watchdog_stop' (a stale or implausible input: braked, no QP), 'back_away' "
+                    "(the FT froze in contact), 'obstacle_fallback' (obstacle rows relaxed); "
+                    "metrics has each count")
       .def_readonly("ticks", &Result::ticks)
-      .def_readonly("qp_failures", &Result::qp_failures)
+      .def_readonly("qp_failures", &Result::qp_failures,
+                    "ticks on which the QP was solved and gave no usable solution")
+      .def_readonly("watchdog_stops", &Result::watchdog_stops,
+                    "ticks on which the watchdog braked the robot (no QP solved)")
       .def_readonly("sim_time_s", &Result::sim_time_s)
       .def_readonly("wall_time_s", &Result::wall_time_s);
 

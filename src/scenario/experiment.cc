@@ -327,7 +327,9 @@ RunSummary Experiment::Finish() {
     metric->Write(&summary.metrics);
   }
   summary.ticks = tracking_->ticks();
-  summary.qp_failures = tracking_->qp_failures();
+  summary.qp_failures = tracking_->health().qp_failures();
+  summary.watchdog_stops = tracking_->health().watchdog_stops();
+  summary.status = std::string(tracking_->health().Status());
   summary.sim_time_s = end.t;
   if (timeseries_) {
     timeseries_->Commit();

@@ -14,8 +14,7 @@ void TrackingMetrics::Add(const TickRecord& tick) {
   max_ori_ = std::max(max_ori_, tick.ori_err_rad);
   sum_effort_ += out.u.norm();
   sum_manipulability_ += out.manipulability;
-  qp_failures_ += out.qp1_status != control::QpStatus::kOptimal;
-  fallbacks_ += out.fallback != control::Fallback::kNone;
+  health_.Add(out);
   const long iterations = out.qp1_iterations + out.qp2_iterations;
   qp_iterations_ += iterations;
   max_qp_iterations_ = std::max(max_qp_iterations_, iterations);
@@ -31,8 +30,9 @@ void TrackingMetrics::Write(Metrics* out) const {
                               {"max_ori_err_rad", max_ori_},
                               {"mean_effort", sum_effort_ / n},
                               {"mean_manipulability", sum_manipulability_ / n},
-                              {"qp_failures", static_cast<double>(qp_failures_)},
-                              {"fallback_ticks", static_cast<double>(fallbacks_)},
+                          });
+  health_.Write(out);
+  out->insert(out->end(), {
                               {"obstacle_row_ticks", static_cast<double>(obstacle_row_ticks_)},
                               {"mean_qp_iterations", qp_iterations_ / n},
                               {"max_qp_iterations", static_cast<double>(max_qp_iterations_)},

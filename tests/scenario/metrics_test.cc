@@ -23,6 +23,7 @@ TickRecord TrackingTick(double pos_err_m, double ori_err_rad,
 TEST(TrackingMetrics, RmsMaxMeansAndHealthOfThreeTicks) {
   TrackingMetrics metrics;
   control::ControllerOutput out;
+  out.qp1_solved = true;
   out.qp1_status = control::QpStatus::kOptimal;
   out.u = control::Vector9d::Zero();
   out.u[0] = 3.0;
@@ -32,12 +33,14 @@ TEST(TrackingMetrics, RmsMaxMeansAndHealthOfThreeTicks) {
   metrics.Add(TrackingTick(0.001, 0.1, out));
   out.num_obstacle_rows = 2;
   out.qp2_iterations = 3;  // 2 + 3 = 5 iterations this tick
+  out.qp1_status = control::QpStatus::kInfeasible;  // the solver failed: a QP failure
   out.fallback = control::Fallback::kZeroCommand;
   metrics.Add(TrackingTick(0.002, 0.2, out));
-  out.qp1_status = control::QpStatus::kInfeasible;
+  out.qp1_solved = false;  // the watchdog stopped the robot: no QP, so no QP failure
+  out.qp1_status = control::QpStatus::kBadInput;
   out.u.setZero();
   out.num_obstacle_rows = 0;
-  out.fallback = control::Fallback::kNone;
+  out.fallback = control::Fallback::kSafeStop;
   out.qp1_iterations = out.qp2_iterations = 0;
   metrics.Add(TrackingTick(0.002, 0.2, out));
 
@@ -49,13 +52,15 @@ TEST(TrackingMetrics, RmsMaxMeansAndHealthOfThreeTicks) {
   EXPECT_NEAR(Get(m, "mean_effort"), 10.0 / 3.0, 1e-12);
   EXPECT_NEAR(Get(m, "mean_manipulability"), 0.2, 1e-12);
   EXPECT_EQ(Get(m, "qp_failures"), 1.0);
-  EXPECT_EQ(Get(m, "fallback_ticks"), 1.0);
+  EXPECT_EQ(Get(m, "fallback_ticks"), 2.0);
+  EXPECT_EQ(Get(m, "watchdog_stop_ticks"), 1.0);
   EXPECT_EQ(Get(m, "obstacle_row_ticks"), 1.0);
   EXPECT_NEAR(Get(m, "mean_qp_iterations"), 7.0 / 3.0, 1e-12);
   EXPECT_EQ(Get(m, "max_qp_iterations"), 5.0);
   EXPECT_EQ(Get(m, "ticks"), 3.0);
   EXPECT_EQ(metrics.ticks(), 3);
   EXPECT_EQ(metrics.qp_failures(), 1);
+  EXPECT_EQ(metrics.health().watchdog_stops(), 1);
 }
 
 TEST(TrackingMetrics, NoTicksGiveZerosNotNaN) {

@@ -114,7 +114,10 @@ struct ControllerOutput {
   Pose X_WE;                          ///< measured EE pose
   Vector6d pose_error = Vector6d::Zero();  ///< dP of (5)
   double manipulability = 0.0;             ///< m(q) of (9)
-  QpStatus qp1_status = QpStatus::kBadInput;
+  /// QP (4) was solved this tick; false when no QP ran (the watchdog's safe stop, a q that is
+  /// not finite), so that a stop by design is not counted as a solver failure.
+  bool qp1_solved = false;
+  QpStatus qp1_status = QpStatus::kBadInput;  ///< kBadInput when !qp1_solved
   int qp1_iterations = 0;
   bool qp2_solved = false;  ///< the Constraint form ran this tick
   QpStatus qp2_status = QpStatus::kBadInput;

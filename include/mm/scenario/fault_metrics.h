@@ -1,4 +1,4 @@
-// How a run gets through its injected faults (issue 11): from the first fault's start t0 to
+// How a run gets through its injected faults: from the first fault's start t0 to
 // the last fault's end t1, how soon the controller noticed, how soon the TRUE robot was at
 // rest, how soon it resumed, and what it did meanwhile (force, command, tracking after).
 #pragma once

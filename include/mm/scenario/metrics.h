@@ -1,9 +1,11 @@
 // Per-run metrics of the paper's tables: RMS EE position and orientation error (Table I),
 // mean control effort ||u|| (Table II), plus the health of the controller (QP failures,
-// fallbacks) and of the simulation (non-finite commands, MuJoCo warnings).
+// fallbacks, watchdog stops: controller_health.h) and of the simulation (non-finite commands,
+// MuJoCo warnings).
 #pragma once
 
 #include "mm/control/controller.h"
+#include "mm/scenario/controller_health.h"
 #include "mm/scenario/metric_accumulator.h"
 
 namespace mm::scenario {
@@ -14,12 +16,15 @@ class TrackingMetrics : public MetricAccumulator {
   /// Reads pos_err_m, ori_err_rad (ground truth at the tick's time) and the output.
   void Add(const TickRecord& tick) override;
 
-  /// rms/max_pos_err_mm, rms/max_ori_err_rad, mean_effort, mean_manipulability, qp_failures,
-  /// fallback_ticks, obstacle_row_ticks, mean/max_qp_iterations, ticks (zeros without ticks).
+  /// rms/max_pos_err_mm, rms/max_ori_err_rad, mean_effort, mean_manipulability, the
+  /// ControllerHealth columns (qp_failures, fallback_ticks, ...), obstacle_row_ticks,
+  /// mean/max_qp_iterations, ticks (zeros without ticks).
   void Write(Metrics* out) const override;
 
   long ticks() const { return ticks_; }
-  long qp_failures() const { return qp_failures_; }  ///< ticks whose QP1 was not optimal
+  const ControllerHealth& health() const { return health_; }
+  /// Ticks on which QP1 was solved and gave no usable solution (ControllerHealth).
+  long qp_failures() const { return health_.qp_failures(); }
 
  private:
   long ticks_ = 0;
@@ -27,8 +32,7 @@ class TrackingMetrics : public MetricAccumulator {
   double sum_ori_sq_ = 0.0, max_ori_ = 0.0;
   double sum_effort_ = 0.0;
   double sum_manipulability_ = 0.0;
-  long qp_failures_ = 0;
-  long fallbacks_ = 0;
+  ControllerHealth health_;
   long qp_iterations_ = 0;
   long max_qp_iterations_ = 0;
   long obstacle_row_ticks_ = 0;

@@ -77,7 +77,11 @@ struct RunSummary {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   long ticks = 0;
-  long qp_failures = 0;  ///< ticks whose QP1 was not optimal (fallbacks included)
+  long qp_failures = 0;     ///< ticks on which QP1 was solved and failed (controller_health.h)
+  long watchdog_stops = 0;  ///< ticks on which the watchdog braked the robot (no QP solved)
+  /// "ok", or the worst the controller did (ControllerHealth::Status): "qp_failures",
+  /// "watchdog_stop", ...
+  std::string status = "ok";
 };
 
 /// The scenario's simulated world: its sim section with the scene's MJCF inserted, not yet
