@@ -100,3 +100,23 @@ def test_run_releases_the_gil(figure8):
     worker.join()
     assert results and results[0].ticks == 15000
     assert longest < 0.5 * results[0].wall_time_s, (longest, results[0].wall_time_s)
+
+
+def test_status_tells_a_watchdog_stop_from_a_solver_failure():
+    from conftest import SOURCE_DIR
+    paper = SOURCE_DIR / "scenarios/paper"
+    # A 3 s mocap dropout while pressing on the table: the watchdog brakes, no QP is asked.
+    dropout = mmsim.run(mmsim.load_scenario(
+        str(paper / "fig6_force_regulation.yaml"),
+        overrides=["duration_s=16", "faults=[{type: mocap_dropout, t_s: 12, duration_s: 3}]"]))
+    assert dropout.status == "watchdog_stop"
+    assert dropout.qp_failures == 0 and dropout.metrics["qp_failures"] == 0
+    assert dropout.watchdog_stops == dropout.metrics["watchdog_stop_ticks"]
+    assert abs(dropout.watchdog_stops - (3.0 - 0.05) / 0.008) <= 1
+    # One active-set change per solve cannot meet the slalom's obstacle rows: the solver fails.
+    starved = mmsim.run(mmsim.load_scenario(
+        str(paper / "fig8_slalom.yaml"),
+        overrides=["duration_s=6", "controller.qp.max_iterations=1",
+                   "controller.qp.warm_start=false"]))
+    assert starved.status == "qp_failures"
+    assert starved.qp_failures > 0 and starved.watchdog_stops == 0

@@ -23,7 +23,7 @@ def step_by_hand(scenario):
     while not world.done:
         m = world.measure()
         out = controller.update(mmsim.ControllerInput.from_measurement(m, world.reference()))
-        assert out.qp_status == "optimal" and out.fallback == "none"
+        assert out.qp_status == "optimal" and out.fallback == "none" and out.qp_solved
         qs.append(world.true_q())
         us.append(out.u)
         world.apply(out.u)
@@ -211,6 +211,7 @@ def test_odd_input_never_crashes(short):
     bad.q = np.full(9, np.inf)
     out = controller.update(bad)  # a per-tick problem is a status, not an exception
     assert np.all(np.isfinite(out.u))
+    assert out.fallback == "zero_command" and not out.qp_solved  # no QP without a finite q
     with pytest.raises(TypeError):
         controller.update("input")
 
