@@ -31,6 +31,19 @@ unsigned RelevantFaults(const ControllerConfig& c) {
   return bits;
 }
 
+// The diagnostics a tick that ends early (a fallback) must not carry over from the last one.
+void ClearTick(ControllerOutput* out) {
+  out->fallback = Fallback::kNone;
+  out->qp1_solved = false;
+  out->qp2_solved = false;
+  out->qp2_iterations = 0;
+  out->num_active = 0;
+  out->num_obstacle_rows = 0;
+  out->num_arm_rows = 0;
+  out->min_arm_distance_m = std::numeric_limits<double>::infinity();
+  out->joint_dampers_active = 0;
+}
+
 // Faults after which nothing the controller computes can be trusted: brake to rest.
 constexpr unsigned kStopFaults =
     kBaseStale | kBaseJump | kJointsStale | kJointFrozen | kWrenchStale | kObstaclesStale;
@@ -254,15 +267,7 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   const Vector9d u_prev = out_.u;
   const ControllerInput& in = watchdog_.Check(raw, u_prev);
   out_.input_faults = watchdog_.faults() & relevant_faults_;
-  out_.fallback = Fallback::kNone;
-  out_.qp1_solved = false;
-  out_.qp2_solved = false;
-  out_.qp2_iterations = 0;
-  out_.num_active = 0;
-  out_.num_obstacle_rows = 0;
-  out_.num_arm_rows = 0;
-  out_.min_arm_distance_m = std::numeric_limits<double>::infinity();
-  out_.joint_dampers_active = 0;
+  ClearTick(&out_);
   out_.push_contact = push_.in_contact();  // kept through a fallback tick
   out_.n_push = push_.n_push();
 

@@ -77,7 +77,9 @@ control::ControllerOutput Controller::Update(Input& input) {
   return controller_.Update(in);
 }
 
-void BindController(py::module_& m) {
+namespace {
+
+void BindInput(py::module_& m) {
   py::class_<Input>(m, "ControllerInput",
                     "One control period's input: measurements, obstacles and the reference.")
       .def(py::init<>())
@@ -126,7 +128,9 @@ void BindController(py::module_& m) {
           "[x, y, r] or (n, 5)")
       .def_property_readonly("num_solids", [](const Input& in) { return in.solids.size(); },
                              "the arm's known solids (table, barrel) from the measurement");
+}
 
+void BindOutput(py::module_& m) {
   py::class_<ControllerOutput>(m, "ControllerOutput", "u and the diagnostics of one Update.")
       .def_readonly("u", &ControllerOutput::u, "(9,) base (vx, vy, wz) in the base frame, arm rates")
       .def_readonly("V_ref", &ControllerOutput::V_ref, "(6,) the reference twist of (4)")
@@ -154,7 +158,13 @@ void BindController(py::module_& m) {
       .def_readonly("push_contact", &ControllerOutput::push_contact, "the push task's contact")
       .def_readonly("n_push", &ControllerOutput::n_push, "(2,) the push direction")
       .def_readonly("solve_time_s", &ControllerOutput::solve_time_s);
+}
 
+}  // namespace
+
+void BindController(py::module_& m) {
+  BindInput(m);
+  BindOutput(m);
   py::class_<Controller>(m, "Controller",
                          "The whole-body controller configured by a scenario's controller "
                          "section (the scenario's task, weights, limits, control period).")
