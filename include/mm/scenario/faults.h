@@ -1,4 +1,4 @@
-// Sensor and actuation faults a scenario can inject (the `faults:` list, issue 11). Each fault
+// Sensor and actuation faults a scenario can inject (the `faults:` list). Each fault
 // acts on what the controller sees or on the command it sends, never on the ground truth the
 // run records; FaultInjector (fault_injector.h) applies them, seeded from the scenario's seed.
 #pragma once
