@@ -17,25 +17,6 @@ int NumRows(const ControllerConfig& c) {
   return c.max_obstacle_rows + (c.arm_avoidance.enabled ? c.max_arm_rows : 0);
 }
 
-template <typename Enum, size_t N>
-Enum ParseName(std::string_view name, const std::array<std::pair<std::string_view, Enum>, N>& table,
-               std::string_view what) {
-  std::string valid;
-  for (const auto& [text, value] : table) {
-    if (text == name) return value;
-    valid += (valid.empty() ? "" : ", ") + std::string(text);
-  }
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + std::string(name) +
-                              "'; valid: [" + valid + "]");
-}
-
-constexpr std::array<std::pair<std::string_view, TaskMode>, 3> kTaskModes{
-    {{"pose", TaskMode::kPose}, {"admittance", TaskMode::kAdmittance}, {"push", TaskMode::kPush}}};
-constexpr std::array<std::pair<std::string_view, ManipulabilityMode>, 3> kManipulabilityModes{
-    {{"off", ManipulabilityMode::kOff},
-     {"objective", ManipulabilityMode::kObjective},
-     {"constraint", ManipulabilityMode::kConstraint}}};
-
 void Require(bool ok, const std::string& field, const std::string& expectation) {
   if (!ok) throw std::invalid_argument("ControllerConfig." + field + ": expected " + expectation);
 }
@@ -50,45 +31,36 @@ unsigned RelevantFaults(const ControllerConfig& c) {
   return bits;
 }
 
+// The diagnostics a tick that ends early (a fallback) must not carry over from the last one.
+void ClearTick(ControllerOutput* out) {
+  out->fallback = Fallback::kNone;
+  out->qp1_solved = false;
+  out->qp2_solved = false;
+  out->qp2_iterations = 0;
+  out->num_active = 0;
+  out->num_obstacle_rows = 0;
+  out->num_arm_rows = 0;
+  out->min_arm_distance_m = std::numeric_limits<double>::infinity();
+  out->joint_dampers_active = 0;
+}
+
 // Faults after which nothing the controller computes can be trusted: brake to rest.
 constexpr unsigned kStopFaults =
     kBaseStale | kBaseJump | kJointsStale | kJointFrozen | kWrenchStale | kObstaclesStale;
 
 }  // namespace
 
-std::string_view ToString(TaskMode mode) {
-  for (const auto& [text, value] : kTaskModes)
-    if (value == mode) return text;
-  return "?";
-}
-TaskMode ParseTaskMode(std::string_view name) { return ParseName(name, kTaskModes, "task mode"); }
+std::string_view ToString(TaskMode mode) { return kTaskModeNames.ToString(mode); }
+TaskMode ParseTaskMode(std::string_view name) { return kTaskModeNames.Parse(name); }
 
 std::string_view ToString(ManipulabilityMode mode) {
-  for (const auto& [text, value] : kManipulabilityModes)
-    if (value == mode) return text;
-  return "?";
+  return kManipulabilityModeNames.ToString(mode);
 }
 ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
-  return ParseName(name, kManipulabilityModes, "manipulability mode");
+  return kManipulabilityModeNames.Parse(name);
 }
 
-std::string_view ToString(Fallback fallback) {
-  switch (fallback) {
-    case Fallback::kNone:
-      return "none";
-    case Fallback::kRelaxedObstacleRows:
-      return "relaxed_obstacle_rows";
-    case Fallback::kStopTowardObstacles:
-      return "stop_toward_obstacles";
-    case Fallback::kZeroCommand:
-      return "zero_command";
-    case Fallback::kSafeStop:
-      return "safe_stop";
-    case Fallback::kBackAway:
-      return "back_away";
-  }
-  return "?";
-}
+std::string_view ToString(Fallback fallback) { return kFallbackNames.ToString(fallback); }
 
 void Validate(const ControllerConfig& c) {
   Require(std::isfinite(c.dt) && c.dt > 0.0, "dt",
@@ -187,6 +159,7 @@ bool WholeBodyController::SolveQp1WithFallbacks() {
       iterations += s->iterations;
     }
   }
+  out_.qp1_solved = true;
   out_.qp1_status = s->status;
   out_.qp1_iterations = iterations;
   if (s->status != QpStatus::kOptimal || !s->x.allFinite()) return false;
@@ -289,28 +262,12 @@ void WholeBodyController::BoundForce(const ControllerInput& in, Vector6d* V_ref)
   if (into > 0.0) V_ref->head<3>() -= into * n;
 }
 
-namespace {
-
-// Cleared at the start of each tick: a tick that ends early (a fallback) reports them so.
-void ClearTickDiagnostics(ControllerOutput* out) {
-  out->fallback = Fallback::kNone;
-  out->qp2_solved = false;
-  out->qp2_iterations = 0;
-  out->num_active = 0;
-  out->num_obstacle_rows = 0;
-  out->num_arm_rows = 0;
-  out->min_arm_distance_m = std::numeric_limits<double>::infinity();
-  out->joint_dampers_active = 0;
-}
-
-}  // namespace
-
 const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) {
   using Clock = std::chrono::steady_clock;
   const Vector9d u_prev = out_.u;
   const ControllerInput& in = watchdog_.Check(raw, u_prev);
   out_.input_faults = watchdog_.faults() & relevant_faults_;
-  ClearTickDiagnostics(&out_);
+  ClearTick(&out_);
   out_.push_contact = push_.in_contact();  // kept through a fallback tick
   out_.n_push = push_.n_push();
 

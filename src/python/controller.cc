@@ -139,6 +139,8 @@ void BindOutput(py::module_& m) {
       .def_property_readonly("qp_status", [](const ControllerOutput& o) {
         return std::string(ToString(o.qp1_status)); }, "QP (4)'s status")
       .def_readonly("qp_iterations", &ControllerOutput::qp1_iterations)
+      .def_readonly("qp_solved", &ControllerOutput::qp1_solved,
+                    "QP (4) ran this tick (False: the watchdog's safe stop, or q not finite)")
       .def_readonly("qp2_solved", &ControllerOutput::qp2_solved)
       .def_property_readonly("qp2_status", [](const ControllerOutput& o) {
         return std::string(ToString(o.qp2_status)); })
@@ -158,7 +160,11 @@ void BindOutput(py::module_& m) {
       .def_readonly("solve_time_s", &ControllerOutput::solve_time_s);
 }
 
-void BindControllerClass(py::module_& m) {
+}  // namespace
+
+void BindController(py::module_& m) {
+  BindInput(m);
+  BindOutput(m);
   py::class_<Controller>(m, "Controller",
                          "The whole-body controller configured by a scenario's controller "
                          "section (the scenario's task, weights, limits, control period).")
@@ -175,14 +181,6 @@ void BindControllerClass(py::module_& m) {
            "One control period: the ControllerOutput (u, QP status, fallback, iterations).")
       .def("reset", &Controller::Reset)
       .def_property_readonly("dt", &Controller::dt, "s, the control period");
-}
-
-}  // namespace
-
-void BindController(py::module_& m) {
-  BindInput(m);
-  BindOutput(m);
-  BindControllerClass(m);
 }
 
 }  // namespace mm::python
