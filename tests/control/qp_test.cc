@@ -32,7 +32,7 @@ namespace mm::control {
 // general path (the Householder factor of the equalities) on the same problems.
 class QpSolverTester {
  public:
-  static void UseGramPath(QpSolver* solver, bool on) { solver->gram_path_ = on; }
+  static void UseGramPath(QpSolver* solver, bool on) { solver->UseGramPath(on); }
 };
 
 namespace {

@@ -15,10 +15,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string_view>
 #include <vector>
 
 namespace mm::control {
+
+namespace qp {
+class Workspace;  // src/control/qp/workspace.h
+}  // namespace qp
 
 enum class QpStatus {
   kOptimal,         ///< x satisfies the KKT conditions to the solver's tolerance
@@ -80,8 +85,13 @@ struct QpSolution {
 
 class QpSolver {
  public:
-  QpSolver() = default;
+  QpSolver();  ///< n = 0: Setup before the first useful Solve
   QpSolver(int n, int max_in, int max_eq, QpSettings settings = {});
+  ~QpSolver();
+  QpSolver(const QpSolver& other);  ///< a deep copy, warm start included
+  QpSolver& operator=(const QpSolver& other);
+  QpSolver(QpSolver&& other) noexcept;  ///< the moved-from solver may only be assigned to
+  QpSolver& operator=(QpSolver&& other) noexcept;
 
   /// Allocates for problems of n variables with up to max_in inequality rows and max_eq
   /// equality rows. Clears the warm start. Problems must have exactly n variables (x keeps
@@ -105,109 +115,15 @@ class QpSolver {
 
  private:
   friend class QpSolverTester;  // tests/control/qp_test.cc: switches the fast paths off
-  // Goldfarb-Idnani dual active set (Math. Programming 27, 1983). All constraints are held in
-  // the form n_c' x >= b_c; internal ids: [0, n) lower bounds, [n, 2n) upper bounds,
-  // 2n + j the general row j of normals_ (inequality rows first, then equalities), decoded
-  // in one place (src/control/qp/qp_internal.h). The factor's update and downdate live in
-  // src/control/qp/factor.cc.
-  // Active constraints' normals N (n x q) are factored as L^-1 N = Q [R; 0] with H = L L', and
-  // J = L^-T Q is kept explicitly, so the primal step is z = J2 J2' n_p and the dual step
-  // r = R^-1 J1' n_p. All buffers below are raw arrays sized in Setup, so Solve never
-  // allocates; column-major n x n unless stated.
-  enum class Outcome { kOptimal, kInfeasible, kIterationLimit };
-
-  // Each step is a template on the problem size N, instantiated for N = 9 (the controller's
-  // size: loops of known length unroll and vectorise) and N = 0 (any n, read from n_).
-  template <int N>
-  QpStatus SolveImpl(const QpProblem& problem);
-  template <int N>
-  QpStatus Prepare(const QpProblem& problem);  // checks, copies, factors H
-  template <int N>
-  void EnsureJ0();  // J0 = L^-T, once per factorisation of H
-  template <int N>
-  void FormJ();  // J = J0 P_0.. (lazily: most ticks never need it)
-  template <int N>
-  void ResetActive();  // x = x0, empty working set
-  template <int N>
-  Outcome Run(bool warm);  // one attempt from x0 (cold) or the warm set
-  template <int N>
-  bool AddEqualities(bool defer_solve);  // false: inconsistent equalities
-  template <int N>
-  void SolveEqualities();  // x, u on the equalities alone, from their factor
-  template <int N>
-  bool WorkingSetByGram(bool warm);  // H diagonal: equalities + warm set by LDL' of N'H^-1 N
-  template <int N>
-  bool LoadWarmSet();  // previous working set, repaired; false: limit hit
-  template <int N>
-  int MostViolated(double* xnorm) const;  // -1 if none; xnorm = ||x||_inf
-  template <int N>
-  Outcome Iterate();  // the dual active-set loop
-  template <int N>
-  void ComputeD(int c);  // d = J' n_c
-  template <int N>
-  double NormalDot(int c, const double* v) const;  // n_c' v
-  template <int N>
-  double Rhs(int c) const;  // b_c
-  template <int N>
-  bool IsVacuous(int c) const;  // an infinite bound or a zero row: never binds
-  template <int N>
-  double D2Squared(double* d1sq) const;  // |d2|^2 (and |d1|^2)
-  template <int N>
-  void AddToFactor(int c);  // appends c; d_ must hold J' n_c
-  template <int N>
-  void ApplyReflectorToJ(int q, const double* v, double tau);
-  template <int N>
-  void DropFromFactor(int k);  // removes working-set position k
-  template <int N>
-  void SolveOnWorkingSet();  // x, u from the current factors directly
-  template <int N>
-  void WorkingSetMultipliers();  // w = R^-T (b - N' x0), u = R^-1 w
-  template <int N>
-  void WriteSolution(QpStatus status);
+  void UseGramPath(bool on);
 
   QpSettings settings_;
-  int n_ = 0, max_in_ = 0, max_eq_ = 0;
-  int num_in_ = 0, num_eq_ = 0;  // of the problem being solved
-  QpSolution solution_;
-
-  std::vector<double> h_cache_;  // n x n: the H whose factor L_ / J0_ hold
-  bool h_cache_valid_ = false;
-  bool gram_path_ = true;            // WorkingSetByGram allowed (off only in tests)
-  bool h_diagonal_ = false;         // H (so L and J0) diagonal: the hierarchical stage's 2 R
-  std::vector<double> L_;           // n x n lower Cholesky factor of H (column-major)
-  std::vector<double> l_inv_diag_;  // n: 1 / L(i, i)
-  std::vector<double> J0_;          // n x n, L^-T (upper triangular), valid if j0_valid_
-  bool j0_valid_ = false;
-  std::vector<double> J_;            // n x n, L^-T Q for the current working set
-  bool j_ready_ = false;             // J_ formed in this Solve
-  bool eq_solve_pending_ = false;    // the equalities are factored but x, u not yet solved
-  bool ws_solved_ = false;           // x_, u_ are SolveOnWorkingSet's for the current factor
-  std::vector<double> R_;            // n x n upper triangular (column j: working-set entry j)
-  std::vector<double> V_;            // n x n: column j the equality phase's reflector j (rows j..)
-  std::vector<double> tau_;          // n: its scale
-  std::vector<double> eq_d_;         // n x max_eq: the equality phase's columns J0' a_k
-  std::vector<double> gram_n_, gram_w_;  // n x n: WorkingSetByGram's bound normals, H^-1 N
-  std::vector<const double*> gram_ptr_;  // n: its normals
-  std::vector<double> gram_norm_;        // n: their norms
-  int refl_count_ = 0;               // reflectors not yet applied to J (J not formed)
-  std::vector<double> normals_;      // (max_in + max_eq) x n, row-major, n' x >= b form
-  std::vector<double> rhs_;          // max_in + max_eq
-  std::vector<double> sq_norm_;      // max_in + max_eq: ||n_c||^2 (0: a zero row, skipped)
-  std::vector<double> g_, lb_, ub_;  // n
-  std::vector<double> x0_, x_;       // n: unconstrained minimiser, current iterate
-  std::vector<double> d_, z_, r_, w_;   // n: J' n_p, primal step, dual step, scratch
-  std::vector<double> u_;               // n: multipliers of the working set (n' x >= b form)
-  std::vector<int> work_;               // n: constraint id at each working-set position
-  std::vector<unsigned char> in_work_;  // 2n + max_in + max_eq: 1 in the working set,
-                                        // 2 set aside as redundant with it
-  bool set_aside_ = false;              // some in_work_ entry is 2
-  int q_ = 0;                           // working-set size
-  int q_eq_ = 0;                        // the first q_eq_ entries are equalities (never dropped)
-  int changes_ = 0;                     // working-set additions + removals of inequalities
-
-  std::vector<int> warm_active_;  // previous optimal inequality working set (internal ids)
-  int warm_count_ = 0;
-  int warm_num_in_ = -1, warm_num_eq_ = -1;  // the row counts it belongs to
+  // The buffers and the steps of the method (src/control/qp/workspace.h). Held through a
+  // pointer so that this header shows only the API: Solve dereferences it once and every step
+  // then runs as a member of the workspace, so the indirection costs one load per Solve, and
+  // the buffers were on the heap already (sized at Setup). A fixed opaque member (aligned bytes
+  // here) would save that load but pin the workspace's size in the public header.
+  std::unique_ptr<qp::Workspace> workspace_;
 };
 
 }  // namespace mm::control

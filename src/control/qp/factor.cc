@@ -8,17 +8,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "qp_internal.h"
+#include "workspace.h"
 
-namespace mm::control {
-
-using qp_internal::Dim;
-using qp_internal::Dot;
-using qp_internal::kSetAside;
-using qp_internal::MakeReflector;
+namespace mm::control::qp {
 
 template <int N>
-void QpSolver::EnsureJ0() {
+void Workspace::EnsureJ0() {
   const int n = Dim<N>(n_);
   if (!j0_valid_) {
     // J0 = L^-T: column j solves L' c = e_j, upper triangular.
@@ -39,7 +34,7 @@ void QpSolver::EnsureJ0() {
 }
 
 template <int N>
-void QpSolver::FormJ() {
+void Workspace::FormJ() {
   const int n = Dim<N>(n_);
   EnsureJ0<N>();
   std::memcpy(J_.data(), J0_.data(), sizeof(double) * n * n);
@@ -50,7 +45,7 @@ void QpSolver::FormJ() {
 }
 
 template <int N>
-void QpSolver::ApplyReflectorToJ(int q, const double* v, double tau) {
+void Workspace::ApplyReflectorToJ(int q, const double* v, double tau) {
   // J2 <- J2 (I - tau v v') on columns q..n-1: w = J2 v column by column (contiguous), then
   // J2 -= tau w v'.
   const int n = Dim<N>(n_);
@@ -70,7 +65,7 @@ void QpSolver::ApplyReflectorToJ(int q, const double* v, double tau) {
 }
 
 template <int N>
-void QpSolver::AddToFactor(int c) {
+void Workspace::AddToFactor(int c) {
   const int n = Dim<N>(n_);
   const int q = q_;
   double* __restrict R = R_.data();
@@ -90,7 +85,7 @@ void QpSolver::AddToFactor(int c) {
 }
 
 template <int N>
-void QpSolver::DropFromFactor(int k) {
+void Workspace::DropFromFactor(int k) {
   const int n = Dim<N>(n_);
   double* __restrict J = J_.data();
   double* __restrict R = R_.data();
@@ -134,15 +129,13 @@ void QpSolver::DropFromFactor(int k) {
   }
 }
 
-// The two sizes QpSolver::Solve dispatches to (qp.cc): the controller's and any n.
-#define MM_QP_INSTANTIATE_FACTOR(N)                              \
-  template void QpSolver::EnsureJ0<N>();                         \
-  template void QpSolver::FormJ<N>();                            \
-  template void QpSolver::ApplyReflectorToJ<N>(int, const double*, double); \
-  template void QpSolver::AddToFactor<N>(int);                   \
-  template void QpSolver::DropFromFactor<N>(int);
-MM_QP_INSTANTIATE_FACTOR(qp_internal::kFixedN)
-MM_QP_INSTANTIATE_FACTOR(0)
-#undef MM_QP_INSTANTIATE_FACTOR
+#define MM_QP_FACTOR(N)                                                       \
+  template void Workspace::EnsureJ0<N>();                                     \
+  template void Workspace::FormJ<N>();                                        \
+  template void Workspace::ApplyReflectorToJ<N>(int, const double*, double); \
+  template void Workspace::AddToFactor<N>(int);                               \
+  template void Workspace::DropFromFactor<N>(int);
+MM_QP_INSTANTIATE(MM_QP_FACTOR)
+#undef MM_QP_FACTOR
 
-}  // namespace mm::control
+}  // namespace mm::control::qp

@@ -1,8 +1,6 @@
-// Internals of QpSolver (include/mm/control/qp.h) shared by its source files:
-//   src/control/qp.cc          the method: data preparation, equality phase, warm start,
-//                              the dual active-set loop, the null-space stage, the solution
-//   src/control/qp/factor.cc   the factor update (add a constraint) and downdate (drop one)
-// Not installed; nothing outside src/control includes it.
+// Constants and small helpers shared by the solver's steps (workspace.h): tolerances, the
+// constraint-id decoder, dot products, the Householder reflector, the triangular solve and
+// the one linear-dependence test. Not installed; nothing outside src/control includes it.
 //
 // The steps follow the names a reader of DAQP's sources will know (prepare, add/remove
 // constraint, update/downdate the factor, compute the step), written from the mathematics of
@@ -14,7 +12,7 @@
 
 #include "mm/control/qp.h"
 
-namespace mm::control::qp_internal {
+namespace mm::control::qp {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -47,7 +45,7 @@ constexpr double kDualTol = 1e-12;
 // below this times their scale, and inconsistent otherwise.
 constexpr double kEqTol = 1e-9;
 
-// The Gram path (QpSolver::WorkingSetByGram) gives the working set up to the QR path when an
+// The Gram path (Workspace::WorkingSetByGram) gives the working set up to the QR path when an
 // LDL' pivot falls below this fraction of its diagonal: that constraint's part outside the span
 // of the earlier ones (in the H^-1 metric) is below 1e-2 of its length. Squaring the
 // conditioning then costs digits: at 1e-10 the stress set's degenerate warm sets came out
@@ -85,6 +83,17 @@ inline double Dot(const double* __restrict a, const double* __restrict b, int le
   }
   for (; i < len; ++i) s0 += a[i] * b[i];
   return (s0 + s1) + (s2 + s3);
+}
+
+// The one linear-dependence test: d = J' n for a candidate normal n and a working set of
+// size q, so ||d1|| (the first q entries) is n's part inside the span of the working set's
+// normals and ||d2|| (the rest) the part outside, both in the L^-1 metric. Returns ||d2||^2
+// in *d2sq, which the full step needs.
+inline bool DependentOnWorkingSet(const double* d, int q, int n, double* d2sq) {
+  const double d1sq = Dot(d, d, q);
+  const double d2 = Dot(d + q, d + q, n - q);
+  *d2sq = d2;
+  return d2 <= kDepTol * kDepTol * (d1sq + d2);
 }
 
 // The Householder reflection P = I - tau v v' on positions q..n-1 of d that maps d[q..n) to
@@ -151,4 +160,4 @@ inline void SolveR(const double* __restrict R, int ld, int q, double* __restrict
   }
 }
 
-}  // namespace mm::control::qp_internal
+}  // namespace mm::control::qp
