@@ -209,16 +209,16 @@ void PrintComparison() {
   std::printf("| ours, this machine |");
   for (int k = 0; k < 4; ++k)
     std::printf(" %.2f / %.2f |", MedianOf(f[k]->median_us), MedianOf(f[k]->p99_us));
-  std::printf("\n| ours before the issue-15 work, issue machine | 0.68 / 1.9 | 1.33 / 3.0 | 0.89 / 2.3 | 1.61 / 3.3 |\n");
-  std::printf("| DAQP, issue machine | 0.78 / 2.6 | 1.00 / 2.2 | 1.05 / 3.0 | 1.14 / 2.8 |\n");
-  std::printf("| eiquadprog, issue machine | 0.92 / 3.1 | 2.01 / 6.3 | 1.04 / 3.7 | 2.14 / 7.1 |\n");
-  std::printf("| qpOASES, issue machine | 3.13 / 31 | 5.67 / 56 | 3.39 / 32 | 5.93 / 62 |\n");
+  std::printf("\n| ours without the stage-2 fast paths, reference Xeon | 0.68 / 1.9 | 1.33 / 3.0 | 0.89 / 2.3 | 1.61 / 3.3 |\n");
+  std::printf("| DAQP, reference Xeon | 0.78 / 2.6 | 1.00 / 2.2 | 1.05 / 3.0 | 1.14 / 2.8 |\n");
+  std::printf("| eiquadprog, reference Xeon | 0.92 / 3.1 | 2.01 / 6.3 | 1.04 / 3.7 | 2.14 / 7.1 |\n");
+  std::printf("| qpOASES, reference Xeon | 3.13 / 31 | 5.67 / 56 | 3.39 / 32 | 5.93 / 62 |\n");
   std::printf("failures (must be 0):");
   for (int k = 0; k < 4; ++k) std::printf(" %s %.0f", keys[k], MedianOf(f[k]->failures));
   std::printf("\nworst scaled KKT residual:");
   for (int k = 0; k < 4; ++k) std::printf(" %s %.1e", keys[k], MedianOf(f[k]->kkt_max));
-  // Absolute times differ between machines; the issue's targets, as ratios to our QP1 nominal
-  // on the issue machine (0.68 us), carry over.
+  // Absolute times differ between machines; the targets (QP2 no slower than DAQP's, as ratios
+  // to our QP1 nominal on the reference Xeon, 0.68 us) carry over.
   const double qp1 = MedianOf(f[0]->median_us);
   const double qp2n = MedianOf(f[1]->median_us), qp2s = MedianOf(f[3]->median_us);
   std::printf("\nQP2 / our QP1 nominal: nominal %.2f (target <= %.2f, DAQP's 1.00 / 0.68), "

@@ -650,6 +650,42 @@ TEST(QpSolverTest, ResetWarmStartForgetsTheActiveSet) {
   EXPECT_EQ(solver.Solve(p).iterations, kN);
 }
 
+// The workspace sits behind a pointer: a copy must own its own, warm start and settings
+// included, and a moved-to solver must carry on where the source left off.
+TEST(QpSolverTest, CopiesAndMovesCarryTheirOwnWorkspace) {
+  QpProblem p = PushedProblem(kN, 0, 0);
+  QpSolver solver(kN, 0, 0);
+  solver.mutable_settings().max_iterations = 50;
+  const VectorXd x = solver.Solve(p).x;
+  QpSolver copy(solver);
+  EXPECT_EQ(copy.settings().max_iterations, 50);
+  EXPECT_EQ(copy.Solve(p).iterations, 0);  // the copied warm set is the answer
+  EXPECT_EQ(copy.Solve(p).x, x);
+  solver.ResetWarmStart();  // the copy's warm set is its own
+  EXPECT_EQ(copy.Solve(p).iterations, 0);
+  EXPECT_EQ(solver.Solve(p).iterations, kN);
+
+  QpSolver assigned(1, 0, 0);
+  assigned = copy;
+  EXPECT_EQ(assigned.Solve(p).iterations, 0);
+  copy.ResetWarmStart();
+  EXPECT_EQ(assigned.Solve(p).iterations, 0);
+
+  QpSolver moved(std::move(assigned));
+  EXPECT_EQ(moved.Solve(p).iterations, 0);
+  EXPECT_EQ(moved.Solve(p).x, x);
+  QpSolver move_assigned;
+  move_assigned = std::move(moved);
+  EXPECT_EQ(move_assigned.Solve(p).x, x);
+}
+
+TEST(QpSolverTest, DefaultConstructedSolverNeedsSetup) {
+  QpSolver solver;
+  EXPECT_EQ(solver.Solve(PushedProblem(kN, 0, 0)).status, QpStatus::kBadInput);
+  solver.Setup(kN, 0, 0);
+  EXPECT_EQ(solver.Solve(PushedProblem(kN, 0, 0)).status, QpStatus::kOptimal);
+}
+
 TEST(QpSolverTest, InconsistentWarmSetRecovers) {
   // Warm sets that are wrong in every way the next tick can make them: constraints that
   // should be released, constraints now dependent on the equalities, a problem turned around.

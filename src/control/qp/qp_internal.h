@@ -141,7 +141,8 @@ inline int RowId(int row, int n) { return 2 * n + row; }
 // with leading dimension ld, and only its leading q x q block is used. In place on x:
 //   kTranspose = false:  R x = b  (back substitution; the dual step r = R^-1 d1, u = R^-1 w)
 //   kTranspose = true:   R' x = b (forward substitution; w = R^-T (b_A - N' x0))
-// Sums run in the same order as the incremental code they replaced, so results are identical.
+// The order of the sums is part of the answer: another order changes the last bits of x
+// (tools/qp_bits.cc compares two builds bit for bit).
 template <bool kTranspose>
 inline void SolveR(const double* __restrict R, int ld, int q, double* __restrict x) {
   if (kTranspose) {
