@@ -16,6 +16,13 @@ namespace mm::control::qp {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Inlined into its one caller whatever the inliner's size heuristics say (workspace.h).
+#if defined(__GNUC__)
+#define MM_QP_STEP_INLINE [[gnu::always_inline]] inline
+#else
+#define MM_QP_STEP_INLINE inline
+#endif
+
 // The controller's size, the one worth a dedicated instantiation.
 constexpr int kFixedN = 9;
 

@@ -50,6 +50,9 @@ class Workspace {
 
   // Each step is a template on the problem size N, instantiated for N = 9 (the controller's
   // size: loops of known length unroll and vectorise) and N = 0 (any n, read from n_).
+  // MM_QP_STEP_INLINE marks the parts of a step that only that step calls, in its own file: a
+  // template's vague linkage keeps g++ from treating them as called once, and a call apiece
+  // on every tick is what splitting the long steps must not cost.
 
   // workspace.cc
   template <int N>
@@ -61,9 +64,9 @@ class Workspace {
   // prepare.cc
   template <int N>
   QpStatus Prepare(const QpProblem& problem);  // checks, copies, factors H
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool CopyData(const QpProblem& problem);  // g, bounds, rows in n' x >= b form; false: bad
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool FactorH(const double* H);  // Cholesky H = L L' (cached); false: not positive definite
   template <int N>
   void ResetActive();  // x = x0, empty working set
@@ -71,11 +74,11 @@ class Workspace {
   // equalities.cc
   template <int N>
   bool AddEqualities(bool defer_solve);  // false: inconsistent equalities
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   void EqualityColumns();  // eq_d_ column k = J0' a_k
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool FactorEqualities();  // QR of the columns; true if some equality was left out
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool LeftOutEqualitiesHold() const;  // the skipped equalities' residuals are rounding
   template <int N>
   void SolveEqualities();  // x, u on the equalities alone, from their factor
@@ -83,19 +86,19 @@ class Workspace {
   // gram.cc
   template <int N>
   bool WorkingSetByGram(bool warm);  // H diagonal: equalities + warm set by LDL' of N'H^-1 N
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   int GramIds(bool warm);  // the working set's ids into work_; 0: not for this path
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   void GramNormals(int m);  // normals, their norms, H^-1 times each
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool GramFactor(int m);  // LDL' of M = N' H^-1 N in R_; false: a pivot too small
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool GramSolve(int m);  // x, lambda from the factor, refined; false: residual too large
 
   // warm_start.cc
   template <int N>
   bool LoadWarmSet();  // previous working set, repaired; false: limit hit
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   bool DropNegativeMultipliers();  // until u >= 0 on the working set; false: limit hit
 
   // dual_loop.cc
@@ -103,13 +106,13 @@ class Workspace {
   int MostViolated(double* xnorm) const;  // -1 if none; xnorm = ||x||_inf
   template <int N>
   Outcome Iterate();  // the dual active-set loop
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   Outcome AddViolated(int p, double xnorm);  // adds p, dropping blocking constraints
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   DualStepResult DualStep();  // r = R^-1 d1 and the partial step it allows
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   DependentOutcome AddDependent(int p, double xnorm, const DualStepResult& step, double* up);
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   void PrimalStep(double t);  // x += t z with z = J2 d2, u -= t r
 
   // factor.cc
@@ -131,7 +134,7 @@ class Workspace {
   void WorkingSetMultipliers();  // w = R^-T (b - N' x0), u = R^-1 w
   template <int N>
   void WriteSolution(QpStatus status);
-  template <int N>
+  template <int N> MM_QP_STEP_INLINE
   double Objective(QpStatus status, double ub_sum) const;
 
   // Constraint access (below, inline: every step uses them in its inner loops).
