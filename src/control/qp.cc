@@ -9,19 +9,7 @@
 
 namespace mm::control {
 
-std::string_view ToString(QpStatus status) {
-  switch (status) {
-    case QpStatus::kOptimal:
-      return "optimal";
-    case QpStatus::kInfeasible:
-      return "infeasible";
-    case QpStatus::kIterationLimit:
-      return "iteration_limit";
-    case QpStatus::kBadInput:
-      return "bad_input";
-  }
-  return "unknown";
-}
+std::string_view ToString(QpStatus status) { return kQpStatusNames.ToString(status); }
 
 QpProblem::QpProblem(int n, int max_in, int max_eq)
     : H(Eigen::MatrixXd::Zero(n, n)),

@@ -7,6 +7,7 @@
 
 #include "mm/control/controller.h"
 #include "mm/control/footprint.h"
+#include "mm/control/qp.h"
 #include "mm/control/trajectory.h"
 
 namespace mm::control {
@@ -56,6 +57,7 @@ TEST(EnumNames, TheControlEnumsKeepTheirShippedNames) {
             "none relaxed_obstacle_rows stop_toward_obstacles zero_command safe_stop back_away");
   EXPECT_EQ(Names(kTrajectoryTypeNames), "line sine figure8 square ellipse spiral rotate point");
   EXPECT_EQ(Names(kFootprintShapeNames), "circle box circles");
+  EXPECT_EQ(Names(kQpStatusNames), "optimal infeasible iteration_limit bad_input");
   EXPECT_EQ(ToString(Fallback::kSafeStop), "safe_stop");
   EXPECT_EQ(ToString(FootprintShape::kCircles), "circles");
   EXPECT_EQ(ToString(ManipulabilityMode::kObjective), "objective");

@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/enum_names.h"
+
 namespace mm::control {
 
 namespace qp {
@@ -31,6 +33,11 @@ enum class QpStatus {
   kIterationLimit,  ///< QpSettings::max_iterations reached (x is the last iterate)
   kBadInput,        ///< NaN/Inf in the data, lb > ub, H not positive definite, sizes too big
 };
+inline constexpr auto kQpStatusNames =
+    MakeEnumNames<QpStatus>("QP status", {{QpStatus::kOptimal, "optimal"},
+                                          {QpStatus::kInfeasible, "infeasible"},
+                                          {QpStatus::kIterationLimit, "iteration_limit"},
+                                          {QpStatus::kBadInput, "bad_input"}});
 /// "optimal", "infeasible", "iteration_limit", "bad_input".
 std::string_view ToString(QpStatus status);
 
