@@ -8,6 +8,7 @@
 
 #include "mm/control/link_kinematics.h"
 #include "mm/control/solid_distance.h"
+#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -64,19 +65,9 @@ std::vector<ArmCapsule> ArmCapsules(const RobotModel& model) {
 
 ArmCollisionDamper::ArmCollisionDamper(const RobotModel& model, const ArmCollisionConfig& config)
     : model_(model), config_(config) {
+  ValidateFields("ArmCollisionConfig", config_);
   const ArmCollisionConfig& c = config_;
   std::ostringstream os;
-  if (!std::isfinite(c.influence_m) || !std::isfinite(c.safety_m) || !(c.safety_m >= 0.0) ||
-      !(c.influence_m > c.safety_m)) {
-    os << "ArmCollisionConfig.influence_m, safety_m: expected 0 <= safety_m < influence_m "
-          "(finite, m), found safety_m = "
-       << c.safety_m << ", influence_m = " << c.influence_m;
-    throw std::invalid_argument(os.str());
-  }
-  if (!std::isfinite(c.xi) || !(c.xi > 0.0)) {
-    os << "ArmCollisionConfig.xi: expected finite and > 0 m/s, found " << c.xi;
-    throw std::invalid_argument(os.str());
-  }
   if (!c.enabled) return;
   const std::vector<ArmCapsule> all = ArmCapsules(model_);
   for (const std::string& name : c.links) {
@@ -111,7 +102,8 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
   auto A = output->A.middleRows(first, capacity);
   auto b = output->b.segment(first, capacity);
   const ArmCollisionConfig& c = config_;
-  const double scale = c.xi / (c.influence_m - c.safety_m);
+  const DamperGains& g = c.gains;
+  const double scale = g.xi / (g.influence_m - g.safety_m);
   const double yaw = context.q[2];
   LinkFrames frames;
   ComputeLinkFrames(model_, context.q, &frames);
@@ -122,14 +114,14 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
     // f is 1-Lipschitz: no point of the segment is nearer than f(mid) - half its length.
     Vector3d n;
     const double reach = 0.5 * (b_end - a).norm() + cap.radius;
-    if (!(SignedDistance(o, 0.5 * (a + b_end), &n) - reach < c.influence_m)) return;
+    if (!(SignedDistance(o, 0.5 * (a + b_end), &n) - reach < g.influence_m)) return;
     const SegmentClosest near = ClosestOnSegment(a, b_end, o);
     const double d = near.distance - cap.radius;
-    if (!(d < c.influence_m)) return;
+    if (!(d < g.influence_m)) return;
     const Eigen::Matrix<double, 1, kNumJoints> row =
         -near.n_W.transpose() *
         PointInputJacobian(PointJacobian(model_, frames, cap.joint, near.p_W), yaw);
-    const double bound = scale * (d - c.safety_m) - near.n_W.dot(o.v_W);
+    const double bound = scale * (d - g.safety_m) - near.n_W.dot(o.v_W);
     if (!row.allFinite() || !std::isfinite(bound)) {
       ++info.num_invalid;
       return;

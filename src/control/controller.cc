@@ -8,6 +8,7 @@
 
 #include "mm/control/manipulability.h"
 #include "mm/control/planar.h"
+#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -35,10 +36,6 @@ constexpr std::array<std::pair<std::string_view, ManipulabilityMode>, 3> kManipu
     {{"off", ManipulabilityMode::kOff},
      {"objective", ManipulabilityMode::kObjective},
      {"constraint", ManipulabilityMode::kConstraint}}};
-
-void Require(bool ok, const std::string& field, const std::string& expectation) {
-  if (!ok) throw std::invalid_argument("ControllerConfig." + field + ": expected " + expectation);
-}
 
 // A pose-only task does not read the wrench, a controller without obstacle rows no scan.
 unsigned RelevantFaults(const ControllerConfig& c) {
@@ -90,27 +87,7 @@ std::string_view ToString(Fallback fallback) {
   return "?";
 }
 
-void Validate(const ControllerConfig& c) {
-  Require(std::isfinite(c.dt) && c.dt > 0.0, "dt",
-          "a finite period > 0 s, got " + std::to_string(c.dt));
-  for (int i = 0; i < 6; ++i) {
-    Require(std::isfinite(c.Q_diag[i]) && c.Q_diag[i] >= 0.0, "Q_diag[" + std::to_string(i) + "]",
-            "finite and >= 0 (Q >= 0 in (4)), got " + std::to_string(c.Q_diag[i]));
-  }
-  for (int i = 0; i < kNumJoints; ++i) {
-    Require(std::isfinite(c.R_diag[i]) && c.R_diag[i] > 0.0, "R_diag[" + std::to_string(i) + "]",
-            "finite and > 0 (R > 0 in (4)), got " + std::to_string(c.R_diag[i]));
-  }
-  Require(std::isfinite(c.manipulability_weight) && c.manipulability_weight >= 0.0,
-          "manipulability_weight",
-          "finite and >= 0, got " + std::to_string(c.manipulability_weight));
-  Require(c.max_obstacle_rows >= 0 && c.max_obstacle_rows <= 256, "max_obstacle_rows",
-          "in [0, 256], got " + std::to_string(c.max_obstacle_rows));
-  Require(c.max_arm_rows >= 0 && c.max_arm_rows <= 256, "max_arm_rows",
-          "in [0, 256], got " + std::to_string(c.max_arm_rows));
-  Require(c.qp.max_iterations > 0, "qp.max_iterations", "> 0");
-  Validate(c.bounds);  // the sub-configs validate themselves in their constructors
-}
+void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
 
 WholeBodyController::WholeBodyController(const RobotModel& model, const ControllerConfig& config)
     : model_(model),

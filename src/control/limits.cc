@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "mm/control/planar.h"
+#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -16,21 +16,13 @@ constexpr std::string_view kInputNames[kNumJoints] = {"base vx",      "base vy",
                                                       "shoulder_pan", "shoulder_lift", "elbow",
                                                       "wrist_1",      "wrist_2",       "wrist_3"};
 
-[[noreturn]] void Throw(const std::ostringstream& os) { throw std::invalid_argument(os.str()); }
-
-void RequireFinite(double v, std::string_view field) {
-  if (!std::isfinite(v)) {
-    std::ostringstream os;
-    os << field << ": expected a finite number, found " << v;
-    Throw(os);
-  }
-}
-
 }  // namespace
 
 std::string_view InputName(int i) {
   return (i >= 0 && i < kNumJoints) ? kInputNames[i] : std::string_view("?");
 }
+
+std::string_view ArmInputName(int i) { return InputName(kNumBaseJoints + i); }
 
 // ---- Velocity bounds ---------------------------------------------------------------------
 
@@ -39,37 +31,27 @@ VelocityBounds::VelocityBounds() {
   u_min = -u_max;
 }
 
-void Validate(const VelocityBounds& bounds) {
+RuleError StopIsAdmissible(const VelocityBounds& b) {
   for (int i = 0; i < kNumJoints; ++i) {
-    const double lo = bounds.u_min[i], hi = bounds.u_max[i];
-    std::ostringstream os;
-    if (!std::isfinite(lo)) {
-      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << "): expected finite, found "
-         << lo;
-      Throw(os);
+    const std::string at = "[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")";
+    const std::string lo = FormatNumber(b.u_min[i]), hi = FormatNumber(b.u_max[i]);
+    if (b.u_min[i] > b.u_max[i]) {
+      return {"u_min" + at, "expected u_min[" + std::to_string(i) + "] <= u_max[" +
+                                std::to_string(i) + "] = " + hi + ", found " + lo};
     }
-    if (!std::isfinite(hi)) {
-      os << "VelocityBounds.u_max[" << i << "] (" << InputName(i) << "): expected finite, found "
-         << hi;
-      Throw(os);
+    if (b.u_min[i] > 0.0) {
+      return {"u_min" + at,
+              "expected <= 0 (u = 0, the safe stop command, must be admissible), found " + lo};
     }
-    if (lo > hi) {
-      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo << " > u_max["
-         << i << "] = " << hi << ": expected u_min <= u_max";
-      Throw(os);
-    }
-    if (lo > 0.0) {
-      os << "VelocityBounds.u_min[" << i << "] (" << InputName(i) << ") = " << lo
-         << ": expected <= 0 (u = 0, the safe stop command, must be admissible)";
-      Throw(os);
-    }
-    if (hi < 0.0) {
-      os << "VelocityBounds.u_max[" << i << "] (" << InputName(i) << ") = " << hi
-         << ": expected >= 0 (u = 0, the safe stop command, must be admissible)";
-      Throw(os);
+    if (b.u_max[i] < 0.0) {
+      return {"u_max" + at,
+              "expected >= 0 (u = 0, the safe stop command, must be admissible), found " + hi};
     }
   }
+  return {};
 }
+
+void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", bounds); }
 
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
@@ -84,56 +66,13 @@ double FootprintReach(const ObstacleDamperConfig& c) {
   return FootprintReach(c.footprint, c.base_radius_m, c.box_size_m, c.box_offset_m, c.circles);
 }
 
+RuleError FootprintHasCircles(const ObstacleDamperConfig& o) {
+  if (o.footprint != FootprintShape::kCircles || !o.circles.empty()) return {};
+  return {"circles", "expected at least one circle for footprint: circles, found none"};
+}
+
 ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
-  const ObstacleDamperConfig& c = config_;
-  RequireFinite(c.influence_m, "ObstacleDamperConfig.influence_m");
-  RequireFinite(c.safety_m, "ObstacleDamperConfig.safety_m");
-  RequireFinite(c.xi, "ObstacleDamperConfig.xi");
-  RequireFinite(c.base_radius_m, "ObstacleDamperConfig.base_radius_m");
-  std::ostringstream os;
-  if (!(c.safety_m > 0.0)) {
-    os << "ObstacleDamperConfig.safety_m: expected > 0 m, found " << c.safety_m;
-    Throw(os);
-  }
-  if (!(c.influence_m > c.safety_m)) {
-    os << "ObstacleDamperConfig.influence_m: expected > safety_m = " << c.safety_m << " m, found "
-       << c.influence_m;
-    Throw(os);
-  }
-  if (!(c.xi > 0.0)) {
-    os << "ObstacleDamperConfig.xi: expected > 0 m/s, found " << c.xi;
-    Throw(os);
-  }
-  if (!(c.base_radius_m >= 0.0)) {
-    os << "ObstacleDamperConfig.base_radius_m: expected >= 0 m, found " << c.base_radius_m;
-    Throw(os);
-  }
-  if (!c.box_size_m.allFinite() || !(c.box_size_m.minCoeff() > 0.0)) {
-    os << "ObstacleDamperConfig.box_size_m: expected two finite sides > 0 m, found ("
-       << c.box_size_m.x() << ", " << c.box_size_m.y() << ")";
-    Throw(os);
-  }
-  if (!c.box_offset_m.allFinite()) {
-    os << "ObstacleDamperConfig.box_offset_m: expected finite, found (" << c.box_offset_m.x()
-       << ", " << c.box_offset_m.y() << ")";
-    Throw(os);
-  }
-  const int num_circles = static_cast<int>(c.circles.size());
-  if (c.footprint == FootprintShape::kCircles &&
-      (num_circles < 1 || num_circles > kMaxFootprintCircles)) {
-    os << "ObstacleDamperConfig.circles: expected 1 to " << kMaxFootprintCircles
-       << " circles for the circles footprint, found " << num_circles;
-    Throw(os);
-  }
-  for (int i = 0; i < num_circles; ++i) {
-    const FootprintCircle& circle = c.circles[i];
-    if (!circle.centre_m.allFinite() || !std::isfinite(circle.radius_m) ||
-        !(circle.radius_m > 0.0)) {
-      os << "ObstacleDamperConfig.circles[" << i
-         << "]: expected a finite centre and a radius > 0 m, found radius " << circle.radius_m;
-      Throw(os);
-    }
-  }
+  ValidateFields("ObstacleDamperConfig", config_);
 }
 
 ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
@@ -156,18 +95,19 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   const Vector2d p_b = q_b.head<2>();
   const PlanarRotation R_WB(q_b.z());
   const PlanarRotation R_BW = R_WB.inverse();
-  const double scale = c.xi / (c.influence_m - c.safety_m);
+  const DamperGains& g = c.gains;
+  const double scale = g.xi / (g.influence_m - g.safety_m);
 
   // One row a' u <= bound for gap d_o, whose base-input coefficients are (a_b; a_wz), a_b = the
   // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach. Kept sorted by
   // bound (= by distance), nearest first, stable for ties; when full, the farthest is dropped.
   auto add_row = [&](double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
-    if (!(d_o < c.influence_m)) return;
+    if (!(d_o < g.influence_m)) return;
     ++info.num_in_influence;
     info.min_distance_m = std::min(info.min_distance_m, d_o);
     // Right side of (8), for the approach speed relative to the obstacle: n' (v_p - v_o) <=
     // scale (d_o - d_s). A static obstacle has v_o = 0, the paper's form.
-    const double bound = scale * (d_o - c.safety_m) + n_dot_v;
+    const double bound = scale * (d_o - g.safety_m) + n_dot_v;
     const int k = InsertSortedRow(A, b, capacity, &info.num_rows, bound);
     if (k < 0) return;
     A.row(k).setZero();
@@ -229,37 +169,23 @@ JointLimitDamperConfig::JointLimitDamperConfig() {
   q_max << 0.75 * kPi, -0.25 * kPi, kPi, 2 * kPi, 2 * kPi, 2 * kPi;
 }
 
+RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
+  if (!(j.safety < j.influence)) {
+    return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +
+                              ", found " + FormatNumber(j.safety)};
+  }
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    if (j.q_max[i] - j.q_min[i] > 2.0 * j.safety) continue;
+    const std::string index = "[" + std::to_string(i) + "]";
+    return {"q_max_rad" + index,
+            "expected q_max_rad" + index + " > q_min_rad" + index + " + 2 safety_rad = " +
+                FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
+  }
+  return {};
+}
+
 JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : config_(config) {
-  const JointLimitDamperConfig& c = config_;
-  RequireFinite(c.influence, "JointLimitDamperConfig.influence");
-  RequireFinite(c.safety, "JointLimitDamperConfig.safety");
-  RequireFinite(c.xi, "JointLimitDamperConfig.xi");
-  std::ostringstream os;
-  if (!(c.safety >= 0.0)) {
-    os << "JointLimitDamperConfig.safety: expected >= 0 rad, found " << c.safety;
-    Throw(os);
-  }
-  if (!(c.influence > c.safety)) {
-    os << "JointLimitDamperConfig.influence: expected > safety = " << c.safety << " rad, found "
-       << c.influence;
-    Throw(os);
-  }
-  if (!(c.xi > 0.0)) {
-    os << "JointLimitDamperConfig.xi: expected > 0 rad/s, found " << c.xi;
-    Throw(os);
-  }
-  for (int j = 0; j < kNumArmJoints; ++j) {
-    const std::string name(InputName(kNumBaseJoints + j));
-    RequireFinite(c.q_min[j],
-                  "JointLimitDamperConfig.q_min[" + std::to_string(j) + "] (" + name + ")");
-    RequireFinite(c.q_max[j],
-                  "JointLimitDamperConfig.q_max[" + std::to_string(j) + "] (" + name + ")");
-    if (!(c.q_max[j] - c.q_min[j] > 2.0 * c.safety)) {
-      os << "JointLimitDamperConfig.q_max[" << j << "] (" << name << ") = " << c.q_max[j]
-         << ": expected > q_min[" << j << "] + 2 * safety = " << c.q_min[j] + 2.0 * c.safety;
-      Throw(os);
-    }
-  }
+  ValidateFields("JointLimitDamperConfig", config_);
 }
 
 JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {

@@ -4,18 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "mm/control/limits.h"
 #include "mm/control/planar.h"
+#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
-
-void Require(bool ok, const std::string& field, const std::string& expectation) {
-  if (!ok) throw std::invalid_argument("WatchdogConfig." + field + ": expected " + expectation);
-}
-
-bool PositiveOrInf(double v) { return v > 0.0 && !std::isnan(v); }
-bool FinitePositive(double v) { return std::isfinite(v) && v > 0.0; }
-bool FiniteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 // The base pose after moving with the base-frame velocity u_b = (vx, vy, wz) for dt.
 Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
@@ -25,29 +19,17 @@ Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
 
 }  // namespace
 
-void Validate(const WatchdogConfig& c) {
-  Require(PositiveOrInf(c.max_age_base_s), "max_age_base_s", "> 0 (inf: off)");
-  Require(PositiveOrInf(c.max_age_joints_s), "max_age_joints_s", "> 0 (inf: off)");
-  Require(PositiveOrInf(c.max_age_wrench_s), "max_age_wrench_s", "> 0 (inf: off)");
-  Require(PositiveOrInf(c.max_age_obstacles_s), "max_age_obstacles_s", "> 0 (inf: off)");
-  Require(FinitePositive(c.jump_m), "jump_m", "finite and > 0");
-  Require(FinitePositive(c.jump_rad), "jump_rad", "finite and > 0");
-  Require(FinitePositive(c.max_wrench_rate_N_per_s), "max_wrench_rate_N_per_s", "finite and > 0");
-  Require(FiniteNonNegative(c.wrench_noise_N), "wrench_noise_N", "finite and >= 0");
-  Require(c.spike_samples >= 0 && c.spike_samples <= 1000, "spike_samples", "in [0, 1000]");
-  Require(c.freeze_samples >= 0 && c.freeze_samples <= 1000, "freeze_samples", "in [0, 1000]");
-  Require(FinitePositive(c.joint_freeze_s), "joint_freeze_s", "finite and > 0");
-  Require(FinitePositive(c.joint_freeze_min_rate), "joint_freeze_min_rate", "finite and > 0");
+RuleError BrakesEveryInput(const WatchdogConfig& c) {
   for (int i = 0; i < kNumJoints; ++i) {
-    Require(FinitePositive(c.brake_accel[i]), "brake_accel[" + std::to_string(i) + "]",
-            "finite and > 0");
+    const double v = c.brake_accel[i];
+    if (std::isfinite(v) && v > 0.0) continue;
+    return {"brake_accel[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")",
+            "expected a finite number > 0 (m/s^2, rad/s^2), found " + FormatNumber(v)};
   }
-  Require(FiniteNonNegative(c.back_away_speed_mps), "back_away_speed_mps", "finite and >= 0");
-  Require(FiniteNonNegative(c.back_away_m), "back_away_m", "finite and >= 0");
-  Require(FiniteNonNegative(c.contact_N), "contact_N", "finite and >= 0");
-  Require(FiniteNonNegative(c.force_bound_factor), "force_bound_factor", "finite and >= 0");
-  Require(FiniteNonNegative(c.force_bound_offset_N), "force_bound_offset_N", "finite and >= 0");
+  return {};
 }
+
+void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
 
 InputWatchdog::InputWatchdog(const WatchdogConfig& config) : config_((Validate(config), config)) {
   joint_still_s_.fill(0.0);

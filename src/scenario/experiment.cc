@@ -84,7 +84,7 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
   p.tracking = scenario.lidar.tracking;
   // Never forget what the dampers (8) act on: an edge within d_i of the base's footprint.
   const control::ObstacleDamperConfig& damper = configs.controller.obstacles;
-  p.keep_within_m = damper.influence_m + control::FootprintReach(damper);
+  p.keep_within_m = damper.gains.influence_m + control::FootprintReach(damper);
   return p;
 }
 
@@ -110,7 +110,8 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
   solids_.reserve(2);
   UpdateSolids();
   if (!scenario_.faults.empty()) {
-    faults_.emplace(scenario_.faults, scenario_.seed, configs_.controller.obstacles.influence_m);
+    faults_.emplace(scenario_.faults, scenario_.seed,
+                    configs_.controller.obstacles.gains.influence_m);
   }
   AddMetrics();
   OpenOutputs();
@@ -135,7 +136,8 @@ void Experiment::AddMetrics() {
     // The chassis box (its x-y half extents about the base frame's origin).
     const std::optional<Eigen::Vector3d> chassis = world_.GeomSize("chassis");
     metrics_.push_back(std::make_unique<ClearanceMetrics>(
-        posts, configs_.controller.obstacles.base_radius_m, configs_.controller.obstacles.safety_m,
+        posts, configs_.controller.obstacles.base_radius_m,
+        configs_.controller.obstacles.gains.safety_m,
         chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero()));
   }
   if (contacts_) metrics_.push_back(std::make_unique<ContactMetrics>(contacts_->num_posts() > 0));

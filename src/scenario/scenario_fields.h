@@ -19,28 +19,12 @@
 
 namespace mm::scenario::detail {
 
-// (name, value) for each of the Count values of a mm::control enum, named by control::ToString.
-template <typename E, int Count>
-const std::vector<std::pair<std::string, E>>& EnumChoices() {
-  static const std::vector<std::pair<std::string, E>> choices = [] {
-    std::vector<std::pair<std::string, E>> out;
-    for (int i = 0; i < Count; ++i) {
-      const E e = static_cast<E>(i);
-      out.emplace_back(std::string(control::ToString(e)), e);
-    }
-    return out;
-  }();
-  return choices;
-}
+using control::EnumChoices;
 
 const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
 
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
-RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o);
-RuleError FootprintHasCircles(const control::ObstacleDamperConfig& o);
-RuleError ArmSafetyInsideInfluence(const control::ArmCollisionConfig& c);
-RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j);
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
 RuleError TableTopAboveSlab(const sim::TableConfig& t);
@@ -57,58 +41,27 @@ void RobotFields(A& a, RobotStart& r) {
   a.Arm("arm", &r, "a home name or six joint angles (rad, DH convention)");
 }
 
+// The sections of mm::control's configs: each config declares its own keys next to its struct
+// (Fields in its header); a section adds the controller's switch and row budget around them.
 template <class A>
 void ObstacleDamperFields(A& a, ControllerSettings& c) {
-  control::ObstacleDamperConfig& o = c.obstacles;
   a.Bool("enabled", &c.avoid_obstacles, "obstacle velocity dampers (8) on");
-  a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: obstacles nearer get a row"});
-  a.Number("safety_m", &o.safety_m, {kPositive, "m", "d_s: the base may not approach past it"});
-  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
-  a.Enum("footprint", &o.footprint, "a footprint", EnumChoices<control::FootprintShape, 3>(),
-         "the base's shape: circle (r_b), box, circles");
-  a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
-  a.template Vector<2>("box_size_m", &o.box_size_m,
-                       {kPositive, "m", "box: the chassis' length (x) and width (y)"});
-  a.template Vector<2>("box_offset_m", &o.box_offset_m,
-                       {kAny, "m", "box: its centre in the base frame"});
-  a.List("circles", &o.circles,
-         ListSpec{"circles", "a list of {centre_m: [x, y], radius_m: r} circles",
-                  "circles: the cover, in the base frame", control::kMaxFootprintCircles, false},
-         [](auto& p, control::FootprintCircle& f) {
-           p.template Vector<2>("centre_m", &f.centre_m, {kAny, "m", "base-frame x, y"});
-           p.Number("radius_m", &f.radius_m, {kPositive, "m", "radius"});
-         });
-  a.Integer("max_rows", &c.max_obstacle_rows, {0, 256, "QP rows reserved for obstacles"});
-  a.Rule("safety_m < influence_m", [&] { return ObstacleSafetyInsideInfluence(o); });
-  a.Rule("circles footprint needs circles", [&] { return FootprintHasCircles(o); });
+  control::Fields(a, c.obstacles);
+  a.Integer("max_rows", &c.max_obstacle_rows, control::kObstacleRowsSpec);
 }
 
 template <class A>
 void ArmAvoidanceFields(A& a, ControllerSettings& c) {
-  control::ArmCollisionConfig& o = c.arm_avoidance;
-  a.Bool("enabled", &o.enabled, "arm and tool capsule dampers on (off: the paper's controller)");
-  a.Number("influence_m", &o.influence_m, {kPositive, "m", "d_i: pairs nearer get a row"});
-  a.Number("safety_m", &o.safety_m, {kNonNegative, "m", "d_s: no link may approach past it"});
-  a.Number("xi", &o.xi, {kPositive, "m/s", "approach speed allowed at d_i"});
-  a.Bool("tool", &o.tool, "the tool's rod and foam avoid obstacles too");
-  a.Bool("posts", &o.posts, "the lidar's circles, as infinitely tall posts");
+  control::Fields(a, c.arm_avoidance);
   a.Bool("table", &c.arm_avoids_table, "the scene's table (the tool may touch it)");
   a.Bool("barrel", &c.arm_avoids_barrel, "the scene's barrel (the tool may touch it)");
-  a.Integer("max_rows", &c.max_arm_rows, {0, 256, "QP rows reserved for the arm when enabled"});
-  a.Rule("safety_m < influence_m", [&] { return ArmSafetyInsideInfluence(o); });
+  a.Integer("max_rows", &c.max_arm_rows, control::kArmRowsSpec);
 }
 
 template <class A>
 void JointLimitFields(A& a, ControllerSettings& c) {
-  control::JointLimitDamperConfig& j = c.joint_limits;
   a.Bool("enabled", &c.limit_joints, "arm position dampers on");
-  a.Number("influence_rad", &j.influence, {kPositive, "rad", "the damper acts within this"});
-  a.Number("safety_rad", &j.safety, {kNonNegative, "rad", "margin the joint may not enter"});
-  a.Number("xi", &j.xi, {kPositive, "rad/s", "approach speed allowed at the influence edge"});
-  a.template Vector<6>("q_min_rad", &j.q_min, {kAny, "rad", "lower position limits"});
-  a.template Vector<6>("q_max_rad", &j.q_max, {kAny, "rad", "upper position limits"});
-  a.Rule("safety_rad < influence_rad and q_max_rad > q_min_rad + 2 safety_rad",
-         [&] { return JointLimitsLeaveRoom(j); });
+  control::Fields(a, c.joint_limits);
 }
 
 template <class A>
@@ -122,41 +75,9 @@ void PushFields(A& a, PushSettings& p) {
 }
 
 template <class A>
-void WatchdogFields(A& a, control::WatchdogConfig& w) {
-  a.Bool("enabled", &w.enabled, "check the inputs' age and plausibility");
-  a.Number("max_age_base_s", &w.max_age_base_s,
-           {kPositiveOrInf, "s", "motion capture (.inf: off)"});
-  a.Number("max_age_joints_s", &w.max_age_joints_s, {kPositiveOrInf, "s", "encoders (.inf: off)"});
-  a.Number("max_age_wrench_s", &w.max_age_wrench_s,
-           {kPositiveOrInf, "s", "FT sample, at least 2.5 sample periods are used (.inf: off)"});
-  a.Number("max_age_obstacles_s", &w.max_age_obstacles_s,
-           {kPositiveOrInf, "s", "scan, at least 2.5 scan periods are used (.inf: off)"});
-  a.Number("jump_m", &w.jump_m, {kPositive, "m", "a pose this far from the odometry is a jump"});
-  a.Number("jump_rad", &w.jump_rad, {kPositive, "rad", "a yaw this far from it is a jump"});
-  a.Number("max_wrench_rate_N_per_s", &w.max_wrench_rate_N_per_s,
-           {kPositive, "N/s", "a force changing faster is a spike"});
-  a.Number("wrench_noise_N", &w.wrench_noise_N, {kNonNegative, "N", "allowed on top of the rate"});
-  a.Integer("spike_samples", &w.spike_samples, {0, 1000, "a jump lasting longer is a real step"});
-  a.Integer(
-      "freeze_samples", &w.freeze_samples,
-      {0, 1000, "identical FT samples in a row that mean frozen (0: off; off without noise)"});
-  a.Number("joint_freeze_s", &w.joint_freeze_s,
-           {kPositive, "s", "a joint commanded to move that reads the same so long froze"});
-  a.Number("joint_freeze_min_radps", &w.joint_freeze_min_rate,
-           {kPositive, "rad/s", "the command above which a joint must move"});
-  a.Number("back_away_speed_mps", &w.back_away_speed_mps,
-           {kNonNegative, "m/s", "EE speed away from a contact when the FT froze"});
-  a.Number("back_away_m", &w.back_away_m, {kNonNegative, "m", "then hold"});
-  a.Number("contact_N", &w.contact_N, {kNonNegative, "N", "|f| above which the EE is in contact"});
-  a.Number("force_bound_factor", &w.force_bound_factor,
-           {kNonNegative, "", "above factor |f_d| + offset the admittance only retreats"});
-  a.Number("force_bound_offset_N", &w.force_bound_offset_N, {kNonNegative, "N", "the offset"});
-}
-
-template <class A>
 void ControllerFields(A& a, ControllerSettings& c) {
-  a.template Vector<6>("Q", &c.Q_diag, {kNonNegative, "", "diagonal of Q in (4)", true});
-  a.template Vector<9>("R", &c.R_diag, {kPositive, "", "diagonal of R in (4)", true});
+  a.template Vector<6>("Q", &c.Q_diag, control::kQDiagSpec);
+  a.template Vector<9>("R", &c.R_diag, control::kRDiagSpec);
   a.template Vector<6>("Kp", &c.Kp_diag,
                        {kNonNegative, "1/s", "diagonal of Kp (pose, admittance, push)", true});
   a.template Vector<6>("Kf", &c.Kf_diag,
@@ -172,7 +93,7 @@ void ControllerFields(A& a, ControllerSettings& c) {
   a.Section("manipulability", "the secondary objective (11), (12)", [&](auto& m) {
     m.Enum("mode", &c.manipulability, "a manipulability mode",
            EnumChoices<control::ManipulabilityMode, 3>(), "off, in the objective, or a 2nd QP");
-    m.Number("weight", &c.manipulability_weight, {kNonNegative, "", "w of (11), (12)"});
+    m.Number("weight", &c.manipulability_weight, control::kManipulabilityWeightSpec);
   });
   a.Section("obstacles", "velocity dampers (8)", [&](auto& o) { ObstacleDamperFields(o, c); });
   a.Section("joint_limits", "arm position dampers", [&](auto& j) { JointLimitFields(j, c); });
@@ -184,7 +105,7 @@ void ControllerFields(A& a, ControllerSettings& c) {
     q.Bool("warm_start", &c.qp.warm_start, "start from the previous active set");
   });
   a.Section("watchdog", "stale and implausible inputs (mm/control/watchdog.h)",
-            [&](auto& w) { WatchdogFields(w, c.watchdog); });
+            [&](auto& w) { control::Fields(w, c.watchdog); });
 }
 
 template <class A>

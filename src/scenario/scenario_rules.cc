@@ -15,38 +15,6 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
   return choices;
 }
 
-RuleError ObstacleSafetyInsideInfluence(const control::ObstacleDamperConfig& o) {
-  if (o.safety_m < o.influence_m) return {};
-  return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(o.influence_m) +
-                          ", found " + FormatNumber(o.safety_m)};
-}
-
-RuleError FootprintHasCircles(const control::ObstacleDamperConfig& o) {
-  if (o.footprint != control::FootprintShape::kCircles || !o.circles.empty()) return {};
-  return {"circles", "expected at least one circle for footprint: circles, found none"};
-}
-
-RuleError ArmSafetyInsideInfluence(const control::ArmCollisionConfig& c) {
-  if (c.safety_m < c.influence_m) return {};
-  return {"safety_m", "expected safety_m < influence_m = " + FormatNumber(c.influence_m) +
-                          ", found " + FormatNumber(c.safety_m)};
-}
-
-RuleError JointLimitsLeaveRoom(const control::JointLimitDamperConfig& j) {
-  if (!(j.safety < j.influence)) {
-    return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +
-                              ", found " + FormatNumber(j.safety)};
-  }
-  for (int i = 0; i < 6; ++i) {
-    if (j.q_max[i] - j.q_min[i] > 2.0 * j.safety) continue;
-    const std::string index = "[" + std::to_string(i) + "]";
-    return {"q_max_rad" + index,
-            "expected q_max_rad" + index + " > q_min_rad" + index + " + 2 safety_rad = " +
-                FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
-  }
-  return {};
-}
-
 // The whole trajectory within the longest run: its length is sampled in counts too (the video's
 // desired path, in 20 ms steps, as an int).
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t) {

@@ -24,7 +24,13 @@ std::string WithUnit(const char* doc, const char* unit) {
 
 std::string Allowed(const Range& range, const Limit& limit) {
   std::string s = range.Describe();
-  if (limit.IsSet()) s += std::string("; scenario limit: ") + limit.Describe();
+  if (!limit.IsSet()) return s;
+  // The reference doc is the users' table of the scenario limits: each says why it exists.
+  std::string why = limit.why;
+  const std::string prefix = "scenario limit: ";
+  if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+  s += "; scenario limit: " + limit.Describe();
+  if (!why.empty()) s += " (" + why + ")";
   return s;
 }
 

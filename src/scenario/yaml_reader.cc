@@ -8,30 +8,6 @@
 
 namespace mm::scenario::detail {
 
-std::string Range::Describe() const {
-  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
-  std::string s = allow_inf ? "a number" : "a finite number";
-  if (has_lo && has_hi) {
-    s += std::string(" in ") + (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
-         (hi_open ? ")" : "]");
-  } else if (has_lo) {
-    s += std::string(lo_open ? " > " : " >= ") + FormatNumber(lo);
-  } else if (has_hi) {
-    s += std::string(hi_open ? " < " : " <= ") + FormatNumber(hi);
-  }
-  if (allow_inf) s += " or .inf";
-  return s;
-}
-
-std::string Limit::Describe() const {
-  const std::string u = *unit ? std::string(" ") + unit : "";
-  if (std::isfinite(lo) && std::isfinite(hi)) {
-    return "a value in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]" + u;
-  }
-  if (std::isfinite(lo)) return "at least " + FormatNumber(lo) + u;
-  return "at most " + FormatNumber(hi) + u;
-}
-
 // ---- Overrides and where they wrote -------------------------------------------------------------
 
 void YamlReader::ApplyOverrides(YAML::Node root) {

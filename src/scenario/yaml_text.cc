@@ -1,5 +1,7 @@
 #include "yaml_text.h"
 
+#include "mm/control/fields.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -24,13 +26,7 @@ std::string Join(const Keys& items) {
   return Join(s);
 }
 
-std::string FormatNumber(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, res.ptr);
-}
+std::string FormatNumber(double v) { return control::FormatNumber(v); }
 
 std::string Quote(const std::string& s) {
   YAML::Emitter e;

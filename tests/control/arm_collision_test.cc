@@ -196,8 +196,8 @@ TEST(SolidDistanceTest, SegmentClosestPointsMatchSampling) {
 ArmCollisionConfig OnConfig() {
   ArmCollisionConfig c;
   c.enabled = true;
-  c.influence_m = 5.0;  // every pair gets a row
-  c.safety_m = 0.05;
+  c.gains.influence_m = 5.0;  // every pair gets a row
+  c.gains.safety_m = 0.05;
   return c;
 }
 
@@ -387,13 +387,15 @@ TEST(ArmCollisionDamperTest, ApplyDoesNotAllocateAndKeepsTheTightest) {
 
 TEST(ArmCollisionDamperTest, BadConfigNamesTheField) {
   ArmCollisionConfig c;
-  c.safety_m = 0.5;
+  c.gains.safety_m = 0.5;
   EXPECT_THROW(
       {
         try {
           ArmCollisionDamper d(Model(), c);
         } catch (const std::invalid_argument& e) {
-          EXPECT_NE(std::string(e.what()).find("safety_m"), std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("ArmCollisionConfig.safety_m: expected safety_m < "
+                                               "influence_m = 0.3, found 0.5"),
+                    std::string::npos);
           throw;
         }
       },

@@ -115,7 +115,7 @@ ObstacleDamperConfig Config(FootprintShape shape) {
   c.footprint = shape;
   c.circles = RidgebackCoverCircles();
   c.box_offset_m = shape == FootprintShape::kBox ? Vector2d(0.05, -0.02) : Vector2d::Zero();
-  c.influence_m = 5.0;  // every pose below gets a row
+  c.gains.influence_m = 5.0;  // every pose below gets a row
   return c;
 }
 
@@ -142,8 +142,8 @@ void ExpectRowIsMinusGapRate(FootprintShape shape, const Vector3d& q_b, const Ci
   const ObstacleRowsInfo info = damper.Apply(context, &out);
   ASSERT_GE(info.num_rows, 1);
   // Rows are sorted nearest first: row 0 belongs to the nearest part.
-  const double scale = c.xi / (c.influence_m - c.safety_m);
-  EXPECT_NEAR(b[0], scale * (Gap(c, q_b, o) - c.safety_m), 1e-12);
+  const double scale = c.gains.xi / (c.gains.influence_m - c.gains.safety_m);
+  EXPECT_NEAR(b[0], scale * (Gap(c, q_b, o) - c.gains.safety_m), 1e-12);
   const double h = 1e-6;
   const double rate = (Gap(c, Move(q_b, u, h), o) - Gap(c, Move(q_b, u, -h), o)) / (2 * h);
   EXPECT_NEAR(A.row(0).head<3>().dot(u), -rate, 1e-6)
@@ -243,15 +243,21 @@ TEST(ObstacleDamperFootprint, CirclesGiveOneRowPerCircleAndNoAllocation) {
 TEST(ObstacleDamperFootprint, ValidatesTheShapes) {
   ObstacleDamperConfig c;
   c.box_size_m = Vector2d(0.96, 0.0);
-  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
-              HasSubstr("ObstacleDamperConfig.box_size_m"));
+  EXPECT_THAT(
+      ThrownMessage([&] { ObstacleDamper d(c); }),
+      HasSubstr("ObstacleDamperConfig.box_size_m[1]: expected a finite number > 0 (m), found 0"));
   c = {};
   c.footprint = FootprintShape::kCircles;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
-              HasSubstr("ObstacleDamperConfig.circles: expected 1 to 8"));
+              HasSubstr("ObstacleDamperConfig.circles: expected at least one circle for footprint: "
+                        "circles, found none"));
   c.circles = {{Vector2d::Zero(), -0.1}};
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
-              HasSubstr("ObstacleDamperConfig.circles[0]"));
+              HasSubstr("ObstacleDamperConfig.circles[0].radius_m: expected a finite number > 0 "
+                        "(m), found -0.1"));
+  c.circles.assign(kMaxFootprintCircles + 1, FootprintCircle{});
+  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
+              HasSubstr("ObstacleDamperConfig.circles: expected at most 8 circles, found 9"));
   EXPECT_EQ(ToString(FootprintShape::kBox), "box");
 }
 

@@ -89,18 +89,22 @@ TEST(VelocityBoundsTest, ValidationNamesTheField) {
   VelocityBounds b;
   b.u_min[4] = 0.3;
   EXPECT_THAT(ThrownMessage([&] { Validate(b); }),
-              HasSubstr("VelocityBounds.u_min[4] (shoulder_lift) = 0.3 > u_max[4] = 0.25"));
+              HasSubstr("VelocityBounds.u_min[4] (shoulder_lift): expected u_min[4] <= u_max[4] = "
+                        "0.25, found 0.3"));
   b = {};
   b.u_max[2] = kNaN;
   EXPECT_THAT(ThrownMessage([&] { VelocityLimit l(b); }),
-              HasSubstr("VelocityBounds.u_max[2] (base wz): expected finite"));
+              HasSubstr("VelocityBounds.u_max[2] (base wz): expected a finite number (m/s, rad/s), "
+                        "found .nan"));
   b = {};
   b.u_min[0] = -kInf;
   EXPECT_THAT(ThrownMessage([&] { Validate(b); }), HasSubstr("u_min[0] (base vx)"));
   b = {};
   b.u_min[8] = 0.1;
   b.u_max[8] = 0.2;  // min <= max but 0 not admissible
-  EXPECT_THAT(ThrownMessage([&] { Validate(b); }), HasSubstr("u_min[8] (wrist_3) = 0.1"));
+  EXPECT_THAT(ThrownMessage([&] { Validate(b); }),
+              HasSubstr("u_min[8] (wrist_3): expected <= 0 (u = 0, the safe stop "
+                        "command, must be admissible), found 0.1"));
   b = {};
   b.u_min[5] = b.u_max[5] = 0.0;  // a locked joint is fine
   EXPECT_NO_THROW(Validate(b));
@@ -271,21 +275,28 @@ TEST_F(ObstacleDamperTest, InvalidObstaclesAreSkippedAndCounted) {
 
 TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
   const ObstacleDamperConfig c;
-  EXPECT_EQ(c.influence_m, 1.0);
-  EXPECT_EQ(c.safety_m, 0.1);
-  EXPECT_EQ(c.xi, 1.0);
+  EXPECT_EQ(c.gains.influence_m, 1.0);
+  EXPECT_EQ(c.gains.safety_m, 0.1);
+  EXPECT_EQ(c.gains.xi, 1.0);
   EXPECT_EQ(c.base_radius_m, 0.5);
   ObstacleDamperConfig bad;
-  bad.influence_m = 0.05;
+  bad.gains.influence_m = 0.05;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.influence_m: expected > safety_m"));
+              HasSubstr("ObstacleDamperConfig.safety_m: expected safety_m < influence_m = 0.05, "
+                        "found 0.1"));
   bad = {};
-  bad.safety_m = 0.0;
+  bad.gains.safety_m = 0.0;
+  EXPECT_THAT(
+      ThrownMessage([&] { ObstacleDamper d(bad); }),
+      HasSubstr("ObstacleDamperConfig.safety_m: expected a finite number > 0 (m), found 0"));
+  bad = {};
+  bad.gains.xi = -1.0;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.safety_m"));
+              HasSubstr("ObstacleDamperConfig.xi: expected a finite number > 0 (m/s), found -1"));
   bad = {};
-  bad.xi = kNaN;
-  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }), HasSubstr("ObstacleDamperConfig.xi"));
+  bad.gains.xi = kNaN;
+  EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
+              HasSubstr("ObstacleDamperConfig.xi: expected a finite number > 0 (m/s), found .nan"));
 }
 
 // ---- Joint position dampers ------------------------------------------------------------
@@ -421,19 +432,25 @@ TEST(JointLimitDamperTest, ValidationNamesTheField) {
   JointLimitDamperConfig c;
   c.influence = 0.04;
   EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
-              HasSubstr("JointLimitDamperConfig.influence: expected > safety"));
+              HasSubstr("JointLimitDamperConfig.safety_rad: expected safety_rad < influence_rad = "
+                        "0.04, found 0.05"));
   c = {};
   c.q_max[2] = c.q_min[2] + 0.05;
-  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
-              HasSubstr("JointLimitDamperConfig.q_max[2] (elbow)"));
+  EXPECT_THAT(
+      ThrownMessage([&] { JointLimitDamper d(c); }),
+      HasSubstr("JointLimitDamperConfig.q_max_rad[2]: expected q_max_rad[2] > q_min_rad[2] + 2 "
+                "safety_rad = -3.041592653589793, found -3.0915926535897933"));
   c = {};
   c.q_min[1] = kInf;
-  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
-              HasSubstr("JointLimitDamperConfig.q_min[1] (shoulder_lift)"));
+  EXPECT_THAT(
+      ThrownMessage([&] { JointLimitDamper d(c); }),
+      HasSubstr("JointLimitDamperConfig.q_min_rad[1] (shoulder_lift): expected a finite number "
+                "(rad), found .inf"));
   c = {};
   c.xi = 0.0;
-  EXPECT_THAT(ThrownMessage([&] { JointLimitDamper d(c); }),
-              HasSubstr("JointLimitDamperConfig.xi"));
+  EXPECT_THAT(
+      ThrownMessage([&] { JointLimitDamper d(c); }),
+      HasSubstr("JointLimitDamperConfig.xi: expected a finite number > 0 (rad/s), found 0"));
 }
 
 // ---- The one limit interface -----------------------------------------------------------
@@ -526,7 +543,7 @@ TEST(RelaxTest, MakesAnInfeasibleRowFeasibleAndLeavesFeasibleOnesAlone) {
   // Noisy obstacle 0.05 m inside the base circle with xi = 10: b = 10 (-0.05 - 0.1) / 0.9
   // = -1.67 m/s, but vx >= -0.5: infeasible. A second, farther obstacle is fine.
   ObstacleDamperConfig c;
-  c.xi = 10.0;
+  c.gains.xi = 10.0;
   const ObstacleDamper damper(c);
   const std::vector<CircleObstacle> obs = {{Vector2d(0.5, 0.0), 0.05}, {Vector2d(0.0, -1.2), 0.1}};
   Eigen::MatrixXd A(4, 9);

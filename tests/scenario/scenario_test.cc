@@ -53,9 +53,9 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(c.bounds.u_min, d.bounds.u_min);
   EXPECT_EQ(c.bounds.u_max, d.bounds.u_max);
   EXPECT_EQ(c.avoid_obstacles, d.avoid_obstacles);
-  EXPECT_EQ(c.obstacles.influence_m, d.obstacles.influence_m);
-  EXPECT_EQ(c.obstacles.safety_m, d.obstacles.safety_m);
-  EXPECT_EQ(c.obstacles.xi, d.obstacles.xi);
+  EXPECT_EQ(c.obstacles.gains.influence_m, d.obstacles.gains.influence_m);
+  EXPECT_EQ(c.obstacles.gains.safety_m, d.obstacles.gains.safety_m);
+  EXPECT_EQ(c.obstacles.gains.xi, d.obstacles.gains.xi);
   EXPECT_EQ(c.obstacles.base_radius_m, d.obstacles.base_radius_m);
   EXPECT_EQ(c.max_obstacle_rows, d.max_obstacle_rows);
   EXPECT_EQ(c.limit_joints, d.limit_joints);
@@ -342,9 +342,9 @@ controller:
   EXPECT_EQ(c.manipulability, control::ManipulabilityMode::kConstraint);
   EXPECT_EQ(c.manipulability_weight, 0.5);
   EXPECT_FALSE(c.avoid_obstacles);
-  EXPECT_EQ(c.obstacles.influence_m, 1.5);
-  EXPECT_EQ(c.obstacles.safety_m, 0.2);
-  EXPECT_EQ(c.obstacles.xi, 0.5);
+  EXPECT_EQ(c.obstacles.gains.influence_m, 1.5);
+  EXPECT_EQ(c.obstacles.gains.safety_m, 0.2);
+  EXPECT_EQ(c.obstacles.gains.xi, 0.5);
   EXPECT_EQ(c.obstacles.base_radius_m, 0.55);
   EXPECT_EQ(c.max_obstacle_rows, 10);
   EXPECT_FALSE(c.limit_joints);
@@ -512,8 +512,8 @@ TEST(ScenarioOverrides, ScalarsListsAndNewSections) {
 TEST(ScenarioOverrides, MapsMergeAndLaterOverridesWin) {
   const Scenario s = Load("controller: {obstacles: {influence_m: 2, xi: 0.5}}",
                           {"controller.obstacles={xi: 0.7}", "seed=3", "seed=4"});
-  EXPECT_EQ(s.controller.obstacles.influence_m, 2);  // kept from the file
-  EXPECT_EQ(s.controller.obstacles.xi, 0.7);
+  EXPECT_EQ(s.controller.obstacles.gains.influence_m, 2);  // kept from the file
+  EXPECT_EQ(s.controller.obstacles.gains.xi, 0.7);
   EXPECT_EQ(s.seed, 4u);
   EXPECT_EQ(DeriveRunConfigs(s).world.seed, 4u);
 }

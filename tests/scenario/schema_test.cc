@@ -202,6 +202,9 @@ TEST(ScenarioReference, TheCommittedDocIsCurrent) {
   EXPECT_THAT(generated, HasSubstr("| `latency_ticks` | integer | [1, 16] |"));
   EXPECT_THAT(generated, HasSubstr("## `controller.obstacles`"));
   EXPECT_THAT(generated, HasSubstr("- safety_m < influence_m"));
+  // Each scenario limit with its reason: the doc is the users' table of them.
+  EXPECT_THAT(generated, HasSubstr("scenario limit: a value in [0.008, 1e+06] s (one 8 ms "
+                                   "control tick to 1.25e8 ticks)"));
 }
 
 }  // namespace

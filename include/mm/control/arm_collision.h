@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/damper_gains.h"
 #include "mm/control/limit.h"
 #include "mm/control/robot_model.h"
 
@@ -54,14 +55,23 @@ std::vector<ArmCapsule> ArmCapsules(const RobotModel& model);
 ///   d_s never crosses it in the kinematic model.
 struct ArmCollisionConfig {
   bool enabled = false;
-  double influence_m = 0.3;  ///< d_i, m: pairs nearer than this get a row
-  double safety_m = 0.05;    ///< d_s, m, 0 <= d_s < d_i
-  double xi = 0.5;           ///< m/s, > 0: the approach speed allowed at d = d_i
-  bool tool = true;          ///< the tool's capsules (rod, foam) avoid obstacles too
-  bool posts = true;         ///< the lidar's circles (tall posts) are obstacles for the arm
-  /// Capsules (link names) that avoid obstacles; empty: all of ArmCapsules().
+  DamperGains gains = {0.3, 0.05, 0.5};  ///< d_i, d_s (0 <= d_s < d_i), xi, for every pair
+  bool tool = true;                      ///< the tool's capsules (rod, foam) avoid obstacles too
+  bool posts = true;  ///< the lidar's circles (tall posts) are obstacles for the arm
+  /// Capsules (link names) that avoid obstacles; empty: all of ArmCapsules(). Checked against
+  /// the model by ArmCollisionDamper, so not in the declaration.
   std::vector<std::string> links;
 };
+
+/// The declaration (fields.h) of the ranged fields; the scenario's
+/// controller.arm_avoidance section adds its own keys around them.
+template <class A>
+void Fields(A& a, ArmCollisionConfig& c) {
+  a.Bool("enabled", &c.enabled, "arm and tool capsule dampers on (off: the paper's controller)");
+  Fields(a, c.gains);
+  a.Bool("tool", &c.tool, "the tool's rod and foam avoid obstacles too");
+  a.Bool("posts", &c.posts, "the lidar's circles, as infinitely tall posts");
+}
 
 /// What ArmCollisionDamper::Apply produced this tick.
 struct ArmRowsInfo {

@@ -18,6 +18,7 @@
 #include "mm/control/arm_collision.h"
 #include "mm/control/controller_input.h"
 #include "mm/control/dims.h"
+#include "mm/control/fields.h"
 #include "mm/control/input_fault.h"
 #include "mm/control/kinematics.h"
 #include "mm/control/limits.h"
@@ -86,7 +87,32 @@ struct ControllerConfig {
   WatchdogConfig watchdog;  ///< input freshness and plausibility (watchdog.h)
 };
 
-/// Throws std::invalid_argument naming the field when a value is out of range.
+// The specs of the fields the scenario's controller section holds too (controller.Q, .R,
+// manipulability.weight, obstacles.max_rows, arm_avoidance.max_rows): declared once, here.
+inline const VectorSpec kQDiagSpec{kNonNegative, "", "diagonal of Q in (4)", true};
+inline const VectorSpec kRDiagSpec{kPositive, "", "diagonal of R in (4)", true};
+inline const NumberSpec kManipulabilityWeightSpec{kNonNegative, "", "w of (11), (12)"};
+inline const IntSpec kObstacleRowsSpec{0, 256, "QP rows reserved for obstacles"};
+inline const IntSpec kArmRowsSpec{0, 256, "QP rows reserved for the arm when enabled"};
+
+/// The declaration (fields.h) of the controller's own fields; the sub-configs (tasks,
+/// dampers, watchdog) are checked by their own constructors.
+template <class A>
+void Fields(A& a, ControllerConfig& c) {
+  a.Number("dt", &c.dt, {kPositive, "s", "the control period"});
+  a.template Vector<6>("Q_diag", &c.Q_diag, kQDiagSpec);
+  a.template Vector<9>("R_diag", &c.R_diag, kRDiagSpec);
+  a.Section("bounds", "the input bounds", [&](auto& b) { Fields(b, c.bounds); });
+  a.Integer("max_obstacle_rows", &c.max_obstacle_rows, kObstacleRowsSpec);
+  a.Integer("max_arm_rows", &c.max_arm_rows, kArmRowsSpec);
+  a.Number("manipulability_weight", &c.manipulability_weight, kManipulabilityWeightSpec);
+  a.Section("qp", "the QP solver", [&](auto& q) {
+    q.Integer("max_iterations", &c.qp.max_iterations,
+              {1, std::numeric_limits<int>::max(), "active-set changes"});
+  });
+}
+
+/// Throws std::invalid_argument naming the field unless `config` satisfies its declaration.
 void Validate(const ControllerConfig& config);
 
 /// The command and what it took to get it.

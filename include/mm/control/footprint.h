@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/fields.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -26,6 +27,13 @@ struct FootprintCircle {
   Vector2d centre_m = Vector2d::Zero();
   double radius_m = 0.5;  ///< > 0
 };
+
+/// The declaration (fields.h) of one circle.
+template <class A>
+void Fields(A& a, FootprintCircle& f) {
+  a.template Vector<2>("centre_m", &f.centre_m, {kAny, "m", "base-frame x, y"});
+  a.Number("radius_m", &f.radius_m, {kPositive, "m", "radius"});
+}
 
 /// The most circles a `circles` footprint may have: each costs a QP row per obstacle.
 constexpr int kMaxFootprintCircles = 8;

@@ -14,7 +14,9 @@
 #include <string_view>
 #include <vector>
 
+#include "mm/control/damper_gains.h"
 #include "mm/control/dims.h"
+#include "mm/control/fields.h"
 #include "mm/control/footprint.h"
 #include "mm/control/limit.h"
 #include "mm/control/se3.h"
@@ -34,9 +36,26 @@ struct VelocityBounds {
   Vector9d u_max;
 };
 
+/// Name of input i of the arm alone (0..5): "shoulder_pan", ..., "wrist_3".
+std::string_view ArmInputName(int i);
+
+/// "" when u_min <= 0 <= u_max entry by entry, else the error at the first entry that is not.
+/// Zero must be admissible: the controller's safe command is u = 0, and RelaxRowsToStop relies
+/// on it.
+RuleError StopIsAdmissible(const VelocityBounds& bounds);
+
+/// The declaration (fields.h); library only (a scenario gives symmetric bounds).
+template <class A>
+void Fields(A& a, VelocityBounds& b) {
+  a.template Vector<9>("u_min", &b.u_min,
+                       {kAny, "m/s, rad/s", "lower input bounds", false, false, &InputName});
+  a.template Vector<9>("u_max", &b.u_max,
+                       {kAny, "m/s, rad/s", "upper input bounds", false, false, &InputName});
+  a.Rule("u_min <= 0 <= u_max", [&] { return StopIsAdmissible(b); });
+}
+
 /// Throws std::invalid_argument naming the field ("VelocityBounds.u_min[2] (base wz)") unless
-/// every entry is finite and u_min <= 0 <= u_max. Zero must be admissible: the controller's
-/// safe command is u = 0, and RelaxRowsToStop relies on it.
+/// the bounds satisfy their declaration: every entry finite and u_min <= 0 <= u_max.
 void Validate(const VelocityBounds& bounds);
 
 class VelocityLimit {
@@ -56,10 +75,9 @@ class VelocityLimit {
 
 /// Defaults are the paper's slalom values (Section IV-E) and BASE_RADIUS: the circle model.
 struct ObstacleDamperConfig {
-  double influence_m = 1.0;    ///< d_i, m: obstacles nearer than this get a row
-  double safety_m = 0.1;       ///< d_s, m, 0 < d_s < d_i: the base may not approach past it
-  double xi = 1.0;             ///< m/s, > 0: the approach speed allowed at d_o = d_i
-  double base_radius_m = 0.5;  ///< r_b, m, >= 0: the `circle` footprint
+  /// d_i = 1 m, d_s = 0.1 m (0 < d_s < d_i: the base may not approach past it), xi = 1 m/s.
+  DamperGains gains = {1.0, 0.1, 1.0};
+  double base_radius_m = 0.5;                          ///< r_b, m, >= 0: the `circle` footprint
   FootprintShape footprint = FootprintShape::kCircle;  ///< the base's shape (footprint.h)
   /// `box`: the chassis rectangle (docs/sources.md §2), each side > 0, and its centre in the
   /// base frame.
@@ -72,6 +90,27 @@ struct ObstacleDamperConfig {
 
 /// The radius of the disc about the base centre that holds the configured footprint.
 double FootprintReach(const ObstacleDamperConfig& config);
+
+/// "" unless the `circles` footprint has no circle.
+RuleError FootprintHasCircles(const ObstacleDamperConfig& o);
+
+/// The declaration (fields.h): the scenario's controller.obstacles keys, in their order.
+template <class A>
+void Fields(A& a, ObstacleDamperConfig& o) {
+  Fields(a, o.gains, kPositive);
+  a.Enum("footprint", &o.footprint, "a footprint", EnumChoices<FootprintShape, 3>(),
+         "the base's shape: circle (r_b), box, circles");
+  a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
+  a.template Vector<2>("box_size_m", &o.box_size_m,
+                       {kPositive, "m", "box: the chassis' length (x) and width (y)"});
+  a.template Vector<2>("box_offset_m", &o.box_offset_m,
+                       {kAny, "m", "box: its centre in the base frame"});
+  a.List("circles", &o.circles,
+         ListSpec{"circles", "a list of {centre_m: [x, y], radius_m: r} circles",
+                  "circles: the cover, in the base frame", kMaxFootprintCircles, false},
+         [](auto& p, FootprintCircle& f) { Fields(p, f); });
+  a.Rule("circles footprint needs circles", [&] { return FootprintHasCircles(o); });
+}
 
 /// What ObstacleDamper::Apply produced this tick.
 struct ObstacleRowsInfo {
@@ -144,6 +183,23 @@ struct JointLimitDamperConfig {
   double safety = 0.05;    ///< rad, >= 0: margin the joint may not enter
   double xi = 0.25;        ///< rad/s, > 0: allowed approach speed at the influence edge
 };
+
+/// "" when safety < influence and every joint's range holds both margins, else the error.
+RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j);
+
+/// The declaration (fields.h): the scenario's controller.joint_limits keys, in their order.
+template <class A>
+void Fields(A& a, JointLimitDamperConfig& j) {
+  a.Number("influence_rad", &j.influence, {kPositive, "rad", "the damper acts within this"});
+  a.Number("safety_rad", &j.safety, {kNonNegative, "rad", "margin the joint may not enter"});
+  a.Number("xi", &j.xi, {kPositive, "rad/s", "approach speed allowed at the influence edge"});
+  a.template Vector<6>("q_min_rad", &j.q_min,
+                       {kAny, "rad", "lower position limits", false, false, &ArmInputName});
+  a.template Vector<6>("q_max_rad", &j.q_max,
+                       {kAny, "rad", "upper position limits", false, false, &ArmInputName});
+  a.Rule("safety_rad < influence_rad and q_max_rad > q_min_rad + 2 safety_rad",
+         [&] { return JointLimitsLeaveRoom(j); });
+}
 
 /// What JointLimitDamper::Apply did, per arm joint (bit j = joint j).
 struct JointDamperInfo {

@@ -20,6 +20,7 @@
 #include <array>
 
 #include "mm/control/controller_input.h"
+#include "mm/control/fields.h"
 #include "mm/control/input_fault.h"
 
 namespace mm::control {
@@ -60,7 +61,45 @@ struct WatchdogConfig {
   double force_bound_offset_N = 10.0;
 };
 
-/// Throws std::invalid_argument naming the field.
+/// "" when every brake_accel entry is finite and > 0, else the error at the first that is not.
+RuleError BrakesEveryInput(const WatchdogConfig& c);
+
+/// The declaration (fields.h): the scenario's controller.watchdog keys, in their order.
+/// brake_accel is not a key (a run brakes at the robot's acceleration limits): a rule checks it.
+template <class A>
+void Fields(A& a, WatchdogConfig& w) {
+  a.Bool("enabled", &w.enabled, "check the inputs' age and plausibility");
+  a.Number("max_age_base_s", &w.max_age_base_s,
+           {kPositiveOrInf, "s", "motion capture (.inf: off)"});
+  a.Number("max_age_joints_s", &w.max_age_joints_s, {kPositiveOrInf, "s", "encoders (.inf: off)"});
+  a.Number("max_age_wrench_s", &w.max_age_wrench_s,
+           {kPositiveOrInf, "s", "FT sample, at least 2.5 sample periods are used (.inf: off)"});
+  a.Number("max_age_obstacles_s", &w.max_age_obstacles_s,
+           {kPositiveOrInf, "s", "scan, at least 2.5 scan periods are used (.inf: off)"});
+  a.Number("jump_m", &w.jump_m, {kPositive, "m", "a pose this far from the odometry is a jump"});
+  a.Number("jump_rad", &w.jump_rad, {kPositive, "rad", "a yaw this far from it is a jump"});
+  a.Number("max_wrench_rate_N_per_s", &w.max_wrench_rate_N_per_s,
+           {kPositive, "N/s", "a force changing faster is a spike"});
+  a.Number("wrench_noise_N", &w.wrench_noise_N, {kNonNegative, "N", "allowed on top of the rate"});
+  a.Integer("spike_samples", &w.spike_samples, {0, 1000, "a jump lasting longer is a real step"});
+  a.Integer(
+      "freeze_samples", &w.freeze_samples,
+      {0, 1000, "identical FT samples in a row that mean frozen (0: off; off without noise)"});
+  a.Number("joint_freeze_s", &w.joint_freeze_s,
+           {kPositive, "s", "a joint commanded to move that reads the same so long froze"});
+  a.Number("joint_freeze_min_radps", &w.joint_freeze_min_rate,
+           {kPositive, "rad/s", "the command above which a joint must move"});
+  a.Number("back_away_speed_mps", &w.back_away_speed_mps,
+           {kNonNegative, "m/s", "EE speed away from a contact when the FT froze"});
+  a.Number("back_away_m", &w.back_away_m, {kNonNegative, "m", "then hold"});
+  a.Number("contact_N", &w.contact_N, {kNonNegative, "N", "|f| above which the EE is in contact"});
+  a.Number("force_bound_factor", &w.force_bound_factor,
+           {kNonNegative, "", "above factor |f_d| + offset the admittance only retreats"});
+  a.Number("force_bound_offset_N", &w.force_bound_offset_N, {kNonNegative, "N", "the offset"});
+  a.Rule("brake_accel > 0 (the robot's acceleration limits)", [&] { return BrakesEveryInput(w); });
+}
+
+/// Throws std::invalid_argument naming the field unless `config` satisfies its declaration.
 void Validate(const WatchdogConfig& config);
 
 class InputWatchdog {
