@@ -6,9 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config_checks.h"
 #include "mm/control/link_kinematics.h"
 #include "mm/control/solid_distance.h"
-#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -65,7 +65,7 @@ std::vector<ArmCapsule> ArmCapsules(const RobotModel& model) {
 
 ArmCollisionDamper::ArmCollisionDamper(const RobotModel& model, const ArmCollisionConfig& config)
     : model_(model), config_(config) {
-  ValidateFields("ArmCollisionConfig", config_);
+  detail::Check(config_);
   const ArmCollisionConfig& c = config_;
   std::ostringstream os;
   if (!c.enabled) return;

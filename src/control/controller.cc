@@ -8,7 +8,6 @@
 
 #include "mm/control/manipulability.h"
 #include "mm/control/planar.h"
-#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -86,8 +85,6 @@ std::string_view ToString(Fallback fallback) {
   }
   return "?";
 }
-
-void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
 
 WholeBodyController::WholeBodyController(const RobotModel& model, const ControllerConfig& config)
     : model_(model),

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "config_checks.h"
 #include "mm/control/planar.h"
-#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -31,28 +31,6 @@ VelocityBounds::VelocityBounds() {
   u_min = -u_max;
 }
 
-RuleError StopIsAdmissible(const VelocityBounds& b) {
-  for (int i = 0; i < kNumJoints; ++i) {
-    const std::string at = "[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")";
-    const std::string lo = FormatNumber(b.u_min[i]), hi = FormatNumber(b.u_max[i]);
-    if (b.u_min[i] > b.u_max[i]) {
-      return {"u_min" + at, "expected u_min[" + std::to_string(i) + "] <= u_max[" +
-                                std::to_string(i) + "] = " + hi + ", found " + lo};
-    }
-    if (b.u_min[i] > 0.0) {
-      return {"u_min" + at,
-              "expected <= 0 (u = 0, the safe stop command, must be admissible), found " + lo};
-    }
-    if (b.u_max[i] < 0.0) {
-      return {"u_max" + at,
-              "expected >= 0 (u = 0, the safe stop command, must be admissible), found " + hi};
-    }
-  }
-  return {};
-}
-
-void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", bounds); }
-
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
 void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) const {
@@ -66,13 +44,8 @@ double FootprintReach(const ObstacleDamperConfig& c) {
   return FootprintReach(c.footprint, c.base_radius_m, c.box_size_m, c.box_offset_m, c.circles);
 }
 
-RuleError FootprintHasCircles(const ObstacleDamperConfig& o) {
-  if (o.footprint != FootprintShape::kCircles || !o.circles.empty()) return {};
-  return {"circles", "expected at least one circle for footprint: circles, found none"};
-}
-
 ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
-  ValidateFields("ObstacleDamperConfig", config_);
+  detail::Check(config_);
 }
 
 ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
@@ -169,23 +142,8 @@ JointLimitDamperConfig::JointLimitDamperConfig() {
   q_max << 0.75 * kPi, -0.25 * kPi, kPi, 2 * kPi, 2 * kPi, 2 * kPi;
 }
 
-RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
-  if (!(j.safety < j.influence)) {
-    return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +
-                              ", found " + FormatNumber(j.safety)};
-  }
-  for (int i = 0; i < kNumArmJoints; ++i) {
-    if (j.q_max[i] - j.q_min[i] > 2.0 * j.safety) continue;
-    const std::string index = "[" + std::to_string(i) + "]";
-    return {"q_max_rad" + index,
-            "expected q_max_rad" + index + " > q_min_rad" + index + " + 2 safety_rad = " +
-                FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
-  }
-  return {};
-}
-
 JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : config_(config) {
-  ValidateFields("JointLimitDamperConfig", config_);
+  detail::Check(config_);
 }
 
 JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {

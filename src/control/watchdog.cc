@@ -4,9 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mm/control/limits.h"
 #include "mm/control/planar.h"
-#include "mm/control/validating_archive.h"
 
 namespace mm::control {
 namespace {
@@ -18,18 +16,6 @@ Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
 }
 
 }  // namespace
-
-RuleError BrakesEveryInput(const WatchdogConfig& c) {
-  for (int i = 0; i < kNumJoints; ++i) {
-    const double v = c.brake_accel[i];
-    if (std::isfinite(v) && v > 0.0) continue;
-    return {"brake_accel[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")",
-            "expected a finite number > 0 (m/s^2, rad/s^2), found " + FormatNumber(v)};
-  }
-  return {};
-}
-
-void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
 
 InputWatchdog::InputWatchdog(const WatchdogConfig& config) : config_((Validate(config), config)) {
   joint_still_s_.fill(0.0);

@@ -1,0 +1,80 @@
+// The library's validators: each runs a ValidatingArchive over its config's declaration
+// (Fields, next to the struct), and the cross-field rules those declarations name. They live
+// apart from the per-tick code (limits.cc, controller.cc, watchdog.cc): instantiating the
+// archives in those translation units changed how GCC laid out and inlined the tick, and
+// controller_bench ran 8 % slower.
+#include "config_checks.h"
+
+#include <cmath>
+#include <string>
+
+#include "mm/control/controller.h"
+#include "mm/control/validating_archive.h"
+
+namespace mm::control {
+
+void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", bounds); }
+void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
+void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
+
+namespace detail {
+
+void Check(const ObstacleDamperConfig& c) { ValidateFields("ObstacleDamperConfig", c); }
+void Check(const JointLimitDamperConfig& c) { ValidateFields("JointLimitDamperConfig", c); }
+void Check(const ArmCollisionConfig& c) { ValidateFields("ArmCollisionConfig", c); }
+
+}  // namespace detail
+
+// ---- Rules across fields ------------------------------------------------------------------------
+
+RuleError StopIsAdmissible(const VelocityBounds& b) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const std::string at = "[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")";
+    const std::string lo = FormatNumber(b.u_min[i]), hi = FormatNumber(b.u_max[i]);
+    if (b.u_min[i] > b.u_max[i]) {
+      return {"u_min" + at, "expected u_min[" + std::to_string(i) + "] <= u_max[" +
+                                std::to_string(i) + "] = " + hi + ", found " + lo};
+    }
+    if (b.u_min[i] > 0.0) {
+      return {"u_min" + at,
+              "expected <= 0 (u = 0, the safe stop command, must be admissible), found " + lo};
+    }
+    if (b.u_max[i] < 0.0) {
+      return {"u_max" + at,
+              "expected >= 0 (u = 0, the safe stop command, must be admissible), found " + hi};
+    }
+  }
+  return {};
+}
+
+RuleError FootprintHasCircles(const ObstacleDamperConfig& o) {
+  if (o.footprint != FootprintShape::kCircles || !o.circles.empty()) return {};
+  return {"circles", "expected at least one circle for footprint: circles, found none"};
+}
+
+RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
+  if (!(j.safety < j.influence)) {
+    return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +
+                              ", found " + FormatNumber(j.safety)};
+  }
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    if (j.q_max[i] - j.q_min[i] > 2.0 * j.safety) continue;
+    const std::string index = "[" + std::to_string(i) + "]";
+    return {"q_max_rad" + index,
+            "expected q_max_rad" + index + " > q_min_rad" + index + " + 2 safety_rad = " +
+                FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
+  }
+  return {};
+}
+
+RuleError BrakesEveryInput(const WatchdogConfig& c) {
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double v = c.brake_accel[i];
+    if (std::isfinite(v) && v > 0.0) continue;
+    return {"brake_accel[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")",
+            "expected a finite number > 0 (m/s^2, rad/s^2), found " + FormatNumber(v)};
+  }
+  return {};
+}
+
+}  // namespace mm::control
