@@ -2,7 +2,8 @@
 // period, an index or an allocation on the way from a scenario file to a run, far beyond any
 // experiment. Each is checked once, at the key that scenario_fields.h declares with it; the sim's
 // own limits (timestep, sensor rates, servo) come from mm/sim/config.h so that the loader and
-// ValidateWorldConfig agree. README.md "Scenario limits" lists them for users.
+// ValidateWorldConfig agree. The generated docs/scenario-reference.md lists them for users,
+// each with its `why`.
 #pragma once
 
 #include <cstddef>
