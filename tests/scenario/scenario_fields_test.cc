@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "mm/scenario/scenario.h"
@@ -141,6 +143,11 @@ class Perturber {
   std::string name_;
 };
 
+template <typename T>
+struct IsVariant : std::false_type {};
+template <typename... T>
+struct IsVariant<std::variant<T...>> : std::true_type {};
+
 // Every declared value as text, in walk order.
 class Values {
  public:
@@ -158,7 +165,11 @@ class Values {
   template <typename E>
   void Enum(const char* k, E* v, const char*, const std::vector<std::pair<std::string, E>>&,
             const char*) {
-    Put(k, std::to_string(static_cast<int>(*v)));
+    if constexpr (IsVariant<E>::value) {
+      Put(k, std::to_string(v->index()));  // a fault's type is the alternative its params hold
+    } else {
+      Put(k, std::to_string(static_cast<int>(*v)));
+    }
   }
   template <int N>
   void Vector(const char* k, Eigen::Matrix<double, N, 1>* v, const VectorSpec&) {

@@ -121,7 +121,7 @@ TEST(UpgradeScenarioText, LoadsAsItsNewKeyTwin) {
   const Scenario upgraded = LoadScenarioString(Upgraded(old_file), "same.yaml");
   const Scenario twin = LoadScenarioString(new_file, "same.yaml");
   EXPECT_EQ(ToYaml(upgraded), ToYaml(twin));
-  EXPECT_EQ(upgraded.controller.obstacles.xi, 0.7);
+  EXPECT_EQ(upgraded.controller.obstacles.gains.xi, 0.7);
   EXPECT_EQ(upgraded.task.trajectory.sine.cycles, 3.0);
   EXPECT_TRUE(UpgradeScenarioText(Upgraded(old_file), "old.yaml").changes.empty());
 }
