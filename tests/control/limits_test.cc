@@ -292,11 +292,11 @@ TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
   bad = {};
   bad.gains.xi = -1.0;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.xi: expected a finite number > 0 (m/s), found -1"));
+              HasSubstr("ObstacleDamperConfig.xi_mps: expected a finite number > 0 (m/s), found -1"));
   bad = {};
   bad.gains.xi = kNaN;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),
-              HasSubstr("ObstacleDamperConfig.xi: expected a finite number > 0 (m/s), found .nan"));
+              HasSubstr("ObstacleDamperConfig.xi_mps: expected a finite number > 0 (m/s), found .nan"));
 }
 
 // ---- Joint position dampers ------------------------------------------------------------
@@ -450,7 +450,7 @@ TEST(JointLimitDamperTest, ValidationNamesTheField) {
   c.xi = 0.0;
   EXPECT_THAT(
       ThrownMessage([&] { JointLimitDamper d(c); }),
-      HasSubstr("JointLimitDamperConfig.xi: expected a finite number > 0 (rad/s), found 0"));
+      HasSubstr("JointLimitDamperConfig.xi_radps: expected a finite number > 0 (rad/s), found 0"));
 }
 
 // ---- The one limit interface -----------------------------------------------------------

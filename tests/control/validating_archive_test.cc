@@ -128,7 +128,7 @@ TEST(ValidatingArchive, DamperGainsAreDeclaredOnce) {
   g = {};
   g.xi = 0.0;
   EXPECT_EQ(ThrownMessage([&] { ValidateFields("G", g); }),
-            "G.xi: expected a finite number > 0 (m/s), found 0");
+            "G.xi_mps: expected a finite number > 0 (m/s), found 0");
 }
 
 }  // namespace
