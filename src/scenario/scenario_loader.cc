@@ -224,16 +224,7 @@ void Loader::CheckArm(const Scenario& s) const {
 Scenario LoadFromText(const std::string& yaml, const std::string& source,
                       const std::vector<std::string>& override_texts, const fs::path& base_dir) {
   std::vector<Override> overrides = ParseOverrides(override_texts, source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    std::string where = source;
-    if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
-    throw ScenarioError(where + ": YAML syntax error: " + e.msg, source, line, column, "");
-  }
+  YAML::Node root = ParseYamlText(yaml, source);
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // empty file
   Loader loader(source, std::move(overrides), base_dir);
   if (root.IsMap()) loader.ApplyOverrides(root);

@@ -252,22 +252,10 @@ Tree Build(const YAML::Node& n, const std::string& path, bool renamed) {
   return t;
 }
 
-YAML::Node Parse(const std::string& yaml, const std::string& source) {
-  try {
-    return YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    std::string where = source;
-    if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
-    throw ScenarioError(where + ": YAML syntax error: " + e.msg, source, line, column, "");
-  }
-}
-
 }  // namespace
 
 UpgradedText UpgradeScenarioText(const std::string& yaml, const std::string& source) {
-  const YAML::Node root = Parse(yaml, source);
+  const YAML::Node root = detail::ParseYamlText(yaml, source);
   std::vector<Occurrence> found;
   Collect(root, "", &found);
   UpgradedText out{yaml, {}};
@@ -294,7 +282,7 @@ UpgradedText UpgradeScenarioText(const std::string& yaml, const std::string& sou
     upgrader.Move(moves[group], chain);
   }
   out.text = upgrader.Apply();
-  if (!(Build(Parse(out.text, source), "", false) == Build(root, "", true))) {
+  if (!(Build(detail::ParseYamlText(out.text, source), "", false) == Build(root, "", true))) {
     throw std::logic_error(source +
                            ": the upgraded text would not hold the same values under "
                            "the new keys; nothing written (a bug in mmsim upgrade)");

@@ -1,6 +1,7 @@
 #include "yaml_text.h"
 
 #include "mm/control/fields.h"
+#include "mm/scenario/scenario.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +12,18 @@
 #include <utility>
 
 namespace mm::scenario::detail {
+
+YAML::Node ParseYamlText(const std::string& yaml, const std::string& source) {
+  try {
+    return YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
+    std::string where = source;
+    if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
+    throw ScenarioError(where + ": YAML syntax error: " + e.msg, source, line, column, "");
+  }
+}
 
 std::string Join(const std::vector<std::string>& items, const char* sep) {
   std::string out;

@@ -14,6 +14,9 @@ namespace mm::scenario::detail {
 
 using Keys = std::vector<std::string_view>;
 
+// The YAML text parsed; a syntax error is a ScenarioError at SOURCE:line:column.
+YAML::Node ParseYamlText(const std::string& yaml, const std::string& source);
+
 std::string Join(const std::vector<std::string>& items, const char* sep = ", ");
 std::string Join(const Keys& items);
 
