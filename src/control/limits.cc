@@ -48,25 +48,33 @@ ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(con
   detail::Check(config_);
 }
 
-namespace {
-
-// Writes the rows of (8) for one footprint into the block of A and b after the rows already
-// there, kept sorted by bound (= by distance), nearest first, stable for ties; when full, the
-// farthest is dropped.
-template <class BlockA, class BlockB>
-struct ObstacleRowWriter {
-  BlockA A;
-  BlockB b;
-  int capacity;
-  const DamperGains& g;
-  double scale;  // xi / (d_i - d_s)
-  Vector2d p_b;
-  PlanarRotation R_WB, R_BW;
+ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
+  assert(output->A.cols() == kNumJoints);
+  const ObstacleDamperConfig& c = config_;
+  const Vector3d q_b = context.q.head<3>();
+  const CircleObstacle* obstacles = context.obstacles;
+  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
+  // Our rows go after those already written; they are sorted among themselves only.
+  const int first = std::min(output->num_rows, output->capacity());
+  const int capacity = output->capacity() - first;
+  auto A = output->A.middleRows(first, capacity);
+  auto b = output->b.segment(first, capacity);
   ObstacleRowsInfo info;
+  if (num_obstacles == 0) return info;  // skip the trigonometry on an empty scene
+  if (!q_b.allFinite()) {
+    info.num_invalid = num_obstacles;
+    return info;
+  }
+  const Vector2d p_b = q_b.head<2>();
+  const PlanarRotation R_WB(q_b.z());
+  const PlanarRotation R_BW = R_WB.inverse();
+  const DamperGains& g = c.gains;
+  const double scale = g.xi / (g.influence_m - g.safety_m);
 
   // One row a' u <= bound for gap d_o, whose base-input coefficients are (a_b; a_wz), a_b = the
-  // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach.
-  void AddRow(double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
+  // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach. Kept sorted by
+  // bound (= by distance), nearest first, stable for ties; when full, the farthest is dropped.
+  auto add_row = [&](double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
     if (!(d_o < g.influence_m)) return;
     ++info.num_in_influence;
     info.min_distance_m = std::min(info.min_distance_m, d_o);
@@ -80,12 +88,11 @@ struct ObstacleRowWriter {
     A(k, 1) = a_b.y();
     A(k, 2) = a_wz;
     b[k] = bound;
-  }
-
+  };
   // A circle of radius `radius` centred at o_B in the base frame. Its closest point is
   // o_B + radius n, and w x (radius n) is normal to n: only the centre's offset couples the yaw.
   // Returns false when the obstacle's centre is on the circle's (no direction n).
-  bool AddCircle(const CircleObstacle& obs, const Vector2d& o_B, double radius) {
+  auto add_circle = [&](const CircleObstacle& obs, const Vector2d& o_B, double radius) {
     const bool centred = o_B.isZero();
     const Vector2d diff = obs.p_W - (centred ? p_b : Vector2d(p_b + R_WB * o_B));
     const double centre_dist = diff.norm();
@@ -94,18 +101,23 @@ struct ObstacleRowWriter {
     // n' [I2 0] B u = n' R(theta) (vx, vy) = (R(theta)' n)' (vx, vy).
     const Vector2d a_b = R_BW * n;
     const double a_wz = centred ? 0.0 : o_B.x() * a_b.y() - o_B.y() * a_b.x();
-    AddRow(centre_dist - obs.r - radius, a_b, a_wz, n.dot(obs.v_W));
+    add_row(centre_dist - obs.r - radius, a_b, a_wz, n.dot(obs.v_W));
     return true;
-  }
+  };
 
-  void AddObstacle(const ObstacleDamperConfig& c, const CircleObstacle& obs) {
+  for (int o = 0; o < num_obstacles; ++o) {
+    const CircleObstacle& obs = obstacles[o];
+    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
+      ++info.num_invalid;
+      continue;
+    }
     switch (c.footprint) {
       case FootprintShape::kCircle:
-        if (!AddCircle(obs, Vector2d::Zero(), c.base_radius_m)) ++info.num_invalid;
+        if (!add_circle(obs, Vector2d::Zero(), c.base_radius_m)) ++info.num_invalid;
         break;
       case FootprintShape::kCircles:
         for (const FootprintCircle& circle : c.circles) {
-          if (!AddCircle(obs, circle.centre_m, circle.radius_m)) ++info.num_invalid;
+          if (!add_circle(obs, circle.centre_m, circle.radius_m)) ++info.num_invalid;
         }
         break;
       case FootprintShape::kBox: {
@@ -113,49 +125,13 @@ struct ObstacleRowWriter {
             BoxContact(0.5 * c.box_size_m, c.box_offset_m, R_BW * (obs.p_W - p_b), obs.r);
         const Vector2d& n = k.normal_B;
         const Vector2d& r_c = k.point_B;
-        AddRow(k.distance_m, n, r_c.x() * n.y() - r_c.y() * n.x(), n.dot(R_BW * obs.v_W));
+        add_row(k.distance_m, n, r_c.x() * n.y() - r_c.y() * n.x(), n.dot(R_BW * obs.v_W));
         break;
       }
     }
   }
-};
-
-template <class BlockA, class BlockB>
-ObstacleRowWriter<BlockA, BlockB> MakeRowWriter(BlockA A, BlockB b, int capacity,
-                                                const DamperGains& g, const Vector3d& q_b) {
-  const PlanarRotation R_WB(q_b.z());
-  return {A, b, capacity, g, g.xi / (g.influence_m - g.safety_m), q_b.head<2>(), R_WB,
-          R_WB.inverse(), ObstacleRowsInfo{}};
-}
-
-}  // namespace
-
-ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
-  assert(output->A.cols() == kNumJoints);
-  const Vector3d q_b = context.q.head<3>();
-  const CircleObstacle* obstacles = context.obstacles;
-  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
-  ObstacleRowsInfo empty;
-  if (num_obstacles == 0) return empty;  // skip the trigonometry on an empty scene
-  if (!q_b.allFinite()) {
-    empty.num_invalid = num_obstacles;
-    return empty;
-  }
-  // Our rows go after those already written; they are sorted among themselves only.
-  const int first = std::min(output->num_rows, output->capacity());
-  const int capacity = output->capacity() - first;
-  auto writer = MakeRowWriter(output->A.middleRows(first, capacity),
-                              output->b.segment(first, capacity), capacity, config_.gains, q_b);
-  for (int o = 0; o < num_obstacles; ++o) {
-    const CircleObstacle& obs = obstacles[o];
-    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
-      ++writer.info.num_invalid;
-      continue;
-    }
-    writer.AddObstacle(config_, obs);
-  }
-  output->num_rows = first + writer.info.num_rows;
-  return writer.info;
+  output->num_rows = first + info.num_rows;
+  return info;
 }
 
 // ---- Arm joint position dampers ----------------------------------------------------------
