@@ -85,7 +85,8 @@ set_property(SOURCE src/control/data_dir.cc APPEND PROPERTY COMPILE_DEFINITIONS
 # ---- mm::sim (MuJoCo 2.2 testbed), mm::scenario (YAML, lock-step loop), mmsim (CLI) -------
 # -DMMSIM_BUILD_SIM=OFF gives the controller-only build: no MuJoCo, yaml-cpp or CLI11 needed.
 file(GLOB MM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cc)
-file(GLOB MM_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/*.cc)
+# The scenario layer in folders: schema/, experiment/, metrics/, output/, study/.
+file(GLOB_RECURSE MM_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/*.cc)
 file(GLOB MM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cc)
 if(MMSIM_BUILD_SIM AND MM_SIM_SOURCES)
   find_package(MuJoCo 2.2 REQUIRED)
@@ -113,6 +114,8 @@ if(MMSIM_HAVE_SIM AND MM_SCENARIO_SOURCES)
   add_library(mm::scenario ALIAS mm_scenario)
   set_target_properties(mm_scenario PROPERTIES EXPORT_NAME scenario)
   target_link_libraries(mm_scenario PUBLIC mm::sim yaml-cpp)
+  # Private headers are included by their path under src/ ("scenario/schema/yaml_text.h").
+  target_include_directories(mm_scenario PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   set(MMSIM_HAVE_SCENARIO ON)
 endif()
 if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
@@ -176,9 +179,10 @@ if(MMSIM_BUILD_TESTS)
                          output_space_test reproduce_plan_test reproduce_test results_table_test
                          study_cli_test)
   add_custom_target(thread_tests)
-  # mm_add_tests(<layer> <library>): one executable per tests/<layer>/*_test.cc.
+  # mm_add_tests(<layer> <library>): one executable per tests/<layer>/**/*_test.cc (the
+  # scenario layer's tests mirror its folders; figures/ holds the paper's ensembles).
   function(mm_add_tests layer library)
-    file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/*_test.cc)
+    file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/*_test.cc)
     foreach(test_src ${test_sources})
       get_filename_component(test_name ${test_src} NAME_WE)
       add_executable(${test_name} ${test_src})

@@ -4,7 +4,7 @@ metrics beside the same file's fault-free twin.
 `mmsim reproduce` runs each file of scenarios/faults/ twice (scenarios/faults/reproduce.yaml):
 as it is, and with faults=[] under the name <name>_fault_free; both are in runs.csv with group
 `faults` and the same `scenario`. The fault metrics (fault_detect_s ... post_fault_pos_rms_mm)
-come from src/scenario/fault_metrics.cc; the twin has none, so what it is compared on is read
+come from src/scenario/metrics/fault_metrics.cc; the twin has none, so what it is compared on is read
 from its metrics.csv (RMS error, clearance) and its timeseries.csv (contact force, and the RMS
 error over the fault run's post-fault window).
 
@@ -24,7 +24,7 @@ except ImportError:  # the table still has every metric
 GROUP = "faults"
 TWIN_SUFFIX = "_fault_free"  # kFaultFreeSuffix in src/cli/reproduce_plan.h
 # post_fault_pos_rms_mm counts from the last fault's end plus this (kSettleAfterS in
-# src/scenario/fault_metrics.cc): the twin's RMS is taken over the same window, from the
+# src/scenario/metrics/fault_metrics.cc): the twin's RMS is taken over the same window, from the
 # latest end + recovery_s of the faults; its max force over [first start, that time).
 RECOVERY_DEFAULT_S = 2.0  # FaultSpec::recovery_s
 SLACK_S = 1e-9

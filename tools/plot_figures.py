@@ -6,7 +6,7 @@ FIG is 6, 7, 8, 9, 10 or 11; each RUN_DIR is one run folder of `mmsim` (timeseri
 metrics.csv, scenario.yaml). tools/report.py calls these functions for `mmsim reproduce`.
 Needs Debian's python3-matplotlib, python3-numpy and python3-yaml (call /usr/bin/python3).
 
-Columns used (timeseries.csv, as src/scenario/runner.cc writes them):
+Columns used (timeseries.csv, as src/scenario/experiment/runner.cc writes them):
   t_s, q_base_x_m, q_base_y_m, ee_x_m, ee_y_m, ee_des_x_m, ee_des_y_m, fx_N, fz_N (the FT 300
   wrench the EE applies, world frame); with a table fd_press_N, f_table_true_N (pressing force,
   > 0 down); with a barrel barrel_x_m, barrel_y_m, perturbation_on; with a virtual human

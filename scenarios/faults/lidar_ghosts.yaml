@@ -1,5 +1,5 @@
 # Fault scenario: random course 0 of the robustness test (CourseOverride(0) in
-# tests/scenario/obstacle_experiments_test.cc, written out as posts), lidar noise on, with 8
+# tests/scenario/figures/obstacle_experiments_test.cc, written out as posts), lidar noise on, with 8
 # ghost returns per scan inside the influence distance for 4 s. Everything else as
 # scenarios/paper/fig8_slalom.yaml.
 description: "Lidar ghosts, 8 spurious returns per scan, t = 5 to 9 s, on a random course: ghosts must not stop the robot for long"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::cli {

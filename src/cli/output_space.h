@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "mm/scenario/output_estimate.h"
+#include "mm/scenario/output/output_estimate.h"
 #include "mm/scenario/scenario.h"
 #include "video_observer.h"
 

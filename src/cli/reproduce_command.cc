@@ -25,7 +25,7 @@
 #include "interrupt.h"
 #include "job_pool.h"
 #include "mm/control/data_dir.h"
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 #include "progress.h"
 #include "report_script.h"
 #include "reproduce_plan.h"

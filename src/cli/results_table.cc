@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 
 namespace mm::cli {
 namespace {

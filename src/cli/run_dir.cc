@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 
 namespace mm::cli {
 namespace {

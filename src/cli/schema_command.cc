@@ -8,7 +8,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
-#include "mm/scenario/schema.h"
+#include "mm/scenario/schema/schema.h"
 
 namespace mm::cli {
 

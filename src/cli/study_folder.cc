@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "exit_codes.h"
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 #include "study_manifest.h"
 
 namespace mm::cli {

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "mm/scenario/study.h"
+#include "mm/scenario/study/study.h"
 
 namespace mm::cli {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 #include "mm/sim/world.h"
 
 #ifndef MMSIM_VERSION

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "exit_codes.h"
-#include "mm/scenario/csv.h"
-#include "mm/scenario/study.h"
-#include "mm/scenario/study_summary.h"
+#include "mm/scenario/output/csv.h"
+#include "mm/scenario/study/study.h"
+#include "mm/scenario/study/study_summary.h"
 #include "progress.h"
 #include "results_table.h"
 #include "study_manifest.h"

@@ -14,7 +14,7 @@
 #include "common_flags.h"
 #include "interrupt.h"
 #include "job_pool.h"
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 #include "progress.h"
 #include "results_table.h"
 #include "scenario_files.h"

@@ -16,7 +16,7 @@
 #include "exit_codes.h"
 #include "interrupt.h"
 #include "job_pool.h"
-#include "mm/scenario/csv.h"
+#include "mm/scenario/output/csv.h"
 #include "progress.h"
 #include "results_table.h"
 #include "sweep_grid.h"

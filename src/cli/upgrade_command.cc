@@ -17,7 +17,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "mm/scenario/scenario.h"
-#include "mm/scenario/upgrade.h"
+#include "mm/scenario/schema/upgrade.h"
 
 namespace mm::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
-#include "mm/scenario/run_configs.h"
+#include "mm/scenario/experiment/run_configs.h"
 #include "mm/sim/video.h"
 #include "mm/sim/world.h"
 #include "progress.h"

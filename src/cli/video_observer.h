@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 
 namespace mm::sim {
 class Renderer;

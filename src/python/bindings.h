@@ -16,8 +16,8 @@
 
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
-#include "mm/scenario/experiment.h"
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/experiment.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/lidar.h"
 #include "mm/sim/world.h"

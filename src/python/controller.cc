@@ -6,7 +6,7 @@
 #include "bindings.h"
 #include "mm/control/controller.h"
 #include "mm/control/robot_model.h"
-#include "mm/scenario/run_configs.h"
+#include "mm/scenario/experiment/run_configs.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/world.h"
 

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "bindings.h"
-#include "mm/scenario/experiment.h"
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/experiment.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
-#include "mm/scenario/timeseries.h"
+#include "mm/scenario/output/timeseries.h"
 
 namespace mm::python {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "bindings.h"
 #include "mm/control/kinematics.h"
-#include "mm/scenario/experiment.h"
+#include "mm/scenario/experiment/experiment.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/world.h"
 #ifdef MMSIM_HAVE_RENDERER

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mm/scenario/experiment.h"
+#include "mm/scenario/experiment/experiment.h"
 #include "mm/sim/world.h"
 
 namespace mm::view {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mm/control/controller.h"
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/sim/renderer.h"
 
 namespace mm::scenario {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "mm/scenario/experiment.h"
+#include "mm/scenario/experiment/experiment.h"
 #include "view/mouse_camera.h"
 #include "view/panel.h"
 #include "view/png.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/renderer.h"
 #include "view/script.h"

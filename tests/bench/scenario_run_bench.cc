@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::scenario {

@@ -9,7 +9,7 @@
 
 #include "common/files.h"
 #include "common/mmsim_process.h"
-#include "mm/scenario/output_estimate.h"
+#include "mm/scenario/output/output_estimate.h"
 #include "mm/scenario/scenario.h"
 
 namespace {

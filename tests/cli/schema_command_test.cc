@@ -6,7 +6,7 @@
 #include <string>
 
 #include "common/mmsim_process.h"
-#include "mm/scenario/schema.h"
+#include "mm/scenario/schema/schema.h"
 
 namespace {
 

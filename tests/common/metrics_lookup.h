@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "mm/scenario/runner.h"
+#include "mm/scenario/experiment/runner.h"
 
 namespace mm::test {
 

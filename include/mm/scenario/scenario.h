@@ -9,7 +9,7 @@
 //   paper/fig8.yaml:7:5: controller.Qx: unknown key 'Qx' in controller; did you mean 'Q'?
 //   [valid: Q, R, Kp, ...]
 //
-// The schema is declared once, section by section, in src/scenario/scenario_fields.h: that one
+// The schema is declared once, section by section, in src/scenario/schema/scenario_fields.h: that one
 // declaration drives the reader, ToYaml, ScenarioJsonSchema() and docs/scenario-reference.md
 // (schema.h). Every run folder holds the full scenario.yaml it ran.
 //
@@ -31,7 +31,7 @@
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/obstacle_memory.h"
 #include "mm/control/trajectory.h"
-#include "mm/scenario/faults.h"
+#include "mm/scenario/experiment/faults.h"
 #include "mm/sim/config.h"
 #include "mm/sim/human.h"
 #include "mm/sim/lidar.h"

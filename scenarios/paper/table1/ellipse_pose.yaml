@@ -5,6 +5,6 @@ controller:
 task:
   trajectory: {type: ellipse}
 # Free motion: a 4 ms physics step (2 per tick), as accurate here as 2 ms (every metric
-# within 0.33 % of it, nearer than 1 ms is: tests/scenario/timestep_test.cc). The scenarios
+# within 0.33 % of it, nearer than 1 ms is: tests/scenario/experiment/timestep_test.cc). The scenarios
 # with contact keep 2 ms for the foam's spring.
 sim: {timestep_s: 0.004}

@@ -1,0 +1,511 @@
+// The scenario schema, declared once (internal to mm::scenario). Each key is one call on an
+// archive `a`, with its name, its C++ member, its range or choices, unit and doc string; the
+// cross-field rules of a section are a.Rule calls. Four archives walk this declaration: the
+// reader (scenario_loader.h), the writer (ToYaml), the JSON Schema and the reference doc
+// (schema.h), as Drake's Serialize(Archive*) does. Adding a key means one call here plus its
+// use; the order of the calls is the order of the written file and of "[valid: ...]".
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "scenario/schema/field_spec.h"
+#include "mm/scenario/scenario.h"
+#include "mm/sim/config.h"
+#include "scenario/schema/scenario_loader_limits.h"
+#include "scenario/schema/yaml_text.h"
+
+namespace mm::scenario::detail {
+
+using control::EnumChoices;
+
+const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
+
+// ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
+
+RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
+RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
+RuleError TableTopAboveSlab(const sim::TableConfig& t);
+RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e);
+// "" or the "expected" text for a timestep that does not divide the control period.
+std::string DividesControlPeriod(double timestep_s);
+
+// ---- Sections -----------------------------------------------------------------------------------
+
+template <class A>
+void RobotFields(A& a, RobotStart& r) {
+  // 10 km is far beyond any scene; at 1e12 m MuJoCo found the inertia singular.
+  a.template Vector<3>("base", &r.base, {Between(-1e4, 1e4), "m, m, rad", "x, y, yaw of the base"});
+  a.Arm("arm", &r, "a home name or six joint angles (rad, DH convention)");
+}
+
+// The sections of mm::control's configs: each config declares its own keys next to its struct
+// (Fields in its header); a section adds the controller's switch and row budget around them.
+template <class A>
+void ObstacleDamperFields(A& a, ControllerSettings& c) {
+  a.Bool("enabled", &c.avoid_obstacles, "obstacle velocity dampers (8) on");
+  control::Fields(a, c.obstacles);
+  a.Integer("max_rows", &c.max_obstacle_rows, control::kObstacleRowsSpec);
+}
+
+template <class A>
+void ArmAvoidanceFields(A& a, ControllerSettings& c) {
+  control::Fields(a, c.arm_avoidance);
+  a.Bool("table", &c.arm_avoids_table, "the scene's table (the tool may touch it)");
+  a.Bool("barrel", &c.arm_avoids_barrel, "the scene's barrel (the tool may touch it)");
+  a.Integer("max_rows", &c.max_arm_rows, control::kArmRowsSpec);
+}
+
+template <class A>
+void JointLimitFields(A& a, ControllerSettings& c) {
+  a.Bool("enabled", &c.limit_joints, "arm position dampers on");
+  control::Fields(a, c.joint_limits);
+}
+
+template <class A>
+void PushFields(A& a, PushSettings& p) {
+  a.Number("v_push", &p.v_push, {kNonNegative, "m/s", "pushing speed along n_push"});
+  a.Number("alpha_push", &p.alpha_push, {Between(-1.0, 0.0), "", "alpha_push of (14)"});
+  a.Number("alpha_f", &p.alpha_f, {Between(0.0, 1.0), "1/tick", "rate of n_f toward n_p (13)"});
+  a.Number("f_threshold_N", &p.f_threshold_N, {kNonNegative, "N", "contact force threshold f_T"});
+  a.template Vector<2>("goal", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
+  a.Number("goal_tolerance_m", &p.goal_tolerance_m, {kPositive, "m", "x-y push stops within it"});
+}
+
+template <class A>
+void ControllerFields(A& a, ControllerSettings& c) {
+  a.template Vector<6>("Q", &c.Q_diag, control::kQDiagSpec);
+  a.template Vector<9>("R", &c.R_diag, control::kRDiagSpec);
+  a.template Vector<6>("Kp", &c.Kp_diag,
+                       {kNonNegative, "1/s", "diagonal of Kp (pose, admittance, push)", true});
+  a.template Vector<6>("Kf", &c.Kf_diag,
+                       {kNonNegative, "(m/s)/N, (rad/s)/(N m)", "diagonal of Kf (7)", true});
+  a.Number("max_force_error_N", &c.max_force_error_N,
+           {kPositive, "N", "saturation of the force error"});
+  a.Number("max_torque_error_Nm", &c.max_torque_error_Nm,
+           {kPositiveOrInf, "N m", "saturation of the torque error (.inf: none)"});
+  a.Section("bounds", "symmetric velocity bounds, u_min = -u_max", [&](auto& b) {
+    b.template Vector<3>("base", &c.bounds.base, {kNonNegative, "m/s, m/s, rad/s", "base"});
+    b.template Vector<6>("arm", &c.bounds.arm, {kNonNegative, "rad/s", "arm joints", true});
+  });
+  a.Section("manipulability", "the secondary objective (11), (12)", [&](auto& m) {
+    m.Enum("mode", &c.manipulability, "a manipulability mode",
+           EnumChoices<control::ManipulabilityMode, 3>(), "off, in the objective, or a 2nd QP");
+    m.Number("weight", &c.manipulability_weight, control::kManipulabilityWeightSpec);
+  });
+  a.Section("obstacles", "velocity dampers (8)", [&](auto& o) { ObstacleDamperFields(o, c); });
+  a.Section("joint_limits", "arm position dampers", [&](auto& j) { JointLimitFields(j, c); });
+  a.Section("arm_avoidance", "arm and tool collision dampers (mm/control/arm_collision.h)",
+            [&](auto& o) { ArmAvoidanceFields(o, c); });
+  a.Section("push", "the pushing task (13)-(15)", [&](auto& p) { PushFields(p, c.push); });
+  a.Section("qp", "the active-set QP solver", [&](auto& q) {
+    q.Integer("max_iterations", &c.qp.max_iterations, {1, 1000000, "active-set changes"});
+    q.Bool("warm_start", &c.qp.warm_start, "start from the previous active set");
+  });
+  a.Section("watchdog", "stale and implausible inputs (mm/control/watchdog.h)",
+            [&](auto& w) { control::Fields(w, c.watchdog); });
+}
+
+template <class A>
+void LineFields(A& a, control::LineParams& l) {
+  a.template Vector<3>("offset_m", &l.offset_m, {kAny, "m", "the far end from p0, world frame"});
+  a.Integer(
+      "segments", &l.segments,
+      {1, 3, "1, or 3 (there, back, there)", {1, 3}, "1 or 3 (there and back and there again)"});
+}
+
+template <class A>
+void RotateFields(A& a, control::RotateParams& r) {
+  a.template Vector<3>("axis1", &r.axis1, {kAny, "", "first world axis", false, true});
+  a.Number("angle1_rad", &r.angle1_rad, {kAny, "rad", "first angle, over T/2"});
+  a.template Vector<3>("axis2", &r.axis2, {kAny, "", "second world axis", false, true});
+  a.Number("angle2_rad", &r.angle2_rad, {kAny, "rad", "second angle, over T/2"});
+}
+
+// Each type's parameters in its own sub-map; only the chosen type's are used.
+template <class A>
+void TrajectoryFields(A& a, control::TrajectoryConfig& t) {
+  a.Enum("type", &t.type, "a trajectory type", EnumChoices<control::TrajectoryType, 8>(),
+         "the shape (point: hold the start pose)");
+  a.Number("duration_s", &t.duration_s, {kPositive, "s", "one lap", kLapDuration});
+  a.Integer("laps", &t.laps, {1, 1000, "laps of a closed shape"});
+  a.Section("line", "line: p0 to p0 + offset_m", [&](auto& l) { LineFields(l, t.line); });
+  a.Section("sine", "sine (x-y plane)", [&](auto& s) {
+    s.Number("length_m", &t.sine.length_m, {kAny, "m", "length along x"});
+    s.Number("amplitude_m", &t.sine.amplitude_m, {kAny, "m", "amplitude in y"});
+    s.Number("cycles", &t.sine.cycles, {kAny, "", "periods"});
+  });
+  a.Section("figure8", "figure 8 (y-z plane)", [&](auto& f) {
+    f.Number("radius_m", &t.figure8.radius_m, {kPositive, "m", "radius of each circle"});
+  });
+  a.Section("square", "square (x-y plane)", [&](auto& q) {
+    q.Number("side_m", &t.square.side_m, {kPositive, "m", "side"});
+  });
+  a.Section("ellipse", "ellipse (x-y plane)", [&](auto& e) {
+    e.Number("rx_m", &t.ellipse.rx_m, {kPositive, "m", "semi-axis x"});
+    e.Number("ry_m", &t.ellipse.ry_m, {kPositive, "m", "semi-axis y"});
+  });
+  a.Section("spiral", "spiral along x", [&](auto& s) {
+    s.Number("length_m", &t.spiral.length_m, {kAny, "m", "length along x"});
+    s.Number("radius_m", &t.spiral.radius_m, {kAny, "m", "final radius in y-z"});
+    s.Number("turns", &t.spiral.turns, {kAny, "", "turns"});
+  });
+  a.Section("rotate", "rotate in place, two phases", [&](auto& r) { RotateFields(r, t.rotate); });
+  a.Rule("laps * duration_s <= 1e6 s", [&] { return LapsWithinLongestRun(t); });
+}
+
+template <class A>
+void TaskFields(A& a, TaskSettings& t) {
+  a.Enum("mode", &t.mode, "a task mode", EnumChoices<control::TaskMode, 3>(),
+         "where V_ref comes from");
+  a.Section("trajectory", "the desired EE trajectory",
+            [&](auto& r) { TrajectoryFields(r, t.trajectory); });
+  a.template Vector<6>("wrench_d", &t.wrench_d, {kAny, "N, N m", "desired wrench, world frame"});
+  a.List("wrench_schedule", &t.wrench_schedule,
+         ListSpec{"steps", "a list of steps {t_s: seconds, wrench: [fx, fy, fz, tx, ty, tz]}",
+                  "piecewise-constant w_d(t); empty: wrench_d throughout", kMaxListItems, true},
+         [](auto& s, WrenchStep& step) {
+           s.Number("t_s", &step.t_s, {kNonNegative, "s", "start of the step", kScheduleTime});
+           s.template Vector<6>("wrench", &step.wrench, {kAny, "N, N m", "w_d from t_s on"});
+         });
+  a.Rule("wrench_schedule times strictly increase",
+         [&] { return ScheduleTimesIncrease(t.wrench_schedule); });
+}
+
+template <class A>
+void SimFields(A& a, SimSettings& w) {
+  a.Path("model_path", &w.model_path, "MJCF file, relative to the scenario file; \"\": built-in");
+  a.String("scene_xml", &w.scene_xml, "extra MJCF inserted before </worldbody>");
+  a.Number("timestep_s", &w.timestep_s,
+           {kPositive, "s", "physics step; divides the control period 0.008 s", kTimestep,
+            [](double v) { return DividesControlPeriod(v); }});
+  a.Integer(
+      "latency_ticks", &w.actuation.latency_ticks,
+      {sim::kMinLatencyTicks, sim::kMaxLatencyTicks, "control periods before a command acts"});
+  a.template Vector<3>("base_accel_limit", &w.actuation.base_accel_limit,
+                       {kPositive, "m/s^2, m/s^2, rad/s^2", "base acceleration limits"});
+  a.Number("arm_accel_limit", &w.actuation.arm_accel_limit,
+           {kPositive, "rad/s^2", "arm acceleration limit per joint"});
+  a.Number("servo_frequency_hz", &w.actuation.servo_frequency_hz,
+           {kPositive, "Hz", "joint servo bandwidth; 2 pi f timestep_s <= 0.3", kServoFrequency});
+  a.Number("servo_damping_ratio", &w.actuation.servo_damping_ratio,
+           {kPositive, "", "joint servo damping ratio (1: critical)"});
+  a.Number("ft_rate_hz", &w.ft_rate_hz, {kPositive, "Hz", "FT sensor output rate", kSensorRate});
+  a.Number("foam_stiffness_N_per_m", &w.foam_stiffness_N_per_m,
+           {kNonNegative, "N/m", "the foam tip's spring; 0: the model's (3000 N/m)"});
+}
+
+template <class A>
+void NoiseFields(A& a, sim::NoiseConfig& n) {
+  a.Bool("enabled", &n.enabled, "sensor noise on (the lidar's too, unless lidar.noise)");
+  a.Number("mocap_position_m", &n.mocap_position_m, {kNonNegative, "m", "base position std dev"});
+  a.Number("mocap_yaw_rad", &n.mocap_yaw_rad, {kNonNegative, "rad", "base yaw std dev"});
+  a.template Vector<3>("ft_force_N", &n.ft_force_N, {kNonNegative, "N", "force std dev", true});
+  a.template Vector<3>("ft_torque_Nm", &n.ft_torque_Nm,
+                       {kNonNegative, "N m", "torque std dev", true});
+  a.Number("ft_bias_force_N", &n.ft_bias_force_N, {kNonNegative, "N", "std dev of the bias"});
+  a.Number("ft_bias_torque_Nm", &n.ft_bias_torque_Nm, {kNonNegative, "N m", "std dev of the bias"});
+}
+
+template <class A>
+void TableFields(A& a, sim::TableConfig& t) {
+  a.Bool("enabled", &t.enabled, "a table to press on");
+  a.template Vector<2>("center_m", &t.center_m, {kAny, "m", "world x, y of the top's centre"});
+  a.template Vector<2>("size_m", &t.size_m, {kPositive, "m", "full extent in x, y"});
+  a.Number("height_m", &t.height_m, {kPositive, "m", "top surface above the floor"});
+  a.Number("thickness_m", &t.thickness_m, {kPositive, "m", "top slab"});
+  a.Number("friction", &t.friction, {kNonNegative, "", "sliding friction"});
+  a.Rule("height_m > thickness_m", [&] { return TableTopAboveSlab(t); });
+}
+
+template <class A>
+void BarrelFields(A& a, sim::BarrelConfig& b) {
+  a.Bool("enabled", &b.enabled, "a free barrel to push");
+  a.template Vector<2>("position_m", &b.position_m, {kAny, "m", "world x, y of the axis"});
+  a.Number("radius_m", &b.radius_m, {kPositive, "m", "radius"});
+  a.Number("height_m", &b.height_m, {kPositive, "m", "height"});
+  a.Number("mass_kg", &b.mass_kg, {kPositive, "kg", "mass (uniform solid cylinder)"});
+  a.Number("friction", &b.friction, {kNonNegative, "", "sliding friction on the floor"});
+  a.Number("contact_friction", &b.contact_friction,
+           {kNonNegative, "", "sliding friction against the tool"});
+}
+
+template <class A>
+void EnvironmentFields(A& a, sim::SceneConfig& e) {
+  a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { TableFields(t, e.table); });
+  a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { BarrelFields(b, e.barrel); });
+  a.List(
+      "obstacles", &e.obstacles,
+      ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
+               "upright posts (Fig. 8), static unless given a velocity or a path", kMaxListItems,
+               false},
+      [](auto& p, sim::ObstacleConfig& o) {
+        p.template Vector<2>("position_m", &o.position_m,
+                             {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
+        p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
+        p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
+        p.template Vector<2>("velocity_mps", &o.velocity_mps,
+                             {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
+        p.List(
+            "path", &o.path,
+            ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
+                     "piecewise-linear path, t_s strictly increasing, held before the "
+                     "first and after the last; not with velocity_mps",
+                     kMaxListItems, true},
+            [](auto& w, sim::ObstacleWaypoint& wp) {
+              w.Number("t_s", &wp.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
+              w.template Vector<2>("position_m", &wp.position_m,
+                                   {kAny, "m", "world x, y of the axis then"});
+            });
+      });
+  a.Section("perturbation", "a force pulse on the barrel", [&](auto& p) {
+    sim::PerturbationConfig& q = e.perturbation;
+    p.Bool("enabled", &q.enabled, "shove the barrel");
+    p.Number("time_s", &q.time_s, {kNonNegative, "s", "start of the pulse"});
+    p.Number("duration_s", &q.duration_s, {kPositive, "s", "length of the pulse"});
+    p.template Vector<3>("force_N", &q.force_N, {kAny, "N", "world-frame force"});
+  });
+  a.Rule("perturbation.enabled needs barrel.enabled", [&] { return PerturbationNeedsBarrel(e); });
+}
+
+template <class A>
+void HumanFields(A& a, sim::HumanConfig& h) {
+  a.Bool("enabled", &h.enabled, "a virtual human pulling the EE");
+  a.Number("stiffness_N_per_m", &h.stiffness_N_per_m, {kNonNegative, "N/m", "hand spring"});
+  a.Number("damping_Ns_per_m", &h.damping_Ns_per_m, {kNonNegative, "N s/m", "hand damping"});
+  a.Number("max_force_N", &h.max_force_N, {kPositive, "N", "the force's norm is saturated here"});
+  a.template VectorList<3>("path_m", &h.path_m,
+                           ListSpec{"points", "a list of [x, y, z] offsets (m)",
+                                    "leader path, offsets from the start", kMaxListItems, false},
+                           VectorSpec{kAny, "m", "offset from the tool tip's start"});
+  a.Number("speed_mps", &h.speed_mps, {kPositive, "m/s", "leader speed"});
+  a.Number("start_time_s", &h.start_time_s, {kNonNegative, "s", "the leader waits until then"});
+  a.Number("noise_N", &h.noise_N, {kNonNegative, "N", "hand tremor std dev"});
+  a.Number("noise_time_constant_s", &h.noise_time_constant_s,
+           {kPositive, "s", "hand tremor time constant"});
+}
+
+template <class A>
+void LidarFields(A& a, Scenario& s) {
+  LidarSettings& l = s.lidar;
+  control::ObstacleExtractionConfig& x = l.extraction;
+  a.OptionalBool("enabled", &l.explicit_enabled, !s.environment.obstacles.empty(),
+                 "whether environment.obstacles is not empty", "scan and extract obstacles");
+  a.OptionalBool("noise", &l.explicit_noise, s.noise.enabled, "noise.enabled", "range noise on");
+  a.Number("rate_hz", &l.sensor.rate_hz, {kPositive, "Hz", "scan rate", kSensorRate});
+  a.Number("noise_std_m", &l.sensor.noise_std_m, {kNonNegative, "m", "range noise std dev"});
+  static const double range_min_m = sim::LidarConfig{}.range_min_m;
+  a.Number(
+      "range_max_m", &l.sensor.range_max_m,
+      {kPositive, "m", "farther surfaces give no return; > range_min_m = 0.06", {}, [](double v) {
+         return v > range_min_m ? std::string()
+                                : "a range > range_min_m = " + FormatNumber(range_min_m);
+       }});
+  a.Enum("method", &x.method, "an extraction method", ExtractionChoices(), "scan to circles");
+  a.Number("max_distance_m", &x.clusters.max_distance_m,
+           {kPositive,
+            "m",
+            "farther obstacles are not reported (both methods)",
+            {},
+            nullptr,
+            &x.buckets.max_distance_m});
+  a.Number("gap_m", &x.clusters.gap_m, {kPositive, "m", "clusters: gap that splits a cluster"});
+  a.Number("max_object_size_m", &x.clusters.max_object_size_m,
+           {kPositive, "m", "clusters: larger clusters are not obstacles"});
+  a.Integer("num_buckets", &x.buckets.num_buckets, {1, 1081, "buckets: angular buckets"});
+  a.Number("bucket_radius_m", &x.buckets.obstacle_radius_m,
+           {kNonNegative, "m", "buckets: radius given to each return"});
+  a.Integer("capacity", &l.capacity, {1, 256, "obstacles kept per scan (the nearest)"});
+  a.Number("memory_s", &l.memory_s, {kNonNegative, "s", "obstacles behind the base kept so long"});
+  a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
+  a.Integer("confirm_scans", &l.confirm_scans,
+            {1, 100, "successive scans a return must appear in to become an obstacle"});
+  control::ObstacleTrackingConfig& k = l.tracking;
+  a.Bool("track_velocity", &k.enabled,
+         "track moving obstacles: association, velocity estimate for the dampers, prediction");
+  a.Number("track_gate_m", &k.gate_m,
+           {kPositive, "m", "a fresh centre farther from a track's prediction is not it"});
+  a.Number("track_noise_m", &k.noise_m, {kPositive, "m", "std dev of a fitted centre"});
+  a.Number("track_accel_mps2", &k.accel_mps2,
+           {kNonNegative, "m/s^2", "std dev of an obstacle's acceleration (process noise)"});
+  a.Number("track_max_speed_mps", &k.max_speed_mps,
+           {kPositive, "m/s", "velocity estimates are clamped to this speed"});
+  a.Number("track_predict_s", &k.predict_s,
+           {kNonNegative, "s", "a track out of view moves by its velocity so long, then holds"});
+}
+
+template <class A>
+void OutputFields(A& a, OutputSettings& o) {
+  a.Bool("timeseries", &o.timeseries, "write the per-tick CSV");
+  a.Bool("metrics", &o.metrics, "write metrics.csv");
+  a.Integer("timeseries_every", &o.timeseries_every, {1, 1000000, "write every Nth tick"});
+}
+
+// ---- Faults (fault_rules.cc holds their choices and rules) ----------------------------------
+
+// Each type's name and parameters, `current`'s own for its type (so that the writer and the
+// reference find the current type by ==), defaults for the others.
+std::vector<std::pair<std::string, FaultParams>> FaultTypeChoices(const FaultParams& current);
+RuleError SectorIncreases(const FaultSpec& f);
+
+template <class A>
+void ParamFields(A&, LidarBlackoutParams&) {}
+template <class A>
+void ParamFields(A& a, LidarGhostsParams& p) {
+  a.Integer("count", &p.count, {1, 1081, "lidar_ghosts: spurious returns per scan"});
+}
+template <class A>
+void ParamFields(A& a, LidarOcclusionParams& p) {
+  a.template Vector<2>(
+      "sector_rad", &p.sector_rad,
+      {Between(-M_PI, M_PI), "rad",
+       "lidar_occlusion: [from, to] beam bearings (0 ahead, ccw) giving no return"});
+}
+template <class A>
+void ParamFields(A& a, FtSpikeParams& p) {
+  a.template Vector<3>("force_N", &p.force_N,
+                       {kAny, "N", "ft_spike: impulse on w_ee (world frame, w_ee's convention)"});
+  a.Number("spike_every_s", &p.spike_every_s,
+           {kNonNegative, "s", "ft_spike: one-sample impulse every so long; 0: only at t_s"});
+}
+template <class A>
+void ParamFields(A&, FtFreezeParams&) {}
+template <class A>
+void ParamFields(A& a, FtBiasDriftParams& p) {
+  a.template Vector<3>("drift_N_per_s", &p.drift_N_per_s,
+                       {kAny, "N/s", "ft_bias_drift: force offset rate (world frame)"});
+}
+template <class A>
+void ParamFields(A&, MocapDropoutParams&) {}
+template <class A>
+void ParamFields(A& a, MocapJumpParams& p) {
+  a.template Vector<3>("offset", &p.offset,
+                       {kAny, "m, m, rad", "mocap_jump: dx, dy, dyaw added to the base pose"});
+}
+template <class A>
+void ParamFields(A& a, EncoderFreezeParams& p) {
+  a.Integer("joint", &p.joint, {1, 6, "encoder_freeze: the arm joint whose reading holds"});
+}
+template <class A>
+void ParamFields(A& a, CommandDropParams& p) {
+  a.Number("probability", &p.probability,
+           {Between(0.0, 1.0), "", "command_drop: chance that a period's command is lost"});
+}
+template <class A>
+void ParamFields(A& a, LatencyJitterParams& p) {
+  a.Integer("max_ticks", &p.max_ticks,
+            {1, sim::kMaxLatencyTicks, "latency_jitter: command delay drawn in [1, max_ticks]"});
+}
+
+class Loader;  // the reader (scenario_loader.h)
+
+// The FaultType whose parameters P holds.
+template <typename P, std::size_t I = 1>
+constexpr FaultType FaultTypeOf() {
+  if constexpr (std::is_same_v<P, std::variant_alternative_t<I, FaultParams>>) {
+    return static_cast<FaultType>(I - 1);
+  } else {
+    return FaultTypeOf<P, I + 1>();
+  }
+}
+
+// Shows the reader another type's parameter keys as keys it refuses, naming whose they are:
+// a fault takes its own type's parameters only, and its type comes first.
+template <class A, typename P>
+class OtherTypeKeys {
+ public:
+  OtherTypeKeys(A& a, const FaultSpec& f) : a_(a), f_(f) {}
+  void Integer(const char* k, int*, const IntSpec&) { Refuse(k); }
+  void Number(const char* k, double*, const NumberSpec&) { Refuse(k); }
+  template <int N>
+  void Vector(const char* k, Eigen::Matrix<double, N, 1>*, const VectorSpec&) {
+    Refuse(k);
+  }
+
+ private:
+  void Refuse(const char* k) {
+    static const std::vector<std::pair<std::string, int>> kNoChoice;
+    const std::string owner(ToString(FaultTypeOf<P>()));
+    const std::string what =
+        f_.has_type() ? "no " + std::string(k) + " in a " + std::string(ToString(f_.type())) +
+                            " fault (" + k + " is a parameter of " + owner + ")"
+                      : "type before " + std::string(k) + " (the type decides the parameters)";
+    int unused = 0;
+    a_.Enum(k, &unused, what.c_str(), kNoChoice, "");
+  }
+  A& a_;
+  const FaultSpec& f_;
+};
+
+// The keys of P's type: bound to f's parameters when f is of that type; refused by the reader
+// otherwise; every type's, with their defaults, for a FaultSpec with no type yet (the key list
+// of the reader, the JSON Schema, the reference). The writer writes f's own only.
+template <class A, typename P>
+void TypeParamFields(A& a, FaultSpec& f) {
+  if (P* own = std::get_if<P>(&f.params)) {
+    ParamFields(a, *own);
+  } else if constexpr (std::is_same_v<A, Loader>) {
+    OtherTypeKeys<A, P> refuse(a, f);
+    P unused;
+    ParamFields(refuse, unused);
+  } else if (!f.has_type()) {
+    P defaults;
+    ParamFields(a, defaults);
+  }
+}
+
+template <class A, std::size_t... I>
+void EveryTypeParamFields(A& a, FaultSpec& f, std::index_sequence<I...>) {
+  (TypeParamFields<A, std::variant_alternative_t<I + 1, FaultParams>>(a, f), ...);
+}
+
+// One fault of the `faults:` list (faults.h): its type, window and its type's parameters.
+template <class A>
+void FaultFields(A& a, FaultSpec& f) {
+  a.Enum("type", &f.params, "a fault type", FaultTypeChoices(f.params),
+         "what goes wrong; given first, it decides which parameters below the fault takes");
+  a.Number("t_s", &f.t_s, {kNonNegative, "s", "start", kScheduleTime});
+  a.Number("duration_s", &f.duration_s,
+           {kPositive, "s", "active for t in [t_s, t_s + duration_s)", kScheduleTime});
+  EveryTypeParamFields(a, f, std::make_index_sequence<kNumFaultTypes>());
+  a.Number("recovery_s", &f.recovery_s,
+           {kNonNegative, "s", "allowed after the end to recover (post_fault_pos_rms_mm)"});
+  a.Rule("sector_rad[0] < sector_rad[1]", [&] { return SectorIncreases(f); });
+}
+
+// The faults section: its own function, apart from the controller's keys.
+template <class A>
+void FaultListFields(A& a, Scenario& s) {
+  a.List("faults", &s.faults,
+         ListSpec{"faults", "a list of faults {type: ..., t_s: s, duration_s: s, ...}",
+                  "injected sensor and actuation faults; empty: none", kMaxFaults, false, "type"},
+         [](auto& f, FaultSpec& fault) { FaultFields(f, fault); });
+}
+
+// The whole file.
+template <class A>
+void ScenarioFields(A& a, Scenario& s) {
+  a.String("name", &s.name,
+           "the run folder's name: letters, digits, '_', '-', '.' (not first); default: the file "
+           "stem");
+  a.String("description", &s.description, "free text");
+  a.Number("duration_s", &s.duration_s, {kPositive, "s", "simulated time", kRunDuration});
+  a.Seed("seed", &s.seed, "noise seed of the world, the lidar and the human");
+  a.Section("robot", "where the robot starts", [&](auto& r) { RobotFields(r, s.robot); });
+  a.Section("controller", "the whole-body controller",
+            [&](auto& c) { ControllerFields(c, s.controller); });
+  a.Section("task", "what the end effector does", [&](auto& t) { TaskFields(t, s.task); });
+  a.Section("sim", "the simulator", [&](auto& w) { SimFields(w, s.sim); });
+  a.Section("noise", "sensor noise", [&](auto& n) { NoiseFields(n, s.noise); });
+  a.Section("environment", "scene parts", [&](auto& e) { EnvironmentFields(e, s.environment); });
+  a.Section("human", "a virtual human", [&](auto& h) { HumanFields(h, s.human); });
+  a.Section("outputs", "what a run writes", [&](auto& o) { OutputFields(o, s.outputs); });
+  a.Section("lidar", "obstacle sensing", [&](auto& l) { LidarFields(l, s); });
+  FaultListFields(a, s);
+}
+
+}  // namespace mm::scenario::detail
