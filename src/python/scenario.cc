@@ -59,7 +59,7 @@ Result Run(const Scenario& s, py::object observer) {
 }  // namespace
 
 TimeseriesRecorder::TimeseriesRecorder(const Scenario& s, long num_ticks)
-    : columns_(scenario::TimeseriesColumns(scenario::GroupsOf(s))),
+    : columns_(scenario::TimeseriesColumns(scenario::PartsOf(s))),
       values_(columns_.size()),
       every_(s.outputs.timeseries_every) {
   for (std::vector<double>& v : values_) v.reserve(num_ticks / every_ + 1);

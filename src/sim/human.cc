@@ -116,9 +116,8 @@ Eigen::Vector3d VirtualHuman::Force(double t, const Eigen::Vector3d& p_tip,
 }
 
 Eigen::Vector3d VirtualHuman::Apply(double t, double dt, World* world) {
-  double* w = world->data()->xfrc_applied + 6 * tool_body_;
   if (!config_.enabled) {
-    for (int k = 0; k < 6; ++k) w[k] = 0.0;
+    world->SetAppliedWrench(tool_body_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     last_force_.setZero();
     return last_force_;
   }
@@ -132,11 +131,7 @@ Eigen::Vector3d VirtualHuman::Apply(double t, double dt, World* world) {
   const Eigen::Vector3d f = Force(t, p_tip, v_tip, dt);
   // xfrc_applied acts at the body's centre of mass: add the moment that moves it to the tip.
   const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * tool_body_);
-  const Eigen::Vector3d tau = (p_tip - com).cross(f);
-  for (int k = 0; k < 3; ++k) {
-    w[k] = f[k];
-    w[3 + k] = tau[k];
-  }
+  world->SetAppliedWrench(tool_body_, f, (p_tip - com).cross(f));
   return f;
 }
 

@@ -107,7 +107,7 @@ void Lidar::Reset() {
   scan_.sensor_pose_W.setZero();
 }
 
-const LidarScan& Lidar::Update(const mjModel* model, mjData* data, double t) {
+const LidarScan& Lidar::Update(const mjModel* model, const mjData* data, double t) {
   if (scan_.sequence >= 0 && t < scan_.t) next_scan_ = 0;  // time went back: a new episode
   const double period = 1.0 / config_.rate_hz;
   if (t >= next_scan_ * period - kTimeTolerance) {
@@ -138,7 +138,7 @@ double Lidar::CastBeam(const mjModel* m, const mjData* d, const mjtNum origin[3]
   return -1.0;
 }
 
-void Lidar::Capture(const mjModel* m, mjData* d, double t) {
+void Lidar::Capture(const mjModel* m, const mjData* d, double t) {
   const mjtNum* origin = d->site_xpos + 3 * site_id_;
   const mjtNum* R = d->site_xmat + 9 * site_id_;  // row-major; columns are the site's axes
   const mjtNum x_axis[3] = {R[0], R[3], R[6]};

@@ -195,11 +195,9 @@ Scene::Scene(const SceneConfig& config, const World& world) : config_(config) {
 }
 
 void Scene::MoveObstacles(double t, World* world) const {
-  mjtNum* mocap_pos = world->data()->mocap_pos;
   for (const Moving& mv : moving_) {
     const Eigen::Vector2d p = ObstacleAt(config_.obstacles[mv.post], t).p_W;
-    mocap_pos[3 * mv.mocap] = p.x();
-    mocap_pos[3 * mv.mocap + 1] = p.y();  // z: the body's, from the MJCF
+    world->SetMocapXY(mv.mocap, p.x(), p.y());
   }
 }
 
@@ -213,12 +211,9 @@ bool Scene::PerturbationActive(double t) const {
 
 void Scene::ApplyDisturbances(double t, World* world) const {
   if (barrel_body_ < 0) return;
-  double* f = world->data()->xfrc_applied + 6 * barrel_body_;
-  const bool on = PerturbationActive(t);
-  for (int k = 0; k < 3; ++k) {
-    f[k] = on ? config_.perturbation.force_N[k] : 0.0;
-    f[3 + k] = 0.0;
-  }
+  const Eigen::Vector3d force =
+      PerturbationActive(t) ? config_.perturbation.force_N : Eigen::Vector3d::Zero();
+  world->SetAppliedWrench(barrel_body_, force, Eigen::Vector3d::Zero());
 }
 
 control::Pose Scene::BarrelPose(const World& world) const {

@@ -709,4 +709,19 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> World::SceneExtent(double max_radius
 
 std::string World::MujocoVersion() { return mj_versionString(); }
 
+void World::SetMocapXY(int mocap_id, double x, double y) {
+  mjtNum* p = data_->mocap_pos + 3 * mocap_id;
+  p[0] = x;
+  p[1] = y;
+}
+
+void World::SetAppliedWrench(int body, const Eigen::Vector3d& force_N,
+                             const Eigen::Vector3d& torque_Nm) {
+  mjtNum* w = data_->xfrc_applied + 6 * body;
+  for (int k = 0; k < 3; ++k) {
+    w[k] = force_N[k];
+    w[3 + k] = torque_Nm[k];
+  }
+}
+
 }  // namespace mm::sim

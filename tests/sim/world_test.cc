@@ -21,6 +21,12 @@
 #include "mm/sim/lidar.h"
 
 namespace mm::sim {
+
+// The test's own access to the world's state (World befriends it).
+class WorldTestPeer {
+ public:
+  static mjData* Data(World& world) { return world.data_.get(); }
+};
 namespace {
 
 using control::Vector6d;
@@ -55,7 +61,7 @@ struct Agreement {
 Agreement Compare(const char* site, int samples) {
   World world(Quiet());
   const mjModel* m = world.model();
-  mjData* d = world.data();
+  mjData* d = WorldTestPeer::Data(world);
   const control::RobotModel robot =
       control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(), site);
   std::array<int, control::kNumJoints> qadr{}, dadr{};
@@ -382,7 +388,7 @@ TEST(FtSensor, ReadsWhatTheTipAppliesToTheEnvironment) {
   World world(Quiet());
   world.Reset(StandardHome());  // tool axis along world +x
   EXPECT_LT(world.Measure().w_ee.cwiseAbs().maxCoeff(), 1e-9);
-  mjData* d = world.data();
+  mjData* d = WorldTestPeer::Data(world);
   const int foam = mj_name2id(world.model(), mjOBJ_BODY, "foam");
   // The environment pushes the tip back (-x) and up (+z).
   const Eigen::Vector3d f_env(-20.0, 0.0, 5.0);
@@ -709,7 +715,7 @@ TEST(World, ChassisHitsObstaclesButNotTheFloor) {
   for (int n = 0; n < 100; ++n) {
     world.SetCommand(u);
     world.Step();
-    mj_forward(m, world.data());
+    mj_forward(m, WorldTestPeer::Data(world));
     max_contacts = std::max(max_contacts, chassis_contacts());
   }
   EXPECT_GT(max_contacts, 0);
@@ -782,8 +788,8 @@ TEST(World, DataWarningCountIsThisWorldsOwn) {
   a.Reset(StandardHome());
   b.Reset(StandardHome());
   EXPECT_EQ(a.data_warning_count(), 0);
-  mj_warning(a.data(), mjWARN_CONTACTFULL, 1);
-  mj_warning(a.data(), mjWARN_BADCTRL, 2);
+  mj_warning(WorldTestPeer::Data(a), mjWARN_CONTACTFULL, 1);
+  mj_warning(WorldTestPeer::Data(a), mjWARN_BADCTRL, 2);
   EXPECT_EQ(a.data_warning_count(), 2);
   EXPECT_EQ(b.data_warning_count(), 0);
 }
@@ -793,14 +799,14 @@ TEST(World, DivergedOnANonFiniteStateOrMuJoCosBadStateWarnings) {
   world.Reset(StandardHome());
   world.Step();
   EXPECT_FALSE(world.Diverged());
-  world.data()->qvel[0] = std::nan("");
+  WorldTestPeer::Data(world)->qvel[0] = std::nan("");
   EXPECT_TRUE(world.Diverged());
   world.Reset(StandardHome());
   EXPECT_FALSE(world.Diverged());
-  world.data()->qpos[3] = std::numeric_limits<double>::infinity();
+  WorldTestPeer::Data(world)->qpos[3] = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(world.Diverged());
   world.Reset(StandardHome());
-  mj_warning(world.data(), mjWARN_BADQACC, 0);
+  mj_warning(WorldTestPeer::Data(world), mjWARN_BADQACC, 0);
   EXPECT_TRUE(world.Diverged());
 }
 

@@ -82,7 +82,7 @@ class Lidar {
   /// Uses the positions in `data` as they are (site_xpos/xmat, geom_xpos/xmat): call after
   /// mj_kinematics or mj_forward (World::Step and World::Reset leave them consistent with
   /// qpos). Never allocates, never throws.
-  const LidarScan& Update(const mjModel* model, mjData* data, double t);
+  const LidarScan& Update(const mjModel* model, const mjData* data, double t);
 
   /// Forgets the scan, reseeds the noise stream from config.seed, and makes the next Update
   /// take a scan: an episode after Reset repeats exactly.
@@ -97,7 +97,7 @@ class Lidar {
   long rays_cast() const { return rays_cast_; }
 
  private:
-  void Capture(const mjModel* m, mjData* d, double t);
+  void Capture(const mjModel* m, const mjData* d, double t);
   // The beam's range (or -1) from its first hit (x, geom) as mj_ray gives it from `origin`,
   // continued past hits on the robot's own tree.
   double CastBeam(const mjModel* m, const mjData* d, const mjtNum origin[3], const mjtNum dir[3],

@@ -106,8 +106,14 @@ class World {
   /// changes geoms' collision bitmasks or contact parameters at run time must set
   /// opt.collision back to mjCOL_ALL first.
   const mjModel* model() const { return model_.get(); }
-  mjData* data() { return data_.get(); }
+  /// The state, read-only: the world changes only through its own calls (Step, Reset, the
+  /// two setters below), so nothing else can leave it inconsistent.
   const mjData* data() const { return data_.get(); }
+  /// Moves mocap body `mocap_id` (a moving post) to (x, y); its height stays the MJCF's.
+  void SetMocapXY(int mocap_id, double x, double y);
+  /// The force (N) and torque (N m) on `body`, in the world frame at its centre of mass, from
+  /// now until the next call (mjData::xfrc_applied): a shove, the virtual human's hand.
+  void SetAppliedWrench(int body, const Eigen::Vector3d& force_N, const Eigen::Vector3d& torque_Nm);
   int ee_site_id() const { return site_tool_tip_; }
   int ft_site_id() const { return site_ft_; }
   int lidar_site_id() const { return site_lidar_; }
@@ -149,6 +155,9 @@ class World {
   static constexpr int kBiasSamples = 100;  ///< FT zeroing at Reset (wrench.py)
 
  private:
+  // The white-box tests (tests/sim/world_test.cc) write into the state to provoke what a run
+  // cannot reach on purpose (a non-finite velocity, a MuJoCo warning).
+  friend class WorldTestPeer;
   struct ModelDeleter {
     void operator()(mjModel* m) const { mj_deleteModel(m); }
   };

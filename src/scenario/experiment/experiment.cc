@@ -8,6 +8,7 @@
 
 #include "mm/control/kinematics.h"
 #include "mm/scenario/output/csv.h"
+#include "mm/scenario/metrics/contact_metrics.h"
 #include "mm/scenario/metrics/fault_metrics.h"
 #include "mm/scenario/metrics/force_metrics.h"
 #include "mm/scenario/metrics/obstacle_metrics.h"
@@ -92,6 +93,7 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
 
 Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
     : scenario_(scenario),
+      parts_(PartsOf(scenario_)),
       out_dir_(out_dir),
       model_(control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
                                                control::RobotModel::kDefaultEeFrame)),
@@ -103,13 +105,19 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       dt_(configs_.world.control_period_s),
       num_ticks_(std::lround(scenario_.duration_s / dt_)),
       base_estimator_(configs_.controller.watchdog) {
-  if (scenario_.human.enabled) human_.emplace(scenario_.human, world_, scenario_.seed);
-  if (configs_.lidar_enabled) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
-  const sim::SceneConfig& env = scenario_.environment;
-  if (!env.obstacles.empty() || env.table.enabled || env.barrel.enabled) contacts_.emplace(world_);
+  if (parts_.human) human_.emplace(scenario_.human, world_, scenario_.seed);
+  if (parts_.lidar) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
+  if (parts_.contacts()) contacts_.emplace(world_);
+  if (parts_.posts) {
+    // The chassis box (its x-y half extents about the base frame's origin).
+    const std::optional<Eigen::Vector3d> chassis = world_.GeomSize("chassis");
+    clearances_.emplace(scenario_.environment.obstacles,
+                        configs_.controller.obstacles.base_radius_m,
+                        chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero());
+  }
   solids_.reserve(2);
   UpdateSolids();
-  if (!scenario_.faults.empty()) {
+  if (parts_.faults) {
     faults_.emplace(scenario_.faults, scenario_.seed,
                     configs_.controller.obstacles.gains.influence_m);
   }
@@ -124,25 +132,20 @@ void Experiment::AddMetrics() {
   auto tracking = std::make_unique<TrackingMetrics>();
   tracking_ = tracking.get();
   metrics_.push_back(std::move(tracking));
-  if (scene_.has_table()) metrics_.push_back(TableMetrics(scenario_, trajectory_));
-  if (scene_.has_barrel()) {
+  if (parts_.table) metrics_.push_back(TableMetrics(scenario_, trajectory_));
+  if (parts_.barrel) {
     const sim::PerturbationConfig& p = scenario_.environment.perturbation;
     metrics_.push_back(std::make_unique<PushMetrics>(configs_.controller.push.goal_xy_m,
                                                      configs_.controller.push.f_threshold_N,
                                                      p.enabled ? p.time_s : -1.0));
   }
-  const std::vector<sim::ObstacleConfig>& posts = scenario_.environment.obstacles;
-  if (!posts.empty()) {
-    // The chassis box (its x-y half extents about the base frame's origin).
-    const std::optional<Eigen::Vector3d> chassis = world_.GeomSize("chassis");
+  if (clearances_) {
     metrics_.push_back(std::make_unique<ClearanceMetrics>(
-        posts, configs_.controller.obstacles.base_radius_m,
-        configs_.controller.obstacles.gains.safety_m,
-        chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero()));
+        clearances_->num_posts(), configs_.controller.obstacles.gains.safety_m));
   }
   if (contacts_) metrics_.push_back(std::make_unique<ContactMetrics>(contacts_->num_posts() > 0));
   if (perception_) metrics_.push_back(std::make_unique<PerceptionMetrics>());
-  if (!posts.empty() || human_) {
+  if (parts_.posts || parts_.human) {
     metrics_.push_back(std::make_unique<TravelMetrics>(scenario_.robot.base.head<2>()));
   }
   if (human_) metrics_.push_back(std::make_unique<HumanForceMetrics>());
@@ -158,7 +161,7 @@ void Experiment::OpenOutputs() {
   fs::create_directories(out_dir_);
   if (!scenario_.outputs.timeseries) return;
   timeseries_.emplace((fs::path(out_dir_) / "timeseries.csv").string(),
-                      TimeseriesColumns(GroupsOf(scenario_)));
+                      TimeseriesColumns(parts_));
   timing_.emplace((fs::path(out_dir_) / "timing.csv").string(), TimingColumns());
 }
 
@@ -254,19 +257,22 @@ void Experiment::Record(double t, const sim::Measurement& m, const control::Traj
   r.f_measured_N = PressForce(m.w_ee);
   r.f_table_N = scene_.TableContactForce(world_);
   r.barrel = scene_.BarrelPose(world_);
-  if (scene_.has_barrel()) {
+  if (parts_.barrel) {
     r.barrel_yaw_rad = scene_.BarrelYaw(world_);
     r.f_barrel_N = scene_.BarrelContactForce(world_);
     r.push_contact = out.push_contact;
     r.n_push = out.n_push;
     r.perturbation_on = scene_.PerturbationActive(t);
   }
-  r.clearance_m =
-      NearestPostClearance(scenario_.environment.obstacles,
-                           configs_.controller.obstacles.base_radius_m, r.q.head<2>(), t);
+  if (clearances_) {
+    const sim::ClearanceSample& c = clearances_->Measure(r.q.head<3>(), t);
+    r.clearance_m = c.nearest_m;
+    r.chassis_clearance_m = c.chassis_m;
+    r.post_clearances_m = c.per_post_m.data();
+  }
   r.obstacles_seen = perception_ ? perception_->num_obstacles() : 0;
   if (contacts_) {
-    const ContactSample contact = contacts_->Measure(world_);
+    const sim::ContactSample contact = contacts_->Measure(world_);
     r.obstacle_contacts = contact.contacts;
     r.arm_clearance_m = contact.arm_clearance_m;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "mm/scenario/run_parts.h"
 #include "mm/sim/scene.h"
 
 namespace mm::scenario {
@@ -82,8 +83,7 @@ RunConfigs DeriveRunConfigs(const Scenario& scenario) {
   c.lidar.range_max_m = scenario.lidar.sensor.range_max_m;
   c.lidar.seed = scenario.seed;
   c.lidar.noise_enabled = scenario.lidar.explicit_noise.value_or(scenario.noise.enabled);
-  c.lidar_enabled =
-      scenario.lidar.explicit_enabled.value_or(!scenario.environment.obstacles.empty());
+  c.lidar_enabled = PartsOf(scenario).lidar;
   double& scan_age = c.controller.watchdog.max_age_obstacles_s;
   scan_age = c.lidar_enabled ? AtLeastSamples(scan_age, c.lidar.rate_hz)
                              : std::numeric_limits<double>::infinity();  // no scans to age

@@ -25,7 +25,7 @@ RunInterrupted::RunInterrupted(std::string scenario, double t_s, double duration
 
 std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
   std::vector<std::string> names;
-  for (TimeseriesColumn& c : TimeseriesColumns(GroupsOf(scenario)))
+  for (TimeseriesColumn& c : TimeseriesColumns(PartsOf(scenario)))
     names.push_back(std::move(c.name));
   return names;
 }

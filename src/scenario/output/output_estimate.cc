@@ -59,7 +59,7 @@ OutputEstimate EstimateOutputBytes(const Scenario& s) {
                 999, static_cast<std::uint64_t>(std::max(0, max_iterations))));
     const std::uint64_t time_chars = TimeChars(s.duration_s);
     e.timeseries_csv =
-        CsvBytes(TimeseriesColumns(GroupsOf(s)), e.timeseries_rows, time_chars, int_chars);
+        CsvBytes(TimeseriesColumns(PartsOf(s)), e.timeseries_rows, time_chars, int_chars);
     e.timing_csv = CsvBytes(TimingColumns(), e.timeseries_rows, time_chars, int_chars);
   }
   if (s.outputs.metrics) {

@@ -149,21 +149,15 @@ std::vector<std::string> NamesOf(const std::vector<TimeseriesColumn>& columns) {
 
 }  // namespace
 
-ColumnGroups GroupsOf(const Scenario& scenario) {
-  return ColumnGroups{scenario.environment.table.enabled, scenario.environment.barrel.enabled,
-                      scenario.human.enabled, !scenario.environment.obstacles.empty(),
-                      !scenario.faults.empty()};
-}
-
-std::vector<TimeseriesColumn> TimeseriesColumns(const ColumnGroups& groups) {
+std::vector<TimeseriesColumn> TimeseriesColumns(const RunParts& parts) {
   Registry r;
   AddRobotColumns(&r);
   AddControllerColumns(&r);
-  if (groups.table) AddTableColumns(&r);
-  if (groups.barrel) AddBarrelColumns(&r);
-  if (groups.obstacles) AddObstacleColumns(&r);
-  if (groups.human) AddHumanColumns(&r);
-  if (groups.faults) AddFaultColumns(&r);
+  if (parts.table) AddTableColumns(&r);
+  if (parts.barrel) AddBarrelColumns(&r);
+  if (parts.posts) AddObstacleColumns(&r);
+  if (parts.human) AddHumanColumns(&r);
+  if (parts.faults) AddFaultColumns(&r);
   return r.Take();
 }
 

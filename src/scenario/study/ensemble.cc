@@ -1,18 +1,15 @@
+// RunEnsemble: an ensemble study built in code and run by the study's own trial runner.
 #include "mm/scenario/study/ensemble.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
+#include <filesystem>
 
-#include "mm/scenario/experiment/runner.h"
-#include "scenario/study/unit_uniform.h"
+#include "mm/scenario/study/study_run.h"
 
 namespace mm::scenario {
 namespace {
-
-// A double in [-1, 1).
-double Symmetric(std::mt19937_64& rng) { return 2.0 * UnitUniform(rng) - 1.0; }
 
 std::string Label(const std::vector<std::string>& variant, std::uint64_t seed, int p) {
   std::string label;
@@ -22,49 +19,35 @@ std::string Label(const std::vector<std::string>& variant, std::uint64_t seed, i
 
 }  // namespace
 
-void PerturbStart(std::uint64_t seed, int index, double dm, double drad, RobotStart* start) {
-  if (index == 0) return;
-  // One stream per (seed, index); the constant keeps the stream apart from the sim's noise.
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(index), 0x9e3779b9u};
-  std::mt19937_64 rng(seq);
-  start->base.x() += dm * Symmetric(rng);
-  start->base.y() += dm * Symmetric(rng);
-  start->base.z() += drad * Symmetric(rng);
-  for (int i = 0; i < 6; ++i) start->arm[i] += drad * Symmetric(rng);
+Study EnsembleStudy(const std::string& file, const std::vector<std::string>& overrides,
+                    const StudyEnsemble& ensemble) {
+  Study s;
+  s.name = std::filesystem::path(file).stem().string();
+  s.source = file;
+  s.scenario_file = file;
+  s.overrides = overrides;
+  s.ensemble = ensemble;
+  s.trials = ensemble.size();
+  return s;
 }
 
 std::vector<EnsembleRun> RunEnsemble(const std::string& file,
                                      const std::vector<std::string>& overrides,
                                      const EnsembleSpec& spec) {
-  const std::vector<std::vector<std::string>> variants =
-      spec.variants.empty() ? std::vector<std::vector<std::string>>{{}} : spec.variants;
-  const int starts = std::max(1, spec.perturbations);
-  // Every scenario is loaded (and so validated) before the first run.
-  std::vector<Scenario> members;
+  const Study study = EnsembleStudy(file, overrides, spec);
   std::vector<EnsembleRun> runs;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    for (std::uint64_t seed : spec.seeds) {
-      std::vector<std::string> o = overrides;
-      o.insert(o.end(), variants[v].begin(), variants[v].end());
-      o.push_back("seed=" + std::to_string(seed));
-      const Scenario loaded = LoadScenarioFile(file, o);
-      for (int p = 0; p < starts; ++p) {
-        Scenario s = loaded;
-        PerturbStart(seed, p, spec.perturbation_m, spec.perturbation_rad, &s.robot);
-        members.push_back(std::move(s));
-        EnsembleRun run;
-        run.variant = static_cast<int>(v);
-        run.seed = seed;
-        run.perturbation = p;
-        run.label = Label(variants[v], seed, p);
-        runs.push_back(std::move(run));
-      }
-    }
+  for (TrialResult& t : RunStudyTrials(study, 0, study.trials, spec.threads)) {
+    const EnsembleMember m = MemberOf(spec, t.index);
+    EnsembleRun run;
+    run.variant = m.variant;
+    run.seed = m.seed;
+    run.perturbation = m.start;
+    run.label = Label(spec.variants.empty() ? std::vector<std::string>{}
+                                            : spec.variants[static_cast<std::size_t>(m.variant)],
+                      m.seed, m.start);
+    run.metrics = std::move(t.metrics);
+    runs.push_back(std::move(run));
   }
-
-  std::vector<Metrics> metrics = RunAllMetrics(members, spec.threads);
-  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].metrics = std::move(metrics[i]);
   return runs;
 }
 

@@ -20,8 +20,11 @@ using detail::YamlReader;
 
 constexpr long long kMaxTrials = 10000000;
 
-const detail::Keys kStudyKeys = {"study",   "description", "scenario", "trials",  "seed",
-                                 "set",     "vary",        "pass",     "metrics", "timeseries"};
+const detail::Keys kStudyKeys = {"study", "description", "scenario", "trials",     "seed",
+                                 "set",   "vary",        "pass",     "metrics",    "timeseries",
+                                 "ensemble"};
+const detail::Keys kEnsembleKeys = {"seeds", "variants", "starts", "perturbation_m",
+                                    "perturbation_rad"};
 
 YAML::Node ParseStudyText(const std::string& path, const YamlReader& r) {
   const std::string text = detail::ReadInputFile(path, "study");
@@ -102,6 +105,40 @@ void ReadVary(const YAML::Node& vary, const YamlReader& r, Study* s) {
   }
 }
 
+// ensemble: {seeds: [1, 2], variants: [[k=v, ...], ...], starts: 2, perturbation_m: 1e-9,
+// perturbation_rad: 1e-9}: the trials are every (variant, seed, start).
+StudyEnsemble ReadEnsemble(const YAML::Node& n, YamlReader& r) {
+  if (!n.IsMap()) r.Expected(n, "ensemble", "a map of seeds, variants, starts, perturbation_m/rad");
+  r.CheckMap(n, "ensemble", kEnsembleKeys);
+  StudyEnsemble e;
+  if (n["seeds"]) {
+    if (!n["seeds"].IsSequence() || n["seeds"].size() == 0) {
+      r.Expected(n["seeds"], "ensemble.seeds", "a non-empty list of seeds");
+    }
+    e.seeds.clear();
+    for (std::size_t i = 0; i < n["seeds"].size(); ++i) {
+      e.seeds.push_back(static_cast<std::uint64_t>(r.Integer(
+          n["seeds"][i], detail::IndexPath("ensemble.seeds", static_cast<int>(i)), 1, 1LL << 30)));
+    }
+  }
+  if (n["variants"]) {
+    if (!n["variants"].IsSequence()) {
+      r.Expected(n["variants"], "ensemble.variants", "a list of override lists");
+    }
+    for (std::size_t i = 0; i < n["variants"].size(); ++i) {
+      e.variants.push_back(Strings(n["variants"][i],
+                                   detail::IndexPath("ensemble.variants", static_cast<int>(i)), r));
+    }
+  }
+  if (n["starts"]) e.starts = static_cast<int>(r.Integer(n["starts"], "ensemble.starts", 1, 1000));
+  const control::Range tiny = control::Between(0.0, 1e-3);
+  if (n["perturbation_m"]) e.perturbation_m = r.Number(n["perturbation_m"], "ensemble.perturbation_m", tiny);
+  if (n["perturbation_rad"]) {
+    e.perturbation_rad = r.Number(n["perturbation_rad"], "ensemble.perturbation_rad", tiny);
+  }
+  return e;
+}
+
 void ReadPass(const YAML::Node& pass, const YamlReader& r, Study* s) {
   if (!pass.IsMap()) r.Expected(pass, "pass", "a map of name: 'metric OP number'");
   for (const auto& kv : pass) {
@@ -136,6 +173,15 @@ Study LoadStudyFile(const std::string& path, const std::vector<std::string>& ove
   const fs::path base = r.String(root["scenario"], "scenario");
   s.scenario_file = (base.is_absolute() ? base : fs::path(path).parent_path() / base).string();
   if (root["trials"]) s.trials = static_cast<int>(r.Integer(root["trials"], "trials", 1, kMaxTrials));
+  if (root["ensemble"]) {
+    s.ensemble = ReadEnsemble(root["ensemble"], r);
+    if (root["trials"] && s.trials != s.ensemble->size()) {
+      r.Fail(root["trials"], "trials",
+             "an ensemble has variants x seeds x starts = " + std::to_string(s.ensemble->size()) +
+                 " trials, found " + std::to_string(s.trials) + " (leave trials out)");
+    }
+    s.trials = s.ensemble->size();
+  }
   if (root["seed"]) {
     s.seed = static_cast<std::uint64_t>(r.Integer(root["seed"], "seed", 0, 1LL << 53));
   }

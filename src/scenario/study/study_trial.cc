@@ -89,6 +89,34 @@ void Expand(const YAML::Node& tree, const std::string& path, const Study& study,
   }
 }
 
+// "[a, b, c]" with every double written to round-trip exactly.
+std::string FlowList(const double* v, int n) {
+  std::string out = "[";
+  char buf[32];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%.17g", v[i]);
+    out += (i ? ", " : "") + std::string(buf);
+  }
+  return out + "]";
+}
+
+// An ensemble member's overrides: its variant's, then (start > 0) its perturbed start, so that
+// the trial is a scenario file plus overrides like any other (shards and replays need nothing
+// else).
+void AppendMemberOverrides(const Study& study, const EnsembleMember& m,
+                           std::vector<std::string>* overrides) {
+  const StudyEnsemble& e = *study.ensemble;
+  if (!e.variants.empty()) {
+    const std::vector<std::string>& variant = e.variants[static_cast<std::size_t>(m.variant)];
+    overrides->insert(overrides->end(), variant.begin(), variant.end());
+  }
+  if (m.start == 0) return;
+  RobotStart start = LoadScenarioFile(study.scenario_file, *overrides).robot;
+  PerturbStart(m.seed, m.start, e.perturbation_m, e.perturbation_rad, &start);
+  overrides->push_back("robot.base=" + FlowList(start.base.data(), 3));
+  overrides->push_back("robot.arm=" + FlowList(start.arm.data(), static_cast<int>(start.arm.size())));
+}
+
 bool HasWildcard(const Study& study) {
   for (const StudyParameter& p : study.parameters) {
     if (p.path.find("[*]") != std::string::npos) return true;
@@ -112,6 +140,10 @@ TrialDraw DrawTrial(const Study& study, int index) {
                     static_cast<std::uint32_t>(index), 0x5eedu};
   std::mt19937_64 rng(seq);
   d.seed = (rng() >> 34) + 1;  // in [1, 2^30]: any seed the schema takes
+  if (study.ensemble) {
+    d.member = MemberOf(*study.ensemble, index);
+    d.seed = d.member.seed;
+  }
   // The working tree (only a [*] needs it): the base file with every override so far.
   YAML::Node tree;
   if (HasWildcard(study)) {
@@ -143,6 +175,7 @@ TrialDraw DrawTrial(const Study& study, int index) {
     }
   }
   d.overrides = study.overrides;
+  if (study.ensemble) AppendMemberOverrides(study, d.member, &d.overrides);
   d.overrides.push_back("seed=" + std::to_string(d.seed));  // a vary: seed still wins
   for (const auto& [path, value] : d.values) d.overrides.push_back(path + "=" + value);
   d.overrides.push_back("name=" + TrialName(study, index));

@@ -24,7 +24,7 @@ using ::mm::test::SourceDir;
 std::vector<EnsembleRun> TenRuns(const std::vector<std::string>& overrides = {}) {
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3, 4, 5};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   return RunEnsemble(SourceDir() + "/scenarios/footprint/arm_tall_post.yaml", overrides, spec);
 }

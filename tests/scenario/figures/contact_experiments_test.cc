@@ -52,7 +52,7 @@ void ExpectHealthy(const Metrics& m) {
 EnsembleSpec SixRuns() {
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   return spec;
 }
@@ -183,7 +183,7 @@ TEST(Fig11Pushing, OverShovesSeedsAndStartsTheBarrelReachesTheGoalAndContactReco
   const std::vector<double> forces = {15, 20, 25, 30, 35}, times = {6, 8, 10};
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   for (double f : forces) {
     for (double t : times) {

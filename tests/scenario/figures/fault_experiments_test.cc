@@ -68,7 +68,7 @@ std::string FaultScenario(const std::string& name) {
 EnsembleSpec SixRuns() {
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   return spec;
 }

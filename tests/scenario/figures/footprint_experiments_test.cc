@@ -25,7 +25,7 @@ std::string FootprintScenario(const std::string& file) {
 std::vector<EnsembleRun> TenRuns(const std::string& file) {
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3, 4, 5};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   return RunEnsemble(FootprintScenario(file), {"outputs.timeseries=false"}, spec);
 }

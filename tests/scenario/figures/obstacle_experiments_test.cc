@@ -65,7 +65,7 @@ std::vector<EnsembleRun> TenRuns(const std::string& file,
                                  const std::vector<std::string>& overrides = {}) {
   EnsembleSpec spec;
   spec.seeds = {1, 2, 3, 4, 5};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   return RunEnsemble(PaperScenario(file), overrides, spec);
 }
@@ -231,7 +231,7 @@ TEST(ManipulabilitySweep, ConstraintFormKeepsTrackingObjectiveFormTradesIt) {
   const std::vector<std::string> modes = {"objective", "constraint"};
   EnsembleSpec spec;
   spec.seeds = {1, 2};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 2;
   for (const std::string& mode : modes) {
     for (double w : weights) {

@@ -19,7 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr ColumnGroups kAll{true, true, true, true, true};
+RunParts AllParts() {
+  RunParts p;
+  p.table = p.barrel = p.posts = p.human = p.faults = p.lidar = true;
+  return p;
+}
+const RunParts kAll = AllParts();
 
 std::vector<std::string> Names(const std::vector<TimeseriesColumn>& columns) {
   std::vector<std::string> names;
@@ -61,9 +66,9 @@ TEST(TimeseriesColumns, TheBaseColumnsComeFirstAndEachGroupAddsItsOwn) {
 TEST(TimeseriesColumns, TheRunnersNamesAreTheRegistrys) {
   const Scenario s = LoadScenarioString("task:\n  trajectory: {type: figure8}\n", "b.yaml",
                                         {"environment.barrel.enabled=true"});
-  EXPECT_EQ(TimeseriesColumnNames(s), Names(TimeseriesColumns(GroupsOf(s))));
-  EXPECT_TRUE(GroupsOf(s).barrel);
-  EXPECT_FALSE(GroupsOf(s).table);
+  EXPECT_EQ(TimeseriesColumnNames(s), Names(TimeseriesColumns(PartsOf(s))));
+  EXPECT_TRUE(PartsOf(s).barrel);
+  EXPECT_FALSE(PartsOf(s).table);
 }
 
 // fault_active and input_faults are there exactly when the scenario has faults.
@@ -71,8 +76,8 @@ TEST(TimeseriesColumns, FaultColumnsOnlyWithFaults) {
   const Scenario plain = LoadScenarioString("duration_s: 1\n", "a.yaml");
   const Scenario faulty = LoadScenarioString(
       "duration_s: 1\nfaults:\n  - {type: ft_freeze, t_s: 0.5, duration_s: 0.1}\n", "b.yaml");
-  EXPECT_FALSE(GroupsOf(plain).faults);
-  EXPECT_TRUE(GroupsOf(faulty).faults);
+  EXPECT_FALSE(PartsOf(plain).faults);
+  EXPECT_TRUE(PartsOf(faulty).faults);
   const std::vector<std::string> a = TimeseriesColumnNames(plain);
   const std::vector<std::string> b = TimeseriesColumnNames(faulty);
   EXPECT_EQ(std::count(a.begin(), a.end(), "fault_active"), 0);

@@ -58,7 +58,7 @@ const std::string kShortRun = "duration_s=0.4";
 TEST(RunEnsemble, RunsEveryMemberInVariantSeedStartOrder) {
   EnsembleSpec spec;
   spec.seeds = {5, 6};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.variants = {{"controller.Kp=1"}, {"controller.Kp=2"}};
   const std::vector<EnsembleRun> runs =
       RunEnsemble(PaperScenario("table1/line_pose.yaml"), {kShortRun}, spec);
@@ -79,7 +79,7 @@ TEST(RunEnsemble, RunsEveryMemberInVariantSeedStartOrder) {
 TEST(RunEnsemble, GivesTheSameRunsOnOneThreadAndOnTwo) {
   EnsembleSpec spec;
   spec.seeds = {1, 2};
-  spec.perturbations = 2;
+  spec.starts = 2;
   spec.threads = 1;
   const auto one = RunEnsemble(PaperScenario("table1/line_pose.yaml"), {kShortRun}, spec);
   spec.threads = 2;

@@ -154,6 +154,47 @@ TEST_F(StudyTest, BadFilesNameTheLineAndTheKey) {
               HasSubstr("expected sd > 0"));
 }
 
+// An ensemble study: the trials are every (variant, seed, start); member k > 0 of a seed is the
+// file's start moved exactly as PerturbStart moves it (the overrides round-trip every bit).
+TEST_F(StudyTest, AnEnsembleStudysTrialsAreItsMembers) {
+  const Study s = LoadStudyFile(Write(
+      "ensemble:\n  seeds: [4, 9]\n  starts: 2\n  perturbation_m: 1e-6\n"
+      "  variants: [[duration_s=2], [duration_s=3]]\n"));
+  ASSERT_TRUE(s.ensemble.has_value());
+  EXPECT_EQ(s.trials, 8);
+  const Scenario file = LoadScenarioFile(test::PaperScenario("fig8_slalom.yaml"));
+  for (int i = 0; i < s.trials; ++i) {
+    const TrialDraw d = DrawTrial(s, i);
+    EXPECT_EQ(d.member.variant, i / 4);
+    EXPECT_EQ(d.member.seed, (i / 2) % 2 ? 9u : 4u);
+    EXPECT_EQ(d.member.start, i % 2);
+    EXPECT_EQ(d.seed, d.member.seed);
+    const Scenario t = TrialScenario(s, d);
+    EXPECT_EQ(t.seed, d.member.seed);
+    EXPECT_EQ(t.duration_s, i < 4 ? 2.0 : 3.0);
+    RobotStart expected = file.robot;
+    PerturbStart(d.member.seed, d.member.start, 1e-6, 1e-9, &expected);
+    EXPECT_EQ(t.robot.base, expected.base) << i;
+    EXPECT_EQ(t.robot.arm, expected.arm) << i;
+    if (d.member.start == 0) {
+      EXPECT_EQ(t.robot.base, file.robot.base);
+    } else {
+      EXPECT_NE(t.robot.base, file.robot.base);
+      EXPECT_LE((t.robot.base - file.robot.base).head<2>().cwiseAbs().maxCoeff(), 1e-6);
+    }
+  }
+}
+
+TEST_F(StudyTest, AnEnsembleStudysBadKeysAreNamed) {
+  EXPECT_THAT(LoadError("ensemble: {seeds: [1], starts: 2}\ntrials: 3\n"),
+              HasSubstr("trials: an ensemble has variants x seeds x starts = 2 trials, found 3"));
+  EXPECT_THAT(LoadError("ensemble: {seedz: [1]}\n"),
+              HasSubstr("ensemble.seedz: unknown key 'seedz'"));
+  EXPECT_THAT(LoadError("ensemble: {seeds: []}\n"),
+              HasSubstr("ensemble.seeds: expected a non-empty list of seeds"));
+  EXPECT_THAT(LoadError("ensemble: {variants: [[duration_s=-1]]}\n"), HasSubstr("duration_s"));
+}
+
 TEST_F(StudyTest, PredicatesFailForAMissingOrNanMetric) {
   StudyPredicate p;
   std::string error;
@@ -192,11 +233,19 @@ TEST(StudySummary, QuantilesInterpolateBetweenOrderStatistics) {
 // Every study that comes with mmsim loads, and its first trials' scenarios too.
 TEST(StudyFiles, EveryShippedStudyLoads) {
   const auto files = test::StudyFilesUnder(test::SourceDir() + "/scenarios");
-  EXPECT_EQ(files.size(), 3u);
+  EXPECT_EQ(files.size(), 4u);
   for (const fs::path& f : files) {
     SCOPED_TRACE(f.string());
     const Study s = LoadStudyFile(f.string());
-    EXPECT_GE(s.trials, 200);
+    // A randomized study draws hundreds of trials; an ensemble is every member, each start of
+    // each seed of each variant.
+    if (s.ensemble) {
+      EXPECT_EQ(s.trials, s.ensemble->size());
+      EXPECT_GE(s.ensemble->starts, 2);
+      EXPECT_GE(s.ensemble->seeds.size(), 3u);
+    } else {
+      EXPECT_GE(s.trials, 200);
+    }
     EXPECT_FALSE(s.predicates.empty());
     for (int i = 0; i < 5; ++i) EXPECT_NO_THROW(TrialScenario(s, DrawTrial(s, i)));
   }

@@ -14,16 +14,18 @@
 #include "mm/control/controller.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
-#include "mm/scenario/metrics/contact_metrics.h"
 #include "mm/scenario/experiment/fault_injector.h"
 #include "mm/scenario/metrics/metric_accumulator.h"
 #include "mm/scenario/metrics/metrics.h"
 #include "mm/scenario/experiment/perception.h"
 #include "mm/scenario/experiment/run_configs.h"
 #include "mm/scenario/experiment/runner.h"
+#include "mm/scenario/run_parts.h"
 #include "mm/scenario/scenario.h"
 #include "mm/scenario/experiment/tick_record.h"
 #include "mm/scenario/output/timeseries.h"
+#include "mm/sim/clearance_probe.h"
+#include "mm/sim/contact_probe.h"
 #include "mm/sim/human.h"
 #include "mm/sim/scene.h"
 #include "mm/sim/world.h"
@@ -93,6 +95,7 @@ class Experiment {
   void CheckStable(double t) const;
 
   const Scenario scenario_;
+  const RunParts parts_;  // what the run has: every part below follows it
   const std::string out_dir_;
   const control::RobotModel model_;
   sim::World world_;  // reset to the robot's start
@@ -104,7 +107,8 @@ class Experiment {
   std::optional<Perception> perception_;
   std::optional<FaultInjector> faults_;  // only when the scenario has faults
   // With posts, a table or a barrel.
-  std::optional<ContactProbe> contacts_;
+  std::optional<sim::ContactProbe> contacts_;
+  std::optional<sim::ClearanceProbe> clearances_;  // with posts
   // The arm's known obstacles (table, barrel), refreshed each tick: ControllerInput::solids.
   std::vector<control::SolidObstacle> solids_;
   void UpdateSolids();

@@ -42,6 +42,11 @@ struct TickRecord {
   // The posts and the lidar (Figs. 8, 9).
   /// m: ground-truth clearance of the base circle to the nearest post (+inf without posts).
   double clearance_m = std::numeric_limits<double>::infinity();
+  /// m: ground-truth clearance of the chassis box to the nearest post (+inf without posts).
+  double chassis_clearance_m = std::numeric_limits<double>::infinity();
+  /// m: the base circle's clearance to each post (the scene's count of entries; null without
+  /// posts), valid for this tick.
+  const double* post_clearances_m = nullptr;
   int obstacles_seen = 0;  ///< obstacles the controller was given (from the lidar)
   bool new_scan = false;   ///< a lidar scan was taken this tick
   /// Robot-obstacle contacts in MuJoCo's contact list (contact_metrics.h; 0 without obstacles).

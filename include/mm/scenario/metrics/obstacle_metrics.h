@@ -1,34 +1,21 @@
 // Metrics of the obstacle experiments (Figs. 8, 9): the ground-truth clearance of the base to
-// the posts, and what the lidar gave the controller. Both preallocate; Add() never allocates.
+// the posts (measured by sim::ClearanceProbe), and what the lidar gave the controller. Both
+// preallocate; Add() never allocates.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "mm/scenario/metrics/metric_accumulator.h"
-#include "mm/sim/scene.h"
 
 namespace mm::scenario {
 
-/// d_o = |p_o(t) - p_b| - r_o - r_b (m): the clearance of the base circle (radius r_b about the
-/// base position p_b) to one post, where it is at time t (s; sim/obstacle_motion.h).
-double PostClearance(const sim::ObstacleConfig& post, double base_radius_m,
-                     const Eigen::Vector2d& p_base, double t);
-
-/// The smallest PostClearance over `posts` (+inf for none): TickRecord::clearance_m.
-double NearestPostClearance(const std::vector<sim::ObstacleConfig>& posts, double base_radius_m,
-                            const Eigen::Vector2d& p_base, double t);
-
-/// The clearance of the sim's posts (not the lidar's circles) over the run.
+/// The clearance of the sim's posts (not the lidar's circles) over the run, from each tick's
+/// sim::ClearanceProbe sample (TickRecord::clearance_m, chassis_clearance_m,
+/// post_clearances_m).
 class ClearanceMetrics : public MetricAccumulator {
  public:
-  /// posts: the scene's; base_radius_m, safety_distance_m: r_b and d_s of the obstacle
-  /// dampers; chassis_half_m: x-y half extents of the chassis box about the base frame's
-  /// origin, which reaches farther than r_b at its corners.
-  ClearanceMetrics(std::vector<sim::ObstacleConfig> posts, double base_radius_m,
-                   double safety_distance_m, const Eigen::Vector2d& chassis_half_m);
-
-  /// Reads the true base pose, clearance_m, and t (the posts are where they are then).
+  /// safety_distance_m: d_s of the obstacle dampers.
+  ClearanceMetrics(int num_posts, double safety_distance_m);
   void Add(const TickRecord& tick) override;
 
   /// min_clearance_m, min_clearance_<i>_m per post, clearance_violation_ticks (ticks with the
@@ -38,9 +25,7 @@ class ClearanceMetrics : public MetricAccumulator {
   void Write(Metrics* out) const override;
 
  private:
-  std::vector<sim::ObstacleConfig> posts_;
-  double base_radius_, safety_distance_;
-  Eigen::Vector2d chassis_half_;
+  double safety_distance_;
   std::vector<double> min_clearance_;  // per post
   double min_chassis_clearance_;
   long violation_ticks_ = 0;

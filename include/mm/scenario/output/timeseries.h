@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mm/scenario/output/csv.h"
+#include "mm/scenario/run_parts.h"
 #include "mm/scenario/scenario.h"
 #include "mm/scenario/experiment/tick_record.h"
 
@@ -27,19 +28,9 @@ struct TimeseriesColumn {
   ColumnKind kind = ColumnKind::kReal;
 };
 
-/// The optional column groups of a run: only for the parts its scenario has, so the
-/// pose-tracking runs keep their columns.
-struct ColumnGroups {
-  bool table = false, barrel = false, human = false, obstacles = false;
-  bool faults = false;  ///< fault_active, input_faults
-};
-
-/// The groups of a scenario, from its configuration: the scene builds a table or a barrel
-/// exactly when the configuration enables one.
-ColumnGroups GroupsOf(const Scenario& scenario);
-
-/// The columns of timeseries.csv, in order.
-std::vector<TimeseriesColumn> TimeseriesColumns(const ColumnGroups& groups);
+/// The columns of timeseries.csv, in order: the optional groups only for the parts the run
+/// has, so the pose-tracking runs keep their columns.
+std::vector<TimeseriesColumn> TimeseriesColumns(const RunParts& parts);
 
 /// The columns of timing.csv: t_s, solve_time_us (the QP's wall time).
 std::vector<TimeseriesColumn> TimingColumns();

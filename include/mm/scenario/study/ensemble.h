@@ -1,12 +1,9 @@
-// Ensembles: one scenario run over seeds, variants and tiny perturbations of the start.
-//
-// A contact experiment is chaotic: whether the EE slips off the barrel after a shove turns on
-// the last bits of the state, so another CPU's or libm's rounding can flip it
-// (docs/reproducibility.md). Its findings are therefore claims about an ensemble, e.g. "contact
-// was lost in at least half of the runs", not about one trajectory. A member is the scenario
-// file with a variant's overrides (a shove size, a shove time, ...), one seed (the sensors'
-// noise), and its start q0 moved by up to perturbation_m / perturbation_rad per coordinate:
-// 1e-9 stands in for the rounding of another machine.
+// Ensembles in memory: an ensemble study (study.h: StudyEnsemble) of one scenario file, run by
+// the study's trial runner, and statistics over its runs for tests and notes. A contact
+// experiment is chaotic: whether the EE slips off the barrel after a shove turns on the last
+// bits of the state, so another CPU's or libm's rounding can flip it (docs/reproducibility.md).
+// Its findings are claims about an ensemble, e.g. "contact was lost in at least half of the
+// runs", not about one trajectory. The same ensemble runs from a study file's `ensemble:` key.
 #pragma once
 
 #include <cstdint>
@@ -17,19 +14,12 @@
 
 #include "mm/scenario/metrics/named_metrics.h"
 #include "mm/scenario/scenario.h"
+#include "mm/scenario/study/study.h"
 
 namespace mm::scenario {
 
-struct EnsembleSpec {
-  std::vector<std::uint64_t> seeds = {1};
-  /// Starts per (variant, seed): member 0 starts at the file's q0, members 1.. at q0 plus a
-  /// uniform draw in [-perturbation, +perturbation] per coordinate (seeded by seed and index).
-  int perturbations = 1;
-  double perturbation_m = 1e-9;    ///< base x, y
-  double perturbation_rad = 1e-9;  ///< base yaw and the six arm joints
-  /// Override sets ("key=value"), one per variant, applied after the common overrides; empty:
-  /// a single variant with none.
-  std::vector<std::vector<std::string>> variants;
+/// An ensemble and the threads to run it on.
+struct EnsembleSpec : StudyEnsemble {
   int threads = 1;  ///< runs in parallel (each run is independent and deterministic)
 };
 
@@ -37,19 +27,19 @@ struct EnsembleSpec {
 struct EnsembleRun {
   int variant = 0;  ///< index into EnsembleSpec::variants (0 when there are none)
   std::uint64_t seed = 1;
-  int perturbation = 0;  ///< 0: the unperturbed start
+  int perturbation = 0;  ///< the start: 0 is the file's own
   std::string label;     ///< e.g. "force_N=[0,15,0] seed=2 p=1", for messages
   Metrics metrics;
 };
 
-/// The start of member `index` of `seed`: q0 itself for index 0, else q0 plus a draw in
-/// [-dm, dm] (base x, y) and [-drad, drad] (yaw, arm). The draw uses mt19937_64's raw output
-/// (fully specified by the standard), so it is the same with every standard library.
-void PerturbStart(std::uint64_t seed, int index, double dm, double drad, RobotStart* start);
+/// The study whose trials are `ensemble`'s members of `file` with `overrides`.
+Study EnsembleStudy(const std::string& file, const std::vector<std::string>& overrides,
+                    const StudyEnsemble& ensemble);
 
-/// Loads `file` once per (variant, seed) with `overrides` + the variant's + "seed=N", and runs
-/// every member without writing files. Results are in (variant, seed, perturbation) order
-/// whatever `threads` is. Throws ScenarioError for a bad file or override, before any run.
+/// Runs every member of the ensemble study of `file` (its trials, RunStudyTrials) without
+/// writing files: member = `overrides` + the variant's + its perturbed start + "seed=N".
+/// Results are in (variant, seed, start) order whatever `threads` is. Throws ScenarioError for
+/// a bad file or override, before any run.
 std::vector<EnsembleRun> RunEnsemble(const std::string& file,
                                      const std::vector<std::string>& overrides,
                                      const EnsembleSpec& spec);

@@ -26,6 +26,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,35 @@ struct StudyPredicate {
 bool ParseStudyPredicate(const std::string& name, const std::string& text, StudyPredicate* out,
                          std::string* error);
 
+/// An ensemble: trials that are every (variant, seed, start) of one scenario, in that order.
+/// A chaotic finding (a slip, a gate passed) is a claim about such an ensemble, not about one
+/// trajectory (docs/reproducibility.md). The variants are override sets ("key=value", e.g. a
+/// shove's size), the seeds the scenario's (the sensors' noise), and start k > 0 is the file's
+/// start moved by a draw in [-perturbation, +perturbation] per coordinate (PerturbStart): 1e-9
+/// stands in for the rounding of another machine.
+struct StudyEnsemble {
+  std::vector<std::uint64_t> seeds = {1};
+  std::vector<std::vector<std::string>> variants;  ///< empty: one variant with no overrides
+  int starts = 1;                                  ///< starts per (variant, seed)
+  double perturbation_m = 1e-9;                    ///< base x, y
+  double perturbation_rad = 1e-9;                  ///< base yaw and the arm joints
+  /// Its trials: max(1, variants) x seeds x starts.
+  int size() const;
+};
+
+/// Trial `index` of an ensemble: its variant, seed and start (variant slowest, start fastest).
+struct EnsembleMember {
+  int variant = 0;
+  std::uint64_t seed = 1;
+  int start = 0;  ///< 0: the file's own start
+};
+EnsembleMember MemberOf(const StudyEnsemble& ensemble, int index);
+
+/// Start `index` of `seed`: `start` itself for index 0, else moved by a draw in [-dm, dm]
+/// (base x, y) and [-drad, drad] (yaw, arm). The draw uses mt19937_64's raw output (fully
+/// specified by the standard), so it is the same with every standard library.
+void PerturbStart(std::uint64_t seed, int index, double dm, double drad, RobotStart* start);
+
 struct Study {
   std::string name;
   std::string source;         ///< the study file
@@ -69,6 +99,9 @@ struct Study {
   std::vector<StudyPredicate> predicates;
   std::vector<std::string> metrics;  ///< whose quantiles the summary gives
   bool timeseries = false;           ///< trials write timeseries.csv only when asked
+  /// Trials that are an ensemble's members (then trials == ensemble->size()); the `vary:`
+  /// draws, if any, apply on top of each member.
+  std::optional<StudyEnsemble> ensemble;
 };
 
 /// Loads and checks a study file; `overrides` ("key=value", as --set) are applied to every
@@ -84,6 +117,7 @@ struct TrialDraw {
   /// (key path, value as flow YAML), wildcards expanded, in draw order.
   std::vector<std::pair<std::string, std::string>> values;
   std::vector<int> parameter_of;  ///< the Study::parameters entry that drew each value
+  EnsembleMember member;          ///< in an ensemble study: which member the trial is
   /// The overrides that make the trial's scenario from the base file: the study's, the draws',
   /// "seed=N", "name=<study>_<iiiii>" and the outputs the study wants.
   std::vector<std::string> overrides;
