@@ -14,35 +14,7 @@ namespace {
 constexpr const char* kToolBody = "tool_rod";
 constexpr const char* kTipSite = "tool_tip";
 
-void Require(bool ok, const char* field, const char* expected, double found) {
-  if (!ok) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", found);
-    throw std::invalid_argument(std::string("human.") + field + ": expected " + expected +
-                                ", found " + buf);
-  }
-}
-
 }  // namespace
-
-void ValidateHumanConfig(const HumanConfig& c) {
-  Require(std::isfinite(c.stiffness_N_per_m) && c.stiffness_N_per_m >= 0, "stiffness_N_per_m",
-          "a finite number >= 0", c.stiffness_N_per_m);
-  Require(std::isfinite(c.damping_Ns_per_m) && c.damping_Ns_per_m >= 0, "damping_Ns_per_m",
-          "a finite number >= 0", c.damping_Ns_per_m);
-  Require(std::isfinite(c.max_force_N) && c.max_force_N > 0, "max_force_N", "a finite number > 0",
-          c.max_force_N);
-  Require(std::isfinite(c.speed_mps) && c.speed_mps > 0, "speed_mps", "a finite number > 0",
-          c.speed_mps);
-  Require(std::isfinite(c.start_time_s) && c.start_time_s >= 0, "start_time_s",
-          "a finite number >= 0", c.start_time_s);
-  Require(std::isfinite(c.noise_N) && c.noise_N >= 0, "noise_N", "a finite number >= 0", c.noise_N);
-  Require(std::isfinite(c.noise_time_constant_s) && c.noise_time_constant_s > 0,
-          "noise_time_constant_s", "a finite number > 0", c.noise_time_constant_s);
-  for (const Eigen::Vector3d& p : c.path_m) {
-    Require(p.allFinite(), "path_m", "finite offsets", p.sum());
-  }
-}
 
 VirtualHuman::VirtualHuman(const HumanConfig& config, const World& world, std::uint64_t seed)
     : config_(config), seed_(seed) {

@@ -40,8 +40,8 @@ constexpr const char* kForceSensor = "ft_force";
 constexpr const char* kTorqueSensor = "ft_torque";
 constexpr const char* kVelocityLimit = "mm_velocity_limit";
 
-// Stability bounds checked at construction (see ValidateStability).
-constexpr double kMaxServoOmegaH = 0.3;
+// The foam's stability bound, checked at construction (see ValidateStability); the servo's,
+// kMaxServoOmegaH, is WorldConfig's rule (config.h).
 constexpr double kMaxFoamOmegaH = 1.0;
 
 // MuJoCo's handlers take a message only, no user pointer, so the count is process-wide.
@@ -171,59 +171,6 @@ void World::NoiseStream::Seed(std::uint64_t seed, std::uint64_t stream) {
                     static_cast<std::uint32_t>(stream)};
   engine.seed(seq);
   normal.reset();
-}
-
-void ValidateWorldConfig(const WorldConfig& c) {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("WorldConfig: " + what); };
-  if (!(c.timestep_s > 0.0) || !std::isfinite(c.timestep_s))
-    fail("timestep_s must be > 0, got " + Num(c.timestep_s));
-  // Below it the substep count would leave an int (1e-300 "divides" the period exactly).
-  if (c.timestep_s < kMinTimestepS)
-    fail("timestep_s must be >= " + Num(kMinTimestepS) + " s, got " + Num(c.timestep_s));
-  if (!(c.control_period_s > 0.0) || !std::isfinite(c.control_period_s))
-    fail("control_period_s must be > 0, got " + Num(c.control_period_s));
-  const double ratio = c.control_period_s / c.timestep_s;
-  const double n = std::round(ratio);
-  if (n < 1.0 || std::abs(n * c.timestep_s - c.control_period_s) > 1e-9 * c.control_period_s) {
-    fail("timestep_s = " + Num(c.timestep_s) +
-         " s does not divide control_period_s = " + Num(c.control_period_s) + " s (ratio " +
-         Num(ratio) + "); use control_period_s / n, e.g. " + Num(c.control_period_s / 4) + " or " +
-         Num(c.control_period_s / 8));
-  }
-  // The sample index floor(t * rate) must stay exact and within a long (SampleFt).
-  if (!(c.ft_rate_hz >= kMinSensorRateHz && c.ft_rate_hz <= kMaxSensorRateHz))
-    fail("ft_rate_hz must be in [" + Num(kMinSensorRateHz) + ", " + Num(kMaxSensorRateHz) +
-         "] Hz, got " + Num(c.ft_rate_hz));
-  const ActuationConfig& a = c.actuation;
-  if (a.latency_ticks < kMinLatencyTicks || a.latency_ticks > kMaxLatencyTicks) {
-    fail("actuation.latency_ticks must be in [" + std::to_string(kMinLatencyTicks) + ", " +
-         std::to_string(kMaxLatencyTicks) + "], got " + std::to_string(a.latency_ticks));
-  }
-  if (!(a.base_accel_limit.minCoeff() > 0.0) || !(a.arm_accel_limit > 0.0) ||
-      !a.base_accel_limit.allFinite() || !std::isfinite(a.arm_accel_limit))
-    fail("actuation acceleration limits must be finite and > 0");
-  if (!(a.servo_frequency_hz >= kMinServoFrequencyHz))
-    fail("actuation.servo_frequency_hz must be >= " + Num(kMinServoFrequencyHz) + " Hz, got " +
-         Num(a.servo_frequency_hz));
-  if (!(a.servo_damping_ratio > 0.0) || !std::isfinite(a.servo_damping_ratio))
-    fail("actuation.servo_damping_ratio must be finite and > 0, got " + Num(a.servo_damping_ratio));
-  // The servo's bound; the reason is at ValidateStability, which checks the model-dependent rest.
-  const double wh = 2.0 * M_PI * a.servo_frequency_hz * c.timestep_s;
-  if (!(wh <= kMaxServoOmegaH)) {
-    fail("servo_frequency_hz = " + Num(a.servo_frequency_hz) + " Hz with timestep_s = " +
-         Num(c.timestep_s) + " s gives omega h = " + Num(wh) + " > " + Num(kMaxServoOmegaH) +
-         ": the explicit servo may go unstable; lower the timestep or the servo frequency");
-  }
-  if (!(c.foam_stiffness_N_per_m >= 0.0) || !std::isfinite(c.foam_stiffness_N_per_m))
-    fail("foam_stiffness_N_per_m must be finite and >= 0 (0: the model's), got " +
-         Num(c.foam_stiffness_N_per_m));
-  const NoiseConfig& z = c.noise;
-  Eigen::Matrix<double, 10, 1> sigma;
-  sigma << z.mocap_position_m, z.mocap_yaw_rad, z.ft_force_N, z.ft_torque_Nm, z.ft_bias_force_N,
-      z.ft_bias_torque_Nm;
-  if (!sigma.allFinite() || sigma.minCoeff() < 0) {  // NaN fails allFinite
-    fail("noise standard deviations must be finite and >= 0");
-  }
 }
 
 World::World(const WorldConfig& config) : config_(config) {

@@ -113,7 +113,7 @@ TEST(HumanConfig, RejectsBadValuesNamingTheField) {
     ValidateHumanConfig(c);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("human.max_force_N"));
+    EXPECT_THAT(e.what(), HasSubstr("HumanConfig.max_force_N: expected a finite number > 0 (N), found 0"));
   }
 }
 

@@ -579,28 +579,30 @@ TEST(WorldErrors, ConfigLimitsHoldAtTheirBoundsAndFailBeyond) {
   };
   const Case cases[] = {
       {[](WorldConfig* c) { c->timestep_s = kMinTimestepS; },
-       [](WorldConfig* c) { c->timestep_s = 1e-300; }, "timestep_s must be >= 1e-05 s, got 1e-300"},
+       [](WorldConfig* c) { c->timestep_s = 1e-300; },
+       "WorldConfig.timestep_s: expected at least 1e-05 s (scenario limit: at most 800 physics "
+       "steps per control period), found 1e-300"},
       {[](WorldConfig* c) { c->ft_rate_hz = kMinSensorRateHz; },
        [](WorldConfig* c) { c->ft_rate_hz = 0.099; },
-       "ft_rate_hz must be in [0.1, 10000] Hz, got 0.099"},
+       "WorldConfig.ft_rate_hz: expected a value in [0.1, 10000] Hz"},
       {[](WorldConfig* c) { c->ft_rate_hz = kMaxSensorRateHz; },
        [](WorldConfig* c) { c->ft_rate_hz = 10001; },
-       "ft_rate_hz must be in [0.1, 10000] Hz, got 10001"},
+       "WorldConfig.ft_rate_hz: expected a value in [0.1, 10000] Hz"},
       {[](WorldConfig* c) { c->actuation.latency_ticks = 1; },
        [](WorldConfig* c) { c->actuation.latency_ticks = 0; },
-       "actuation.latency_ticks must be in [1, 16], got 0"},
+       "WorldConfig.actuation.latency_ticks: expected an integer in [1, 16], found 0"},
       {[](WorldConfig* c) { c->actuation.latency_ticks = World::kMaxLatencyTicks; },
        [](WorldConfig* c) { c->actuation.latency_ticks = World::kMaxLatencyTicks + 1; },
-       "actuation.latency_ticks must be in [1, 16], got 17"},
+       "WorldConfig.actuation.latency_ticks: expected an integer in [1, 16], found 17"},
       {[](WorldConfig* c) { c->actuation.servo_frequency_hz = kMinServoFrequencyHz; },
        [](WorldConfig* c) { c->actuation.servo_frequency_hz = 0.099; },
-       "actuation.servo_frequency_hz must be >= 0.1 Hz, got 0.099"},
+       "WorldConfig.actuation.servo_frequency_hz: expected at least 0.1 Hz"},
       {[](WorldConfig* c) { c->noise.ft_bias_torque_Nm = 0.0; },
        [](WorldConfig* c) { c->noise.ft_bias_torque_Nm = std::nan(""); },
-       "noise standard deviations must be finite and >= 0"},
+       "WorldConfig.noise.ft_bias_torque_Nm: expected a finite number >= 0 (N m), found .nan"},
       {[](WorldConfig* c) { c->actuation.servo_damping_ratio = 1e-9; },
        [](WorldConfig* c) { c->actuation.servo_damping_ratio = 0.0; },
-       "actuation.servo_damping_ratio must be finite and > 0, got 0"},
+       "WorldConfig.actuation.servo_damping_ratio: expected a finite number > 0, found 0"},
   };
   for (const Case& k : cases) {
     WorldConfig at, beyond;

@@ -3,8 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
+
+#include "mm/control/fields.h"
 
 namespace mm::sim {
 
@@ -33,6 +37,32 @@ inline constexpr int kMaxLatencyTicks = 16;
 /// omega h <= 0.3 with the timestep (ValidateWorldConfig).
 inline constexpr double kMinServoFrequencyHz = 0.1;
 
+/// s: the longest run (11.6 days; the paper's longest is 180 s). A time t <= 1e6 s is resolved
+/// to 1.2e-10 s, well inside the 1e-9 s slack with which the FT and lidar schedules compare
+/// sample times; a scripted time (a waypoint, a schedule step) past it could never act.
+inline constexpr double kMaxDurationS = 1e6;
+/// Lists scanned every control tick (posts, a post's path, the human's path): 1000 keeps a
+/// tick's scan at microseconds; the paper's longest list has 5 items.
+inline constexpr std::size_t kMaxListItems = 1000;
+inline constexpr const char* kListWhy = "scenario limit: it is scanned every control tick";
+
+// The same bounds as the limits the declarations below carry (fields.h: checked after the
+// range, each with why it exists, and listed in the generated scenario reference).
+inline constexpr control::Limit kScheduleTime{0.0, kMaxDurationS, "s",
+                                              "scenario limit: the longest run"};
+inline constexpr control::Limit kTimestep{kMinTimestepS, std::numeric_limits<double>::infinity(),
+                                          "s",
+                                          "scenario limit: at most 800 physics steps per control "
+                                          "period"};
+inline constexpr control::Limit kSensorRate{kMinSensorRateHz, kMaxSensorRateHz, "Hz",
+                                            "scenario limit: a sample every 10 s to every 0.1 ms"};
+inline constexpr control::Limit kServoFrequency{kMinServoFrequencyHz,
+                                                std::numeric_limits<double>::infinity(), "Hz",
+                                                "scenario limit: a servo response within 10 s"};
+/// omega h = 2 pi servo_frequency_hz timestep_s above which the explicit servo may go unstable
+/// (World::ValidateStability checks the model-dependent rest).
+inline constexpr double kMaxServoOmegaH = 0.3;
+
 /// How the simulated robot follows velocity commands, like the real position/velocity
 /// controlled UR10 and Ridgeback: a command takes effect after `latency_ticks` control periods,
 /// the followed velocity changes at most at the acceleration limits, and a stiff joint servo
@@ -51,6 +81,22 @@ struct ActuationConfig {
   double servo_damping_ratio = 1.0;
 };
 
+/// The declaration (mm/control/fields.h): the scenario's sim.latency_ticks ... keys, in order.
+template <class A>
+void Fields(A& a, ActuationConfig& c) {
+  using namespace control;  // the vocabulary of fields.h
+  a.Integer("latency_ticks", &c.latency_ticks,
+            {kMinLatencyTicks, kMaxLatencyTicks, "control periods before a command acts"});
+  a.template Vector<3>("base_accel_limit", &c.base_accel_limit,
+                       {kPositive, "m/s^2, m/s^2, rad/s^2", "base acceleration limits"});
+  a.Number("arm_accel_limit", &c.arm_accel_limit,
+           {kPositive, "rad/s^2", "arm acceleration limit per joint"});
+  a.Number("servo_frequency_hz", &c.servo_frequency_hz,
+           {kPositive, "Hz", "joint servo bandwidth; 2 pi f timestep_s <= 0.3", kServoFrequency});
+  a.Number("servo_damping_ratio", &c.servo_damping_ratio,
+           {kPositive, "", "joint servo damping ratio (1: critical)"});
+}
+
 /// Sensor noise (standard deviations) and rates; all off when enabled = false.
 struct NoiseConfig {
   bool enabled = true;
@@ -61,6 +107,28 @@ struct NoiseConfig {
   double ft_bias_force_N = 2.0;  ///< std dev of the constant sensor bias (zeroed at start)
   double ft_bias_torque_Nm = 0.05;
 };
+
+/// The declaration (fields.h): the scenario's noise keys, in their order.
+template <class A>
+void Fields(A& a, NoiseConfig& n) {
+  using namespace control;
+  a.Bool("enabled", &n.enabled, "sensor noise on (the lidar's too, unless lidar.noise)");
+  a.Number("mocap_position_m", &n.mocap_position_m, {kNonNegative, "m", "base position std dev"});
+  a.Number("mocap_yaw_rad", &n.mocap_yaw_rad, {kNonNegative, "rad", "base yaw std dev"});
+  a.template Vector<3>("ft_force_N", &n.ft_force_N, {kNonNegative, "N", "force std dev", true});
+  a.template Vector<3>("ft_torque_Nm", &n.ft_torque_Nm,
+                       {kNonNegative, "N m", "torque std dev", true});
+  a.Number("ft_bias_force_N", &n.ft_bias_force_N, {kNonNegative, "N", "std dev of the bias"});
+  a.Number("ft_bias_torque_Nm", &n.ft_bias_torque_Nm, {kNonNegative, "N m", "std dev of the bias"});
+}
+
+// The specs of the WorldConfig fields the scenario's sim section holds too: declared once, here.
+inline const control::NumberSpec kTimestepSpec{
+    control::kPositive, "s", "physics step; divides the control period 0.008 s", kTimestep};
+inline const control::NumberSpec kFtRateSpec{control::kPositive, "Hz", "FT sensor output rate",
+                                             kSensorRate};
+inline const control::NumberSpec kFoamStiffnessSpec{
+    control::kNonNegative, "N/m", "the foam tip's spring; 0: the model's (3000 N/m)"};
 
 struct WorldConfig {
   std::string model_path;  ///< MJCF file; empty: models/ur10_ridgeback.xml
@@ -81,5 +149,30 @@ struct WorldConfig {
   NoiseConfig noise;
   std::uint64_t seed = 1;
 };
+
+/// "" when timestep_s divides period_s into whole physics steps, else the "expected" half of
+/// the message: "a physics step that divides the control period 0.008 s (e.g. 0.001, ...)".
+std::string DividesPeriod(double timestep_s, double period_s);
+/// "" when timestep_s divides period_s, else the error at timestep_s.
+control::RuleError TimestepDividesPeriod(double timestep_s, double period_s);
+/// "" when 2 pi servo_frequency_hz timestep_s <= kMaxServoOmegaH, else the error at
+/// actuation.servo_frequency_hz.
+control::RuleError ServoIsStable(const WorldConfig& c);
+
+/// The declaration (fields.h) of a world's settings; model_path, scene_xml and seed take any
+/// value (a missing model is reported when it is loaded).
+template <class A>
+void Fields(A& a, WorldConfig& c) {
+  using namespace control;
+  a.Number("timestep_s", &c.timestep_s, kTimestepSpec);
+  a.Number("control_period_s", &c.control_period_s, {kPositive, "s", "the control period"});
+  a.Number("ft_rate_hz", &c.ft_rate_hz, kFtRateSpec);
+  a.Number("foam_stiffness_N_per_m", &c.foam_stiffness_N_per_m, kFoamStiffnessSpec);
+  a.Section("actuation", "the velocity interface", [&](auto& s) { Fields(s, c.actuation); });
+  a.Section("noise", "sensor noise", [&](auto& s) { Fields(s, c.noise); });
+  a.Rule("timestep_s divides control_period_s",
+         [&] { return TimestepDividesPeriod(c.timestep_s, c.control_period_s); });
+  a.Rule("2 pi servo_frequency_hz timestep_s <= 0.3", [&] { return ServoIsStable(c); });
+}
 
 }  // namespace mm::sim

@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include "mm/control/fields.h"
+#include "mm/sim/config.h"
 #include "mm/sim/world.h"
 
 namespace mm::sim {
@@ -31,7 +33,27 @@ struct HumanConfig {
   double noise_time_constant_s = 0.2;
 };
 
-/// Throws std::invalid_argument("human.<field>: expected ..., found ...").
+/// The declaration (mm/control/fields.h): the scenario's human keys, in their order.
+template <class A>
+void Fields(A& a, HumanConfig& h) {
+  using namespace control;
+  a.Bool("enabled", &h.enabled, "a virtual human pulling the EE");
+  a.Number("stiffness_N_per_m", &h.stiffness_N_per_m, {kNonNegative, "N/m", "hand spring"});
+  a.Number("damping_Ns_per_m", &h.damping_Ns_per_m, {kNonNegative, "N s/m", "hand damping"});
+  a.Number("max_force_N", &h.max_force_N, {kPositive, "N", "the force's norm is saturated here"});
+  a.template VectorList<3>("path_m", &h.path_m,
+                           ListSpec{"points", "a list of [x, y, z] offsets (m)",
+                                    "leader path, offsets from the start", kMaxListItems, false},
+                           VectorSpec{kAny, "m", "offset from the tool tip's start"});
+  a.Number("speed_mps", &h.speed_mps, {kPositive, "m/s", "leader speed"});
+  a.Number("start_time_s", &h.start_time_s, {kNonNegative, "s", "the leader waits until then"});
+  a.Number("noise_N", &h.noise_N, {kNonNegative, "N", "hand tremor std dev"});
+  a.Number("noise_time_constant_s", &h.noise_time_constant_s,
+           {kPositive, "s", "hand tremor time constant"});
+}
+
+/// Throws std::invalid_argument("HumanConfig.<field>: expected ..., found ...") unless the
+/// config satisfies its declaration.
 void ValidateHumanConfig(const HumanConfig& config);
 
 /// The virtual human in one World (which must outlive it). Never allocates after construction.

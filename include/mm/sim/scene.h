@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "mm/control/fields.h"
 #include "mm/control/se3.h"
+#include "mm/sim/config.h"
 #include "mm/sim/world.h"
 
 namespace mm::sim {
@@ -82,7 +84,93 @@ struct SceneConfig {
   PerturbationConfig perturbation;  ///< needs the barrel
 };
 
-/// Throws std::invalid_argument("<field>: expected ..., found ...") for a bad value.
+// ---- The declaration (mm/control/fields.h): the scenario's environment keys, in order -------
+
+/// "" when the top surface is above its slab (height_m > thickness_m), else the error.
+control::RuleError TableTopAboveSlab(const TableConfig& t);
+/// "" unless the perturbation is enabled without a barrel to act on.
+control::RuleError PerturbationNeedsBarrel(const SceneConfig& c);
+/// "" when the path's times strictly increase, it has no velocity besides, and position_m is
+/// left out (zero) or the path's position at t = 0; else the error at the key that breaks it.
+control::RuleError PathIsConsistent(const ObstacleConfig& o);
+
+template <class A>
+void Fields(A& a, TableConfig& t) {
+  using namespace control;
+  a.Bool("enabled", &t.enabled, "a table to press on");
+  a.template Vector<2>("center_m", &t.center_m, {kAny, "m", "world x, y of the top's centre"});
+  a.template Vector<2>("size_m", &t.size_m, {kPositive, "m", "full extent in x, y"});
+  a.Number("height_m", &t.height_m, {kPositive, "m", "top surface above the floor"});
+  a.Number("thickness_m", &t.thickness_m, {kPositive, "m", "top slab"});
+  a.Number("friction", &t.friction, {kNonNegative, "", "sliding friction"});
+  a.Rule("height_m > thickness_m", [&] { return TableTopAboveSlab(t); });
+}
+
+template <class A>
+void Fields(A& a, BarrelConfig& b) {
+  using namespace control;
+  a.Bool("enabled", &b.enabled, "a free barrel to push");
+  a.template Vector<2>("position_m", &b.position_m, {kAny, "m", "world x, y of the axis"});
+  a.Number("radius_m", &b.radius_m, {kPositive, "m", "radius"});
+  a.Number("height_m", &b.height_m, {kPositive, "m", "height"});
+  a.Number("mass_kg", &b.mass_kg, {kPositive, "kg", "mass (uniform solid cylinder)"});
+  a.Number("friction", &b.friction, {kNonNegative, "", "sliding friction on the floor"});
+  a.Number("contact_friction", &b.contact_friction,
+           {kNonNegative, "", "sliding friction against the tool"});
+}
+
+template <class A>
+void Fields(A& a, ObstacleWaypoint& w) {
+  using namespace control;
+  a.Number("t_s", &w.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
+  a.template Vector<2>("position_m", &w.position_m, {kAny, "m", "world x, y of the axis then"});
+}
+
+template <class A>
+void Fields(A& a, ObstacleConfig& o) {
+  using namespace control;
+  a.template Vector<2>("position_m", &o.position_m,
+                       {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
+  a.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
+  a.Number("height_m", &o.height_m, {kPositive, "m", "height"});
+  a.template Vector<2>("velocity_mps", &o.velocity_mps,
+                       {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
+  a.List("path", &o.path,
+         ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
+                  "piecewise-linear path, t_s strictly increasing, held before the "
+                  "first and after the last; not with velocity_mps",
+                  kMaxListItems, true},
+         [](auto& p, ObstacleWaypoint& w) { Fields(p, w); });
+  a.Rule("path: t_s increasing, no velocity_mps, position_m left out or its start",
+         [&] { return PathIsConsistent(o); });
+}
+
+template <class A>
+void Fields(A& a, PerturbationConfig& p) {
+  using namespace control;
+  a.Bool("enabled", &p.enabled, "shove the barrel");
+  a.Number("time_s", &p.time_s, {kNonNegative, "s", "start of the pulse"});
+  a.Number("duration_s", &p.duration_s, {kPositive, "s", "length of the pulse"});
+  a.template Vector<3>("force_N", &p.force_N, {kAny, "N", "world-frame force"});
+}
+
+template <class A>
+void Fields(A& a, SceneConfig& c) {
+  using namespace control;
+  a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { Fields(t, c.table); });
+  a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { Fields(b, c.barrel); });
+  a.List("obstacles", &c.obstacles,
+         ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
+                  "upright posts (Fig. 8), static unless given a velocity or a path",
+                  kMaxListItems, false},
+         [](auto& p, ObstacleConfig& o) { Fields(p, o); });
+  a.Section("perturbation", "a force pulse on the barrel",
+            [&](auto& p) { Fields(p, c.perturbation); });
+  a.Rule("perturbation.enabled needs barrel.enabled", [&] { return PerturbationNeedsBarrel(c); });
+}
+
+/// Throws std::invalid_argument("SceneConfig.<field>: expected ..., found ...") unless the
+/// config satisfies its declaration.
 void ValidateSceneConfig(const SceneConfig& config);
 
 /// The MJCF of the enabled parts (bodies "table" and "barrel", geoms "table_top", "barrel"

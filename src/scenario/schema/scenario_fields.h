@@ -29,10 +29,6 @@ const std::vector<std::pair<std::string, control::ExtractionMethod>>& Extraction
 
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
 RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
-RuleError TableTopAboveSlab(const sim::TableConfig& t);
-RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e);
-// "" or the "expected" text for a timestep that does not divide the control period.
-std::string DividesControlPeriod(double timestep_s);
 
 // ---- Sections -----------------------------------------------------------------------------------
 
@@ -176,117 +172,22 @@ void TaskFields(A& a, TaskSettings& t) {
          [&] { return ScheduleTimesIncrease(t.wrench_schedule); });
 }
 
+// The world's timestep, in a scenario always a divisor of the one control period.
+inline const NumberSpec kScenarioTimestep = [] {
+  NumberSpec s = sim::kTimestepSpec;
+  s.check = [](double v) { return sim::DividesPeriod(v, sim::kControlPeriodS); };
+  return s;
+}();
+
+// The sim section: the world's settings (mm/sim/config.h declares each), flat.
 template <class A>
 void SimFields(A& a, SimSettings& w) {
   a.Path("model_path", &w.model_path, "MJCF file, relative to the scenario file; \"\": built-in");
   a.String("scene_xml", &w.scene_xml, "extra MJCF inserted before </worldbody>");
-  a.Number("timestep_s", &w.timestep_s,
-           {kPositive, "s", "physics step; divides the control period 0.008 s", kTimestep,
-            [](double v) { return DividesControlPeriod(v); }});
-  a.Integer(
-      "latency_ticks", &w.actuation.latency_ticks,
-      {sim::kMinLatencyTicks, sim::kMaxLatencyTicks, "control periods before a command acts"});
-  a.template Vector<3>("base_accel_limit", &w.actuation.base_accel_limit,
-                       {kPositive, "m/s^2, m/s^2, rad/s^2", "base acceleration limits"});
-  a.Number("arm_accel_limit", &w.actuation.arm_accel_limit,
-           {kPositive, "rad/s^2", "arm acceleration limit per joint"});
-  a.Number("servo_frequency_hz", &w.actuation.servo_frequency_hz,
-           {kPositive, "Hz", "joint servo bandwidth; 2 pi f timestep_s <= 0.3", kServoFrequency});
-  a.Number("servo_damping_ratio", &w.actuation.servo_damping_ratio,
-           {kPositive, "", "joint servo damping ratio (1: critical)"});
-  a.Number("ft_rate_hz", &w.ft_rate_hz, {kPositive, "Hz", "FT sensor output rate", kSensorRate});
-  a.Number("foam_stiffness_N_per_m", &w.foam_stiffness_N_per_m,
-           {kNonNegative, "N/m", "the foam tip's spring; 0: the model's (3000 N/m)"});
-}
-
-template <class A>
-void NoiseFields(A& a, sim::NoiseConfig& n) {
-  a.Bool("enabled", &n.enabled, "sensor noise on (the lidar's too, unless lidar.noise)");
-  a.Number("mocap_position_m", &n.mocap_position_m, {kNonNegative, "m", "base position std dev"});
-  a.Number("mocap_yaw_rad", &n.mocap_yaw_rad, {kNonNegative, "rad", "base yaw std dev"});
-  a.template Vector<3>("ft_force_N", &n.ft_force_N, {kNonNegative, "N", "force std dev", true});
-  a.template Vector<3>("ft_torque_Nm", &n.ft_torque_Nm,
-                       {kNonNegative, "N m", "torque std dev", true});
-  a.Number("ft_bias_force_N", &n.ft_bias_force_N, {kNonNegative, "N", "std dev of the bias"});
-  a.Number("ft_bias_torque_Nm", &n.ft_bias_torque_Nm, {kNonNegative, "N m", "std dev of the bias"});
-}
-
-template <class A>
-void TableFields(A& a, sim::TableConfig& t) {
-  a.Bool("enabled", &t.enabled, "a table to press on");
-  a.template Vector<2>("center_m", &t.center_m, {kAny, "m", "world x, y of the top's centre"});
-  a.template Vector<2>("size_m", &t.size_m, {kPositive, "m", "full extent in x, y"});
-  a.Number("height_m", &t.height_m, {kPositive, "m", "top surface above the floor"});
-  a.Number("thickness_m", &t.thickness_m, {kPositive, "m", "top slab"});
-  a.Number("friction", &t.friction, {kNonNegative, "", "sliding friction"});
-  a.Rule("height_m > thickness_m", [&] { return TableTopAboveSlab(t); });
-}
-
-template <class A>
-void BarrelFields(A& a, sim::BarrelConfig& b) {
-  a.Bool("enabled", &b.enabled, "a free barrel to push");
-  a.template Vector<2>("position_m", &b.position_m, {kAny, "m", "world x, y of the axis"});
-  a.Number("radius_m", &b.radius_m, {kPositive, "m", "radius"});
-  a.Number("height_m", &b.height_m, {kPositive, "m", "height"});
-  a.Number("mass_kg", &b.mass_kg, {kPositive, "kg", "mass (uniform solid cylinder)"});
-  a.Number("friction", &b.friction, {kNonNegative, "", "sliding friction on the floor"});
-  a.Number("contact_friction", &b.contact_friction,
-           {kNonNegative, "", "sliding friction against the tool"});
-}
-
-template <class A>
-void EnvironmentFields(A& a, sim::SceneConfig& e) {
-  a.Section("table", "a table (Fig. 6, 7)", [&](auto& t) { TableFields(t, e.table); });
-  a.Section("barrel", "a barrel (Fig. 11)", [&](auto& b) { BarrelFields(b, e.barrel); });
-  a.List(
-      "obstacles", &e.obstacles,
-      ListSpec{"posts", "a list of {position_m: [x, y], radius_m: r, height_m: h} posts",
-               "upright posts (Fig. 8), static unless given a velocity or a path", kMaxListItems,
-               false},
-      [](auto& p, sim::ObstacleConfig& o) {
-        p.template Vector<2>("position_m", &o.position_m,
-                             {kAny, "m", "world x, y at t = 0 (with a path: left out or equal)"});
-        p.Number("radius_m", &o.radius_m, {kPositive, "m", "radius"});
-        p.Number("height_m", &o.height_m, {kPositive, "m", "height"});
-        p.template Vector<2>("velocity_mps", &o.velocity_mps,
-                             {kAny, "m/s", "constant world x, y velocity; [0, 0]: static"});
-        p.List(
-            "path", &o.path,
-            ListSpec{"waypoints", "a list of {t_s: s, position_m: [x, y]} waypoints",
-                     "piecewise-linear path, t_s strictly increasing, held before the "
-                     "first and after the last; not with velocity_mps",
-                     kMaxListItems, true},
-            [](auto& w, sim::ObstacleWaypoint& wp) {
-              w.Number("t_s", &wp.t_s, {kNonNegative, "s", "time of the waypoint", kScheduleTime});
-              w.template Vector<2>("position_m", &wp.position_m,
-                                   {kAny, "m", "world x, y of the axis then"});
-            });
-      });
-  a.Section("perturbation", "a force pulse on the barrel", [&](auto& p) {
-    sim::PerturbationConfig& q = e.perturbation;
-    p.Bool("enabled", &q.enabled, "shove the barrel");
-    p.Number("time_s", &q.time_s, {kNonNegative, "s", "start of the pulse"});
-    p.Number("duration_s", &q.duration_s, {kPositive, "s", "length of the pulse"});
-    p.template Vector<3>("force_N", &q.force_N, {kAny, "N", "world-frame force"});
-  });
-  a.Rule("perturbation.enabled needs barrel.enabled", [&] { return PerturbationNeedsBarrel(e); });
-}
-
-template <class A>
-void HumanFields(A& a, sim::HumanConfig& h) {
-  a.Bool("enabled", &h.enabled, "a virtual human pulling the EE");
-  a.Number("stiffness_N_per_m", &h.stiffness_N_per_m, {kNonNegative, "N/m", "hand spring"});
-  a.Number("damping_Ns_per_m", &h.damping_Ns_per_m, {kNonNegative, "N s/m", "hand damping"});
-  a.Number("max_force_N", &h.max_force_N, {kPositive, "N", "the force's norm is saturated here"});
-  a.template VectorList<3>("path_m", &h.path_m,
-                           ListSpec{"points", "a list of [x, y, z] offsets (m)",
-                                    "leader path, offsets from the start", kMaxListItems, false},
-                           VectorSpec{kAny, "m", "offset from the tool tip's start"});
-  a.Number("speed_mps", &h.speed_mps, {kPositive, "m/s", "leader speed"});
-  a.Number("start_time_s", &h.start_time_s, {kNonNegative, "s", "the leader waits until then"});
-  a.Number("noise_N", &h.noise_N, {kNonNegative, "N", "hand tremor std dev"});
-  a.Number("noise_time_constant_s", &h.noise_time_constant_s,
-           {kPositive, "s", "hand tremor time constant"});
+  a.Number("timestep_s", &w.timestep_s, kScenarioTimestep);
+  sim::Fields(a, w.actuation);
+  a.Number("ft_rate_hz", &w.ft_rate_hz, sim::kFtRateSpec);
+  a.Number("foam_stiffness_N_per_m", &w.foam_stiffness_N_per_m, sim::kFoamStiffnessSpec);
 }
 
 template <class A>
@@ -500,9 +401,9 @@ void ScenarioFields(A& a, Scenario& s) {
             [&](auto& c) { ControllerFields(c, s.controller); });
   a.Section("task", "what the end effector does", [&](auto& t) { TaskFields(t, s.task); });
   a.Section("sim", "the simulator", [&](auto& w) { SimFields(w, s.sim); });
-  a.Section("noise", "sensor noise", [&](auto& n) { NoiseFields(n, s.noise); });
-  a.Section("environment", "scene parts", [&](auto& e) { EnvironmentFields(e, s.environment); });
-  a.Section("human", "a virtual human", [&](auto& h) { HumanFields(h, s.human); });
+  a.Section("noise", "sensor noise", [&](auto& n) { sim::Fields(n, s.noise); });
+  a.Section("environment", "scene parts", [&](auto& e) { sim::Fields(e, s.environment); });
+  a.Section("human", "a virtual human", [&](auto& h) { sim::Fields(h, s.human); });
   a.Section("outputs", "what a run writes", [&](auto& o) { OutputFields(o, s.outputs); });
   a.Section("lidar", "obstacle sensing", [&](auto& l) { LidarFields(l, s); });
   FaultListFields(a, s);

@@ -1,6 +1,5 @@
 // The cross-field rules of the scenario schema, each in this one place; scenario_fields.h
 // attaches each to its section, and the reader reports a broken rule at the key it names.
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,26 +31,6 @@ RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule) {
                 " (steps in increasing time), found " + FormatNumber(schedule[i].t_s)};
   }
   return {};
-}
-
-RuleError TableTopAboveSlab(const sim::TableConfig& t) {
-  if (t.height_m > t.thickness_m) return {};
-  return {"height_m", "expected height_m > thickness_m = " + FormatNumber(t.thickness_m) +
-                          ", found " + FormatNumber(t.height_m)};
-}
-
-RuleError PerturbationNeedsBarrel(const sim::SceneConfig& e) {
-  if (!e.perturbation.enabled || e.barrel.enabled) return {};
-  return {"perturbation.enabled",
-          "expected a barrel to perturb (environment.barrel.enabled: true), found no barrel"};
-}
-
-std::string DividesControlPeriod(double timestep_s) {
-  const double ratio = sim::kControlPeriodS / timestep_s;
-  const double substeps = std::round(ratio);
-  if (substeps >= 1.0 && std::abs(ratio - substeps) <= 1e-9 * ratio) return "";
-  return "a physics step that divides the control period " + FormatNumber(sim::kControlPeriodS) +
-         " s (e.g. 0.001, 0.002, 0.004)";
 }
 
 }  // namespace mm::scenario::detail

@@ -866,8 +866,10 @@ TEST(ScenarioErrors, SimSectionTheWorldWouldRefuse) {
   // 10 Hz servo, 8 ms step: omega h = 0.50 > 0.3.
   EXPECT_THAT(
       Error("sim:\n  timestep_s: 0.008\n"),
-      HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig: servo_frequency_hz = 10 Hz with "
-                "timestep_s = 0.008 s gives omega h = 0.502655 > 0.3"));
+      HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig.timestep_s: expected omega h = 2 pi "
+                "servo_frequency_hz timestep_s <= 0.3 (the explicit servo may go unstable; lower "
+                "the timestep or the servo frequency), found servo_frequency_hz = 10 Hz with "
+                "timestep_s = 0.008 s: omega h = 0.502655"));
 }
 
 TEST(ScenarioErrors, IndexIntoADefaultSaysToGiveTheWholeValue) {
