@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mm/control/controller.h"
+#include "mm/control/obstacle_extraction.h"
 #include "mm/control/validating_archive.h"
 
 namespace mm::control {
@@ -16,6 +17,7 @@ namespace mm::control {
 void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", bounds); }
 void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
 void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
+void Validate(const ObstacleExtractionConfig& c) { ValidateFields("ObstacleExtractionConfig", c); }
 
 namespace detail {
 
@@ -65,6 +67,12 @@ RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
                 FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
   }
   return {};
+}
+
+RuleError WindowIncreases(double min_rad, double max_rad) {
+  if (min_rad < max_rad) return {};
+  return {"angle_min_rad", "expected angle_min_rad < angle_max_rad = " + FormatNumber(max_rad) +
+                               ", found " + FormatNumber(min_rad)};
 }
 
 RuleError BrakesEveryInput(const WatchdogConfig& c) {

@@ -18,12 +18,6 @@ constexpr double kAngleTolerance = 1e-9;
 // near that it spans more than 120 deg is fitted as if it spanned 120 deg.
 constexpr double kMaxHalfAngle = 1.0471975511965976;  // 60 deg
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
 // Everything Extract needs while walking one scan: the scan, the window, the output.
 class Pass {
  public:
@@ -238,35 +232,10 @@ Vector3d SensorPoseFromBase(const Vector3d& q_b, const Vector2d& p_BS, double ya
   return Vector3d(p_WS.x(), p_WS.y(), q_b[2] + yaw_BS);
 }
 
-void Validate(const ObstacleExtractionConfig& config) {
-  auto fail = [](const std::string& field, const std::string& rule, double got) {
-    throw std::invalid_argument("ObstacleExtractionConfig." + field + " must be " + rule +
-                                ", got " + Num(got));
-  };
-  if (!config.reference_S.allFinite()) fail("reference_S", "finite", config.reference_S.norm());
-  const BucketExtractionConfig& b = config.buckets;
-  if (!(b.angle_min_rad < b.angle_max_rad))
-    fail("buckets.angle_min_rad", "< buckets.angle_max_rad = " + Num(b.angle_max_rad),
-         b.angle_min_rad);
-  if (b.num_buckets < 1) fail("buckets.num_buckets", ">= 1", b.num_buckets);
-  if (!(b.max_distance_m > 0.0)) fail("buckets.max_distance_m", "> 0", b.max_distance_m);
-  if (!(b.obstacle_radius_m >= 0.0) || !std::isfinite(b.obstacle_radius_m))
-    fail("buckets.obstacle_radius_m", "finite and >= 0", b.obstacle_radius_m);
-  const ClusterExtractionConfig& c = config.clusters;
-  if (!(c.angle_min_rad < c.angle_max_rad))
-    fail("clusters.angle_min_rad", "< clusters.angle_max_rad = " + Num(c.angle_max_rad),
-         c.angle_min_rad);
-  if (!(c.max_distance_m > 0.0)) fail("clusters.max_distance_m", "> 0", c.max_distance_m);
-  if (!(c.gap_m > 0.0) || !std::isfinite(c.gap_m))
-    fail("clusters.gap_m", "finite and > 0", c.gap_m);
-  if (!(c.gap_incidence_rad > 0.0 && c.gap_incidence_rad < 1.5707963267948966))
-    fail("clusters.gap_incidence_rad", "in (0, pi/2)", c.gap_incidence_rad);
-  if (!(c.max_object_size_m > 0.0) || !std::isfinite(c.max_object_size_m))
-    fail("clusters.max_object_size_m", "finite and > 0", c.max_object_size_m);
-  if (!(c.chunk_length_m > 0.0) || !std::isfinite(c.chunk_length_m))
-    fail("clusters.chunk_length_m", "finite and > 0", c.chunk_length_m);
-  if (!(c.radius_min_m >= 0.0) || !std::isfinite(c.radius_min_m))
-    fail("clusters.radius_min_m", "finite and >= 0", c.radius_min_m);
+const std::vector<std::pair<std::string, ExtractionMethod>>& ExtractionChoices() {
+  static const std::vector<std::pair<std::string, ExtractionMethod>> choices = {
+      {"buckets", ExtractionMethod::kBuckets}, {"clusters", ExtractionMethod::kClusters}};
+  return choices;
 }
 
 ObstacleExtractor::ObstacleExtractor(const ObstacleExtractionConfig& config) : config_(config) {

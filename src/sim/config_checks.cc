@@ -9,6 +9,7 @@
 #include "mm/control/validating_archive.h"
 #include "mm/sim/config.h"
 #include "mm/sim/human.h"
+#include "mm/sim/lidar.h"
 #include "mm/sim/obstacle_motion.h"
 #include "mm/sim/scene.h"
 #include "mm/sim/world.h"
@@ -21,6 +22,7 @@ using control::RuleError;
 void ValidateWorldConfig(const WorldConfig& c) { control::ValidateFields("WorldConfig", c); }
 void ValidateSceneConfig(const SceneConfig& c) { control::ValidateFields("SceneConfig", c); }
 void ValidateHumanConfig(const HumanConfig& c) { control::ValidateFields("HumanConfig", c); }
+void ValidateLidarConfig(const LidarConfig& c) { control::ValidateFields("LidarConfig", c); }
 
 // ---- Rules across fields ------------------------------------------------------------------------
 
@@ -64,6 +66,23 @@ RuleError PerturbationNeedsBarrel(const SceneConfig& c) {
   if (!c.perturbation.enabled || c.barrel.enabled) return {};
   return {"perturbation.enabled",
           "expected a barrel to perturb (barrel.enabled: true), found no barrel"};
+}
+
+RuleError RangeBeyondMinimum(double range_max_m, double range_min_m) {
+  if (range_max_m > range_min_m) return {};
+  return {"range_max_m", "expected a range > range_min_m = " + FormatNumber(range_min_m) +
+                             ", found " + FormatNumber(range_max_m)};
+}
+
+RuleError BeamsFit(const LidarConfig& c) {
+  if (c.resolution_rad > c.fov_rad) {
+    return {"resolution_rad", "expected at most fov_rad = " + FormatNumber(c.fov_rad) +
+                                  ", found " + FormatNumber(c.resolution_rad)};
+  }
+  const double beams = c.fov_rad / c.resolution_rad;
+  if (beams <= 1e6) return {};
+  return {"resolution_rad", "expected fov_rad / resolution_rad <= 1e6 beams (the scan's arrays "
+                            "are allocated once), found " + FormatNumber(beams)};
 }
 
 namespace {

@@ -23,43 +23,10 @@ constexpr std::uint32_t kNoiseStream = 0x6c696461u;
 constexpr int kMaxPassThrough = 16;
 constexpr double kPassThroughStep = 1e-6;  // m past a robot surface before casting again
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
-void ValidateConfig(const LidarConfig& c) {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("LidarConfig: " + what); };
-  if (!(c.fov_rad > 0.0 && c.fov_rad <= kTwoPi + 1e-12))
-    fail("fov_rad must be in (0, 2 pi], got " + Num(c.fov_rad));
-  if (!(c.resolution_rad > 0.0) || !std::isfinite(c.resolution_rad) || c.resolution_rad > c.fov_rad)
-    fail("resolution_rad must be in (0, fov_rad = " + Num(c.fov_rad) + "], got " +
-         Num(c.resolution_rad));
-  if (c.fov_rad / c.resolution_rad > 1e6)
-    fail("fov_rad / resolution_rad must give at most 1e6 beams, got " +
-         Num(c.fov_rad / c.resolution_rad));
-  if (!(c.range_min_m >= 0.0)) fail("range_min_m must be >= 0, got " + Num(c.range_min_m));
-  if (!(c.range_max_m > c.range_min_m) || !std::isfinite(c.range_max_m))
-    fail("range_max_m must be finite and > range_min_m = " + Num(c.range_min_m) + ", got " +
-         Num(c.range_max_m));
-  if (!(c.rate_hz > 0.0) || !std::isfinite(c.rate_hz))
-    fail("rate_hz must be finite and > 0, got " + Num(c.rate_hz));
-  // The scan index floor(t * rate_hz) must stay exact and within a long (Update).
-  if (c.rate_hz < kMinSensorRateHz || c.rate_hz > kMaxSensorRateHz)
-    fail("rate_hz must be in [" + Num(kMinSensorRateHz) + ", " + Num(kMaxSensorRateHz) +
-         "] Hz, got " + Num(c.rate_hz));
-  if (!(c.noise_std_m >= 0.0) || !std::isfinite(c.noise_std_m))
-    fail("noise_std_m must be finite and >= 0, got " + Num(c.noise_std_m));
-  if (c.robot_geom_group < -1 || c.robot_geom_group >= mjNGROUP)
-    fail("robot_geom_group must be -1 (none) or in [0, " + std::to_string(mjNGROUP - 1) +
-         "], got " + std::to_string(c.robot_geom_group));
-}
-
 }  // namespace
 
 Lidar::Lidar(const mjModel* model, int site_id, const LidarConfig& config) : config_(config) {
-  ValidateConfig(config_);
+  ValidateLidarConfig(config_);
   if (model == nullptr) throw std::invalid_argument("Lidar: model is null");
   if (site_id < 0 || site_id >= model->nsite) {
     throw std::invalid_argument("Lidar: site id " + std::to_string(site_id) +

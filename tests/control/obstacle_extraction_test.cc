@@ -470,18 +470,19 @@ TEST(ObstacleExtractionConfig, BadFieldsAreNamed) {
     return std::string("no error");
   };
   EXPECT_THAT(message([](auto& c) { c.clusters.gap_m = -1.0; }),
-              HasSubstr("ObstacleExtractionConfig.clusters.gap_m must be finite and > 0, got -1"));
+              HasSubstr("ObstacleExtractionConfig.clusters.gap_m: expected a finite number > 0 (m), "
+                        "found -1"));
   EXPECT_THAT(message([](auto& c) { c.buckets.num_buckets = 0; }),
-              HasSubstr("buckets.num_buckets must be >= 1, got 0"));
+              HasSubstr("buckets.num_buckets: expected an integer in [1, 1081], found 0"));
   EXPECT_THAT(message([](auto& c) {
                 c.clusters.angle_min_rad = 1.0;
                 c.clusters.angle_max_rad = 0.0;
               }),
-              HasSubstr("clusters.angle_min_rad must be < clusters.angle_max_rad"));
+              HasSubstr("clusters.angle_min_rad: expected angle_min_rad < angle_max_rad = 0, found 1"));
   EXPECT_THAT(message([](auto& c) { c.clusters.gap_incidence_rad = 2.0; }),
-              HasSubstr("clusters.gap_incidence_rad must be in (0, pi/2)"));
+              HasSubstr("clusters.gap_incidence_rad: expected a finite number in (0, 1.57"));
   EXPECT_THAT(message([](auto& c) { c.buckets.max_distance_m = 0.0; }),
-              HasSubstr("buckets.max_distance_m must be > 0"));
+              HasSubstr("buckets.max_distance_m: expected a finite number > 0 (m), found 0"));
   EXPECT_EQ(message([](auto&) {}), "no error");
 }
 

@@ -479,16 +479,24 @@ TEST(LidarErrors, BadSiteAndConfigAreNamed) {
   EXPECT_THAT(message(5, {}), HasSubstr("site id 5"));
   LidarConfig c;
   c.fov_rad = 0.0;
-  EXPECT_THAT(message(rig.site, c), HasSubstr("LidarConfig: fov_rad must be in (0, 2 pi], got 0"));
+  EXPECT_THAT(message(rig.site, c), HasSubstr("LidarConfig.fov_rad: expected a finite number in (0, 6.28"));
   c = LidarConfig();
   c.range_max_m = 0.01;
-  EXPECT_THAT(message(rig.site, c), HasSubstr("range_max_m must be finite and > range_min_m"));
+  EXPECT_THAT(message(rig.site, c), HasSubstr("LidarConfig.range_max_m: expected a range > range_min_m = 0.06, found 0.01"));
   c = LidarConfig();
   c.rate_hz = -1.0;
-  EXPECT_THAT(message(rig.site, c), HasSubstr("rate_hz must be finite and > 0, got -1"));
+  EXPECT_THAT(message(rig.site, c), HasSubstr("LidarConfig.rate_hz: expected a finite number > 0 (Hz), found -1"));
+  c = LidarConfig();
+  c.resolution_rad = 1e-7;
+  EXPECT_THAT(message(rig.site, c),
+              HasSubstr("LidarConfig.resolution_rad: expected fov_rad / resolution_rad <= 1e6"));
+  c = LidarConfig();
+  c.resolution_rad = 5.0;
+  EXPECT_THAT(message(rig.site, c),
+              HasSubstr("LidarConfig.resolution_rad: expected at most fov_rad = 4.71"));
   c = LidarConfig();
   c.robot_geom_group = 6;
-  EXPECT_THAT(message(rig.site, c), HasSubstr("robot_geom_group must be -1 (none) or in [0, 5]"));
+  EXPECT_THAT(message(rig.site, c), HasSubstr("LidarConfig.robot_geom_group: expected an integer in [-1, 5], found 6"));
   EXPECT_EQ(message(rig.site, {}), "no error");
 }
 
@@ -508,9 +516,9 @@ TEST(LidarErrors, RateWithinTheSensorLimits) {
   EXPECT_EQ(message(kMinSensorRateHz), "no error");
   EXPECT_EQ(message(kMaxSensorRateHz), "no error");
   EXPECT_THAT(message(0.099),
-              HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 0.099"));
+              HasSubstr("LidarConfig.rate_hz: expected a value in [0.1, 10000] Hz (scenario limit: a sample every 10 s to every 0.1 ms), found 0.099"));
   EXPECT_THAT(message(10001),
-              HasSubstr("LidarConfig: rate_hz must be in [0.1, 10000] Hz, got 10001"));
+              HasSubstr("LidarConfig.rate_hz: expected a value in [0.1, 10000] Hz (scenario limit: a sample every 10 s to every 0.1 ms), found 10001"));
 }
 
 }  // namespace

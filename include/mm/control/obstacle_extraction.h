@@ -22,7 +22,10 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "mm/control/limits.h"
 #include "mm/control/se3.h"
@@ -130,8 +133,59 @@ struct ObstacleExtractionConfig {
   ClusterExtractionConfig clusters;
 };
 
-/// Throws std::invalid_argument naming the field ("ObstacleExtractionConfig.clusters.gap_m
-/// must be > 0, got -1").
+/// The scenario file's lidar.method names.
+const std::vector<std::pair<std::string, ExtractionMethod>>& ExtractionChoices();
+
+/// "" when min_rad < max_rad (the window is not empty), else the error at angle_min_rad.
+RuleError WindowIncreases(double min_rad, double max_rad);
+
+// The specs of the fields the scenario's lidar section holds too (lidar.max_distance_m, ...):
+// declared once, here.
+inline const NumberSpec kMaxDistanceSpec{kPositive, "m",
+                                         "farther obstacles are not reported (both methods)"};
+inline const NumberSpec kGapSpec{kPositive, "m", "clusters: gap that splits a cluster"};
+inline const NumberSpec kMaxObjectSizeSpec{kPositive, "m",
+                                           "clusters: larger clusters are not obstacles"};
+/// At most one bucket per beam of the UST-10LX's 1081.
+inline const IntSpec kNumBucketsSpec{1, 1081, "buckets: angular buckets"};
+inline const NumberSpec kBucketRadiusSpec{kNonNegative, "m",
+                                          "buckets: radius given to each return"};
+
+/// The declarations (fields.h). The windows' angles take any value below the other (the
+/// clusters' default is the whole scan, -inf to +inf): a rule checks them.
+template <class A>
+void Fields(A& a, BucketExtractionConfig& b) {
+  a.Integer("num_buckets", &b.num_buckets, kNumBucketsSpec);
+  a.Number("max_distance_m", &b.max_distance_m, kMaxDistanceSpec);
+  a.Number("obstacle_radius_m", &b.obstacle_radius_m, kBucketRadiusSpec);
+  a.Rule("angle_min_rad < angle_max_rad",
+         [&] { return WindowIncreases(b.angle_min_rad, b.angle_max_rad); });
+}
+
+template <class A>
+void Fields(A& a, ClusterExtractionConfig& c) {
+  a.Number("max_distance_m", &c.max_distance_m, kMaxDistanceSpec);
+  a.Number("gap_m", &c.gap_m, kGapSpec);
+  a.Number("gap_incidence_rad", &c.gap_incidence_rad,
+           {Range{0.0, 1.5707963267948966, true, true, false}, "rad", "steepest surface kept whole"});
+  a.Number("max_object_size_m", &c.max_object_size_m, kMaxObjectSizeSpec);
+  a.Number("chunk_length_m", &c.chunk_length_m, {kPositive, "m", "a wall's circles' spacing"});
+  a.Number("radius_min_m", &c.radius_min_m, {kNonNegative, "m", "no circle is smaller"});
+  a.Rule("angle_min_rad < angle_max_rad",
+         [&] { return WindowIncreases(c.angle_min_rad, c.angle_max_rad); });
+}
+
+template <class A>
+void Fields(A& a, ObstacleExtractionConfig& x) {
+  a.Enum("method", &x.method, "an extraction method", ExtractionChoices(), "scan to circles");
+  a.template Vector<2>("reference_S", &x.reference_S,
+                       {kAny, "m", "distances are measured from it (sensor frame)"});
+  a.Section("buckets", "the authors' method", [&](auto& b) { Fields(b, x.buckets); });
+  a.Section("clusters", "clusters fitted with circles", [&](auto& c) { Fields(c, x.clusters); });
+}
+
+/// Throws std::invalid_argument naming the field ("ObstacleExtractionConfig.clusters.gap_m:
+/// expected a finite number > 0 (m), found -1") unless the config satisfies its declaration.
 void Validate(const ObstacleExtractionConfig& config);
 
 /// What one Extract call saw.

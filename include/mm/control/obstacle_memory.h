@@ -61,6 +61,23 @@ struct ObstacleTrackingConfig {
   double predict_s = 2.0;
 };
 
+/// The declaration (fields.h): the scenario's lidar.track_* keys, in their order. ObstacleMemory
+/// clamps what it cannot use (a zero noise_m) instead of refusing it; the scenario refuses it.
+template <class A>
+void Fields(A& a, ObstacleTrackingConfig& k) {
+  a.Bool("track_velocity", &k.enabled,
+         "track moving obstacles: association, velocity estimate for the dampers, prediction");
+  a.Number("track_gate_m", &k.gate_m,
+           {kPositive, "m", "a fresh centre farther from a track's prediction is not it"});
+  a.Number("track_noise_m", &k.noise_m, {kPositive, "m", "std dev of a fitted centre"});
+  a.Number("track_accel_mps2", &k.accel_mps2,
+           {kNonNegative, "m/s^2", "std dev of an obstacle's acceleration (process noise)"});
+  a.Number("track_max_speed_mps", &k.max_speed_mps,
+           {kPositive, "m/s", "velocity estimates are clamped to this speed"});
+  a.Number("track_predict_s", &k.predict_s,
+           {kNonNegative, "s", "a track out of view moves by its velocity so long, then holds"});
+}
+
 struct ObstacleMemoryConfig {
   int capacity = 64;       ///< the most obstacles held (>= 0); fresh ones beyond it are dropped
   double memory_s = 30.0;  ///< s: how long an obstacle out of view is remembered (<= 0: not)

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "mm/control/fields.h"
 #include "mm/control/obstacle_extraction.h"
 #include "mm/control/se3.h"
 #include "mm/sim/config.h"
@@ -38,6 +39,44 @@ struct LidarConfig {
   /// 2 (models/ur10_ridgeback.xml) and the laser sits inside the chassis box.
   int robot_geom_group = 2;
 };
+
+/// "" when range_max_m > range_min_m, else the error at range_max_m.
+control::RuleError RangeBeyondMinimum(double range_max_m, double range_min_m);
+/// "" when resolution_rad <= fov_rad and the scan has at most 1e6 beams (its arrays are
+/// allocated once), else the error at resolution_rad.
+control::RuleError BeamsFit(const LidarConfig& c);
+
+/// The declaration (mm/control/fields.h) of the scan's keys a scenario sets too (its lidar
+/// section holds them apart, in LidarSensorSettings): once, for either struct.
+template <class A, class Scan>
+void ScanFields(A& a, Scan& s) {
+  using namespace control;
+  a.Number("rate_hz", &s.rate_hz, {kPositive, "Hz", "scan rate", kSensorRate});
+  a.Number("noise_std_m", &s.noise_std_m, {kNonNegative, "m", "range noise std dev"});
+  a.Number("range_max_m", &s.range_max_m,
+           {kPositive, "m", "farther surfaces give no return; > range_min_m = 0.06"});
+}
+
+/// The declaration (fields.h) of a lidar's settings; the seed takes any value.
+template <class A>
+void Fields(A& a, LidarConfig& c) {
+  using namespace control;
+  a.Number("fov_rad", &c.fov_rad,
+           {Range{0.0, 360.0 * kDeg, true, false, false}, "rad", "field of view"});
+  a.Number("resolution_rad", &c.resolution_rad, {kPositive, "rad", "beam spacing"});
+  a.Number("range_min_m", &c.range_min_m, {kNonNegative, "m", "nearer surfaces give no return"});
+  ScanFields(a, c);
+  a.Bool("noise_enabled", &c.noise_enabled, "range noise on");
+  a.Integer("robot_geom_group", &c.robot_geom_group,
+            {-1, mjNGROUP - 1, "geoms of this group are invisible to the lidar (-1: none)"});
+  a.Rule("range_max_m > range_min_m",
+         [&] { return RangeBeyondMinimum(c.range_max_m, c.range_min_m); });
+  a.Rule("resolution_rad <= fov_rad, at most 1e6 beams", [&] { return BeamsFit(c); });
+}
+
+/// Throws std::invalid_argument("LidarConfig.<field>: expected ..., found ...") unless the
+/// config satisfies its declaration.
+void ValidateLidarConfig(const LidarConfig& config);
 
 /// Marks a beam without a return: nothing within [range_min, range_max] along it. +inf, as
 /// sensor_msgs/LaserScan allows (REP 117), so `std::isfinite(r)` tells a return.

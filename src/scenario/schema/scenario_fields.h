@@ -23,8 +23,6 @@ namespace mm::scenario::detail {
 
 using control::EnumChoices;
 
-const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices();
-
 // ---- Cross-field rules (scenario_rules.cc): an empty RuleError when the rule holds ----------
 
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t);
@@ -197,46 +195,25 @@ void LidarFields(A& a, Scenario& s) {
   a.OptionalBool("enabled", &l.explicit_enabled, !s.environment.obstacles.empty(),
                  "whether environment.obstacles is not empty", "scan and extract obstacles");
   a.OptionalBool("noise", &l.explicit_noise, s.noise.enabled, "noise.enabled", "range noise on");
-  a.Number("rate_hz", &l.sensor.rate_hz, {kPositive, "Hz", "scan rate", kSensorRate});
-  a.Number("noise_std_m", &l.sensor.noise_std_m, {kNonNegative, "m", "range noise std dev"});
-  static const double range_min_m = sim::LidarConfig{}.range_min_m;
-  a.Number(
-      "range_max_m", &l.sensor.range_max_m,
-      {kPositive, "m", "farther surfaces give no return; > range_min_m = 0.06", {}, [](double v) {
-         return v > range_min_m ? std::string()
-                                : "a range > range_min_m = " + FormatNumber(range_min_m);
-       }});
-  a.Enum("method", &x.method, "an extraction method", ExtractionChoices(), "scan to circles");
-  a.Number("max_distance_m", &x.clusters.max_distance_m,
-           {kPositive,
-            "m",
-            "farther obstacles are not reported (both methods)",
-            {},
-            nullptr,
-            &x.buckets.max_distance_m});
-  a.Number("gap_m", &x.clusters.gap_m, {kPositive, "m", "clusters: gap that splits a cluster"});
-  a.Number("max_object_size_m", &x.clusters.max_object_size_m,
-           {kPositive, "m", "clusters: larger clusters are not obstacles"});
-  a.Integer("num_buckets", &x.buckets.num_buckets, {1, 1081, "buckets: angular buckets"});
-  a.Number("bucket_radius_m", &x.buckets.obstacle_radius_m,
-           {kNonNegative, "m", "buckets: radius given to each return"});
+  sim::ScanFields(a, l.sensor);
+  a.Enum("method", &x.method, "an extraction method", control::ExtractionChoices(),
+         "scan to circles");
+  NumberSpec max_distance = control::kMaxDistanceSpec;
+  max_distance.mirror = &x.buckets.max_distance_m;  // one key sets both methods'
+  a.Number("max_distance_m", &x.clusters.max_distance_m, max_distance);
+  a.Number("gap_m", &x.clusters.gap_m, control::kGapSpec);
+  a.Number("max_object_size_m", &x.clusters.max_object_size_m, control::kMaxObjectSizeSpec);
+  a.Integer("num_buckets", &x.buckets.num_buckets, control::kNumBucketsSpec);
+  a.Number("bucket_radius_m", &x.buckets.obstacle_radius_m, control::kBucketRadiusSpec);
   a.Integer("capacity", &l.capacity, {1, 256, "obstacles kept per scan (the nearest)"});
   a.Number("memory_s", &l.memory_s, {kNonNegative, "s", "obstacles behind the base kept so long"});
   a.Number("inflation_m", &l.inflation_m, {kNonNegative, "m", "added to every extracted radius"});
   a.Integer("confirm_scans", &l.confirm_scans,
             {1, 100, "successive scans a return must appear in to become an obstacle"});
-  control::ObstacleTrackingConfig& k = l.tracking;
-  a.Bool("track_velocity", &k.enabled,
-         "track moving obstacles: association, velocity estimate for the dampers, prediction");
-  a.Number("track_gate_m", &k.gate_m,
-           {kPositive, "m", "a fresh centre farther from a track's prediction is not it"});
-  a.Number("track_noise_m", &k.noise_m, {kPositive, "m", "std dev of a fitted centre"});
-  a.Number("track_accel_mps2", &k.accel_mps2,
-           {kNonNegative, "m/s^2", "std dev of an obstacle's acceleration (process noise)"});
-  a.Number("track_max_speed_mps", &k.max_speed_mps,
-           {kPositive, "m/s", "velocity estimates are clamped to this speed"});
-  a.Number("track_predict_s", &k.predict_s,
-           {kNonNegative, "s", "a track out of view moves by its velocity so long, then holds"});
+  control::Fields(a, l.tracking);
+  a.Rule("range_max_m > range_min_m = 0.06", [&] {
+    return sim::RangeBeyondMinimum(l.sensor.range_max_m, sim::LidarConfig{}.range_min_m);
+  });
 }
 
 template <class A>

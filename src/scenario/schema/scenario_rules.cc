@@ -7,13 +7,6 @@
 
 namespace mm::scenario::detail {
 
-const std::vector<std::pair<std::string, control::ExtractionMethod>>& ExtractionChoices() {
-  static const std::vector<std::pair<std::string, control::ExtractionMethod>> choices = {
-      {"buckets", control::ExtractionMethod::kBuckets},
-      {"clusters", control::ExtractionMethod::kClusters}};
-  return choices;
-}
-
 // The whole trajectory within the longest run: its length is sampled in counts too (the video's
 // desired path, in 20 ms steps, as an int).
 RuleError LapsWithinLongestRun(const control::TrajectoryConfig& t) {
