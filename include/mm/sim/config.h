@@ -89,7 +89,7 @@ void Fields(A& a, ActuationConfig& c) {
             {kMinLatencyTicks, kMaxLatencyTicks, "control periods before a command acts"});
   a.template Vector<3>("base_accel_limit", &c.base_accel_limit,
                        {kPositive, "m/s^2, m/s^2, rad/s^2", "base acceleration limits"});
-  a.Number("arm_accel_limit", &c.arm_accel_limit,
+  a.Number("arm_accel_limit_radps2", &c.arm_accel_limit,
            {kPositive, "rad/s^2", "arm acceleration limit per joint"});
   a.Number("servo_frequency_hz", &c.servo_frequency_hz,
            {kPositive, "Hz", "joint servo bandwidth; 2 pi f timestep_s <= 0.3", kServoFrequency});

@@ -27,6 +27,12 @@ const std::vector<KeyRename>& KeyRenames() {
       {"controller.obstacles.xi", "controller.obstacles.xi_mps", "0.1.0"},
       {"controller.arm_avoidance.xi", "controller.arm_avoidance.xi_mps", "0.1.0"},
       {"controller.joint_limits.xi", "controller.joint_limits.xi_radps", "0.1.0"},
+      // The last keys without their unit in their name.
+      {"controller.push.v_push", "controller.push.speed_mps", "0.1.0"},
+      {"controller.push.alpha_f", "controller.push.alpha_f_per_tick", "0.1.0"},
+      {"controller.push.goal", "controller.push.goal_m", "0.1.0"},
+      {"controller.bounds.arm", "controller.bounds.arm_radps", "0.1.0"},
+      {"sim.arm_accel_limit", "sim.arm_accel_limit_radps2", "0.1.0"},
   };
   return renames;
 }

@@ -62,11 +62,12 @@ void JointLimitFields(A& a, ControllerSettings& c) {
 
 template <class A>
 void PushFields(A& a, PushSettings& p) {
-  a.Number("v_push", &p.v_push, {kNonNegative, "m/s", "pushing speed along n_push"});
+  a.Number("speed_mps", &p.v_push, {kNonNegative, "m/s", "v_push, the speed along n_push"});
   a.Number("alpha_push", &p.alpha_push, {Between(-1.0, 0.0), "", "alpha_push of (14)"});
-  a.Number("alpha_f", &p.alpha_f, {Between(0.0, 1.0), "1/tick", "rate of n_f toward n_p (13)"});
+  a.Number("alpha_f_per_tick", &p.alpha_f,
+           {Between(0.0, 1.0), "1/tick", "alpha_f, the rate of n_f toward n_p (13)"});
   a.Number("f_threshold_N", &p.f_threshold_N, {kNonNegative, "N", "contact force threshold f_T"});
-  a.template Vector<2>("goal", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
+  a.template Vector<2>("goal_m", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
   a.Number("goal_tolerance_m", &p.goal_tolerance_m, {kPositive, "m", "x-y push stops within it"});
 }
 
@@ -84,7 +85,7 @@ void ControllerFields(A& a, ControllerSettings& c) {
            {kPositiveOrInf, "N m", "saturation of the torque error (.inf: none)"});
   a.Section("bounds", "symmetric velocity bounds, u_min = -u_max", [&](auto& b) {
     b.template Vector<3>("base", &c.bounds.base, {kNonNegative, "m/s, m/s, rad/s", "base"});
-    b.template Vector<6>("arm", &c.bounds.arm, {kNonNegative, "rad/s", "arm joints", true});
+    b.template Vector<6>("arm_radps", &c.bounds.arm, {kNonNegative, "rad/s", "arm joints", true});
   });
   a.Section("manipulability", "the secondary objective (11), (12)", [&](auto& m) {
     m.Enum("mode", &c.manipulability, "a manipulability mode",

@@ -300,7 +300,7 @@ controller:
   Kf: [0, 0, 0.005, 0, 0, 0]
   max_force_error_N: 50
   max_torque_error_Nm: 3
-  bounds: {base: [0.4, 0.3, 0.2], arm: 0.1}
+  bounds: {base: [0.4, 0.3, 0.2], arm_radps: 0.1}
   manipulability: {mode: constraint, weight: 0.5}
   obstacles: {enabled: false, influence_m: 1.5, safety_m: 0.2, xi_mps: 0.5, base_radius_m: 0.55, max_rows: 10}
   joint_limits:
@@ -310,7 +310,8 @@ controller:
     xi_radps: 0.2
     q_min_rad: [-2, -4, -3, -6, -6, -6]
     q_max_rad: [2, -0.5, 3, 6, 6, 6]
-  push: {v_push: 0.1, alpha_push: -1, alpha_f: 0.02, f_threshold_N: 3, goal: [4, 1], goal_tolerance_m: 0.05}
+  push: {speed_mps: 0.1, alpha_push: -1, alpha_f_per_tick: 0.02, f_threshold_N: 3, goal_m: [4, 1],
+         goal_tolerance_m: 0.05}
   qp: {max_iterations: 50, warm_start: false}
 )");
   const control::ControllerConfig c = DeriveRunConfigs(s).controller;
@@ -432,7 +433,7 @@ sim:
   timestep_s: 0.001
   latency_ticks: 2
   base_accel_limit: [2, 2, 1.5]
-  arm_accel_limit: 4
+  arm_accel_limit_radps2: 4
   servo_frequency_hz: 20
   servo_damping_ratio: 0.7
   ft_rate_hz: 63
@@ -585,11 +586,11 @@ controller:
   Kp: [1, 1, 0, 1, 1, 1]
   Kf: [0, 0, 0.005, 0, 0, 0]
   max_torque_error_Nm: 2
-  bounds: {base: [0.1, 0.2, 0.3], arm: [0.1, 0.2, 0.3, 0.1, 0.2, 0.3]}
+  bounds: {base: [0.1, 0.2, 0.3], arm_radps: [0.1, 0.2, 0.3, 0.1, 0.2, 0.3]}
   manipulability: {mode: objective, weight: 0.3333333333333333}
   obstacles: {enabled: false, max_rows: 3}
   joint_limits: {influence_rad: 0.35}
-  push: {goal: [2, -1]}
+  push: {goal_m: [2, -1]}
   qp: {max_iterations: 7}
 task: {mode: push, wrench_d: [1, 2, 3, 4, 5, 6], trajectory: {type: spiral, spiral: {turns: 0.1}}}
 sim:
