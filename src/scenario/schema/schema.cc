@@ -137,6 +137,26 @@ class SchemaWriter {
     }
     Add(k, Described(ListOf(std::move(item), 0, s.max_items), s.doc));
   }
+  // A fault's keys depend on its type: one closed object per type (its type a constant, its
+  // window and its own parameters), so that an editor refuses another type's parameter.
+  template <typename F>
+  void List(const char* k, std::vector<FaultSpec>*, const ListSpec& s, F item_fields) {
+    Json types = Json::Array();
+    for (const auto& [name, params] : FaultTypeChoices(FaultParams{})) {
+      FaultSpec fault;
+      fault.params = params;
+      Json item = ClosedObject();
+      {
+        SchemaWriter inner(&item);
+        inner.required_key_ = s.required_key;
+        item_fields(inner, fault);
+        inner.properties_.Set("type", Json::Object().Set("const", Json::String(name)));
+      }
+      types.Push(std::move(item));
+    }
+    Json item = Json::Object().Set("oneOf", std::move(types));
+    Add(k, Described(ListOf(std::move(item), 0, s.max_items), s.doc));
+  }
   template <int N>
   void VectorList(const char* k, std::vector<Eigen::Matrix<double, N, 1>>*, const ListSpec& s,
                   const VectorSpec& item) {

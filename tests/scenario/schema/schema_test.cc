@@ -169,6 +169,8 @@ TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
       "faults: [{t_s: 1, duration_s: 1}]\n",                            // a fault without type
       "faults: [{type: lidar_blakout}]\n",                              // fault type
       "faults: [{type: encoder_freeze, joint: 7}]\n",                   // integer out of range
+      "faults: [{type: ft_spike, count: 3}]\n",                  // another type's parameter
+      "faults: [{type: lidar_blackout, sector_rad: [0, 1]}]\n",  // a parameterless type's
   };
   const std::vector<std::string> bad_verdicts = Verdicts(bad);
   for (std::size_t i = 0; i < bad.size(); ++i) {
@@ -177,10 +179,11 @@ TEST_F(SchemaTest, RefusesWhatTheLoaderRefuses) {
   }
   // And accepts what the loader accepts, including the spellings that need care.
   const std::vector<std::string> good = {
-      "controller: {max_torque_error_Nm: .inf, Q: 10, bounds: {arm: 0.5}}\n",
+      "controller: {max_torque_error_Nm: .inf, Q: 10, bounds: {arm_radps: 0.5}}\n",
       "lidar: {enabled: null, noise: false}\n", "robot: {arm: [0, -2, -1.5, -2, -1.5, 1.5]}\n",
       "duration_s: 1e3\nseed: 18446744073709551615\n",
-      "faults: [{type: ft_spike, t_s: 2, force_N: [0, 0, -10]}]\n"};
+      "faults: [{type: ft_spike, t_s: 2, force_N: [0, 0, -10]}]\n",
+      "faults: [{type: lidar_occlusion, sector_rad: [-1, 1], recovery_s: 2}, {type: ft_freeze}]\n"};
   const std::vector<std::string> good_verdicts = Verdicts(good);
   for (std::size_t i = 0; i < good.size(); ++i) {
     EXPECT_NO_THROW(LoadScenarioString(good[i], "good.yaml")) << good[i];
