@@ -6,10 +6,15 @@
 #include "config_checks.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "mm/control/controller.h"
 #include "mm/control/obstacle_extraction.h"
+#include "mm/control/push.h"
+#include "mm/control/tasks.h"
+#include "mm/control/trajectory.h"
 #include "mm/control/validating_archive.h"
 
 namespace mm::control {
@@ -18,6 +23,10 @@ void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", b
 void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
 void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
 void Validate(const ObstacleExtractionConfig& c) { ValidateFields("ObstacleExtractionConfig", c); }
+void ValidateTrajectoryConfig(const TrajectoryConfig& c) { ValidateFields("TrajectoryConfig", c); }
+void Validate(const PoseTaskConfig& c) { ValidateFields("PoseTaskConfig", c); }
+void Validate(const AdmittanceTaskConfig& c) { ValidateFields("AdmittanceTaskConfig", c); }
+void Validate(const PushTaskConfig& c) { ValidateFields("PushTaskConfig", c); }
 
 namespace detail {
 
@@ -65,6 +74,24 @@ RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
     return {"q_max_rad" + index,
             "expected q_max_rad" + index + " > q_min_rad" + index + " + 2 safety_rad = " +
                 FormatNumber(j.q_min[i] + 2.0 * j.safety) + ", found " + FormatNumber(j.q_max[i])};
+  }
+  return {};
+}
+
+RuleError LapsNeedAClosedShape(const TrajectoryConfig& t) {
+  const bool closed = t.type == TrajectoryType::kEllipse || t.type == TrajectoryType::kFigure8 ||
+                      t.type == TrajectoryType::kSquare || t.type == TrajectoryType::kPoint;
+  if (t.laps <= 1 || closed) return {};
+  return {"laps", "expected 1 for a shape that does not end where it starts (laps > 1 needs "
+                  "ellipse, figure8, square or point), found " + std::to_string(t.laps)};
+}
+
+RuleError AxesHaveADirection(const RotateParams& r) {
+  // A shorter axis has no reliable direction once normalised.
+  for (const auto& [key, axis] : {std::pair{"axis1", &r.axis1}, std::pair{"axis2", &r.axis2}}) {
+    if (axis->norm() >= 1e-9) continue;
+    return {key, "expected an axis of norm >= 1e-9 (a shorter one has no reliable direction), "
+                 "found norm " + FormatNumber(axis->norm())};
   }
   return {};
 }

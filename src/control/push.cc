@@ -7,34 +7,10 @@
 #include "mm/control/tasks.h"
 
 namespace mm::control {
-namespace {
-
-[[noreturn]] void Fail(std::string_view field, std::string_view expected, double found) {
-  std::ostringstream os;
-  os << "PushTaskConfig." << field << ": expected " << expected << ", found " << found;
-  throw std::invalid_argument(os.str());
-}
-
-}  // namespace
 
 PushTask::PushTask(const PushTaskConfig& config) : config_(config) {
-  const PushTaskConfig& c = config_;
-  if (!(std::isfinite(c.v_push) && c.v_push >= 0.0)) Fail("v_push", "finite >= 0 m/s", c.v_push);
-  if (!(c.alpha_push >= -1.0 && c.alpha_push <= 0.0)) {
-    Fail("alpha_push",
-         "a value in [-1, 0] (the paper prints 0.5 but uses -0.5; a positive value turns "
-         "toward the goal and loses the object)",
-         c.alpha_push);
-  }
-  if (!(c.alpha_f >= 0.0 && c.alpha_f <= 1.0)) Fail("alpha_f", "a value in [0, 1]", c.alpha_f);
-  if (!(std::isfinite(c.f_threshold_N) && c.f_threshold_N >= 0.0)) {
-    Fail("f_threshold_N", "finite >= 0 N", c.f_threshold_N);
-  }
-  if (!(std::isfinite(c.goal_tolerance_m) && c.goal_tolerance_m > 0.0)) {
-    Fail("goal_tolerance_m", "finite > 0 m", c.goal_tolerance_m);
-  }
-  ValidateGainMatrix(c.Kp, "PushTaskConfig.Kp");
-  set_goal(c.goal_xy_m);
+  Validate(config_);
+  set_goal(config_.goal_xy_m);
 }
 
 void PushTask::set_goal(const Vector2d& goal_xy) {

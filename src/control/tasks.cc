@@ -8,31 +8,28 @@
 
 namespace mm::control {
 
-void ValidateGainMatrix(const Matrix6d& K, std::string_view field) {
-  auto fail = [&](const std::string& what) {
-    std::ostringstream os;
-    os << field << ": expected a finite symmetric positive semidefinite 6x6 matrix, " << what;
-    throw std::invalid_argument(os.str());
-  };
-  if (!K.allFinite()) fail("found a NaN or Inf entry");
+RuleError GainIsPsd(const Matrix6d& K, const char* key) {
+  const std::string expected = "expected a finite symmetric positive semidefinite 6x6 matrix, ";
+  if (!K.allFinite()) return {key, expected + "found a NaN or Inf entry"};
   const double scale = 1.0 + K.cwiseAbs().maxCoeff();
-  if ((K - K.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) fail("found a non-symmetric one");
+  if ((K - K.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+    return {key, expected + "found a non-symmetric one"};
+  }
   // PSD test without an eigen-solver: K + tol I must have a Cholesky factor. (A plain LLT
   // of K would reject singular PSD gains such as diag(1, 1, 0, 1, 1, 1).)
   const Matrix6d shifted = K + 1e-12 * scale * Matrix6d::Identity();
-  if (Eigen::LLT<Matrix6d>(shifted).info() != Eigen::Success) fail("found an indefinite one");
+  if (Eigen::LLT<Matrix6d>(shifted).info() != Eigen::Success) {
+    return {key, expected + "found an indefinite one"};
+  }
+  return {};
+}
+
+void ValidateGainMatrix(const Matrix6d& K, std::string_view field) {
+  const RuleError e = GainIsPsd(K, "K");
+  if (!e.path.empty()) throw std::invalid_argument(std::string(field) + ": " + e.message);
 }
 
 namespace {
-
-void ValidatePositive(double value, std::string_view field) {
-  // +inf is allowed ("no saturation"); NaN, zero and negatives are not.
-  if (!(value > 0.0)) {
-    std::ostringstream os;
-    os << field << ": expected > 0 (or +inf for no limit), found " << value;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 // Scales v to norm `limit` if it is longer; returns whether it did.
 bool ClipNorm(Eigen::Ref<Vector3d> v, double limit) {
@@ -47,7 +44,7 @@ bool ClipNorm(Eigen::Ref<Vector3d> v, double limit) {
 }  // namespace
 
 PoseTask::PoseTask(const PoseTaskConfig& config) : config_(config) {
-  ValidateGainMatrix(config_.Kp, "PoseTaskConfig.Kp");
+  Validate(config_);
 }
 
 Vector6d PoseTask::Reference(const Vector6d& dP, const Vector6d& V_d) const {
@@ -59,10 +56,7 @@ Vector6d PoseTask::Reference(const Pose& desired, const Pose& actual, const Vect
 }
 
 AdmittanceTask::AdmittanceTask(const AdmittanceTaskConfig& config) : config_(config) {
-  ValidateGainMatrix(config_.Kp, "AdmittanceTaskConfig.Kp");
-  ValidateGainMatrix(config_.Kf, "AdmittanceTaskConfig.Kf");
-  ValidatePositive(config_.max_force_error_N, "AdmittanceTaskConfig.max_force_error_N");
-  ValidatePositive(config_.max_torque_error_Nm, "AdmittanceTaskConfig.max_torque_error_Nm");
+  Validate(config_);
 }
 
 AdmittanceReference AdmittanceTask::Reference(const Vector6d& dP, const Vector6d& V_d,

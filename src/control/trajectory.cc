@@ -10,34 +10,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-[[noreturn]] void ThrowField(std::string_view field, std::string_view expected, double got) {
-  std::ostringstream msg;
-  msg << "TrajectoryConfig." << field << ": expected " << expected << ", got " << got;
-  throw std::invalid_argument(msg.str());
-}
-
-void CheckFinite(std::string_view field, double value) {
-  if (!std::isfinite(value)) ThrowField(field, "a finite number", value);
-}
-
-void CheckPositive(std::string_view field, double value) {
-  if (!std::isfinite(value) || value <= 0.0) ThrowField(field, "a finite number > 0", value);
-}
-
-void CheckFiniteVector(std::string_view field, const Vector3d& v) {
-  for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(v[i])) {
-      ThrowField(std::string(field) + "[" + std::to_string(i) + "]", "a finite number", v[i]);
-    }
-  }
-}
-
-void CheckAxis(std::string_view field, const Vector3d& axis) {
-  CheckFiniteVector(field, axis);
-  // A shorter axis has no reliable direction once normalised.
-  if (axis.norm() < 1e-9) ThrowField(std::string(field) + " norm", "> 1e-9", axis.norm());
-}
-
 // A parametric path f(s) with derivatives f'(s), f''(s), put on the time scaling by the chain
 // rule: v = f' ds, a = f' dds + f'' ds^2.
 void SetLinear(const Vector3d& p0, const Vector3d& f, const Vector3d& f1, const Vector3d& f2,
@@ -53,41 +25,6 @@ std::string_view ToString(TrajectoryType type) { return kTrajectoryTypeNames.ToS
 
 TrajectoryType ParseTrajectoryType(std::string_view name) {
   return kTrajectoryTypeNames.Parse(name);
-}
-
-void ValidateTrajectoryConfig(const TrajectoryConfig& c) {
-  if (!kTrajectoryTypeNames.Contains(c.type)) {
-    ThrowField("type", "one of " + kTrajectoryTypeNames.List(), static_cast<double>(c.type));
-  }
-
-  CheckPositive("duration_s", c.duration_s);
-  if (c.laps < 1) ThrowField("laps", "an integer >= 1", c.laps);
-  const bool closed = c.type == TrajectoryType::kEllipse || c.type == TrajectoryType::kFigure8 ||
-                      c.type == TrajectoryType::kSquare || c.type == TrajectoryType::kPoint;
-  if (c.laps > 1 && !closed) {
-    ThrowField("laps",
-               "1 for a shape that does not end where it starts (laps > 1 needs "
-               "ellipse, figure8, square or point)",
-               c.laps);
-  }
-  CheckFiniteVector("line.offset_m", c.line.offset_m);
-  if (c.line.segments != 1 && c.line.segments != 3) {
-    ThrowField("line.segments", "1 or 3", c.line.segments);
-  }
-  CheckFinite("sine.length_m", c.sine.length_m);
-  CheckFinite("sine.amplitude_m", c.sine.amplitude_m);
-  CheckFinite("sine.cycles", c.sine.cycles);
-  CheckPositive("figure8.radius_m", c.figure8.radius_m);
-  CheckPositive("square.side_m", c.square.side_m);
-  CheckPositive("ellipse.rx_m", c.ellipse.rx_m);
-  CheckPositive("ellipse.ry_m", c.ellipse.ry_m);
-  CheckFinite("spiral.length_m", c.spiral.length_m);
-  CheckFinite("spiral.radius_m", c.spiral.radius_m);
-  CheckFinite("spiral.turns", c.spiral.turns);
-  CheckAxis("rotate.axis1", c.rotate.axis1);
-  CheckFinite("rotate.angle1_rad", c.rotate.angle1_rad);
-  CheckAxis("rotate.axis2", c.rotate.axis2);
-  CheckFinite("rotate.angle2_rad", c.rotate.angle2_rad);
 }
 
 TimeScaling QuinticTimeScaling(double t, double duration) {

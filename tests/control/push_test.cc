@@ -195,19 +195,19 @@ TEST(PushTaskTest, BadConfigsThrowNamingTheField) {
   };
   PushTaskConfig c;
   c.alpha_push = 0.5;  // the paper's misprint
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.alpha_push: expected a value in [-1, 0]"));
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.alpha_push: expected a finite number in [-1, 0], found 0.5"));
   c = {};
   c.alpha_f = 1.5;
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.alpha_f"));
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.alpha_f_per_tick: expected a finite number in [0, 1]"));
   c = {};
   c.v_push = -0.1;
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.v_push"));
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.speed_mps: expected a finite number >= 0 (m/s)"));
   c = {};
   c.goal_tolerance_m = 0.0;
   EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_tolerance_m"));
   c = {};
   c.goal_xy_m.x() = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_xy_m"));
+  EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.goal_m[0]: expected a finite number (m), found .inf"));
   c = {};
   c.Kp(2, 2) = -1.0;
   EXPECT_THAT(message(c), HasSubstr("PushTaskConfig.Kp"));

@@ -429,7 +429,9 @@ TEST(TrajectoryConfigTest, BadFieldsAreNamedWithTheirRange) {
   expect_error(c, "sine.amplitude_m", "finite");
   c = Config(TrajectoryType::kRotate);
   c.rotate.axis2 = Vector3d::Zero();
-  expect_error(c, "rotate.axis2 norm", "> 1e-9");
+  expect_error(c, "rotate.axis2", "a non-zero axis");
+  c.rotate.axis2 = Vector3d(1e-10, 0, 0);
+  expect_error(c, "rotate.axis2", "norm >= 1e-9");
   c = Config(TrajectoryType::kRotate);
   c.rotate.angle1_rad = nan;
   expect_error(c, "rotate.angle1_rad", "finite");

@@ -14,6 +14,7 @@
 
 #include <string_view>
 
+#include "mm/control/fields.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -33,6 +34,32 @@ struct PushTaskConfig {
   /// tick moves 1.6 mm and would overshoot and flip it), so the x-y push stops.
   double goal_tolerance_m = 0.01;
 };
+
+/// The declaration (fields.h) of the pushing task's keys a scenario sets (its PushSettings
+/// holds them without Kp, which it shares with the other tasks): once, for either struct.
+template <class A, class P>
+void PushFields(A& a, P& p) {
+  a.Number("speed_mps", &p.v_push, {kNonNegative, "m/s", "v_push, the speed along n_push"});
+  a.Number("alpha_push", &p.alpha_push,
+           {Between(-1.0, 0.0), "", "alpha_push of (14); the paper prints 0.5 but uses -0.5"});
+  a.Number("alpha_f_per_tick", &p.alpha_f,
+           {Between(0.0, 1.0), "1/tick", "alpha_f, the rate of n_f toward n_p (13)"});
+  a.Number("f_threshold_N", &p.f_threshold_N, {kNonNegative, "N", "contact force threshold f_T"});
+  a.template Vector<2>("goal_m", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
+  a.Number("goal_tolerance_m", &p.goal_tolerance_m, {kPositive, "m", "x-y push stops within it"});
+}
+
+/// "" when K is a finite symmetric positive semidefinite matrix, else the error (tasks.h).
+RuleError GainIsPsd(const Matrix6d& K, const char* key);
+
+template <class A>
+void Fields(A& a, PushTaskConfig& c) {
+  PushFields(a, c);
+  a.Rule("Kp symmetric positive semidefinite", [&] { return GainIsPsd(c.Kp, "Kp"); });
+}
+
+/// Throws std::invalid_argument naming the field unless `config` satisfies its declaration.
+void Validate(const PushTaskConfig& config);
 
 class PushTask {
  public:

@@ -16,6 +16,7 @@
 #include <limits>
 #include <string_view>
 
+#include "mm/control/fields.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -93,5 +94,34 @@ class AdmittanceTask {
 /// Throws std::invalid_argument("<field>: ...") unless K is finite, symmetric and PSD.
 /// Shared by the tasks' configuration checks.
 void ValidateGainMatrix(const Matrix6d& K, std::string_view field);
+
+/// "" when K is a finite symmetric positive semidefinite 6x6 matrix, else the error at `key`.
+RuleError GainIsPsd(const Matrix6d& K, const char* key);
+
+// The specs of the fields the scenario's controller section holds too: declared once, here.
+inline const NumberSpec kMaxForceErrorSpec{kPositive, "N", "saturation of the force error"};
+inline const NumberSpec kMaxTorqueErrorSpec{kPositiveOrInf, "N m",
+                                            "saturation of the torque error (.inf: none)"};
+
+/// The declarations (fields.h). The gains are matrices (a scenario gives their diagonals): a
+/// rule checks them.
+template <class A>
+void Fields(A& a, PoseTaskConfig& c) {
+  a.Rule("Kp symmetric positive semidefinite", [&] { return GainIsPsd(c.Kp, "Kp"); });
+}
+
+template <class A>
+void Fields(A& a, AdmittanceTaskConfig& c) {
+  a.Number("max_force_error_N", &c.max_force_error_N, kMaxForceErrorSpec);
+  a.Number("max_torque_error_Nm", &c.max_torque_error_Nm, kMaxTorqueErrorSpec);
+  a.Rule("Kp, Kf symmetric positive semidefinite", [&] {
+    const RuleError kp = GainIsPsd(c.Kp, "Kp");
+    return kp.path.empty() ? GainIsPsd(c.Kf, "Kf") : kp;
+  });
+}
+
+/// Throw std::invalid_argument naming the config and field unless it satisfies its declaration.
+void Validate(const PoseTaskConfig& config);
+void Validate(const AdmittanceTaskConfig& config);
 
 }  // namespace mm::control

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "mm/control/enum_names.h"
+#include "mm/control/fields.h"
 #include "mm/control/se3.h"
 
 namespace mm::control {
@@ -115,7 +116,66 @@ struct TrajectoryConfig {
   RotateParams rotate;
 };
 
-/// Throws std::invalid_argument naming the first bad field and its expected range.
+/// "" unless laps > 1 for a shape that does not end where it starts, else the error at laps.
+RuleError LapsNeedAClosedShape(const TrajectoryConfig& t);
+/// "" when both rotate axes have a direction (norm >= 1e-9), else the error at the axis.
+RuleError AxesHaveADirection(const RotateParams& r);
+
+// ---- The declaration (fields.h): the scenario's task.trajectory keys, in their order --------
+
+template <class A>
+void Fields(A& a, LineParams& l) {
+  a.template Vector<3>("offset_m", &l.offset_m, {kAny, "m", "the far end from p0, world frame"});
+  a.Integer(
+      "segments", &l.segments,
+      {1, 3, "1, or 3 (there, back, there)", {1, 3}, "1 or 3 (there and back and there again)"});
+}
+
+template <class A>
+void Fields(A& a, RotateParams& r) {
+  a.template Vector<3>("axis1", &r.axis1, {kAny, "", "first world axis", false, true});
+  a.Number("angle1_rad", &r.angle1_rad, {kAny, "rad", "first angle, over T/2"});
+  a.template Vector<3>("axis2", &r.axis2, {kAny, "", "second world axis", false, true});
+  a.Number("angle2_rad", &r.angle2_rad, {kAny, "rad", "second angle, over T/2"});
+  a.Rule("|axis1|, |axis2| >= 1e-9", [&] { return AxesHaveADirection(r); });
+}
+
+/// Each type's parameters in its own sub-map; only the chosen type's are used. `lap` bounds
+/// duration_s besides its range (the scenario's: one control period to its longest run).
+template <class A>
+void Fields(A& a, TrajectoryConfig& t, const Limit& lap = {}) {
+  a.Enum("type", &t.type, "a trajectory type", EnumChoices<TrajectoryType, 8>(),
+         "the shape (point: hold the start pose)");
+  a.Number("duration_s", &t.duration_s, {kPositive, "s", "one lap", lap});
+  a.Integer("laps", &t.laps, {1, 1000, "laps of a closed shape"});
+  a.Section("line", "line: p0 to p0 + offset_m", [&](auto& l) { Fields(l, t.line); });
+  a.Section("sine", "sine (x-y plane)", [&](auto& s) {
+    s.Number("length_m", &t.sine.length_m, {kAny, "m", "length along x"});
+    s.Number("amplitude_m", &t.sine.amplitude_m, {kAny, "m", "amplitude in y"});
+    s.Number("cycles", &t.sine.cycles, {kAny, "", "periods"});
+  });
+  a.Section("figure8", "figure 8 (y-z plane)", [&](auto& f) {
+    f.Number("radius_m", &t.figure8.radius_m, {kPositive, "m", "radius of each circle"});
+  });
+  a.Section("square", "square (x-y plane)", [&](auto& q) {
+    q.Number("side_m", &t.square.side_m, {kPositive, "m", "side"});
+  });
+  a.Section("ellipse", "ellipse (x-y plane)", [&](auto& e) {
+    e.Number("rx_m", &t.ellipse.rx_m, {kPositive, "m", "semi-axis x"});
+    e.Number("ry_m", &t.ellipse.ry_m, {kPositive, "m", "semi-axis y"});
+  });
+  a.Section("spiral", "spiral along x", [&](auto& s) {
+    s.Number("length_m", &t.spiral.length_m, {kAny, "m", "length along x"});
+    s.Number("radius_m", &t.spiral.radius_m, {kAny, "m", "final radius in y-z"});
+    s.Number("turns", &t.spiral.turns, {kAny, "", "turns"});
+  });
+  a.Section("rotate", "rotate in place, two phases", [&](auto& r) { Fields(r, t.rotate); });
+  a.Rule("laps > 1 only for a closed shape (ellipse, figure8, square, point)",
+         [&] { return LapsNeedAClosedShape(t); });
+}
+
+/// Throws std::invalid_argument naming the first bad field and its expected range
+/// ("TrajectoryConfig.figure8.radius_m: expected a finite number > 0 (m), found 0").
 void ValidateTrajectoryConfig(const TrajectoryConfig& config);
 
 /// One sample of the desired EE motion, all in the world frame.

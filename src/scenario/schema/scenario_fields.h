@@ -61,17 +61,6 @@ void JointLimitFields(A& a, ControllerSettings& c) {
 }
 
 template <class A>
-void PushFields(A& a, PushSettings& p) {
-  a.Number("speed_mps", &p.v_push, {kNonNegative, "m/s", "v_push, the speed along n_push"});
-  a.Number("alpha_push", &p.alpha_push, {Between(-1.0, 0.0), "", "alpha_push of (14)"});
-  a.Number("alpha_f_per_tick", &p.alpha_f,
-           {Between(0.0, 1.0), "1/tick", "alpha_f, the rate of n_f toward n_p (13)"});
-  a.Number("f_threshold_N", &p.f_threshold_N, {kNonNegative, "N", "contact force threshold f_T"});
-  a.template Vector<2>("goal_m", &p.goal_xy_m, {kAny, "m", "world x, y to push toward"});
-  a.Number("goal_tolerance_m", &p.goal_tolerance_m, {kPositive, "m", "x-y push stops within it"});
-}
-
-template <class A>
 void ControllerFields(A& a, ControllerSettings& c) {
   a.template Vector<6>("Q", &c.Q_diag, control::kQDiagSpec);
   a.template Vector<9>("R", &c.R_diag, control::kRDiagSpec);
@@ -79,10 +68,8 @@ void ControllerFields(A& a, ControllerSettings& c) {
                        {kNonNegative, "1/s", "diagonal of Kp (pose, admittance, push)", true});
   a.template Vector<6>("Kf", &c.Kf_diag,
                        {kNonNegative, "(m/s)/N, (rad/s)/(N m)", "diagonal of Kf (7)", true});
-  a.Number("max_force_error_N", &c.max_force_error_N,
-           {kPositive, "N", "saturation of the force error"});
-  a.Number("max_torque_error_Nm", &c.max_torque_error_Nm,
-           {kPositiveOrInf, "N m", "saturation of the torque error (.inf: none)"});
+  a.Number("max_force_error_N", &c.max_force_error_N, control::kMaxForceErrorSpec);
+  a.Number("max_torque_error_Nm", &c.max_torque_error_Nm, control::kMaxTorqueErrorSpec);
   a.Section("bounds", "symmetric velocity bounds, u_min = -u_max", [&](auto& b) {
     b.template Vector<3>("base", &c.bounds.base, {kNonNegative, "m/s, m/s, rad/s", "base"});
     b.template Vector<6>("arm_radps", &c.bounds.arm, {kNonNegative, "rad/s", "arm joints", true});
@@ -96,7 +83,7 @@ void ControllerFields(A& a, ControllerSettings& c) {
   a.Section("joint_limits", "arm position dampers", [&](auto& j) { JointLimitFields(j, c); });
   a.Section("arm_avoidance", "arm and tool collision dampers (mm/control/arm_collision.h)",
             [&](auto& o) { ArmAvoidanceFields(o, c); });
-  a.Section("push", "the pushing task (13)-(15)", [&](auto& p) { PushFields(p, c.push); });
+  a.Section("push", "the pushing task (13)-(15)", [&](auto& p) { control::PushFields(p, c.push); });
   a.Section("qp", "the active-set QP solver", [&](auto& q) {
     q.Integer("max_iterations", &c.qp.max_iterations, {1, 1000000, "active-set changes"});
     q.Bool("warm_start", &c.qp.warm_start, "start from the previous active set");
@@ -105,51 +92,10 @@ void ControllerFields(A& a, ControllerSettings& c) {
             [&](auto& w) { control::Fields(w, c.watchdog); });
 }
 
-template <class A>
-void LineFields(A& a, control::LineParams& l) {
-  a.template Vector<3>("offset_m", &l.offset_m, {kAny, "m", "the far end from p0, world frame"});
-  a.Integer(
-      "segments", &l.segments,
-      {1, 3, "1, or 3 (there, back, there)", {1, 3}, "1 or 3 (there and back and there again)"});
-}
-
-template <class A>
-void RotateFields(A& a, control::RotateParams& r) {
-  a.template Vector<3>("axis1", &r.axis1, {kAny, "", "first world axis", false, true});
-  a.Number("angle1_rad", &r.angle1_rad, {kAny, "rad", "first angle, over T/2"});
-  a.template Vector<3>("axis2", &r.axis2, {kAny, "", "second world axis", false, true});
-  a.Number("angle2_rad", &r.angle2_rad, {kAny, "rad", "second angle, over T/2"});
-}
-
-// Each type's parameters in its own sub-map; only the chosen type's are used.
+// The trajectory's keys (mm/control/trajectory.h), within the scenario's longest run.
 template <class A>
 void TrajectoryFields(A& a, control::TrajectoryConfig& t) {
-  a.Enum("type", &t.type, "a trajectory type", EnumChoices<control::TrajectoryType, 8>(),
-         "the shape (point: hold the start pose)");
-  a.Number("duration_s", &t.duration_s, {kPositive, "s", "one lap", kLapDuration});
-  a.Integer("laps", &t.laps, {1, 1000, "laps of a closed shape"});
-  a.Section("line", "line: p0 to p0 + offset_m", [&](auto& l) { LineFields(l, t.line); });
-  a.Section("sine", "sine (x-y plane)", [&](auto& s) {
-    s.Number("length_m", &t.sine.length_m, {kAny, "m", "length along x"});
-    s.Number("amplitude_m", &t.sine.amplitude_m, {kAny, "m", "amplitude in y"});
-    s.Number("cycles", &t.sine.cycles, {kAny, "", "periods"});
-  });
-  a.Section("figure8", "figure 8 (y-z plane)", [&](auto& f) {
-    f.Number("radius_m", &t.figure8.radius_m, {kPositive, "m", "radius of each circle"});
-  });
-  a.Section("square", "square (x-y plane)", [&](auto& q) {
-    q.Number("side_m", &t.square.side_m, {kPositive, "m", "side"});
-  });
-  a.Section("ellipse", "ellipse (x-y plane)", [&](auto& e) {
-    e.Number("rx_m", &t.ellipse.rx_m, {kPositive, "m", "semi-axis x"});
-    e.Number("ry_m", &t.ellipse.ry_m, {kPositive, "m", "semi-axis y"});
-  });
-  a.Section("spiral", "spiral along x", [&](auto& s) {
-    s.Number("length_m", &t.spiral.length_m, {kAny, "m", "length along x"});
-    s.Number("radius_m", &t.spiral.radius_m, {kAny, "m", "final radius in y-z"});
-    s.Number("turns", &t.spiral.turns, {kAny, "", "turns"});
-  });
-  a.Section("rotate", "rotate in place, two phases", [&](auto& r) { RotateFields(r, t.rotate); });
+  control::Fields(a, t, kLapDuration);
   a.Rule("laps * duration_s <= 1e6 s", [&] { return LapsWithinLongestRun(t); });
 }
 
