@@ -3,7 +3,7 @@
 description: "Table II: Square, base only"
 controller:
   Q: [100, 100, 100, 0, 0, 0]
-  bounds: {arm: [0, 0, 0, 0, 0, 0]}
+  bounds: {arm_radps: [0, 0, 0, 0, 0, 0]}
 task:
   trajectory: {type: square}
 # Free motion: a 4 ms physics step (2 per tick), as accurate here as 2 ms (every metric
