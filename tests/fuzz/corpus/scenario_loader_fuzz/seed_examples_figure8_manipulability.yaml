@@ -15,7 +15,7 @@ controller:
   Q: [100, 100, 100, 100, 100, 100]
   R: 1
   Kp: [1, 1, 1, 1, 1, 1]
-  bounds: {base: [0.5, 0.5, 0.25], arm: [0.25, 0.25, 0.25, 0.25, 0.25, 0.25]}
+  bounds: {base: [0.5, 0.5, 0.25], arm_radps: [0.25, 0.25, 0.25, 0.25, 0.25, 0.25]}
   manipulability: {mode: constraint, weight: 10}
 task:
   mode: pose

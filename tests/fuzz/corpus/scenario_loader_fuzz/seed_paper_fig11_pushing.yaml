@@ -22,7 +22,7 @@ task:
   mode: push
   trajectory: {type: point}
 controller:
-  push: {v_push: 0.2, alpha_push: -0.5, alpha_f: 0.01, f_threshold_N: 5, goal: [3, 0]}
+  push: {speed_mps: 0.2, alpha_push: -0.5, alpha_f_per_tick: 0.01, f_threshold_N: 5, goal_m: [3, 0]}
 environment:
   barrel: {enabled: true, position_m: [-1.721, 0], radius_m: 0.28, height_m: 0.85, mass_kg: 8,
            friction: 0.4, contact_friction: 0.4}

@@ -3,6 +3,6 @@
 description: "Table II: Sine, base only"
 controller:
   Q: [100, 100, 100, 0, 0, 0]
-  bounds: {arm: [0, 0, 0, 0, 0, 0]}
+  bounds: {arm_radps: [0, 0, 0, 0, 0, 0]}
 task:
   trajectory: {type: sine}
