@@ -148,11 +148,11 @@ editors.
 
 Ranges: "a finite number" refuses .nan and .inf. A scenario limit is a bound far beyond any
 experiment, refused because a count or a period derived from the value would leave its type.
-The library validators (`sim::ValidateWorldConfig`, `sim::ValidateSceneConfig`,
-`sim::ValidateHumanConfig`, `control::Validate`) are the authority on what the libraries
-accept; the reader checks the same ranges first, from the same constants
-(`include/mm/sim/config.h`), so that an error names the key. Rules are cross-field checks,
-reported at the key they name.
+Each config of `mm::control` and `mm::sim` declares its fields, ranges and rules once, next to
+its struct (`Fields`); the library validators (`sim::ValidateWorldConfig`,
+`sim::ValidateSceneConfig`, `control::Validate`, ...) and this reader walk the same
+declarations, so a file's error names its key. Rules are cross-field checks, reported at the
+key they name.
 
 The control period is fixed at 0.008 s (125 Hz). A key whose default follows another key
 (`lidar.enabled`, `lidar.noise`) may be null: it then follows that key, and the written

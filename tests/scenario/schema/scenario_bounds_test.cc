@@ -108,7 +108,7 @@ std::vector<Bound> Bounds() {
       {"servo_frequency_hz",
        {"sim.servo_frequency_hz=23.87"},
        {"sim.servo_frequency_hz=23.88"},
-       "> 0.3"},
+       "timestep_s <= 0.3"},
       {"sim.latency_ticks", {"sim.latency_ticks=16"}, {"sim.latency_ticks=17"}, "[1, 16]"},
       {"sim.latency_ticks", {"sim.latency_ticks=1"}, {"sim.latency_ticks=0"}, "[1, 16]"},
       {"sim.servo_damping_ratio",

@@ -674,7 +674,8 @@ TEST(ScenarioErrors, ContactSections) {
   EXPECT_THAT(Error("task:\n  wrench_schedule: [{t_s: 1, wrench: [1, 2]}]\n"),
               HasSubstr("task.wrench_schedule[0].wrench: expected a list of 6 numbers"));
   EXPECT_THAT(Error("task:\n  trajectory: {type: line, laps: 2}\n"),
-              HasSubstr("task.trajectory: TrajectoryConfig.laps: expected 1 for a shape"));
+              HasSubstr("test.yaml:2:28: task.trajectory.laps: expected 1 for a shape that does "
+                        "not end where it starts"));
   EXPECT_THAT(Error("human: {max_force_N: -1}\n"),
               HasSubstr("test.yaml:1:22: human.max_force_N: expected a finite number > 0"));
   EXPECT_THAT(Error("human: {path_m: [[1, 2]]}\n"),
@@ -903,12 +904,12 @@ TEST(ScenarioErrors, CrossFieldChecks) {
                         "q_max_rad[0] > q_min_rad[0] + 2 safety_rad = 0.1, found 0"));
 }
 
-TEST(ScenarioErrors, ControlValidatorMessagesAreWrapped) {
-  // The reader accepts any non-zero axis; mm::control wants a norm >= 1e-9. Its message is
-  // passed on with the file and the nearest key.
+TEST(ScenarioErrors, ControlRulesAreTheReadersToo) {
+  // mm::control wants an axis of norm >= 1e-9; the reader walks the same declaration, so the
+  // error names the file, the line and the key itself.
   EXPECT_THAT(Error("task:\n  trajectory: {rotate: {axis1: [1e-12, 0, 0]}}\n"),
-              HasSubstr("test.yaml:2:3: task.trajectory: TrajectoryConfig.rotate.axis1 norm: "
-                        "expected > 1e-9"));
+              HasSubstr("test.yaml:2:25: task.trajectory.rotate.axis1: expected an axis of norm "
+                        ">= 1e-9 (a shorter one has no reliable direction), found norm 1e-12"));
 }
 
 TEST(ScenarioErrors, FileProblems) {
