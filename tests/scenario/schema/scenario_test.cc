@@ -300,7 +300,7 @@ controller:
   Kf: [0, 0, 0.005, 0, 0, 0]
   max_force_error_N: 50
   max_torque_error_Nm: 3
-  bounds: {base: [0.4, 0.3, 0.2], arm: 0.1}
+  bounds: {base: [0.4, 0.3, 0.2], arm_radps: 0.1}
   manipulability: {mode: constraint, weight: 0.5}
   obstacles: {enabled: false, influence_m: 1.5, safety_m: 0.2, xi_mps: 0.5, base_radius_m: 0.55, max_rows: 10}
   joint_limits:
@@ -310,7 +310,8 @@ controller:
     xi_radps: 0.2
     q_min_rad: [-2, -4, -3, -6, -6, -6]
     q_max_rad: [2, -0.5, 3, 6, 6, 6]
-  push: {v_push: 0.1, alpha_push: -1, alpha_f: 0.02, f_threshold_N: 3, goal: [4, 1], goal_tolerance_m: 0.05}
+  push: {speed_mps: 0.1, alpha_push: -1, alpha_f_per_tick: 0.02, f_threshold_N: 3, goal_m: [4, 1],
+         goal_tolerance_m: 0.05}
   qp: {max_iterations: 50, warm_start: false}
 )");
   const control::ControllerConfig c = DeriveRunConfigs(s).controller;
@@ -432,7 +433,7 @@ sim:
   timestep_s: 0.001
   latency_ticks: 2
   base_accel_limit: [2, 2, 1.5]
-  arm_accel_limit: 4
+  arm_accel_limit_radps2: 4
   servo_frequency_hz: 20
   servo_damping_ratio: 0.7
   ft_rate_hz: 63
@@ -585,11 +586,11 @@ controller:
   Kp: [1, 1, 0, 1, 1, 1]
   Kf: [0, 0, 0.005, 0, 0, 0]
   max_torque_error_Nm: 2
-  bounds: {base: [0.1, 0.2, 0.3], arm: [0.1, 0.2, 0.3, 0.1, 0.2, 0.3]}
+  bounds: {base: [0.1, 0.2, 0.3], arm_radps: [0.1, 0.2, 0.3, 0.1, 0.2, 0.3]}
   manipulability: {mode: objective, weight: 0.3333333333333333}
   obstacles: {enabled: false, max_rows: 3}
   joint_limits: {influence_rad: 0.35}
-  push: {goal: [2, -1]}
+  push: {goal_m: [2, -1]}
   qp: {max_iterations: 7}
 task: {mode: push, wrench_d: [1, 2, 3, 4, 5, 6], trajectory: {type: spiral, spiral: {turns: 0.1}}}
 sim:
@@ -673,7 +674,8 @@ TEST(ScenarioErrors, ContactSections) {
   EXPECT_THAT(Error("task:\n  wrench_schedule: [{t_s: 1, wrench: [1, 2]}]\n"),
               HasSubstr("task.wrench_schedule[0].wrench: expected a list of 6 numbers"));
   EXPECT_THAT(Error("task:\n  trajectory: {type: line, laps: 2}\n"),
-              HasSubstr("task.trajectory: TrajectoryConfig.laps: expected 1 for a shape"));
+              HasSubstr("test.yaml:2:28: task.trajectory.laps: expected 1 for a shape that does "
+                        "not end where it starts"));
   EXPECT_THAT(Error("human: {max_force_N: -1}\n"),
               HasSubstr("test.yaml:1:22: human.max_force_N: expected a finite number > 0"));
   EXPECT_THAT(Error("human: {path_m: [[1, 2]]}\n"),
@@ -866,8 +868,10 @@ TEST(ScenarioErrors, SimSectionTheWorldWouldRefuse) {
   // 10 Hz servo, 8 ms step: omega h = 0.50 > 0.3.
   EXPECT_THAT(
       Error("sim:\n  timestep_s: 0.008\n"),
-      HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig: servo_frequency_hz = 10 Hz with "
-                "timestep_s = 0.008 s gives omega h = 0.502655 > 0.3"));
+      HasSubstr("test.yaml:2:3: sim.timestep_s: WorldConfig.timestep_s: expected omega h = 2 pi "
+                "servo_frequency_hz timestep_s <= 0.3 (the explicit servo may go unstable; lower "
+                "the timestep or the servo frequency), found servo_frequency_hz = 10 Hz with "
+                "timestep_s = 0.008 s: omega h = 0.502655"));
 }
 
 TEST(ScenarioErrors, IndexIntoADefaultSaysToGiveTheWholeValue) {
@@ -900,12 +904,12 @@ TEST(ScenarioErrors, CrossFieldChecks) {
                         "q_max_rad[0] > q_min_rad[0] + 2 safety_rad = 0.1, found 0"));
 }
 
-TEST(ScenarioErrors, ControlValidatorMessagesAreWrapped) {
-  // The reader accepts any non-zero axis; mm::control wants a norm >= 1e-9. Its message is
-  // passed on with the file and the nearest key.
+TEST(ScenarioErrors, ControlRulesAreTheReadersToo) {
+  // mm::control wants an axis of norm >= 1e-9; the reader walks the same declaration, so the
+  // error names the file, the line and the key itself.
   EXPECT_THAT(Error("task:\n  trajectory: {rotate: {axis1: [1e-12, 0, 0]}}\n"),
-              HasSubstr("test.yaml:2:3: task.trajectory: TrajectoryConfig.rotate.axis1 norm: "
-                        "expected > 1e-9"));
+              HasSubstr("test.yaml:2:25: task.trajectory.rotate.axis1: expected an axis of norm "
+                        ">= 1e-9 (a shorter one has no reliable direction), found norm 1e-12"));
 }
 
 TEST(ScenarioErrors, FileProblems) {
