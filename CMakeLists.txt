@@ -160,6 +160,56 @@ if(MMSIM_BUILD_VIEW)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_VIEW=1)
 endif()
 
+# ---- mmsim ros (src/ros): the testbed and the controller as ROS 1 nodes ------------------
+# Debian 12's ROS 1 (ros-core-dev, librosbag-dev). roscpp comes through pkg-config; rosbag's
+# CMake config pulls in ament (pluginlib) and its .pc file names pluginlib, so rosbag and
+# rosbag_storage are found as plain libraries next to their headers.
+if(MMSIM_HAVE_CLI)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(ROSCPP QUIET IMPORTED_TARGET roscpp)
+  endif()
+  find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h)
+  find_library(ROSBAG_LIBRARY rosbag)
+  find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage)
+  find_path(ROS_MSGS_INCLUDE_DIR sensor_msgs/LaserScan.h)
+  # rosbag/bag.h includes pluginlib and what it includes, which Debian installs ament-style
+  # (/usr/include/<package>/<package>/...): one folder each.
+  set(MM_ROS_AMENT_INCLUDE_DIRS)
+  set(MM_ROS_AMENT_FOUND ON)
+  foreach(header pluginlib/class_loader.hpp class_loader/class_loader.hpp
+                 rcpputils/shared_library.hpp rcutils/shared_library.h
+                 ament_index_cpp/get_package_prefix.hpp)
+    get_filename_component(package ${header} DIRECTORY)
+    find_path(MM_ROS_INCLUDE_${package} ${header} PATH_SUFFIXES ${package})
+    if(MM_ROS_INCLUDE_${package})
+      list(APPEND MM_ROS_AMENT_INCLUDE_DIRS ${MM_ROS_INCLUDE_${package}})
+    else()
+      set(MM_ROS_AMENT_FOUND OFF)
+    endif()
+  endforeach()
+endif()
+if(ROSCPP_FOUND AND ROSBAG_INCLUDE_DIR AND ROSBAG_LIBRARY AND ROSBAG_STORAGE_LIBRARY
+   AND ROS_MSGS_INCLUDE_DIR AND MM_ROS_AMENT_FOUND)
+  option(MMSIM_BUILD_ROS "Build `mmsim ros sim|controller`, the ROS 1 nodes" ON)
+else()
+  set(MMSIM_BUILD_ROS OFF)
+  message(STATUS "roscpp, librosbag or the ROS messages not found (ros-core-dev, "
+                 "librosbag-dev): mmsim without `ros`")
+endif()
+if(MMSIM_BUILD_ROS)
+  file(GLOB MM_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cc)
+  # Internal to the executable, as mm_view is: linked into mmsim and its tests.
+  add_library(mm_ros STATIC ${MM_ROS_SOURCES})
+  target_include_directories(mm_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(mm_ros SYSTEM PUBLIC ${ROSBAG_INCLUDE_DIR} ${ROS_MSGS_INCLUDE_DIR}
+                                             ${MM_ROS_AMENT_INCLUDE_DIRS})
+  target_link_libraries(mm_ros PUBLIC mm::scenario PkgConfig::ROSCPP ${ROSBAG_LIBRARY}
+                                      ${ROSBAG_STORAGE_LIBRARY})
+  target_link_libraries(mmsim PRIVATE mm_ros)
+  target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
+endif()
+
 # ---- install, find_package(mmsim), man pages (cmake/mmsimInstall.cmake); the DEBs at the end --
 include(mmsimInstall)
 
@@ -253,6 +303,9 @@ if(MMSIM_BUILD_TESTS)
     add_dependencies(thread_tests mmsim)
     # tools/slurm/study.sbatch on a single-node Slurm cluster started by the test.
     add_subdirectory(tests/slurm)
+    if(MMSIM_BUILD_ROS)
+      add_subdirectory(tests/ros)
+    endif()
   endif()
   # The install and the Debian package, used from outside this tree (tests/install/). Not in
   # sanitized builds: their installed libraries would need the sanitizers' link flags.

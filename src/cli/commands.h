@@ -50,6 +50,10 @@ Subcommand RegisterSchemaCommand(CLI::App& app);
 /// exit 2 without a display, with nothing written.
 Subcommand RegisterViewCommand(CLI::App& app);
 
+/// mmsim ros sim | controller FILE: the testbed as a ROS 1 robot, and mm::control's controller
+/// as a ROS 1 node (src/ros/, docs/ros.md); exit 2 in an mmsim built without ROS.
+Subcommand RegisterRosCommand(CLI::App& app);
+
 /// mmsim upgrade FILE... [--check]: renamed keys rewritten to today's names, in place
 /// (mm/scenario/upgrade.h). Exit code: 2 if any file was bad, else 1 if --check found keys to
 /// upgrade, else 0.

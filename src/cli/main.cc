@@ -11,6 +11,8 @@
 //   mmsim schema [--reference]
 //   mmsim view FILE [--set ...] [--out DIR] [--script FILE] [--exit-after S]
 //   mmsim upgrade FILE... [--check]
+//   mmsim ros sim FILE [--set ...] [--out DIR] [--realtime] [--bag FILE.bag] [name:=value]...
+//   mmsim ros controller FILE [--set ...] [name:=value]...
 //
 // MMSIM_PARSE_ONLY=1 (any non-empty value) in the environment: parse the command line, then exit
 // 0 without running it. tools/check_docs.py uses it to check the docs' command lines against the
@@ -83,6 +85,7 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterStudyCommand(app),
       mm::cli::RegisterSchemaCommand(app),
       mm::cli::RegisterViewCommand(app),
+      mm::cli::RegisterRosCommand(app),
       mm::cli::RegisterUpgradeCommand(app),
   };
 

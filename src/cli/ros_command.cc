@@ -1,0 +1,177 @@
+// mmsim ros sim | controller: the testbed as a ROS 1 robot and mm::control's controller as a
+// ROS 1 node (src/ros/, docs/ros.md). Arguments with ":=" (remappings such as
+// cmd_vel:=/ridgeback/cmd_vel, __name:=, _controller/Q:=50) go to ROS.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "common_flags.h"
+#include "exit_codes.h"
+#include "interrupt.h"
+#include "progress.h"
+#include "run_dir.h"
+#include "wall_clock.h"
+
+#ifdef MMSIM_HAVE_ROS
+#include <ros/ros.h>
+
+#include "ros/controller_node.h"
+#include "ros/param_overrides.h"
+#include "ros/sim_node.h"
+#include "ros/topic_types.h"
+#endif
+
+namespace mm::cli {
+namespace {
+
+struct RosArgs {
+  std::string file;
+  std::string out_dir = "results";
+  std::vector<std::string> overrides;
+  double connect_timeout_s = 60.0;
+#ifdef MMSIM_HAVE_ROS
+  mm::ros::SimNodeOptions sim;
+#endif
+};
+
+#ifdef MMSIM_HAVE_ROS
+
+// The ROS arguments CLI11 left over; anything else is a mistake.
+std::map<std::string, std::string> Remappings(const std::vector<std::string>& extras) {
+  std::map<std::string, std::string> remaps;
+  for (const std::string& arg : extras) {
+    const std::size_t at = arg.find(":=");
+    if (at == std::string::npos || at == 0) {
+      throw UsageError("ros: unexpected argument '" + arg +
+                       "' (ROS arguments have the form name:=value)");
+    }
+    remaps[arg.substr(0, at)] = arg.substr(at + 2);
+  }
+  return remaps;
+}
+
+// ros::init without its SIGINT handler (mmsim's own turns a signal into a clean stop), then a
+// master that answers.
+void InitRos(const std::vector<std::string>& extras, const std::string& name) {
+  ::ros::init(Remappings(extras), name, ::ros::init_options::NoSigintHandler);
+  if (!::ros::master::check()) {
+    throw std::runtime_error("ros: no ROS master at " + ::ros::master::getURI() +
+                             " (start roscore, or set ROS_MASTER_URI)");
+  }
+}
+
+int Guarded(const std::function<int()>& run) {
+  try {
+    const int code = run();
+    ::ros::shutdown();
+    return code;
+  } catch (const mm::ros::TopicTypeError& e) {
+    ::ros::shutdown();
+    throw UsageError(e.what());
+  } catch (...) {
+    ::ros::shutdown();
+    throw;
+  }
+}
+
+int SimCommand(const RosArgs& args, const std::vector<std::string>& extras) {
+  const scenario::Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
+  InitRos(extras, "mmsim_sim");
+  return Guarded([&] {
+    RunDir dir(args.out_dir, s);
+    mm::ros::SimNodeOptions options = args.sim;
+    options.connect_timeout_s = args.connect_timeout_s;
+    scenario::RunSummary r;
+    try {
+      r = mm::ros::RunSimNode(s, dir.temp_dir(), options, StopFlag());
+    } catch (const scenario::RunInterrupted& e) {
+      std::fprintf(stderr, "mmsim: interrupted by %s at t = %.3f s in %s; nothing written\n",
+                   StopSignalName(), e.t_s(), s.name.c_str());
+      return InterruptExitCode();
+    }
+    dir.Commit();
+    std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, status %s\n",
+                r.name.c_str(), r.sim_time_s, r.wall_time_s,
+                RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.status.c_str());
+    for (const auto& [name, value] : r.metrics) {
+      if (name.rfind("ros_", 0) == 0) std::printf("  %s %s\n", name.c_str(), FormatValue(value).c_str());
+    }
+    std::printf("Outputs: %s/\n", dir.final_dir().c_str());
+    return kExitOk;
+  });
+}
+
+int ControllerCommand(const RosArgs& args, const std::vector<std::string>& extras) {
+  InitRos(extras, "mmsim_controller");
+  return Guarded([&] {
+    std::vector<std::string> overrides = args.overrides;
+    for (std::string& o : mm::ros::ParamOverrides()) overrides.push_back(std::move(o));
+    const scenario::Scenario s = scenario::LoadScenarioFile(args.file, overrides);
+    mm::ros::ControllerNodeOptions options;
+    options.connect_timeout_s = args.connect_timeout_s;
+    const long ticks = mm::ros::RunControllerNode(s, options, StopFlag());
+    std::printf("%s: answered %ld ticks\n", s.name.c_str(), ticks);
+    return Interrupted() ? InterruptExitCode() : kExitOk;
+  });
+}
+
+#else
+
+[[noreturn]] void NoRos() {
+  throw std::runtime_error(
+      "ros: this mmsim was built without ROS (it needs Debian's ros-core-dev and "
+      "librosbag-dev; MMSIM_BUILD_ROS)");
+}
+int SimCommand(const RosArgs&, const std::vector<std::string>&) { NoRos(); }
+int ControllerCommand(const RosArgs&, const std::vector<std::string>&) { NoRos(); }
+
+#endif  // MMSIM_HAVE_ROS
+
+void AddCommon(CLI::App* app, RosArgs* args) {
+  app->add_option("FILE", args->file, "Scenario YAML file")->required();
+  AddSetOption(app, &args->overrides, "");
+  app->add_option("--connect-timeout", args->connect_timeout_s,
+                  "Wall seconds to wait for the other node")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app->allow_extras();  // name:=value, for ROS
+}
+
+}  // namespace
+
+Subcommand RegisterRosCommand(CLI::App& app) {
+  auto args = std::make_shared<RosArgs>();
+  CLI::App* ros = app.add_subcommand("ros", "The testbed and the controller as ROS 1 nodes");
+  ros->require_subcommand(1);
+  CLI::App* sim = ros->add_subcommand(
+      "sim", "Run FILE as a ROS robot: sensors out, commands in, lock-step by default");
+  AddCommon(sim, args.get());
+  sim->add_option("--out,-o", args->out_dir, "Output folder; the run goes to OUT/<name>/")
+      ->capture_default_str();
+#ifdef MMSIM_HAVE_ROS
+  sim->add_flag("--realtime", args->sim.realtime, "Free-running at wall-clock 125 Hz");
+  sim->add_option("--bag", args->sim.bag_path, "Record every topic into this rosbag");
+  sim->add_option("--timeout", args->sim.timeout_s,
+                  "Lock-step: wall seconds a tick waits for its commands")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sim->add_option("--hold", args->sim.hold_s,
+                  "Sim seconds a missing command is held before the robot brakes")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+#endif
+  CLI::App* controller = ros->add_subcommand(
+      "controller", "mm::control's controller for FILE as a ROS node (parameters ~controller/)");
+  AddCommon(controller, args.get());
+  return {ros, [args, sim, controller] {
+            if (*sim) return SimCommand(*args, sim->remaining());
+            return ControllerCommand(*args, controller->remaining());
+          }};
+}
+
+}  // namespace mm::cli

@@ -1,0 +1,176 @@
+#include "ros/controller_node.h"
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/Twist.h>
+#include <ros/callback_queue.h>
+#include <ros/message_traits.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64MultiArray.h>
+
+#include "mm/control/controller.h"
+#include "mm/control/kinematics.h"
+#include "mm/control/trajectory.h"
+#include "mm/scenario/experiment/run_configs.h"
+#include "ros/controller_inputs.h"
+#include "ros/controller_status.h"
+#include "ros/messages.h"
+#include "ros/topic_types.h"
+#include "ros/topics.h"
+
+namespace mm::ros {
+namespace {
+
+constexpr const char* kNode = "mmsim ros controller";
+constexpr uint32_t kQueueSize = 10000;
+
+control::Vector9d StartQ(const scenario::Scenario& s) {
+  control::Vector9d q0;
+  q0 << s.robot.base, s.robot.arm;
+  return q0;
+}
+
+control::Pose StartPose(const control::RobotModel& model, const control::Vector9d& q0) {
+  control::KinematicsData kin;
+  control::ComputeKinematics(model, q0, &kin);
+  return kin.X_WE;
+}
+
+// What the node cannot reproduce of the Experiment's input yet: say so rather than run a
+// different controller.
+void CheckSupported(const scenario::Scenario& s, const scenario::RunConfigs& configs) {
+  const std::string where = s.source + ": " + kNode + ": ";
+  if (configs.lidar_enabled) {
+    throw std::runtime_error(where +
+                             "this scenario uses the lidar; the node does not yet turn the "
+                             "scan into obstacles (run it with `mmsim run`)");
+  }
+  if (s.environment.barrel.enabled && s.controller.arm_avoidance.enabled &&
+      s.controller.arm_avoids_barrel) {
+    throw std::runtime_error(where + "the arm's barrel damper needs the barrel's pose, which "
+                                     "no topic carries yet");
+  }
+}
+
+// The table as the Experiment gives it to the arm's dampers (a static box).
+std::vector<control::SolidObstacle> Solids(const scenario::Scenario& s) {
+  std::vector<control::SolidObstacle> solids;
+  const sim::TableConfig& table = s.environment.table;
+  if (s.controller.arm_avoidance.enabled && table.enabled && s.controller.arm_avoids_table) {
+    control::SolidObstacle box;
+    box.p_W << table.center_m, 0.5 * table.height_m;
+    box.half << 0.5 * table.size_m, 0.5 * table.height_m;
+    box.tool_target = true;
+    solids.push_back(box);
+  }
+  return solids;
+}
+
+struct Node {
+  explicit Node(const scenario::Scenario& s)
+      : scenario(s),
+        configs(scenario::DeriveRunConfigs(s)),
+        model(control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
+                                                control::RobotModel::kDefaultEeFrame)),
+        controller(model, configs.controller),
+        trajectory(s.task.trajectory, StartPose(model, StartQ(s))),
+        solids(Solids(s)) {
+    CheckSupported(s, configs);
+    nh.setCallbackQueue(&queue);
+    inputs.emplace(nh, model);
+  }
+
+  void Connect(double timeout_s);
+  void Answer(const control::ControllerInput& in);
+  void CheckTypes() const;
+
+  const scenario::Scenario scenario;
+  const scenario::RunConfigs configs;
+  const control::RobotModel model;
+  control::WholeBodyController controller;
+  const control::Trajectory trajectory;
+  const std::vector<control::SolidObstacle> solids;
+  ::ros::CallbackQueue queue;
+  ::ros::NodeHandle nh;
+  std::optional<ControllerInputs> inputs;
+  ::ros::Publisher twist_pub, arm_pub, status_pub;
+  geometry_msgs::Twist twist_msg;
+  std_msgs::Float64MultiArray arm_msg, status_msg;
+};
+
+void Node::CheckTypes() const {
+  using ::ros::message_traits::datatype;
+  CheckTopicTypes(inputs->Types(), kNode);
+  if (!twist_pub) return;
+  CheckTopicTypes({{twist_pub.getTopic(), datatype<geometry_msgs::Twist>()},
+                   {arm_pub.getTopic(), datatype<std_msgs::Float64MultiArray>()},
+                   {status_pub.getTopic(), datatype<std_msgs::Float64MultiArray>()}},
+                  kNode);
+}
+
+// The commands are advertised once every sensor topic is connected, so that a sim that sees
+// them knows this node is listening.
+void Node::Connect(double timeout_s) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!inputs->all_connected()) {
+    CheckTypes();
+    const double waited =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!::ros::ok()) throw std::runtime_error(std::string(kNode) + ": ROS shut down");
+    if (waited > timeout_s) {
+      throw std::runtime_error(std::string(kNode) + ": no publishers on " +
+                               inputs->Describe() + " within " + std::to_string(timeout_s) +
+                               " s");
+    }
+    queue.callAvailable(::ros::WallDuration(0.01));
+  }
+  CheckTypes();
+  twist_pub = nh.advertise<geometry_msgs::Twist>(kCmdVelTopic, kQueueSize);
+  arm_pub = nh.advertise<std_msgs::Float64MultiArray>(kArmCommandTopic, kQueueSize);
+  status_pub = nh.advertise<std_msgs::Float64MultiArray>(kStatusTopic, kQueueSize);
+  CheckTypes();
+}
+
+// As Experiment::Sense completes the input: the reference and the known solids.
+void Node::Answer(const control::ControllerInput& measured) {
+  control::ControllerInput in = measured;
+  const control::TrajectorySample ref = trajectory.Evaluate(in.t);
+  in.desired = ref.pose;
+  in.V_d = ref.twist;
+  in.w_d = scenario::DesiredWrench(scenario.task, in.t);
+  in.solids = solids.empty() ? nullptr : solids.data();
+  in.num_solids = static_cast<int>(solids.size());
+  const control::ControllerOutput& out = controller.Update(in);
+  ToTwist(out.u, &twist_msg);
+  ToArmCommand(out.u, &arm_msg);
+  PackStatus(in.t, out, &status_msg);
+  twist_pub.publish(twist_msg);
+  arm_pub.publish(arm_msg);
+  status_pub.publish(status_msg);
+}
+
+}  // namespace
+
+long RunControllerNode(const scenario::Scenario& scenario, const ControllerNodeOptions& options,
+                       const std::atomic<bool>* stop) {
+  Node node(scenario);
+  node.Connect(options.connect_timeout_s);
+  const double dt = node.configs.world.control_period_s;  // as the Experiment's clock
+  long ticks = 0;
+  control::ControllerInput in;
+  while (::ros::ok() && !(stop != nullptr && stop->load(std::memory_order_relaxed))) {
+    node.queue.callAvailable(::ros::WallDuration(0.001));
+    while (node.inputs->Next(dt, &in)) {
+      node.Answer(in);
+      ++ticks;
+    }
+    if (!node.inputs->clock_connected()) break;  // the sim has gone: its run is over
+  }
+  return ticks;
+}
+
+}  // namespace mm::ros
