@@ -14,18 +14,24 @@ namespace {
 // misalign the FIFOs, so they must never fill.
 constexpr uint32_t kQueueSize = 10000;
 
+// Without TCP_NODELAY, Nagle's algorithm holds each small message for the previous one's ACK:
+// milliseconds per lock-step round trip.
+::ros::TransportHints NoDelay() { return ::ros::TransportHints().tcpNoDelay(); }
+
 }  // namespace
 
 CommandInbox::CommandInbox(::ros::NodeHandle& nh) {
   twist_sub_ = nh.subscribe<geometry_msgs::Twist>(
       kCmdVelTopic, kQueueSize,
-      [this](const geometry_msgs::Twist::ConstPtr& m) { twists_.push_back(*m); });
+      [this](const geometry_msgs::Twist::ConstPtr& m) { twists_.push_back(*m); }, {}, NoDelay());
   arm_sub_ = nh.subscribe<std_msgs::Float64MultiArray>(
       kArmCommandTopic, kQueueSize,
-      [this](const std_msgs::Float64MultiArray::ConstPtr& m) { arms_.push_back(*m); });
+      [this](const std_msgs::Float64MultiArray::ConstPtr& m) { arms_.push_back(*m); }, {},
+      NoDelay());
   status_sub_ = nh.subscribe<std_msgs::Float64MultiArray>(
       kStatusTopic, kQueueSize,
-      [this](const std_msgs::Float64MultiArray::ConstPtr& m) { statuses_.push_back(*m); });
+      [this](const std_msgs::Float64MultiArray::ConstPtr& m) { statuses_.push_back(*m); },
+      {}, NoDelay());
 }
 
 bool CommandInbox::all_connected() const {

@@ -16,7 +16,7 @@ template <typename Msg>
 ::ros::Subscriber Fifo(::ros::NodeHandle& nh, const char* topic, std::deque<Msg>* fifo) {
   return nh.subscribe<Msg>(topic, kQueueSize, [fifo](const typename Msg::ConstPtr& m) {
     fifo->push_back(*m);
-  });
+  }, {}, ::ros::TransportHints().tcpNoDelay());  // Nagle would hold each small message
 }
 
 }  // namespace
