@@ -2,6 +2,7 @@
 // ROS 1 node (src/ros/, docs/ros.md). Arguments with ":=" (remappings such as
 // cmd_vel:=/ridgeback/cmd_vel, __name:=, _controller/Q:=50) go to ROS.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -79,6 +80,25 @@ int Guarded(const std::function<int()>& run) {
   }
 }
 
+double MetricOf(const scenario::Metrics& metrics, const std::string& name) {
+  for (const auto& [key, value] : metrics) {
+    if (key == name) return value;
+  }
+  return std::nan("");
+}
+
+// A controller that went away is the one thing a finished run must say aloud (stderr).
+void ReportLostController(const scenario::Metrics& m) {
+  const double lost = MetricOf(m, "ros_controller_lost_s");
+  if (std::isnan(lost)) return;
+  std::fprintf(stderr,
+               "mmsim ros sim: the controller went away at t = %.3f s; the robot held its last "
+               "command, braked from t = %.3f s and was at rest at t = %.3f s (%g missing "
+               "ticks)\n",
+               lost, MetricOf(m, "ros_brake_start_s"), MetricOf(m, "ros_rest_s"),
+               MetricOf(m, "ros_missing_ticks"));
+}
+
 int SimCommand(const RosArgs& args, const std::vector<std::string>& extras) {
   const scenario::Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
   InitRos(extras, "mmsim_sim");
@@ -95,6 +115,7 @@ int SimCommand(const RosArgs& args, const std::vector<std::string>& extras) {
       return InterruptExitCode();
     }
     dir.Commit();
+    ReportLostController(r.metrics);
     std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, status %s\n",
                 r.name.c_str(), r.sim_time_s, r.wall_time_s,
                 RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.status.c_str());

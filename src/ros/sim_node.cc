@@ -70,7 +70,9 @@ struct Node {
   std::optional<CommandInbox> inbox;
   CommandHold hold;
   long answers_seen = 0;
-  double lost_s = std::numeric_limits<double>::quiet_NaN();  // the controller went away
+  bool silent = false;  // the last wait timed out
+  // The first tick the controller fell silent (a timeout, or no publisher left).
+  double lost_s = std::numeric_limits<double>::quiet_NaN();
   double rest_s = std::numeric_limits<double>::quiet_NaN();  // at rest after braking
 };
 
@@ -119,13 +121,24 @@ bool Node::SpinUntil(WallClock::time_point deadline, double t) {
   }
 }
 
+// A controller that stayed silent for a whole timeout is not waited for again until it
+// answers: a killed node stays registered with the master, and roscpp keeps its link to
+// reconnect, so silence is the only sign that it is gone.
 bool Node::WaitForAnswer(double t) {
-  const auto deadline =
-      WallClock::now() + std::chrono::duration_cast<WallClock::duration>(
-                             std::chrono::duration<double>(options.timeout_s));
+  const double wait_s = silent ? 0.0 : options.timeout_s;
+  const auto deadline = WallClock::now() + std::chrono::duration_cast<WallClock::duration>(
+                                               std::chrono::duration<double>(wait_s));
   const bool on_time = SpinUntil(deadline, t);
-  if (!on_time && inbox->connected()) CheckTypes();  // a wrong type shows as silence
-  return on_time;
+  if (on_time) {
+    silent = false;
+    return true;
+  }
+  if (!silent) {
+    if (inbox->connected()) CheckTypes();  // a wrong type shows as silence
+    silent = true;
+    if (std::isnan(lost_s)) lost_s = t;
+  }
+  return false;
 }
 
 void Node::Step(double t, bool on_time) {

@@ -1,0 +1,129 @@
+// mmsim ros sim with mmsim ros controller (and against a wrong publisher) over a real ROS
+// master: the lock-step bridge scores a run exactly as `mmsim run` does, a controller killed
+// mid-run makes the robot brake to rest, a topic of the wrong type stops with a clear error.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/files.h"
+#include "ros_master.h"
+
+namespace mm::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+// metrics.csv as name -> the text of its value (exact comparison, to the last digit).
+std::map<std::string, std::string> MetricsText(const std::filesystem::path& path) {
+  const std::vector<std::string> lines = SplitLines(ReadFile(path));
+  std::map<std::string, std::string> row;
+  if (lines.size() < 2) return row;
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= line.size(); ++i) {
+      if (i == line.size() || line[i] == ',') {
+        cells.push_back(line.substr(start, i - start));
+        start = i + 1;
+      }
+    }
+    return cells;
+  };
+  const std::vector<std::string> names = split(lines[0]), values = split(lines[1]);
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) row[names[i]] = values[i];
+  return row;
+}
+
+class SimNodeTest : public RosTest {
+ protected:
+  std::string Scenario(const std::string& rel) const {
+    return (source_ / "scenarios" / rel).string();
+  }
+};
+
+// Table I, figure 8, full pose, the whole 30 s: every metric of `mmsim run` to the last
+// digit. (timeseries.csv differs in the 9th digit on some ticks: the base yaw's trip through
+// the motion capture's quaternion, measured in docs/ros.md.)
+TEST_F(SimNodeTest, LockStepFigure8MatchesMmsimRun) {
+  const std::string file = Scenario("paper/table1/figure8_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--out", "ros_out"});
+  auto controller = StartRos("controller", {"ros", "controller", file});
+  ASSERT_TRUE(sim->Wait(150.0)) << "the sim did not finish\n" << Describe(*sim);
+  ASSERT_TRUE(controller->Wait(30.0)) << Describe(*controller);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  ASSERT_EQ(controller->code(), 0) << Describe(*controller);
+  const ProcessResult run = Mmsim("run '" + file + "' --out run_out --no-progress");
+  ASSERT_EQ(run.code, 0) << run.err;
+
+  const auto ours = MetricsText(dir_ / "run_out/figure8_pose/metrics.csv");
+  const auto theirs = MetricsText(dir_ / "ros_out/figure8_pose/metrics.csv");
+  ASSERT_FALSE(ours.empty());
+  for (const auto& [name, value] : ours) {
+    ASSERT_TRUE(theirs.count(name)) << name << " missing from the ROS run's metrics.csv";
+    EXPECT_EQ(theirs.at(name), value) << name;
+  }
+  EXPECT_EQ(theirs.at("ros_missing_ticks"), "0");
+  EXPECT_EQ(theirs.at("ros_late_answers"), "0");
+  EXPECT_EQ(theirs.at("ros_answers"), "3750");
+}
+
+// The controller SIGKILLed mid-run: after one tick's timeout (0.5 s wall) the sim holds its
+// last command for the hold time (0.25 s), brakes, reports it, and still writes the run.
+TEST_F(SimNodeTest, KilledControllerBrakesTheRobotToRest) {
+  const std::string file = Scenario("paper/table1/figure8_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=12", "--timeout", "0.5",
+                                     "--out", "ros_out"});
+  auto controller = StartRos("controller", {"ros", "controller", file});
+  // Until the run is under way: the sim's run folder exists once the node is up, then wait
+  // for answers to flow (a wall second at a few times real time is seconds of sim time).
+  ASSERT_TRUE(WaitFor([&] { return std::filesystem::exists(dir_ / "ros_out"); }, 60.0))
+      << Describe(*sim);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_FALSE(sim->Exited()) << "the run ended before the kill\n" << Describe(*sim);
+  ASSERT_TRUE(controller->Signal(SIGKILL));
+  ASSERT_TRUE(controller->Wait(10.0));
+  ASSERT_TRUE(sim->Wait(120.0)) << Describe(*sim);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  EXPECT_THAT(sim->Err(), HasSubstr("the controller went away at t = "));
+
+  const auto m = MetricsText(dir_ / "ros_out/figure8_pose/metrics.csv");
+  const double lost = std::stod(m.at("ros_controller_lost_s"));
+  const double brake = std::stod(m.at("ros_brake_start_s"));
+  const double rest = std::stod(m.at("ros_rest_s"));
+  std::printf("controller lost at t = %.3f s, braking from %.3f s, at rest at %.3f s\n", lost,
+              brake, rest);
+  ASSERT_TRUE(std::isfinite(lost)) << "the sim did not see the controller go";
+  EXPECT_GT(lost, 0.0);
+  EXPECT_LT(lost, 12.0);
+  // Held for 0.25 s after the last answer (which came at most a tick before the loss).
+  EXPECT_GE(brake, lost);
+  EXPECT_LE(brake, lost + 0.25 + 1e-9);
+  // At rest soon after: the base at 1 m/s^2 from the figure 8's < 0.3 m/s, the arm at 8 rad/s^2.
+  ASSERT_TRUE(std::isfinite(rest)) << "the robot did not come to rest";
+  EXPECT_GT(rest, brake);
+  EXPECT_LT(rest - brake, 0.5);
+  EXPECT_GT(std::stod(m.at("ros_brake_ticks")), 0.0);
+  EXPECT_GT(std::stod(m.at("ros_hold_ticks")), 0.0);
+}
+
+// A publisher of the wrong type on cmd_vel: exit 2, naming the topic and both types.
+TEST_F(SimNodeTest, WrongTopicTypeIsAClearError) {
+  auto wrong = StartProgram("rostopic", {"/usr/bin/rostopic", "pub", "-r", "10", "/cmd_vel",
+                                         "std_msgs/String", "data: go"});
+  const std::string file = Scenario("paper/table1/line_pose.yaml");
+  // Until rostopic has advertised (it takes a second or two to start).
+  auto sim = StartRos("sim", {"ros", "sim", file, "--connect-timeout", "60"});
+  ASSERT_TRUE(sim->Wait(90.0)) << Describe(*sim);
+  EXPECT_EQ(sim->code(), 2) << Describe(*sim);
+  EXPECT_THAT(sim->Err(), HasSubstr("topic /cmd_vel is advertised as std_msgs/String"));
+  EXPECT_THAT(sim->Err(), HasSubstr("takes geometry_msgs/Twist"));
+}
+
+}  // namespace
+}  // namespace mm::test
