@@ -19,6 +19,7 @@
 #include "ros/bag_writer.h"
 #include "ros/command_hold.h"
 #include "ros/command_inbox.h"
+#include "ros/controller_status.h"
 #include "ros/sensor_publishers.h"
 #include "ros/topic_types.h"
 #include "ros/topics.h"
@@ -59,6 +60,7 @@ struct Node {
   bool SpinUntil(WallClock::time_point deadline, double t);
   void CheckTypes() const;
   void Step(double t, bool on_time);
+  void RecordAnswer(const Command& answer, double t);
   scenario::RunSummary Finish();
 
   const SimNodeOptions options;
@@ -71,6 +73,8 @@ struct Node {
   CommandHold hold;
   long answers_seen = 0;
   bool silent = false;  // the last wait timed out
+  geometry_msgs::Twist twist_msg;  // for the bag
+  std_msgs::Float64MultiArray arm_msg, status_msg;
   // The first tick the controller fell silent (a timeout, or no publisher left).
   double lost_s = std::numeric_limits<double>::quiet_NaN();
   double rest_s = std::numeric_limits<double>::quiet_NaN();  // at rest after braking
@@ -145,6 +149,7 @@ void Node::Step(double t, bool on_time) {
   const bool fresh = inbox->answers() > answers_seen;
   answers_seen = inbox->answers();
   const Command& latest = inbox->latest();
+  if (fresh && bag) RecordAnswer(latest, t);
   const control::ControllerOutput& out =
       hold.Next(t, latest.valid ? &latest.out : nullptr, on_time, fresh);
   experiment.Act(out);
@@ -152,6 +157,17 @@ void Node::Step(double t, bool on_time) {
       experiment.world().TrueQdot().norm() < kRestSpeed) {
     rest_s = t + experiment.dt();
   }
+}
+
+// The answer as the controller sent it, at the tick it was taken (the bag holds the
+// commands as well as the sensors).
+void Node::RecordAnswer(const Command& answer, double t) {
+  ToTwist(answer.out.u, &twist_msg);
+  ToArmCommand(answer.out.u, &arm_msg);
+  PackStatus(answer.t, answer.out, &status_msg);
+  bag->Write(inbox->twist_sub().getTopic(), t, twist_msg);
+  bag->Write(inbox->arm_sub().getTopic(), t, arm_msg);
+  bag->Write(inbox->status_sub().getTopic(), t, status_msg);
 }
 
 scenario::RunSummary Node::Finish() {

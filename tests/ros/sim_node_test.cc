@@ -112,6 +112,29 @@ TEST_F(SimNodeTest, KilledControllerBrakesTheRobotToRest) {
   EXPECT_GT(std::stod(m.at("ros_hold_ticks")), 0.0);
 }
 
+// --bag: every topic, sensors and commands, once per tick, read back by `rosbag info`.
+TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
+  const std::string file = Scenario("paper/table1/line_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=2", "--bag", "run.bag",
+                              "--out", "ros_out"});
+  auto controller = StartRos("controller", {"ros", "controller", file});
+  ASSERT_TRUE(sim->Wait(120.0)) << Describe(*sim);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  ASSERT_TRUE(controller->Wait(30.0)) << Describe(*controller);
+  auto info = StartProgram("info", {"/usr/bin/rosbag", "info", (dir_ / "run.bag").string()});
+  ASSERT_TRUE(info->Wait(60.0));
+  ASSERT_EQ(info->code(), 0) << Describe(*info);
+  const std::string text = info->Out();
+  for (const char* topic : {"/clock", "/joint_states", "/vicon/ridgeback/ridgeback", "/odom",
+                            "/robotiq_ft_wrench", "/cmd_vel", "/joint_group_vel_controller/command",
+                            "/mmsim/controller_status"}) {
+    const std::size_t at = text.find(std::string(topic) + " ");
+    ASSERT_NE(at, std::string::npos) << topic << " not in the bag:\n" << text;
+    EXPECT_NE(text.substr(at, 80).find(" 250 msgs"), std::string::npos)
+        << topic << ": " << text.substr(at, 80);
+  }
+}
+
 // A publisher of the wrong type on cmd_vel: exit 2, naming the topic and both types.
 TEST_F(SimNodeTest, WrongTopicTypeIsAClearError) {
   auto wrong = StartProgram("rostopic", {"/usr/bin/rostopic", "pub", "-r", "10", "/cmd_vel",
