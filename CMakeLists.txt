@@ -208,6 +208,11 @@ if(MMSIM_BUILD_ROS)
                                       ${ROSBAG_STORAGE_LIBRARY})
   target_link_libraries(mmsim PRIVATE mm_ros)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
+  # examples/ros: another controller (resolved rate, no QP) for `mmsim ros sim` to score; it
+  # uses mm::control and roscpp only, as a project outside this one would.
+  add_executable(ros_resolved_rate_example examples/ros/resolved_rate_controller.cc)
+  target_include_directories(ros_resolved_rate_example SYSTEM PRIVATE ${ROS_MSGS_INCLUDE_DIR})
+  target_link_libraries(ros_resolved_rate_example PRIVATE mm::control PkgConfig::ROSCPP)
 endif()
 
 # ---- install, find_package(mmsim), man pages (cmake/mmsimInstall.cmake); the DEBs at the end --

@@ -66,9 +66,18 @@ void SensorPublishers::PublishOdometry(const scenario::Experiment& experiment, d
                                        v_B[2]);
 }
 
-bool SensorPublishers::AllSubscribed() const {
-  return clock_.getNumSubscribers() > 0 && joints_.getNumSubscribers() > 0 &&
-         mocap_.getNumSubscribers() > 0 && wrench_.getNumSubscribers() > 0;
+bool SensorPublishers::Subscribed() const {
+  return clock_.getNumSubscribers() > 0 && joints_.getNumSubscribers() > 0;
+}
+
+bool SensorPublishers::AllLinked() const {
+  for (const ::ros::Publisher* pub : {&clock_, &joints_, &mocap_, &odom_, &wrench_, &scan_}) {
+    // The bag (in this process) is no subscriber; the master counts nodes, roscpp links.
+    if (static_cast<int>(pub->getNumSubscribers()) < MasterSubscriberCount(pub->getTopic())) {
+      return false;
+    }
+  }
+  return true;
 }
 
 TopicTypes SensorPublishers::Types() const {

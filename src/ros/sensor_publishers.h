@@ -28,8 +28,12 @@ class SensorPublishers {
   /// This tick's messages: `in` is experiment.Sense()'s.
   void Publish(const scenario::Experiment& experiment, const control::ControllerInput& in);
 
-  /// Every per-tick topic (clock, joint states, motion capture, wrench) has a subscriber.
-  bool AllSubscribed() const;
+  /// The clock and the joint states have a subscriber (what any controller listens to).
+  bool Subscribed() const;
+  /// Every node the master lists as a subscriber of a topic is linked to its publisher here,
+  /// so that none misses tick 0. (A node killed earlier stays listed: callers wait for this
+  /// only a little while.)
+  bool AllLinked() const;
   /// The topics and types this node publishes, for the master check (topic_types.h).
   TopicTypes Types() const;
 

@@ -30,6 +30,9 @@ namespace {
 constexpr const char* kNode = "mmsim ros sim";
 // Joint rates (m/s, rad/s) below which the robot is at rest after braking.
 constexpr double kRestSpeed = 1e-3;
+// Wall s to wait for the links of every subscriber the master lists, once the controller is
+// there: a link takes milliseconds; a node that died earlier stays listed and never links.
+constexpr double kLinkGraceS = 3.0;
 
 using WallClock = std::chrono::steady_clock;
 
@@ -96,7 +99,7 @@ void Node::CheckTypes() const {
 // misalign the controller's FIFOs).
 void Node::WaitForController() {
   const auto start = WallClock::now();
-  while (!(inbox->all_connected() && publishers->AllSubscribed())) {
+  while (!(inbox->all_connected() && publishers->Subscribed())) {
     CheckTypes();
     if (!::ros::ok()) throw std::runtime_error(std::string(kNode) + ": ROS shut down");
     if (WallSince(start) > options.connect_timeout_s) {
@@ -105,6 +108,10 @@ void Node::WaitForController() {
                                " s (waiting for publishers on " + inbox->Describe() +
                                " and subscribers on the sensor topics)");
     }
+    queue.callAvailable(::ros::WallDuration(0.01));
+  }
+  const auto linked = WallClock::now();
+  while (!publishers->AllLinked() && WallSince(linked) < kLinkGraceS) {
     queue.callAvailable(::ros::WallDuration(0.01));
   }
   CheckTypes();

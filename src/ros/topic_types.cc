@@ -1,6 +1,7 @@
 #include "ros/topic_types.h"
 
 #include <ros/master.h>
+#include <ros/this_node.h>
 
 namespace mm::ros {
 
@@ -15,6 +16,18 @@ void CheckTopicTypes(const TopicTypes& expected, const std::string& node) {
                            ":=OTHER, or publish " + type + ")");
     }
   }
+}
+
+int MasterSubscriberCount(const std::string& topic) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ::ros::this_node::getName();
+  if (!::ros::master::execute("getSystemState", args, result, payload, false)) return 0;
+  if (payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 2) return 0;
+  XmlRpc::XmlRpcValue& subscribers = payload[1];  // [[topic, [node, ...]], ...]
+  for (int i = 0; i < subscribers.size(); ++i) {
+    if (static_cast<std::string>(subscribers[i][0]) == topic) return subscribers[i][1].size();
+  }
+  return 0;
 }
 
 }  // namespace mm::ros

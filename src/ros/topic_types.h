@@ -23,4 +23,8 @@ using TopicTypes = std::vector<std::pair<std::string, std::string>>;
 /// `node` names the caller in the message ("mmsim ros sim").
 void CheckTopicTypes(const TopicTypes& expected, const std::string& node);
 
+/// How many nodes the master lists as subscribers of `topic` (resolved name); 0 when the
+/// master does not answer.
+int MasterSubscriberCount(const std::string& topic);
+
 }  // namespace mm::ros

@@ -7,7 +7,7 @@ foreach(test_src ${ros_tests})
   target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${test_name} PRIVATE mm_ros GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${test_name} PRIVATE MMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${test_name} mmsim)
+  add_dependencies(${test_name} mmsim ros_resolved_rate_example)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ros TIMEOUT 180
                ENVIRONMENT "MMSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"

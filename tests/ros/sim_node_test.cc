@@ -135,6 +135,24 @@ TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   }
 }
 
+// examples/ros's resolved-rate node (no mmsim code in the loop, [t] alone as its status) is
+// scored like ours: every tick answered, the line tracked to millimetres.
+TEST_F(SimNodeTest, AnotherControllerIsScored) {
+  const std::filesystem::path example = binary_.parent_path() / "ros_resolved_rate_example";
+  ASSERT_TRUE(std::filesystem::exists(example)) << example << " was not built";
+  const std::string file = Scenario("paper/table1/line_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=5", "--out", "ros_out"});
+  auto controller = StartProgram("example", {example.string()});
+  ASSERT_TRUE(sim->Wait(120.0)) << Describe(*sim);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  ASSERT_TRUE(controller->Wait(30.0)) << Describe(*controller);
+  const auto m = MetricsText(dir_ / "ros_out/line_pose/metrics.csv");
+  EXPECT_EQ(m.at("ros_answers"), "625");
+  EXPECT_EQ(m.at("ros_missing_ticks"), "0");
+  EXPECT_LT(std::stod(m.at("max_pos_err_mm")), 5.0);
+  EXPECT_EQ(m.at("mean_manipulability"), "0");  // it sends no diagnostics
+}
+
 // A publisher of the wrong type on cmd_vel: exit 2, naming the topic and both types.
 TEST_F(SimNodeTest, WrongTopicTypeIsAClearError) {
   auto wrong = StartProgram("rostopic", {"/usr/bin/rostopic", "pub", "-r", "10", "/cmd_vel",
