@@ -1,0 +1,10 @@
+<!-- paper/fig10_manipulability.yaml through ROS: sim + controller in lock-step (sim_controller.launch). -->
+<launch>
+  <arg name="out" default="results_ros"/>
+  <arg name="rviz" default="false"/>
+  <include file="$(find mmsim)/launch/sim_controller.launch">
+    <arg name="scenario" value="$(find mmsim)/../scenarios/paper/fig10_manipulability.yaml"/>
+    <arg name="out" value="$(arg out)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+</launch>
