@@ -106,19 +106,22 @@ int SimCommand(const RosArgs& args, const std::vector<std::string>& extras) {
     RunDir dir(args.out_dir, s);
     mm::ros::SimNodeOptions options = args.sim;
     options.connect_timeout_s = args.connect_timeout_s;
-    scenario::RunSummary r;
+    mm::ros::SimNodeResult result;
     try {
-      r = mm::ros::RunSimNode(s, dir.temp_dir(), options, StopFlag());
+      result = mm::ros::RunSimNode(s, dir.temp_dir(), options, StopFlag());
     } catch (const scenario::RunInterrupted& e) {
       std::fprintf(stderr, "mmsim: interrupted by %s at t = %.3f s in %s; nothing written\n",
                    StopSignalName(), e.t_s(), s.name.c_str());
       return InterruptExitCode();
     }
     dir.Commit();
+    const scenario::RunSummary& r = result.summary;
     ReportLostController(r.metrics);
     std::printf("%s: %.1f s simulated in %.2f s wall (%s real time), %ld ticks, status %s\n",
                 r.name.c_str(), r.sim_time_s, r.wall_time_s,
                 RealTimeFactor(r.sim_time_s, r.wall_time_s).c_str(), r.ticks, r.status.c_str());
+    std::printf("  waited %.2f s for the controller; round trip %.3f ms mean, %.3f ms max\n",
+                result.connect_s, 1e3 * result.round_trip_mean_s, 1e3 * result.round_trip_max_s);
     for (const auto& [name, value] : r.metrics) {
       if (name.rfind("ros_", 0) == 0) std::printf("  %s %s\n", name.c_str(), FormatValue(value).c_str());
     }

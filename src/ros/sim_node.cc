@@ -1,5 +1,6 @@
 #include "ros/sim_node.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -199,19 +200,25 @@ scenario::RunSummary Node::Finish() {
 
 }  // namespace
 
-scenario::RunSummary RunSimNode(const scenario::Scenario& scenario, const std::string& out_dir,
-                                const SimNodeOptions& options, const std::atomic<bool>* stop) {
-  const auto wall_start = WallClock::now();
+SimNodeResult RunSimNode(const scenario::Scenario& scenario, const std::string& out_dir,
+                         const SimNodeOptions& options, const std::atomic<bool>* stop) {
   auto node = std::make_unique<Node>(scenario, out_dir, options);
   scenario::Experiment& e = node->experiment;
+  SimNodeResult result;
+  const auto connect_start = WallClock::now();
   node->WaitForController();
+  result.connect_s = WallSince(connect_start);
+  const auto wall_start = WallClock::now();
   const double dt = e.dt();
-  auto next = WallClock::now();
+  auto next = wall_start;
   const auto period = std::chrono::duration_cast<WallClock::duration>(
       std::chrono::duration<double>(dt));
+  double round_trip_sum = 0.0;
+  long round_trips = 0;
   while (!e.done()) {
     const double t = e.tick() * dt;
     node->publishers->Publish(e, e.Sense());
+    const auto published = WallClock::now();
     bool on_time;
     if (options.realtime) {
       next += period;
@@ -221,15 +228,22 @@ scenario::RunSummary RunSimNode(const scenario::Scenario& scenario, const std::s
       on_time = on_time || node->inbox->Collect(t, dt);
     } else {
       on_time = node->WaitForAnswer(t);
+      if (on_time) {
+        const double trip = WallSince(published);
+        round_trip_sum += trip;
+        result.round_trip_max_s = std::max(result.round_trip_max_s, trip);
+        ++round_trips;
+      }
     }
     node->Step(t, on_time);
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
       throw scenario::RunInterrupted(scenario.name, e.tick() * dt, scenario.duration_s);
     }
   }
-  scenario::RunSummary summary = node->Finish();
-  summary.wall_time_s = WallSince(wall_start);
-  return summary;
+  result.summary = node->Finish();
+  result.summary.wall_time_s = WallSince(wall_start);
+  result.round_trip_mean_s = round_trips > 0 ? round_trip_sum / round_trips : 0.0;
+  return result;
 }
 
 }  // namespace mm::ros

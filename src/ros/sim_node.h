@@ -26,11 +26,20 @@ struct SimNodeOptions {
   std::string bag_path;  ///< non-empty: record every topic into this bag
 };
 
+/// What a run of the node measured besides the Experiment's summary (wall-clock figures are not
+/// in metrics.csv, which stays a function of the scenario alone).
+struct SimNodeResult {
+  scenario::RunSummary summary;  ///< wall_time_s: from tick 0 (after the controller connected)
+  double connect_s = 0.0;        ///< wall s waiting for the controller before tick 0
+  double round_trip_mean_s = 0.0;  ///< lock-step: publish to answer, mean over on-time ticks
+  double round_trip_max_s = 0.0;
+};
+
 /// Runs `scenario` as a ROS node (ros::init done by the caller) into out_dir (as RunScenario).
 /// The summary's metrics end with the bridge's counts (ros_*). Throws std::runtime_error when
 /// no controller connects in time, TopicTypeError (topic_types.h) for a topic of the wrong
 /// type, scenario::RunInterrupted when `stop` turns true.
-scenario::RunSummary RunSimNode(const scenario::Scenario& scenario, const std::string& out_dir,
+SimNodeResult RunSimNode(const scenario::Scenario& scenario, const std::string& out_dir,
                                 const SimNodeOptions& options, const std::atomic<bool>* stop);
 
 }  // namespace mm::ros
