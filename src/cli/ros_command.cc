@@ -35,9 +35,11 @@ struct RosArgs {
   std::string out_dir = "results";
   std::vector<std::string> overrides;
   double connect_timeout_s = 60.0;
-#ifdef MMSIM_HAVE_ROS
-  mm::ros::SimNodeOptions sim;
-#endif
+  // mmsim ros sim (src/ros/sim_node.h: SimNodeOptions); registered in every build, so that a
+  // command line means the same with and without ROS.
+  bool realtime = false;
+  std::string bag_path;
+  double timeout_s = 1.0, hold_s = 0.25;
 };
 
 #ifdef MMSIM_HAVE_ROS
@@ -104,7 +106,11 @@ int SimCommand(const RosArgs& args, const std::vector<std::string>& extras) {
   InitRos(extras, "mmsim_sim");
   return Guarded([&] {
     RunDir dir(args.out_dir, s);
-    mm::ros::SimNodeOptions options = args.sim;
+    mm::ros::SimNodeOptions options;
+    options.realtime = args.realtime;
+    options.bag_path = args.bag_path;
+    options.timeout_s = args.timeout_s;
+    options.hold_s = args.hold_s;
     options.connect_timeout_s = args.connect_timeout_s;
     mm::ros::SimNodeResult result;
     try {
@@ -147,7 +153,7 @@ int ControllerCommand(const RosArgs& args, const std::vector<std::string>& extra
 #else
 
 [[noreturn]] void NoRos() {
-  throw std::runtime_error(
+  throw UsageError(
       "ros: this mmsim was built without ROS (it needs Debian's ros-core-dev and "
       "librosbag-dev; MMSIM_BUILD_ROS)");
 }
@@ -177,18 +183,17 @@ Subcommand RegisterRosCommand(CLI::App& app) {
   AddCommon(sim, args.get());
   sim->add_option("--out,-o", args->out_dir, "Output folder; the run goes to OUT/<name>/")
       ->capture_default_str();
-#ifdef MMSIM_HAVE_ROS
-  sim->add_flag("--realtime", args->sim.realtime, "Free-running at wall-clock 125 Hz");
-  sim->add_option("--bag", args->sim.bag_path, "Record every topic into this rosbag");
-  sim->add_option("--timeout", args->sim.timeout_s,
+  sim->add_flag("--realtime", args->realtime, "Free-running at wall-clock 125 Hz");
+  sim->add_option("--bag", args->bag_path, "Record every topic into this rosbag");
+  sim->add_option("--timeout", args->timeout_s,
                   "Lock-step: wall seconds a tick waits for its commands")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sim->add_option("--hold", args->sim.hold_s,
-                  "Sim seconds a missing command is held before the robot brakes")
+  sim->add_option("--hold", args->hold_s,
+                  "Sim seconds a missing command is held before the robot brakes (the "
+                  "Ridgeback's cmd_vel_timeout)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-#endif
   CLI::App* controller = ros->add_subcommand(
       "controller", "mm::control's controller for FILE as a ROS node (parameters ~controller/)");
   AddCommon(controller, args.get());
