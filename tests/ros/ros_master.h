@@ -47,6 +47,12 @@ inline bool Accepts(int port) {
 }
 
 class RosTest : public MmsimProcessTest {
+ public:
+  static std::string Describe(const ChildProcess& p) {
+    return "exit " + std::to_string(p.code()) + ", signal " + std::to_string(p.term_signal()) +
+           "\nstdout:\n" + p.Out() + "\nstderr:\n" + p.Err();
+  }
+
  protected:
   void SetUp() override {
     MmsimProcessTest::SetUp();
@@ -85,11 +91,6 @@ class RosTest : public MmsimProcessTest {
     return std::make_unique<ChildProcess>(argv, dir_, env_, dir_ / (name + ".out"),
                                           dir_ / (name + ".err"));
   }
-  static std::string Describe(const ChildProcess& p) {
-    return "exit " + std::to_string(p.code()) + ", signal " + std::to_string(p.term_signal()) +
-           "\nstdout:\n" + p.Out() + "\nstderr:\n" + p.Err();
-  }
-
   int port_ = -1;
   std::vector<std::string> env_;
   std::unique_ptr<ChildProcess> master_;

@@ -41,36 +41,49 @@ std::map<std::string, std::string> MetricsText(const std::filesystem::path& path
 }
 
 class SimNodeTest : public RosTest {
- protected:
+ public:
   std::string Scenario(const std::string& rel) const {
     return (source_ / "scenarios" / rel).string();
   }
+  using RosTest::StartRos;
+  ProcessResult RunMmsim(const std::string& args) const { return Mmsim(args); }
+  const std::filesystem::path& dir() const { return dir_; }
 };
 
-// Table I, figure 8, full pose, the whole 30 s: every metric of `mmsim run` to the last
-// digit. (timeseries.csv differs in the 9th digit on some ticks: the base yaw's trip through
-// the motion capture's quaternion, measured in docs/ros.md.)
-TEST_F(SimNodeTest, LockStepFigure8MatchesMmsimRun) {
-  const std::string file = Scenario("paper/table1/figure8_pose.yaml");
-  auto sim = StartRos("sim", {"ros", "sim", file, "--out", "ros_out"});
-  auto controller = StartRos("controller", {"ros", "controller", file});
-  ASSERT_TRUE(sim->Wait(150.0)) << "the sim did not finish\n" << Describe(*sim);
-  ASSERT_TRUE(controller->Wait(30.0)) << Describe(*controller);
-  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
-  ASSERT_EQ(controller->code(), 0) << Describe(*controller);
-  const ProcessResult run = Mmsim("run '" + file + "' --out run_out --no-progress");
+// The whole run through ROS against `mmsim run`: every metric to the last digit. (On
+// Table I's figure 8 timeseries.csv differs in the 9th digit on some ticks: the base yaw's
+// trip through the motion capture's quaternion, measured in docs/ros.md.)
+void ExpectSameMetrics(SimNodeTest* test, const std::string& rel, const std::string& name,
+                       const std::string& ticks) {
+  const std::string file = test->Scenario(rel);
+  auto sim = test->StartRos("sim", {"ros", "sim", file, "--out", "ros_out"});
+  auto controller = test->StartRos("controller", {"ros", "controller", file});
+  ASSERT_TRUE(sim->Wait(150.0)) << "the sim did not finish\n" << RosTest::Describe(*sim);
+  ASSERT_TRUE(controller->Wait(30.0)) << RosTest::Describe(*controller);
+  ASSERT_EQ(sim->code(), 0) << RosTest::Describe(*sim);
+  ASSERT_EQ(controller->code(), 0) << RosTest::Describe(*controller);
+  const ProcessResult run = test->RunMmsim("run '" + file + "' --out run_out --no-progress");
   ASSERT_EQ(run.code, 0) << run.err;
 
-  const auto ours = MetricsText(dir_ / "run_out/figure8_pose/metrics.csv");
-  const auto theirs = MetricsText(dir_ / "ros_out/figure8_pose/metrics.csv");
+  const auto ours = MetricsText(test->dir() / "run_out" / name / "metrics.csv");
+  const auto theirs = MetricsText(test->dir() / "ros_out" / name / "metrics.csv");
   ASSERT_FALSE(ours.empty());
-  for (const auto& [name, value] : ours) {
-    ASSERT_TRUE(theirs.count(name)) << name << " missing from the ROS run's metrics.csv";
-    EXPECT_EQ(theirs.at(name), value) << name;
+  for (const auto& [metric, value] : ours) {
+    ASSERT_TRUE(theirs.count(metric)) << metric << " missing from the ROS run's metrics.csv";
+    EXPECT_EQ(theirs.at(metric), value) << metric;
   }
   EXPECT_EQ(theirs.at("ros_missing_ticks"), "0");
   EXPECT_EQ(theirs.at("ros_late_answers"), "0");
-  EXPECT_EQ(theirs.at("ros_answers"), "3750");
+  EXPECT_EQ(theirs.at("ros_answers"), ticks);
+}
+
+TEST_F(SimNodeTest, LockStepFigure8MatchesMmsimRun) {
+  ExpectSameMetrics(this, "paper/table1/figure8_pose.yaml", "figure8_pose", "3750");
+}
+
+// With contact: the table, the FT sensor's 100 Hz samples and their stamps, the force steps.
+TEST_F(SimNodeTest, LockStepForceRegulationMatchesMmsimRun) {
+  ExpectSameMetrics(this, "paper/fig6_force_regulation.yaml", "fig6_force_regulation", "5000");
 }
 
 // The controller SIGKILLed mid-run: after one tick's timeout (0.5 s wall) the sim holds its
