@@ -40,6 +40,7 @@ struct RosArgs {
   bool realtime = false;
   std::string bag_path;
   double timeout_s = 1.0, hold_s = 0.25;
+  int delay_ticks = 0;  // mmsim ros controller --delay-ticks
 };
 
 #ifdef MMSIM_HAVE_ROS
@@ -144,6 +145,7 @@ int ControllerCommand(const RosArgs& args, const std::vector<std::string>& extra
     const scenario::Scenario s = scenario::LoadScenarioFile(args.file, overrides);
     mm::ros::ControllerNodeOptions options;
     options.connect_timeout_s = args.connect_timeout_s;
+    options.delay_ticks = args.delay_ticks;
     const long ticks = mm::ros::RunControllerNode(s, options, StopFlag());
     std::printf("%s: answered %ld ticks\n", s.name.c_str(), ticks);
     return Interrupted() ? InterruptExitCode() : kExitOk;
@@ -197,6 +199,11 @@ Subcommand RegisterRosCommand(CLI::App& app) {
   CLI::App* controller = ros->add_subcommand(
       "controller", "mm::control's controller for FILE as a ROS node (parameters ~controller/)");
   AddCommon(controller, args.get());
+  controller
+      ->add_option("--delay-ticks", args->delay_ticks,
+                   "A fault: send each answer only after this many later ticks came in")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   return {ros, [args, sim, controller] {
             if (*sim) return SimCommand(*args, sim->remaining());
             return ControllerCommand(*args, controller->remaining());

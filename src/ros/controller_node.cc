@@ -1,6 +1,7 @@
 #include "ros/controller_node.h"
 
 #include <chrono>
+#include <deque>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -98,8 +99,12 @@ struct Node {
   ::ros::NodeHandle nh;
   std::optional<ControllerInputs> inputs;
   ::ros::Publisher twist_pub, arm_pub, status_pub;
-  geometry_msgs::Twist twist_msg;
-  std_msgs::Float64MultiArray arm_msg, status_msg;
+  struct Outgoing {
+    geometry_msgs::Twist twist;
+    std_msgs::Float64MultiArray arm, status;
+  };
+  std::deque<Outgoing> delayed;  // answers not yet sent (delay_ticks)
+  int delay_ticks = 0;
 };
 
 void Node::CheckTypes() const {
@@ -145,12 +150,17 @@ void Node::Answer(const control::ControllerInput& measured) {
   in.solids = solids.empty() ? nullptr : solids.data();
   in.num_solids = static_cast<int>(solids.size());
   const control::ControllerOutput& out = controller.Update(in);
-  ToTwist(out.u, &twist_msg);
-  ToArmCommand(out.u, &arm_msg);
-  PackStatus(in.t, out, &status_msg);
-  twist_pub.publish(twist_msg);
-  arm_pub.publish(arm_msg);
-  status_pub.publish(status_msg);
+  Outgoing answer;
+  ToTwist(out.u, &answer.twist);
+  ToArmCommand(out.u, &answer.arm);
+  PackStatus(in.t, out, &answer.status);
+  delayed.push_back(std::move(answer));
+  while (static_cast<int>(delayed.size()) > delay_ticks) {
+    twist_pub.publish(delayed.front().twist);
+    arm_pub.publish(delayed.front().arm);
+    status_pub.publish(delayed.front().status);
+    delayed.pop_front();
+  }
 }
 
 }  // namespace
@@ -158,6 +168,7 @@ void Node::Answer(const control::ControllerInput& measured) {
 long RunControllerNode(const scenario::Scenario& scenario, const ControllerNodeOptions& options,
                        const std::atomic<bool>* stop) {
   Node node(scenario);
+  node.delay_ticks = options.delay_ticks;
   node.Connect(options.connect_timeout_s);
   const double dt = node.configs.world.control_period_s;  // as the Experiment's clock
   long ticks = 0;

@@ -12,6 +12,9 @@ namespace mm::ros {
 
 struct ControllerNodeOptions {
   double connect_timeout_s = 60.0;  ///< wall s to wait for the sensor topics' publishers
+  /// A fault for tests and studies: each answer is sent only once this many later ticks
+  /// have come in (so it reaches a free-running sim that many ticks late). 0: at once.
+  int delay_ticks = 0;
 };
 
 /// Runs until the sim (the publisher of the clock) goes away after having connected, ROS

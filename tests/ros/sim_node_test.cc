@@ -125,6 +125,27 @@ TEST_F(SimNodeTest, KilledControllerBrakesTheRobotToRest) {
   EXPECT_GT(std::stod(m.at("ros_hold_ticks")), 0.0);
 }
 
+// --realtime against a controller whose answers come 2 ticks late: each is counted late (and
+// its tick missing), followed as the robot would (held, not braked), and the EE still tracks.
+TEST_F(SimNodeTest, LateAnswersAreCountedInRealTime) {
+  const std::string file = Scenario("paper/table1/figure8_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=2", "--realtime",
+                              "--out", "ros_out"});
+  auto controller = StartRos("controller", {"ros", "controller", file, "--delay-ticks", "2"});
+  ASSERT_TRUE(sim->Wait(120.0)) << Describe(*sim);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  ASSERT_TRUE(controller->Wait(30.0)) << Describe(*controller);
+  const auto m = MetricsText(dir_ / "ros_out/figure8_pose/metrics.csv");
+  std::printf("late %s, missing %s, held %s, braked %s, rms_pos_err_mm %s\n",
+              m.at("ros_late_answers").c_str(), m.at("ros_missing_ticks").c_str(),
+              m.at("ros_hold_ticks").c_str(), m.at("ros_brake_ticks").c_str(),
+              m.at("rms_pos_err_mm").c_str());
+  EXPECT_GE(std::stod(m.at("ros_late_answers")), 225.0);  // of 250 ticks
+  EXPECT_GE(std::stod(m.at("ros_missing_ticks")), 225.0);
+  EXPECT_GE(std::stod(m.at("ros_hold_ticks")), 225.0);
+  EXPECT_LT(std::stod(m.at("rms_pos_err_mm")), 10.0);
+}
+
 // --bag: every topic, sensors and commands, once per tick, read back by `rosbag info`.
 TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   const std::string file = Scenario("paper/table1/line_pose.yaml");
