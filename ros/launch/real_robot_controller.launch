@@ -1,14 +1,12 @@
-<!-- mmsim ros controller against the real robot's drivers (docs/ros.md, topic map): the
-     remappings below take the drivers' topics. NOT for use as is: the controller node runs in
-     lock-step only today (one message per topic per tick, as mmsim ros sim sends them); the
-     drivers' own rates (joint states 125/500 Hz, FT 100 Hz, Vicon at its own) need the
-     free-running mode docs/ros.md lists as not done, and the wrench must be turned into the
-     world frame first. Start ur_robot_driver's joint_group_vel_controller before (it loads
-     stopped). -->
+<!-- mmsim ros controller against the real robot's drivers (docs/ros.md, topic map), free-running
+     at 125 Hz from the latest message of each topic, with the drivers' topics remapped.
+     Untested on the robot: the Robotiq wrench must first be rotated into the world frame
+     and negated (robotiq_ft_wrench_world below: no node here does that yet). Start
+     ur_robot_driver's joint_group_vel_controller before (it loads stopped). -->
 <launch>
   <arg name="scenario"/>
   <node name="mmsim_controller" pkg="mmsim" type="mmsim" output="screen"
-        args="ros controller $(arg scenario)">
+        args="ros controller $(arg scenario) --free-running">
     <remap from="cmd_vel" to="/ridgeback/cmd_vel"/>
     <remap from="joint_group_vel_controller/command" to="/ur10/joint_group_vel_controller/command"/>
     <remap from="joint_states" to="/ur10/joint_states"/>

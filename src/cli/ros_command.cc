@@ -41,6 +41,7 @@ struct RosArgs {
   std::string bag_path;
   double timeout_s = 1.0, hold_s = 0.25;
   int delay_ticks = 0;  // mmsim ros controller --delay-ticks
+  bool free_running = false;
 };
 
 #ifdef MMSIM_HAVE_ROS
@@ -146,6 +147,7 @@ int ControllerCommand(const RosArgs& args, const std::vector<std::string>& extra
     mm::ros::ControllerNodeOptions options;
     options.connect_timeout_s = args.connect_timeout_s;
     options.delay_ticks = args.delay_ticks;
+    options.free_running = args.free_running;
     const long ticks = mm::ros::RunControllerNode(s, options, StopFlag());
     std::printf("%s: answered %ld ticks\n", s.name.c_str(), ticks);
     return Interrupted() ? InterruptExitCode() : kExitOk;
@@ -204,6 +206,9 @@ Subcommand RegisterRosCommand(CLI::App& app) {
                    "A fault: send each answer only after this many later ticks came in")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
+  controller->add_flag("--free-running", args->free_running,
+                       "Answer every 8 ms of ROS time from the latest messages (the real "
+                       "robot; against mmsim ros sim --realtime set /use_sim_time)");
   return {ros, [args, sim, controller] {
             if (*sim) return SimCommand(*args, sim->remaining());
             return ControllerCommand(*args, controller->remaining());

@@ -33,24 +33,7 @@ bool ControllerInputs::Next(double dt, control::ControllerInput* in) {
   if (clocks_.empty() || joints_.empty() || mocap_.empty() || wrenches_.empty()) return false;
   const double k = std::round(Seconds(clocks_.front().clock) / dt);
   in->t = k * dt;
-  std::string error;
-  control::Vector6d q_arm;
-  if (!ArmFromJointState(joints_.front(), names_, &q_arm, &error)) {
-    throw std::runtime_error(joints_sub_.getTopic() + ": " + error);
-  }
-  const geometry_msgs::WrenchStamped& w = wrenches_.front();
-  if (w.header.frame_id != kWorldFrame) {
-    throw std::runtime_error(
-        wrench_sub_.getTopic() + ": the wrench is in frame '" + w.header.frame_id +
-        "'; the controller node takes it in frame '" + kWorldFrame +
-        "' as the wrench the tool applies (mm::control's convention, docs/ros.md)");
-  }
-  in->q.head<3>() = PlanarPose(mocap_.front().transform);
-  in->q.tail<6>() = q_arm;
-  in->w_ee = FromWrench(w.wrench);
-  in->stamp.base = Seconds(mocap_.front().header.stamp);
-  in->stamp.joints = Seconds(joints_.front().header.stamp);
-  in->stamp.wrench = Seconds(w.header.stamp);
+  Fill(joints_.front(), mocap_.front(), wrenches_.front(), 0.0, in);
   clocks_.pop_front();
   joints_.pop_front();
   mocap_.pop_front();
@@ -58,8 +41,45 @@ bool ControllerInputs::Next(double dt, control::ControllerInput* in) {
   return true;
 }
 
-bool ControllerInputs::all_connected() const {
-  return clock_sub_.getNumPublishers() > 0 && joints_sub_.getNumPublishers() > 0 &&
+bool ControllerInputs::Latest(double t0, control::ControllerInput* in) {
+  const auto keep_last = [](auto& fifo) {
+    while (fifo.size() > 1) fifo.pop_front();
+    return !fifo.empty();
+  };
+  clocks_.clear();
+  const bool joints = keep_last(joints_), mocap = keep_last(mocap_);
+  const bool wrench = keep_last(wrenches_);
+  if (!(joints && mocap && wrench)) return false;
+  Fill(joints_.back(), mocap_.back(), wrenches_.back(), t0, in);
+  return true;
+}
+
+void ControllerInputs::Fill(const sensor_msgs::JointState& joints,
+                            const geometry_msgs::TransformStamped& mocap,
+                            const geometry_msgs::WrenchStamped& w, double t0,
+                            control::ControllerInput* in) const {
+  std::string error;
+  control::Vector6d q_arm;
+  if (!ArmFromJointState(joints, names_, &q_arm, &error)) {
+    throw std::runtime_error(joints_sub_.getTopic() + ": " + error);
+  }
+  if (w.header.frame_id != kWorldFrame) {
+    throw std::runtime_error(
+        wrench_sub_.getTopic() + ": the wrench is in frame '" + w.header.frame_id +
+        "'; the controller node takes it in frame '" + kWorldFrame +
+        "' as the wrench the tool applies (mm::control's convention, docs/ros.md)");
+  }
+  in->q.head<3>() = PlanarPose(mocap.transform);
+  in->q.tail<6>() = q_arm;
+  in->w_ee = FromWrench(w.wrench);
+  in->stamp.base = Seconds(mocap.header.stamp) - t0;
+  in->stamp.joints = Seconds(joints.header.stamp) - t0;
+  in->stamp.wrench = Seconds(w.header.stamp) - t0;
+}
+
+bool ControllerInputs::all_connected(bool need_clock) const {
+  return (!need_clock || clock_sub_.getNumPublishers() > 0) &&
+         joints_sub_.getNumPublishers() > 0 &&
          mocap_sub_.getNumPublishers() > 0 && wrench_sub_.getNumPublishers() > 0;
 }
 

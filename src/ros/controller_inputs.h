@@ -28,15 +28,22 @@ class ControllerInputs {
   /// complete. Throws std::runtime_error for a joint state without the arm's joints or a
   /// wrench not in the world frame.
   bool Next(double dt, control::ControllerInput* in);
+  /// Free-running (the real robot's drivers, each at its own rate): the latest message of
+  /// each topic, stamps relative to `t0` (s of ROS time); in->t is left to the caller. False
+  /// until every topic has sent one. Throws as Next.
+  bool Latest(double t0, control::ControllerInput* in);
 
-  /// Every sensor topic has a publisher.
-  bool all_connected() const;
+  /// Every sensor topic has a publisher (the clock only when `need_clock`).
+  bool all_connected(bool need_clock = true) const;
   /// The clock's publisher (the sim) is there.
   bool clock_connected() const { return clock_sub_.getNumPublishers() > 0; }
   TopicTypes Types() const;
   std::string Describe() const;
 
  private:
+  void Fill(const sensor_msgs::JointState& joints, const geometry_msgs::TransformStamped& mocap,
+            const geometry_msgs::WrenchStamped& w, double t0, control::ControllerInput* in) const;
+
   ArmJointNames names_;
   std::deque<rosgraph_msgs::Clock> clocks_;
   std::deque<sensor_msgs::JointState> joints_;

@@ -1,6 +1,7 @@
 #include "ros/controller_node.h"
 
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <optional>
 #include <stdexcept>
@@ -85,8 +86,10 @@ struct Node {
     inputs.emplace(nh, model);
   }
 
-  void Connect(double timeout_s);
-  void Answer(const control::ControllerInput& in);
+  void Connect(double timeout_s, bool need_clock);
+  void OnTimer(double dt);
+  /// `stamp`: the time the status carries (the tick answered).
+  void Answer(const control::ControllerInput& in, double stamp);
   void CheckTypes() const;
 
   const scenario::Scenario scenario;
@@ -105,7 +108,21 @@ struct Node {
   };
   std::deque<Outgoing> delayed;  // answers not yet sent (delay_ticks)
   int delay_ticks = 0;
+  double t0 = -1.0;  // free-running: ROS time (s) of the first answer
+  long answered = 0;
 };
+
+// Free-running: the latest messages at this period's ROS time; the status carries that time
+// (the sim's tick, under /use_sim_time).
+void Node::OnTimer(double dt) {
+  const double now = Seconds(::ros::Time::now());
+  control::ControllerInput in;
+  if (!inputs->Latest(t0 < 0.0 ? now : t0, &in)) return;
+  if (t0 < 0.0) t0 = now;
+  in.t = std::round((now - t0) / dt) * dt;
+  Answer(in, now);
+  ++answered;
+}
 
 void Node::CheckTypes() const {
   using ::ros::message_traits::datatype;
@@ -119,9 +136,9 @@ void Node::CheckTypes() const {
 
 // The commands are advertised once every sensor topic is connected, so that a sim that sees
 // them knows this node is listening.
-void Node::Connect(double timeout_s) {
+void Node::Connect(double timeout_s, bool need_clock) {
   const auto start = std::chrono::steady_clock::now();
-  while (!inputs->all_connected()) {
+  while (!inputs->all_connected(need_clock)) {
     CheckTypes();
     const double waited =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -141,7 +158,7 @@ void Node::Connect(double timeout_s) {
 }
 
 // As Experiment::Sense completes the input: the reference and the known solids.
-void Node::Answer(const control::ControllerInput& measured) {
+void Node::Answer(const control::ControllerInput& measured, double stamp) {
   control::ControllerInput in = measured;
   const control::TrajectorySample ref = trajectory.Evaluate(in.t);
   in.desired = ref.pose;
@@ -153,7 +170,7 @@ void Node::Answer(const control::ControllerInput& measured) {
   Outgoing answer;
   ToTwist(out.u, &answer.twist);
   ToArmCommand(out.u, &answer.arm);
-  PackStatus(in.t, out, &answer.status);
+  PackStatus(stamp, out, &answer.status);
   delayed.push_back(std::move(answer));
   while (static_cast<int>(delayed.size()) > delay_ticks) {
     twist_pub.publish(delayed.front().twist);
@@ -169,19 +186,24 @@ long RunControllerNode(const scenario::Scenario& scenario, const ControllerNodeO
                        const std::atomic<bool>* stop) {
   Node node(scenario);
   node.delay_ticks = options.delay_ticks;
-  node.Connect(options.connect_timeout_s);
+  node.Connect(options.connect_timeout_s, !options.free_running);
   const double dt = node.configs.world.control_period_s;  // as the Experiment's clock
-  long ticks = 0;
+  ::ros::Timer timer;
+  if (options.free_running) {
+    timer = node.nh.createTimer(::ros::Duration(dt),
+                                [&node, dt](const ::ros::TimerEvent&) { node.OnTimer(dt); });
+  }
   control::ControllerInput in;
   while (::ros::ok() && !(stop != nullptr && stop->load(std::memory_order_relaxed))) {
     node.queue.callAvailable(::ros::WallDuration(0.001));
+    if (options.free_running) continue;
     while (node.inputs->Next(dt, &in)) {
-      node.Answer(in);
-      ++ticks;
+      node.Answer(in, in.t);
+      ++node.answered;
     }
     if (!node.inputs->clock_connected()) break;  // the sim has gone: its run is over
   }
-  return ticks;
+  return node.answered;
 }
 
 }  // namespace mm::ros

@@ -146,6 +146,31 @@ TEST_F(SimNodeTest, LateAnswersAreCountedInRealTime) {
   EXPECT_LT(std::stod(m.at("rms_pos_err_mm")), 10.0);
 }
 
+// The controller as on the real robot (--free-running: a 125 Hz timer of ROS time, the latest
+// message of each topic) against the sim in real time under /use_sim_time: it tracks, and it
+// runs until it is stopped.
+TEST_F(SimNodeTest, FreeRunningControllerTracksInRealTime) {
+  auto param = StartProgram("rosparam", {"/usr/bin/rosparam", "set", "/use_sim_time", "true"});
+  ASSERT_TRUE(param->Wait(60.0));
+  ASSERT_EQ(param->code(), 0) << Describe(*param);
+  const std::string file = Scenario("paper/table1/figure8_pose.yaml");
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=2", "--realtime",
+                              "--out", "ros_out"});
+  auto controller = StartRos("controller", {"ros", "controller", file, "--free-running"});
+  ASSERT_TRUE(sim->Wait(120.0)) << Describe(*sim);
+  ASSERT_EQ(sim->code(), 0) << Describe(*sim);
+  ASSERT_FALSE(controller->Exited()) << Describe(*controller);
+  ASSERT_TRUE(controller->Signal(SIGTERM));
+  ASSERT_TRUE(controller->Wait(30.0));
+  EXPECT_EQ(controller->code(), 143) << Describe(*controller);
+  const auto m = MetricsText(dir_ / "ros_out/figure8_pose/metrics.csv");
+  std::printf("answers %s, late %s, missing %s, rms_pos_err_mm %s\n", m.at("ros_answers").c_str(),
+              m.at("ros_late_answers").c_str(), m.at("ros_missing_ticks").c_str(),
+              m.at("rms_pos_err_mm").c_str());
+  EXPECT_GE(std::stod(m.at("ros_answers")), 200.0);  // of 250 ticks
+  EXPECT_LT(std::stod(m.at("rms_pos_err_mm")), 10.0);
+}
+
 // --bag: every topic, sensors and commands, once per tick, read back by `rosbag info`.
 TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   const std::string file = Scenario("paper/table1/line_pose.yaml");
