@@ -13,9 +13,10 @@ ArmJointNames ArmJointNamesOf(const control::RobotModel& model) {
   return names;
 }
 
-// Whole nanoseconds: every tick (k * 8 ms) is exact, and Seconds gives back k * 0.008 as the
-// runner computes it only when the division is exact, so the nodes use the tick time they
-// carry in the status message (controller_status.h), not this, for the controller's clock.
+// Rounded to whole nanoseconds, ROS's resolution: a stamp comes back from Seconds within
+// 0.5 ns, not as the same double. So the controller node takes its clock from the tick count
+// (k dt, as the Experiment computes it) and the answer's stamp travels as a double in the
+// status message (controller_status.h).
 ::ros::Time RosTime(double t) {
   const double ns = std::round(t * 1e9);
   ::ros::Time stamp;
