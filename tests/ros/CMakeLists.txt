@@ -8,8 +8,15 @@ foreach(test_src ${ros_tests})
   target_link_libraries(${test_name} PRIVATE mm_ros GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${test_name} PRIVATE MMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${test_name} mmsim ros_resolved_rate_example)
+  # The tests that run the nodes stay out of the sanitizer stage until they have been run
+  # under ASan there (roscpp keeps process-lifetime objects LeakSanitizer may report); the
+  # unit tests of src/ros run in it. `ctest -L ros` (a regex) runs both.
+  set(ros_label ros)
+  if(test_name STREQUAL "sim_node_test")
+    set(ros_label ros_no_sanitize)
+  endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ros TIMEOUT 180
+    PROPERTIES LABELS ${ros_label} TIMEOUT 180
                ENVIRONMENT "MMSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                ENVIRONMENT_MODIFICATION "MMSIM_BINARY_DIR=set:${CMAKE_BINARY_DIR}")
 endforeach()
