@@ -29,9 +29,11 @@ case "$mode" in
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     # Leaks in system libraries that cannot be fixed here, each explained in the file.
     export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/lsan.supp:print_suppressions=0}
-    # Benchmarks are not tests: leaving them out saves build time.
+    # Benchmarks are not tests: leaving them out saves build time. The ROS nodes stay out as
+    # well: a sanitized mmsim linking Debian's unsanitized roscpp has never been checked under
+    # LeakSanitizer, and the normal stage runs every ROS test.
     cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_SANITIZE=ON \
-      -DMMSIM_BUILD_BENCHMARKS=OFF
+      -DMMSIM_BUILD_BENCHMARKS=OFF -DMMSIM_BUILD_ROS=OFF
     start=$SECONDS
     cmake --build "$BUILD_DIR" -j "$JOBS"
     echo "test.sh: sanitize build took $((SECONDS - start)) s"
@@ -52,7 +54,7 @@ case "$mode" in
     # Only the libraries, mmsim, the Python module and the tests labelled *threads (target
     # thread_tests): no benchmarks, no fuzzers, no other tests.
     cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_TSAN=ON \
-      -DMMSIM_BUILD_BENCHMARKS=OFF
+      -DMMSIM_BUILD_BENCHMARKS=OFF -DMMSIM_BUILD_ROS=OFF
     start=$SECONDS
     cmake --build "$BUILD_DIR" -j "$JOBS" --target thread_tests
     echo "test.sh: tsan build took $((SECONDS - start)) s"
