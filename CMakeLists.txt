@@ -101,6 +101,8 @@ if(MMSIM_BUILD_SIM AND MM_SIM_SOURCES)
   add_library(mm::sim ALIAS mm_sim)
   set_target_properties(mm_sim PROPERTIES EXPORT_NAME sim)
   target_link_libraries(mm_sim PUBLIC mm::control MuJoCo::MuJoCo)
+  # The MJCF generator reads URDFs with TinyXML (mjcf_urdf.h), which urdfdom brings.
+  target_link_libraries(mm_sim PRIVATE urdfdom::urdfdom_model)
   if(OSMesa_FOUND)
     target_link_libraries(mm_sim PRIVATE OSMesa::OSMesa)
     target_compile_definitions(mm_sim PUBLIC MMSIM_HAVE_RENDERER=1)
