@@ -223,6 +223,11 @@ if(MMSIM_BUILD_TESTS)
   endif()
   if(MMSIM_HAVE_SCENARIO)
     mm_add_tests(scenario mm::scenario)
+    # The kinematics of every shipped robot against Orocos KDL (Debian: liborocos-kdl-dev),
+    # for the tests only: the library never links it.
+    find_package(orocos_kdl REQUIRED)
+    target_include_directories(robot_kdl_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(robot_kdl_test PRIVATE ${orocos_kdl_LIBRARIES})
   endif()
   if(MMSIM_HAVE_CLI)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).

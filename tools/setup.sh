@@ -7,6 +7,7 @@ MMSIM_PACKAGES=(
   build-essential cmake
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev libmujoco-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  liborocos-kdl-dev  # tests/scenario/robot/robot_kdl_test: the robots' kinematics against KDL
   libosmesa6-dev ffmpeg python3-matplotlib python3-numpy python3-yaml
   # tests/scenario: every scenario file validated against `mmsim schema` by a real validator
   python3-jsonschema
