@@ -55,4 +55,12 @@ Subcommand RegisterViewCommand(CLI::App& app);
 /// upgrade, else 0.
 Subcommand RegisterUpgradeCommand(CLI::App& app);
 
+/// mmsim robots [--reference]: the robots of models/robots with their sizes (n_q, n_u, arm
+/// joints, base type), or the Markdown reference of robot.yaml's keys.
+Subcommand RegisterRobotsCommand(CLI::App& app);
+
+/// mmsim robot check DIR | mjcf DIR: validates a robot folder (exit 2 with FILE:LINE:COL: key
+/// for a fault), or prints the MJCF generated from it.
+Subcommand RegisterRobotCommand(CLI::App& app);
+
 }  // namespace mm::cli

@@ -84,6 +84,8 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterSchemaCommand(app),
       mm::cli::RegisterViewCommand(app),
       mm::cli::RegisterUpgradeCommand(app),
+      mm::cli::RegisterRobotsCommand(app),
+      mm::cli::RegisterRobotCommand(app),
   };
 
   try {
