@@ -1,6 +1,5 @@
 # Franka Emika Panda (7 DOF: redundant) on the Ridgeback, mounted where the paper mounts the
-# UR10, with the foam-tipped tool on its flange and no FT sensor. Sources: docs/sources.md
-# ("Robot files").
+# UR10, with the foam-tipped tool on its flange and no FT sensor. Sources: docs/sources.md §7.
 name: panda_ridgeback
 doc: Franka Emika Panda (7 DOF) on a Clearpath Ridgeback (omnidirectional), no FT sensor
 base:

@@ -1,7 +1,7 @@
 # UR10 (CB3) on a Clearpath Ridgeback with a Robotiq FT 300 and the foam-tipped tool: the
 # paper's robot and the default. The testbed loads its curated MJCF (every paper result stays
 # as it was); `mmsim robot check` and the tests check the generated one against it. Sources of
-# every number: docs/sources.md (sections 0-3 and "Robot files").
+# every number: docs/sources.md §0-§3 and §7.
 name: ur10_ridgeback
 doc: UR10 (CB3, 6 DOF) on a Clearpath Ridgeback (omnidirectional), FT 300 at the wrist
 curated_mjcf: ../../ur10_ridgeback.xml

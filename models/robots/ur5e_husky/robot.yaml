@@ -1,5 +1,5 @@
 # UR5e on a Clearpath Husky A200: a differential-drive (skid-steer) base that cannot move
-# sideways; the arm sits on the top plate. Sources: docs/sources.md ("Robot files").
+# sideways; the arm sits on the top plate. Sources: docs/sources.md §7.
 name: ur5e_husky
 doc: UR5e (e-Series, 6 DOF) on a Clearpath Husky A200 (differential drive), FT 300 at the wrist
 base:

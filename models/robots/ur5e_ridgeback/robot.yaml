@@ -1,5 +1,5 @@
 # UR5e (6 DOF, a smaller arm) on the Ridgeback, mounted where the paper mounts the UR10, with the
-# FT 300 and the foam-tipped tool. Sources: docs/sources.md ("Robot files").
+# FT 300 and the foam-tipped tool. Sources: docs/sources.md §7.
 name: ur5e_ridgeback
 doc: UR5e (e-Series, 6 DOF) on a Clearpath Ridgeback (omnidirectional), FT 300 at the wrist
 base:

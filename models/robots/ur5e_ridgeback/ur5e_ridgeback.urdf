@@ -7,7 +7,7 @@
   The planar base is three joints as in models/ur10_ridgeback.urdf: prismatic x, prismatic y
   (world axes), continuous yaw; base_link on the floor under the base centre. The tool is
   the UR10's: rod and foam ball, the foam tip 0.29 m past the flange is the EE (tool_tip).
-  Every number and its source: docs/sources.md ("Robot files"); robot.yaml holds the rest.
+  Every number and its source: docs/sources.md §7; robot.yaml holds the rest.
 -->
 <robot name="ur5e_ridgeback">
   <link name="world"/>
