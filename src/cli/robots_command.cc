@@ -33,7 +33,8 @@ std::string Row(const scenario::RobotFile& r) {
 
 Subcommand RegisterRobotsCommand(CLI::App& app) {
   auto reference = std::make_shared<bool>(false);
-  CLI::App* robots = app.add_subcommand("robots", "List the robots of models/robots with their sizes");
+  CLI::App* robots =
+      app.add_subcommand("robots", "List the robots of models/robots with their sizes");
   robots->add_flag("--reference", *reference,
                    "Print the Markdown reference of robot.yaml's keys instead (docs/robots.md)");
   return {robots, [reference] {
@@ -42,7 +43,8 @@ Subcommand RegisterRobotsCommand(CLI::App& app) {
               return kExitOk;
             }
             std::string out = "name               base        n_q  n_u  arm  FT   description\n";
-            for (const std::string& name : scenario::RobotNames()) out += Row(scenario::LoadRobot(name));
+            for (const std::string& name : scenario::RobotNames())
+              out += Row(scenario::LoadRobot(name));
             Write(out);
             return kExitOk;
           }};
@@ -51,7 +53,8 @@ Subcommand RegisterRobotsCommand(CLI::App& app) {
 Subcommand RegisterRobotCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto mjcf = std::make_shared<bool>(false);
-  CLI::App* robot = app.add_subcommand("robot", "Check a robot folder, or print its generated MJCF");
+  CLI::App* robot =
+      app.add_subcommand("robot", "Check a robot folder, or print its generated MJCF");
   robot->require_subcommand(1);
   CLI::App* check = robot->add_subcommand(
       "check", "Validate a robot folder (robot.yaml and its URDF); errors name file:line:key");

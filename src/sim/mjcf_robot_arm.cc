@@ -50,8 +50,8 @@ class ArmWriter {
   int Find(const std::string& link, const char* key) const {
     const int l = t_.FindLink(link);
     if (l < 0) {
-      throw UrdfError(t_.source + ": " + key + " '" + link + "' is not a link; links: " +
-                          t_.LinkNames(), 0);
+      throw UrdfError(
+          t_.source + ": " + key + " '" + link + "' is not a link; links: " + t_.LinkNames(), 0);
     }
     return l;
   }
@@ -72,7 +72,9 @@ class ArmWriter {
   void Inertial(const UrdfLink& l, bool moving, int depth) {
     if (!l.inertial.present) {
       // MuJoCo needs a mass on every moving body: 1 g, as the curated model's base slides.
-      if (moving) out_ += Indent(depth) + "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-06 1e-06 1e-06\"/>\n";
+      if (moving)
+        out_ += Indent(depth) +
+                "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-06 1e-06 1e-06\"/>\n";
       return;
     }
     const Eigen::Matrix3d& I = l.inertial.inertia;
@@ -85,8 +87,8 @@ class ArmWriter {
     }
     std::string pose = PoseAttributes(l.inertial.origin);
     if (pose.empty()) pose = " pos=\"0 0 0\"";
-    out_ += Indent(depth) + "<inertial" + pose + " mass=\"" + FormatNumber(l.inertial.mass) +
-            "\"" + inertia + "/>\n";
+    out_ += Indent(depth) + "<inertial" + pose + " mass=\"" + FormatNumber(l.inertial.mass) + "\"" +
+            inertia + "/>\n";
   }
 
   void Geoms(const UrdfLink& l, const Eigen::Isometry3d& X_BL, int depth) {
@@ -127,10 +129,11 @@ class ArmWriter {
   void FoamJoint(const UrdfLink& l, int depth) {
     const RobotToolSpec& t = r_.tool;
     const std::string name = l.parent_joint >= 0 ? t_.joints[l.parent_joint].name : l.name;
-    out_ += Indent(depth) + "<joint name=\"" + name + "\" type=\"slide\" axis=\"0 0 1\" stiffness=\"" +
-            FormatNumber(t.foam_stiffness_N_m) + "\" damping=\"" + FormatNumber(t.foam_damping_N_s_m) +
-            "\" armature=\"" + FormatNumber(t.foam_armature_kg) + "\" range=\"" +
-            FormatNumber(t.foam_range_m[0]) + " " + FormatNumber(t.foam_range_m[1]) + "\"/>\n";
+    out_ += Indent(depth) + "<joint name=\"" + name +
+            "\" type=\"slide\" axis=\"0 0 1\" stiffness=\"" + FormatNumber(t.foam_stiffness_N_m) +
+            "\" damping=\"" + FormatNumber(t.foam_damping_N_s_m) + "\" armature=\"" +
+            FormatNumber(t.foam_armature_kg) + "\" range=\"" + FormatNumber(t.foam_range_m[0]) +
+            " " + FormatNumber(t.foam_range_m[1]) + "\"/>\n";
   }
 
   // Link `l` as a body at X_PL in its parent body; `joint` is its movable parent joint or -1;
@@ -176,7 +179,8 @@ class ArmWriter {
     const UrdfLink& link = t_.links[c];
     if (ee_in_foam_ && link.name == r_.tool.ee_frame) return;  // a site on the foam
     if (j.movable()) return Body(c, X_BC, k, depth, {});
-    if (link.inertial.present || link.name == r_.tool.foam_link) return Body(c, X_BC, -1, depth, {});
+    if (link.inertial.present || link.name == r_.tool.foam_link)
+      return Body(c, X_BC, -1, depth, {});
     Site(link.name, X_BC, depth);
     Geoms(link, X_BC, depth);
     Children(c, X_BC, depth);

@@ -38,8 +38,9 @@ std::vector<double> Numbers(const TiXmlElement* e, const char* attr, std::size_t
   bool finite = true;
   for (double v : out) finite = finite && std::isfinite(v);
   if (*p != '\0' || out.size() != n || !finite) {
-    Fail(source, e->Row(), "<" + e->ValueStr() + " " + attr + "=\"" + text + "\">: expected " +
-                               std::to_string(n) + " finite number" + (n > 1 ? "s" : ""));
+    Fail(source, e->Row(),
+         "<" + e->ValueStr() + " " + attr + "=\"" + text + "\">: expected " + std::to_string(n) +
+             " finite number" + (n > 1 ? "s" : ""));
   }
   return out;
 }
@@ -142,8 +143,9 @@ void ReadLimit(const TiXmlElement* e, const std::string& source, UrdfJoint* j) {
   const bool bounded = j->type == UrdfJoint::kRevolute || j->type == UrdfJoint::kPrismatic;
   if (l == nullptr) {
     if (bounded) {
-      Fail(source, j->line, "joint '" + j->name + "' (" + j->type_name +
-                                ") has no <limit lower upper velocity effort>");
+      Fail(source, j->line,
+           "joint '" + j->name + "' (" + j->type_name +
+               ") has no <limit lower upper velocity effort>");
     }
     return;
   }
@@ -153,8 +155,9 @@ void ReadLimit(const TiXmlElement* e, const std::string& source, UrdfJoint* j) {
   j->velocity = Number(l, "velocity", source, 0.0, true);
   j->effort = Number(l, "effort", source, 0.0, false);
   if (bounded && !(j->lower < j->upper)) {
-    Fail(source, l->Row(), "joint '" + j->name + "': expected lower < upper, found lower " +
-                               l->Attribute("lower") + ", upper " + l->Attribute("upper"));
+    Fail(source, l->Row(),
+         "joint '" + j->name + "': expected lower < upper, found lower " + l->Attribute("lower") +
+             ", upper " + l->Attribute("upper"));
   }
   if (!(j->velocity > 0.0)) {
     Fail(source, l->Row(), "joint '" + j->name + "': expected a velocity limit > 0");
@@ -169,8 +172,9 @@ UrdfJoint ReadJoint(const TiXmlElement* e, const std::string& source) {
   j.type_name = type != nullptr ? type : "";
   j.type = JointType(j.type_name);
   if (j.type == UrdfJoint::kOther) {
-    Fail(source, j.line, "joint '" + j.name + "': type '" + j.type_name +
-                             "' is not one of fixed, revolute, continuous, prismatic");
+    Fail(source, j.line,
+         "joint '" + j.name + "': type '" + j.type_name +
+             "' is not one of fixed, revolute, continuous, prismatic");
   }
   j.parent = LinkOf(e, "parent", source);
   j.child = LinkOf(e, "child", source);
@@ -197,14 +201,16 @@ void Connect(UrdfTree* t) {
     const UrdfJoint& j = t->joints[k];
     for (const std::string* l : {&j.parent, &j.child}) {
       if (index.count(*l) == 0) {
-        Fail(t->source, j.line, "joint '" + j.name + "' names link '" + *l +
-                                    "', which is not defined; links: " + t->LinkNames());
+        Fail(t->source, j.line,
+             "joint '" + j.name + "' names link '" + *l +
+                 "', which is not defined; links: " + t->LinkNames());
       }
     }
     UrdfLink& child = t->links[index[j.child]];
     if (child.parent_joint >= 0) {
-      Fail(t->source, j.line, "link '" + j.child + "' has two parent joints: '" +
-                                  t->joints[child.parent_joint].name + "' and '" + j.name + "'");
+      Fail(t->source, j.line,
+           "link '" + j.child + "' has two parent joints: '" + t->joints[child.parent_joint].name +
+               "' and '" + j.name + "'");
     }
     child.parent_joint = k;
     t->links[index[j.parent]].child_joints.push_back(k);
@@ -215,14 +221,14 @@ void Connect(UrdfTree* t) {
     for (std::size_t steps = 0; t->links[l].parent_joint >= 0; ++steps) {
       const UrdfJoint& j = t->joints[t->links[l].parent_joint];
       if (steps > t->links.size()) {
-        Fail(t->source, j.line, "joint '" + j.name + "' closes a loop: link '" + j.child +
-                                    "' is its own ancestor");
+        Fail(t->source, j.line,
+             "joint '" + j.name + "' closes a loop: link '" + j.child + "' is its own ancestor");
       }
       l = index[j.parent];
     }
     if (t->root >= 0 && t->root != l) {
-      Fail(t->source, t->links[l].line, "two root links: '" + t->links[t->root].name +
-                                            "' and '" + t->links[l].name + "'");
+      Fail(t->source, t->links[l].line,
+           "two root links: '" + t->links[t->root].name + "' and '" + t->links[l].name + "'");
     }
     t->root = l;
   }

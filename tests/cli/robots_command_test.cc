@@ -23,7 +23,8 @@ class RobotsCommandTest : public ::mm::test::MmsimProcessTest {
                     const std::string& urdf_from = "", const std::string& urdf_to = "") {
     const fs::path src = source_ / "models/robots/ur5e_ridgeback";
     yaml_ = Edit(mm::test::ReadFile(src / "robot.yaml"), yaml_from, yaml_to);
-    const std::string urdf = Edit(mm::test::ReadFile(src / "ur5e_ridgeback.urdf"), urdf_from, urdf_to);
+    const std::string urdf =
+        Edit(mm::test::ReadFile(src / "ur5e_ridgeback.urdf"), urdf_from, urdf_to);
     Write("ur5e_ridgeback/ur5e_ridgeback.urdf", urdf);
     return Write("ur5e_ridgeback/robot.yaml", yaml_);
   }
@@ -94,7 +95,10 @@ TEST_F(RobotsCommandTest, ArmOfTwoJointsIsRefused) {
 }
 
 TEST_F(RobotsCommandTest, UrdfWithoutLimitsIsRefused) {
-  Robot("", "", "<limit lower=\"-3.141592653589793\" upper=\"3.141592653589793\" velocity=\"3.141592653589793\" effort=\"150\"/>", "");
+  Robot("", "",
+        "<limit lower=\"-3.141592653589793\" upper=\"3.141592653589793\" "
+        "velocity=\"3.141592653589793\" effort=\"150\"/>",
+        "");
   ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf",
             "joint 'elbow_joint' (revolute) has no <limit");
 }

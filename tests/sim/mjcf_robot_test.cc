@@ -1,6 +1,8 @@
 // The MJCF generator (mm/sim/mjcf_robot.h) on inline robots: a fixed base has no base joints,
 // a massless moving link gets MuJoCo's minimum mass, the FT body carries its neighbours, the EE
 // rides on the foam, and a frame the robot file names must be in the URDF.
+#include "mm/sim/mjcf_robot.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -8,8 +10,6 @@
 #include <cstring>
 #include <memory>
 #include <string>
-
-#include "mm/sim/mjcf_robot.h"
 
 namespace mm::sim {
 namespace {
@@ -19,18 +19,30 @@ std::string SixJointUrdf() {
   std::string s = "<robot name=\"six\"><link name=\"l0\"/>";
   for (int i = 1; i <= 6; ++i) {
     const std::string p = "l" + std::to_string(i - 1), c = "l" + std::to_string(i);
-    s += "<link name=\"" + c + "\"" + (i == 3 ? "/>" : "><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\"/></inertial></link>");
+    s += "<link name=\"" + c + "\"" +
+         (i == 3 ? "/>"
+                 : "><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" "
+                   "izz=\"0.01\"/></inertial></link>");
     s += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"" + p +
-         "\"/><child link=\"" + c + "\"/><origin xyz=\"0 0 0.1\" rpy=\"" + (i % 2 ? "1.5707963267948966" : "0") +
-         " 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" velocity=\"2\" effort=\"20\"/></joint>";
+         "\"/><child link=\"" + c + "\"/><origin xyz=\"0 0 0.1\" rpy=\"" +
+         (i % 2 ? "1.5707963267948966" : "0") +
+         " 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" velocity=\"2\" "
+         "effort=\"20\"/></joint>";
   }
-  s += "<link name=\"tool\"/><joint name=\"tj\" type=\"fixed\"><parent link=\"l6\"/><child link=\"tool\"/></joint>";
-  s += "<link name=\"ft\"><inertial><mass value=\"0.3\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\"/></inertial></link>"
-       "<joint name=\"ftj\" type=\"fixed\"><parent link=\"tool\"/><child link=\"ft\"/><origin xyz=\"0 0 0.01\"/></joint>";
-  s += "<link name=\"ft_frame\"/><joint name=\"ffj\" type=\"fixed\"><parent link=\"tool\"/><child link=\"ft_frame\"/><origin xyz=\"0 0 0.02\"/></joint>";
-  s += "<link name=\"foam\"><inertial><mass value=\"0.02\"/><inertia ixx=\"1e-6\" iyy=\"1e-6\" izz=\"1e-6\"/></inertial></link>"
-       "<joint name=\"foam_joint\" type=\"fixed\"><parent link=\"tool\"/><child link=\"foam\"/><origin xyz=\"0 0 0.2\"/></joint>";
-  s += "<link name=\"tip\"/><joint name=\"tipj\" type=\"fixed\"><parent link=\"tool\"/><child link=\"tip\"/><origin xyz=\"0 0 0.25\"/></joint>";
+  s += "<link name=\"tool\"/><joint name=\"tj\" type=\"fixed\"><parent link=\"l6\"/><child "
+       "link=\"tool\"/></joint>";
+  s += "<link name=\"ft\"><inertial><mass value=\"0.3\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" "
+       "izz=\"1e-4\"/></inertial></link>"
+       "<joint name=\"ftj\" type=\"fixed\"><parent link=\"tool\"/><child link=\"ft\"/><origin "
+       "xyz=\"0 0 0.01\"/></joint>";
+  s += "<link name=\"ft_frame\"/><joint name=\"ffj\" type=\"fixed\"><parent link=\"tool\"/><child "
+       "link=\"ft_frame\"/><origin xyz=\"0 0 0.02\"/></joint>";
+  s += "<link name=\"foam\"><inertial><mass value=\"0.02\"/><inertia ixx=\"1e-6\" iyy=\"1e-6\" "
+       "izz=\"1e-6\"/></inertial></link>"
+       "<joint name=\"foam_joint\" type=\"fixed\"><parent link=\"tool\"/><child "
+       "link=\"foam\"/><origin xyz=\"0 0 0.2\"/></joint>";
+  s += "<link name=\"tip\"/><joint name=\"tipj\" type=\"fixed\"><parent link=\"tool\"/><child "
+       "link=\"tip\"/><origin xyz=\"0 0 0.25\"/></joint>";
   return s + "</robot>";
 }
 

@@ -1,11 +1,11 @@
 // The URDF reader of the MJCF generator (mm/sim/mjcf_urdf.h): trees, origins and limits read
 // as written, and each fault named with its file and line.
+#include "mm/sim/mjcf_urdf.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "mm/sim/mjcf_urdf.h"
 
 namespace mm::sim {
 namespace {
@@ -13,14 +13,16 @@ namespace {
 using ::testing::HasSubstr;
 
 // A three-link chain; `joint2` is the second joint's element, to be replaced by the tests.
-std::string Urdf(const std::string& joint2 =
-                     "<joint name=\"j2\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
-                     "<axis xyz=\"0 0 2\"/><limit lower=\"-1\" upper=\"1\" velocity=\"0.5\"/></joint>") {
+std::string Urdf(
+    const std::string& joint2 =
+        "<joint name=\"j2\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<axis xyz=\"0 0 2\"/><limit lower=\"-1\" upper=\"1\" velocity=\"0.5\"/></joint>") {
   return "<robot name=\"r\">\n"
          "<link name=\"base\"/>\n"
          "<link name=\"a\"><inertial><origin xyz=\"0 0 0.1\"/><mass value=\"2\"/>"
          "<inertia ixx=\"1\" iyy=\"2\" izz=\"3\" ixy=\"0.1\"/></inertial>"
-         "<collision><geometry><cylinder radius=\"0.1\" length=\"0.4\"/></geometry></collision></link>\n"
+         "<collision><geometry><cylinder radius=\"0.1\" "
+         "length=\"0.4\"/></geometry></collision></link>\n"
          "<link name=\"b\"/>\n"
          "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/>"
          "<origin xyz=\"1 2 3\" rpy=\"0 0 1.5707963267948966\"/><axis xyz=\"0 0 1\"/>"
@@ -69,18 +71,24 @@ TEST(MjcfUrdf, PathBetweenUnrelatedLinksIsAnError) {
 }
 
 TEST(MjcfUrdf, UndefinedLinkNamesTheLine) {
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>")),
-              HasSubstr("r.urdf:6: joint 'j2' names link 'c', which is not defined"));
+  EXPECT_THAT(
+      Error(Urdf(
+          "<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>")),
+      HasSubstr("r.urdf:6: joint 'j2' names link 'c', which is not defined"));
 }
 
 TEST(MjcfUrdf, LoopIsRefused) {
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"b\"/></joint>")),
-              HasSubstr("closes a loop"));
+  EXPECT_THAT(
+      Error(Urdf(
+          "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"b\"/></joint>")),
+      HasSubstr("closes a loop"));
 }
 
 TEST(MjcfUrdf, TwoParentsAreRefused) {
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"fixed\"><parent link=\"base\"/><child link=\"a\"/></joint>")),
-              HasSubstr("r.urdf:6: link 'a' has two parent joints: 'j1' and 'j2'"));
+  EXPECT_THAT(
+      Error(Urdf(
+          "<joint name=\"j2\" type=\"fixed\"><parent link=\"base\"/><child link=\"a\"/></joint>")),
+      HasSubstr("r.urdf:6: link 'a' has two parent joints: 'j1' and 'j2'"));
 }
 
 TEST(MjcfUrdf, TwoRootsAreRefused) {
@@ -88,19 +96,24 @@ TEST(MjcfUrdf, TwoRootsAreRefused) {
 }
 
 TEST(MjcfUrdf, RevoluteWithoutLimitIsRefused) {
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>")),
-              HasSubstr("r.urdf:6: joint 'j2' (revolute) has no <limit"));
+  EXPECT_THAT(
+      Error(Urdf(
+          "<joint name=\"j2\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>")),
+      HasSubstr("r.urdf:6: joint 'j2' (revolute) has no <limit"));
 }
 
 TEST(MjcfUrdf, EmptyRangeAndBadNumbersAreRefused) {
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
-                         "<limit lower=\"1\" upper=\"1\" velocity=\"1\"/></joint>")),
-              HasSubstr("expected lower < upper"));
+  EXPECT_THAT(
+      Error(Urdf("<joint name=\"j2\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>"
+                 "<limit lower=\"1\" upper=\"1\" velocity=\"1\"/></joint>")),
+      HasSubstr("expected lower < upper"));
   EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>"
                          "<origin xyz=\"1 2\"/></joint>")),
               HasSubstr("r.urdf:6: <origin xyz=\"1 2\">: expected 3 finite numbers"));
-  EXPECT_THAT(Error(Urdf("<joint name=\"j2\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>")),
-              HasSubstr("type 'floating' is not one of"));
+  EXPECT_THAT(
+      Error(Urdf(
+          "<joint name=\"j2\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>")),
+      HasSubstr("type 'floating' is not one of"));
 }
 
 TEST(MjcfUrdf, MalformedXmlNamesTheLine) {

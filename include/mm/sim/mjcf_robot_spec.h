@@ -27,9 +27,12 @@ inline constexpr int kNumBaseTypes = 3;
 
 inline std::string_view ToString(BaseType t) {
   switch (t) {
-    case BaseType::kOmni: return "omni";
-    case BaseType::kDiffDrive: return "diff_drive";
-    case BaseType::kFixed: return "fixed";
+    case BaseType::kOmni:
+      return "omni";
+    case BaseType::kDiffDrive:
+      return "diff_drive";
+    case BaseType::kFixed:
+      return "fixed";
   }
   return "?";
 }
@@ -45,14 +48,14 @@ struct RobotBaseSpec {
   /// The footprint polygon in the base frame (m), counter-clockwise or clockwise.
   std::vector<Eigen::Vector2d> footprint;
   Eigen::Vector3d size_m = Eigen::Vector3d(0.96, 0.793, 0.288);  ///< chassis box L, W, H
-  double clearance_m = 0.018;  ///< chassis bottom above the floor
+  double clearance_m = 0.018;                                    ///< chassis bottom above the floor
   double mass_kg = 135.0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();                  ///< base frame
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();                   ///< base frame
   Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d(8.0, 11.3, 17.4);  ///< about the CoM, diagonal
-  double riser_radius_m = 0.0;  ///< a column from the deck to the arm mount; 0: none
+  double riser_radius_m = 0.0;             ///< a column from the deck to the arm mount; 0: none
   std::vector<double> velocity_limit;      ///< per base input: m/s, rad/s (hardware)
   std::vector<double> acceleration_limit;  ///< per base input: m/s^2, rad/s^2 (the actuation lag)
-  double track_m = 0.0;  ///< diff drive: the wheel track for v, wz -> wheel speeds
+  double track_m = 0.0;          ///< diff drive: the wheel track for v, wz -> wheel speeds
   double effort_limit = 1000.0;  ///< N, N m: the servo's force on each base joint
 };
 
@@ -79,7 +82,7 @@ struct RobotFtSpec {
 };
 
 struct RobotLidarSpec {
-  std::string frame;  ///< "": no lidar
+  std::string frame;                                ///< "": no lidar
   Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();  ///< in the base frame
   double yaw_rad = 0.0;
   double fov_deg = 270.0;
@@ -116,8 +119,8 @@ inline bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eige
     const Eigen::Vector2d ab = b - a;
     const Eigen::Vector2d ap = p - a;
     const double cross = ab.x() * ap.y() - ab.y() * ap.x();
-    const bool on_edge = std::abs(cross) <= 1e-12 * (1.0 + ab.squaredNorm()) &&
-                         ap.dot(p - b) <= 1e-12;
+    const bool on_edge =
+        std::abs(cross) <= 1e-12 * (1.0 + ab.squaredNorm()) && ap.dot(p - b) <= 1e-12;
     if (on_edge) return true;
     if ((a.y() > p.y()) != (b.y() > p.y()) &&
         p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
@@ -155,7 +158,8 @@ void Fields(A& a, RobotBaseSpec& b) {
   a.Number("riser_radius_m", &b.riser_radius_m,
            {kNonNegative, "m", "a column from the deck up to the arm mount; 0: none"});
   a.Numbers("velocity_limit", &b.velocity_limit,
-            {kPositive, "m/s, rad/s", "the hardware limit of each base input (omni: vx, vy, "
+            {kPositive, "m/s, rad/s",
+             "the hardware limit of each base input (omni: vx, vy, "
              "wz; diff_drive: v, wz; fixed: [])"});
   a.Numbers("acceleration_limit", &b.acceleration_limit,
             {kPositive, "m/s^2, rad/s^2",
@@ -200,7 +204,8 @@ void Fields(A& a, RobotToolSpec& t) {
   a.String("foam_link", &t.foam_link,
            "the compliant tip's URDF link (a slide along its z in the MJCF); \"\": rigid");
   a.Number("foam_stiffness_N_m", &t.foam_stiffness_N_m, {kPositive, "N/m", "the foam's stiffness"});
-  a.Number("foam_damping_N_s_m", &t.foam_damping_N_s_m, {kNonNegative, "N s/m", "the foam's damping"});
+  a.Number("foam_damping_N_s_m", &t.foam_damping_N_s_m,
+           {kNonNegative, "N s/m", "the foam's damping"});
   a.Number("foam_armature_kg", &t.foam_armature_kg,
            {kNonNegative, "kg", "added axial mass that keeps the foam's spring resolved"});
   a.template Vector<2>("foam_range_m", &t.foam_range_m,
@@ -225,9 +230,11 @@ void Fields(A& a, RobotFtSpec& f) {
 template <class A>
 void Fields(A& a, RobotLidarSpec& l) {
   a.String("frame", &l.frame, "the lidar's site name in the MJCF; \"\": no lidar");
-  a.template Vector<3>("xyz_m", &l.xyz_m, {control::kAny, "m", "the scan centre in the base frame"});
+  a.template Vector<3>("xyz_m", &l.xyz_m,
+                       {control::kAny, "m", "the scan centre in the base frame"});
   a.Number("yaw_rad", &l.yaw_rad, {control::kAny, "rad", "the scan's heading in the base frame"});
-  a.Number("fov_deg", &l.fov_deg, {control::Range{0.0, 360.0, true, false}, "deg", "field of view"});
+  a.Number("fov_deg", &l.fov_deg,
+           {control::Range{0.0, 360.0, true, false}, "deg", "field of view"});
   a.template Vector<2>("range_m", &l.range_m, {control::kPositive, "m", "[min, max] range"});
 }
 
@@ -244,11 +251,13 @@ void Fields(A& a, RobotSpec& r) {
   a.Path("curated_mjcf", &r.curated_mjcf,
          "a hand-written MJCF the testbed loads instead of the generated one; \"\": generate");
   a.Section("base", "The mobile base.", [&r](auto& s) { Fields(s, r.base); });
-  a.Section("arm", "The arm: its URDF and where it is mounted.", [&r](auto& s) { Fields(s, r.arm); });
+  a.Section("arm", "The arm: its URDF and where it is mounted.",
+            [&r](auto& s) { Fields(s, r.arm); });
   a.Section("tool", "The end effector.", [&r](auto& s) { Fields(s, r.tool); });
   a.Section("ft_sensor", "The wrist force/torque sensor.",
             [&r](auto& s) { Fields(s, r.ft_sensor); });
-  a.Section("lidar", "The planar laser scanner on the base.", [&r](auto& s) { Fields(s, r.lidar); });
+  a.Section("lidar", "The planar laser scanner on the base.",
+            [&r](auto& s) { Fields(s, r.lidar); });
   a.List("homes", &r.homes,
          {"homes", "a list of {name: ..., q: [...]}", "named arm configurations", 64, true},
          [](auto& s, ArmHome& h) { Fields(s, h); });

@@ -31,7 +31,7 @@ struct UrdfGeometry {
   Kind kind = kBox;
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< full extents
   double radius = 0.0;
-  double length = 0.0;                                 ///< the cylinder's full length
+  double length = 0.0;  ///< the cylinder's full length
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
 };
 

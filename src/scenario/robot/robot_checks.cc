@@ -59,8 +59,8 @@ void CheckMount(const RobotReader& r, const sim::RobotSpec& s, const UrdfTree& t
                                     "] (" + t.source + ")");
   }
   if ((X.linear() - R).norm() > 1e-9) {
-    r.FailAt("arm.mount_rpy_rad", "does not match the URDF's orientation of '" +
-                                      s.arm.base_link + "' in base_link (" + t.source + ")");
+    r.FailAt("arm.mount_rpy_rad", "does not match the URDF's orientation of '" + s.arm.base_link +
+                                      "' in base_link (" + t.source + ")");
   }
 }
 
@@ -89,8 +89,8 @@ void CheckHomes(const RobotReader& r, const sim::RobotSpec& s, const UrdfTree& t
       if (q[j] < joint.lower || q[j] > joint.upper) {
         r.FailAt(key + "[" + std::to_string(j) + "]",
                  "expected a value in [" + control::FormatNumber(joint.lower) + ", " +
-                     control::FormatNumber(joint.upper) + "] (joint '" + joint.name +
-                     "'), found " + control::FormatNumber(q[j]));
+                     control::FormatNumber(joint.upper) + "] (joint '" + joint.name + "'), found " +
+                     control::FormatNumber(q[j]));
       }
     }
   }
@@ -105,13 +105,15 @@ std::vector<int> CheckAgainstUrdf(const RobotReader& r, const sim::RobotSpec& s,
                                   "; links: " + t.LinkNames());
   }
   CheckLink(r, t, "tool.ee_frame", s.tool.ee_frame, s.arm.base_link);
-  if (!s.tool.foam_link.empty()) CheckLink(r, t, "tool.foam_link", s.tool.foam_link, s.arm.base_link);
+  if (!s.tool.foam_link.empty())
+    CheckLink(r, t, "tool.foam_link", s.tool.foam_link, s.arm.base_link);
   if (!s.ft_sensor.frame.empty()) {
     CheckLink(r, t, "ft_sensor.frame", s.ft_sensor.frame, s.arm.base_link);
     CheckLink(r, t, "ft_sensor.body", s.ft_sensor.body, s.arm.base_link);
     if (!t.links[t.FindLink(s.ft_sensor.body)].inertial.present) {
-      r.FailAt("ft_sensor.body", "link '" + s.ft_sensor.body + "' has no <inertial>: the "
-                                 "sensor's body needs a mass");
+      r.FailAt("ft_sensor.body", "link '" + s.ft_sensor.body +
+                                     "' has no <inertial>: the "
+                                     "sensor's body needs a mass");
     }
   }
   const std::vector<int> arm = sim::ArmJoints(s, t);
@@ -119,7 +121,8 @@ std::vector<int> CheckAgainstUrdf(const RobotReader& r, const sim::RobotSpec& s,
   if (arm.size() < kMinArmJoints) {
     r.FailAt("arm.urdf", "the chain from '" + s.arm.base_link + "' to '" + s.tool.ee_frame +
                              "' in " + t.source + " has " + std::to_string(arm.size()) +
-                             " movable joints [" + Names(t, arm) + "]; expected at least 6 "
+                             " movable joints [" + Names(t, arm) +
+                             "]; expected at least 6 "
                              "(the controller tracks a 6-D pose)");
   }
   CheckLimits(r, t, arm);

@@ -40,8 +40,8 @@ RobotFile Load(const std::string& yaml, const std::string& source, const std::st
   reader.Read(root, &robot.spec);
   // A robot is found by its folder's name: the two must agree.
   if (!folder.empty() && robot.spec.name != folder) {
-    reader.FailAt("name", "expected the folder's name '" + folder + "', found '" +
-                              robot.spec.name + "'");
+    reader.FailAt("name",
+                  "expected the folder's name '" + folder + "', found '" + robot.spec.name + "'");
   }
   try {
     robot.urdf = sim::ReadUrdfFile(robot.spec.arm.urdf);

@@ -43,7 +43,8 @@ class RobotDocWriter {
   template <int N>
   void VectorList(const char* k, std::vector<Eigen::Matrix<double, N, 1>>*, const ListSpec& l,
                   const VectorSpec& s) {
-    Put(k, "list of [x, y]", "at least 3, at most " + std::to_string(l.max_items), Unit(l.doc, s.unit));
+    Put(k, "list of [x, y]", "at least 3, at most " + std::to_string(l.max_items),
+        Unit(l.doc, s.unit));
   }
   template <typename F>
   void Section(const char* k, const char* doc, F fields) {
@@ -54,8 +55,7 @@ class RobotDocWriter {
   void List(const char* k, std::vector<T>*, const ListSpec& l, F item_fields) {
     Put(k, "list of maps", "at most " + std::to_string(l.max_items), l.doc);
     T item;
-    Nested((std::string(k) + "[]").c_str(), l.expected,
-           [&](auto& a) { item_fields(a, item); });
+    Nested((std::string(k) + "[]").c_str(), l.expected, [&](auto& a) { item_fields(a, item); });
   }
   template <typename F>
   void Rule(const char*, F) {}
@@ -74,8 +74,8 @@ class RobotDocWriter {
   void Put(const char* k, const std::string& type, const std::string& allowed,
            const std::string& doc) {
     const std::string path = ChildPath((*tables_)[index_].path, k);
-    const bool optional = std::find(kOptionalRobotKeys.begin(), kOptionalRobotKeys.end(),
-                                    path) != kOptionalRobotKeys.end();
+    const bool optional = std::find(kOptionalRobotKeys.begin(), kOptionalRobotKeys.end(), path) !=
+                          kOptionalRobotKeys.end();
     (*tables_)[index_].rows.push_back("| `" + std::string(k) + "` | " + type + " | " + allowed +
                                       " | " + (optional ? "no" : "yes") + " | " + doc + " |");
   }

@@ -7,9 +7,14 @@ namespace mm::scenario::detail {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kOptionalRobotKeys = {
-    "doc", "curated_mjcf", "base.riser_radius_m", "base.track_m", "base.effort_limit",
-    "ft_sensor", "lidar", "homes"};
+const std::vector<std::string> kOptionalRobotKeys = {"doc",
+                                                     "curated_mjcf",
+                                                     "base.riser_radius_m",
+                                                     "base.track_m",
+                                                     "base.effort_limit",
+                                                     "ft_sensor",
+                                                     "lidar",
+                                                     "homes"};
 
 void RobotReader::Read(const YAML::Node& root, sim::RobotSpec* out) {
   auto fields = [out](auto& a) { sim::Fields(a, *out); };
@@ -36,8 +41,8 @@ void RobotReader::Path(const char* key, std::string* out, const char*) {
   if (p.is_relative()) p = (dir_ / p).lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) {
-    r_.Fail(Value(), Here(), "expected an existing file, found " + Quote(file) + " (" +
-                                 p.string() + ")");
+    r_.Fail(Value(), Here(),
+            "expected an existing file, found " + Quote(file) + " (" + p.string() + ")");
   }
   *out = p.string();
 }
@@ -74,8 +79,10 @@ void RobotReader::RequireKeys(const YAML::Node& n, const std::string& path,
     }
     // A list item's keys are required whatever its index ("homes[2].q").
     r_.Fail(n, path.empty() ? std::string(k) : path,
-            "expected the key '" + std::string(k) + "', found none (a robot file gives every "
-            "key but " + Join(kOptionalRobotKeys) + ")");
+            "expected the key '" + std::string(k) +
+                "', found none (a robot file gives every "
+                "key but " +
+                Join(kOptionalRobotKeys) + ")");
   }
 }
 

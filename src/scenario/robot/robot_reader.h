@@ -22,17 +22,27 @@ struct RobotKeys {
   void String(const char* k, std::string*, const char*) { Add(k); }
   void Path(const char* k, std::string*, const char*) { Add(k); }
   template <typename E, typename C>
-  void Enum(const char* k, E*, const char*, const C&, const char*) { Add(k); }
+  void Enum(const char* k, E*, const char*, const C&, const char*) {
+    Add(k);
+  }
   template <int N>
-  void Vector(const char* k, Eigen::Matrix<double, N, 1>*, const VectorSpec&) { Add(k); }
+  void Vector(const char* k, Eigen::Matrix<double, N, 1>*, const VectorSpec&) {
+    Add(k);
+  }
   void Numbers(const char* k, std::vector<double>*, const VectorSpec&) { Add(k); }
   template <int N>
   void VectorList(const char* k, std::vector<Eigen::Matrix<double, N, 1>>*, const ListSpec&,
-                  const VectorSpec&) { Add(k); }
+                  const VectorSpec&) {
+    Add(k);
+  }
   template <typename F>
-  void Section(const char* k, const char*, F) { Add(k); }
+  void Section(const char* k, const char*, F) {
+    Add(k);
+  }
   template <typename T, typename F>
-  void List(const char* k, std::vector<T>*, const ListSpec&, F) { Add(k); }
+  void List(const char* k, std::vector<T>*, const ListSpec&, F) {
+    Add(k);
+  }
   template <typename F>
   void Rule(const char*, F) {}
 };

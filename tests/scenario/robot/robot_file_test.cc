@@ -1,6 +1,8 @@
 // Robot files (mm/scenario/robot/robot_file.h): the shipped robots load with their sizes, the
 // URDFs put the flange where the makers' tables do, and docs/robots.md holds the key tables the
 // declaration generates. The bad cases run through `mmsim robot check` (tests/cli).
+#include "mm/scenario/robot/robot_file.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,7 +10,6 @@
 #include <sstream>
 #include <string>
 
-#include "mm/scenario/robot/robot_file.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/mjcf_robot.h"
 
@@ -55,7 +56,8 @@ TEST(RobotFile, Ur10HomesAreTheScenarioLayers) {
 // FACTS W3.1: at q = 0 the UR5e's flange is at (-0.8172, -0.2329, 0.0628) in its Base frame.
 TEST(RobotFile, Ur5eFlangeAtZeroIsUrs) {
   const RobotFile r = LoadRobot("ur5e_ridgeback");
-  const Eigen::Vector3d p = Fk(r, "ur5e_base_link", "tool0", std::vector<double>(6, 0.0)).translation();
+  const Eigen::Vector3d p =
+      Fk(r, "ur5e_base_link", "tool0", std::vector<double>(6, 0.0)).translation();
   EXPECT_NEAR(p.x(), -0.8172, 1e-12);
   EXPECT_NEAR(p.y(), -0.2329, 1e-12);
   EXPECT_NEAR(p.z(), 0.0628, 1e-12);
@@ -67,7 +69,8 @@ TEST(RobotFile, PandaFlangeIsFrankas) {
   const Eigen::Isometry3d zero = Fk(r, "panda_link0", "panda_link8", std::vector<double>(7, 0.0));
   EXPECT_TRUE(zero.translation().isApprox(Eigen::Vector3d(0.088, 0, 0.926), 1e-12));
   EXPECT_NEAR(zero.linear()(2, 2), -1.0, 1e-12);  // z down
-  const Eigen::Vector3d ready = Fk(r, "panda_link0", "panda_link8", r.Home("ready").q).translation();
+  const Eigen::Vector3d ready =
+      Fk(r, "panda_link0", "panda_link8", r.Home("ready").q).translation();
   EXPECT_NEAR(ready.x(), 0.307, 5e-4);
   EXPECT_NEAR(ready.y(), 0.0, 1e-12);
   EXPECT_NEAR(ready.z(), 0.590, 5e-4);

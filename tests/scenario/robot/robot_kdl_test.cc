@@ -4,13 +4,13 @@
 // UR10, against mm::control's RobotModel, all to 1e-12. KDL is an independent implementation:
 // the test links it, the library never does.
 #include <gtest/gtest.h>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
 #include <mujoco/mujoco.h>
 
 #include <cstdio>
 #include <cstring>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 #include <memory>
 #include <random>
 #include <string>
@@ -39,7 +39,8 @@ KDL::Chain ChainTo(const sim::UrdfTree& t, const std::string& ee, std::vector<st
     const KDL::Frame F = ToKdl(j.origin);
     const KDL::Vector axis = F.M * KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z());
     KDL::Joint joint(j.name, KDL::Joint::None);
-    if (j.type == sim::UrdfJoint::kPrismatic) joint = KDL::Joint(j.name, F.p, axis, KDL::Joint::TransAxis);
+    if (j.type == sim::UrdfJoint::kPrismatic)
+      joint = KDL::Joint(j.name, F.p, axis, KDL::Joint::TransAxis);
     if (j.type == sim::UrdfJoint::kRevolute || j.type == sim::UrdfJoint::kContinuous) {
       joint = KDL::Joint(j.name, F.p, axis, KDL::Joint::RotAxis);
     }
@@ -71,7 +72,8 @@ struct Worst {
   void Pose(const KDL::Frame& F, const double* p, const double* R_rowmajor) {
     for (int r = 0; r < 3; ++r) {
       pose = std::max(pose, std::abs(F.p(r) - p[r]));
-      for (int c = 0; c < 3; ++c) pose = std::max(pose, std::abs(F.M(r, c) - R_rowmajor[3 * r + c]));
+      for (int c = 0; c < 3; ++c)
+        pose = std::max(pose, std::abs(F.M(r, c) - R_rowmajor[3 * r + c]));
     }
   }
 };
@@ -137,39 +139,39 @@ TEST(RobotKdl, NineJointUrdfChainsMatchRobotModel) {
     if (robot.n_q() != control::kNumJoints) continue;
     SCOPED_TRACE(name);
     ++checked;
-  std::vector<std::string> joints;
-  const KDL::Chain chain = ChainTo(robot.urdf, robot.spec.tool.ee_frame, &joints);
-  ASSERT_EQ(chain.getNrOfJoints(), static_cast<unsigned>(control::kNumJoints));
-  const control::RobotModel model =
-      control::RobotModel::FromUrdfFile(robot.spec.arm.urdf, robot.spec.tool.ee_frame);
-  for (int i = 0; i < control::kNumJoints; ++i) ASSERT_EQ(model.joints()[i].name, joints[i]);
-  KDL::ChainFkSolverPos_recursive fk(chain);
-  KDL::ChainJntToJacSolver jac(chain);
-  KDL::JntArray q(control::kNumJoints);
-  KDL::Jacobian J(control::kNumJoints);
-  control::KinematicsData data;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> pos(-5.0, 5.0), ang(-M_PI, M_PI);
-  Worst worst;
-  for (int trial = 0; trial < 1000; ++trial) {
-    control::Vector9d qv;
-    for (int i = 0; i < control::kNumJoints; ++i) q(i) = qv[i] = i < 2 ? pos(rng) : ang(rng);
-    KDL::Frame F;
-    ASSERT_GE(fk.JntToCart(q, F), 0);
-    ASSERT_GE(jac.JntToJac(q, J), 0);
-    control::ComputeKinematics(model, qv, &data);
-    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R = data.X_WE.q.toRotationMatrix();
-    worst.Pose(F, data.X_WE.p.data(), R.data());
-    for (int r = 0; r < 6; ++r) {
-      for (int i = 0; i < control::kNumJoints; ++i) {
-        worst.jac = std::max(worst.jac, std::abs(J(r, i) - data.J_WE(r, i)));
+    std::vector<std::string> joints;
+    const KDL::Chain chain = ChainTo(robot.urdf, robot.spec.tool.ee_frame, &joints);
+    ASSERT_EQ(chain.getNrOfJoints(), static_cast<unsigned>(control::kNumJoints));
+    const control::RobotModel model =
+        control::RobotModel::FromUrdfFile(robot.spec.arm.urdf, robot.spec.tool.ee_frame);
+    for (int i = 0; i < control::kNumJoints; ++i) ASSERT_EQ(model.joints()[i].name, joints[i]);
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    KDL::ChainJntToJacSolver jac(chain);
+    KDL::JntArray q(control::kNumJoints);
+    KDL::Jacobian J(control::kNumJoints);
+    control::KinematicsData data;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> pos(-5.0, 5.0), ang(-M_PI, M_PI);
+    Worst worst;
+    for (int trial = 0; trial < 1000; ++trial) {
+      control::Vector9d qv;
+      for (int i = 0; i < control::kNumJoints; ++i) q(i) = qv[i] = i < 2 ? pos(rng) : ang(rng);
+      KDL::Frame F;
+      ASSERT_GE(fk.JntToCart(q, F), 0);
+      ASSERT_GE(jac.JntToJac(q, J), 0);
+      control::ComputeKinematics(model, qv, &data);
+      const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R = data.X_WE.q.toRotationMatrix();
+      worst.Pose(F, data.X_WE.p.data(), R.data());
+      for (int r = 0; r < 6; ++r) {
+        for (int i = 0; i < control::kNumJoints; ++i) {
+          worst.jac = std::max(worst.jac, std::abs(J(r, i) - data.J_WE(r, i)));
+        }
       }
     }
-  }
-  EXPECT_LE(worst.pose, 1e-12);
-  EXPECT_LE(worst.jac, 1e-12);
-  std::printf("%s: KDL vs RobotModel worst pose %.3g, Jacobian %.3g\n", name.c_str(), worst.pose,
-              worst.jac);
+    EXPECT_LE(worst.pose, 1e-12);
+    EXPECT_LE(worst.jac, 1e-12);
+    std::printf("%s: KDL vs RobotModel worst pose %.3g, Jacobian %.3g\n", name.c_str(), worst.pose,
+                worst.jac);
   }
   EXPECT_EQ(checked, 3);  // ur10_ridgeback, ur5e_ridgeback, ur5e_husky
 }

@@ -78,7 +78,9 @@ TEST(RobotMjcf, Ur10MatchesTheCuratedModelAt1000Configurations) {
   for (int trial = 0; trial < 1000; ++trial) {
     for (int j = 0; j < cur->njnt; ++j) {
       const std::string name = mj_id2name(cur.get(), mjOBJ_JOINT, j);
-      const double v = name == "foam_joint" ? foam(rng) : name.rfind("base_", 0) == 0 && name != "base_yaw_joint" ? pos(rng) : ang(rng);
+      const double v = name == "foam_joint"                                      ? foam(rng)
+                       : name.rfind("base_", 0) == 0 && name != "base_yaw_joint" ? pos(rng)
+                                                                                 : ang(rng);
       dc->qpos[cur->jnt_qposadr[j]] = v;
       dg->qpos[gen->jnt_qposadr[Id(gen.get(), mjOBJ_JOINT, name)]] = v;
     }
@@ -86,22 +88,27 @@ TEST(RobotMjcf, Ur10MatchesTheCuratedModelAt1000Configurations) {
     mj_fwdPosition(cur.get(), dc.get());
     for (const std::string& s : sites) {
       const int sg = Id(gen.get(), mjOBJ_SITE, s), sc = Id(cur.get(), mjOBJ_SITE, s);
-      for (int k = 0; k < 3; ++k) worst_pose = std::max(worst_pose, std::abs(dg->site_xpos[3 * sg + k] - dc->site_xpos[3 * sc + k]));
-      for (int k = 0; k < 9; ++k) worst_pose = std::max(worst_pose, std::abs(dg->site_xmat[9 * sg + k] - dc->site_xmat[9 * sc + k]));
+      for (int k = 0; k < 3; ++k)
+        worst_pose =
+            std::max(worst_pose, std::abs(dg->site_xpos[3 * sg + k] - dc->site_xpos[3 * sc + k]));
+      for (int k = 0; k < 9; ++k)
+        worst_pose =
+            std::max(worst_pose, std::abs(dg->site_xmat[9 * sg + k] - dc->site_xmat[9 * sc + k]));
       mj_jacSite(gen.get(), dg.get(), jp_g.data(), jr_g.data(), sg);
       mj_jacSite(cur.get(), dc.get(), jp_c.data(), jr_c.data(), sc);
       for (int r = 0; r < 3; ++r) {
         for (int i = 0; i < cur->nv; ++i) {
           const int gi = r * gen->nv + dof_of[i], ci = r * cur->nv + i;
-          worst_jac = std::max({worst_jac, std::abs(jp_g[gi] - jp_c[ci]), std::abs(jr_g[gi] - jr_c[ci])});
+          worst_jac =
+              std::max({worst_jac, std::abs(jp_g[gi] - jp_c[ci]), std::abs(jr_g[gi] - jr_c[ci])});
         }
       }
     }
   }
   EXPECT_LE(worst_pose, 1e-12);
   EXPECT_LE(worst_jac, 1e-12);
-  std::printf("worst site pose difference %.3g, worst Jacobian entry difference %.3g\n",
-              worst_pose, worst_jac);
+  std::printf("worst site pose difference %.3g, worst Jacobian entry difference %.3g\n", worst_pose,
+              worst_jac);
 }
 
 TEST(RobotMjcf, Ur10KeepsTheCuratedMassesLimitsAndActuators) {
@@ -131,7 +138,8 @@ TEST(RobotMjcf, Ur10KeepsTheCuratedMassesLimitsAndActuators) {
   ASSERT_GE(ng, 0);
   ASSERT_EQ(gen->numeric_size[ng], cur->numeric_size[nc]);
   for (int i = 0; i < cur->numeric_size[nc]; ++i) {
-    EXPECT_EQ(gen->numeric_data[gen->numeric_adr[ng] + i], cur->numeric_data[cur->numeric_adr[nc] + i]);
+    EXPECT_EQ(gen->numeric_data[gen->numeric_adr[ng] + i],
+              cur->numeric_data[cur->numeric_adr[nc] + i]);
   }
   EXPECT_EQ(gen->nsensor, cur->nsensor);
 }

@@ -42,7 +42,8 @@ TEST(RobotTable1, GeneratedUr10MatchesTheCuratedModelWithin5Percent) {
   double worst = 0.0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     SCOPED_TRACE(names[i]);
-    for (const char* key : {"rms_pos_err_mm", "max_pos_err_mm", "rms_ori_err_rad", "max_ori_err_rad"}) {
+    for (const char* key :
+         {"rms_pos_err_mm", "max_pos_err_mm", "rms_ori_err_rad", "max_ori_err_rad"}) {
       const double curated = test::Get(m[2 * i], key), generated = test::Get(m[2 * i + 1], key);
       EXPECT_NEAR(generated, curated, 0.05 * curated) << key;
       worst = std::max(worst, std::abs(generated - curated) / curated);
