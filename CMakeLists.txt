@@ -101,6 +101,8 @@ if(MMSIM_BUILD_SIM AND MM_SIM_SOURCES)
   add_library(mm::sim ALIAS mm_sim)
   set_target_properties(mm_sim PROPERTIES EXPORT_NAME sim)
   target_link_libraries(mm_sim PUBLIC mm::control MuJoCo::MuJoCo)
+  # The MJCF generator reads URDFs with TinyXML (mjcf_urdf.h), which urdfdom brings.
+  target_link_libraries(mm_sim PRIVATE urdfdom::urdfdom_model)
   if(OSMesa_FOUND)
     target_link_libraries(mm_sim PRIVATE OSMesa::OSMesa)
     target_compile_definitions(mm_sim PUBLIC MMSIM_HAVE_RENDERER=1)
@@ -276,6 +278,11 @@ if(MMSIM_BUILD_TESTS)
   endif()
   if(MMSIM_HAVE_SCENARIO)
     mm_add_tests(scenario mm::scenario)
+    # The kinematics of every shipped robot against Orocos KDL (Debian: liborocos-kdl-dev),
+    # for the tests only: the library never links it.
+    find_package(orocos_kdl REQUIRED)
+    target_include_directories(robot_kdl_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(robot_kdl_test PRIVATE ${orocos_kdl_LIBRARIES})
   endif()
   if(MMSIM_HAVE_CLI)
     # CLI tests run the built mmsim binary (path in MMSIM_BINARY_DIR).

@@ -87,6 +87,8 @@ int Main(int argc, char** argv) {
       mm::cli::RegisterViewCommand(app),
       mm::cli::RegisterRosCommand(app),
       mm::cli::RegisterUpgradeCommand(app),
+      mm::cli::RegisterRobotsCommand(app),
+      mm::cli::RegisterRobotCommand(app),
   };
 
   try {
