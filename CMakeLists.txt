@@ -123,6 +123,8 @@ if(MMSIM_HAVE_SCENARIO AND MM_CLI_SOURCES)
   find_package(Threads REQUIRED)
   add_executable(mmsim ${MM_CLI_SOURCES})
   target_link_libraries(mmsim PRIVATE mm::scenario CLI11::CLI11 Threads::Threads)
+  # The overlay collector the videos share with the viewer (src/view/tick_overlay.h).
+  target_include_directories(mmsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   # The commit a study trial's manifest.json names (read at configure time: reconfigure after
   # a checkout; "unknown" outside a git checkout, e.g. a source package).
   execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

@@ -122,6 +122,7 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
   config.shadows = options_.shadows;
   config.shadow_size = options_.shadow_size;
   renderer_ = std::make_unique<sim::Renderer>(world.model(), config);
+  tick_.Reserve();
   sim::VideoConfig video;
   video.path = options_.path;
   video.width = options_.width;
@@ -132,27 +133,7 @@ void VideoObserver::OnStart(const scenario::Scenario& scenario, const sim::World
 }
 
 void VideoObserver::OnTick(const scenario::TickView& view) {
-  have_tick_ = true;
-  target_ = view.reference->pose.p;
-  force_ = view.measurement->w_ee.head<3>();
-  obstacles_.clear();
-  for (int i = 0; i < view.input->num_obstacles; ++i) {
-    const control::CircleObstacle& o = view.input->obstacles[i];
-    obstacles_.emplace_back(o.p_W.x(), o.p_W.y(), o.r);
-  }
-  // The latest scan's returns (every 4th beam), at the laser's height, for the overlay.
-  scan_points_.clear();
-  if (view.scan != nullptr && view.scan->sequence >= 0) {
-    const sim::LidarScan& scan = *view.scan;
-    const double z = view.world->LidarSitePosition().z();
-    for (int i = 0; i < scan.num_beams; i += 4) {
-      const double r = scan.ranges[static_cast<std::size_t>(i)];
-      if (!std::isfinite(r)) continue;
-      const double a = scan.sensor_pose_W.z() + scan.angle_min + i * scan.angle_increment;
-      scan_points_.emplace_back(scan.sensor_pose_W.x() + r * std::cos(a),
-                                scan.sensor_pose_W.y() + r * std::sin(a), z);
-    }
-  }
+  view::CollectTickOverlay(view, &tick_);
   // Frame k at t_k = k / fps, from the tick nearest to it.
   while (frames_ < total_frames_ && frames_ / options_.fps < view.t + 0.5 * dt_) {
     RenderFrame(frames_ / options_.fps);
@@ -179,15 +160,15 @@ void VideoObserver::RenderFrame(double t) {
   overlay.actual_path = ee_trail_;
   overlay.actual_path.push_back(ee);
   overlay.base_path = base_trail_;
-  overlay.obstacles = obstacles_;
-  overlay.points = scan_points_;
-  overlay.has_target = have_tick_;
-  overlay.target = target_;
-  overlay.has_force = have_tick_;
+  overlay.obstacles = tick_.obstacles;
+  overlay.points = tick_.scan_points;
+  overlay.has_target = tick_.have_tick;
+  overlay.target = tick_.target;
+  overlay.has_force = tick_.have_tick;
   overlay.force_origin = ee;
-  overlay.force = force_;
+  overlay.force = tick_.force;
   overlay.caption = name_ + "\nt\n|f|";
-  overlay.caption_values = "\n" + Format("%.2f s", t) + "\n" + Format("%.1f N", force_.norm());
+  overlay.caption_values = "\n" + Format("%.2f s", t) + "\n" + Format("%.1f N", tick_.force.norm());
 
   sim::SceneBounds bounds;
   bounds.lo = bounds_lo_;

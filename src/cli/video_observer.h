@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mm/scenario/experiment/runner.h"
+#include "view/tick_overlay.h"
 
 namespace mm::sim {
 class Renderer;
@@ -73,10 +74,9 @@ class VideoObserver : public scenario::RunObserver {
   long total_frames_ = 0, frames_ = 0;
   double render_s_ = 0.0, encode_s_ = 0.0;
   // What the overlay shows, updated every tick.
-  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_, obstacles_, scan_points_;
+  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_;
   Eigen::Vector3d bounds_lo_, bounds_hi_;
-  Eigen::Vector3d target_ = Eigen::Vector3d::Zero(), force_ = Eigen::Vector3d::Zero();
-  bool have_tick_ = false;
+  view::TickOverlay tick_;
 };
 
 }  // namespace mm::cli
