@@ -296,8 +296,22 @@ void Renderer::Render(const mjData* data, const CameraView& camera, const SceneO
                     &dropped_);
   }
 
+  for (const SceneOverlay::Line& l : overlay.lines) {
+    im.AddPolyline(l.points, l.width_px * px, l.rgba.data(), &dropped_);
+  }
+  for (const SceneOverlay::Arrow& a : overlay.arrows) {
+    im.AddConnector(mjGEOM_ARROW, a.width_m, a.from, a.to, a.rgba.data(), &dropped_);
+  }
+  for (const SceneOverlay::Ball& b : overlay.balls) {
+    im.AddShape(mjGEOM_SPHERE, Eigen::Vector3d::Constant(b.radius_m), b.p, b.rgba.data(),
+                &dropped_);
+  }
+
   const mjrRect viewport = {0, 0, config_.width, config_.height};
   mjr_render(viewport, &im.scene, &im.context);
+  for (const SceneOverlay::Figure& f : overlay.figures) {
+    mjr_figure(mjrRect{f.left, f.bottom, f.width, f.height}, f.figure, &im.context);
+  }
   if (!overlay.caption.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.caption.c_str(),
                 overlay.caption_values.empty() ? nullptr : overlay.caption_values.c_str(),

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mm/sim/renderer.h"
+#include "view/layers.h"
 #include "view/tick_state.h"
 
 namespace mm::view {
@@ -18,8 +19,11 @@ struct PanelStatus {
   bool paused = false;
   bool done = false;
   std::uint64_t active_faults = 0;  ///< bits of the scenario's faults active now
+  std::string fault_names;          ///< the active faults' types, "lidar_blackout, ..."
   std::string message;              ///< one line for the user ("" for none)
   bool help = false;                ///< F1: the keys instead of the values
+  LayerSet layers;                  ///< which overlays are on (for the help)
+  bool plots = false;
 };
 
 /// Fills overlay->caption and caption_values.

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "view/layers.h"
 #include "view/speed.h"
 
 namespace mm::view {
@@ -23,6 +24,7 @@ constexpr ActionName kActions[] = {
     {"screenshot", Action::kScreenshot, true}, {"report", Action::kReport, false},
     {"reload", Action::kReload, false},
     {"wait", Action::kWait, true},      {"quit", Action::kQuit, false},
+    {"overlay", Action::kOverlay, true},
 };
 
 std::string Choices() {
@@ -99,6 +101,15 @@ std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string&
         Speed::Parse(argument);
       } catch (const std::invalid_argument& error) {
         throw std::invalid_argument(where + error.what());
+      }
+      e.text = argument;
+    } else if (e.action == Action::kOverlay) {
+      if (argument != "plots") {
+        try {
+          LayerNamed(argument);
+        } catch (const std::invalid_argument& error) {
+          throw std::invalid_argument(where + error.what() + " or plots");
+        }
       }
       e.text = argument;
     } else {

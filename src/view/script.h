@@ -11,6 +11,7 @@
 //   reload                      read the scenario file again and restart (as F5)
 //   report                      print "view: t=... tick=... window=WxH" on stdout
 //   wait S                      let S wall seconds pass (the window keeps drawing)
+//   overlay NAME                switch an overlay (layers.h) or `plots` on or off, as its key
 //   quit                        close the window
 #pragma once
 
@@ -21,12 +22,14 @@
 namespace mm::view {
 
 struct ScriptEvent {
-  enum class Action { kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit };
+  enum class Action {
+    kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit, kOverlay
+  };
   double t_s = 0.0;  ///< +inf for `end`
   Action action = Action::kPause;
   long count = 0;        ///< kStep: ticks
   double seconds = 0.0;  ///< kWait: wall seconds
-  std::string text;      ///< kScreenshot: the path; kSpeed: the speed
+  std::string text;      ///< kScreenshot: the path; kSpeed: the speed; kOverlay: the name
   int line = 0;          ///< in the file, for messages
 };
 

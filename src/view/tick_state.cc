@@ -2,16 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mm/scenario/experiment/experiment.h"
 #include "mm/sim/world.h"
+#include "view/footprint_gap.h"
+#include "view/scene_layers.h"
 
 namespace mm::view {
 namespace {
 
 // A trail keeps a point only when it has moved this far (m), as the videos' do.
 constexpr double kTrailStep = 0.01;
-constexpr int kScanStride = 4;  // every 4th lidar beam, as the videos draw them
 
 void AppendTrail(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& p) {
   if (trail->empty() || (trail->back() - p).norm() >= kTrailStep) trail->push_back(p);
@@ -24,9 +26,10 @@ void TickState::Start(const scenario::Experiment& experiment) {
   desired_path_.clear();
   ee_trail_.clear();
   base_trail_.clear();
-  obstacles_.clear();
-  scan_points_.clear();
-  have_tick_ = false;
+  tick_.have_tick = false;
+  footprint_ = s.controller.obstacles;
+  manipulability_ref_ = 0.0;
+  plots_.Clear();
   // The desired path over the run, from the experiment's own reference.
   const int samples = std::clamp(static_cast<int>(s.duration_s / 0.02), 2, 1500);
   for (int i = 0; i <= samples; ++i) {
@@ -46,52 +49,58 @@ void TickState::Start(const scenario::Experiment& experiment) {
     const Eigen::Vector2d goal = s.controller.push.goal_xy_m;
     bounds_.Extend(Eigen::Vector3d(goal.x(), goal.y(), 0.0));
   }
-  obstacles_.reserve(64);
-  scan_points_.reserve(1024);
+  tick_.Reserve();
   ee_trail_.reserve(4096);
   base_trail_.reserve(4096);
 }
 
+// Inside the 125 Hz tick: copies and a fixed ring, no allocation.
 void TickState::OnTick(const scenario::TickView& view) {
-  have_tick_ = true;
-  target_ = view.reference->pose.p;
-  force_ = view.measurement->w_ee.head<3>();
+  CollectTickOverlay(view, &tick_);
   output_ = *view.output;
-  obstacles_.clear();
-  for (int i = 0; i < view.input->num_obstacles; ++i) {
-    const control::CircleObstacle& o = view.input->obstacles[i];
-    obstacles_.emplace_back(o.p_W.x(), o.p_W.y(), o.r);
+  base_ = view.input->q.head<3>();
+  desired_force_ = view.input->w_d.head<3>();
+  if (manipulability_ref_ <= 0.0) manipulability_ref_ = output_.manipulability;
+  base_clearance_m_ = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& o : tick_.obstacles) {
+    base_clearance_m_ = std::min(base_clearance_m_, NearestGap(footprint_, base_, o).gap_m);
   }
-  scan_points_.clear();
-  if (view.scan != nullptr && view.scan->sequence >= 0) {
-    const sim::LidarScan& scan = *view.scan;
-    const double z = view.world->LidarSitePosition().z();
-    for (int i = 0; i < scan.num_beams; i += kScanStride) {
-      const double r = scan.ranges[static_cast<std::size_t>(i)];
-      if (!std::isfinite(r)) continue;
-      const double a = scan.sensor_pose_W.z() + scan.angle_min + i * scan.angle_increment;
-      scan_points_.emplace_back(scan.sensor_pose_W.x() + r * std::cos(a),
-                                scan.sensor_pose_W.y() + r * std::sin(a), z);
-    }
-  }
+  PlotSample sample;
+  sample.t_s = view.t;
+  sample.ee_error_mm = 1e3 * output_.pose_error.head<3>().norm();
+  sample.force_N = tick_.force.norm();
+  sample.desired_force_N = desired_force_.norm();
+  sample.base_clearance_m = base_clearance_m_;
+  sample.arm_clearance_m = output_.min_arm_distance_m;
+  plots_.Record(sample);
 }
 
-void TickState::FillOverlay(const sim::World& world, sim::SceneOverlay* overlay) {
+void TickState::FillOverlay(const sim::World& world, const LayerSet& layers,
+                            sim::SceneOverlay* overlay) {
   const Eigen::Vector3d ee = world.TrueEePose().p;
   const Eigen::Vector3d base = world.TrueQ().head<3>();
   AppendTrail(&ee_trail_, ee);
   AppendTrail(&base_trail_, Eigen::Vector3d(base.x(), base.y(), 0.012));
-  overlay->desired_path = desired_path_;
-  overlay->actual_path = ee_trail_;
-  overlay->actual_path.push_back(ee);
-  overlay->base_path = base_trail_;
-  overlay->obstacles = obstacles_;
-  overlay->points = scan_points_;
-  overlay->has_target = have_tick_;
-  overlay->target = target_;
-  overlay->has_force = have_tick_;
-  overlay->force_origin = ee;
-  overlay->force = force_;
+  if (layers.on(Layer::kPaths)) {
+    overlay->desired_path = desired_path_;
+    overlay->actual_path = ee_trail_;
+    overlay->actual_path.push_back(ee);
+    overlay->base_path = base_trail_;
+  }
+  if (layers.on(Layer::kMemory)) overlay->obstacles = tick_.obstacles;
+  if (layers.on(Layer::kLidar)) overlay->points = tick_.scan_points;
+  overlay->has_target = tick_.have_tick;
+  overlay->target = tick_.target;
+  overlay->has_force = false;  // the forces layer draws it, where the tool does not hide it
+  LayerInputs in;
+  in.tick = &tick_;
+  in.output = &output_;
+  in.footprint = &footprint_;
+  in.base = base_;
+  in.ee = ee;
+  in.desired_force = desired_force_;
+  in.manipulability_ref = manipulability_ref_;
+  AddLayers(layers, in, overlay);
 }
 
 }  // namespace mm::view

@@ -11,6 +11,9 @@
 #include "mm/control/controller.h"
 #include "mm/scenario/experiment/runner.h"
 #include "mm/sim/renderer.h"
+#include "view/layers.h"
+#include "view/plots.h"
+#include "view/tick_overlay.h"
 
 namespace mm::scenario {
 class Experiment;
@@ -25,21 +28,31 @@ class TickState : public scenario::RunObserver {
   void Start(const scenario::Experiment& experiment);
   void OnTick(const scenario::TickView& view) override;
 
-  /// The overlay of the state after the last tick (`world`: the experiment's world now).
-  /// Appends to the trails: call once a frame.
-  void FillOverlay(const sim::World& world, sim::SceneOverlay* overlay);
+  /// The overlay of the state after the last tick (`world`: the experiment's world now),
+  /// the layers that are on. Appends to the trails: call once a frame.
+  void FillOverlay(const sim::World& world, const LayerSet& layers, sim::SceneOverlay* overlay);
   const sim::SceneBounds& bounds() const { return bounds_; }
 
-  bool have_tick() const { return have_tick_; }
+  bool have_tick() const { return tick_.have_tick; }
   const control::ControllerOutput& output() const { return output_; }
-  const Eigen::Vector3d& force() const { return force_; }
+  const Eigen::Vector3d& force() const { return tick_.force; }
+  const Eigen::Vector3d& desired_force() const { return desired_force_; }
+  /// m: the footprint's nearest obstacle this tick (+inf: none).
+  double base_clearance_m() const { return base_clearance_m_; }
+  /// The last seconds of the EE error, the force and the clearances.
+  Plots& plots() { return plots_; }
 
  private:
-  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_, obstacles_, scan_points_;
+  std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_;
   sim::SceneBounds bounds_;
-  Eigen::Vector3d target_ = Eigen::Vector3d::Zero(), force_ = Eigen::Vector3d::Zero();
+  TickOverlay tick_;
   control::ControllerOutput output_;
-  bool have_tick_ = false;
+  control::ObstacleDamperConfig footprint_;
+  Eigen::Vector3d base_ = Eigen::Vector3d::Zero();  // the controller's (x, y, yaw)
+  Eigen::Vector3d desired_force_ = Eigen::Vector3d::Zero();
+  double base_clearance_m_ = 0.0;
+  double manipulability_ref_ = 0.0;  // m(q) at the first tick
+  Plots plots_;
 };
 
 }  // namespace mm::view

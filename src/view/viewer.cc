@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "mm/scenario/experiment/experiment.h"
+#include "view/layers.h"
 #include "view/mouse_camera.h"
 #include "view/panel.h"
 #include "view/png.h"
@@ -28,6 +29,16 @@ double ThreadCpuSeconds() {
 constexpr double kFramePeriodS = 1.0 / 60.0;  // the most frames a second worth drawing
 constexpr double kIdleWaitS = 0.25;           // paused: wake this often at the least
 
+// "lidar_blackout, base_drift": the types of the scenario's faults active now.
+std::string FaultNames(const scenario::Scenario& s, std::uint64_t bits) {
+  std::string out;
+  for (std::size_t i = 0; i < s.faults.size() && i < 64; ++i) {
+    if (((bits >> i) & 1u) == 0 || !s.faults[i].has_type()) continue;
+    out += (out.empty() ? "" : ", ") + std::string(scenario::ToString(s.faults[i].type()));
+  }
+  return out;
+}
+
 }  // namespace
 
 // The state of one Run: the experiment on screen and what drives it.
@@ -43,6 +54,8 @@ struct Viewer::Loop {
   TickPacer pacer{0.008};
   bool paused = false, finished = false, quit = false;
   bool help = false;   // F1
+  LayerSet layers;     // the overlays on (keys 1..7)
+  bool plots = false;  // g
   bool saving = true;  // this run writes its outputs (the first one, until a reset or reload)
   long steps_left = 0;
   std::size_t next_event = 0;
@@ -132,7 +145,8 @@ struct Viewer::Loop {
     const double cpu_start = ThreadCpuSeconds();
     sim::SceneOverlay overlay;
     const sim::World& world = experiment->world();
-    state.FillOverlay(world, &overlay);
+    state.FillOverlay(world, layers, &overlay);
+    if (plots) state.plots().AddTo(options.width, options.height, &overlay);
     PanelStatus status;
     status.name = scenario.name;
     status.t_s = t();
@@ -141,6 +155,9 @@ struct Viewer::Loop {
     status.paused = paused || steps_left > 0;
     status.done = experiment->done();
     status.active_faults = experiment->active_faults();
+    status.fault_names = FaultNames(scenario, status.active_faults);
+    status.layers = layers;
+    status.plots = plots;
     status.message = message;
     status.help = help;
     FillPanel(status, state, &overlay);
@@ -189,6 +206,13 @@ struct Viewer::Loop {
                                         std::chrono::duration<double>(e.seconds));
         break;
       case Action::kQuit: quit = true; break;
+      case Action::kOverlay:
+        if (e.text == "plots") {
+          plots = !plots;
+        } else {
+          layers.Toggle(LayerNamed(e.text));
+        }
+        break;
     }
   }
 };
@@ -223,6 +247,12 @@ void Viewer::Loop::OnKey(Key key) {
     case Key::kCameraReset: mouse.Reset(); break;
     case Key::kHelp: help = !help; break;
     case Key::kQuit: quit = true; break;
+    case Key::kPlots: plots = !plots; break;
+    default: {
+      const int layer = static_cast<int>(key) - static_cast<int>(Key::kLayer);
+      if (layer >= 0 && layer < kNumLayers) layers.Toggle(static_cast<Layer>(layer));
+      break;
+    }
   }
 }
 

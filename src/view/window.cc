@@ -1,5 +1,7 @@
 #include "view/window.h"
 
+#include "view/layers.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -181,6 +183,9 @@ void Window::OnChar(GLFWwindow* w, unsigned int codepoint) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
   if (codepoint == '+' || codepoint == '=') self->keys_.push_back(Key::kFaster);
   if (codepoint == '-') self->keys_.push_back(Key::kSlower);
+  if (codepoint == 'g') self->keys_.push_back(Key::kPlots);
+  Layer layer = Layer::kPaths;
+  if (LayerOnKey(codepoint, &layer)) self->keys_.push_back(LayerKey(static_cast<int>(layer)));
 }
 
 void Window::OnCursor(GLFWwindow* w, double x, double y) {

@@ -26,7 +26,13 @@ class NoDisplayError : public std::runtime_error {
 /// WAYLAND_DISPLAY) is set. Cheap: call it before anything is written.
 void CheckDisplay();
 
-enum class Key { kPause, kStep, kReset, kReload, kFaster, kSlower, kScreenshot, kQuit, kCameraReset, kHelp };
+enum class Key {
+  kPause, kStep, kReset, kReload, kFaster, kSlower, kScreenshot, kQuit, kCameraReset, kHelp,
+  kPlots,
+  kLayer,  ///< kLayer + i toggles overlay i (layers.h); the kNumLayers values from here
+};
+/// The key that toggles `layer`.
+inline Key LayerKey(int layer) { return static_cast<Key>(static_cast<int>(Key::kLayer) + layer); }
 
 struct MouseDrag {
   double orbit_dx = 0.0, orbit_dy = 0.0;  ///< pixels moved with the left button held

@@ -44,6 +44,26 @@ TEST(Panel, MessageAndFaultsAndHelp) {
   mm::view::FillPanel(status, state, &overlay);
   EXPECT_THAT(overlay.caption, AllOf(HasSubstr("space"), HasSubstr("F5"), HasSubstr("backspace")));
   EXPECT_THAT(overlay.caption_values, AllOf(HasSubstr("pause / run"), HasSubstr("one control tick")));
+  // Every overlay with its key and whether it is on, and the plots.
+  EXPECT_THAT(overlay.caption_values,
+              AllOf(HasSubstr("footprint, d_s and d_i rings (off)"), HasSubstr("lidar returns (on)"),
+                    HasSubstr("manipulability bar (off)"), HasSubstr("plots: EE error")));
+  EXPECT_THAT(overlay.caption, AllOf(HasSubstr("\n4"), HasSubstr("\ng")));
+  status.layers.Toggle(mm::view::Layer::kFootprint);
+  mm::view::FillPanel(status, state, &overlay);
+  EXPECT_THAT(overlay.caption_values, HasSubstr("footprint, d_s and d_i rings (on)"));
+  EXPECT_EQ(std::count(overlay.caption.begin(), overlay.caption.end(), '\n'),
+            std::count(overlay.caption_values.begin(), overlay.caption_values.end(), '\n'));
+}
+
+TEST(Panel, NamesTheActiveFaults) {
+  mm::view::PanelStatus status;
+  status.active_faults = 0b1;
+  status.fault_names = "lidar_blackout";
+  mm::view::TickState state;
+  mm::sim::SceneOverlay overlay;
+  mm::view::FillPanel(status, state, &overlay);
+  EXPECT_THAT(overlay.caption_values, HasSubstr("1 active: lidar_blackout"));
 }
 
 }  // namespace

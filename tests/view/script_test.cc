@@ -56,6 +56,17 @@ TEST(Script, BadLinesNameFileLineAndChoices) {
   EXPECT_THAT(ErrorOf("2 pause\n1 resume\n"), AllOf(HasSubstr("s.txt:2:"), HasSubstr("before")));
   EXPECT_THAT(ErrorOf("end quit\n1 pause\n"), HasSubstr("s.txt:2:"));
   EXPECT_THAT(ErrorOf("1\n"), HasSubstr("expected TIME ACTION"));
+  EXPECT_THAT(ErrorOf("0 pause\n1 overlay rings\n"),
+              AllOf(HasSubstr("s.txt:2:"), HasSubstr("'rings'"), HasSubstr("footprint"),
+                    HasSubstr("plots")));
+}
+
+TEST(Script, OverlayTakesALayerOrPlots) {
+  const auto events = ParseScript("0 overlay footprint\n0 overlay plots\n", "s.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].action, Action::kOverlay);
+  EXPECT_EQ(events[0].text, "footprint");
+  EXPECT_EQ(events[1].text, "plots");
 }
 
 TEST(Script, MissingFileIsNamed) {

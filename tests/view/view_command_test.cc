@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -231,6 +232,146 @@ TEST_F(ViewTest, APausedWindowSleeps) {
                                         << wall << " s";
   ASSERT_TRUE(child->Wait(30.0));
   EXPECT_EQ(child->code(), 0) << child->Err();
+}
+
+namespace overlays {
+
+using Pixel = const std::uint8_t*;
+using Predicate = bool (*)(Pixel);
+
+// The pixels that differ between `with` and `without` (an overlay on and off, the same state
+// and camera) and have the overlay's colour in `with`: their count and centroid.
+struct Found {
+  int count = 0;
+  double x = 0.0, y = 0.0;  ///< centroid, as a fraction of the width and height
+};
+
+Found Changed(const ::mm::test::RgbImage& with, const ::mm::test::RgbImage& without,
+              Predicate colour) {
+  Found f;
+  for (int y = 0; y < with.height; ++y) {
+    for (int x = 0; x < with.width; ++x) {
+      const Pixel p = with.at(x, y), q = without.at(x, y);
+      const int diff = std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]);
+      if (diff < 60 || !colour(p)) continue;
+      ++f.count;
+      f.x += x;
+      f.y += y;
+    }
+  }
+  if (f.count > 0) {
+    f.x /= f.count * static_cast<double>(with.width);
+    f.y /= f.count * static_cast<double>(with.height);
+  }
+  return f;
+}
+
+// The colours of src/view/scene_layers.cc and src/sim/renderer.cc as llvmpipe shades them.
+bool Violet(Pixel p) { return p[2] >= 200 && p[0] >= 100 && p[0] <= 190 && p[1] <= 130; }
+bool Yellow(Pixel p) { return p[0] >= 200 && p[1] >= 190 && p[2] <= 60; }
+bool Lime(Pixel p) { return p[1] >= 200 && p[0] >= 70 && p[0] <= 170 && p[2] <= 60; }
+bool Teal(Pixel p) { return p[0] <= 40 && p[1] >= 100 && p[2] >= 80 && p[1] >= p[2]; }
+bool Orange(Pixel p) { return p[0] >= 200 && p[1] >= 100 && p[1] <= 180 && p[2] <= 80; }
+bool Red(Pixel p) { return p[0] >= 120 && p[1] <= 70 && p[2] <= 70; }
+bool Magenta(Pixel p) { return p[0] >= 180 && p[1] <= 80 && p[2] >= 150; }
+bool Cyan(Pixel p) { return p[0] <= 60 && p[1] >= 170 && p[2] >= 190; }
+bool PlotBlue(Pixel p) { return p[0] <= 80 && p[1] >= 80 && p[1] <= 150 && p[2] >= 200; }
+
+}  // namespace overlays
+
+// Each overlay, toggled by its script name (as by its key) at one paused moment, adds its own
+// colour where it belongs; switching it off again takes it away.
+TEST_F(ViewTest, EachOverlayShowsItsColourWhereExpected) {
+  using namespace overlays;
+  const auto r = View(
+      "4 pause\n4 screenshot base.png\n"
+      "4 overlay footprint\n4 screenshot footprint.png\n4 overlay footprint\n"
+      "4 overlay manipulability\n4 screenshot manip.png\n4 overlay manipulability\n"
+      "4 overlay paths\n4 screenshot nopaths.png\n4 overlay paths\n"
+      "4 overlay lidar\n4 screenshot nolidar.png\n4 overlay lidar\n"
+      "4 overlay plots\n4 screenshot plots.png\n4 overlay plots\n"
+      "4 screenshot again.png\n4 quit\n",
+      "--size 960x540 --speed max");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto read = [&](const char* name) {
+    auto image = ::mm::test::ReadPng((dir_ / name).string());
+    EXPECT_EQ(image.error, "") << name;
+    return image;
+  };
+  const auto base = read("base.png");
+  ASSERT_EQ(base.width, 960);
+  // The footprint's d_i ring (violet, 1.5 m across) and d_s ring (yellow) around the base,
+  // which the follow camera has below the image's centre.
+  const auto footprint = read("footprint.png");
+  const Found violet = Changed(footprint, base, Violet);
+  EXPECT_GT(violet.count, 1000);
+  EXPECT_GT(violet.y, 0.5);
+  EXPECT_GT(Changed(footprint, base, Yellow).count, 200);
+  // The manipulability bar (teal) above the EE: in the upper half, right of the centre.
+  const Found teal = Changed(read("manip.png"), base, Teal);
+  EXPECT_GT(teal.count, 100);
+  EXPECT_LT(teal.y, 0.6);
+  EXPECT_GT(teal.x, 0.5);
+  // The desired path (orange) and the lidar returns (red) go when switched off.
+  EXPECT_GT(Changed(base, read("nopaths.png"), Orange).count, 300);
+  const Found red = Changed(base, read("nolidar.png"), Red);
+  EXPECT_GT(red.count, 50);
+  EXPECT_GT(red.y, 0.5);
+  // The plots in the right-hand quarter, with the EE error's blue line.
+  const auto plots = read("plots.png");
+  const Found plot_line = Changed(plots, base, PlotBlue);
+  EXPECT_GT(plot_line.count, 100);
+  EXPECT_GT(plot_line.x, 0.75);
+  EXPECT_LT(plot_line.y, 0.25);
+  // Off again: the picture it started from.
+  EXPECT_EQ(read("again.png").rgb, base.rgb);
+}
+
+// From above, at the first gate: the damper rows (lime) between the footprint and the posts.
+TEST_F(ViewTest, DamperOverlayShowsTheActiveRows) {
+  using namespace overlays;
+  const auto r = View("4 pause\n4 screenshot base.png\n4 overlay dampers\n4 screenshot d.png\n"
+                      "4 quit\n",
+                      "--size 960x540 --speed max --camera top");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto base = ::mm::test::ReadPng((dir_ / "base.png").string());
+  const auto dampers = ::mm::test::ReadPng((dir_ / "d.png").string());
+  ASSERT_EQ(dampers.error, "");
+  EXPECT_GT(Changed(dampers, base, Lime).count, 20);
+}
+
+// Pushing the barrel: the measured force's arrow (magenta) is drawn where the camera sees it,
+// not inside the tool or the barrel.
+TEST_F(ViewTest, ForceArrowIsVisibleWhilePushing) {
+  using namespace overlays;
+  const std::string script =
+      Write("script.txt", "6 pause\n6 screenshot f.png\n6 overlay forces\n6 screenshot n.png\n6 quit\n");
+  const auto r = Mmsim("view '" + (source_ / "scenarios/paper/fig11_pushing.yaml").string() +
+                           "' --script '" + script + "' --exit-after 120 --size 960x540 --speed max",
+                       server_->shell_env());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto with = ::mm::test::ReadPng((dir_ / "f.png").string());
+  const auto without = ::mm::test::ReadPng((dir_ / "n.png").string());
+  ASSERT_EQ(with.error, "");
+  const Found magenta = Changed(with, without, Magenta);
+  EXPECT_GT(magenta.count, 100);
+  EXPECT_GT(magenta.x, 0.5);  // at the EE, right of the base
+}
+
+// A post crossing in front of the robot: its tracked velocity (cyan) is drawn.
+TEST_F(ViewTest, MemoryOverlayShowsTrackedVelocities) {
+  using namespace overlays;
+  const std::string script =
+      Write("script.txt", "8 pause\n8 screenshot m.png\n8 overlay memory\n8 screenshot n.png\n8 quit\n");
+  const auto r = Mmsim("view '" + (source_ / "scenarios/moving/crossing.yaml").string() +
+                           "' --script '" + script +
+                           "' --exit-after 120 --size 960x540 --speed max --camera top",
+                       server_->shell_env());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto with = ::mm::test::ReadPng((dir_ / "m.png").string());
+  const auto without = ::mm::test::ReadPng((dir_ / "n.png").string());
+  ASSERT_EQ(with.error, "");
+  EXPECT_GT(Changed(with, without, Cyan).count, 20);
 }
 
 }  // namespace

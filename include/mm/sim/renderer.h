@@ -14,6 +14,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -81,6 +82,32 @@ struct SceneOverlay {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();         ///< N, drawn at force_scale m/N
   double force_scale = 0.01;                               ///< m per N (40 N: a 0.4 m arrow)
   double min_force = 2.0;      ///< N; smaller forces (sensor noise) are not drawn
+  /// Further shapes, each in its own colour (RGBA in 0..1): the viewer's overlays.
+  struct Line {
+    std::vector<Eigen::Vector3d> points;  ///< a polyline
+    std::array<float, 4> rgba{};
+    double width_px = 2.0;
+  };
+  struct Arrow {
+    Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+    std::array<float, 4> rgba{};
+    double width_m = 0.02;
+  };
+  struct Ball {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    double radius_m = 0.02;
+    std::array<float, 4> rgba{};
+  };
+  std::vector<Line> lines;
+  std::vector<Arrow> arrows;
+  std::vector<Ball> balls;
+  /// 2-D plots drawn over the picture after the scene, each in its rectangle (pixels, from
+  /// the bottom left). Not owned; mjr_figure takes them non-const.
+  struct Figure {
+    mjvFigure* figure = nullptr;
+    int left = 0, bottom = 0, width = 0, height = 0;
+  };
+  std::vector<Figure> figures;
   std::string caption;         ///< top-left text, lines separated by '\n' ("" for none)
   std::string caption_values;  ///< its right-hand column, lines matching `caption`
 };
