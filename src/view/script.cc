@@ -24,7 +24,7 @@ constexpr ActionName kActions[] = {
     {"screenshot", Action::kScreenshot, true}, {"report", Action::kReport, false},
     {"reload", Action::kReload, false},
     {"wait", Action::kWait, true},      {"quit", Action::kQuit, false},
-    {"overlay", Action::kOverlay, true},
+    {"overlay", Action::kOverlay, true}, {"drag", Action::kDrag, true},
 };
 
 std::string Choices() {
@@ -44,6 +44,67 @@ double Number(const std::string& token) {
   }
 }
 
+// "X Y Z over S" after `drag`.
+void ParseDrag(std::istringstream* words, const std::string& where, ScriptEvent* e) {
+  std::string x, y, z, over, seconds, extra;
+  const std::string expected = "drag: expected 'drag X Y Z over S' (m, m, m, simulated s)";
+  if (!(*words >> x >> y >> z >> over >> seconds) || over != "over") {
+    throw std::invalid_argument(where + expected);
+  }
+  if (*words >> extra) throw std::invalid_argument(where + "unexpected '" + extra + "' after 'drag'");
+  const double values[4] = {Number(x), Number(y), Number(z), Number(seconds)};
+  for (const double v : values) {
+    if (!std::isfinite(v)) throw std::invalid_argument(where + expected);
+  }
+  if (values[3] < 0.0 || values[3] > 3600.0) {
+    throw std::invalid_argument(where + "drag over '" + seconds + "': expected 0..3600 seconds");
+  }
+  for (int i = 0; i < 3; ++i) e->point[i] = values[i];
+  e->seconds = values[3];
+}
+
+// The argument of `name` (the rest of the line after it), checked, into e.
+void ParseArgument(std::istringstream* words, const std::string& where, const std::string& name,
+                   bool takes_argument, ScriptEvent* e) {
+  std::string argument, extra;
+  if (takes_argument && !(*words >> argument)) {
+    throw std::invalid_argument(where + "'" + name + "' needs an argument");
+  }
+  if (*words >> extra) {
+    throw std::invalid_argument(where + "unexpected '" + extra + "' after '" + name + "'");
+  }
+  if (e->action == Action::kStep) {
+    const double n = Number(argument);
+    if (!(n >= 1.0) || n != std::floor(n) || n > 1e9) {
+      throw std::invalid_argument(where + "step '" + argument + "': expected a whole number >= 1");
+    }
+    e->count = static_cast<long>(n);
+  } else if (e->action == Action::kWait) {
+    e->seconds = Number(argument);
+    if (!(e->seconds >= 0.0) || e->seconds > 3600.0) {
+      throw std::invalid_argument(where + "wait '" + argument + "': expected 0..3600 seconds");
+    }
+  } else if (e->action == Action::kSpeed) {
+    try {
+      Speed::Parse(argument);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(where + error.what());
+    }
+    e->text = argument;
+  } else if (e->action == Action::kOverlay) {
+    if (argument != "plots") {
+      try {
+        LayerNamed(argument);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(where + error.what() + " or plots");
+      }
+    }
+    e->text = argument;
+  } else {
+    e->text = argument;
+  }
+}
+
 }  // namespace
 
 std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string& source) {
@@ -56,7 +117,7 @@ std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string&
     const std::string where = source + ":" + std::to_string(line) + ": ";
     if (const auto hash = raw.find('#'); hash != std::string::npos) raw.erase(hash);
     std::istringstream words(raw);
-    std::string time, name, argument, extra;
+    std::string time, name;
     if (!(words >> time)) continue;  // blank or comment
     if (!(words >> name)) throw std::invalid_argument(where + "expected TIME ACTION, found '" + time + "'");
     ScriptEvent e;
@@ -79,41 +140,10 @@ std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string&
                                   Choices() + "]");
     }
     e.action = found->action;
-    if (found->takes_argument && !(words >> argument)) {
-      throw std::invalid_argument(where + "'" + name + "' needs an argument");
-    }
-    if (words >> extra) {
-      throw std::invalid_argument(where + "unexpected '" + extra + "' after '" + name + "'");
-    }
-    if (e.action == Action::kStep) {
-      const double n = Number(argument);
-      if (!(n >= 1.0) || n != std::floor(n) || n > 1e9) {
-        throw std::invalid_argument(where + "step '" + argument + "': expected a whole number >= 1");
-      }
-      e.count = static_cast<long>(n);
-    } else if (e.action == Action::kWait) {
-      e.seconds = Number(argument);
-      if (!(e.seconds >= 0.0) || e.seconds > 3600.0) {
-        throw std::invalid_argument(where + "wait '" + argument + "': expected 0..3600 seconds");
-      }
-    } else if (e.action == Action::kSpeed) {
-      try {
-        Speed::Parse(argument);
-      } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument(where + error.what());
-      }
-      e.text = argument;
-    } else if (e.action == Action::kOverlay) {
-      if (argument != "plots") {
-        try {
-          LayerNamed(argument);
-        } catch (const std::invalid_argument& error) {
-          throw std::invalid_argument(where + error.what() + " or plots");
-        }
-      }
-      e.text = argument;
+    if (e.action == Action::kDrag) {
+      ParseDrag(&words, where, &e);
     } else {
-      e.text = argument;
+      ParseArgument(&words, where, name, found->takes_argument, &e);
     }
     if (!events.empty() && e.t_s < events.back().t_s) {
       throw std::invalid_argument(where + "time " + time + " is before the previous event's");

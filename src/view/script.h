@@ -12,6 +12,8 @@
 //   report                      print "view: t=... tick=... window=WxH" on stdout
 //   wait S                      let S wall seconds pass (the window keeps drawing)
 //   overlay NAME                switch an overlay (layers.h) or `plots` on or off, as its key
+//   drag X Y Z over S           move the EE target to (X, Y, Z) (m, world) in S simulated
+//                               seconds, then hold it there (teleop.h)
 //   quit                        close the window
 #pragma once
 
@@ -23,12 +25,14 @@ namespace mm::view {
 
 struct ScriptEvent {
   enum class Action {
-    kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit, kOverlay
+    kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit, kOverlay,
+    kDrag
   };
   double t_s = 0.0;  ///< +inf for `end`
   Action action = Action::kPause;
   long count = 0;        ///< kStep: ticks
-  double seconds = 0.0;  ///< kWait: wall seconds
+  double seconds = 0.0;  ///< kWait: wall seconds; kDrag: simulated seconds
+  double point[3] = {0.0, 0.0, 0.0};  ///< kDrag: where to, m, world
   std::string text;      ///< kScreenshot: the path; kSpeed: the speed; kOverlay: the name
   int line = 0;          ///< in the file, for messages
 };

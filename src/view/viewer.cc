@@ -11,6 +11,7 @@
 #include "view/mouse_camera.h"
 #include "view/panel.h"
 #include "view/png.h"
+#include "view/teleop.h"
 #include "view/tick_state.h"
 #include "view/window.h"
 
@@ -55,6 +56,7 @@ struct Viewer::Loop {
   bool paused = false, finished = false, quit = false;
   bool help = false;   // F1
   LayerSet layers;     // the overlays on (keys 1..7)
+  Teleop teleop;       // shift / ctrl + left drag, a script's drag
   bool plots = false;  // g
   bool saving = true;  // this run writes its outputs (the first one, until a reset or reload)
   long steps_left = 0;
@@ -77,6 +79,7 @@ struct Viewer::Loop {
     experiment.reset();  // its unfinished output files go with it
     experiment = std::make_unique<scenario::Experiment>(scenario, out_dir);
     state.Start(*experiment);
+    teleop.Reset();
     pacer = TickPacer(experiment->dt());
     finished = false;
     steps_left = 0;
@@ -103,6 +106,7 @@ struct Viewer::Loop {
       experiment = std::move(fresh_experiment);
       renderer = std::move(fresh_renderer);
       state.Start(*experiment);
+      teleop.Reset();
       pacer = TickPacer(experiment->dt());
       finished = false;
       steps_left = 0;
@@ -131,7 +135,11 @@ struct Viewer::Loop {
   // One control tick; the end of the run commits its outputs.
   void Tick(const std::function<void(const scenario::RunSummary&)>& on_finish) {
     if (experiment->done()) return;
-    experiment->Tick(&state);
+    if (teleop.active()) {
+      teleop.Tick(*experiment, &state);
+    } else {
+      experiment->Tick(&state);
+    }
     if (experiment->done() && !finished) {
       finished = true;
       const scenario::RunSummary summary = experiment->Finish();
@@ -140,12 +148,40 @@ struct Viewer::Loop {
     }
   }
 
+  sim::CameraView Camera() {
+    const sim::World& world = experiment->world();
+    const sim::CameraView preset =
+        sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
+                           static_cast<double>(options.width) / options.height);
+    return mouse.Adjust(preset);
+  }
+
+  // The first drag of the target takes the run over from its trajectory (teleop.h).
+  void BeginTeleop() {
+    if (teleop.active()) return;
+    teleop.Begin(*experiment);
+    saving = false;
+    message = "teleoperated (this run is not saved)";
+  }
+
+  // Shift / ctrl + left drag: the target moves in the plane of view / turns.
+  void DragTarget(const MouseDrag& drag) {
+    BeginTeleop();
+    sim::CameraView camera = Camera();
+    if (camera.kind != sim::CameraView::Kind::kFree) camera = sim::CameraView();
+    const double fovy = experiment->world().model()->vis.global.fovy;
+    teleop.Nudge(ViewPlaneMove(camera, fovy, options.height, camera.distance, drag.move_dx,
+                               drag.move_dy),
+                 ViewPlaneTurn(camera, drag.turn_dx, drag.turn_dy));
+  }
+
   // `shown`: also read back what the window shows.
   void Draw(std::vector<std::uint8_t>* shown = nullptr) {
     const double cpu_start = ThreadCpuSeconds();
     sim::SceneOverlay overlay;
     const sim::World& world = experiment->world();
     state.FillOverlay(world, layers, &overlay);
+    if (teleop.active()) overlay.target = teleop.target().p;
     if (plots) state.plots().AddTo(options.width, options.height, &overlay);
     PanelStatus status;
     status.name = scenario.name;
@@ -161,10 +197,7 @@ struct Viewer::Loop {
     status.message = message;
     status.help = help;
     FillPanel(status, state, &overlay);
-    const sim::CameraView preset =
-        sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
-                           static_cast<double>(options.width) / options.height);
-    renderer->Render(world.data(), mouse.Adjust(preset), overlay);
+    renderer->Render(world.data(), Camera(), overlay);
     window.Present(renderer->rgb().data(), shown);
     ++frames;
     draw_cpu_s += ThreadCpuSeconds() - cpu_start;
@@ -183,11 +216,14 @@ struct Viewer::Loop {
     int w = 0, h = 0;
     window.Size(&w, &h);
     const double wall = Since(started);
+    const Eigen::Vector3d ee = experiment->world().TrueEePose().p;
+    const double target_err_mm = teleop.active() ? 1e3 * (ee - teleop.target().p).norm() : -1.0;
     std::printf("view: t=%.3f tick=%ld window=%dx%d %s frames=%ld wall=%.2f fps=%.1f "
-                "draw_cpu_ms=%.1f duration=%g message=\"%s\"\n",
+                "draw_cpu_ms=%.1f duration=%g ee=%.4f,%.4f,%.4f target_err_mm=%.2f "
+                "message=\"%s\"\n",
                 t(), experiment->tick(), w, h, paused ? "paused" : "running", frames, wall,
                 wall > 0 ? frames / wall : 0.0, frames > 0 ? 1e3 * draw_cpu_s / frames : 0.0,
-                scenario.duration_s, message.c_str());
+                scenario.duration_s, ee.x(), ee.y(), ee.z(), target_err_mm, message.c_str());
     std::fflush(stdout);
   }
 
@@ -206,6 +242,10 @@ struct Viewer::Loop {
                                         std::chrono::duration<double>(e.seconds));
         break;
       case Action::kQuit: quit = true; break;
+      case Action::kDrag:
+        BeginTeleop();
+        teleop.DragTo(Eigen::Vector3d(e.point[0], e.point[1], e.point[2]), e.seconds, t());
+        break;
       case Action::kOverlay:
         if (e.text == "plots") {
           plots = !plots;
@@ -316,10 +356,9 @@ long Viewer::Run(const std::string& out_dir,
       dirty = true;
     }
     const MouseDrag drag = window_->TakeMouse();
-    if (drag.any()) {
-      loop.mouse.Apply(drag, options_.height);
-      dirty = true;
-    }
+    if (drag.camera()) loop.mouse.Apply(drag, options_.height);
+    if (drag.target()) loop.DragTarget(drag);
+    if (drag.any()) dirty = true;
     while (!loop.quit && loop.steps_left == 0 && loop.EventDue()) {
       loop.Fire(options_.script[loop.next_event++]);
       dirty = true;

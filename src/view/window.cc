@@ -192,7 +192,16 @@ void Window::OnCursor(GLFWwindow* w, double x, double y) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
   if (self->have_cursor_) {
     const double dx = x - self->last_x_, dy = y - self->last_y_;
-    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+    const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS; };
+    const bool shift = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT);
+    const bool ctrl = held(GLFW_KEY_LEFT_CONTROL) || held(GLFW_KEY_RIGHT_CONTROL);
+    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && ctrl) {
+      self->mouse_.turn_dx += dx;
+      self->mouse_.turn_dy += dy;
+    } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && shift) {
+      self->mouse_.move_dx += dx;
+      self->mouse_.move_dy += dy;
+    } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
       self->mouse_.orbit_dx += dx;
       self->mouse_.orbit_dy += dy;
     } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||

@@ -38,7 +38,11 @@ struct MouseDrag {
   double orbit_dx = 0.0, orbit_dy = 0.0;  ///< pixels moved with the left button held
   double pan_dx = 0.0, pan_dy = 0.0;      ///< pixels moved with the right button held
   double zoom = 0.0;  ///< scroll steps (+: closer)
-  bool any() const { return orbit_dx != 0 || orbit_dy != 0 || pan_dx != 0 || pan_dy != 0 || zoom != 0; }
+  double move_dx = 0.0, move_dy = 0.0;  ///< shift + left button: the EE target moves
+  double turn_dx = 0.0, turn_dy = 0.0;  ///< ctrl + left button: the EE target turns
+  bool camera() const { return orbit_dx != 0 || orbit_dy != 0 || pan_dx != 0 || pan_dy != 0 || zoom != 0; }
+  bool target() const { return move_dx != 0 || move_dy != 0 || turn_dx != 0 || turn_dy != 0; }
+  bool any() const { return camera() || target(); }
 };
 
 class Window {

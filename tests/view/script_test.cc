@@ -61,6 +61,19 @@ TEST(Script, BadLinesNameFileLineAndChoices) {
                     HasSubstr("plots")));
 }
 
+TEST(Script, DragTakesAPointAndSeconds) {
+  const auto events = ParseScript("1 drag -0.9 0.3 0.85 over 1.5\n", "s.txt");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].action, Action::kDrag);
+  EXPECT_DOUBLE_EQ(events[0].point[0], -0.9);
+  EXPECT_DOUBLE_EQ(events[0].point[2], 0.85);
+  EXPECT_DOUBLE_EQ(events[0].seconds, 1.5);
+  EXPECT_THAT(ErrorOf("1 drag 1 2 over 1\n"), AllOf(HasSubstr("s.txt:1:"), HasSubstr("X Y Z over S")));
+  EXPECT_THAT(ErrorOf("1 drag 1 2 3 in 1\n"), HasSubstr("X Y Z over S"));
+  EXPECT_THAT(ErrorOf("1 drag 1 2 3 over -1\n"), HasSubstr("0..3600"));
+  EXPECT_THAT(ErrorOf("1 drag 1 2 3 over 1 now\n"), HasSubstr("unexpected 'now'"));
+}
+
 TEST(Script, OverlayTakesALayerOrPlots) {
   const auto events = ParseScript("0 overlay footprint\n0 overlay plots\n", "s.txt");
   ASSERT_EQ(events.size(), 2u);

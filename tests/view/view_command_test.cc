@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include <Eigen/Core>
+
 #include "common/files.h"
 #include "common/mmsim_process.h"
 #include "view/png_reader.h"
@@ -372,6 +374,31 @@ TEST_F(ViewTest, MemoryOverlayShowsTrackedVelocities) {
   const auto without = ::mm::test::ReadPng((dir_ / "n.png").string());
   ASSERT_EQ(with.error, "");
   EXPECT_GT(Changed(with, without, Cyan).count, 20);
+}
+
+// A scripted drag of the EE target: the run follows the dragged point through the
+// pose-tracking law (dampers and limits acting) until its error to it is below 5 mm; the EE
+// has moved there from where it was; the dragged run is not saved.
+TEST_F(ViewTest, DraggingTheTargetMovesTheEeThere) {
+  const auto r = View("1 report\n1 drag -0.9 0.3 0.9 over 1\n8 report\nend quit\n",
+                      "--speed max --out out");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::regex re("ee=(-?[0-9.]+),(-?[0-9.]+),(-?[0-9.]+) target_err_mm=(-?[0-9.]+)");
+  std::vector<Eigen::Vector3d> ee;
+  std::vector<double> err;
+  for (std::sregex_iterator it(r.out.begin(), r.out.end(), re), end; it != end; ++it) {
+    ee.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
+    err.push_back(std::stod((*it)[4]));
+  }
+  ASSERT_EQ(ee.size(), 2u) << r.out;
+  EXPECT_LT(err[0], 0.0);  // before the drag: no target
+  EXPECT_GE(err[1], 0.0);
+  EXPECT_LT(err[1], 5.0) << r.out;
+  EXPECT_LT((ee[1] - Eigen::Vector3d(-0.9, 0.3, 0.9)).norm(), 0.005);
+  EXPECT_GT((ee[1] - ee[0]).norm(), 0.3);
+  EXPECT_THAT(r.out, HasSubstr("teleoperated"));
+  // It ran to its end, and its folder was not committed.
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "fig8_slalom" / "metrics.csv"));
 }
 
 }  // namespace
