@@ -37,6 +37,7 @@ struct ViewArgs {
   bool paused = false;
   std::string script;
   double exit_after_s = 0.0;
+  std::string record;  // --record FILE.mp4
 };
 
 #ifdef MMSIM_HAVE_VIEW
@@ -58,6 +59,8 @@ int ViewCommand(const ViewArgs& args) {
   options.camera = args.camera;
   options.start_paused = args.paused;
   options.exit_after_s = args.exit_after_s;
+  options.record = args.record;
+  if (!options.record.empty()) CheckVideoSupport();  // ffmpeg, before a window opens
   options.reload = [file = args.file, overrides = args.overrides] {
     return scenario::LoadScenarioFile(file, overrides);
   };
@@ -126,6 +129,8 @@ Subcommand RegisterViewCommand(CLI::App& app) {
   view->add_flag("--paused", args->paused, "Start paused");
   view->add_option("--script", args->script,
                    "Timed input: lines 'TIME ACTION [ARG]' (docs/viewer.md)");
+  view->add_option("--record", args->record,
+                   "Record what the window shows as an MP4 (30 frames/s of wall time)");
   view->add_option("--exit-after", args->exit_after_s, "Close the window after S wall seconds")
       ->check(CLI::PositiveNumber);
   return {view, [args] { return ViewCommand(*args); }};

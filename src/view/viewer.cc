@@ -11,6 +11,7 @@
 #include "view/mouse_camera.h"
 #include "view/panel.h"
 #include "view/png.h"
+#include "view/recorder.h"
 #include "view/teleop.h"
 #include "view/tick_state.h"
 #include "view/window.h"
@@ -49,6 +50,7 @@ struct Viewer::Loop {
   Window& window;
   std::unique_ptr<scenario::Experiment> experiment;
   std::unique_ptr<sim::Renderer> renderer;
+  std::unique_ptr<Recorder> recorder;  // --record
   TickState state;
   MouseCamera mouse;
   Speed speed;
@@ -199,6 +201,7 @@ struct Viewer::Loop {
     FillPanel(status, state, &overlay);
     renderer->Render(world.data(), Camera(), overlay);
     window.Present(renderer->rgb().data(), shown);
+    if (recorder) recorder->Show(renderer->rgb().data());
     ++frames;
     draw_cpu_s += ThreadCpuSeconds() - cpu_start;
   }
@@ -346,6 +349,9 @@ long Viewer::Run(const std::string& out_dir,
                  const std::atomic<bool>* stop) {
   Loop loop(scenario_, options_, *window_);
   loop.Start(out_dir);
+  if (!options_.record.empty()) {
+    loop.recorder = std::make_unique<Recorder>(options_.record, options_.width, options_.height);
+  }
   const auto start = Clock::now();
   auto last = Clock::now();
   bool dirty = true;
@@ -379,6 +385,12 @@ long Viewer::Run(const std::string& out_dir,
       dirty = false;
     }
     window_->Poll(loop.WaitTimeout(frame_start, start));
+  }
+  if (loop.recorder) {
+    loop.recorder->Close();
+    std::printf("view: recorded %s (%ld frames at %g fps)\n", options_.record.c_str(),
+                loop.recorder->frames(), Recorder::kFps);
+    std::fflush(stdout);
   }
   return loop.experiment->tick();
 }

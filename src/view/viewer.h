@@ -33,6 +33,7 @@ struct ViewOptions {
   std::vector<ScriptEvent> script;
   double exit_after_s = 0.0;  ///< > 0: close after this many wall seconds
   sim::RendererConfig look;   ///< samples, shadows (width and height are the window's)
+  std::string record;         ///< --record: an MP4 of what the window shows ("" for none)
   /// F5: reads the scenario file again (with the same --set). Throws on a bad file: the old
   /// run stays and the panel shows the error. Null: F5 does nothing.
   std::function<scenario::Scenario()> reload;

@@ -57,6 +57,14 @@ class ViewTest : public ::mm::test::MmsimProcessTest {
     return ticks;
   }
 
+  // `command`'s stdout and stderr.
+  std::string Shell(const std::string& command) const {
+    const fs::path out = dir_ / "shell.txt";
+    const int status = std::system((command + " >'" + out.string() + "' 2>&1").c_str());
+    EXPECT_EQ(status, 0) << command;
+    return ::mm::test::ReadFile(out.string());
+  }
+
   static ::mm::test::XvfbServer* server_;
 };
 
@@ -399,6 +407,36 @@ TEST_F(ViewTest, DraggingTheTargetMovesTheEeThere) {
   EXPECT_THAT(r.out, HasSubstr("teleoperated"));
   // It ran to its end, and its folder was not committed.
   EXPECT_FALSE(fs::exists(dir_ / "out" / "fig8_slalom" / "metrics.csv"));
+}
+
+// --record: the window's pictures on the wall clock, 30 frames a second, at the window's
+// size; a paused second is a second of still frames.
+TEST_F(ViewTest, RecordWritesWhatTheWindowShows) {
+  if (!Have("ffmpeg") || !Have("ffprobe")) GTEST_SKIP() << "needs ffmpeg (tools/setup.sh)";
+  const auto r = View("0 wait 1\n0 screenshot a.png\n0 quit\n",
+                      "--paused --size 640x360 --record rec.mp4");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("view: recorded"));
+  ASSERT_TRUE(fs::exists(dir_ / "rec.mp4"));
+  const auto probe = Shell("ffprobe -v error -count_frames -show_entries "
+                           "stream=width,height,nb_read_frames -of csv '" +
+                           (dir_ / "rec.mp4").string() + "'");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(probe, m, std::regex("stream,640,360,([0-9]+)"))) << probe;
+  EXPECT_GE(std::stoi(m[1]), 25);  // at least the paused second
+  EXPECT_LE(std::stoi(m[1]), 30 * 60);
+  // The first frame (decoded) looks like the screenshot: x264 is lossy, so on average.
+  const std::string raw = (dir_ / "frame.rgb").string();
+  Shell("ffmpeg -v error -i '" + (dir_ / "rec.mp4").string() +
+        "' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" + raw + "'");
+  const std::string frame = ::mm::test::ReadFile(raw);
+  const auto shot = ::mm::test::ReadPng((dir_ / "a.png").string());
+  ASSERT_EQ(frame.size(), shot.rgb.size());
+  double diff = 0.0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    diff += std::abs(static_cast<int>(static_cast<std::uint8_t>(frame[i])) - shot.rgb[i]);
+  }
+  EXPECT_LT(diff / frame.size(), 6.0);
 }
 
 }  // namespace
