@@ -140,6 +140,7 @@ struct OutputSettings {
   bool timeseries = true;    ///< write the per-tick CSV
   bool metrics = true;       ///< write metrics.csv
   int timeseries_every = 1;  ///< write every Nth control tick, in [1, 1e6]
+  bool states = false;       ///< write states.bin (output/state_record.h) for `mmsim view --replay`
 };
 
 /// The lidar's own settings (sim::LidarConfig without the seed and the noise switch).

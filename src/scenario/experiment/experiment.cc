@@ -156,6 +156,9 @@ void Experiment::AddMetrics() {
 void Experiment::OpenOutputs() {
   if (out_dir_.empty()) return;
   fs::create_directories(out_dir_);
+  if (scenario_.outputs.states) {
+    states_ = std::make_unique<StateRecordWriter>((fs::path(out_dir_) / "states.bin").string(), world_);
+  }
   if (!scenario_.outputs.timeseries) return;
   timeseries_.emplace((fs::path(out_dir_) / "timeseries.csv").string(),
                       TimeseriesColumns(GroupsOf(scenario_)));
@@ -233,6 +236,11 @@ void Experiment::Act(const control::ControllerOutput& out, RunObserver* observer
   // next tick's scan and metrics see them there.
   scene_.MoveObstacles(t + dt_, &world_);
   world_.Step();
+  if (states_) {
+    states_->Append(TickView{t, &world_, &ref_, &measured_, &input_, &out,
+                             perception_ ? &perception_->scan() : nullptr},
+                    active_faults());
+  }
   ++tick_;
   CheckStable(t + dt_);
 }
@@ -337,6 +345,7 @@ RunSummary Experiment::Finish() {
     timeseries_->Commit();
     timing_->Commit();
   }
+  if (states_) states_->Commit();
   if (!out_dir_.empty() && scenario_.outputs.metrics) {
     WriteMetricsCsv((fs::path(out_dir_) / "metrics.csv").string(), summary.metrics);
   }

@@ -343,6 +343,7 @@ void OutputFields(A& a, OutputSettings& o) {
   a.Bool("timeseries", &o.timeseries, "write the per-tick CSV");
   a.Bool("metrics", &o.metrics, "write metrics.csv");
   a.Integer("timeseries_every", &o.timeseries_every, {1, 1000000, "write every Nth tick"});
+  a.Bool("states", &o.states, "write states.bin: every tick's state, for mmsim view --replay");
 }
 
 // ---- Faults (fault_rules.cc holds their choices and rules) ----------------------------------

@@ -23,6 +23,7 @@
 #include "mm/scenario/experiment/runner.h"
 #include "mm/scenario/scenario.h"
 #include "mm/scenario/experiment/tick_record.h"
+#include "mm/scenario/output/state_record.h"
 #include "mm/scenario/output/timeseries.h"
 #include "mm/sim/human.h"
 #include "mm/sim/scene.h"
@@ -115,6 +116,7 @@ class Experiment {
   std::vector<std::unique_ptr<MetricAccumulator>> metrics_;  // in metrics.csv's order
   const TrackingMetrics* tracking_ = nullptr;                // in metrics_, for the summary
   std::optional<Timeseries> timeseries_, timing_;
+  std::unique_ptr<StateRecordWriter> states_;  // outputs.states
   control::ControllerInput input_;
   control::TrajectorySample ref_;  // this tick's reference (Sense)
   // Where perception places the scan: the base pose the controller's watchdog would use
