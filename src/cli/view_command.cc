@@ -18,6 +18,7 @@
 #include "video_flags.h"
 #include "video_observer.h"
 #ifdef MMSIM_HAVE_VIEW
+#include "view/replay.h"
 #include "view/script.h"
 #include "view/viewer.h"
 #include "view/window.h"
@@ -38,12 +39,13 @@ struct ViewArgs {
   std::string script;
   double exit_after_s = 0.0;
   std::string record;  // --record FILE.mp4
+  std::string replay;  // --replay RUN_DIR
 };
 
 #ifdef MMSIM_HAVE_VIEW
 
-int ViewCommand(const ViewArgs& args) {
-  const scenario::Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
+// The window's options from the flags (a bad flag is a usage error, exit 2).
+view::ViewOptions WindowOptions(const ViewArgs& args) {
   view::ViewOptions options;
   try {
     const sim::RendererConfig look = sim::RendererConfigFor(sim::ParseRenderQuality(args.quality));
@@ -61,6 +63,36 @@ int ViewCommand(const ViewArgs& args) {
   options.exit_after_s = args.exit_after_s;
   options.record = args.record;
   if (!options.record.empty()) CheckVideoSupport();  // ffmpeg, before a window opens
+  return options;
+}
+
+// --replay RUN_DIR: the run's files, no simulation; writes nothing but --record's video.
+int ReplayCommand(const ViewArgs& args) {
+  if (!args.file.empty() || !args.overrides.empty() || !args.out_dir.empty()) {
+    throw UsageError("--replay RUN_DIR plays a finished run: give no FILE, --set or --out");
+  }
+  const view::ViewOptions options = WindowOptions(args);
+  std::unique_ptr<view::Replay> replay;
+  try {
+    view::CheckDisplay();
+    replay = std::make_unique<view::Replay>(args.replay, options);
+  } catch (const view::NoDisplayError& e) {
+    throw UsageError(e.what());
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--replay: ") + e.what());  // a missing or bad states.bin
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());  // --camera
+  }
+  replay->Run(StopFlag());
+  if (Interrupted()) return InterruptExitCode();
+  return kExitOk;
+}
+
+int ViewCommand(const ViewArgs& args) {
+  if (!args.replay.empty()) return ReplayCommand(args);
+  if (args.file.empty()) throw UsageError("view: give a scenario FILE or --replay RUN_DIR");
+  const scenario::Scenario s = scenario::LoadScenarioFile(args.file, args.overrides);
+  view::ViewOptions options = WindowOptions(args);
   options.reload = [file = args.file, overrides = args.overrides] {
     return scenario::LoadScenarioFile(file, overrides);
   };
@@ -113,7 +145,7 @@ Subcommand RegisterViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* view = app.add_subcommand(
       "view", "Run one scenario in a window: pause, step, change speed, move the camera");
-  view->add_option("FILE", args->file, "Scenario YAML file")->required();
+  view->add_option("FILE", args->file, "Scenario YAML file (or --replay RUN_DIR)");
   AddSetOption(view, &args->overrides, "");
   view->add_option("--out,-o", args->out_dir,
                    "Also write the run into OUT/<name>/ as `mmsim run` does, once it reaches "
@@ -129,6 +161,8 @@ Subcommand RegisterViewCommand(CLI::App& app) {
   view->add_flag("--paused", args->paused, "Start paused");
   view->add_option("--script", args->script,
                    "Timed input: lines 'TIME ACTION [ARG]' (docs/viewer.md)");
+  view->add_option("--replay", args->replay,
+                   "Play a finished run's folder (written with outputs.states: true)");
   view->add_option("--record", args->record,
                    "Record what the window shows as an MP4 (30 frames/s of wall time)");
   view->add_option("--exit-after", args->exit_after_s, "Close the window after S wall seconds")

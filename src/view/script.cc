@@ -25,6 +25,7 @@ constexpr ActionName kActions[] = {
     {"reload", Action::kReload, false},
     {"wait", Action::kWait, true},      {"quit", Action::kQuit, false},
     {"overlay", Action::kOverlay, true}, {"drag", Action::kDrag, true},
+    {"seek", Action::kSeek, true},
 };
 
 std::string Choices() {
@@ -79,6 +80,11 @@ void ParseArgument(std::istringstream* words, const std::string& where, const st
       throw std::invalid_argument(where + "step '" + argument + "': expected a whole number >= 1");
     }
     e->count = static_cast<long>(n);
+  } else if (e->action == Action::kSeek) {
+    e->seconds = Number(argument);
+    if (!(e->seconds >= 0.0) || e->seconds > 1e7) {
+      throw std::invalid_argument(where + "seek '" + argument + "': expected seconds >= 0");
+    }
   } else if (e->action == Action::kWait) {
     e->seconds = Number(argument);
     if (!(e->seconds >= 0.0) || e->seconds > 3600.0) {

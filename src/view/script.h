@@ -12,6 +12,7 @@
 //   report                      print "view: t=... tick=... window=WxH" on stdout
 //   wait S                      let S wall seconds pass (the window keeps drawing)
 //   overlay NAME                switch an overlay (layers.h) or `plots` on or off, as its key
+//   seek T                      a replay: show the state at T simulated seconds (live: nothing)
 //   drag X Y Z over S           move the EE target to (X, Y, Z) (m, world) in S simulated
 //                               seconds, then hold it there (teleop.h)
 //   quit                        close the window
@@ -26,12 +27,12 @@ namespace mm::view {
 struct ScriptEvent {
   enum class Action {
     kPause, kResume, kStep, kSpeed, kScreenshot, kReport, kReload, kWait, kQuit, kOverlay,
-    kDrag
+    kDrag, kSeek
   };
   double t_s = 0.0;  ///< +inf for `end`
   Action action = Action::kPause;
   long count = 0;        ///< kStep: ticks
-  double seconds = 0.0;  ///< kWait: wall seconds; kDrag: simulated seconds
+  double seconds = 0.0;  ///< kWait: wall seconds; kDrag, kSeek: simulated seconds
   double point[3] = {0.0, 0.0, 0.0};  ///< kDrag: where to, m, world
   std::string text;      ///< kScreenshot: the path; kSpeed: the speed; kOverlay: the name
   int line = 0;          ///< in the file, for messages

@@ -61,12 +61,26 @@ void TickState::OnTick(const scenario::TickView& view) {
   base_ = view.input->q.head<3>();
   desired_force_ = view.input->w_d.head<3>();
   if (manipulability_ref_ <= 0.0) manipulability_ref_ = output_.manipulability;
+  Derive(view.t);
+}
+
+void TickState::Restore(const scenario::StateTick& s, double manipulability_ref) {
+  tick_ = s.overlay;
+  output_ = s.output;
+  base_ = s.base_used;
+  desired_force_ = s.desired_force;
+  manipulability_ref_ = manipulability_ref;
+  Derive(s.t);
+}
+
+// What follows from the tick's values: the clearance and the plots' sample.
+void TickState::Derive(double t) {
   base_clearance_m_ = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& o : tick_.obstacles) {
     base_clearance_m_ = std::min(base_clearance_m_, NearestGap(footprint_, base_, o).gap_m);
   }
   PlotSample sample;
-  sample.t_s = view.t;
+  sample.t_s = t;
   sample.ee_error_mm = 1e3 * output_.pose_error.head<3>().norm();
   sample.force_N = tick_.force.norm();
   sample.desired_force_N = desired_force_.norm();
@@ -75,12 +89,19 @@ void TickState::OnTick(const scenario::TickView& view) {
   plots_.Record(sample);
 }
 
-void TickState::FillOverlay(const sim::World& world, const LayerSet& layers,
-                            sim::SceneOverlay* overlay) {
-  const Eigen::Vector3d ee = world.TrueEePose().p;
-  const Eigen::Vector3d base = world.TrueQ().head<3>();
+void TickState::ClearTrails() {
+  ee_trail_.clear();
+  base_trail_.clear();
+}
+
+void TickState::AddTrailPoint(const Eigen::Vector3d& ee, const Eigen::Vector3d& base) {
   AppendTrail(&ee_trail_, ee);
   AppendTrail(&base_trail_, Eigen::Vector3d(base.x(), base.y(), 0.012));
+}
+
+void TickState::FillOverlay(const Eigen::Vector3d& ee, const Eigen::Vector3d& base,
+                            const LayerSet& layers, sim::SceneOverlay* overlay) {
+  AddTrailPoint(ee, base);
   if (layers.on(Layer::kPaths)) {
     overlay->desired_path = desired_path_;
     overlay->actual_path = ee_trail_;

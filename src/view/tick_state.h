@@ -28,9 +28,17 @@ class TickState : public scenario::RunObserver {
   void Start(const scenario::Experiment& experiment);
   void OnTick(const scenario::TickView& view) override;
 
-  /// The overlay of the state after the last tick (`world`: the experiment's world now),
-  /// the layers that are on. Appends to the trails: call once a frame.
-  void FillOverlay(const sim::World& world, const LayerSet& layers, sim::SceneOverlay* overlay);
+  /// A recorded tick in place of OnTick's (a replay); manipulability_ref: the run's first
+  /// tick's m(q).
+  void Restore(const scenario::StateTick& tick, double manipulability_ref);
+  void ClearTrails();
+  /// A point of the EE's and the base's trails (a replay's ticks).
+  void AddTrailPoint(const Eigen::Vector3d& ee, const Eigen::Vector3d& base);
+
+  /// The overlay of the state after the last tick (ee: the true EE position, base: the true
+  /// (x, y, yaw), now), the layers that are on. Appends to the trails: call once a frame.
+  void FillOverlay(const Eigen::Vector3d& ee, const Eigen::Vector3d& base, const LayerSet& layers,
+                   sim::SceneOverlay* overlay);
   const sim::SceneBounds& bounds() const { return bounds_; }
 
   bool have_tick() const { return tick_.have_tick; }
@@ -43,6 +51,8 @@ class TickState : public scenario::RunObserver {
   Plots& plots() { return plots_; }
 
  private:
+  void Derive(double t);
+
   std::vector<Eigen::Vector3d> desired_path_, ee_trail_, base_trail_;
   sim::SceneBounds bounds_;
   TickOverlay tick_;

@@ -13,6 +13,7 @@
 #include "view/png.h"
 #include "view/recorder.h"
 #include "view/teleop.h"
+#include "view/time_bar.h"
 #include "view/tick_state.h"
 #include "view/window.h"
 
@@ -66,6 +67,7 @@ struct Viewer::Loop {
   Clock::time_point wait_until = Clock::now();
   std::string message;
   std::vector<std::uint8_t> pixels;
+  std::vector<std::uint8_t> frame;  // the renderer's picture with the time bar
   long frames = 0;  // drawn since the start, for the frame rate in a report
   double draw_cpu_s = 0.0;  // this thread's CPU time in Draw (all of it with LP_NUM_THREADS=0)
   Clock::time_point started = Clock::now();
@@ -182,7 +184,7 @@ struct Viewer::Loop {
     const double cpu_start = ThreadCpuSeconds();
     sim::SceneOverlay overlay;
     const sim::World& world = experiment->world();
-    state.FillOverlay(world, layers, &overlay);
+    state.FillOverlay(world.TrueEePose().p, world.TrueQ().head<3>(), layers, &overlay);
     if (teleop.active()) overlay.target = teleop.target().p;
     if (plots) state.plots().AddTo(options.width, options.height, &overlay);
     PanelStatus status;
@@ -200,8 +202,10 @@ struct Viewer::Loop {
     status.help = help;
     FillPanel(status, state, &overlay);
     renderer->Render(world.data(), Camera(), overlay);
-    window.Present(renderer->rgb().data(), shown);
-    if (recorder) recorder->Show(renderer->rgb().data());
+    frame = renderer->rgb();
+    DrawTimeBar(t() / scenario.duration_s, options.width, options.height, frame.data());
+    window.Present(frame.data(), shown);
+    if (recorder) recorder->Show(frame.data());
     ++frames;
     draw_cpu_s += ThreadCpuSeconds() - cpu_start;
   }
@@ -249,6 +253,7 @@ struct Viewer::Loop {
         BeginTeleop();
         teleop.DragTo(Eigen::Vector3d(e.point[0], e.point[1], e.point[2]), e.seconds, t());
         break;
+      case Action::kSeek: break;  // a replay's
       case Action::kOverlay:
         if (e.text == "plots") {
           plots = !plots;

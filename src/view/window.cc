@@ -88,6 +88,7 @@ Window::Window(int width, int height, const std::string& title) : width_(width),
   glfwSetCharCallback(window_, &Window::OnChar);
   glfwSetCursorPosCallback(window_, &Window::OnCursor);
   glfwSetScrollCallback(window_, &Window::OnScroll);
+  glfwSetMouseButtonCallback(window_, &Window::OnButton);
   keys_.reserve(64);
 }
 
@@ -164,6 +165,8 @@ void Window::OnKey(GLFWwindow* w, int key, int, int action, int) {
   switch (key) {
     case GLFW_KEY_SPACE: self->keys_.push_back(Key::kPause); break;
     case GLFW_KEY_RIGHT: self->keys_.push_back(Key::kStep); break;
+    case GLFW_KEY_LEFT: self->keys_.push_back(Key::kBack); break;
+    case GLFW_KEY_HOME: self->keys_.push_back(Key::kHome); break;
     case GLFW_KEY_BACKSPACE: self->keys_.push_back(Key::kReset); break;
     case GLFW_KEY_F5: self->keys_.push_back(Key::kReload); break;
     case GLFW_KEY_F1: self->keys_.push_back(Key::kHelp); break;
@@ -184,6 +187,8 @@ void Window::OnChar(GLFWwindow* w, unsigned int codepoint) {
   if (codepoint == '+' || codepoint == '=') self->keys_.push_back(Key::kFaster);
   if (codepoint == '-') self->keys_.push_back(Key::kSlower);
   if (codepoint == 'g') self->keys_.push_back(Key::kPlots);
+  if (codepoint == '[') self->keys_.push_back(Key::kSeekBack);
+  if (codepoint == ']') self->keys_.push_back(Key::kSeekForward);
   Layer layer = Layer::kPaths;
   if (LayerOnKey(codepoint, &layer)) self->keys_.push_back(LayerKey(static_cast<int>(layer)));
 }
@@ -215,6 +220,12 @@ void Window::OnCursor(GLFWwindow* w, double x, double y) {
   self->have_cursor_ = true;
 }
 
+void Window::OnButton(GLFWwindow* w, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  self->mouse_.clicked = true;
+  glfwGetCursorPos(w, &self->mouse_.click_x, &self->mouse_.click_y);
+}
 void Window::OnScroll(GLFWwindow* w, double, double dy) {
   static_cast<Window*>(glfwGetWindowUserPointer(w))->mouse_.zoom += dy;
 }

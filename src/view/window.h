@@ -29,6 +29,10 @@ void CheckDisplay();
 enum class Key {
   kPause, kStep, kReset, kReload, kFaster, kSlower, kScreenshot, kQuit, kCameraReset, kHelp,
   kPlots,
+  kBack,         ///< left arrow: a replay's tick back
+  kSeekBack,     ///< '[': a replay's second back
+  kSeekForward,  ///< ']': a replay's second forward
+  kHome,         ///< Home: a replay's start
   kLayer,  ///< kLayer + i toggles overlay i (layers.h); the kNumLayers values from here
 };
 /// The key that toggles `layer`.
@@ -40,6 +44,8 @@ struct MouseDrag {
   double zoom = 0.0;  ///< scroll steps (+: closer)
   double move_dx = 0.0, move_dy = 0.0;  ///< shift + left button: the EE target moves
   double turn_dx = 0.0, turn_dy = 0.0;  ///< ctrl + left button: the EE target turns
+  bool clicked = false;  ///< the left button went down (at click_x, click_y from the top left)
+  double click_x = 0.0, click_y = 0.0;
   bool camera() const { return orbit_dx != 0 || orbit_dy != 0 || pan_dx != 0 || pan_dy != 0 || zoom != 0; }
   bool target() const { return move_dx != 0 || move_dy != 0 || turn_dx != 0 || turn_dy != 0; }
   bool any() const { return camera() || target(); }
@@ -75,6 +81,7 @@ class Window {
   static void OnChar(GLFWwindow* w, unsigned int codepoint);
   static void OnCursor(GLFWwindow* w, double x, double y);
   static void OnScroll(GLFWwindow* w, double dx, double dy);
+  static void OnButton(GLFWwindow* w, int button, int action, int mods);
 
   GLFWwindow* window_ = nullptr;
   int width_, height_;

@@ -439,4 +439,43 @@ TEST_F(ViewTest, RecordWritesWhatTheWindowShows) {
   EXPECT_LT(diff / frame.size(), 6.0);
 }
 
+// outputs.states: true writes states.bin with the run; --replay plays it without simulating:
+// seeking to t shows the picture the live run showed at t, pixel for pixel, at the same camera
+// (the trails, which the live window grows once a frame, switched off in both).
+TEST_F(ViewTest, ReplaySeeksToTheLiveRunsPictureAtT) {
+  const auto live = View("3 pause\n3 overlay paths\n3 screenshot live.png\n3 overlay paths\n"
+                         "3 speed max\n3 resume\nend quit\n",
+                         "--size 640x360 --out out --set outputs.states=true");
+  ASSERT_EQ(live.code, 0) << live.err;
+  const fs::path run = dir_ / "out" / "fig8_slalom";
+  ASSERT_TRUE(fs::exists(run / "states.bin")) << live.out;
+  const std::string script =
+      Write("replay.txt", "0 pause\n0 seek 3\n0 overlay paths\n0 screenshot replay.png\n"
+                          "0 seek 1\n0 screenshot early.png\n0 quit\n");
+  const auto replay = Mmsim("view --replay '" + run.string() + "' --script '" + script +
+                                "' --size 640x360 --exit-after 60",
+                            server_->shell_env());
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  const auto a = ::mm::test::ReadPng((dir_ / "live.png").string());
+  const auto b = ::mm::test::ReadPng((dir_ / "replay.png").string());
+  const auto early = ::mm::test::ReadPng((dir_ / "early.png").string());
+  ASSERT_EQ(a.error, "");
+  ASSERT_EQ(b.error, "");
+  ASSERT_EQ(early.error, "");
+  long differ = 0;
+  for (std::size_t i = 0; i < a.rgb.size() && i < b.rgb.size(); ++i) differ += a.rgb[i] != b.rgb[i];
+  EXPECT_EQ(differ, 0) << "of " << a.rgb.size() << " bytes";
+  EXPECT_EQ(a.rgb.size(), b.rgb.size());
+  EXPECT_NE(early.rgb, b.rgb);  // seeking moves: t = 1 is another picture
+}
+
+TEST_F(ViewTest, ReplayWithoutAStateRecordExits2NamingIt) {
+  const auto run = View("end quit\n", "--speed max --out out --set duration_s=0.5");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const auto r = Mmsim("view --replay '" + (dir_ / "out" / "fig8_slalom").string() + "'",
+                       server_->shell_env());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, AllOf(HasSubstr("states.bin"), HasSubstr("outputs.states: true")));
+}
+
 }  // namespace
