@@ -5,13 +5,17 @@
 # the renderer's and the window's), whose inverse is the frame rate one free core would give.
 #
 #   tests/view/view_fps_bench.sh [MMSIM] [SECONDS]     # defaults: build/mmsim, 8
+#   OVERLAYS=all tests/view/view_fps_bench.sh          # every overlay and the plots on
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mmsim=${1:-$root/build/mmsim}
 seconds=${2:-8}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-printf 'end report\nend quit\n' > "$work/script.txt"
+if [ "${OVERLAYS:-}" = all ]; then
+  printf '0 overlay %s\n' footprint dampers manipulability plots > "$work/script.txt"
+fi
+printf 'end report\nend quit\n' >> "$work/script.txt"
 printf '%-9s %-10s %8s %10s %14s\n' quality size frames wall_fps draw_cpu_ms
 for quality in standard high; do
   for size in 960x540 1280x720; do
