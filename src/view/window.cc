@@ -5,6 +5,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdlib>
 #include <cstring>
 
@@ -46,6 +49,19 @@ const char* kNoDisplayHelp =
     "; the viewer needs a display. Without one, record the run instead (mmsim run FILE --video "
     "OUT.mp4) or give it a virtual display (xvfb-run -a mmsim view FILE)";
 
+// Mesa's GLX loads a DRI driver (swrast_dri.so: llvmpipe on a virtual X server) for the
+// window's context and unloads it in glfwTerminate. Two 56-byte blocks the driver's statics
+// still point to then look leaked to LeakSanitizer, from frames it cannot name since the library
+// is gone (with the driver kept loaded by LD_PRELOAD, nothing is reported). Pinning the loaded
+// drivers (RTLD_NODELETE) keeps them mapped until the process ends, as they are at any exit.
+int PinDriDriver(dl_phdr_info* info, std::size_t, void*) {
+  const char* name = info->dlpi_name;
+  if (name != nullptr && std::strstr(name, "_dri.so") != nullptr) {
+    dlopen(name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);  // a reference never released
+  }
+  return 0;
+}
+
 }  // namespace
 
 void CheckDisplay() {
@@ -75,6 +91,7 @@ Window::Window(int width, int height, const std::string& title) : width_(width),
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);  // the display's rate where there is one (a virtual X server has none)
+  dl_iterate_phdr(&PinDriDriver, nullptr);
   Load(&gl.Viewport, "glViewport");
   Load(&gl.PixelStorei, "glPixelStorei");
   Load(&gl.WindowPos2i, "glWindowPos2i");
