@@ -7,9 +7,13 @@
 #include <iostream>
 
 #include "mm/scenario/experiment/experiment.h"
+#include "view/layers.h"
 #include "view/mouse_camera.h"
 #include "view/panel.h"
 #include "view/png.h"
+#include "view/recorder.h"
+#include "view/teleop.h"
+#include "view/time_bar.h"
 #include "view/tick_state.h"
 #include "view/window.h"
 
@@ -28,6 +32,16 @@ double ThreadCpuSeconds() {
 constexpr double kFramePeriodS = 1.0 / 60.0;  // the most frames a second worth drawing
 constexpr double kIdleWaitS = 0.25;           // paused: wake this often at the least
 
+// "lidar_blackout, base_drift": the types of the scenario's faults active now.
+std::string FaultNames(const scenario::Scenario& s, std::uint64_t bits) {
+  std::string out;
+  for (std::size_t i = 0; i < s.faults.size() && i < 64; ++i) {
+    if (((bits >> i) & 1u) == 0 || !s.faults[i].has_type()) continue;
+    out += (out.empty() ? "" : ", ") + std::string(scenario::ToString(s.faults[i].type()));
+  }
+  return out;
+}
+
 }  // namespace
 
 // The state of one Run: the experiment on screen and what drives it.
@@ -37,18 +51,23 @@ struct Viewer::Loop {
   Window& window;
   std::unique_ptr<scenario::Experiment> experiment;
   std::unique_ptr<sim::Renderer> renderer;
+  std::unique_ptr<Recorder> recorder;  // --record
   TickState state;
   MouseCamera mouse;
   Speed speed;
   TickPacer pacer{0.008};
   bool paused = false, finished = false, quit = false;
   bool help = false;   // F1
+  LayerSet layers;     // the overlays on (keys 1..7)
+  Teleop teleop;       // shift / ctrl + left drag, a script's drag
+  bool plots = false;  // g
   bool saving = true;  // this run writes its outputs (the first one, until a reset or reload)
   long steps_left = 0;
   std::size_t next_event = 0;
   Clock::time_point wait_until = Clock::now();
   std::string message;
   std::vector<std::uint8_t> pixels;
+  std::vector<std::uint8_t> frame;  // the renderer's picture with the time bar
   long frames = 0;  // drawn since the start, for the frame rate in a report
   double draw_cpu_s = 0.0;  // this thread's CPU time in Draw (all of it with LP_NUM_THREADS=0)
   Clock::time_point started = Clock::now();
@@ -64,6 +83,7 @@ struct Viewer::Loop {
     experiment.reset();  // its unfinished output files go with it
     experiment = std::make_unique<scenario::Experiment>(scenario, out_dir);
     state.Start(*experiment);
+    teleop.Reset();
     pacer = TickPacer(experiment->dt());
     finished = false;
     steps_left = 0;
@@ -90,6 +110,7 @@ struct Viewer::Loop {
       experiment = std::move(fresh_experiment);
       renderer = std::move(fresh_renderer);
       state.Start(*experiment);
+      teleop.Reset();
       pacer = TickPacer(experiment->dt());
       finished = false;
       steps_left = 0;
@@ -118,7 +139,11 @@ struct Viewer::Loop {
   // One control tick; the end of the run commits its outputs.
   void Tick(const std::function<void(const scenario::RunSummary&)>& on_finish) {
     if (experiment->done()) return;
-    experiment->Tick(&state);
+    if (teleop.active()) {
+      teleop.Tick(*experiment, &state);
+    } else {
+      experiment->Tick(&state);
+    }
     if (experiment->done() && !finished) {
       finished = true;
       const scenario::RunSummary summary = experiment->Finish();
@@ -127,12 +152,41 @@ struct Viewer::Loop {
     }
   }
 
+  sim::CameraView Camera() {
+    const sim::World& world = experiment->world();
+    const sim::CameraView preset =
+        sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
+                           static_cast<double>(options.width) / options.height);
+    return mouse.Adjust(preset);
+  }
+
+  // The first drag of the target takes the run over from its trajectory (teleop.h).
+  void BeginTeleop() {
+    if (teleop.active()) return;
+    teleop.Begin(*experiment);
+    saving = false;
+    message = "teleoperated (this run is not saved)";
+  }
+
+  // Shift / ctrl + left drag: the target moves in the plane of view / turns.
+  void DragTarget(const MouseDrag& drag) {
+    BeginTeleop();
+    sim::CameraView camera = Camera();
+    if (camera.kind != sim::CameraView::Kind::kFree) camera = sim::CameraView();
+    const double fovy = experiment->world().model()->vis.global.fovy;
+    teleop.Nudge(ViewPlaneMove(camera, fovy, options.height, camera.distance, drag.move_dx,
+                               drag.move_dy),
+                 ViewPlaneTurn(camera, drag.turn_dx, drag.turn_dy));
+  }
+
   // `shown`: also read back what the window shows.
   void Draw(std::vector<std::uint8_t>* shown = nullptr) {
     const double cpu_start = ThreadCpuSeconds();
     sim::SceneOverlay overlay;
     const sim::World& world = experiment->world();
-    state.FillOverlay(world, &overlay);
+    state.FillOverlay(world.TrueEePose().p, world.TrueQ().head<3>(), layers, &overlay);
+    if (teleop.active()) overlay.target = teleop.target().p;
+    if (plots) state.plots().AddTo(options.width, options.height, &overlay);
     PanelStatus status;
     status.name = scenario.name;
     status.t_s = t();
@@ -141,14 +195,17 @@ struct Viewer::Loop {
     status.paused = paused || steps_left > 0;
     status.done = experiment->done();
     status.active_faults = experiment->active_faults();
+    status.fault_names = FaultNames(scenario, status.active_faults);
+    status.layers = layers;
+    status.plots = plots;
     status.message = message;
     status.help = help;
     FillPanel(status, state, &overlay);
-    const sim::CameraView preset =
-        sim::ResolveCamera(options.camera, world.model(), state.bounds(), world.TrueQ().head<3>(),
-                           static_cast<double>(options.width) / options.height);
-    renderer->Render(world.data(), mouse.Adjust(preset), overlay);
-    window.Present(renderer->rgb().data(), shown);
+    renderer->Render(world.data(), Camera(), overlay);
+    frame = renderer->rgb();
+    DrawTimeBar(t() / scenario.duration_s, options.width, options.height, frame.data());
+    window.Present(frame.data(), shown);
+    if (recorder) recorder->Show(frame.data());
     ++frames;
     draw_cpu_s += ThreadCpuSeconds() - cpu_start;
   }
@@ -166,11 +223,14 @@ struct Viewer::Loop {
     int w = 0, h = 0;
     window.Size(&w, &h);
     const double wall = Since(started);
+    const Eigen::Vector3d ee = experiment->world().TrueEePose().p;
+    const double target_err_mm = teleop.active() ? 1e3 * (ee - teleop.target().p).norm() : -1.0;
     std::printf("view: t=%.3f tick=%ld window=%dx%d %s frames=%ld wall=%.2f fps=%.1f "
-                "draw_cpu_ms=%.1f duration=%g message=\"%s\"\n",
+                "draw_cpu_ms=%.1f duration=%g ee=%.4f,%.4f,%.4f target_err_mm=%.2f "
+                "message=\"%s\"\n",
                 t(), experiment->tick(), w, h, paused ? "paused" : "running", frames, wall,
                 wall > 0 ? frames / wall : 0.0, frames > 0 ? 1e3 * draw_cpu_s / frames : 0.0,
-                scenario.duration_s, message.c_str());
+                scenario.duration_s, ee.x(), ee.y(), ee.z(), target_err_mm, message.c_str());
     std::fflush(stdout);
   }
 
@@ -189,6 +249,18 @@ struct Viewer::Loop {
                                         std::chrono::duration<double>(e.seconds));
         break;
       case Action::kQuit: quit = true; break;
+      case Action::kDrag:
+        BeginTeleop();
+        teleop.DragTo(Eigen::Vector3d(e.point[0], e.point[1], e.point[2]), e.seconds, t());
+        break;
+      case Action::kSeek: break;  // a replay's
+      case Action::kOverlay:
+        if (e.text == "plots") {
+          plots = !plots;
+        } else {
+          layers.Toggle(LayerNamed(e.text));
+        }
+        break;
     }
   }
 };
@@ -223,6 +295,12 @@ void Viewer::Loop::OnKey(Key key) {
     case Key::kCameraReset: mouse.Reset(); break;
     case Key::kHelp: help = !help; break;
     case Key::kQuit: quit = true; break;
+    case Key::kPlots: plots = !plots; break;
+    default: {
+      const int layer = static_cast<int>(key) - static_cast<int>(Key::kLayer);
+      if (layer >= 0 && layer < kNumLayers) layers.Toggle(static_cast<Layer>(layer));
+      break;
+    }
   }
 }
 
@@ -276,6 +354,9 @@ long Viewer::Run(const std::string& out_dir,
                  const std::atomic<bool>* stop) {
   Loop loop(scenario_, options_, *window_);
   loop.Start(out_dir);
+  if (!options_.record.empty()) {
+    loop.recorder = std::make_unique<Recorder>(options_.record, options_.width, options_.height);
+  }
   const auto start = Clock::now();
   auto last = Clock::now();
   bool dirty = true;
@@ -286,10 +367,9 @@ long Viewer::Run(const std::string& out_dir,
       dirty = true;
     }
     const MouseDrag drag = window_->TakeMouse();
-    if (drag.any()) {
-      loop.mouse.Apply(drag, options_.height);
-      dirty = true;
-    }
+    if (drag.camera()) loop.mouse.Apply(drag, options_.height);
+    if (drag.target()) loop.DragTarget(drag);
+    if (drag.any()) dirty = true;
     while (!loop.quit && loop.steps_left == 0 && loop.EventDue()) {
       loop.Fire(options_.script[loop.next_event++]);
       dirty = true;
@@ -310,6 +390,12 @@ long Viewer::Run(const std::string& out_dir,
       dirty = false;
     }
     window_->Poll(loop.WaitTimeout(frame_start, start));
+  }
+  if (loop.recorder) {
+    loop.recorder->Close();
+    std::printf("view: recorded %s (%ld frames at %g fps)\n", options_.record.c_str(),
+                loop.recorder->frames(), Recorder::kFps);
+    std::fflush(stdout);
   }
   return loop.experiment->tick();
 }

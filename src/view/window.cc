@@ -1,7 +1,12 @@
 #include "view/window.h"
 
+#include "view/layers.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+
+#include <dlfcn.h>
+#include <link.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -44,6 +49,19 @@ const char* kNoDisplayHelp =
     "; the viewer needs a display. Without one, record the run instead (mmsim run FILE --video "
     "OUT.mp4) or give it a virtual display (xvfb-run -a mmsim view FILE)";
 
+// Mesa's GLX loads a DRI driver (swrast_dri.so: llvmpipe on a virtual X server) for the
+// window's context and unloads it in glfwTerminate. Two 56-byte blocks the driver's statics
+// still point to then look leaked to LeakSanitizer, from frames it cannot name since the library
+// is gone (with the driver kept loaded by LD_PRELOAD, nothing is reported). Pinning the loaded
+// drivers (RTLD_NODELETE) keeps them mapped until the process ends, as they are at any exit.
+int PinDriDriver(dl_phdr_info* info, std::size_t, void*) {
+  const char* name = info->dlpi_name;
+  if (name != nullptr && std::strstr(name, "_dri.so") != nullptr) {
+    dlopen(name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);  // a reference never released
+  }
+  return 0;
+}
+
 }  // namespace
 
 void CheckDisplay() {
@@ -73,6 +91,7 @@ Window::Window(int width, int height, const std::string& title) : width_(width),
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);  // the display's rate where there is one (a virtual X server has none)
+  dl_iterate_phdr(&PinDriDriver, nullptr);
   Load(&gl.Viewport, "glViewport");
   Load(&gl.PixelStorei, "glPixelStorei");
   Load(&gl.WindowPos2i, "glWindowPos2i");
@@ -86,6 +105,7 @@ Window::Window(int width, int height, const std::string& title) : width_(width),
   glfwSetCharCallback(window_, &Window::OnChar);
   glfwSetCursorPosCallback(window_, &Window::OnCursor);
   glfwSetScrollCallback(window_, &Window::OnScroll);
+  glfwSetMouseButtonCallback(window_, &Window::OnButton);
   keys_.reserve(64);
 }
 
@@ -162,6 +182,8 @@ void Window::OnKey(GLFWwindow* w, int key, int, int action, int) {
   switch (key) {
     case GLFW_KEY_SPACE: self->keys_.push_back(Key::kPause); break;
     case GLFW_KEY_RIGHT: self->keys_.push_back(Key::kStep); break;
+    case GLFW_KEY_LEFT: self->keys_.push_back(Key::kBack); break;
+    case GLFW_KEY_HOME: self->keys_.push_back(Key::kHome); break;
     case GLFW_KEY_BACKSPACE: self->keys_.push_back(Key::kReset); break;
     case GLFW_KEY_F5: self->keys_.push_back(Key::kReload); break;
     case GLFW_KEY_F1: self->keys_.push_back(Key::kHelp); break;
@@ -181,13 +203,27 @@ void Window::OnChar(GLFWwindow* w, unsigned int codepoint) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
   if (codepoint == '+' || codepoint == '=') self->keys_.push_back(Key::kFaster);
   if (codepoint == '-') self->keys_.push_back(Key::kSlower);
+  if (codepoint == 'g') self->keys_.push_back(Key::kPlots);
+  if (codepoint == '[') self->keys_.push_back(Key::kSeekBack);
+  if (codepoint == ']') self->keys_.push_back(Key::kSeekForward);
+  Layer layer = Layer::kPaths;
+  if (LayerOnKey(codepoint, &layer)) self->keys_.push_back(LayerKey(static_cast<int>(layer)));
 }
 
 void Window::OnCursor(GLFWwindow* w, double x, double y) {
   auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
   if (self->have_cursor_) {
     const double dx = x - self->last_x_, dy = y - self->last_y_;
-    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+    const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS; };
+    const bool shift = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT);
+    const bool ctrl = held(GLFW_KEY_LEFT_CONTROL) || held(GLFW_KEY_RIGHT_CONTROL);
+    if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && ctrl) {
+      self->mouse_.turn_dx += dx;
+      self->mouse_.turn_dy += dy;
+    } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && shift) {
+      self->mouse_.move_dx += dx;
+      self->mouse_.move_dy += dy;
+    } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
       self->mouse_.orbit_dx += dx;
       self->mouse_.orbit_dy += dy;
     } else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
@@ -201,6 +237,12 @@ void Window::OnCursor(GLFWwindow* w, double x, double y) {
   self->have_cursor_ = true;
 }
 
+void Window::OnButton(GLFWwindow* w, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  self->mouse_.clicked = true;
+  glfwGetCursorPos(w, &self->mouse_.click_x, &self->mouse_.click_y);
+}
 void Window::OnScroll(GLFWwindow* w, double, double dy) {
   static_cast<Window*>(glfwGetWindowUserPointer(w))->mouse_.zoom += dy;
 }
