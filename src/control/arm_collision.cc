@@ -50,7 +50,7 @@ bool ValidSolid(const SolidObstacle& o) {
 std::vector<ArmCapsule> ArmCapsules(const RobotModel& model) {
   std::vector<ArmCapsule> out;
   for (const LinkCollision& c : model.collisions()) {
-    if (c.joint < kNumBaseJoints) continue;  // the chassis: the base's own dampers
+    if (c.joint < model.n_q_base()) continue;  // the chassis: the base's own dampers
     const Vector3d half_axis = (c.sphere ? 0.0 : 0.5 * c.length) * c.X_JG.R.col(2);
     out.push_back({c.link, c.joint, c.X_JG.p - half_axis, c.X_JG.p + half_axis, c.radius,
                    IsToolLink(c.link)});
@@ -86,7 +86,7 @@ ArmCollisionDamper::ArmCollisionDamper(const RobotModel& model, const ArmCollisi
 }
 
 ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* output) const {
-  assert(output->A.cols() == kNumJoints);
+  assert(output->A.cols() == model_.n_u());
   ArmRowsInfo info;
   if (!config_.enabled) return info;
   const int num_circles =
@@ -104,7 +104,7 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
   const ArmCollisionConfig& c = config_;
   const DamperGains& g = c.gains;
   const double scale = g.xi / (g.influence_m - g.safety_m);
-  const double yaw = context.q[2];
+  const double yaw = model_.n_q_base() > 0 ? context.q[2] : 0.0;
   LinkFrames frames;
   ComputeLinkFrames(model_, context.q, &frames);
 
@@ -118,9 +118,9 @@ ArmRowsInfo ArmCollisionDamper::Apply(const LimitContext& context, LimitOutput* 
     const SegmentClosest near = ClosestOnSegment(a, b_end, o);
     const double d = near.distance - cap.radius;
     if (!(d < g.influence_m)) return;
-    const Eigen::Matrix<double, 1, kNumJoints> row =
+    const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxDofs> row =
         -near.n_W.transpose() *
-        PointInputJacobian(PointJacobian(model_, frames, cap.joint, near.p_W), yaw);
+        PointInputJacobian(model_, PointJacobian(model_, frames, cap.joint, near.p_W), yaw);
     const double bound = scale * (d - g.safety_m) - near.n_W.dot(o.v_W);
     if (!row.allFinite() || !std::isfinite(bound)) {
       ++info.num_invalid;

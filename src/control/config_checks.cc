@@ -28,7 +28,11 @@ void Check(const ArmCollisionConfig& c) { ValidateFields("ArmCollisionConfig", c
 // ---- Rules across fields ------------------------------------------------------------------------
 
 RuleError StopIsAdmissible(const VelocityBounds& b) {
-  for (int i = 0; i < kNumJoints; ++i) {
+  if (b.u_min.size() != b.u_max.size()) {
+    return {"u_max", "expected as many entries as u_min (" + std::to_string(b.u_min.size()) +
+                         "), found " + std::to_string(b.u_max.size())};
+  }
+  for (int i = 0; i < b.u_min.size(); ++i) {
     const std::string at = "[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")";
     const std::string lo = FormatNumber(b.u_min[i]), hi = FormatNumber(b.u_max[i]);
     if (b.u_min[i] > b.u_max[i]) {
@@ -57,7 +61,7 @@ RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
     return {"safety_rad", "expected safety_rad < influence_rad = " + FormatNumber(j.influence) +
                               ", found " + FormatNumber(j.safety)};
   }
-  for (int i = 0; i < kNumArmJoints; ++i) {
+  for (int i = 0; i < j.q_min.size(); ++i) {
     if (j.q_max[i] - j.q_min[i] > 2.0 * j.safety) continue;
     const std::string index = "[" + std::to_string(i) + "]";
     return {"q_max_rad" + index,
@@ -68,7 +72,7 @@ RuleError JointLimitsLeaveRoom(const JointLimitDamperConfig& j) {
 }
 
 RuleError BrakesEveryInput(const WatchdogConfig& c) {
-  for (int i = 0; i < kNumJoints; ++i) {
+  for (int i = 0; i < c.brake_accel.size(); ++i) {
     const double v = c.brake_accel[i];
     if (std::isfinite(v) && v > 0.0) continue;
     return {"brake_accel[" + std::to_string(i) + "] (" + std::string(InputName(i)) + ")",

@@ -40,6 +40,30 @@ void ClearTick(ControllerOutput* out) {
   out->joint_dampers_active = 0;
 }
 
+// The arm's position dampers: the config's six limits for a 6-joint arm (the paper's, the
+// scenario's keys), the URDF's for any other.
+JointLimitDamper MakeJointDamper(const RobotModel& model, const JointLimitDamperConfig& c) {
+  if (model.n_arm() == 6) return JointLimitDamper(c, model.dims(), c.q_min, c.q_max);
+  return JointLimitDamper(c, model.dims(), model.lower_limits().tail(model.n_arm()),
+                          model.upper_limits().tail(model.n_arm()));
+}
+
+// The config's robot-sized vectors must have the robot's n_u entries.
+const ControllerConfig& CheckSizes(const ControllerConfig& c, const RobotModel& model) {
+  const int n_u = model.n_u();
+  auto check = [&](const char* field, Eigen::Index size) {
+    if (size == n_u) return;
+    throw std::invalid_argument(std::string("ControllerConfig.") + field + ": expected " +
+                                std::to_string(n_u) + " entries (the robot's inputs n_u), found " +
+                                std::to_string(size) + " (ControllerConfigFor sizes them)");
+  };
+  check("R_diag", c.R_diag.size());
+  check("bounds.u_min", c.bounds.u_min.size());
+  check("bounds.u_max", c.bounds.u_max.size());
+  check("watchdog.brake_accel", c.watchdog.brake_accel.size());
+  return c;
+}
+
 // Faults after which nothing the controller computes can be trusted: brake to rest.
 constexpr unsigned kStopFaults =
     kBaseStale | kBaseJump | kJointsStale | kJointFrozen | kWrenchStale | kObstaclesStale;
@@ -58,23 +82,35 @@ ManipulabilityMode ParseManipulabilityMode(std::string_view name) {
 
 std::string_view ToString(Fallback fallback) { return kFallbackNames.ToString(fallback); }
 
+ControllerConfig ControllerConfigFor(const RobotModel& model) {
+  ControllerConfig c;
+  const int n_u = model.n_u(), n_ub = model.n_u_base();
+  c.R_diag = VectorNd::Ones(n_u);
+  c.bounds = VelocityBoundsFor(model.dims());
+  const VectorNd accel = c.watchdog.brake_accel;  // the default robot's: base 1, arm 8
+  c.watchdog.brake_accel.setConstant(n_u, accel[kNumJoints - 1]);
+  c.watchdog.brake_accel.head(n_ub).setConstant(accel[0]);
+  return c;
+}
+
 WholeBodyController::WholeBodyController(const RobotModel& model, const ControllerConfig& config)
     : model_(model),
-      config_((Validate(config), config)),
+      config_((Validate(config), CheckSizes(config, model))),
       pose_task_(config.pose),
       admittance_task_(config.admittance),
       push_(config.push),
       velocity_limit_(config.bounds),
-      obstacle_damper_(config.obstacles),
+      obstacle_damper_(config.obstacles, model.base_type()),
       arm_damper_(model, config.arm_avoidance),
-      joint_damper_(config.joint_limits),
-      watchdog_(config.watchdog),
+      joint_damper_(MakeJointDamper(model, config.joint_limits)),
+      watchdog_(config.watchdog, model.dims()),
       relevant_faults_(RelevantFaults(config)),
-      qp1_(kNumJoints, NumRows(config), 0),
-      qp2_(kNumJoints, NumRows(config), 6),
-      solver1_(kNumJoints, NumRows(config), 0, config.qp),
-      solver2_(kNumJoints, NumRows(config), 6, config.qp) {
-  for (auto& m : dJa_dqa_) m.setZero();
+      qp1_(model.n_u(), NumRows(config), 0),
+      qp2_(model.n_u(), NumRows(config), 6),
+      solver1_(model.n_u(), NumRows(config), 0, config.qp),
+      solver2_(model.n_u(), NumRows(config), 6, config.qp) {
+  for (auto& m : dJa_dqa_) m.setZero(6, model.n_arm());
+  out_.u.setZero(model.n_u());
   qp2_.H = 2.0 * config_.R_diag.asDiagonal();  // constant: (12) keeps only ||u||_R^2
 }
 
@@ -102,16 +138,37 @@ Vector6d WholeBodyController::ComputeReference(const ControllerInput& in) {
   return Vector6d::Zero();
 }
 
-void WholeBodyController::BuildQp1(const Matrix69d& JB, const Vector6d& V_ref,
-                                   const Vector9d& linear) {
-  // (4) expanded: ||A u - V||_Q^2 + ||u||_R^2 = u'(A'QA + R)u - 2 V'QA u + const.
-  const Eigen::Matrix<double, kNumJoints, 6> AtQ = JB.transpose() * config_.Q_diag.asDiagonal();
+namespace {
+
+// (4) expanded: ||A u - V||_Q^2 + ||u||_R^2 = u'(A'QA + R)u - 2 V'QA u + const, for A of N
+// columns (Eigen::Dynamic: any robot, fixed capacity).
+template <int N, typename JacobianA>
+void FillQp1(const JacobianA& JB, const Vector6d& Q_diag, const VectorNd& R_diag,
+             const Vector6d& V_ref, const VectorNd& linear, QpProblem* qp) {
+  constexpr int kMax = N == Eigen::Dynamic ? kMaxDofs : N;
+  using MatrixA6 = Eigen::Matrix<double, N, 6, 0, kMax, 6>;
+  using MatrixAA = Eigen::Matrix<double, N, N, 0, kMax, kMax>;
+  const MatrixA6 AtQ = JB.transpose() * Q_diag.asDiagonal();
   // lazyProduct: at 9x6x9 Eigen would otherwise pick its blocked GEMM kernel (packing and all),
   // several times slower than the plain loops for this size.
-  Matrix9d H = AtQ.lazyProduct(JB);
-  H.diagonal() += config_.R_diag;
-  qp1_.H = 2.0 * H;
-  qp1_.g = -2.0 * AtQ * V_ref + linear;
+  MatrixAA H = AtQ.lazyProduct(JB);
+  H.diagonal() += R_diag;
+  qp->H = 2.0 * H;
+  qp->g = -2.0 * AtQ * V_ref + linear;
+}
+
+}  // namespace
+
+void WholeBodyController::BuildQp1(const Matrix6Nd& JB, const Vector6d& V_ref,
+                                   const VectorNd& linear) {
+  if (JB.cols() == kNumJoints) {
+    // The default robot's sizes: the fixed 9x6x9 product sums in the order the paper's
+    // results were computed in (dims.h).
+    const Eigen::Map<const Matrix69d, Eigen::AlignedMax> JB9(JB.data());
+    FillQp1<kNumJoints>(JB9, config_.Q_diag, config_.R_diag, V_ref, linear, &qp1_);
+  } else {
+    FillQp1<Eigen::Dynamic>(JB, config_.Q_diag, config_.R_diag, V_ref, linear, &qp1_);
+  }
 }
 
 bool WholeBodyController::SolveQp1WithFallbacks() {
@@ -142,7 +199,7 @@ bool WholeBodyController::SolveQp1WithFallbacks() {
   return true;
 }
 
-void WholeBodyController::SolveQp2(const Matrix69d& JB, const Vector9d& linear) {
+void WholeBodyController::SolveQp2(const Matrix6Nd& JB, const VectorNd& linear) {
   // (12): the task-space velocity of QP1's solution stays exact; only the null space moves.
   qp2_.g = linear;
   qp2_.lb = qp1_.lb;
@@ -201,13 +258,13 @@ bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
   return true;
 }
 
-void WholeBodyController::EmitSafe(const Vector9d& u) {
+void WholeBodyController::EmitSafe(const VectorNd& u) {
   out_.u = u.cwiseMax(qp1_.lb).cwiseMin(qp1_.ub);
 }
 
-Vector9d WholeBodyController::Brake(const Vector9d& u_prev) const {
-  Vector9d u;
-  for (int i = 0; i < kNumJoints; ++i) {
+VectorNd WholeBodyController::Brake(const VectorNd& u_prev) const {
+  VectorNd u(u_prev.size());
+  for (int i = 0; i < u_prev.size(); ++i) {
     const double step = config_.watchdog.brake_accel[i] * config_.dt;
     const double speed = std::isfinite(u_prev[i]) ? std::max(std::abs(u_prev[i]) - step, 0.0) : 0.0;
     u[i] = std::copysign(speed, u_prev[i]);
@@ -236,9 +293,30 @@ void WholeBodyController::BoundForce(const ControllerInput& in, Vector6d* V_ref)
   if (into > 0.0) V_ref->head<3>() -= into * n;
 }
 
+void WholeBodyController::ManipulabilityTerm(double yaw, bool want_gradient, VectorNd* linear) {
+  linear->setZero(model_.n_u());
+  if (!want_gradient) {
+    out_.manipulability = ManipulabilityIndex(kin_.J_WE, model_.n_arm());
+    return;
+  }
+  ComputeArmJacobianDerivatives(model_, kin_, &dJa_dqa_);
+  VectorNd grad;
+  out_.manipulability = ArmManipulabilityGradient(kin_.J_WE, model_.n_arm(), dJa_dqa_, &grad);
+  *linear = -config_.manipulability_weight * config_.dt *
+            ApplyInputMapTranspose(model_.base_type(), PlanarRotation(yaw), grad);
+}
+
 const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) {
   using Clock = std::chrono::steady_clock;
-  const Vector9d u_prev = out_.u;
+  const VectorNd u_prev = out_.u;
+  if (raw.q.size() != model_.n_q()) {  // not this robot's q: nothing can be computed
+    ClearTick(&out_);
+    out_.qp1_status = QpStatus::kBadInput;
+    out_.qp1_iterations = 0;
+    out_.fallback = Fallback::kZeroCommand;
+    out_.u.setZero(model_.n_u());
+    return out_;
+  }
   const ControllerInput& in = watchdog_.Check(raw, u_prev);
   out_.input_faults = watchdog_.faults() & relevant_faults_;
   ClearTick(&out_);
@@ -249,7 +327,7 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
     out_.qp1_status = QpStatus::kBadInput;
     out_.qp1_iterations = 0;
     out_.fallback = Fallback::kZeroCommand;
-    EmitSafe(Vector9d::Zero());
+    EmitSafe(VectorNd::Zero(model_.n_u()));
     return out_;
   }
 
@@ -268,22 +346,14 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   }
   if (!frozen_in_contact) backed_away_m_ = 0.0;
 
-  const double yaw = in.q[2];
-  const Matrix69d JB = InputJacobian(kin_.J_WE, yaw);
+  const double yaw = model_.n_q_base() > 0 ? in.q[2] : 0.0;
+  const Matrix6Nd JB = InputJacobian(model_, kin_.J_WE, yaw);
 
   // Manipulability (9) and the linear term -w dt B' grad_m of (11) / (12).
-  Vector9d linear = Vector9d::Zero();
   const bool want_gradient =
       config_.manipulability != ManipulabilityMode::kOff && config_.manipulability_weight > 0.0;
-  if (want_gradient) {
-    ComputeArmJacobianDerivatives(model_, kin_, &dJa_dqa_);
-    Vector9d grad;
-    out_.manipulability = ManipulabilityGradient(kin_.J_WE, dJa_dqa_, &grad);
-    linear = -config_.manipulability_weight * config_.dt *
-             ApplyInputMapTranspose(PlanarRotation(yaw), grad);
-  } else {
-    out_.manipulability = ManipulabilityIndex(kin_.J_WE);
-  }
+  VectorNd linear;
+  ManipulabilityTerm(yaw, want_gradient, &linear);
 
   if (frozen_in_contact) {
     out_.V_ref = BackAway(in);
@@ -294,14 +364,15 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   }
   if (!out_.V_ref.allFinite()) out_.V_ref.setZero();  // a bad reference must not poison u
 
-  const Vector9d qp1_linear =
-      config_.manipulability == ManipulabilityMode::kObjective ? linear : Vector9d::Zero();
+  const VectorNd qp1_linear = config_.manipulability == ManipulabilityMode::kObjective
+                                  ? linear
+                                  : VectorNd::Zero(model_.n_u());
   BuildQp1(JB, out_.V_ref, qp1_linear);
 
   const auto start = Clock::now();
   if (!SolveQp1WithFallbacks()) {
     out_.fallback = Fallback::kZeroCommand;
-    EmitSafe(Vector9d::Zero());
+    EmitSafe(VectorNd::Zero(model_.n_u()));
   } else if (config_.manipulability == ManipulabilityMode::kConstraint && want_gradient) {
     SolveQp2(JB, linear);
   }

@@ -7,10 +7,11 @@
 
 namespace mm::control {
 
-void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsData* data) {
+void ComputeKinematics(const RobotModel& model, const VectorNd& q, KinematicsData* data) {
+  const int n = model.n_q();
   Matrix3d R = Matrix3d::Identity();
   Vector3d p = Vector3d::Zero();
-  for (int i = 0; i < kNumJoints; ++i) {
+  for (int i = 0; i < n; ++i) {
     detail::StepJoint(model, i, q[i], &R, &p, &data->axis_W[i], &data->origin_W[i]);
   }
   const Transform& tail = model.joint_to_ee();
@@ -19,7 +20,8 @@ void ComputeKinematics(const RobotModel& model, const Vector9d& q, KinematicsDat
   data->X_WE.p = p;
   data->X_WE.q = Quaterniond(R);
 
-  for (int i = 0; i < kNumJoints; ++i) {
+  data->J_WE.resize(6, n);
+  for (int i = 0; i < n; ++i) {
     const Vector3d& a = data->axis_W[i];
     if (model.joints()[i].type == JointType::kRevolute) {
       data->J_WE.col(i).head<3>() = a.cross(p - data->origin_W[i]);
@@ -37,7 +39,7 @@ namespace {
 template <typename Column>
 void ColumnDerivative(const RobotModel& model, const KinematicsData& data, int i, int j,
                       Column&& out) {
-  const Matrix69d& J = data.J_WE;
+  const Matrix6Nd& J = data.J_WE;
   if (i <= j) {
     // Joint i moves everything distal to it rigidly: a revolute joint turns column j,
     // a prismatic one only translates it (no change).
@@ -62,32 +64,67 @@ void ColumnDerivative(const RobotModel& model, const KinematicsData& data, int i
 }  // namespace
 
 void ComputeJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
-                                std::array<Matrix69d, kNumJoints>* dJ_dq) {
-  for (int i = 0; i < kNumJoints; ++i) {
-    for (int j = 0; j < kNumJoints; ++j) ColumnDerivative(model, data, i, j, (*dJ_dq)[i].col(j));
+                                std::array<Matrix6Nd, kMaxDofs>* dJ_dq) {
+  const int n = model.n_q();
+  for (int i = 0; i < n; ++i) {
+    (*dJ_dq)[i].resize(6, n);
+    for (int j = 0; j < n; ++j) ColumnDerivative(model, data, i, j, (*dJ_dq)[i].col(j));
   }
 }
 
 void ComputeArmJacobianDerivatives(const RobotModel& model, const KinematicsData& data,
-                                   std::array<Matrix6d, kNumArmJoints>* dJa_dqa) {
-  for (int i = 0; i < kNumArmJoints; ++i) {
-    for (int j = 0; j < kNumArmJoints; ++j) {
-      ColumnDerivative(model, data, kNumBaseJoints + i, kNumBaseJoints + j, (*dJa_dqa)[i].col(j));
+                                   std::array<Matrix6Nd, kMaxDofs>* dJa_dqa) {
+  const int n_arm = model.n_arm(), base = model.n_q_base();
+  for (int i = 0; i < n_arm; ++i) {
+    (*dJa_dqa)[i].resize(6, n_arm);
+    for (int j = 0; j < n_arm; ++j) {
+      ColumnDerivative(model, data, base + i, base + j, (*dJa_dqa)[i].col(j));
     }
   }
 }
 
-Matrix9d InputMap(double base_yaw) {
-  Matrix9d B = Matrix9d::Identity();
-  B.topLeftCorner<2, 2>() = PlanarRotation(base_yaw).matrix();
+MatrixNNd InputMap(const RobotModel& model, double base_yaw) {
+  const int n_q = model.n_q(), n_u = model.n_u();
+  MatrixNNd B = MatrixNNd::Zero(n_q, n_u);
+  const int arm_q = model.n_q_base(), arm_u = model.n_u_base();
+  B.block(arm_q, arm_u, model.n_arm(), model.n_arm()).setIdentity();
+  const PlanarRotation R(base_yaw);
+  switch (model.base_type()) {
+    case BaseType::kOmni:
+      B.topLeftCorner<2, 2>() = R.matrix();
+      B(2, 2) = 1.0;
+      break;
+    case BaseType::kDiffDrive:  // v along the base's heading, omega about z
+      B(0, 0) = R.cos();
+      B(1, 0) = R.sin();
+      B(2, 1) = 1.0;
+      break;
+    case BaseType::kFixed:
+      break;
+  }
   return B;
 }
 
-Matrix69d InputJacobian(const Matrix69d& J_WE, double base_yaw) {
-  // Only the two base translation columns mix: [Jx Jy] R(theta).
-  Matrix69d JB = J_WE;
-  JB.leftCols<2>().noalias() = J_WE.leftCols<2>() * PlanarRotation(base_yaw).matrix();
-  return JB;
+Matrix6Nd InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw) {
+  switch (model.base_type()) {
+    case BaseType::kOmni: {
+      // Only the two base translation columns mix: [Jx Jy] R(theta).
+      Matrix6Nd JB = J_WE;
+      JB.leftCols<2>().noalias() = J_WE.leftCols<2>() * PlanarRotation(base_yaw).matrix();
+      return JB;
+    }
+    case BaseType::kDiffDrive: {
+      // [Jx Jy] (cos, sin)' for v, the yaw column for omega, then the arm's.
+      const PlanarRotation R(base_yaw);
+      Matrix6Nd JB(6, model.n_u());
+      JB.col(0) = J_WE.col(0) * R.cos() + J_WE.col(1) * R.sin();
+      JB.rightCols(model.n_u() - 1) = J_WE.rightCols(model.n_q() - 2);
+      return JB;
+    }
+    case BaseType::kFixed:
+      break;
+  }
+  return J_WE;
 }
 
 }  // namespace mm::control

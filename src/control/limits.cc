@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -12,23 +13,40 @@
 namespace mm::control {
 namespace {
 
-constexpr std::string_view kInputNames[kNumJoints] = {"base vx",      "base vy",       "base wz",
+constexpr std::string_view kInputNames[] = {"base vx",      "base vy",       "base wz",
                                                       "shoulder_pan", "shoulder_lift", "elbow",
                                                       "wrist_1",      "wrist_2",       "wrist_3"};
 
 }  // namespace
 
 std::string_view InputName(int i) {
-  return (i >= 0 && i < kNumJoints) ? kInputNames[i] : std::string_view("?");
+  constexpr int n = static_cast<int>(std::size(kInputNames));
+  return (i >= 0 && i < n) ? kInputNames[i] : std::string_view("?");
 }
 
-std::string_view ArmInputName(int i) { return InputName(kNumBaseJoints + i); }
+std::string_view ArmInputName(int i) { return InputName(3 + i); }
 
 // ---- Velocity bounds ---------------------------------------------------------------------
 
-VelocityBounds::VelocityBounds() {
-  u_max << 0.5, 0.5, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25;
-  u_min = -u_max;
+namespace {
+
+void PaperBounds(const Dims& dims, VectorNd* u_min, VectorNd* u_max) {
+  u_max->resize(dims.n_u());
+  const double base[3] = {0.5, 0.5, 0.25};  // vx, vy, wz
+  if (dims.base == BaseType::kOmni) u_max->head<3>() << base[0], base[1], base[2];
+  if (dims.base == BaseType::kDiffDrive) u_max->head<2>() << base[0], base[2];
+  u_max->tail(dims.n_arm).setConstant(0.25);
+  *u_min = -*u_max;
+}
+
+}  // namespace
+
+VelocityBounds::VelocityBounds() { PaperBounds(Dims{}, &u_min, &u_max); }
+
+VelocityBounds VelocityBoundsFor(const Dims& dims) {
+  VelocityBounds b;
+  PaperBounds(dims, &b.u_min, &b.u_max);
+  return b;
 }
 
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
@@ -44,16 +62,17 @@ double FootprintReach(const ObstacleDamperConfig& c) {
   return FootprintReach(c.footprint, c.base_radius_m, c.box_size_m, c.box_offset_m, c.circles);
 }
 
-ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config) : config_(config) {
+ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config, BaseType base)
+    : config_(config), base_(base) {
   detail::Check(config_);
 }
 
 ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
-  assert(output->A.cols() == kNumJoints);
   const ObstacleDamperConfig& c = config_;
-  const Vector3d q_b = context.q.head<3>();
   const CircleObstacle* obstacles = context.obstacles;
-  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
+  const int num_obstacles =
+      obstacles != nullptr && base_ != BaseType::kFixed ? std::max(context.num_obstacles, 0) : 0;
+  const Vector3d q_b = num_obstacles > 0 ? Vector3d(context.q.head<3>()) : Vector3d::Zero();
   // Our rows go after those already written; they are sorted among themselves only.
   const int first = std::min(output->num_rows, output->capacity());
   const int capacity = output->capacity() - first;
@@ -71,9 +90,11 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   const DamperGains& g = c.gains;
   const double scale = g.xi / (g.influence_m - g.safety_m);
 
-  // One row a' u <= bound for gap d_o, whose base-input coefficients are (a_b; a_wz), a_b = the
+  // One row a' u <= bound for gap d_o, whose base-twist coefficients are (a_b; a_wz), a_b = the
   // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach. Kept sorted by
   // bound (= by distance), nearest first, stable for ties; when full, the farthest is dropped.
+  // A diff drive's inputs (v, omega) give the twist (v, 0, omega): its row is (a_x, a_wz).
+  const bool omni = base_ == BaseType::kOmni;
   auto add_row = [&](double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
     if (!(d_o < g.influence_m)) return;
     ++info.num_in_influence;
@@ -85,8 +106,12 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     if (k < 0) return;
     A.row(k).setZero();
     A(k, 0) = a_b.x();
-    A(k, 1) = a_b.y();
-    A(k, 2) = a_wz;
+    if (omni) {
+      A(k, 1) = a_b.y();
+      A(k, 2) = a_wz;
+    } else {
+      A(k, 1) = a_wz;
+    }
     b[k] = bound;
   };
   // A circle of radius `radius` centred at o_B in the base frame. Its closest point is
@@ -142,22 +167,42 @@ JointLimitDamperConfig::JointLimitDamperConfig() {
   q_max << 0.75 * kPi, -0.25 * kPi, kPi, 2 * kPi, 2 * kPi, 2 * kPi;
 }
 
-JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config) : config_(config) {
+JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config)
+    : config_(config), dims_(), q_min_(config.q_min), q_max_(config.q_max) {
   detail::Check(config_);
 }
 
+JointLimitDamper::JointLimitDamper(const JointLimitDamperConfig& config, const Dims& dims,
+                                   const VectorNd& q_min, const VectorNd& q_max)
+    : config_(config), dims_(dims), q_min_(q_min), q_max_(q_max) {
+  detail::Check(config_);
+  if (q_min_.size() != dims.n_arm || q_max_.size() != dims.n_arm) {
+    throw std::invalid_argument("JointLimitDamper: expected " + std::to_string(dims.n_arm) +
+                                " arm joint limits, found " + std::to_string(q_min_.size()) +
+                                " and " + std::to_string(q_max_.size()));
+  }
+  for (int j = 0; j < dims.n_arm; ++j) {
+    if (q_max_[j] - q_min_[j] > 2.0 * config_.safety) continue;  // +-inf passes
+    throw std::invalid_argument("JointLimitDamper: arm joint " + std::to_string(j) +
+                                ": expected q_max > q_min + 2 safety_rad = " +
+                                FormatNumber(q_min_[j] + 2.0 * config_.safety) + ", found " +
+                                FormatNumber(q_max_[j]));
+  }
+}
+
 JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput* output) const {
-  Eigen::Map<Vector9d>& lb = output->lb;
-  Eigen::Map<Vector9d>& ub = output->ub;
-  const Vector9d& q = context.q;
+  Eigen::Map<VectorNd>& lb = output->lb;
+  Eigen::Map<VectorNd>& ub = output->ub;
+  const VectorNd& q = context.q;
   const JointLimitDamperConfig& c = config_;
   const double scale = c.xi / (c.influence - c.safety);
+  const int u0 = dims_.n_u_base(), q0 = dims_.n_q_base();
   JointDamperInfo info;
-  for (int j = 0; j < kNumArmJoints; ++j) {
-    const int i = kNumBaseJoints + j;
+  for (int j = 0; j < dims_.n_arm; ++j) {
+    const int i = u0 + j;
     const unsigned bit = 1u << j;
     const double lo = lb[i], hi = ub[i];
-    const double qj = q[i];
+    const double qj = q[q0 + j];
     if (!std::isfinite(qj)) {
       // No position, no damper: hold the joint (at the admissible rate nearest 0).
       lb[i] = ub[i] = std::clamp(0.0, lo, hi);
@@ -165,7 +210,7 @@ JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput
       continue;
     }
     double new_lo = lo, new_hi = hi;
-    const double from_min = qj - c.q_min[j];
+    const double from_min = qj - q_min_[j];
     if (from_min < c.influence) {
       info.lower_active |= bit;
       double d = -scale * (from_min - c.safety);
@@ -175,7 +220,7 @@ JointDamperInfo JointLimitDamper::Apply(const LimitContext& context, LimitOutput
       }
       new_lo = std::max(lo, d);
     }
-    const double to_max = c.q_max[j] - qj;
+    const double to_max = q_max_[j] - qj;
     if (to_max < c.influence) {
       info.upper_active |= bit;
       double d = scale * (to_max - c.safety);

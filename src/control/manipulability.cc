@@ -1,5 +1,6 @@
 #include "mm/control/manipulability.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -41,44 +42,69 @@ double DeterminantAndInverse(RowMatrix6d a, RowMatrix6d* inverse) {
   return det;
 }
 
-// m and M = (J_a J_a')^-1 J_a = J_a^-T; false at a singularity. tr(M dJ') = <M, dJ>.
-// Eliminating on J_a' gives (J_a')^-1 = J_a^-T directly.
-bool IndexAndWeights(const Matrix69d& J_WE, double* m, Matrix6d* M) {
+// m and M = (J_a J_a')^-1 J_a (6 x n_arm); false at a singularity. tr(M dJ') = <M, dJ>.
+// A square J_a (6 joints): M = J_a^-T, from an elimination on J_a' (the condition number of
+// J_a J_a' is squared); more joints: from (J_a J_a')^-1, m = sqrt(det(J_a J_a')).
+bool IndexAndWeights(const Matrix6Nd& J_WE, int n_arm, double* m, Matrix6Nd* M) {
   RowMatrix6d inverse;
-  *m = std::abs(DeterminantAndInverse(J_WE.rightCols<kNumArmJoints>().transpose(), &inverse));
+  if (n_arm == 6) {
+    *m = std::abs(DeterminantAndInverse(J_WE.rightCols<6>().transpose(), &inverse));
+    if (!(*m > kSingularIndex)) return false;
+    *M = Matrix6d(inverse);
+    return true;
+  }
+  const auto J_a = J_WE.rightCols(n_arm);
+  const Matrix6d A = J_a * J_a.transpose();
+  *m = std::sqrt(std::max(DeterminantAndInverse(A, &inverse), 0.0));
   if (!(*m > kSingularIndex)) return false;
-  *M = inverse;
+  M->noalias() = Matrix6d(inverse) * J_a;
   return true;
+}
+
+// <M, dJ> with the fixed 6x6 reduction order of a 6-joint arm (dims.h).
+double Contract(const Matrix6Nd& M, const Matrix6Nd& dJ_a) {
+  if (M.cols() == 6) {
+    using Map6 = Eigen::Map<const Matrix6d, Eigen::AlignedMax>;  // the storage is aligned
+    return Map6(M.data()).cwiseProduct(Map6(dJ_a.data())).sum();
+  }
+  return M.cwiseProduct(dJ_a).sum();
 }
 
 }  // namespace
 
-double ManipulabilityIndex(const Matrix69d& J_WE) {
-  // For square J_a, sqrt(det(J_a J_a')) = |det(J_a)|.
-  return std::abs(DeterminantAndInverse(J_WE.rightCols<kNumArmJoints>(), nullptr));
+double ManipulabilityIndex(const Matrix6Nd& J_WE, int n_arm) {
+  if (n_arm == 6) {
+    // For square J_a, sqrt(det(J_a J_a')) = |det(J_a)|.
+    return std::abs(DeterminantAndInverse(J_WE.rightCols<6>(), nullptr));
+  }
+  const auto J_a = J_WE.rightCols(n_arm);
+  return std::sqrt(std::max(DeterminantAndInverse(J_a * J_a.transpose(), nullptr), 0.0));
 }
 
-double ManipulabilityGradient(const Matrix69d& J_WE, const std::array<Matrix69d, kNumJoints>& dJ_dq,
-                              Vector9d* gradient) {
+double ManipulabilityGradient(const Matrix6Nd& J_WE, int n_arm,
+                              const std::array<Matrix6Nd, kMaxDofs>& dJ_dq, VectorNd* gradient) {
+  const int n_q = static_cast<int>(J_WE.cols());
   double m;
-  Matrix6d M;
-  gradient->setZero();
-  if (!IndexAndWeights(J_WE, &m, &M)) return m;
-  for (int i = 0; i < kNumJoints; ++i) {
-    (*gradient)[i] = m * M.cwiseProduct(dJ_dq[i].rightCols<kNumArmJoints>()).sum();
+  Matrix6Nd M;
+  gradient->setZero(n_q);
+  if (!IndexAndWeights(J_WE, n_arm, &m, &M)) return m;
+  for (int i = 0; i < n_q; ++i) {
+    const Matrix6Nd dJ_a = dJ_dq[i].rightCols(n_arm);
+    (*gradient)[i] = m * Contract(M, dJ_a);
   }
   return m;
 }
 
-double ManipulabilityGradient(const Matrix69d& J_WE,
-                              const std::array<Matrix6d, kNumArmJoints>& dJa_dqa,
-                              Vector9d* gradient) {
+double ArmManipulabilityGradient(const Matrix6Nd& J_WE, int n_arm,
+                                 const std::array<Matrix6Nd, kMaxDofs>& dJa_dqa,
+                                 VectorNd* gradient) {
+  const int n_q = static_cast<int>(J_WE.cols());
   double m;
-  Matrix6d M;
-  gradient->setZero();
-  if (!IndexAndWeights(J_WE, &m, &M)) return m;
-  for (int i = 0; i < kNumArmJoints; ++i) {
-    (*gradient)[kNumBaseJoints + i] = m * M.cwiseProduct(dJa_dqa[i]).sum();
+  Matrix6Nd M;
+  gradient->setZero(n_q);
+  if (!IndexAndWeights(J_WE, n_arm, &m, &M)) return m;
+  for (int i = 0; i < n_arm; ++i) {
+    (*gradient)[n_q - n_arm + i] = m * Contract(M, dJa_dqa[i]);
   }
   return m;
 }

@@ -72,12 +72,6 @@ std::string ListFrames(const urdf::ModelInterface& model) {
   return out + "]";
 }
 
-std::string DescribeChain(const std::vector<urdf::JointConstSharedPtr>& movable) {
-  std::string out = "[";
-  for (size_t i = 0; i < movable.size(); ++i) out += (i ? ", " : "") + movable[i]->name;
-  return out + "]";
-}
-
 // The 1-based line and the byte offset of the first byte of `text` that does not start a
 // complete UTF-8 sequence (or is a NUL), or line 0. TinyXML 2.6 (under urdfdom too) trusts a
 // lead byte's length: a truncated sequence at the end of the text makes it read past the
@@ -165,13 +159,24 @@ bool IsRevolute(const urdf::Joint& j) {
   return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
 }
 
+// One joint of the chain as the model is built from it: a URDF joint, or one of the planar
+// base's joints that the model adds at the root when the URDF has none.
+struct ChainJoint {
+  std::string name;
+  Transform origin;  // in the parent link's frame (the URDF's <origin>)
+  Vector3d axis = Vector3d::UnitZ();
+  bool fixed = false;
+  JointInfo info;
+};
+
 // Each link whose nearest movable ancestor joint is on the chain, with its pose in that joint's
 // moving frame, and the link's collision cylinders and spheres. The moving frame of a joint is
-// its child link's frame times the pre-rotation AxisToZ (see FromUrdfString), so a child-link
-// pose X becomes AxisToZ' X.
-void AttachLinks(const urdf::ModelInterface& urdf,
-                 const std::vector<urdf::JointConstSharedPtr>& movable,
-                 std::vector<LinkFrame>* links, std::vector<LinkCollision>* collisions) {
+// its child link's frame times the pre-rotation AxisToZ (see FromDescription), so a child-link
+// pose X becomes AxisToZ' X. Links fixed to the URDF's root belong to `root_joint` (the added
+// base yaw) when there is one, else to the world (not listed).
+void AttachLinks(const urdf::ModelInterface& urdf, const std::vector<ChainJoint>& movable,
+                 int root_joint, std::vector<LinkFrame>* links,
+                 std::vector<LinkCollision>* collisions) {
   for (const auto& [name, link] : urdf.links_) {
     Transform X;  // the link in the current ancestor's frame
     urdf::LinkConstSharedPtr l = link;
@@ -180,14 +185,17 @@ void AttachLinks(const urdf::ModelInterface& urdf,
       l = urdf.getLink(l->parent_joint->parent_link_name);
       if (!l) break;
     }
-    if (!l || !l->parent_joint) continue;  // fixed to the world
+    if (!l) continue;
     int joint = -1;
-    for (int i = 0; i < static_cast<int>(movable.size()); ++i) {
-      if (movable[i]->name == l->parent_joint->name) joint = i;
+    if (!l->parent_joint) {
+      joint = root_joint;  // fixed to the root
+    } else {
+      for (int i = 0; i < static_cast<int>(movable.size()); ++i) {
+        if (movable[i].name == l->parent_joint->name) joint = i;
+      }
     }
-    if (joint < 0) continue;  // a branch off the chain
-    const urdf::Vector3& a = movable[joint]->axis;
-    X = Compose(Transform{AxisToZ(Vector3d(a.x, a.y, a.z)).transpose(), Vector3d::Zero()}, X);
+    if (joint < 0) continue;  // fixed to the world, or a branch off the chain
+    X = Compose(Transform{AxisToZ(movable[joint].axis).transpose(), Vector3d::Zero()}, X);
     links->push_back({name, joint, X});
     for (const urdf::CollisionSharedPtr& c : link->collision_array) {
       if (!c || !c->geometry) continue;
@@ -229,77 +237,6 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& urdf_xml, const std::
   return urdf;
 }
 
-// The joints from the root to `ee_frame`, in world-to-EE order (fixed ones included).
-std::vector<urdf::JointConstSharedPtr> ChainTo(const urdf::ModelInterface& urdf,
-                                               const std::string& ee_frame,
-                                               const std::string& where) {
-  const urdf::LinkConstSharedPtr ee_link = urdf.getLink(ee_frame);
-  if (!ee_link) {
-    throw std::runtime_error(where + ": frame '" + ee_frame +
-                             "' not in model; available: " + ListFrames(urdf));
-  }
-  // Walk from the EE up to the root, then reverse.
-  std::vector<urdf::JointConstSharedPtr> chain;
-  for (urdf::LinkConstSharedPtr link = ee_link; link->parent_joint;
-       link = urdf.getLink(link->parent_joint->parent_link_name)) {
-    chain.push_back(link->parent_joint);
-  }
-  std::reverse(chain.begin(), chain.end());
-  return chain;
-}
-
-std::string ExpectedChain(const std::string& ee_frame) {
-  return "expected 9 movable joints from the root to '" + ee_frame +
-         "': prismatic x, prismatic y, revolute yaw (the planar base), then 6 revolute arm "
-         "joints";
-}
-
-// The chain's movable joints: the planar base's two prismatic and one revolute joint, then
-// the arm's six revolute ones.
-std::vector<urdf::JointConstSharedPtr> MovableJoints(
-    const std::vector<urdf::JointConstSharedPtr>& chain, const std::string& ee_frame,
-    const std::string& where) {
-  std::vector<urdf::JointConstSharedPtr> movable;
-  for (const auto& j : chain) {
-    if (j->type == urdf::Joint::FIXED) continue;
-    if (j->type != urdf::Joint::PRISMATIC && !IsRevolute(*j)) {
-      throw std::runtime_error(where + ": joint '" + j->name + "' on the chain to '" + ee_frame +
-                               "' is neither fixed, prismatic, revolute nor continuous");
-    }
-    movable.push_back(j);
-  }
-  const std::string expected = ExpectedChain(ee_frame);
-  if (movable.size() != kNumJoints) {
-    throw std::runtime_error(where + ": " + expected + "; found " + std::to_string(movable.size()) +
-                             ": " + DescribeChain(movable));
-  }
-  for (int i = 0; i < kNumJoints; ++i) {
-    const bool want_prismatic = i < 2;
-    if ((movable[i]->type == urdf::Joint::PRISMATIC) != want_prismatic) {
-      throw std::runtime_error(where + ": " + expected + "; joint " + std::to_string(i) + " '" +
-                               movable[i]->name + "' has the wrong type in " +
-                               DescribeChain(movable));
-    }
-  }
-  return movable;
-}
-
-// The base joints must move along / about the world axes so that B(q) of (1) applies.
-void CheckBaseAxis(int index, const Vector3d& world_axis, const urdf::Joint& j,
-                   const std::string& expected, const std::string& where) {
-  const Vector3d want = index == 0   ? Vector3d::UnitX()
-                        : index == 1 ? Vector3d::UnitY()
-                                     : Vector3d::UnitZ();
-  if ((world_axis - want).norm() > 1e-9) {
-    throw std::runtime_error(where + ": " + expected + "; base joint '" + j.name +
-                             "' does not move along the world " +
-                             (index == 0   ? "x"
-                              : index == 1 ? "y"
-                                           : "z") +
-                             " axis");
-  }
-}
-
 // The name, type and limits of a movable joint (a continuous joint has no position limits).
 JointInfo JointInfoOf(const urdf::Joint& j) {
   JointInfo info;
@@ -319,54 +256,221 @@ JointInfo JointInfoOf(const urdf::Joint& j) {
   return info;
 }
 
+// The joints from the root to `ee_frame`, in world-to-EE order (fixed ones included), and
+// how many of them lie above `base_link` (-1 when base_link is empty).
+std::vector<ChainJoint> ChainTo(const urdf::ModelInterface& urdf, const std::string& ee_frame,
+                                const std::string& base_link, const std::string& where,
+                                int* split) {
+  const urdf::LinkConstSharedPtr ee_link = urdf.getLink(ee_frame);
+  if (!ee_link) {
+    throw std::runtime_error(where + ": frame '" + ee_frame +
+                             "' not in model; available: " + ListFrames(urdf));
+  }
+  // Walk from the EE up to the root, then reverse.
+  std::vector<ChainJoint> chain;
+  std::vector<std::string> chain_links = {ee_frame};
+  *split = base_link.empty() ? -1 : (base_link == ee_frame ? 0 : -2);
+  for (urdf::LinkConstSharedPtr link = ee_link; link->parent_joint;
+       link = urdf.getLink(link->parent_joint->parent_link_name)) {
+    const urdf::Joint& j = *link->parent_joint;
+    if (j.type != urdf::Joint::FIXED && j.type != urdf::Joint::PRISMATIC && !IsRevolute(j)) {
+      throw std::runtime_error(where + ": joint '" + j.name + "' on the chain to '" + ee_frame +
+                               "' is neither fixed, prismatic, revolute nor continuous");
+    }
+    chain.push_back({j.name, ToTransform(j.parent_to_joint_origin_transform),
+                     Vector3d(j.axis.x, j.axis.y, j.axis.z), j.type == urdf::Joint::FIXED,
+                     JointInfoOf(j)});
+    chain_links.push_back(j.parent_link_name);
+    if (j.parent_link_name == base_link) *split = static_cast<int>(chain.size());
+  }
+  std::reverse(chain.begin(), chain.end());
+  if (*split == -2) {
+    std::reverse(chain_links.begin(), chain_links.end());
+    std::string on = "[";
+    for (size_t i = 0; i < chain_links.size(); ++i) on += (i ? ", " : "") + chain_links[i];
+    throw std::runtime_error(where + ": base link '" + base_link + "' is not on the chain to '" +
+                             ee_frame + "'; the chain's links: " + on + "]");
+  }
+  if (*split >= 0) *split = static_cast<int>(chain.size()) - *split;  // joints above it
+  return chain;
+}
+
+int CountMovable(const std::vector<ChainJoint>& chain, int from, int to) {
+  int n = 0;
+  for (int i = from; i < to; ++i) n += chain[i].fixed ? 0 : 1;
+  return n;
+}
+
+std::string DescribeMovable(const std::vector<ChainJoint>& chain, int from) {
+  std::string out = "[";
+  bool first = true;
+  for (int i = from; i < static_cast<int>(chain.size()); ++i) {
+    if (chain[i].fixed) continue;
+    out += (first ? "" : ", ") + chain[i].name;
+    first = false;
+  }
+  return out + "]";
+}
+
+// The planar base's joints x, y (prismatic) and yaw (revolute), added at the URDF's root.
+std::vector<ChainJoint> PlanarBaseJoints() {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto joint = [&](const char* name, const Vector3d& axis, JointType type) {
+    ChainJoint j;
+    j.name = name;
+    j.axis = axis;
+    j.info.name = name;
+    j.info.type = type;
+    j.info.lower = -inf;
+    j.info.upper = inf;
+    return j;
+  };
+  return {joint("base_x", Vector3d::UnitX(), JointType::kPrismatic),
+          joint("base_y", Vector3d::UnitY(), JointType::kPrismatic),
+          joint("base_yaw", Vector3d::UnitZ(), JointType::kRevolute)};
+}
+
+std::string BaseName(BaseType b) {
+  return b == BaseType::kOmni ? "omnidirectional" : b == BaseType::kDiffDrive ? "differential-drive" : "fixed";
+}
+
+// The chain with the base's joints first: those of the URDF (checked: the planar base's
+// prismatic x, y and revolute yaw, or none for a fixed base) or added ones. `added` tells
+// which. Checks the arm's size against the manipulability's 6 and the capacity.
+std::vector<ChainJoint> ArrangeChain(std::vector<ChainJoint> chain, int split,
+                                     const RobotDescription& d, const std::string& where,
+                                     bool* added) {
+  const int n_base = BaseCoordinates(d.base);
+  const int total = CountMovable(chain, 0, static_cast<int>(chain.size()));
+  const int above = split < 0 ? std::min(n_base, total) : CountMovable(chain, 0, split);
+  const std::string base = BaseName(d.base) + " base";
+  *added = false;
+  if (split >= 0 && above != 0 && above != n_base) {
+    throw std::runtime_error(where + ": a " + base + " expects " +
+                             (n_base == 0 ? std::string("no movable joint")
+                                          : "0 or 3 movable joints (prismatic x, prismatic y, "
+                                            "revolute yaw)") +
+                             " from the root to base link '" + d.base_link + "'; found " +
+                             std::to_string(above) + ": " + DescribeMovable(chain, 0));
+  }
+  if (split >= 0 && above == 0 && n_base > 0) {
+    const std::vector<ChainJoint> planar = PlanarBaseJoints();
+    chain.insert(chain.begin(), planar.begin(), planar.end());
+    *added = true;
+  }
+  const int n_arm = total - (*added ? 0 : n_base);
+  const int max_arm = kMaxDofs - n_base;
+  if (n_arm < 6 || n_arm > max_arm) {
+    throw std::runtime_error(
+        where + ": expected 6 to " + std::to_string(max_arm) + " movable arm joints to '" +
+        d.ee_frame + "' on a " + base + " (the manipulability (9) needs 6; the capacity is " +
+        std::to_string(kMaxDofs) + " coordinates); found " + std::to_string(n_arm) +
+        " (movable joints: " + std::to_string(total + (*added ? n_base : 0)) + "): " +
+        DescribeMovable(chain, 0));
+  }
+  return chain;
+}
+
+// The base joints must move along / about the world axes so that B(q) of (1) applies.
+void CheckBaseJoint(int index, const Vector3d& world_axis, const ChainJoint& j,
+                    const std::string& where) {
+  const bool want_prismatic = index < 2;
+  const std::string expected =
+      "expected the planar base's joints first: prismatic x, prismatic y, revolute yaw";
+  if ((j.info.type == JointType::kPrismatic) != want_prismatic) {
+    throw std::runtime_error(where + ": " + expected + "; joint " + std::to_string(index) +
+                             " '" + j.name + "' has the wrong type");
+  }
+  const Vector3d want = index == 0   ? Vector3d::UnitX()
+                        : index == 1 ? Vector3d::UnitY()
+                                     : Vector3d::UnitZ();
+  if ((world_axis - want).norm() > 1e-9) {
+    throw std::runtime_error(where + ": " + expected + "; base joint '" + j.name +
+                             "' does not move along the world " +
+                             (index == 0   ? "x"
+                              : index == 1 ? "y"
+                                           : "z") +
+                             " axis");
+  }
+}
+
+std::string ReadText(const RobotDescription& d) {
+  if (!d.urdf_text.empty()) return d.urdf_text;
+  std::ifstream in(d.urdf_path);
+  if (!in) throw std::runtime_error("robot model '" + d.urdf_path + "': cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 std::string RobotModel::DefaultUrdfPath() { return DataDir() + "/models/ur10_ridgeback.urdf"; }
 
+RobotDescription DefaultRobotDescription() {
+  RobotDescription d;
+  d.base = BaseType::kOmni;
+  d.urdf_path = RobotModel::DefaultUrdfPath();
+  d.ee_frame = RobotModel::kDefaultEeFrame;
+  d.base_link = "base_link";
+  return d;
+}
+
 RobotModel RobotModel::FromUrdfFile(const std::string& path, const std::string& ee_frame) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("robot model '" + path + "': cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromUrdfString(text.str(), ee_frame, path);
+  RobotDescription d;
+  d.urdf_path = path;
+  d.ee_frame = ee_frame;
+  return FromDescription(d);
 }
 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& ee_frame,
                                       const std::string& source_name) {
-  const std::string where = "robot model '" + source_name + "'";
-  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(urdf_xml, where);
-  const std::vector<urdf::JointConstSharedPtr> chain = ChainTo(*urdf, ee_frame, where);
-  const std::vector<urdf::JointConstSharedPtr> movable = MovableJoints(chain, ee_frame, where);
+  RobotDescription d;
+  d.urdf_text = urdf_xml;
+  d.urdf_path = source_name;
+  d.ee_frame = ee_frame;
+  return FromDescription(d);
+}
+
+RobotModel RobotModel::FromDescription(const RobotDescription& d) {
+  const std::string source = d.urdf_path.empty() ? "<urdf string>" : d.urdf_path;
+  const std::string text = ReadText(d);
+  const std::string where = "robot model '" + source + "'";
+  const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(text, where);
+  int split = -1;
+  bool added = false;
+  const std::vector<ChainJoint> chain =
+      ArrangeChain(ChainTo(*urdf, d.ee_frame, d.base_link, where, &split), split, d, where, &added);
 
   RobotModel model;
-  model.source_ = source_name;
-  model.ee_frame_ = ee_frame;
+  model.base_type_ = d.base;
+  model.source_ = source;
+  model.ee_frame_ = d.ee_frame;
+  const int n_base = BaseCoordinates(d.base);
 
   // Accumulate fixed transforms between movable joints; pre-rotate each joint frame so its
   // axis is z. R_prev_axis undoes the previous joint's pre-rotation.
   Transform pending;                 // from the previous joint's (pre-rotated) moving frame
   Transform world_rotation_at_zero;  // orientation of each base joint frame at q = 0
-  int index = 0;
-  for (const auto& j : chain) {
-    pending = Compose(pending, ToTransform(j->parent_to_joint_origin_transform));
-    if (j->type == urdf::Joint::FIXED) continue;
-    const Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-    if (!(axis.norm() > 1e-9)) {
-      throw std::runtime_error(where + ": joint '" + j->name + "' has a zero axis");
+  std::vector<ChainJoint> movable;
+  for (const ChainJoint& j : chain) {
+    pending = Compose(pending, j.origin);
+    if (j.fixed) continue;
+    if (!(j.axis.norm() > 1e-9)) {
+      throw std::runtime_error(where + ": joint '" + j.name + "' has a zero axis");
     }
-    const Matrix3d R_axis = AxisToZ(axis);
+    const Matrix3d R_axis = AxisToZ(j.axis);
     pending.R = pending.R * R_axis;
-    model.parent_to_joint_[index] = pending;
+    model.parent_to_joint_.push_back(pending);
     world_rotation_at_zero = Compose(world_rotation_at_zero, pending);
-    if (index < kNumBaseJoints) {
-      CheckBaseAxis(index, world_rotation_at_zero.R.col(2), *j, ExpectedChain(ee_frame), where);
-    }
-    model.joints_[index] = JointInfoOf(*j);
+    const int index = static_cast<int>(movable.size());
+    if (index < n_base) CheckBaseJoint(index, world_rotation_at_zero.R.col(2), j, where);
+    model.joints_.push_back(j.info);
+    movable.push_back(j);
     pending = Transform{R_axis.transpose(), Vector3d::Zero()};
-    ++index;
   }
   model.joint_to_ee_ = pending;
-  AttachLinks(*urdf, movable, &model.links_, &model.collisions_);
+  AttachLinks(*urdf, movable, added ? n_base - 1 : -1, &model.links_, &model.collisions_);
   return model;
 }
 
@@ -380,15 +484,15 @@ const LinkFrame& RobotModel::link(const std::string& name) const {
                               "' is not moved by the chain; available: " + valid + "]");
 }
 
-Vector9d RobotModel::lower_limits() const {
-  Vector9d v;
-  for (int i = 0; i < kNumJoints; ++i) v[i] = joints_[i].lower;
+VectorNd RobotModel::lower_limits() const {
+  VectorNd v(n_q());
+  for (int i = 0; i < n_q(); ++i) v[i] = joints_[i].lower;
   return v;
 }
 
-Vector9d RobotModel::upper_limits() const {
-  Vector9d v;
-  for (int i = 0; i < kNumJoints; ++i) v[i] = joints_[i].upper;
+VectorNd RobotModel::upper_limits() const {
+  VectorNd v(n_q());
+  for (int i = 0; i < n_q(); ++i) v[i] = joints_[i].upper;
   return v;
 }
 

@@ -9,15 +9,20 @@
 namespace mm::control {
 namespace {
 
-// The base pose after moving with the base-frame velocity u_b = (vx, vy, wz) for dt.
-Vector3d Odometry(const Vector3d& pose, const Vector9d& u, double dt) {
-  const Eigen::Vector2d v_W = PlanarRotation(pose.z()) * Eigen::Vector2d(u[0], u[1]);
-  return Vector3d(pose.x() + v_W.x() * dt, pose.y() + v_W.y() * dt, pose.z() + u[2] * dt);
+// The base pose after moving with the base inputs u_b for dt: the base-frame twist (vx, vy,
+// wz) of an omni base, (v, 0, omega) of a diff drive.
+Vector3d Odometry(BaseType base, const Vector3d& pose, const VectorNd& u, double dt) {
+  const bool omni = base == BaseType::kOmni;
+  const Eigen::Vector2d v_B(u[0], omni ? u[1] : 0.0);
+  const double wz = omni ? u[2] : u[1];
+  const Eigen::Vector2d v_W = PlanarRotation(pose.z()) * v_B;
+  return Vector3d(pose.x() + v_W.x() * dt, pose.y() + v_W.y() * dt, pose.z() + wz * dt);
 }
 
 }  // namespace
 
-InputWatchdog::InputWatchdog(const WatchdogConfig& config) : config_((Validate(config), config)) {
+InputWatchdog::InputWatchdog(const WatchdogConfig& config, const Dims& dims)
+    : config_((Validate(config), config)), dims_(dims), arm_prev_(VectorNd::Zero(dims.n_arm)) {
   joint_still_s_.fill(0.0);
 }
 
@@ -35,11 +40,12 @@ void InputWatchdog::Reset() {
 // the first reading is taken as it is: the robot stood still meanwhile, and the odometry has
 // nothing better.
 InputWatchdog::BaseReading InputWatchdog::ReadBase(const ControllerInput& in,
-                                                   const Vector9d& u_prev) const {
+                                                   const VectorNd& u_prev) const {
+  if (dims_.base == BaseType::kFixed) return {Vector3d::Zero(), false, true};
   const Vector3d reading = in.q.head<3>();
   const bool is_new = in.stamp.base > base_seen_stamp_ || in.stamp.base == in.t;
   if (!started_ || !config_.enabled) return {reading, is_new, true};
-  const Vector3d predicted = Odometry(base_, u_prev, in.t - last_t_);
+  const Vector3d predicted = Odometry(dims_.base, base_, u_prev, in.t - last_t_);
   if (!is_new) return {predicted, false, false};
   const bool gap = in.stamp.base - base_seen_stamp_ > config_.max_age_base_s;
   if (gap || in.t <= last_t_) return {reading, true, true};
@@ -49,20 +55,21 @@ InputWatchdog::BaseReading InputWatchdog::ReadBase(const ControllerInput& in,
   return {jump ? predicted : reading, true, !jump};
 }
 
-Vector3d InputWatchdog::BaseEstimate(const ControllerInput& in, const Vector9d& u_prev) const {
+Vector3d InputWatchdog::BaseEstimate(const ControllerInput& in, const VectorNd& u_prev) const {
   return ReadBase(in, u_prev).pose;
 }
 
-void InputWatchdog::CheckJoints(const ControllerInput& in, const Vector9d& u_prev, double dt) {
+void InputWatchdog::CheckJoints(const ControllerInput& in, const VectorNd& u_prev, double dt) {
   if (in.t - in.stamp.joints > config_.max_age_joints_s) faults_ |= kJointsStale;
-  const Vector6d arm = in.q.tail<6>();
+  const auto arm = in.q.tail(dims_.n_arm);
+  const int u0 = dims_.n_u_base();
   if (started_ && dt > 0.0) {
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < dims_.n_arm; ++j) {
       const unsigned bit = 1u << j;
       if (arm[j] != arm_prev_[j]) {  // moving: alive (and a frozen one thawed)
         joint_still_s_[j] = 0.0;
         joints_frozen_ &= ~bit;
-      } else if (std::abs(u_prev[3 + j]) >= config_.joint_freeze_min_rate) {
+      } else if (std::abs(u_prev[u0 + j]) >= config_.joint_freeze_min_rate) {
         joint_still_s_[j] += dt;
         if (joint_still_s_[j] >= config_.joint_freeze_s) joints_frozen_ |= bit;
       }
@@ -105,7 +112,7 @@ void InputWatchdog::JudgeWrenchSample(const Vector6d& w, double stamp) {
   wrench_good_stamp_ = stamp;
 }
 
-const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const Vector9d& u_prev) {
+const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const VectorNd& u_prev) {
   checked_ = in;
   faults_ = 0;
   if (!config_.enabled) return checked_;
@@ -118,11 +125,12 @@ const ControllerInput& InputWatchdog::Check(const ControllerInput& in, const Vec
     faults_ |= kBaseJump;
   }
   base_ = base.pose;
-  if (in.t - base_good_stamp_ > config_.max_age_base_s) faults_ |= kBaseStale;
+  const bool moving_base = dims_.base != BaseType::kFixed;
+  if (moving_base && in.t - base_good_stamp_ > config_.max_age_base_s) faults_ |= kBaseStale;
   CheckJoints(in, u_prev, dt);
   CheckWrench(in);
   if (in.t - in.stamp.obstacles > config_.max_age_obstacles_s) faults_ |= kObstaclesStale;
-  checked_.q.head<3>() = base_;
+  if (moving_base) checked_.q.head<3>() = base_;
   checked_.w_ee = wrench_good_;
   started_ = true;
   last_t_ = in.t;

@@ -516,7 +516,8 @@ void World::Step() {
     // qdot_ref(t0 + h) = B(yaw) v, (1), with the yaw the base really has, and the reference
     // acceleration that takes qdot_ref(t0) there in this step.
     const Vector9d qdot_next =
-        control::ApplyInputMap(control::PlanarRotation(d->qpos[qpos_adr_[2]]), v_follow_);
+        control::ApplyInputMap(control::BaseType::kOmni, control::PlanarRotation(d->qpos[qpos_adr_[2]]),
+                               v_follow_);
     const Vector9d qddot_ref = (qdot_next - qdot_ref_) / h;
 
     // Inertial feed-forward M(q) qddot_ref (robot dofs only; the passive foam and any free

@@ -78,12 +78,14 @@ inline constexpr auto kFallbackNames =
                                          {Fallback::kBackAway, "back_away"}});
 std::string_view ToString(Fallback fallback);
 
-/// Defaults are the paper's values: R = I9 (all experiments), Q = 100 I6 and Kp = I6 (full-pose
-/// tracking, Section IV-B), the controller's velocity bounds, the slalom's damper parameters.
+/// Defaults are the paper's values for the default robot: R = I9 (all experiments), Q = 100 I6
+/// and Kp = I6 (full-pose tracking, Section IV-B), the controller's velocity bounds, the
+/// slalom's damper parameters. ControllerConfigFor sizes them (R, bounds, brake_accel: n_u
+/// entries) for another robot.
 struct ControllerConfig {
   double dt = 0.008;                            ///< s, the control period (125 Hz)
   Vector6d Q_diag = Vector6d::Constant(100.0);  ///< diagonal of Q >= 0
-  Vector9d R_diag = Vector9d::Ones();           ///< diagonal of R > 0
+  VectorNd R_diag = VectorNd::Ones(kNumJoints);  ///< diagonal of R > 0, n_u entries
   TaskMode task = TaskMode::kPose;
   PoseTaskConfig pose;
   AdmittanceTaskConfig admittance;
@@ -119,7 +121,7 @@ template <class A>
 void Fields(A& a, ControllerConfig& c) {
   a.Number("dt", &c.dt, {kPositive, "s", "the control period"});
   a.template Vector<6>("Q_diag", &c.Q_diag, kQDiagSpec);
-  a.template Vector<9>("R_diag", &c.R_diag, kRDiagSpec);
+  a.Vector("R_diag", &c.R_diag, kRDiagSpec);
   a.Section("bounds", "the input bounds", [&](auto& b) { Fields(b, c.bounds); });
   a.Integer("max_obstacle_rows", &c.max_obstacle_rows, kObstacleRowsSpec);
   a.Integer("max_arm_rows", &c.max_arm_rows, kArmRowsSpec);
@@ -133,9 +135,15 @@ void Fields(A& a, ControllerConfig& c) {
 /// Throws std::invalid_argument naming the field unless `config` satisfies its declaration.
 void Validate(const ControllerConfig& config);
 
+/// The defaults sized for `model`: R = I (n_u), the paper's bounds per input
+/// (VelocityBoundsFor), braking at the default robot's base and arm accelerations per input.
+ControllerConfig ControllerConfigFor(const RobotModel& model);
+
 /// The command and what it took to get it.
 struct ControllerOutput {
-  Vector9d u = Vector9d::Zero();      ///< inputs: base (vx, vy, wz) in the base frame, arm rates
+  /// n_u inputs: the base's in the base frame ((vx, vy, wz) omni, (v, omega) diff drive), then
+  /// the arm's rates.
+  VectorNd u = VectorNd::Zero(kNumJoints);
   Vector6d V_ref = Vector6d::Zero();  ///< the reference twist given to (4)
   Pose X_WE;                          ///< measured EE pose
   Vector6d pose_error = Vector6d::Zero();  ///< dP of (5)
@@ -165,11 +173,15 @@ struct ControllerOutput {
 
 class WholeBodyController {
  public:
-  /// Validates the config (throws std::invalid_argument) and allocates everything.
+  /// Validates the config (throws std::invalid_argument, also when R_diag, the bounds or
+  /// brake_accel do not have the robot's n_u entries) and allocates everything. The arm's
+  /// position dampers use config.joint_limits' q_min, q_max for a 6-joint arm and the URDF's
+  /// limits for any other.
   WholeBodyController(const RobotModel& model, const ControllerConfig& config = {});
 
   /// One control tick. Never throws, never allocates, never returns NaN or a command outside
-  /// the velocity bounds.
+  /// the velocity bounds. An input whose q does not have the robot's n_q entries gets the zero
+  /// command (kBadInput).
   const ControllerOutput& Update(const ControllerInput& input);
 
   /// The base pose this tick's Update(input) will use: the motion-capture reading when it is
@@ -190,12 +202,14 @@ class WholeBodyController {
   /// QP1's box and rows from the limits; false (box only) when q is not finite.
   bool ApplyLimits(const ControllerInput& input);
   Vector6d ComputeReference(const ControllerInput& input);
-  void BuildQp1(const Matrix69d& JB, const Vector6d& V_ref, const Vector9d& linear);
+  void BuildQp1(const Matrix6Nd& JB, const Vector6d& V_ref, const VectorNd& linear);
   bool SolveQp1WithFallbacks();
-  void SolveQp2(const Matrix69d& JB, const Vector9d& linear);
-  void EmitSafe(const Vector9d& u);
+  void SolveQp2(const Matrix6Nd& JB, const VectorNd& linear);
+  void EmitSafe(const VectorNd& u);
   /// u_prev moved toward rest by at most the braking acceleration for one period.
-  Vector9d Brake(const Vector9d& u_prev) const;
+  VectorNd Brake(const VectorNd& u_prev) const;
+  /// The manipulability m and the linear term -w dt B' grad_m of (11) / (12) into `linear`.
+  void ManipulabilityTerm(double yaw, bool want_gradient, VectorNd* linear);
   /// V_ref away from the contact along the last plausible force, until back_away_m is covered.
   Vector6d BackAway(const ControllerInput& input);
   /// In admittance: above the force bound, V_ref may not push further into the contact.
@@ -215,7 +229,7 @@ class WholeBodyController {
   double backed_away_m_ = 0.0;
 
   KinematicsData kin_;
-  std::array<Matrix6d, kNumArmJoints> dJa_dqa_;
+  std::array<Matrix6Nd, kMaxDofs> dJa_dqa_;
   QpProblem qp1_, qp2_;
   QpSolver solver1_, solver2_;
   ControllerOutput out_;

@@ -11,8 +11,8 @@ namespace mm::control {
 /// delivering keeps its last stamp; the watchdog (watchdog.h) stops the robot when a stamp
 /// grows older than its input's max age. All zero with t = 0: every input fresh.
 struct InputStamps {
-  double base = 0.0;       ///< motion capture, q[0..2]
-  double joints = 0.0;     ///< arm encoders, q[3..8]
+  double base = 0.0;       ///< motion capture, q[0..2] (a moving base)
+  double joints = 0.0;     ///< arm encoders, the arm's entries of q
   double wrench = 0.0;     ///< w_ee (the FT sample's own stamp)
   double obstacles = 0.0;  ///< the scan the obstacles were extracted from
 };
@@ -22,7 +22,8 @@ struct InputStamps {
 struct ControllerInput {
   double t = 0.0;                    ///< s, the controller's clock at this tick
   InputStamps stamp;                 ///< when each measurement below was taken
-  Vector9d q = Vector9d::Zero();     ///< [x_b, y_b, theta_b, q_arm] (m, rad)
+  /// n_q: [x_b, y_b, theta_b (a moving base), q_arm] (m, rad); the default robot's size.
+  VectorNd q = VectorNd::Zero(kNumJoints);
   Pose desired;                      ///< P_d, world frame
   Vector6d V_d = Vector6d::Zero();   ///< feed-forward twist, world frame
   Vector6d w_d = Vector6d::Zero();   ///< desired wrench (convention of tasks.h)

@@ -10,6 +10,8 @@
 //   a.Number(key, double*, NumberSpec)          a.Integer(key, int*, IntSpec)
 //   a.Bool(key, bool*, doc)                      a.Enum(key, E*, what, choices, doc)
 //   a.template Vector<N>(key, Matrix<N,1>*, VectorSpec)
+//   a.Vector(key, VectorNd*, VectorSpec)         (robot-sized, dims.h: library configs only;
+//                                                 ValidatingArchive implements it)
 //   a.List(key, std::vector<T>*, ListSpec, item_fields(archive, T&))
 //   a.template VectorList<N>(key, std::vector<Matrix<N,1>>*, ListSpec, VectorSpec)
 //   a.Section(key, doc, fields(archive))         a.Rule(text, () -> RuleError)

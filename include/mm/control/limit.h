@@ -49,7 +49,8 @@ struct SolidObstacle {
 
 /// What a limit may read this tick. The obstacle array must outlive the Apply calls.
 struct LimitContext {
-  Vector9d q = Vector9d::Zero();              ///< [x_b, y_b, theta_b, q_arm] (m, rad), world
+  /// n_q: [x_b, y_b, theta_b (a moving base), q_arm] (m, rad), world; the default robot's size.
+  VectorNd q = VectorNd::Zero(kNumJoints);
   double dt = 0.008;                          ///< s, the control period
   const CircleObstacle* obstacles = nullptr;  ///< world-frame circles (e.g. from the lidar)
   int num_obstacles = 0;                      ///< entries of obstacles; 0 when it is null
@@ -58,17 +59,17 @@ struct LimitContext {
 };
 
 /// Where limits write: views on the QP's storage (qp.h layout), so writing allocates nothing.
-/// The box lb, ub (size kNumJoints, asserted) is narrowed in place; rows are appended after
-/// num_rows, up to capacity() = min(A.rows(), b.size()); A has kNumJoints columns.
+/// The box lb, ub (n_u entries, asserted equal) is narrowed in place; rows are appended after
+/// num_rows, up to capacity() = min(A.rows(), b.size()); A has n_u columns.
 struct LimitOutput {
   LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_,
               Eigen::Ref<Eigen::MatrixXd> A_, Eigen::Ref<Eigen::VectorXd> b_)
-      : lb(lb_.data()), ub(ub_.data()), A(A_), b(b_) {
-    assert(lb_.size() == kNumJoints && ub_.size() == kNumJoints);
+      : lb(lb_.data(), lb_.size()), ub(ub_.data(), ub_.size()), A(A_), b(b_) {
+    assert(lb_.size() == ub_.size() && lb_.size() <= kMaxDofs && A_.cols() == lb_.size());
   }
   /// A box only, with no room for rows.
   LimitOutput(Eigen::Ref<Eigen::VectorXd> lb_, Eigen::Ref<Eigen::VectorXd> ub_)
-      : LimitOutput(lb_, ub_, Eigen::Map<Eigen::MatrixXd>(nullptr, 0, kNumJoints),
+      : LimitOutput(lb_, ub_, Eigen::Map<Eigen::MatrixXd>(nullptr, 0, lb_.size()),
                     Eigen::Map<Eigen::VectorXd>(nullptr, 0)) {}
 
   /// No limit yet: lb = -inf, ub = +inf, no rows. The limits then only ever narrow, so the
@@ -80,8 +81,8 @@ struct LimitOutput {
   }
   int capacity() const { return static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size())); }
 
-  // Fixed-size views: the box operations of every tick compile to straight-line code.
-  Eigen::Map<Vector9d> lb, ub;
+  // Views of the robot's n_u inputs.
+  Eigen::Map<VectorNd> lb, ub;
   Eigen::Ref<Eigen::MatrixXd> A;
   Eigen::Ref<Eigen::VectorXd> b;
   int num_rows = 0;  ///< rows of A / b in use

@@ -1,8 +1,9 @@
 // Limits: they produce bounds and constraint rows for the QP (4), in the layout of qp.h,
 // each through the one interface of limit.h: Apply(const LimitContext&, LimitOutput*).
 //
-// The decision variable is u = [u_b; u_a] (9): u_b = (vx, vy, wz) in the BASE frame (m/s,
-// rad/s), u_a the six arm joint rates (rad/s). Rows are written as a' u <= b into
+// The decision variable is u = [u_b; u_a] (n_u, dims.h): u_b the base's inputs in the BASE
+// frame ((vx, vy, wz) omni, (v, omega) diff drive, none fixed; m/s, rad/s), u_a the arm's
+// joint rates (rad/s, m/s for a prismatic joint). Rows are written as a' u <= b into
 // QpProblem::A_in / b_in; bounds as lb <= u <= ub into QpProblem::lb / ub.
 //
 // Per-tick functions never allocate and never throw; construction validates and throws
@@ -23,18 +24,24 @@
 
 namespace mm::control {
 
-/// Name of input i (0..8) for messages: "base vx", ..., "wrist_3".
+/// Name of input i (0..8) of the default robot for messages: "base vx", ..., "wrist_3"; "?"
+/// past them (another robot's entries are named by their index).
 std::string_view InputName(int i);
 
 // ---- Velocity bounds -------------------------------------------------------------------
 
-/// u_min <= u <= u_max. Defaults are the paper's controller limits (docs/sources.md §1):
-/// base 0.5 m/s, 0.5 m/s, 0.25 rad/s; arm 0.25 rad/s per joint; u_min = -u_max.
+/// u_min <= u <= u_max (n_u each). Defaults are the paper's controller limits for the default
+/// robot (docs/sources.md §1): base 0.5 m/s, 0.5 m/s, 0.25 rad/s; arm 0.25 rad/s per joint;
+/// u_min = -u_max. VelocityBoundsFor sizes them for another robot.
 struct VelocityBounds {
   VelocityBounds();
-  Vector9d u_min;
-  Vector9d u_max;
+  VectorNd u_min;
+  VectorNd u_max;
 };
+
+/// The paper's bounds for a robot of sizes `dims`: each base input as the Ridgeback's (a diff
+/// drive: v at vx's 0.5 m/s, omega at wz's 0.25 rad/s), every arm joint at 0.25 rad/s.
+VelocityBounds VelocityBoundsFor(const Dims& dims);
 
 /// Name of input i of the arm alone (0..5): "shoulder_pan", ..., "wrist_3".
 std::string_view ArmInputName(int i);
@@ -47,15 +54,16 @@ RuleError StopIsAdmissible(const VelocityBounds& bounds);
 /// The declaration (fields.h); library only (a scenario gives symmetric bounds).
 template <class A>
 void Fields(A& a, VelocityBounds& b) {
-  a.template Vector<9>("u_min", &b.u_min,
-                       {kAny, "m/s, rad/s", "lower input bounds", false, false, &InputName});
-  a.template Vector<9>("u_max", &b.u_max,
-                       {kAny, "m/s, rad/s", "upper input bounds", false, false, &InputName});
+  a.Vector("u_min", &b.u_min,
+           {kAny, "m/s, rad/s", "lower input bounds", false, false, &InputName});
+  a.Vector("u_max", &b.u_max,
+           {kAny, "m/s, rad/s", "upper input bounds", false, false, &InputName});
   a.Rule("u_min <= 0 <= u_max", [&] { return StopIsAdmissible(b); });
 }
 
 /// Throws std::invalid_argument naming the field ("VelocityBounds.u_min[2] (base wz)") unless
-/// the bounds satisfy their declaration: every entry finite and u_min <= 0 <= u_max.
+/// the bounds satisfy their declaration: every entry finite, u_min <= 0 <= u_max, and both of
+/// one size.
 void Validate(const VelocityBounds& bounds);
 
 class VelocityLimit {
@@ -143,13 +151,20 @@ struct ObstacleRowsInfo {
 /// turn the base to slip through a gate. (For a centred circle r_c is parallel to n and the
 /// yaw term vanishes, which is why the paper's model never uses the yaw.) Every model bounds
 /// the speed relative to the obstacle's velocity v_o (zero for a static one).
+///
+/// The rows are written in the input space through B(q): a = [a_x, a_y, a_wz] are the
+/// coefficients of the base twist (vx, vy, wz) in the base frame, which an omni base commands
+/// directly. A differential-drive base's (v, omega) give the twist (v, 0, omega), so its row
+/// is a = [a_x, a_wz, 0 (arm)]: it can only meet an obstacle beside it by turning, never by
+/// sliding sideways. A fixed base gets no rows (it cannot move away).
 class ObstacleDamper {
  public:
-  explicit ObstacleDamper(const ObstacleDamperConfig& config = {});  ///< validates
+  explicit ObstacleDamper(const ObstacleDamperConfig& config = {},
+                          BaseType base = BaseType::kOmni);  ///< validates
   static constexpr std::string_view name() { return "obstacle_velocity_damper"; }
   const ObstacleDamperConfig& config() const { return config_; }
 
-  /// Appends up to output->capacity() - output->num_rows rows (A has 9 columns), nearest
+  /// Appends up to output->capacity() - output->num_rows rows (A has n_u columns), nearest
   /// obstacle first, for the context's obstacles at the base pose q[0..2] = (x_b, y_b,
   /// theta_b) (m, m, rad, world); rows past the ones written are left untouched. If more
   /// obstacles are within d_i than fit, the nearest are kept: they have the tightest bounds
@@ -158,6 +173,7 @@ class ObstacleDamper {
 
  private:
   ObstacleDamperConfig config_;
+  BaseType base_;
 };
 
 // ---- Arm joint position limits as velocity dampers -------------------------------------
@@ -211,12 +227,18 @@ struct JointDamperInfo {
 
 class JointLimitDamper {
  public:
-  explicit JointLimitDamper(const JointLimitDamperConfig& config = {});  ///< validates
+  /// The default robot's six arm joints with config.q_min, q_max. Validates.
+  explicit JointLimitDamper(const JointLimitDamperConfig& config = {});
+  /// A robot of sizes `dims` whose n_arm joints have the position limits q_min, q_max (rad,
+  /// m; +-inf: no damper on that side) and config's damper parameters (its q_min, q_max, the
+  /// scenario's six, are not read). Validates (the same rule as the config's).
+  JointLimitDamper(const JointLimitDamperConfig& config, const Dims& dims, const VectorNd& q_min,
+                   const VectorNd& q_max);
   static constexpr std::string_view name() { return "joint_position_damper"; }
   const JointLimitDamperConfig& config() const { return config_; }
 
-  /// Tightens the arm entries (3..8) of output->lb and ub given the context's generalized
-  /// configuration q = [x_b, y_b, theta_b, q_a] (9):
+  /// Tightens the arm entries (n_u_base..n_u-1) of output->lb and ub given the context's
+  /// generalized configuration q = [q_b, q_a] (n_q):
   ///   within influence of q_min: lb_j = max(lb_j, -xi (q_j - q_min - s) / (i - s)),
   ///   within influence of q_max: ub_j = min(ub_j,  xi (q_max - q_j - s) / (i - s)),
   /// each damper bound first clamped into the incoming [lb_j, ub_j] so lb <= ub holds on exit
@@ -228,6 +250,8 @@ class JointLimitDamper {
 
  private:
   JointLimitDamperConfig config_;
+  Dims dims_;
+  VectorNd q_min_, q_max_;  // n_arm
 };
 
 static_assert(IsLimit<VelocityLimit>::value && IsLimit<ObstacleDamper>::value &&
@@ -258,7 +282,7 @@ int RelaxRowsToBox(const Eigen::Ref<const Eigen::VectorXd>& lb,
                    int num_rows);
 
 /// Second fallback: b_k = max(b_k, 0) for the first num_rows rows. The obstacle rows touch
-/// only the base columns (vx, vy), so any u with u_b = 0 then satisfies all of them; u_b = 0
+/// only the base columns, so any u with u_b = 0 then satisfies all of them; u_b = 0
 /// is inside the box (Validate requires u_min <= 0 <= u_max and the joint dampers touch only
 /// the arm), and the arm part can be any point of its (non-empty) box. So the problem is
 /// feasible: the base may at worst not approach any obstacle. (For general rows this holds

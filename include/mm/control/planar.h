@@ -49,18 +49,35 @@ inline Vector2d TransformPoint(const Vector3d& X_WF, const Vector2d& p_F) {
   return X_WF.head<2>() + PlanarRotation(X_WF.z()) * p_F;
 }
 
-/// B(q) u of (1): qdot from the inputs. Only the base translation turns, by R(theta_b).
-inline Vector9d ApplyInputMap(const PlanarRotation& R_WB, const Vector9d& u) {
-  Vector9d qdot = u;
-  qdot.head<2>() = R_WB * u.head<2>();
+/// B(q) u of (1): qdot (n_q) from the inputs u (n_u). Omni: only the base translation turns,
+/// by R(theta_b); diff drive: (v, omega) become (cos theta v, sin theta v, omega); fixed: none.
+inline VectorNd ApplyInputMap(BaseType base, const PlanarRotation& R_WB, const VectorNd& u) {
+  if (base == BaseType::kFixed) return u;
+  if (base == BaseType::kOmni) {
+    VectorNd qdot = u;
+    qdot.head<2>() = R_WB * u.head<2>();
+    return qdot;
+  }
+  VectorNd qdot(u.size() + 1);
+  qdot[0] = R_WB.cos() * u[0];
+  qdot[1] = R_WB.sin() * u[0];
+  qdot.tail(u.size() - 1) = u.tail(u.size() - 1);
   return qdot;
 }
 
-/// B(q)' v: a gradient in q pulled back to the inputs, as the manipulability term of (11)
-/// needs.
-inline Vector9d ApplyInputMapTranspose(const PlanarRotation& R_WB, const Vector9d& v) {
-  Vector9d Bt_v = v;
-  Bt_v.head<2>() = R_WB.inverse() * v.head<2>();
+/// B(q)' v: a gradient in q (n_q) pulled back to the inputs (n_u), as the manipulability term
+/// of (11) needs.
+inline VectorNd ApplyInputMapTranspose(BaseType base, const PlanarRotation& R_WB,
+                                       const VectorNd& v) {
+  if (base == BaseType::kFixed) return v;
+  if (base == BaseType::kOmni) {
+    VectorNd Bt_v = v;
+    Bt_v.head<2>() = R_WB.inverse() * v.head<2>();
+    return Bt_v;
+  }
+  VectorNd Bt_v(v.size() - 1);
+  Bt_v[0] = R_WB.cos() * v[0] + R_WB.sin() * v[1];
+  Bt_v.tail(v.size() - 2) = v.tail(v.size() - 2);
   return Bt_v;
 }
 

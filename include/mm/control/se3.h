@@ -6,19 +6,21 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "mm/control/dims.h"  // kNumJoints sizes the fixed types below
+#include "mm/control/dims.h"
 
 namespace mm::control {
 
 using Vector2d = Eigen::Vector2d;
 using Vector3d = Eigen::Vector3d;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Vector9d = Eigen::Matrix<double, kNumJoints, 1>;
 using Matrix3d = Eigen::Matrix3d;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Quaterniond = Eigen::Quaterniond;
+// The default robot's fixed sizes (dims.h), for the layers that still hold it fixed; the
+// controller's own vectors are VectorNd, Matrix6Nd.
+using Vector9d = Eigen::Matrix<double, kNumJoints, 1>;
 using Matrix9d = Eigen::Matrix<double, kNumJoints, kNumJoints>;
 using Matrix69d = Eigen::Matrix<double, 6, kNumJoints>;
-using Quaterniond = Eigen::Quaterniond;
 
 /// A rigid pose: position p (m) and unit orientation quaternion q, both in the parent frame
 /// (the world frame unless a name says otherwise). A twist is [v; omega] (m/s, rad/s) and a

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "mm/control/dims.h"
 #include "mm/control/fields.h"
 
 namespace mm::control {
@@ -56,6 +57,16 @@ class ValidatingArchive {
   template <int N>
   void Vector(const char* key, const Eigen::Matrix<double, N, 1>* v, const VectorSpec& s) const {
     for (int i = 0; i < N; ++i) {
+      std::string at = Child(key) + "[" + std::to_string(i) + "]";
+      if (s.entry_name != nullptr) at += " (" + std::string(s.entry_name(i)) + ")";
+      CheckNumber(at, (*v)[i], s.range, s.unit);
+    }
+    if (s.nonzero && !(v->norm() > 0.0)) Fail(Child(key), "expected a non-zero axis, found 0");
+  }
+
+  /// A robot-sized vector (dims.h): every entry it has.
+  void Vector(const char* key, const VectorNd* v, const VectorSpec& s) const {
+    for (int i = 0; i < v->size(); ++i) {
       std::string at = Child(key) + "[" + std::to_string(i) + "]";
       if (s.entry_name != nullptr) at += " (" + std::string(s.entry_name(i)) + ")";
       CheckNumber(at, (*v)[i], s.range, s.unit);

@@ -50,8 +50,9 @@ struct WatchdogConfig {
   /// to move is not taken for frozen; any motion changes an encoder reading.
   double joint_freeze_s = 0.2;
   double joint_freeze_min_rate = 0.01;  ///< rad/s
-  /// Braking to rest: the robot's acceleration limits (base m/s^2, m/s^2, rad/s^2; arm rad/s^2).
-  Vector9d brake_accel = (Vector9d() << 1.0, 1.0, 1.0, 8.0, 8.0, 8.0, 8.0, 8.0, 8.0).finished();
+  /// Braking to rest: the robot's acceleration limits per input (n_u: base m/s^2, rad/s^2; arm
+  /// rad/s^2). The default robot's: the Ridgeback's 1 and the UR10's 8 (docs/sources.md).
+  VectorNd brake_accel = (Vector9d() << 1.0, 1.0, 1.0, 8.0, 8.0, 8.0, 8.0, 8.0, 8.0).finished();
   double back_away_speed_mps = 0.05;  ///< when the FT sensor froze in contact
   double back_away_m = 0.05;          ///< then hold
   double contact_N = 3.0;             ///< |f| above which the EE is in contact
@@ -104,16 +105,18 @@ void Validate(const WatchdogConfig& config);
 
 class InputWatchdog {
  public:
-  explicit InputWatchdog(const WatchdogConfig& config = {});  ///< validates
+  /// For a robot of sizes `dims` (a fixed base has no base reading to check). Validates.
+  explicit InputWatchdog(const WatchdogConfig& config = {}, const Dims& dims = {});
 
   /// Checks one tick's input against the last command u_prev (what the base was told, for the
   /// odometry) and returns the input the controller should use: the base pose estimate in q,
   /// the last plausible wrench in w_ee. faults() tells what was found.
-  const ControllerInput& Check(const ControllerInput& in, const Vector9d& u_prev);
+  const ControllerInput& Check(const ControllerInput& in, const VectorNd& u_prev);
 
   /// The base pose Check would use for `in` now, without changing any state (for a caller
   /// that must place this tick's scan before Update).
-  Vector3d BaseEstimate(const ControllerInput& in, const Vector9d& u_prev) const;
+  /// (Zero for a fixed base.)
+  Vector3d BaseEstimate(const ControllerInput& in, const VectorNd& u_prev) const;
 
   unsigned faults() const { return faults_; }  ///< InputFault bits of the last Check
   void Reset();
@@ -125,20 +128,21 @@ class InputWatchdog {
     bool is_new;    // a reading that was not there at the last Check
     bool accepted;  // false: no new reading, or a jump; the prediction is used
   };
-  BaseReading ReadBase(const ControllerInput& in, const Vector9d& u_prev) const;
-  void CheckJoints(const ControllerInput& in, const Vector9d& u_prev, double dt);
+  BaseReading ReadBase(const ControllerInput& in, const VectorNd& u_prev) const;
+  void CheckJoints(const ControllerInput& in, const VectorNd& u_prev, double dt);
   void CheckWrench(const ControllerInput& in);
   // A new FT sample: counts identical ones, holds a spike back, else takes it as plausible.
   void JudgeWrenchSample(const Vector6d& w, double stamp);
 
   WatchdogConfig config_;
+  Dims dims_;
   bool started_ = false;
   double last_t_ = 0.0;
   unsigned faults_ = 0;
   Vector3d base_ = Vector3d::Zero();
   double base_good_stamp_ = 0.0, base_seen_stamp_ = 0.0;
-  Vector6d arm_prev_ = Vector6d::Zero();
-  std::array<double, 6> joint_still_s_{};
+  VectorNd arm_prev_;  // n_arm
+  std::array<double, kMaxDofs> joint_still_s_{};
   unsigned joints_frozen_ = 0;
   Vector6d wrench_good_ = Vector6d::Zero(), wrench_prev_ = Vector6d::Zero();
   double wrench_good_stamp_ = 0.0, wrench_seen_stamp_ = 0.0;
