@@ -72,7 +72,6 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   const CircleObstacle* obstacles = context.obstacles;
   const int num_obstacles =
       obstacles != nullptr && base_ != BaseType::kFixed ? std::max(context.num_obstacles, 0) : 0;
-  const Vector3d q_b = num_obstacles > 0 ? Vector3d(context.q.head<3>()) : Vector3d::Zero();
   // Our rows go after those already written; they are sorted among themselves only.
   const int first = std::min(output->num_rows, output->capacity());
   const int capacity = output->capacity() - first;
@@ -80,6 +79,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   auto b = output->b.segment(first, capacity);
   ObstacleRowsInfo info;
   if (num_obstacles == 0) return info;  // skip the trigonometry on an empty scene
+  const Vector3d q_b = context.q.head<3>();
   if (!q_b.allFinite()) {
     info.num_invalid = num_obstacles;
     return info;
@@ -93,8 +93,6 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
   // One row a' u <= bound for gap d_o, whose base-twist coefficients are (a_b; a_wz), a_b = the
   // normal in the base frame; `n_dot_v` is n' v_o, the obstacle's own approach. Kept sorted by
   // bound (= by distance), nearest first, stable for ties; when full, the farthest is dropped.
-  // A diff drive's inputs (v, omega) give the twist (v, 0, omega): its row is (a_x, a_wz).
-  const bool omni = base_ == BaseType::kOmni;
   auto add_row = [&](double d_o, const Vector2d& a_b, double a_wz, double n_dot_v) {
     if (!(d_o < g.influence_m)) return;
     ++info.num_in_influence;
@@ -105,13 +103,9 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     const int k = InsertSortedRow(A, b, capacity, &info.num_rows, bound);
     if (k < 0) return;
     A.row(k).setZero();
-    A(k, 0) = a_b.x();
-    if (omni) {
-      A(k, 1) = a_b.y();
-      A(k, 2) = a_wz;
-    } else {
-      A(k, 1) = a_wz;
-    }
+    A(k, 0) = a_b.x();  // a diff drive's (v, omega) give the twist (v, 0, omega)
+    if (base_ == BaseType::kOmni) A(k, 1) = a_b.y();
+    A(k, base_ == BaseType::kOmni ? 2 : 1) = a_wz;
     b[k] = bound;
   };
   // A circle of radius `radius` centred at o_B in the base frame. Its closest point is

@@ -343,10 +343,10 @@ std::vector<ChainJoint> ArrangeChain(std::vector<ChainJoint> chain, int split,
   const int n_base = BaseCoordinates(d.base);
   const int total = CountMovable(chain, 0, static_cast<int>(chain.size()));
   const int above = split < 0 ? std::min(n_base, total) : CountMovable(chain, 0, split);
-  const std::string base = BaseName(d.base) + " base";
+  const std::string base = "the " + BaseName(d.base) + " base";
   *added = false;
   if (split >= 0 && above != 0 && above != n_base) {
-    throw std::runtime_error(where + ": a " + base + " expects " +
+    throw std::runtime_error(where + ": " + base + " expects " +
                              (n_base == 0 ? std::string("no movable joint")
                                           : "0 or 3 movable joints (prismatic x, prismatic y, "
                                             "revolute yaw)") +
@@ -363,7 +363,7 @@ std::vector<ChainJoint> ArrangeChain(std::vector<ChainJoint> chain, int split,
   if (n_arm < 6 || n_arm > max_arm) {
     throw std::runtime_error(
         where + ": expected 6 to " + std::to_string(max_arm) + " movable arm joints to '" +
-        d.ee_frame + "' on a " + base + " (the manipulability (9) needs 6; the capacity is " +
+        d.ee_frame + "' on " + base + " (the manipulability (9) needs 6; the capacity is " +
         std::to_string(kMaxDofs) + " coordinates); found " + std::to_string(n_arm) +
         " (movable joints: " + std::to_string(total + (*added ? n_base : 0)) + "): " +
         DescribeMovable(chain, 0));

@@ -1,5 +1,5 @@
-// The robot model and its kinematics: EE pose, the 6x9 world-frame Jacobian (2), the input map
-// B (1), the manipulability index (9) and its analytic gradient.
+// The robot model and its kinematics: EE pose, the 6 x n_q world-frame Jacobian (2), the input
+// map B (1), the manipulability index (9) and its analytic gradient, at the robot's sizes.
 #include <array>
 #include <string>
 
@@ -15,8 +15,8 @@ using control::RobotModel;
 
 control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
   control::KinematicsData kin;
-  const control::Vector9d q9 = ToVector(q, "q", control::kNumJoints);
-  control::ComputeKinematics(model, q9, &kin);
+  const control::VectorNd q_n = ToVector(q, "q", model.n_q());
+  control::ComputeKinematics(model, q_n, &kin);
   return kin;
 }
 
@@ -24,8 +24,8 @@ control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
 
 void BindModel(py::module_& m) {
   py::class_<RobotModel>(m, "RobotModel",
-                         "The controller's immutable robot model, built from a URDF: planar base "
-                         "(x, y, yaw) then the six arm joints.")
+                         "The controller's immutable robot model, built from a URDF: the base's "
+                         "coordinates (x, y, yaw; none for a fixed base) then the arm's joints.")
       .def_static("from_urdf", &RobotModel::FromUrdfFile, py::arg("path"),
                   py::arg("ee_frame") = RobotModel::kDefaultEeFrame)
       .def_static("from_urdf_string", &RobotModel::FromUrdfString, py::arg("urdf_xml"),
@@ -37,6 +37,9 @@ void BindModel(py::module_& m) {
                                                RobotModel::kDefaultEeFrame); },
           "The UR10 on Ridgeback of models/ (the one the scenarios use).")
       .def_property_readonly("ee_frame", &RobotModel::ee_frame)
+      .def_property_readonly("n_q", &RobotModel::n_q, "entries of q")
+      .def_property_readonly("n_u", &RobotModel::n_u, "entries of u")
+      .def_property_readonly("n_arm", &RobotModel::n_arm, "arm joints")
       .def_property_readonly("source", &RobotModel::source)
       .def_property_readonly("joint_names",
                              [](const RobotModel& model) {
@@ -45,9 +48,9 @@ void BindModel(py::module_& m) {
                                return names;
                              })
       .def_property_readonly("lower_limits", [](const RobotModel& model) {
-        return Eigen::VectorXd(model.lower_limits()); }, "(9,)")
+        return Eigen::VectorXd(model.lower_limits()); }, "(n_q,)")
       .def_property_readonly("upper_limits", [](const RobotModel& model) {
-        return Eigen::VectorXd(model.upper_limits()); }, "(9,)");
+        return Eigen::VectorXd(model.upper_limits()); }, "(n_q,)");
 
   m.def(
       "ee_pose",
@@ -56,35 +59,47 @@ void BindModel(py::module_& m) {
         return py::make_tuple(Eigen::Vector3d(kin.X_WE.p), Wxyz(kin.X_WE.q));
       },
       py::arg("model"), py::arg("q"),
-      "EE pose at q (9,): (p (3,) m in the world, quaternion (4,) [w, x, y, z]).");
+      "EE pose at q (n_q,): (p (3,) m in the world, quaternion (4,) [w, x, y, z]).");
   m.def(
       "jacobian",
       [](const RobotModel& model, py::handle q) {
         return Eigen::MatrixXd(Kinematics(model, q).J_WE);
       },
       py::arg("model"), py::arg("q"),
-      "The (6, 9) world-frame geometric Jacobian: [v; omega] = J qdot, v at the EE point.");
+      "The (6, n_q) world-frame geometric Jacobian: [v; omega] = J qdot, v at the EE point.");
   m.def(
       "input_map",
-      [](double yaw) { return Eigen::MatrixXd(control::InputMap(yaw)); }, py::arg("base_yaw"),
-      "B (9, 9) of (1): qdot = B u, base inputs (vx, vy, wz) in the base frame.");
+      [](double yaw) {
+        static const RobotModel model =
+            RobotModel::FromDescription(control::DefaultRobotDescription());
+        return Eigen::MatrixXd(control::InputMap(model, yaw));
+      },
+      py::arg("base_yaw"), "B (9, 9) of (1) for the default robot (the UR10 on the omni base).");
+  m.def(
+      "input_map",
+      [](const RobotModel& model, double yaw) {
+        return Eigen::MatrixXd(control::InputMap(model, yaw));
+      },
+      py::arg("model"), py::arg("base_yaw"),
+      "B (n_q, n_u) of (1): qdot = B u, base inputs in the base frame ((vx, vy, wz) omni, "
+      "(v, omega) diff drive).");
   m.def(
       "manipulability",
       [](const RobotModel& model, py::handle q) {
-        return control::ManipulabilityIndex(Kinematics(model, q).J_WE);
+        return control::ManipulabilityIndex(Kinematics(model, q).J_WE, model.n_arm());
       },
       py::arg("model"), py::arg("q"), "m(q) = sqrt(det(J_a J_a')) of (9), arm block only.");
   m.def(
       "manipulability_gradient",
       [](const RobotModel& model, py::handle q) {
         const control::KinematicsData kin = Kinematics(model, q);
-        std::array<control::Matrix69d, control::kNumJoints> dJ;
+        std::array<control::Matrix6Nd, control::kMaxDofs> dJ;
         control::ComputeJacobianDerivatives(model, kin, &dJ);
-        control::Vector9d grad;
-        const double value = control::ManipulabilityGradient(kin.J_WE, dJ, &grad);
+        control::VectorNd grad;
+        const double value = control::ManipulabilityGradient(kin.J_WE, model.n_arm(), dJ, &grad);
         return py::make_tuple(value, Eigen::VectorXd(grad));
       },
-      py::arg("model"), py::arg("q"), "(m, dm/dq (9,)) at q (9,), analytic.");
+      py::arg("model"), py::arg("q"), "(m, dm/dq (n_q,)) at q (n_q,), analytic.");
 }
 
 }  // namespace mm::python

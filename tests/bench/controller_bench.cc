@@ -8,17 +8,22 @@
 #include <cmath>
 #include <vector>
 
+#include "common/test_robots.h"
 #include "mm/control/controller.h"
 #include "mm/control/trajectory.h"
 
 namespace mm::control {
 namespace {
 
+// `panda`: the 7-joint arm of tests/common/test_robots.h on the omni base (10 inputs), at the
+// Panda's ready pose; else the default UR10 at the standard home.
 void RunTicks(benchmark::State& state, ManipulabilityMode mode,
-              FootprintShape footprint = FootprintShape::kCircle, int num_obstacles = 0) {
+              FootprintShape footprint = FootprintShape::kCircle, int num_obstacles = 0,
+              bool panda = false) {
   const RobotModel model =
-      RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
-  ControllerConfig config;
+      panda ? RobotModel::FromDescription(test::PandaDescription(BaseType::kOmni, false))
+            : RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), RobotModel::kDefaultEeFrame);
+  ControllerConfig config = ControllerConfigFor(model);
   config.manipulability = mode;
   config.manipulability_weight = mode == ManipulabilityMode::kOff ? 0.0 : 10.0;
   config.obstacles.footprint = footprint;
@@ -29,8 +34,12 @@ void RunTicks(benchmark::State& state, ManipulabilityMode mode,
     obstacles[i].p_W = 1.4 * Vector2d(std::cos(angle), std::sin(angle));
     obstacles[i].r = 0.1;
   }
-  Vector9d q0;
-  q0 << 0.0, 0.0, 0.0, 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
+  VectorNd q0(model.n_q());
+  if (panda) {
+    q0 << 0.0, 0.0, 0.0, 0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4;
+  } else {
+    q0 << 0.0, 0.0, 0.0, 0, -2.3562, -1.5708, -2.3562, -1.5708, 1.5708;
+  }
   KinematicsData kin;
   ComputeKinematics(model, q0, &kin);
   TrajectoryConfig traj_config;
@@ -58,7 +67,7 @@ void RunTicks(benchmark::State& state, ManipulabilityMode mode,
     failures += out.qp1_status != QpStatus::kOptimal;
     rows += out.num_obstacle_rows;
     ++ticks;
-    in.q += config.dt * InputMap(in.q[2]) * out.u;
+    in.q += config.dt * InputMap(model, in.q[2]) * out.u;
     ++tick;
     benchmark::DoNotOptimize(in.q.data());
   }
@@ -82,12 +91,20 @@ void BM_ControllerTickBox8Obstacles(benchmark::State& state) {
 void BM_ControllerTickCircles8Obstacles(benchmark::State& state) {
   RunTicks(state, ManipulabilityMode::kOff, FootprintShape::kCircles, 8);
 }
+void BM_ControllerTickPanda(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kOff, FootprintShape::kCircle, 0, true);
+}
+void BM_ControllerTickPandaConstraintQp2(benchmark::State& state) {
+  RunTicks(state, ManipulabilityMode::kConstraint, FootprintShape::kCircle, 0, true);
+}
 BENCHMARK(BM_ControllerTick);
 BENCHMARK(BM_ControllerTickCircle8Obstacles);
 BENCHMARK(BM_ControllerTickBox8Obstacles);
 BENCHMARK(BM_ControllerTickCircles8Obstacles);
 BENCHMARK(BM_ControllerTickObjective);
 BENCHMARK(BM_ControllerTickConstraintQp2);
+BENCHMARK(BM_ControllerTickPanda);
+BENCHMARK(BM_ControllerTickPandaConstraintQp2);
 
 }  // namespace
 }  // namespace mm::control

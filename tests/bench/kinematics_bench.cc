@@ -39,13 +39,13 @@ void BM_ManipulabilityGradient(benchmark::State& state) {
   const auto qs = Configurations();
   std::vector<KinematicsData> data(qs.size());
   for (size_t i = 0; i < qs.size(); ++i) ComputeKinematics(Model(), qs[i], &data[i]);
-  std::array<Matrix69d, kNumJoints> dJ;
-  Vector9d grad;
+  std::array<Matrix6Nd, kMaxDofs> dJ;
+  VectorNd grad;
   size_t k = 0;
   for (auto _ : state) {
     const KinematicsData& d = data[k++ & 1023];
     ComputeJacobianDerivatives(Model(), d, &dJ);
-    benchmark::DoNotOptimize(ManipulabilityGradient(d.J_WE, dJ, &grad));
+    benchmark::DoNotOptimize(ManipulabilityGradient(d.J_WE, 6, dJ, &grad));
     benchmark::ClobberMemory();
   }
 }
@@ -56,13 +56,13 @@ void BM_ManipulabilityGradientArmBlock(benchmark::State& state) {
   const auto qs = Configurations();
   std::vector<KinematicsData> data(qs.size());
   for (size_t i = 0; i < qs.size(); ++i) ComputeKinematics(Model(), qs[i], &data[i]);
-  std::array<Matrix6d, kNumArmJoints> dJa;
-  Vector9d grad;
+  std::array<Matrix6Nd, kMaxDofs> dJa;
+  VectorNd grad;
   size_t k = 0;
   for (auto _ : state) {
     const KinematicsData& d = data[k++ & 1023];
     ComputeArmJacobianDerivatives(Model(), d, &dJa);
-    benchmark::DoNotOptimize(ManipulabilityGradient(d.J_WE, dJa, &grad));
+    benchmark::DoNotOptimize(ArmManipulabilityGradient(d.J_WE, 6, dJa, &grad));
     benchmark::ClobberMemory();
   }
 }

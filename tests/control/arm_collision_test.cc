@@ -112,7 +112,7 @@ TEST(LinkKinematicsTest, PointJacobianMatchesFiniteDifferences) {
       ComputeLinkFrames(Model(), q, &frames);
       for (int j = 0; j < kNumJoints; ++j) {
         const Vector3d p = LinkPoint(frames, j, p_J);
-        const Matrix39d J = PointJacobian(Model(), frames, j, p);
+        const Matrix3Nd J = PointJacobian(Model(), frames, j, p);
         for (int i = 0; i < kNumJoints; ++i) {
           const double h = 1e-6;
           Vector9d qp = q, qm = q;
@@ -130,8 +130,9 @@ TEST(LinkKinematicsTest, PointJacobianMatchesFiniteDifferences) {
       ComputeKinematics(Model(), q, &kin);
       EXPECT_LT((PointJacobian(Model(), frames, 8, kin.X_WE.p) - kin.J_WE.topRows<3>()).norm(),
                 1e-12);
-      const Matrix39d JB = PointInputJacobian(PointJacobian(Model(), frames, 8, kin.X_WE.p), yaw);
-      EXPECT_LT((JB - (kin.J_WE * InputMap(yaw)).topRows<3>()).norm(), 1e-12);
+      const Matrix3Nd JB =
+          PointInputJacobian(Model(), PointJacobian(Model(), frames, 8, kin.X_WE.p), yaw);
+      EXPECT_LT((JB - (kin.J_WE * InputMap(Model(), yaw)).topRows<3>()).norm(), 1e-12);
     }
   }
 }
@@ -242,7 +243,7 @@ TEST(ArmCollisionDamperTest, RowIsTheDistanceRate) {
           EXPECT_NEAR(b[0], 0.5 / (5.0 - 0.05) * (d0 - 0.05), 1e-12);
           Vector9d uu;
           for (int i = 0; i < 9; ++i) uu[i] = u01(rng);
-          const Vector9d qdot = InputMap(yaw) * uu;
+          const Vector9d qdot = InputMap(Model(), yaw) * uu;
           const double h = 1e-6;
           const double fd =
               (CapsuleDistance(cap, q + h * qdot, o) - CapsuleDistance(cap, q - h * qdot, o)) /

@@ -32,13 +32,13 @@ Pose EePose(const Vector9d& q) {
   return data.X_WE;
 }
 
-Matrix69d InputJacobianAt(const Vector9d& q) {
+Matrix6Nd InputJacobianAt(const Vector9d& q) {
   KinematicsData data;
   ComputeKinematics(Model(), q, &data);
-  return InputJacobian(data.J_WE, q[2]);
+  return InputJacobian(Model(), data.J_WE, q[2]);
 }
 
-bool WithinBounds(const Vector9d& u, const VelocityBounds& b) {
+bool WithinBounds(const VectorNd& u, const VelocityBounds& b) {
   return (u.array() >= b.u_min.array()).all() && (u.array() <= b.u_max.array()).all();
 }
 
@@ -89,7 +89,7 @@ TEST(Controller, TracksAGoalInClosedLoop) {
   for (int k = 0; k < 1250; ++k) {  // 10 s
     const ControllerOutput& out = controller.Update(in);
     ASSERT_EQ(out.qp1_status, QpStatus::kOptimal);
-    in.q += 0.008 * InputMap(in.q[2]) * out.u;
+    in.q += 0.008 * InputMap(Model(), in.q[2]) * out.u;
   }
   const Vector6d e = PoseError(in.desired, EePose(in.q));
   // Position errors decay as exp(-Kp t): 0.245 m * e^-10 = 1.1e-5 m.
@@ -120,11 +120,11 @@ class ManipulabilityForms : public ::testing::Test {
   double GradientTerm(const Vector9d& u) {
     KinematicsData data;
     ComputeKinematics(Model(), in_.q, &data);
-    std::array<Matrix69d, kNumJoints> dJ;
+    std::array<Matrix6Nd, kMaxDofs> dJ;
     ComputeJacobianDerivatives(Model(), data, &dJ);
-    Vector9d grad;
-    ManipulabilityGradient(data.J_WE, dJ, &grad);
-    return grad.dot(InputMap(in_.q[2]) * u);  // dm/dt = grad' B u, from (10)
+    VectorNd grad;
+    ManipulabilityGradient(data.J_WE, 6, dJ, &grad);
+    return grad.dot(InputMap(Model(), in_.q[2]) * u);  // dm/dt = grad' B u, from (10)
   }
   ControllerInput in_;
 };
@@ -267,7 +267,7 @@ TEST(Controller, UpdateDoesNotAllocate) {
   const long before = ::mm::test::AllocationCount();
   for (int k = 0; k < 100; ++k) {
     const ControllerOutput& out = controller.Update(in);
-    in.q += 0.008 * InputMap(in.q[2]) * out.u;
+    in.q += 0.008 * InputMap(Model(), in.q[2]) * out.u;
   }
   EXPECT_EQ(::mm::test::AllocationCount() - before, 0);
 }

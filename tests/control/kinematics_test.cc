@@ -53,7 +53,7 @@ TEST(Kinematics, JacobianDerivativesMatchFiniteDifferences) {
   std::mt19937_64 rng(2);
   double worst = 0.0;
   KinematicsData data, plus, minus;
-  std::array<Matrix69d, kNumJoints> dJ;
+  std::array<Matrix6Nd, kMaxDofs> dJ;
   for (int k = 0; k < kSamples; ++k) {
     const Vector9d q = testing::RandomConfiguration(rng);
     ComputeKinematics(Model(), q, &data);
@@ -93,7 +93,7 @@ TEST(Kinematics, InputMapRotatesBaseFrameVelocities) {
   for (double theta : {0.0, 0.3, M_PI / 2, -2.0, M_PI}) {
     Vector9d u;
     u << 0.4, -0.2, 0.1, 1, 2, 3, 4, 5, 6;
-    const Vector9d qdot = InputMap(theta) * u;
+    const Vector9d qdot = InputMap(Model(), theta) * u;
     const Vector2d world = Eigen::Rotation2Dd(theta) * Vector2d(0.4, -0.2);
     EXPECT_NEAR(qdot[0], world.x(), 1e-15);
     EXPECT_NEAR(qdot[1], world.y(), 1e-15);
@@ -110,7 +110,7 @@ TEST(Kinematics, InputMapDrivesTheBaseAsThePaperModel) {
   u[0] = 0.5;
   KinematicsData before, after;
   ComputeKinematics(Model(), q, &before);
-  ComputeKinematics(Model(), q + 0.008 * InputMap(q[2]) * u, &after);
+  ComputeKinematics(Model(), q + 0.008 * InputMap(Model(), q[2]) * u, &after);
   EXPECT_LT((after.X_WE.p - before.X_WE.p - Vector3d(0, 0.004, 0)).norm(), 1e-12);
 }
 
@@ -120,7 +120,8 @@ TEST(Kinematics, InputJacobianEqualsJTimesB) {
   for (int k = 0; k < 100; ++k) {
     const Vector9d q = testing::RandomConfiguration(rng);
     ComputeKinematics(Model(), q, &data);
-    EXPECT_LT((InputJacobian(data.J_WE, q[2]) - data.J_WE * InputMap(q[2])).norm(), 1e-14);
+    EXPECT_LT((InputJacobian(Model(), data.J_WE, q[2]) - data.J_WE * InputMap(Model(), q[2])).norm(),
+              1e-14);
   }
 }
 

@@ -16,7 +16,7 @@ const RobotModel& Model() { return ::mm::test::DefaultRobot(); }
 double IndexAt(const Vector9d& q) {
   KinematicsData data;
   ComputeKinematics(Model(), q, &data);
-  return ManipulabilityIndex(data.J_WE);
+  return ManipulabilityIndex(data.J_WE, 6);
 }
 
 TEST(Manipulability, IndexIsSqrtDetJJt) {
@@ -25,7 +25,7 @@ TEST(Manipulability, IndexIsSqrtDetJJt) {
   for (int k = 0; k < 200; ++k) {
     ComputeKinematics(Model(), testing::RandomConfiguration(rng), &data);
     const Matrix6d J_a = data.J_WE.rightCols<6>();
-    EXPECT_NEAR(ManipulabilityIndex(data.J_WE), std::sqrt((J_a * J_a.transpose()).determinant()),
+    EXPECT_NEAR(ManipulabilityIndex(data.J_WE, 6), std::sqrt((J_a * J_a.transpose()).determinant()),
                 1e-12);
   }
 }
@@ -35,11 +35,11 @@ TEST(Manipulability, ZeroAtTheStretchedOutSingularity) {
   EXPECT_LT(IndexAt(q), 1e-12);
   KinematicsData data;
   ComputeKinematics(Model(), q, &data);
-  std::array<Matrix69d, kNumJoints> dJ;
+  std::array<Matrix6Nd, kMaxDofs> dJ;
   ComputeJacobianDerivatives(Model(), data, &dJ);
-  Vector9d grad;
-  grad.setConstant(1.0);
-  ManipulabilityGradient(data.J_WE, dJ, &grad);
+  VectorNd grad;
+  grad.setConstant(9, 1.0);
+  ManipulabilityGradient(data.J_WE, 6, dJ, &grad);
   EXPECT_TRUE(grad.isZero());
 }
 
@@ -49,16 +49,16 @@ TEST(Manipulability, GradientMatchesFiniteDifferences) {
   double worst = 0.0;
   int checked = 0;
   KinematicsData data;
-  std::array<Matrix69d, kNumJoints> dJ;
+  std::array<Matrix6Nd, kMaxDofs> dJ;
   while (checked < 1000) {
     const Vector9d q = testing::RandomConfiguration(rng);
     ComputeKinematics(Model(), q, &data);
     ComputeJacobianDerivatives(Model(), data, &dJ);
-    Vector9d grad;
-    const double m = ManipulabilityGradient(data.J_WE, dJ, &grad);
+    VectorNd grad;
+    const double m = ManipulabilityGradient(data.J_WE, 6, dJ, &grad);
     // |det| has a kink at m = 0: central differences straddling it are meaningless.
     if (m < 1e-3) continue;
-    EXPECT_NEAR(m, ManipulabilityIndex(data.J_WE), 1e-14);
+    EXPECT_NEAR(m, ManipulabilityIndex(data.J_WE, 6), 1e-14);
     Vector9d fd;
     for (int i = 0; i < kNumJoints; ++i) {
       Vector9d dq = Vector9d::Zero();
@@ -76,18 +76,18 @@ TEST(Manipulability, GradientMatchesFiniteDifferences) {
 TEST(Manipulability, ArmBlockGradientEqualsTheFullOne) {
   std::mt19937_64 rng(12);
   KinematicsData data;
-  std::array<Matrix69d, kNumJoints> dJ;
-  std::array<Matrix6d, kNumArmJoints> dJa;
+  std::array<Matrix6Nd, kMaxDofs> dJ;
+  std::array<Matrix6Nd, kMaxDofs> dJa;
   for (int k = 0; k < 1000; ++k) {
     ComputeKinematics(Model(), testing::RandomConfiguration(rng), &data);
     ComputeJacobianDerivatives(Model(), data, &dJ);
     ComputeArmJacobianDerivatives(Model(), data, &dJa);
     for (int i = 0; i < kNumArmJoints; ++i) {
-      EXPECT_EQ(dJa[i], dJ[kNumBaseJoints + i].rightCols<kNumArmJoints>());
+      EXPECT_EQ(dJa[i], dJ[kNumBaseJoints + i].rightCols(kNumArmJoints));
     }
-    Vector9d full, arm;
-    EXPECT_EQ(ManipulabilityGradient(data.J_WE, dJ, &full),
-              ManipulabilityGradient(data.J_WE, dJa, &arm));
+    VectorNd full, arm;
+    EXPECT_EQ(ManipulabilityGradient(data.J_WE, 6, dJ, &full),
+              ArmManipulabilityGradient(data.J_WE, 6, dJa, &arm));
     EXPECT_LT((full - arm).norm(), 1e-12 * std::max(1.0, full.norm()));
   }
 }

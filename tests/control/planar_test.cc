@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/default_robot.h"
 #include "mm/control/kinematics.h"
 
 namespace mm::control {
@@ -72,11 +73,11 @@ TEST(PlanarRotationTest, InputMapProductsMatchTheMatrix) {
       u[i] = U(rng);
       v[i] = U(rng);
     }
-    const Matrix9d B = InputMap(yaw);
+    const MatrixNNd B = InputMap(::mm::test::DefaultRobot(), yaw);
     const PlanarRotation R(yaw);
-    EXPECT_NEAR((ApplyInputMap(R, u) - B * u).norm(), 0.0, 1e-14);
-    EXPECT_NEAR((ApplyInputMapTranspose(R, v) - B.transpose() * v).norm(), 0.0, 1e-14);
-    EXPECT_EQ(ApplyInputMap(R, u).tail<7>(), u.tail<7>());  // wz and the arm pass through
+    EXPECT_NEAR((ApplyInputMap(BaseType::kOmni, R, u) - B * u).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((ApplyInputMapTranspose(BaseType::kOmni, R, v) - B.transpose() * v).norm(), 0.0, 1e-14);
+    EXPECT_EQ(ApplyInputMap(BaseType::kOmni, R, u).tail<7>(), u.tail<7>());  // wz and the arm pass through
   }
 }
 

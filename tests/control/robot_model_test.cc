@@ -117,8 +117,8 @@ TEST(RobotModel, ChainWithTooFewJointsIsRejected) {
     RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(), "shoulder_link");
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected 9 movable joints"));
-    EXPECT_THAT(e.what(), HasSubstr("found 4"));
+    EXPECT_THAT(e.what(), HasSubstr("expected 6 to 9 movable arm joints to 'shoulder_link'"));
+    EXPECT_THAT(e.what(), HasSubstr("found 1 (movable joints: 4)"));
     EXPECT_THAT(e.what(), HasSubstr("shoulder_pan_joint"));
   }
 }

@@ -30,10 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const RobotModel model =
         RobotModel::FromUrdfString(text, RobotModel::kDefaultEeFrame, "fuzz.urdf");
-    for (int i = 0; i < mm::control::kNumJoints; ++i) {
+    for (int i = 0; i < model.n_q(); ++i) {
       MM_FUZZ_CHECK(IsRigid(model.parent_to_joint(i)));
       const JointType want = i < 2 ? JointType::kPrismatic : JointType::kRevolute;
-      MM_FUZZ_CHECK(model.joints()[i].type == want);
+      MM_FUZZ_CHECK(i >= 3 || model.joints()[i].type == want);  // the arm's may be either
     }
     MM_FUZZ_CHECK(IsRigid(model.joint_to_ee()));
   } catch (const std::runtime_error& e) {

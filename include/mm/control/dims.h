@@ -7,7 +7,7 @@
 // sizes (robot_model.h); mm::control never fixes them at compile time.
 //
 // Representation: fixed-capacity Eigen types, Matrix<double, Dynamic, 1, 0, kMaxDofs, 1> and
-// kin. Their storage is a plain array of the capacity inside the object, so creating, copying
+// its kin below. Their storage is a plain array of the capacity inside the object, so creating, copying
 // and resizing one never touches the heap: the 125 Hz loop stays free of allocation for every
 // robot, with one compiled controller (a template on the sizes would compile the controller
 // once per robot and put the sizes into every signature). For a capacity this small (12 < 16,
@@ -16,10 +16,11 @@
 // machine (-march=native, AVX2 + FMA, Eigen 3.4.0) over 1e5 random matrices, J u, A' Q V and
 // J' J round the same, while the 9x6x9 lazy product A'Q A, a dot product of 9 and the sum of
 // a 6x6 coefficient-wise product round differently in 20 % to 100 % of the cases (their
-// reductions are unrolled in another tree). The few reductions whose order matters to the
-// UR10's results therefore run through a fixed-size map when the sizes are the UR10's
-// (FixedOrDynamic below); everything else is size-generic. The UR10's results stay bit for bit
-// (tools/compare_outputs.py).
+// reductions are unrolled in another tree). The reductions on the controller's path whose order
+// reaches the UR10's results therefore run through a fixed-size Eigen::Map when the sizes are
+// the UR10's: QP1's Hessian A'QA (FillQp1, controller.cc) and the 6x6 contraction of the
+// manipulability gradient (Contract, manipulability.cc); everything else is size-generic and
+// rounds as before. tools/compare_outputs.py against the fixed-size build checks it.
 #pragma once
 
 #include <Eigen/Core>

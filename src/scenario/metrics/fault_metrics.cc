@@ -64,7 +64,7 @@ void FaultMetrics::Add(const TickRecord& tick) {
     max_force_N_ = std::max({max_force_N_, tick.f_table_N, tick.f_barrel_N});
   }
   if (!out.u.allFinite()) ++nan_ticks_;
-  for (int i = 0; i < control::kNumJoints; ++i) {
+  for (int i = 0; i < out.u.size(); ++i) {
     const double u = out.u[i];
     if (!std::isfinite(u)) continue;
     max_ratio_ = std::max(max_ratio_, Ratio(u, u >= 0.0 ? bound_hi_[i] : bound_lo_[i]));
