@@ -56,7 +56,13 @@ std::vector<ArmCapsule> ArmCapsules(const RobotModel& model) {
                    IsToolLink(c.link)});
   }
   for (const StatedCapsule& s : kStated) {
-    const LinkFrame& l = model.link(s.link);  // throws naming the link
+    // The stated capsules are the UR10's: another arm has only its URDF's.
+    const auto& links = model.links();
+    if (std::none_of(links.begin(), links.end(),
+                     [&](const LinkFrame& l) { return l.link == s.link; })) {
+      continue;
+    }
+    const LinkFrame& l = model.link(s.link);
     out.push_back({s.link, l.joint, l.X_JL.p + s.z_lo * l.X_JL.R.col(2),
                    l.X_JL.p + s.z_hi * l.X_JL.R.col(2), s.r, s.tool});
   }

@@ -36,10 +36,16 @@ void PaperBounds(const Dims& dims, VectorNd* u_min, VectorNd* u_max) {
   if (dims.base == BaseType::kOmni) u_max->head<3>() << base[0], base[1], base[2];
   if (dims.base == BaseType::kDiffDrive) u_max->head<2>() << base[0], base[2];
   u_max->tail(dims.n_arm).setConstant(0.25);
-  *u_min = -*u_max;
+  *u_min = Negated(*u_max);
 }
 
 }  // namespace
+
+VectorNd Negated(const VectorNd& v) {
+  VectorNd out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = -v[i];
+  return out;
+}
 
 VelocityBounds::VelocityBounds() { PaperBounds(Dims{}, &u_min, &u_max); }
 

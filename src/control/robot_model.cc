@@ -438,9 +438,10 @@ RobotModel RobotModel::FromDescription(const RobotDescription& d) {
   const std::string where = "robot model '" + source + "'";
   const urdf::ModelInterfaceSharedPtr urdf = ParseUrdf(text, where);
   int split = -1;
+  std::vector<ChainJoint> urdf_chain = ChainTo(*urdf, d.ee_frame, d.base_link, where, &split);
   bool added = false;
   const std::vector<ChainJoint> chain =
-      ArrangeChain(ChainTo(*urdf, d.ee_frame, d.base_link, where, &split), split, d, where, &added);
+      ArrangeChain(std::move(urdf_chain), split, d, where, &added);
 
   RobotModel model;
   model.base_type_ = d.base;

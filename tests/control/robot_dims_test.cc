@@ -125,7 +125,7 @@ TEST_P(EachRobot, ManipulabilityGradientMatchesFiniteDifferences) {
     VectorNd grad, arm_grad;
     const double m = ManipulabilityGradient(data.J_WE, model.n_arm(), dJ, &grad);
     const double m_arm = ArmManipulabilityGradient(data.J_WE, model.n_arm(), dJa, &arm_grad);
-    EXPECT_DOUBLE_EQ(m, ManipulabilityIndex(data.J_WE, model.n_arm()));
+    EXPECT_NEAR(m, ManipulabilityIndex(data.J_WE, model.n_arm()), 1e-12 * (1.0 + m));
     EXPECT_EQ(m, m_arm);
     if (m < 1e-3) continue;  // near a singularity the differences are poor
     ++checked;

@@ -39,6 +39,11 @@ struct VelocityBounds {
   VectorNd u_max;
 };
 
+/// -v entry by entry, exactly as a scalar negation (-0 for 0): Eigen 3.4.0's vectorized negation
+/// of a VectorNd computes 0 - v, which turns a locked input's bound 0 into +0 and not -0 (the
+/// sign reaches the command and the time series). u_min = Negated(u_max) for symmetric bounds.
+VectorNd Negated(const VectorNd& v);
+
 /// The paper's bounds for a robot of sizes `dims`: each base input as the Ridgeback's (a diff
 /// drive: v at vx's 0.5 m/s, omega at wz's 0.25 rad/s), every arm joint at 0.25 rad/s.
 VelocityBounds VelocityBoundsFor(const Dims& dims);

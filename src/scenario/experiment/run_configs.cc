@@ -36,7 +36,7 @@ control::ControllerConfig DeriveController(const Scenario& s) {
   c.push.goal_xy_m = in.push.goal_xy_m;
   c.push.goal_tolerance_m = in.push.goal_tolerance_m;
   c.bounds.u_max << in.bounds.base, in.bounds.arm;
-  c.bounds.u_min = -c.bounds.u_max;
+  c.bounds.u_min = control::Negated(c.bounds.u_max);  // -0 for a locked input
   c.manipulability = in.manipulability;
   c.manipulability_weight = in.manipulability_weight;
   c.avoid_obstacles = in.avoid_obstacles;
