@@ -208,7 +208,10 @@ TEST_P(EachRobot, ControllerTicksWithoutAllocatingWithinBounds) {
     KinematicsData data;
     ComputeKinematics(model, in.q, &data);
     in.desired = data.X_WE;
-    in.desired.p += Vector3d(0.6, 0.4, 0.1);  // sideways too: a diff drive must turn
+    // Sideways too: a diff drive must turn. A fixed base's arm gets a goal within its reach.
+    const Vector3d offset = model.base_type() == BaseType::kFixed ? Vector3d(0.15, 0.1, 0.05)
+                                                                   : Vector3d(0.6, 0.4, 0.1);
+    in.desired.p += offset;
     const CircleObstacle obstacles[] = {{Vector2d(-1.2, 0.3), 0.1}, {Vector2d(1.0, -0.9), 0.1}};
     in.obstacles = obstacles;
     in.num_obstacles = 2;
@@ -237,7 +240,8 @@ TEST_P(EachRobot, ControllerTicksWithoutAllocatingWithinBounds) {
     EXPECT_LT(max_sideways, 1e-15);
     KinematicsData end;
     ComputeKinematics(model, in.q, &end);
-    EXPECT_LT((end.X_WE.p - in.desired.p).norm(), 0.3) << "the EE did not approach its goal";
+    EXPECT_LT((end.X_WE.p - in.desired.p).norm(), 0.5 * offset.norm())
+        << "the EE did not approach its goal";
   }
 }
 
