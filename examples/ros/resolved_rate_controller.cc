@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       if (!trajectory) trajectory = std::make_unique<Trajectory>(path, kin.X_WE);
       const TrajectorySample ref = trajectory->Evaluate(t);
       const Vector6d v = ref.twist + gain * PoseError(ref.pose, kin.X_WE);
-      const Matrix69d JB = InputJacobian(kin.J_WE, q[2]);
+      const Matrix69d JB = InputJacobian(model, kin.J_WE, q[2]);
       const Matrix6d JJt = JB * JB.transpose() + 1e-4 * Matrix6d::Identity();  // damped
       Vector9d u = JB.transpose() * JJt.ldlt().solve(v);
       const double over = (u.array() / bounds.u_max.array()).abs().maxCoeff();

@@ -49,6 +49,8 @@ Subcommand RegisterSchemaCommand(CLI::App& app);
 /// mmsim view FILE: the scenario in a window, ticked by the runner's Experiment (src/view/);
 /// exit 2 without a display, with nothing written.
 Subcommand RegisterViewCommand(CLI::App& app);
+/// `mmsim view FILE` with the window's defaults (for `mmsim study replay --view`).
+int ViewScenarioFile(const std::string& file);
 
 /// mmsim ros sim | controller FILE: the testbed as a ROS 1 robot, and mm::control's controller
 /// as a ROS 1 node (src/ros/, docs/ros.md); exit 2 in an mmsim built without ROS.

@@ -169,6 +169,7 @@ struct ReplayArgs {
   std::string file, out_dir = ".";
   int trial = 0;
   std::vector<std::string> overrides;
+  bool view = false;  // then open it in `mmsim view`
 };
 
 int StudyReplay(const ReplayArgs& args) {
@@ -188,7 +189,8 @@ int StudyReplay(const ReplayArgs& args) {
   std::printf("Trial %d of %s (seed %llu): %s\nRun it with: mmsim run %s\n", args.trial,
               study.name.c_str(), static_cast<unsigned long long>(draw.seed), path.c_str(),
               path.c_str());
-  return kExitOk;
+  std::fflush(stdout);
+  return args.view ? ViewScenarioFile(path) : kExitOk;
 }
 
 }  // namespace
@@ -234,6 +236,8 @@ Subcommand RegisterStudyCommand(CLI::App& app) {
   replay->add_option("--out,-o", replay_args->out_dir, "Folder for <study>_<trial>.yaml")
       ->capture_default_str();
   AddSetOption(replay, &replay_args->overrides, " (as given to study run)");
+  replay->add_flag("--view", replay_args->view,
+                   "Then watch the trial in `mmsim view` (needs a display, docs/viewer.md)");
 
   return {study, [run, merge, run_args, merge_args, replay_args] {
             if (*run) return StudyRun(*run_args);

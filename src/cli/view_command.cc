@@ -141,6 +141,12 @@ int ViewCommand(const ViewArgs&) {
 
 }  // namespace
 
+int ViewScenarioFile(const std::string& file) {
+  ViewArgs args;
+  args.file = file;
+  return ViewCommand(args);
+}
+
 Subcommand RegisterViewCommand(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* view = app.add_subcommand(

@@ -39,6 +39,23 @@ void PaperBounds(const Dims& dims, VectorNd* u_min, VectorNd* u_max) {
   *u_min = Negated(*u_max);
 }
 
+// Row k of the obstacle rows: the base twist's coefficients (a_b; a_wz) in the robot's inputs (a
+// diff drive's (v, omega) give the twist (v, 0, omega)), zero on the arm.
+template <class Rows>
+inline void WriteBaseRow(Rows& A, int k, BaseType base, const Vector2d& a_b, double a_wz) {
+  A.row(k).setZero();
+  A(k, 0) = a_b.x();
+  if (base == BaseType::kOmni) A(k, 1) = a_b.y();
+  A(k, base == BaseType::kOmni ? 2 : 1) = a_wz;
+}
+
+// The z of the cross product (a, 0) x (b, 0): the yaw coupling of a contact at a with normal b.
+inline double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+inline bool ValidObstacle(const CircleObstacle& o) {
+  return o.p_W.allFinite() && o.v_W.allFinite() && std::isfinite(o.r) && o.r >= 0.0;
+}
+
 }  // namespace
 
 VectorNd Negated(const VectorNd& v) {
@@ -75,9 +92,8 @@ ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config, BaseType base
 
 ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput* output) const {
   const ObstacleDamperConfig& c = config_;
-  const CircleObstacle* obstacles = context.obstacles;
-  const int num_obstacles =
-      obstacles != nullptr && base_ != BaseType::kFixed ? std::max(context.num_obstacles, 0) : 0;
+  const CircleObstacle* obstacles = base_ != BaseType::kFixed ? context.obstacles : nullptr;
+  const int num_obstacles = obstacles != nullptr ? std::max(context.num_obstacles, 0) : 0;
   // Our rows go after those already written; they are sorted among themselves only.
   const int first = std::min(output->num_rows, output->capacity());
   const int capacity = output->capacity() - first;
@@ -108,10 +124,7 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     const double bound = scale * (d_o - g.safety_m) + n_dot_v;
     const int k = InsertSortedRow(A, b, capacity, &info.num_rows, bound);
     if (k < 0) return;
-    A.row(k).setZero();
-    A(k, 0) = a_b.x();  // a diff drive's (v, omega) give the twist (v, 0, omega)
-    if (base_ == BaseType::kOmni) A(k, 1) = a_b.y();
-    A(k, base_ == BaseType::kOmni ? 2 : 1) = a_wz;
+    WriteBaseRow(A, k, base_, a_b, a_wz);
     b[k] = bound;
   };
   // A circle of radius `radius` centred at o_B in the base frame. Its closest point is
@@ -125,14 +138,14 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
     const Vector2d n = diff / centre_dist;  // world frame
     // n' [I2 0] B u = n' R(theta) (vx, vy) = (R(theta)' n)' (vx, vy).
     const Vector2d a_b = R_BW * n;
-    const double a_wz = centred ? 0.0 : o_B.x() * a_b.y() - o_B.y() * a_b.x();
+    const double a_wz = centred ? 0.0 : Cross(o_B, a_b);
     add_row(centre_dist - obs.r - radius, a_b, a_wz, n.dot(obs.v_W));
     return true;
   };
 
   for (int o = 0; o < num_obstacles; ++o) {
     const CircleObstacle& obs = obstacles[o];
-    if (!obs.p_W.allFinite() || !obs.v_W.allFinite() || !std::isfinite(obs.r) || obs.r < 0.0) {
+    if (!ValidObstacle(obs)) {
       ++info.num_invalid;
       continue;
     }
@@ -148,9 +161,8 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
       case FootprintShape::kBox: {
         const FootprintContact k =
             BoxContact(0.5 * c.box_size_m, c.box_offset_m, R_BW * (obs.p_W - p_b), obs.r);
-        const Vector2d& n = k.normal_B;
-        const Vector2d& r_c = k.point_B;
-        add_row(k.distance_m, n, r_c.x() * n.y() - r_c.y() * n.x(), n.dot(R_BW * obs.v_W));
+        add_row(k.distance_m, k.normal_B, Cross(k.point_B, k.normal_B),
+                k.normal_B.dot(R_BW * obs.v_W));
         break;
       }
     }

@@ -142,12 +142,13 @@ void ToArmCommand(const control::Vector9d& u, std_msgs::Float64MultiArray* msg) 
 }
 
 bool FromCommands(const geometry_msgs::Twist& base, const std_msgs::Float64MultiArray& arm,
-                  control::Vector9d* u, std::string* error) {
+                  control::VectorNd* u, std::string* error) {
   if (arm.data.size() != 6) {
     *error = "the arm command has " + std::to_string(arm.data.size()) +
              " rates; joint_group_vel_controller takes 6 (pan ... wrist_3)";
     return false;
   }
+  u->resize(control::kNumJoints);  // the testbed's robot (fixed capacity: no allocation)
   (*u)[0] = base.linear.x;
   (*u)[1] = base.linear.y;
   (*u)[2] = base.angular.z;

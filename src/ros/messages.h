@@ -63,6 +63,6 @@ void ToTwist(const control::Vector9d& u, geometry_msgs::Twist* msg);
 void ToArmCommand(const control::Vector9d& u, std_msgs::Float64MultiArray* msg);
 /// u from the two commands. False, with the reason, for an arm command without 6 rates.
 bool FromCommands(const geometry_msgs::Twist& base, const std_msgs::Float64MultiArray& arm,
-                  control::Vector9d* u, std::string* error);
+                  control::VectorNd* u, std::string* error);
 
 }  // namespace mm::ros

@@ -51,10 +51,10 @@ TEST(MessagesTest, CommandsNeedSixArmRates) {
   twist.angular.z = -0.2;
   std_msgs::Float64MultiArray arm;
   arm.data = {1, 2, 3, 4, 5, 6};
-  control::Vector9d u;
+  control::VectorNd u;
   std::string error;
   ASSERT_TRUE(FromCommands(twist, arm, &u, &error));
-  EXPECT_EQ(u, (control::Vector9d() << 0.1, 0, -0.2, 1, 2, 3, 4, 5, 6).finished());
+  EXPECT_EQ(control::Vector9d(u), (control::Vector9d() << 0.1, 0, -0.2, 1, 2, 3, 4, 5, 6).finished());
   arm.data.pop_back();
   EXPECT_FALSE(FromCommands(twist, arm, &u, &error));
   EXPECT_NE(error.find("has 5 rates"), std::string::npos) << error;

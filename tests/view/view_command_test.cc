@@ -70,6 +70,17 @@ class ViewTest : public ::mm::test::MmsimProcessTest {
 
 ::mm::test::XvfbServer* ViewTest::server_ = nullptr;
 
+// `mmsim study replay --view` writes the trial's scenario, then opens it in the viewer: without
+// a display that is the viewer's own error.
+TEST_F(ViewTest, AStudyTrialOpensInTheViewer) {
+  const std::string study = (source_ / "scenarios/studies/fig11_shove_ensemble.yaml").string();
+  const auto r = Mmsim("study replay '" + study + "' --trial 3 --out rp --view",
+                       "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, AllOf(HasSubstr("DISPLAY"), HasSubstr("xvfb-run")));
+  EXPECT_TRUE(fs::exists(dir_ / "rp/fig11_shove_ensemble_00003.yaml"));
+}
+
 TEST_F(ViewTest, NoDisplayExits2NamingDisplayAndWritingNothing) {
   const auto r = Mmsim("view '" + Slalom() + "' --out out", "env -u DISPLAY -u WAYLAND_DISPLAY");
   EXPECT_EQ(r.code, 2) << r.err;
