@@ -149,7 +149,9 @@ TEST_P(EachRobot, ManipulabilityGradientMatchesFiniteDifferences) {
 // through its B(q): they never hold a sideways velocity it cannot have.
 TEST_P(EachRobot, ObstacleRowsAreTheGapRateThroughB) {
   const RobotModel model = Model();
-  if (model.base_type() == BaseType::kFixed) GTEST_SKIP() << "no base rows";
+  // A fixed base cannot move away from a post: its damper writes no rows at all.
+  const bool fixed = model.base_type() == BaseType::kFixed;
+  int checked = 0;
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> pos(-1.5, 1.5);
   for (FootprintShape shape : {FootprintShape::kCircle, FootprintShape::kBox}) {
@@ -168,7 +170,13 @@ TEST_P(EachRobot, ObstacleRowsAreTheGapRateThroughB) {
       Eigen::MatrixXd A(4, n_u);
       LimitOutput out(lb, ub, A, b);
       const ObstacleRowsInfo info = damper.Apply(context, &out);
+      if (fixed) {
+        EXPECT_EQ(info.num_rows, 0);
+        EXPECT_EQ(out.num_rows, 0);
+        continue;
+      }
       if (info.num_rows != 1) continue;
+      ++checked;
       // The gap, by the damper's own bound: b = scale (d_o - d_s) for a static obstacle.
       auto gap = [&](const VectorNd& q) {
         LimitContext c = context;
@@ -189,6 +197,7 @@ TEST_P(EachRobot, ObstacleRowsAreTheGapRateThroughB) {
       }
     }
   }
+  if (!fixed) EXPECT_GT(checked, 5);  // both footprints, 20 draws each: most are in range
 }
 
 TEST_P(EachRobot, ControllerTicksWithoutAllocatingWithinBounds) {

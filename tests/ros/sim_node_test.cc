@@ -90,7 +90,9 @@ TEST_F(SimNodeTest, LockStepForceRegulationMatchesMmsimRun) {
 // last command for the hold time (0.25 s), brakes, reports it, and still writes the run.
 TEST_F(SimNodeTest, KilledControllerBrakesTheRobotToRest) {
   const std::string file = Scenario("paper/table1/figure8_pose.yaml");
-  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=12", "--timeout", "0.5",
+  // Long enough that no machine ends it in the 1.5 s before the kill (an idle one runs the
+  // lock-step at 30-40x real time); after the loss the sim no longer waits and runs it out.
+  auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=300", "--timeout", "0.5",
                                      "--out", "ros_out"});
   auto controller = StartRos("controller", {"ros", "controller", file});
   // Until the run is under way: the sim's run folder exists once the node is up, then wait
@@ -113,7 +115,7 @@ TEST_F(SimNodeTest, KilledControllerBrakesTheRobotToRest) {
               brake, rest);
   ASSERT_TRUE(std::isfinite(lost)) << "the sim did not see the controller go";
   EXPECT_GT(lost, 0.0);
-  EXPECT_LT(lost, 12.0);
+  EXPECT_LT(lost, 300.0);
   // Held for 0.25 s after the last answer (which came at most a tick before the loss).
   EXPECT_GE(brake, lost);
   EXPECT_LE(brake, lost + 0.25 + 1e-9);

@@ -423,7 +423,7 @@ TEST_F(ViewTest, DraggingTheTargetMovesTheEeThere) {
 // --record: the window's pictures on the wall clock, 30 frames a second, at the window's
 // size; a paused second is a second of still frames.
 TEST_F(ViewTest, RecordWritesWhatTheWindowShows) {
-  if (!Have("ffmpeg") || !Have("ffprobe")) GTEST_SKIP() << "needs ffmpeg (tools/setup.sh)";
+  ASSERT_TRUE(Have("ffmpeg") && Have("ffprobe")) << "needs ffmpeg (tools/setup.sh installs it)";
   const auto r = View("0 wait 1\n0 screenshot a.png\n0 quit\n",
                       "--paused --size 640x360 --record rec.mp4");
   ASSERT_EQ(r.code, 0) << r.err;
