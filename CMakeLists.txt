@@ -300,16 +300,11 @@ if(MMSIM_BUILD_TESTS)
                                                    GTest::gtest_main GTest::gmock)
         target_compile_definitions(${test_name} PRIVATE
           MMSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-        # The window tests stay out of the ASan stage: LeakSanitizer reports 112 bytes of
-        # indirect leaks at the exit of every `mmsim view` under Xvfb, from a frame it cannot
-        # symbolize (inside the GLX / Mesa / GLFW libraries, not yet attributed). The
-        # viewer's other tests (script, speed, PNG, panel) run under ASan.
-        set(view_label view)
-        if(test_name STREQUAL "view_command_test")
-          set(view_label view_no_sanitize)
-        endif()
+        # The window tests run in the ASan stage too: the 112 bytes LeakSanitizer found at the
+        # exit of every window were Mesa's DRI driver's, unloaded by glfwTerminate before LSan
+        # looked (the window now pins it loaded, src/view/window.cc).
         gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
-          PROPERTIES LABELS ${view_label} TIMEOUT 300
+          PROPERTIES LABELS view TIMEOUT 300
                      ENVIRONMENT "MMSIM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
                      ENVIRONMENT_MODIFICATION "MMSIM_BINARY_DIR=set:${CMAKE_BINARY_DIR}")
       endforeach()
