@@ -24,12 +24,13 @@ const ClearanceSample& ClearanceProbe::Measure(const Eigen::Vector3d& q_base, do
   const control::PlanarRotation R_BW = control::PlanarRotation(q_base[2]).inverse();
   sample_.nearest_m = sample_.chassis_m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < posts_.size(); ++i) {
-    const double d = PostClearance(posts_[i], base_radius_, p_base, t);
+    // Where the post is at t, once for both footprints.
+    const Eigen::Vector2d p_o = ObstacleAt(posts_[i], t).p_W;
+    const double d = (p_o - p_base).norm() - posts_[i].radius_m - base_radius_;  // PostClearance
     sample_.per_post_m[i] = d;
     sample_.nearest_m = std::min(sample_.nearest_m, d);
-    // The post's centre (where it is at t) in the base frame, its distance to the box, minus
-    // its radius.
-    const Eigen::Vector2d d_B = R_BW * (ObstacleAt(posts_[i], t).p_W - p_base);
+    // The post's centre in the base frame, its distance to the box, minus its radius.
+    const Eigen::Vector2d d_B = R_BW * (p_o - p_base);
     const Eigen::Vector2d outside = (d_B.cwiseAbs() - chassis_half_).cwiseMax(0.0);
     sample_.chassis_m = std::min(sample_.chassis_m, outside.norm() - posts_[i].radius_m);
   }

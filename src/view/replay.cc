@@ -17,6 +17,7 @@
 #include "view/recorder.h"
 #include "view/tick_state.h"
 #include "view/time_bar.h"
+#include "view/view_keys.h"
 #include "view/window.h"
 
 namespace mm::view {
@@ -188,24 +189,14 @@ void Replay::Loop::OnKey(Key key) {
     case Key::kSeekBack: Seek(shown - second); break;
     case Key::kHome:
     case Key::kReset: Seek(0); break;
-    case Key::kFaster: speed.Faster(); break;
-    case Key::kSlower: speed.Slower(); break;
     case Key::kScreenshot: {
       char path[96];
       std::snprintf(path, sizeof path, "%s-replay-t%.3f.png", scenario.name.c_str(), t());
       Screenshot(path);
       break;
     }
-    case Key::kCameraReset: mouse.Reset(); break;
-    case Key::kHelp: help = !help; break;
-    case Key::kQuit: quit = true; break;
-    case Key::kPlots: plots = !plots; break;
     case Key::kReload: break;  // nothing to reload: the run is what it was
-    default: {
-      const int layer = static_cast<int>(key) - static_cast<int>(Key::kLayer);
-      if (layer >= 0 && layer < kNumLayers) layers.Toggle(static_cast<Layer>(layer));
-      break;
-    }
+    default: HandleViewKey(key, {&speed, &mouse, &layers, &help, &plots, &quit}); break;
   }
 }
 

@@ -15,6 +15,7 @@
 #include "view/teleop.h"
 #include "view/time_bar.h"
 #include "view/tick_state.h"
+#include "view/view_keys.h"
 #include "view/window.h"
 
 namespace mm::view {
@@ -284,23 +285,13 @@ void Viewer::Loop::OnKey(Key key) {
       message = "restarted (this run is not saved)";
       break;
     case Key::kReload: Reload(); break;
-    case Key::kFaster: speed.Faster(); break;
-    case Key::kSlower: speed.Slower(); break;
     case Key::kScreenshot: {
       char path[96];
       std::snprintf(path, sizeof path, "%s-t%.3f.png", scenario.name.c_str(), t());
       Screenshot(path);
       break;
     }
-    case Key::kCameraReset: mouse.Reset(); break;
-    case Key::kHelp: help = !help; break;
-    case Key::kQuit: quit = true; break;
-    case Key::kPlots: plots = !plots; break;
-    default: {
-      const int layer = static_cast<int>(key) - static_cast<int>(Key::kLayer);
-      if (layer >= 0 && layer < kNumLayers) layers.Toggle(static_cast<Layer>(layer));
-      break;
-    }
+    default: HandleViewKey(key, {&speed, &mouse, &layers, &help, &plots, &quit}); break;
   }
 }
 

@@ -10,42 +10,10 @@
 #include <vector>
 
 #include "mm/sim/mjcf_robot_spec.h"
+#include "scenario/schema/key_collector.h"
 #include "scenario/schema/yaml_reader.h"
 
 namespace mm::scenario::detail {
-
-// The archive that only lists a section's keys.
-struct RobotKeys {
-  Keys keys;
-  void Add(const char* k) { keys.emplace_back(k); }
-  void Number(const char* k, double*, const NumberSpec&) { Add(k); }
-  void String(const char* k, std::string*, const char*) { Add(k); }
-  void Path(const char* k, std::string*, const char*) { Add(k); }
-  template <typename E, typename C>
-  void Enum(const char* k, E*, const char*, const C&, const char*) {
-    Add(k);
-  }
-  template <int N>
-  void Vector(const char* k, Eigen::Matrix<double, N, 1>*, const VectorSpec&) {
-    Add(k);
-  }
-  void Numbers(const char* k, std::vector<double>*, const VectorSpec&) { Add(k); }
-  template <int N>
-  void VectorList(const char* k, std::vector<Eigen::Matrix<double, N, 1>>*, const ListSpec&,
-                  const VectorSpec&) {
-    Add(k);
-  }
-  template <typename F>
-  void Section(const char* k, const char*, F) {
-    Add(k);
-  }
-  template <typename T, typename F>
-  void List(const char* k, std::vector<T>*, const ListSpec&, F) {
-    Add(k);
-  }
-  template <typename F>
-  void Rule(const char*, F) {}
-};
 
 class RobotReader {
  public:
@@ -123,7 +91,7 @@ class RobotReader {
 
   template <typename F>
   void ReadMap(const YAML::Node& n, const std::string& path, F fields) {
-    RobotKeys keys;
+    KeyCollector keys;
     fields(keys);
     r_.CheckMap(n, path, keys.keys);
     RequireKeys(n, path, keys.keys);
