@@ -111,6 +111,11 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const Controll
       solver2_(model.n_u(), NumRows(config), 6, config.qp) {
   for (auto& m : dJa_dqa_) m.setZero(6, model.n_arm());
   out_.u.setZero(model.n_u());
+  JB_.setZero(6, model.n_u());
+  u_prev_.setZero(model.n_u());
+  linear_.setZero(model.n_u());
+  zero_u_.setZero(model.n_u());
+  limit_context_.q.setZero(model.n_q());
   qp2_.H = 2.0 * config_.R_diag.asDiagonal();  // constant: (12) keeps only ||u||_R^2
 }
 
@@ -193,8 +198,16 @@ bool WholeBodyController::SolveQp1WithFallbacks() {
   out_.qp1_solved = true;
   out_.qp1_status = s->status;
   out_.qp1_iterations = iterations;
-  if (s->status != QpStatus::kOptimal || !s->x.allFinite()) return false;
-  out_.u = s->x;
+  if (s->status != QpStatus::kOptimal) return false;
+  const bool finite = AtDefaultSize(s->x.size(), [&](auto size) {
+    using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+    const Eigen::Map<const Vector> x(s->x.data(), s->x.size());
+    if (!x.allFinite()) return false;
+    out_.u.resize(x.size());
+    Eigen::Map<Vector>(out_.u.data(), x.size()) = x;
+    return true;
+  });
+  if (!finite) return false;
   out_.num_active = static_cast<int>(s->active_set.size());
   return true;
 }
@@ -223,8 +236,14 @@ void WholeBodyController::SolveQp2(const Matrix6Nd& JB, const VectorNd& linear) 
 }
 
 bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
-  LimitContext context;
-  context.q = in.q;
+  LimitContext& context = limit_context_;
+  context.q.resize(in.q.size());
+  const bool finite_q = AtDefaultSize(in.q.size(), [&](auto size) {
+    using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+    const Eigen::Map<const Vector> q(in.q.data(), in.q.size());
+    Eigen::Map<Vector>(context.q.data(), q.size()) = q;
+    return q.allFinite();
+  });
   context.dt = config_.dt;
   context.obstacles = in.obstacles;
   context.num_obstacles = in.num_obstacles;
@@ -236,7 +255,7 @@ bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
   // it. Without a finite q no damper can be placed, and the box alone is kept.
   velocity_limit_.Apply(context, &limits);
   qp1_.num_in = 0;
-  if (!in.q.allFinite()) return false;
+  if (!finite_q) return false;
   if (config_.limit_joints) {
     const JointDamperInfo info = joint_damper_.Apply(context, &limits);
     out_.joint_dampers_active = info.lower_active | info.upper_active;
@@ -259,7 +278,15 @@ bool WholeBodyController::ApplyLimits(const ControllerInput& in) {
 }
 
 void WholeBodyController::EmitSafe(const VectorNd& u) {
-  out_.u = u.cwiseMax(qp1_.lb).cwiseMin(qp1_.ub);
+  out_.u.resize(u.size());
+  AtDefaultSize(u.size(), [&](auto size) {
+    using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+    const Eigen::Index n = u.size();
+    Eigen::Map<Vector>(out_.u.data(), n) =
+        Eigen::Map<const Vector>(u.data(), n)
+            .cwiseMax(Eigen::Map<const Vector>(qp1_.lb.data(), n))
+            .cwiseMin(Eigen::Map<const Vector>(qp1_.ub.data(), n));
+  });
 }
 
 VectorNd WholeBodyController::Brake(const VectorNd& u_prev) const {
@@ -308,7 +335,8 @@ void WholeBodyController::ManipulabilityTerm(double yaw, bool want_gradient, Vec
 
 const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) {
   using Clock = std::chrono::steady_clock;
-  const VectorNd u_prev = out_.u;
+  u_prev_ = out_.u;
+  const VectorNd& u_prev = u_prev_;
   if (raw.q.size() != model_.n_q()) {  // not this robot's q: nothing can be computed
     ClearTick(&out_);
     out_.qp1_status = QpStatus::kBadInput;
@@ -347,13 +375,14 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   if (!frozen_in_contact) backed_away_m_ = 0.0;
 
   const double yaw = model_.n_q_base() > 0 ? in.q[2] : 0.0;
-  const Matrix6Nd JB = InputJacobian(model_, kin_.J_WE, yaw);
+  InputJacobian(model_, kin_.J_WE, yaw, &JB_);
+  const Matrix6Nd& JB = JB_;
 
   // Manipulability (9) and the linear term -w dt B' grad_m of (11) / (12).
   const bool want_gradient =
       config_.manipulability != ManipulabilityMode::kOff && config_.manipulability_weight > 0.0;
-  VectorNd linear;
-  ManipulabilityTerm(yaw, want_gradient, &linear);
+  ManipulabilityTerm(yaw, want_gradient, &linear_);
+  const VectorNd& linear = linear_;
 
   if (frozen_in_contact) {
     out_.V_ref = BackAway(in);
@@ -364,9 +393,8 @@ const ControllerOutput& WholeBodyController::Update(const ControllerInput& raw) 
   }
   if (!out_.V_ref.allFinite()) out_.V_ref.setZero();  // a bad reference must not poison u
 
-  const VectorNd qp1_linear = config_.manipulability == ManipulabilityMode::kObjective
-                                  ? linear
-                                  : VectorNd::Zero(model_.n_u());
+  const VectorNd& qp1_linear =
+      config_.manipulability == ManipulabilityMode::kObjective ? linear : zero_u_;
   BuildQp1(JB, out_.V_ref, qp1_linear);
 
   const auto start = Clock::now();

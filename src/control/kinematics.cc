@@ -105,26 +105,38 @@ MatrixNNd InputMap(const RobotModel& model, double base_yaw) {
   return B;
 }
 
-Matrix6Nd InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw) {
+void InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw, Matrix6Nd* JB) {
   switch (model.base_type()) {
-    case BaseType::kOmni: {
+    case BaseType::kOmni:
       // Only the two base translation columns mix: [Jx Jy] R(theta).
-      Matrix6Nd JB = J_WE;
-      JB.leftCols<2>().noalias() = J_WE.leftCols<2>() * PlanarRotation(base_yaw).matrix();
-      return JB;
-    }
+      JB->resize(6, J_WE.cols());
+      AtDefaultSize(J_WE.cols(), [&](auto size) {
+        using Matrix = Eigen::Matrix<double, 6, decltype(size)::value>;
+        Eigen::Map<Matrix> out(JB->data(), 6, J_WE.cols());
+        const Eigen::Map<const Matrix> in(J_WE.data(), 6, J_WE.cols());
+        out = in;
+        out.template leftCols<2>().noalias() =
+            in.template leftCols<2>() * PlanarRotation(base_yaw).matrix();
+      });
+      return;
     case BaseType::kDiffDrive: {
       // [Jx Jy] (cos, sin)' for v, the yaw column for omega, then the arm's.
       const PlanarRotation R(base_yaw);
-      Matrix6Nd JB(6, model.n_u());
-      JB.col(0) = J_WE.col(0) * R.cos() + J_WE.col(1) * R.sin();
-      JB.rightCols(model.n_u() - 1) = J_WE.rightCols(model.n_q() - 2);
-      return JB;
+      JB->resize(6, model.n_u());
+      JB->col(0) = J_WE.col(0) * R.cos() + J_WE.col(1) * R.sin();
+      JB->rightCols(model.n_u() - 1) = J_WE.rightCols(model.n_q() - 2);
+      return;
     }
     case BaseType::kFixed:
       break;
   }
-  return J_WE;
+  *JB = J_WE;
+}
+
+Matrix6Nd InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw) {
+  Matrix6Nd JB;
+  InputJacobian(model, J_WE, base_yaw, &JB);
+  return JB;
 }
 
 }  // namespace mm::control

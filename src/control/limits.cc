@@ -75,8 +75,13 @@ VelocityBounds VelocityBoundsFor(const Dims& dims) {
 VelocityLimit::VelocityLimit(const VelocityBounds& bounds) : bounds_(bounds) { Validate(bounds_); }
 
 void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) const {
-  output->lb = output->lb.cwiseMax(bounds_.u_min);
-  output->ub = output->ub.cwiseMin(bounds_.u_max);
+  AtDefaultSize(output->lb.size(), [&](auto size) {
+    using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+    const Eigen::Index n = output->lb.size();
+    Eigen::Map<Vector> lb(output->lb.data(), n), ub(output->ub.data(), n);
+    lb = lb.cwiseMax(Eigen::Map<const Vector>(bounds_.u_min.data(), n));
+    ub = ub.cwiseMin(Eigen::Map<const Vector>(bounds_.u_max.data(), n));
+  });
 }
 
 // ---- Obstacle velocity dampers (8) -------------------------------------------------------

@@ -228,8 +228,14 @@ class WholeBodyController {
   unsigned relevant_faults_;  // InputFault bits that matter for this task and these limits
   double backed_away_m_ = 0.0;
 
+  // Per-tick scratch, kept here so that a tick copies and allocates nothing.
   KinematicsData kin_;
   std::array<Matrix6Nd, kMaxDofs> dJa_dqa_;
+  Matrix6Nd JB_;     // J B of this tick
+  VectorNd u_prev_;  // the previous tick's command
+  VectorNd linear_;  // the manipulability term (zero when off)
+  VectorNd zero_u_;  // n_u zeros: QP1's linear term unless the Objective form asks for one
+  LimitContext limit_context_;
   QpProblem qp1_, qp2_;
   QpSolver solver1_, solver2_;
   ControllerOutput out_;

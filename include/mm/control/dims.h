@@ -24,6 +24,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <type_traits>
 
 namespace mm::control {
 
@@ -72,5 +73,15 @@ struct Dims {
 inline constexpr int kNumBaseJoints = 3;  // x_b, y_b, theta_b (inputs: vx, vy, wz)
 inline constexpr int kNumArmJoints = 6;   // the UR10's six revolute joints
 inline constexpr int kNumJoints = kNumBaseJoints + kNumArmJoints;
+
+/// f(std::integral_constant<int, N>{}) with N = kNumJoints when n is the default robot's n_u,
+/// else N = Eigen::Dynamic. A per-tick loop over the inputs written once through it compiles
+/// to straight-line fixed-size code for the default robot and stays generic for the others
+/// (f must return the same type for both).
+template <class F>
+decltype(auto) AtDefaultSize(Eigen::Index n, F&& f) {
+  if (n == kNumJoints) return f(std::integral_constant<int, kNumJoints>{});
+  return f(std::integral_constant<int, Eigen::Dynamic>{});
+}
 
 }  // namespace mm::control

@@ -40,5 +40,7 @@ MatrixNNd InputMap(const RobotModel& model, double base_yaw);
 /// J B (6 x n_u), the map from inputs u to the EE twist, exploiting B's block structure.
 /// `base_yaw` is q[2] (unused for a fixed base).
 Matrix6Nd InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw);
+/// The same into *JB (resized to 6 x n_u): the control loop keeps JB in its workspace.
+void InputJacobian(const RobotModel& model, const Matrix6Nd& J_WE, double base_yaw, Matrix6Nd* JB);
 
 }  // namespace mm::control

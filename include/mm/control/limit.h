@@ -75,8 +75,12 @@ struct LimitOutput {
   /// No limit yet: lb = -inf, ub = +inf, no rows. The limits then only ever narrow, so the
   /// order they run in changes nothing but which one a clamped damper bound defers to.
   void Clear() {
-    lb.setConstant(-std::numeric_limits<double>::infinity());
-    ub.setConstant(std::numeric_limits<double>::infinity());
+    AtDefaultSize(lb.size(), [&](auto size) {
+      using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+      Eigen::Map<Vector>(lb.data(), lb.size())
+          .setConstant(-std::numeric_limits<double>::infinity());
+      Eigen::Map<Vector>(ub.data(), ub.size()).setConstant(std::numeric_limits<double>::infinity());
+    });
     num_rows = 0;
   }
   int capacity() const { return static_cast<int>(std::min<Eigen::Index>(A.rows(), b.size())); }
