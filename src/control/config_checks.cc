@@ -62,8 +62,8 @@ RuleError StopIsAdmissible(const VelocityBounds& b) {
   return {};
 }
 
-RuleError FootprintHasCircles(const ObstacleDamperConfig& o) {
-  if (o.footprint != FootprintShape::kCircles || !o.circles.empty()) return {};
+RuleError FootprintHasCircles(const Footprint& f) {
+  if (f.shape != FootprintShape::kCircles || !f.circles.empty()) return {};
   return {"circles", "expected at least one circle for footprint: circles, found none"};
 }
 

@@ -37,8 +37,7 @@ FootprintContact BoxContact(const Vector2d& half, const Vector2d& centre, const 
   return out;
 }
 
-double FootprintReach(FootprintShape shape, double base_radius_m, const Vector2d& box_size_m,
-                      const Vector2d& box_offset_m, const std::vector<FootprintCircle>& circles) {
+double Footprint::Reach() const {
   switch (shape) {
     case FootprintShape::kCircle:
       return base_radius_m;

@@ -81,10 +81,6 @@ void VelocityLimit::Apply(const LimitContext& /*context*/, LimitOutput* output) 
 
 // ---- Obstacle velocity dampers (8) -------------------------------------------------------
 
-double FootprintReach(const ObstacleDamperConfig& c) {
-  return FootprintReach(c.footprint, c.base_radius_m, c.box_size_m, c.box_offset_m, c.circles);
-}
-
 ObstacleDamper::ObstacleDamper(const ObstacleDamperConfig& config, BaseType base)
     : config_(config), base_(base) {
   detail::Check(config_);
@@ -149,18 +145,18 @@ ObstacleRowsInfo ObstacleDamper::Apply(const LimitContext& context, LimitOutput*
       ++info.num_invalid;
       continue;
     }
-    switch (c.footprint) {
+    switch (c.footprint.shape) {
       case FootprintShape::kCircle:
-        if (!add_circle(obs, Vector2d::Zero(), c.base_radius_m)) ++info.num_invalid;
+        if (!add_circle(obs, Vector2d::Zero(), c.footprint.base_radius_m)) ++info.num_invalid;
         break;
       case FootprintShape::kCircles:
-        for (const FootprintCircle& circle : c.circles) {
+        for (const FootprintCircle& circle : c.footprint.circles) {
           if (!add_circle(obs, circle.centre_m, circle.radius_m)) ++info.num_invalid;
         }
         break;
       case FootprintShape::kBox: {
-        const FootprintContact k =
-            BoxContact(0.5 * c.box_size_m, c.box_offset_m, R_BW * (obs.p_W - p_b), obs.r);
+        const FootprintContact k = BoxContact(
+            0.5 * c.footprint.box_size_m, c.footprint.box_offset_m, R_BW * (obs.p_W - p_b), obs.r);
         add_row(k.distance_m, k.normal_B, Cross(k.point_B, k.normal_B),
                 k.normal_B.dot(R_BW * obs.v_W));
         break;

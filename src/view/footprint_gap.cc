@@ -62,11 +62,11 @@ std::vector<Eigen::Vector3d> RoundedBox(const Eigen::Vector2d& half, const Eigen
 
 }  // namespace
 
-FootprintGap NearestGap(const control::ObstacleDamperConfig& f, const Eigen::Vector3d& base,
+FootprintGap NearestGap(const control::Footprint& f, const Eigen::Vector3d& base,
                         const Eigen::Vector3d& obstacle) {
   const Eigen::Matrix2d R = Rotation(base.z());
   const Eigen::Vector2d p_b = base.head<2>();
-  switch (f.footprint) {
+  switch (f.shape) {
     case control::FootprintShape::kCircle:
       return CircleGap(p_b, f.base_radius_m, obstacle);
     case control::FootprintShape::kCircles: {
@@ -92,13 +92,13 @@ FootprintGap NearestGap(const control::ObstacleDamperConfig& f, const Eigen::Vec
   return {};
 }
 
-std::vector<std::vector<Eigen::Vector3d>> FootprintOutlines(
-    const control::ObstacleDamperConfig& f, const Eigen::Vector3d& base, double offset_m,
-    double z) {
+std::vector<std::vector<Eigen::Vector3d>> FootprintOutlines(const control::Footprint& f,
+                                                            const Eigen::Vector3d& base,
+                                                            double offset_m, double z) {
   const Eigen::Matrix2d R = Rotation(base.z());
   const Eigen::Vector2d p_b = base.head<2>();
   std::vector<std::vector<Eigen::Vector3d>> out;
-  switch (f.footprint) {
+  switch (f.shape) {
     case control::FootprintShape::kCircle:
       out.push_back(Ring(p_b, f.base_radius_m + offset_m, z));
       break;

@@ -18,13 +18,13 @@ struct FootprintGap {
 
 /// base: (x, y, yaw) in the world (m, m, rad); obstacle: (x, y, r) (m). For a `circles`
 /// footprint, the nearest of its circles.
-FootprintGap NearestGap(const control::ObstacleDamperConfig& footprint,
-                        const Eigen::Vector3d& base, const Eigen::Vector3d& obstacle);
+FootprintGap NearestGap(const control::Footprint& footprint, const Eigen::Vector3d& base,
+                        const Eigen::Vector3d& obstacle);
 
 /// The outline of the footprint grown by `offset_m` (0: the footprint itself), as closed
 /// polylines in the world at height z: one for a circle or a box, one per circle of `circles`.
-std::vector<std::vector<Eigen::Vector3d>> FootprintOutlines(
-    const control::ObstacleDamperConfig& footprint, const Eigen::Vector3d& base, double offset_m,
-    double z);
+std::vector<std::vector<Eigen::Vector3d>> FootprintOutlines(const control::Footprint& footprint,
+                                                            const Eigen::Vector3d& base,
+                                                            double offset_m, double z);
 
 }  // namespace mm::view

@@ -35,10 +35,11 @@ void AddOutline(const std::vector<std::vector<Eigen::Vector3d>>& rings, const Rg
 }
 
 void AddFootprint(const LayerInputs& in, sim::SceneOverlay* overlay) {
-  const control::ObstacleDamperConfig& f = *in.footprint;
+  const control::Footprint& f = in.footprint->footprint;
+  const control::DamperGains& gains = in.footprint->gains;
   AddOutline(FootprintOutlines(f, in.base, 0.0, kFloorZ), kFootprintRgba, 3.0, overlay);
-  AddOutline(FootprintOutlines(f, in.base, f.gains.safety_m, kFloorZ), kSafetyRgba, 3.0, overlay);
-  AddOutline(FootprintOutlines(f, in.base, f.gains.influence_m, kFloorZ), kInfluenceRgba, 3.0,
+  AddOutline(FootprintOutlines(f, in.base, gains.safety_m, kFloorZ), kSafetyRgba, 3.0, overlay);
+  AddOutline(FootprintOutlines(f, in.base, gains.influence_m, kFloorZ), kInfluenceRgba, 3.0,
              overlay);
 }
 
@@ -47,7 +48,7 @@ void AddDampers(const LayerInputs& in, sim::SceneOverlay* overlay) {
   const auto& obstacles = in.tick->obstacles;
   std::vector<FootprintGap> gaps;
   for (const Eigen::Vector3d& o : obstacles) {
-    const FootprintGap g = NearestGap(*in.footprint, in.base, o);
+    const FootprintGap g = NearestGap(in.footprint->footprint, in.base, o);
     if (g.gap_m < in.footprint->gains.influence_m) gaps.push_back(g);
   }
   std::sort(gaps.begin(), gaps.end(),

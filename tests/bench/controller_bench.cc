@@ -26,8 +26,8 @@ void RunTicks(benchmark::State& state, ManipulabilityMode mode,
   ControllerConfig config = ControllerConfigFor(model);
   config.manipulability = mode;
   config.manipulability_weight = mode == ManipulabilityMode::kOff ? 0.0 : 10.0;
-  config.obstacles.footprint = footprint;
-  config.obstacles.circles = RidgebackCoverCircles();
+  config.obstacles.footprint.shape = footprint;
+  config.obstacles.footprint.circles = RidgebackCoverCircles();
   std::vector<CircleObstacle> obstacles(num_obstacles);
   for (int i = 0; i < num_obstacles; ++i) {
     const double angle = 2.0 * M_PI * i / num_obstacles;

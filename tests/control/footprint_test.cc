@@ -76,13 +76,17 @@ TEST(BoxContact, FaceCornerInsideAndOffset) {
 }
 
 TEST(FootprintReach, HoldsEveryShape) {
-  EXPECT_EQ(FootprintReach(FootprintShape::kCircle, 0.5, {}, {}, {}), 0.5);
-  EXPECT_NEAR(
-      FootprintReach(FootprintShape::kBox, 0.5, Vector2d(0.96, 0.793), Vector2d::Zero(), {}),
-      std::hypot(0.48, 0.3965), 1e-15);
+  Footprint f;
+  EXPECT_EQ(f.Reach(), 0.5);
+  f.shape = FootprintShape::kBox;
+  f.box_size_m = Vector2d(0.96, 0.793);
+  EXPECT_NEAR(f.Reach(), std::hypot(0.48, 0.3965), 1e-15);
+  f.box_offset_m = Vector2d(0.03, -0.04);  // the far corner moves out by the offset's length
+  EXPECT_NEAR(f.Reach(), 0.05 + std::hypot(0.48, 0.3965), 1e-15);
   const double r = std::hypot(0.16, 0.3965);
-  EXPECT_NEAR(FootprintReach(FootprintShape::kCircles, 0.5, {}, {}, RidgebackCoverCircles()),
-              0.32 + r, 1e-15);
+  f.shape = FootprintShape::kCircles;
+  f.circles = RidgebackCoverCircles();
+  EXPECT_NEAR(f.Reach(), 0.32 + r, 1e-15);
   // The cover holds the chassis: every corner of each slice is inside its circle.
   for (const FootprintCircle& c : RidgebackCoverCircles()) {
     EXPECT_LE(std::hypot(0.16, 0.3965), c.radius_m + 1e-15);
@@ -92,9 +96,9 @@ TEST(FootprintReach, HoldsEveryShape) {
 // ---- The damper rows against finite differences ---------------------------------------------
 
 // The true gap between each footprint part and the obstacle at base pose q_b (world).
-double Gap(const ObstacleDamperConfig& c, const Vector3d& q_b, const CircleObstacle& o) {
+double Gap(const Footprint& c, const Vector3d& q_b, const CircleObstacle& o) {
   const Vector2d c_B = PlanarRotation(q_b.z()).inverse() * (o.p_W - q_b.head<2>());
-  switch (c.footprint) {
+  switch (c.shape) {
     case FootprintShape::kCircle:
       return c_B.norm() - o.r - c.base_radius_m;
     case FootprintShape::kBox:
@@ -112,9 +116,10 @@ double Gap(const ObstacleDamperConfig& c, const Vector3d& q_b, const CircleObsta
 
 ObstacleDamperConfig Config(FootprintShape shape) {
   ObstacleDamperConfig c;
-  c.footprint = shape;
-  c.circles = RidgebackCoverCircles();
-  c.box_offset_m = shape == FootprintShape::kBox ? Vector2d(0.05, -0.02) : Vector2d::Zero();
+  c.footprint.shape = shape;
+  c.footprint.circles = RidgebackCoverCircles();
+  c.footprint.box_offset_m =
+      shape == FootprintShape::kBox ? Vector2d(0.05, -0.02) : Vector2d::Zero();
   c.gains.influence_m = 5.0;  // every pose below gets a row
   return c;
 }
@@ -143,9 +148,10 @@ void ExpectRowIsMinusGapRate(FootprintShape shape, const Vector3d& q_b, const Ci
   ASSERT_GE(info.num_rows, 1);
   // Rows are sorted nearest first: row 0 belongs to the nearest part.
   const double scale = c.gains.xi / (c.gains.influence_m - c.gains.safety_m);
-  EXPECT_NEAR(b[0], scale * (Gap(c, q_b, o) - c.gains.safety_m), 1e-12);
+  EXPECT_NEAR(b[0], scale * (Gap(c.footprint, q_b, o) - c.gains.safety_m), 1e-12);
   const double h = 1e-6;
-  const double rate = (Gap(c, Move(q_b, u, h), o) - Gap(c, Move(q_b, u, -h), o)) / (2 * h);
+  const double rate =
+      (Gap(c.footprint, Move(q_b, u, h), o) - Gap(c.footprint, Move(q_b, u, -h), o)) / (2 * h);
   EXPECT_NEAR(A.row(0).head<3>().dot(u), -rate, 1e-6)
       << ToString(shape) << " q_b " << q_b.transpose() << " u " << u.transpose();
   EXPECT_EQ(A.row(0).tail<6>(), Eigen::RowVectorXd::Zero(6));  // the arm does not move the base
@@ -242,20 +248,20 @@ TEST(ObstacleDamperFootprint, CirclesGiveOneRowPerCircleAndNoAllocation) {
 
 TEST(ObstacleDamperFootprint, ValidatesTheShapes) {
   ObstacleDamperConfig c;
-  c.box_size_m = Vector2d(0.96, 0.0);
+  c.footprint.box_size_m = Vector2d(0.96, 0.0);
   EXPECT_THAT(
       ThrownMessage([&] { ObstacleDamper d(c); }),
       HasSubstr("ObstacleDamperConfig.box_size_m[1]: expected a finite number > 0 (m), found 0"));
   c = {};
-  c.footprint = FootprintShape::kCircles;
+  c.footprint.shape = FootprintShape::kCircles;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
               HasSubstr("ObstacleDamperConfig.circles: expected at least one circle for footprint: "
                         "circles, found none"));
-  c.circles = {{Vector2d::Zero(), -0.1}};
+  c.footprint.circles = {{Vector2d::Zero(), -0.1}};
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
               HasSubstr("ObstacleDamperConfig.circles[0].radius_m: expected a finite number > 0 "
                         "(m), found -0.1"));
-  c.circles.assign(kMaxFootprintCircles + 1, FootprintCircle{});
+  c.footprint.circles.assign(kMaxFootprintCircles + 1, FootprintCircle{});
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(c); }),
               HasSubstr("ObstacleDamperConfig.circles: expected at most 8 circles, found 9"));
   EXPECT_EQ(ToString(FootprintShape::kBox), "box");

@@ -193,7 +193,7 @@ TEST_F(ObstacleDamperTest, BaseRadiusIsPartOfTheDistance) {
   EXPECT_NEAR(b_[0], 0.2 / 0.9, 1e-15);
   // The paper's printed formula (no r_b) would allow 0.7 / 0.9 m/s toward it.
   ObstacleDamperConfig c;
-  c.base_radius_m = 0.0;
+  c.footprint.base_radius_m = 0.0;
   ASSERT_EQ(Rows(ObstacleDamper(c), Vector3d::Zero(), obs, A_, b_).num_rows, 1);
   EXPECT_NEAR(b_[0], 0.7 / 0.9, 1e-15);
 }
@@ -278,7 +278,7 @@ TEST(ObstacleDamperConfigTest, DefaultsAndValidation) {
   EXPECT_EQ(c.gains.influence_m, 1.0);
   EXPECT_EQ(c.gains.safety_m, 0.1);
   EXPECT_EQ(c.gains.xi, 1.0);
-  EXPECT_EQ(c.base_radius_m, 0.5);
+  EXPECT_EQ(c.footprint.base_radius_m, 0.5);
   ObstacleDamperConfig bad;
   bad.gains.influence_m = 0.05;
   EXPECT_THAT(ThrownMessage([&] { ObstacleDamper d(bad); }),

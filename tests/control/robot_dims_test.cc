@@ -156,7 +156,7 @@ TEST_P(EachRobot, ObstacleRowsAreTheGapRateThroughB) {
   std::uniform_real_distribution<double> pos(-1.5, 1.5);
   for (FootprintShape shape : {FootprintShape::kCircle, FootprintShape::kBox}) {
     ObstacleDamperConfig config;
-    config.footprint = shape;
+    config.footprint.shape = shape;
     config.gains = {3.0, 0.1, 1.0};
     const ObstacleDamper damper(config, model.base_type());
     for (int trial = 0; trial < 20; ++trial) {

@@ -7,11 +7,11 @@
 
 namespace {
 
+using mm::control::Footprint;
 using mm::control::FootprintShape;
-using mm::control::ObstacleDamperConfig;
 
 TEST(FootprintGap, CircleIsCentreDistanceMinusBothRadii) {
-  ObstacleDamperConfig f;  // circle, r_b = 0.5
+  Footprint f;  // circle, r_b = 0.5
   const auto g = mm::view::NearestGap(f, Eigen::Vector3d(1.0, 2.0, 0.7),
                                       Eigen::Vector3d(1.0, 4.0, 0.25));
   EXPECT_NEAR(g.gap_m, 2.0 - 0.5 - 0.25, 1e-12);
@@ -21,8 +21,8 @@ TEST(FootprintGap, CircleIsCentreDistanceMinusBothRadii) {
 }
 
 TEST(FootprintGap, BoxTurnsWithTheBase) {
-  ObstacleDamperConfig f;
-  f.footprint = FootprintShape::kBox;
+  Footprint f;
+  f.shape = FootprintShape::kBox;
   f.box_size_m = Eigen::Vector2d(2.0, 1.0);  // long along the base's x
   const Eigen::Vector3d obstacle(0.0, 3.0, 0.0);
   // Yaw 0: the box's short side faces +y: 3 - 0.5.
@@ -35,22 +35,22 @@ TEST(FootprintGap, BoxTurnsWithTheBase) {
 }
 
 TEST(FootprintGap, CirclesTakeTheNearest) {
-  ObstacleDamperConfig f;
-  f.footprint = FootprintShape::kCircles;
+  Footprint f;
+  f.shape = FootprintShape::kCircles;
   f.circles = {{Eigen::Vector2d(-0.5, 0.0), 0.3}, {Eigen::Vector2d(0.5, 0.0), 0.3}};
   const auto g = mm::view::NearestGap(f, Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0, 0.1));
   EXPECT_NEAR(g.gap_m, 1.5 - 0.3 - 0.1, 1e-12);
 }
 
 TEST(FootprintGap, OutlinesLieAtTheOffset) {
-  ObstacleDamperConfig f;
+  Footprint f;
   const auto rings = mm::view::FootprintOutlines(f, Eigen::Vector3d(1, 1, 0), 0.1, 0.02);
   ASSERT_EQ(rings.size(), 1u);
   for (const auto& p : rings[0]) {
     EXPECT_NEAR((p.head<2>() - Eigen::Vector2d(1, 1)).norm(), 0.6, 1e-12);
     EXPECT_EQ(p.z(), 0.02);
   }
-  f.footprint = FootprintShape::kBox;
+  f.shape = FootprintShape::kBox;
   f.box_size_m = Eigen::Vector2d(2.0, 1.0);
   const auto box = mm::view::FootprintOutlines(f, Eigen::Vector3d::Zero(), 0.2, 0.0);
   ASSERT_EQ(box.size(), 1u);

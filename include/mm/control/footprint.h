@@ -62,9 +62,46 @@ struct FootprintContact {
 FootprintContact BoxContact(const Vector2d& half, const Vector2d& centre, const Vector2d& c_B,
                             double r);
 
-/// The farthest any point of the footprint lies from the base frame's origin (m): the radius
-/// of the disc that holds it, for "is this obstacle near the robot" tests.
-double FootprintReach(FootprintShape shape, double base_radius_m, const Vector2d& box_size_m,
-                      const Vector2d& box_offset_m, const std::vector<FootprintCircle>& circles);
+/// The base's footprint: the shape the obstacle dampers use, with every shape's parameters.
+/// A tagged value rather than a std::variant of the three shapes, for two reasons: the paper's
+/// r_b circle is also the circle the clearance metric measures for every shape (beside the
+/// chassis' own clearance), so base_radius_m means something whichever shape the dampers use;
+/// and the scenario file's keys stay flat, so `--set controller.obstacles.footprint=box`
+/// switches the shape of a scenario or a study's trials without rewriting its other keys.
+struct Footprint {
+  FootprintShape shape = FootprintShape::kCircle;
+  double base_radius_m = 0.5;  ///< r_b, m, >= 0: the `circle` footprint (the paper's)
+  /// `box`: the chassis rectangle (docs/sources.md §2), each side > 0, and its centre in the
+  /// base frame.
+  Vector2d box_size_m = Vector2d(0.96, 0.793);
+  Vector2d box_offset_m = Vector2d::Zero();
+  /// `circles`: 1 to kMaxFootprintCircles circles in the base frame, stated by the user (e.g.
+  /// RidgebackCoverCircles()); none by default, as no cover is the right one for every use.
+  std::vector<FootprintCircle> circles;
+
+  /// The farthest any point of the shape lies from the base frame's origin (m): the radius of
+  /// the disc that holds it, for "is this obstacle near the robot" tests.
+  double Reach() const;
+};
+
+/// "" unless the `circles` footprint has no circle.
+RuleError FootprintHasCircles(const Footprint& f);
+
+/// The declaration (fields.h): the scenario's controller.obstacles footprint keys, in order.
+template <class A>
+void Fields(A& a, Footprint& f) {
+  a.Enum("footprint", &f.shape, "a footprint", EnumChoices<FootprintShape, 3>(),
+         "the base's shape: circle (r_b), box, circles");
+  a.Number("base_radius_m", &f.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
+  a.template Vector<2>("box_size_m", &f.box_size_m,
+                       {kPositive, "m", "box: the chassis' length (x) and width (y)"});
+  a.template Vector<2>("box_offset_m", &f.box_offset_m,
+                       {kAny, "m", "box: its centre in the base frame"});
+  a.List("circles", &f.circles,
+         ListSpec{"circles", "a list of {centre_m: [x, y], radius_m: r} circles",
+                  "circles: the cover, in the base frame", kMaxFootprintCircles, false},
+         [](auto& p, FootprintCircle& c) { Fields(p, c); });
+  a.Rule("circles footprint needs circles", [&] { return FootprintHasCircles(f); });
+}
 
 }  // namespace mm::control

@@ -90,39 +90,14 @@ class VelocityLimit {
 struct ObstacleDamperConfig {
   /// d_i = 1 m, d_s = 0.1 m (0 < d_s < d_i: the base may not approach past it), xi = 1 m/s.
   DamperGains gains = {1.0, 0.1, 1.0};
-  double base_radius_m = 0.5;                          ///< r_b, m, >= 0: the `circle` footprint
-  FootprintShape footprint = FootprintShape::kCircle;  ///< the base's shape (footprint.h)
-  /// `box`: the chassis rectangle (docs/sources.md §2), each side > 0, and its centre in the
-  /// base frame.
-  Vector2d box_size_m = Vector2d(0.96, 0.793);
-  Vector2d box_offset_m = Vector2d::Zero();
-  /// `circles`: 1 to kMaxFootprintCircles circles in the base frame, stated by the user (e.g.
-  /// RidgebackCoverCircles()); none by default, as no cover is the right one for every use.
-  std::vector<FootprintCircle> circles;
+  Footprint footprint;  ///< the base's shape (footprint.h)
 };
-
-/// The radius of the disc about the base centre that holds the configured footprint.
-double FootprintReach(const ObstacleDamperConfig& config);
-
-/// "" unless the `circles` footprint has no circle.
-RuleError FootprintHasCircles(const ObstacleDamperConfig& o);
 
 /// The declaration (fields.h): the scenario's controller.obstacles keys, in their order.
 template <class A>
 void Fields(A& a, ObstacleDamperConfig& o) {
   Fields(a, o.gains, kPositive);
-  a.Enum("footprint", &o.footprint, "a footprint", EnumChoices<FootprintShape, 3>(),
-         "the base's shape: circle (r_b), box, circles");
-  a.Number("base_radius_m", &o.base_radius_m, {kNonNegative, "m", "r_b, the base circle"});
-  a.template Vector<2>("box_size_m", &o.box_size_m,
-                       {kPositive, "m", "box: the chassis' length (x) and width (y)"});
-  a.template Vector<2>("box_offset_m", &o.box_offset_m,
-                       {kAny, "m", "box: its centre in the base frame"});
-  a.List("circles", &o.circles,
-         ListSpec{"circles", "a list of {centre_m: [x, y], radius_m: r} circles",
-                  "circles: the cover, in the base frame", kMaxFootprintCircles, false},
-         [](auto& p, FootprintCircle& f) { Fields(p, f); });
-  a.Rule("circles footprint needs circles", [&] { return FootprintHasCircles(o); });
+  Fields(a, o.footprint);
 }
 
 /// What ObstacleDamper::Apply produced this tick.

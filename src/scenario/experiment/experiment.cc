@@ -85,7 +85,7 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
   p.tracking = scenario.lidar.tracking;
   // Never forget what the dampers (8) act on: an edge within d_i of the base's footprint.
   const control::ObstacleDamperConfig& damper = configs.controller.obstacles;
-  p.keep_within_m = damper.gains.influence_m + control::FootprintReach(damper);
+  p.keep_within_m = damper.gains.influence_m + damper.footprint.Reach();
   return p;
 }
 
@@ -112,7 +112,7 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
     // The chassis box (its x-y half extents about the base frame's origin).
     const std::optional<Eigen::Vector3d> chassis = world_.GeomSize("chassis");
     clearances_.emplace(scenario_.environment.obstacles,
-                        configs_.controller.obstacles.base_radius_m,
+                        configs_.controller.obstacles.footprint.base_radius_m,
                         chassis ? Eigen::Vector2d(chassis->head<2>()) : Eigen::Vector2d::Zero());
   }
   solids_.reserve(2);

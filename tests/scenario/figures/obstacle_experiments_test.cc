@@ -46,7 +46,7 @@ TEST(Slalom, CourseGeometryLeavesA14MillimetreCorridor) {
   const Scenario s = LoadScenarioFile(PaperScenario("fig8_slalom.yaml"));
   const auto& posts = s.environment.obstacles;
   ASSERT_EQ(posts.size(), 4u);
-  const double r_b = s.controller.obstacles.base_radius_m;
+  const double r_b = s.controller.obstacles.footprint.base_radius_m;
   const double d_s = s.controller.obstacles.gains.safety_m;
   for (std::size_t i = 0; i + 1 < posts.size(); ++i) {
     const double gap = (posts[i + 1].position_m - posts[i].position_m).norm() - posts[i].radius_m -

@@ -56,7 +56,7 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(c.obstacles.gains.influence_m, d.obstacles.gains.influence_m);
   EXPECT_EQ(c.obstacles.gains.safety_m, d.obstacles.gains.safety_m);
   EXPECT_EQ(c.obstacles.gains.xi, d.obstacles.gains.xi);
-  EXPECT_EQ(c.obstacles.base_radius_m, d.obstacles.base_radius_m);
+  EXPECT_EQ(c.obstacles.footprint.base_radius_m, d.obstacles.footprint.base_radius_m);
   EXPECT_EQ(c.max_obstacle_rows, d.max_obstacle_rows);
   EXPECT_EQ(c.limit_joints, d.limit_joints);
   EXPECT_EQ(c.joint_limits.q_min, d.joint_limits.q_min);
@@ -338,7 +338,7 @@ controller:
   EXPECT_EQ(c.obstacles.gains.influence_m, 1.5);
   EXPECT_EQ(c.obstacles.gains.safety_m, 0.2);
   EXPECT_EQ(c.obstacles.gains.xi, 0.5);
-  EXPECT_EQ(c.obstacles.base_radius_m, 0.55);
+  EXPECT_EQ(c.obstacles.footprint.base_radius_m, 0.55);
   EXPECT_EQ(c.max_obstacle_rows, 10);
   EXPECT_FALSE(c.limit_joints);
   EXPECT_EQ(c.joint_limits.influence, 0.4);
