@@ -12,6 +12,7 @@
 
 #include "mm/control/controller.h"
 #include "mm/control/obstacle_extraction.h"
+#include "mm/control/obstacle_memory.h"
 #include "mm/control/push.h"
 #include "mm/control/tasks.h"
 #include "mm/control/trajectory.h"
@@ -23,6 +24,7 @@ void Validate(const VelocityBounds& bounds) { ValidateFields("VelocityBounds", b
 void Validate(const WatchdogConfig& c) { ValidateFields("WatchdogConfig", c); }
 void Validate(const ControllerConfig& c) { ValidateFields("ControllerConfig", c); }
 void Validate(const ObstacleExtractionConfig& c) { ValidateFields("ObstacleExtractionConfig", c); }
+void Validate(const ObstacleMemoryConfig& c) { ValidateFields("ObstacleMemoryConfig", c); }
 void ValidateTrajectoryConfig(const TrajectoryConfig& c) { ValidateFields("TrajectoryConfig", c); }
 void Validate(const PoseTaskConfig& c) { ValidateFields("PoseTaskConfig", c); }
 void Validate(const AdmittanceTaskConfig& c) { ValidateFields("AdmittanceTaskConfig", c); }

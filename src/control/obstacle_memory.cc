@@ -13,20 +13,10 @@ bool Overlap(const CircleObstacle& a, const CircleObstacle& b) {
   return (a.p_W - b.p_W).norm() < a.r + b.r;
 }
 
-ObstacleMemoryConfig Clean(ObstacleMemoryConfig c) {
-  c.capacity = std::max(0, c.capacity);
-  c.confirm_scans = std::max(1, c.confirm_scans);
-  // A zero measurement noise would divide by a zero innovation variance.
-  c.tracking.noise_m = std::max(1e-6, c.tracking.noise_m);
-  c.tracking.predict_s = std::max(0.0, c.tracking.predict_s);
-  c.tracking.max_speed_mps = std::max(0.0, c.tracking.max_speed_mps);
-  return c;
-}
-
 }  // namespace
 
 ObstacleMemory::ObstacleMemory(const ObstacleMemoryConfig& config)
-    : config_(Clean(config)),
+    : config_((Validate(config), config)),
       obstacles_(static_cast<std::size_t>(config_.capacity)),
       seen_t_(static_cast<std::size_t>(config_.capacity)),
       candidates_(static_cast<std::size_t>(config_.capacity)),

@@ -1,5 +1,6 @@
 #include "mm/control/obstacle_memory.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,9 +8,14 @@
 #include <vector>
 
 #include "common/allocation_counter.h"
+#include "common/thrown_message.h"
 
 namespace mm::control {
 namespace {
+
+using ::mm::test::ThrownMessage;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
 
 CircleObstacle Circle(double x, double y, double r) {
   CircleObstacle c;
@@ -76,8 +82,21 @@ TEST(ObstacleMemory, HoldsAtMostItsCapacity) {
   EXPECT_EQ(memory.Update(fresh.data(), 5, kSensor, kBase, 0.0), 3);
   EXPECT_EQ(memory.size(), 3);
   EXPECT_EQ(memory.obstacles()[2].p_W.x(), 3.0);
-  ObstacleMemoryConfig negative = Plain(-1, 5.0);
-  EXPECT_EQ(ObstacleMemory(negative).capacity(), 0);
+}
+
+TEST(ObstacleMemory, RefusesAConfigOutsideItsDeclaration) {
+  EXPECT_THAT(ThrownMessage([] { ObstacleMemory m(Plain(-1, 5.0)); }),
+              AllOf(HasSubstr("ObstacleMemoryConfig.capacity: expected"), HasSubstr("found -1")));
+  ObstacleMemoryConfig c = Plain(8, 5.0);
+  c.tracking.noise_m = 0.0;  // the filter would divide by a zero innovation variance
+  EXPECT_THAT(
+      ThrownMessage([&] { ObstacleMemory m(c); }),
+      HasSubstr("ObstacleMemoryConfig.track_noise_m: expected a finite number > 0 (m), found 0"));
+  c = Plain(8, 5.0);
+  c.confirm_scans = 0;
+  EXPECT_THAT(ThrownMessage([&] { ObstacleMemory m(c); }), HasSubstr("confirm_scans"));
+  c = Plain(8, -1.0);  // a negative memory means none: allowed
+  EXPECT_EQ(ObstacleMemory(c).capacity(), 8);
 }
 
 TEST(ObstacleMemory, AReturnBecomesAnObstacleOnlyWhenItPersists) {

@@ -61,8 +61,7 @@ struct ObstacleTrackingConfig {
   double predict_s = 2.0;
 };
 
-/// The declaration (fields.h): the scenario's lidar.track_* keys, in their order. ObstacleMemory
-/// clamps what it cannot use (a zero noise_m) instead of refusing it; the scenario refuses it.
+/// The declaration (fields.h): the scenario's lidar.track_* keys, in their order.
 template <class A>
 void Fields(A& a, ObstacleTrackingConfig& k) {
   a.Bool("track_velocity", &k.enabled,
@@ -93,6 +92,25 @@ struct ObstacleMemoryConfig {
   /// Tracking of moving obstacles (the top of the file); off by default.
   ObstacleTrackingConfig tracking;
 };
+
+/// The declaration (fields.h) ObstacleMemory checks its config against. The scenario derives
+/// the config from its lidar section (perception.cc), whose own keys carry their ranges.
+template <class A>
+void Fields(A& a, ObstacleMemoryConfig& m) {
+  a.Integer("capacity", &m.capacity, {0, 4096, "the most obstacles held"});
+  a.Number("memory_s", &m.memory_s,
+           {kAny, "s", "an obstacle out of view is kept so long (<= 0: not)"});
+  a.Number("half_angle_rad", &m.half_angle_rad,
+           {Between(0.0, 3.141592653589793), "rad", "bearings beyond it are out of view"});
+  a.Integer("confirm_scans", &m.confirm_scans, {1, 1000, "scans a return must appear in"});
+  a.Number("confirm_gate_m", &m.confirm_gate_m,
+           {kNonNegative, "m", "a candidate is seen again within this distance"});
+  a.Number("keep_within_m", &m.keep_within_m, {kNonNegative, "m", "kept while this near (0: off)"});
+  Fields(a, m.tracking);
+}
+
+/// Throws std::invalid_argument naming the first field out of its declared range.
+void Validate(const ObstacleMemoryConfig& config);
 
 class ObstacleMemory {
  public:
