@@ -221,8 +221,13 @@ void WholeBodyController::SolveQp2(const Matrix6Nd& JB, const VectorNd& linear) 
   qp2_.A_in.topRows(qp1_.num_in) = qp1_.A_in.topRows(qp1_.num_in);
   qp2_.b_in.head(qp1_.num_in) = qp1_.b_in.head(qp1_.num_in);
   qp2_.num_eq = 6;
-  qp2_.A_eq.topRows<6>() = JB;
-  qp2_.b_eq.head<6>() = JB * out_.u;
+  AtDefaultSize(JB.cols(), [&](auto size) {
+    using MatrixJ = Eigen::Matrix<double, 6, decltype(size)::value>;
+    using Vector = Eigen::Matrix<double, decltype(size)::value, 1>;
+    const Eigen::Map<const MatrixJ> J(JB.data(), 6, JB.cols());
+    qp2_.A_eq.topRows<6>() = J;
+    qp2_.b_eq.head<6>() = J * Eigen::Map<const Vector>(out_.u.data(), out_.u.size());
+  });
   const QpSolution& s = solver2_.Solve(qp2_);
   out_.qp2_solved = true;
   out_.qp2_status = s.status;

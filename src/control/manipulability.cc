@@ -61,8 +61,9 @@ bool IndexAndWeights(const Matrix6Nd& J_WE, int n_arm, double* m, Matrix6Nd* M) 
   return true;
 }
 
-// <M, dJ> with the fixed 6x6 reduction order of a 6-joint arm (dims.h).
-double Contract(const Matrix6Nd& M, const Matrix6Nd& dJ_a) {
+// <M, dJ> with the fixed 6x6 reduction order of a 6-joint arm (dims.h). Inlined: it runs once
+// per arm joint, and as a call it cost the Objective tick 1.5 % of its instructions.
+[[gnu::always_inline]] inline double Contract(const Matrix6Nd& M, const Matrix6Nd& dJ_a) {
   if (M.cols() == 6) {
     using Map6 = Eigen::Map<const Matrix6d, Eigen::AlignedMax>;  // the storage is aligned
     return Map6(M.data()).cwiseProduct(Map6(dJ_a.data())).sum();

@@ -77,7 +77,7 @@ void TickState::Restore(const scenario::StateTick& s, double manipulability_ref)
 void TickState::Derive(double t) {
   base_clearance_m_ = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& o : tick_.obstacles) {
-    base_clearance_m_ = std::min(base_clearance_m_, NearestGap(footprint_, base_, o).gap_m);
+    base_clearance_m_ = std::min(base_clearance_m_, NearestGap(footprint_.footprint, base_, o).gap_m);
   }
   PlotSample sample;
   sample.t_s = t;
