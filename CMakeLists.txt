@@ -212,6 +212,16 @@ if(MMSIM_BUILD_ROS)
                                       ${ROSBAG_STORAGE_LIBRARY})
   target_link_libraries(mmsim PRIVATE mm_ros)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
+  # /tf's tf2_msgs/TFMessage (libtf2-msgs-dev, not in ros-core-dev): its header when installed,
+  # else src/ros/tf_message.h declares the same message.
+  find_path(TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
+  if(TF2_MSGS_INCLUDE_DIR)
+    target_include_directories(mm_ros SYSTEM PUBLIC ${TF2_MSGS_INCLUDE_DIR})
+    target_compile_definitions(mm_ros PUBLIC MMSIM_HAVE_TF2_MSGS=1)
+  else()
+    message(STATUS "tf2_msgs/TFMessage.h not found (libtf2-msgs-dev): /tf's message declared "
+                   "in src/ros/tf_message.h")
+  endif()
   # examples/ros: another controller (resolved rate, no QP) for `mmsim ros sim` to score; it
   # uses mm::control and roscpp only, as a project outside this one would.
   add_executable(ros_resolved_rate_example examples/ros/resolved_rate_controller.cc)

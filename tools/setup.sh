@@ -23,7 +23,7 @@ MMSIM_PACKAGES=(
   # src/view: `mmsim view`, a GLFW 3 window; tests/view run it under an Xvfb server of their own
   libglfw3-dev xvfb xauth
   # src/ros: `mmsim ros sim|controller`, ROS 1 nodes (roscpp, librosbag); tests/ros start rosmaster
-  ros-core-dev librosbag-dev python3-rostest
+  ros-core-dev librosbag-dev python3-rostest libtf2-msgs-dev
 )
 
 missing=()

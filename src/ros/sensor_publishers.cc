@@ -17,13 +17,14 @@ constexpr uint32_t kQueueSize = 1000;
 
 SensorPublishers::SensorPublishers(::ros::NodeHandle& nh, const control::RobotModel& model,
                                    BagWriter* bag)
-    : names_(ArmJointNamesOf(model)), bag_(bag) {
+    : names_(ArmJointNamesOf(model)), bag_(bag), tf_tree_(model) {
   clock_ = nh.advertise<rosgraph_msgs::Clock>(kClockTopic, kQueueSize);
   joints_ = nh.advertise<sensor_msgs::JointState>(kJointStatesTopic, kQueueSize);
   mocap_ = nh.advertise<geometry_msgs::TransformStamped>(kMocapTopic, kQueueSize);
   odom_ = nh.advertise<nav_msgs::Odometry>(kOdomTopic, kQueueSize);
   wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(kWrenchTopic, kQueueSize);
   scan_ = nh.advertise<sensor_msgs::LaserScan>(kScanTopic, kQueueSize);
+  tf_ = nh.advertise<TfMessage>(kTfTopic, kQueueSize);
 }
 
 template <typename Msg>
@@ -41,9 +42,13 @@ void SensorPublishers::Publish(const scenario::Experiment& experiment,
   Send(mocap_, t, mocap_msg_);
   ToWrench(in.w_ee, in.stamp.wrench, &wrench_msg_);
   Send(wrench_, t, wrench_msg_);
+  tf_tree_.Update(in.q, odom_pose_, in.stamp.joints);  // odom_pose_ before this tick's step
+  Send(tf_, t, tf_tree_.message());
   PublishOdometry(experiment, t);
   const sim::LidarScan* scan = experiment.scan();
-  if (scan != nullptr && experiment.last_record().new_scan) {
+  // Every tick, the latest scan (a new stamp at the lidar's rate), as the wrench: a lock-step
+  // controller then finds each tick's scan in its FIFO, whatever the order of arrival.
+  if (scan != nullptr) {
     ToLaserScan(*scan, &scan_msg_);
     Send(scan_, t, scan_msg_);
   }
@@ -71,7 +76,8 @@ bool SensorPublishers::Subscribed() const {
 }
 
 bool SensorPublishers::AllLinked() const {
-  for (const ::ros::Publisher* pub : {&clock_, &joints_, &mocap_, &odom_, &wrench_, &scan_}) {
+  for (const ::ros::Publisher* pub :
+       {&clock_, &joints_, &mocap_, &odom_, &wrench_, &scan_, &tf_}) {
     // The bag (in this process) is no subscriber; the master counts nodes, roscpp links.
     if (static_cast<int>(pub->getNumSubscribers()) < MasterSubscriberCount(pub->getTopic())) {
       return false;
@@ -87,7 +93,8 @@ TopicTypes SensorPublishers::Types() const {
           {mocap_.getTopic(), datatype<geometry_msgs::TransformStamped>()},
           {odom_.getTopic(), datatype<nav_msgs::Odometry>()},
           {wrench_.getTopic(), datatype<geometry_msgs::WrenchStamped>()},
-          {scan_.getTopic(), datatype<sensor_msgs::LaserScan>()}};
+          {scan_.getTopic(), datatype<sensor_msgs::LaserScan>()},
+          {tf_.getTopic(), datatype<TfMessage>()}};
 }
 
 }  // namespace mm::ros

@@ -16,6 +16,7 @@
 #include "mm/scenario/experiment/experiment.h"
 #include "ros/bag_writer.h"
 #include "ros/messages.h"
+#include "ros/tf_tree.h"
 #include "ros/topic_types.h"
 
 namespace mm::ros {
@@ -44,13 +45,14 @@ class SensorPublishers {
 
   ArmJointNames names_;
   BagWriter* bag_;
-  ::ros::Publisher clock_, joints_, mocap_, odom_, wrench_, scan_;
+  ::ros::Publisher clock_, joints_, mocap_, odom_, wrench_, scan_, tf_;
   rosgraph_msgs::Clock clock_msg_;
   sensor_msgs::JointState joints_msg_;
   geometry_msgs::TransformStamped mocap_msg_;
   nav_msgs::Odometry odom_msg_;
   geometry_msgs::WrenchStamped wrench_msg_;
   sensor_msgs::LaserScan scan_msg_;
+  TfTree tf_tree_;
   control::Vector3d odom_pose_ = control::Vector3d::Zero();  // dead reckoning from the start
 };
 

@@ -15,6 +15,8 @@ inline constexpr const char* kOdomTopic = "odom";  // nav_msgs/Odometry, base fr
 /// the held sample's own stamp (a new sample every 10 ms: a new stamp).
 inline constexpr const char* kWrenchTopic = "robotiq_ft_wrench";
 inline constexpr const char* kScanTopic = "front/scan";  // sensor_msgs/LaserScan, per new scan
+/// tf2_msgs/TFMessage (tf_tree.h). Absolute, as tf2's listeners expect it.
+inline constexpr const char* kTfTopic = "/tf";
 
 // Published by the controller (ours, or anyone's), subscribed by the sim.
 inline constexpr const char* kCmdVelTopic = "cmd_vel";  // geometry_msgs/Twist, base frame

@@ -173,7 +173,8 @@ TEST_F(SimNodeTest, FreeRunningControllerTracksInRealTime) {
   EXPECT_LT(std::stod(m.at("rms_pos_err_mm")), 10.0);
 }
 
-// --bag: every topic, sensors and commands, once per tick, read back by `rosbag info`.
+// --bag: every topic, sensors, /tf and commands, once per tick, read back by `rosbag info`
+// (which also checks that /tf is a tf2_msgs/TFMessage it can index).
 TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   const std::string file = Scenario("paper/table1/line_pose.yaml");
   auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=2", "--bag", "run.bag",
@@ -187,8 +188,8 @@ TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   ASSERT_EQ(info->code(), 0) << Describe(*info);
   const std::string text = info->Out();
   for (const char* topic : {"/clock", "/joint_states", "/vicon/ridgeback/ridgeback", "/odom",
-                            "/robotiq_ft_wrench", "/cmd_vel", "/joint_group_vel_controller/command",
-                            "/mmsim/controller_status"}) {
+                            "/robotiq_ft_wrench", "/tf", "/cmd_vel",
+                            "/joint_group_vel_controller/command", "/mmsim/controller_status"}) {
     const std::size_t at = text.find(std::string(topic) + " ");
     ASSERT_NE(at, std::string::npos) << topic << " not in the bag:\n" << text;
     EXPECT_NE(text.substr(at, 80).find(" 250 msgs"), std::string::npos)
