@@ -21,16 +21,19 @@ template <typename Msg>
 
 }  // namespace
 
-ControllerInputs::ControllerInputs(::ros::NodeHandle& nh, const control::RobotModel& model)
+ControllerInputs::ControllerInputs(::ros::NodeHandle& nh, const control::RobotModel& model,
+                                   bool with_scan)
     : names_(ArmJointNamesOf(model)) {
   clock_sub_ = Fifo(nh, kClockTopic, &clocks_);
   joints_sub_ = Fifo(nh, kJointStatesTopic, &joints_);
   mocap_sub_ = Fifo(nh, kMocapTopic, &mocap_);
   wrench_sub_ = Fifo(nh, kWrenchTopic, &wrenches_);
+  if (with_scan) scan_sub_ = Fifo(nh, kScanTopic, &scans_);
 }
 
 bool ControllerInputs::Next(double dt, control::ControllerInput* in) {
   if (clocks_.empty() || joints_.empty() || mocap_.empty() || wrenches_.empty()) return false;
+  if (scan_sub_ && scans_.empty()) return false;
   const double k = std::round(Seconds(clocks_.front().clock) / dt);
   in->t = k * dt;
   Fill(joints_.front(), mocap_.front(), wrenches_.front(), 0.0, in);
@@ -38,6 +41,10 @@ bool ControllerInputs::Next(double dt, control::ControllerInput* in) {
   joints_.pop_front();
   mocap_.pop_front();
   wrenches_.pop_front();
+  if (scan_sub_) {
+    scan_ = std::move(scans_.front());
+    scans_.pop_front();
+  }
   return true;
 }
 
@@ -50,6 +57,10 @@ bool ControllerInputs::Latest(double t0, control::ControllerInput* in) {
   const bool joints = keep_last(joints_), mocap = keep_last(mocap_);
   const bool wrench = keep_last(wrenches_);
   if (!(joints && mocap && wrench)) return false;
+  if (scan_sub_) {
+    if (!keep_last(scans_)) return false;
+    scan_ = scans_.back();
+  }
   Fill(joints_.back(), mocap_.back(), wrenches_.back(), t0, in);
   return true;
 }
@@ -80,20 +91,23 @@ void ControllerInputs::Fill(const sensor_msgs::JointState& joints,
 bool ControllerInputs::all_connected(bool need_clock) const {
   return (!need_clock || clock_sub_.getNumPublishers() > 0) &&
          joints_sub_.getNumPublishers() > 0 &&
-         mocap_sub_.getNumPublishers() > 0 && wrench_sub_.getNumPublishers() > 0;
+         mocap_sub_.getNumPublishers() > 0 && wrench_sub_.getNumPublishers() > 0 &&
+         (!scan_sub_ || scan_sub_.getNumPublishers() > 0);
 }
 
 TopicTypes ControllerInputs::Types() const {
   using ::ros::message_traits::datatype;
-  return {{clock_sub_.getTopic(), datatype<rosgraph_msgs::Clock>()},
-          {joints_sub_.getTopic(), datatype<sensor_msgs::JointState>()},
-          {mocap_sub_.getTopic(), datatype<geometry_msgs::TransformStamped>()},
-          {wrench_sub_.getTopic(), datatype<geometry_msgs::WrenchStamped>()}};
+  TopicTypes types = {{clock_sub_.getTopic(), datatype<rosgraph_msgs::Clock>()},
+                      {joints_sub_.getTopic(), datatype<sensor_msgs::JointState>()},
+                      {mocap_sub_.getTopic(), datatype<geometry_msgs::TransformStamped>()},
+                      {wrench_sub_.getTopic(), datatype<geometry_msgs::WrenchStamped>()}};
+  if (scan_sub_) types.push_back({scan_sub_.getTopic(), datatype<sensor_msgs::LaserScan>()});
+  return types;
 }
 
 std::string ControllerInputs::Describe() const {
   return clock_sub_.getTopic() + ", " + joints_sub_.getTopic() + ", " + mocap_sub_.getTopic() +
-         ", " + wrench_sub_.getTopic();
+         ", " + wrench_sub_.getTopic() + (scan_sub_ ? ", " + scan_sub_.getTopic() : "");
 }
 
 }  // namespace mm::ros

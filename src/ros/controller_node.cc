@@ -21,6 +21,7 @@
 #include "ros/controller_inputs.h"
 #include "ros/controller_status.h"
 #include "ros/messages.h"
+#include "ros/scan_obstacles.h"
 #include "ros/topic_types.h"
 #include "ros/topics.h"
 
@@ -46,10 +47,15 @@ control::Pose StartPose(const control::RobotModel& model, const control::Vector9
 // different controller.
 void CheckSupported(const scenario::Scenario& s, const scenario::RunConfigs& configs) {
   const std::string where = s.source + ": " + kNode + ": ";
-  if (configs.lidar_enabled) {
-    throw std::runtime_error(where +
-                             "this scenario uses the lidar; the node does not yet turn the "
-                             "scan into obstacles (run it with `mmsim run`)");
+  for (const scenario::FaultSpec& f : s.faults) {
+    const scenario::FaultType type = f.type();
+    if (configs.lidar_enabled && (type == scenario::FaultType::kLidarBlackout ||
+                                  type == scenario::FaultType::kLidarGhosts ||
+                                  type == scenario::FaultType::kLidarOcclusion)) {
+      throw std::runtime_error(where + "fault " + std::string(scenario::ToString(type)) +
+                               ": the sim publishes the scan as the sensor took it, so the "
+                               "node would not see the fault (run it with `mmsim run`)");
+    }
   }
   if (s.environment.barrel.enabled && s.controller.arm_avoidance.enabled &&
       s.controller.arm_avoids_barrel) {
@@ -83,7 +89,10 @@ struct Node {
         solids(Solids(s)) {
     CheckSupported(s, configs);
     nh.setCallbackQueue(&queue);
-    inputs.emplace(nh, model);
+    inputs.emplace(nh, model, configs.lidar_enabled);
+    if (configs.lidar_enabled) {
+      obstacles.emplace(scenario::PerceptionOf(s, configs), configs.controller.watchdog);
+    }
   }
 
   void Connect(double timeout_s, bool need_clock);
@@ -101,6 +110,8 @@ struct Node {
   ::ros::CallbackQueue queue;
   ::ros::NodeHandle nh;
   std::optional<ControllerInputs> inputs;
+  std::optional<ScanObstacles> obstacles;  // a scenario with a lidar
+  control::VectorNd last_u = control::VectorNd::Zero(model.n_u());  // the last answer's u
   ::ros::Publisher twist_pub, arm_pub, status_pub;
   struct Outgoing {
     geometry_msgs::Twist twist;
@@ -166,7 +177,9 @@ void Node::Answer(const control::ControllerInput& measured, double stamp) {
   in.w_d = scenario::DesiredWrench(scenario.task, in.t);
   in.solids = solids.empty() ? nullptr : solids.data();
   in.num_solids = static_cast<int>(solids.size());
+  if (obstacles) obstacles->Update(inputs->scan(), configs.world.control_period_s, last_u, &in);
   const control::ControllerOutput& out = controller.Update(in);
+  last_u = out.u;
   Outgoing answer;
   ToTwist(out.u, &answer.twist);
   ToArmCommand(out.u, &answer.arm);

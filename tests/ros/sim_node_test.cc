@@ -53,8 +53,13 @@ class SimNodeTest : public RosTest {
 // The whole run through ROS against `mmsim run`: every metric to the last digit. (On
 // Table I's figure 8 timeseries.csv differs in the 9th digit on some ticks: the base yaw's
 // trip through the motion capture's quaternion, measured in docs/ros.md.)
+//
+// rel_tol > 0 (a scenario with a lidar): sensor_msgs/LaserScan carries the ranges as float32,
+// so the ROS controller extracts its obstacles from ranges rounded to 7 digits; a metric may
+// then differ by rel_tol of its value, a count not at all. (Measured in docs/ros.md: with
+// `mmsim run`'s extraction also taking float32 ranges, a test build, every metric is equal.)
 void ExpectSameMetrics(SimNodeTest* test, const std::string& rel, const std::string& name,
-                       const std::string& ticks) {
+                       const std::string& ticks, double rel_tol = 0.0) {
   const std::string file = test->Scenario(rel);
   auto sim = test->StartRos("sim", {"ros", "sim", file, "--out", "ros_out"});
   auto controller = test->StartRos("controller", {"ros", "controller", file});
@@ -70,7 +75,14 @@ void ExpectSameMetrics(SimNodeTest* test, const std::string& rel, const std::str
   ASSERT_FALSE(ours.empty());
   for (const auto& [metric, value] : ours) {
     ASSERT_TRUE(theirs.count(metric)) << metric << " missing from the ROS run's metrics.csv";
-    EXPECT_EQ(theirs.at(metric), value) << metric;
+    const bool count = value.find_first_of(".en") == std::string::npos;  // nan, 1e-05, 0.5
+    if (rel_tol == 0.0 || count) {
+      EXPECT_EQ(theirs.at(metric), value) << metric;
+    } else {
+      EXPECT_NEAR(std::stod(theirs.at(metric)), std::stod(value),
+                  rel_tol * std::abs(std::stod(value)))
+          << metric;
+    }
   }
   EXPECT_EQ(theirs.at("ros_missing_ticks"), "0");
   EXPECT_EQ(theirs.at("ros_late_answers"), "0");
@@ -84,6 +96,13 @@ TEST_F(SimNodeTest, LockStepFigure8MatchesMmsimRun) {
 // With contact: the table, the FT sensor's 100 Hz samples and their stamps, the force steps.
 TEST_F(SimNodeTest, LockStepForceRegulationMatchesMmsimRun) {
   ExpectSameMetrics(this, "paper/fig6_force_regulation.yaml", "fig6_force_regulation", "5000");
+}
+
+// With the lidar: the controller node turns the published scan into obstacles (extraction,
+// memory, dampers) as `mmsim run` does; measured, 5 of 36 columns differ in the 9th digit.
+TEST_F(SimNodeTest, LockStepWideGatesSlalomMatchesMmsimRun) {
+  ExpectSameMetrics(this, "paper/fig8_slalom_wide_gates.yaml", "fig8_slalom_wide_gates", "2125",
+                    1e-7);
 }
 
 // The controller SIGKILLed mid-run: after one tick's timeout (0.5 s wall) the sim holds its

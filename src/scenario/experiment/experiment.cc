@@ -74,6 +74,8 @@ std::unique_ptr<MetricAccumulator> TableMetrics(const Scenario& scenario,
   return std::make_unique<SurfaceMetrics>(lap, path_config.laps, std::move(path));
 }
 
+}  // namespace
+
 PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& configs) {
   PerceptionConfig p;
   p.sensor = configs.lidar;
@@ -88,8 +90,6 @@ PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& config
   p.keep_within_m = damper.gains.influence_m + control::FootprintReach(damper);
   return p;
 }
-
-}  // namespace
 
 Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
     : scenario_(scenario),

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 namespace mm::scenario {
-namespace {
 
 control::ObstacleMemoryConfig MemoryOf(const PerceptionConfig& p) {
   control::ObstacleMemoryConfig m;
@@ -18,8 +17,6 @@ control::ObstacleMemoryConfig MemoryOf(const PerceptionConfig& p) {
   m.tracking = p.tracking;
   return m;
 }
-
-}  // namespace
 
 Perception::Perception(const PerceptionConfig& config, const sim::World& world)
     : config_(config),

@@ -26,6 +26,14 @@ struct PerceptionConfig {
   control::ObstacleTrackingConfig tracking;  ///< moving obstacles (obstacle_memory.h); off
 };
 
+struct Scenario;
+struct RunConfigs;
+/// The scenario's lidar section as the Experiment's perception takes it (also the ROS
+/// controller node's, which rebuilds the obstacles from the published scan).
+PerceptionConfig PerceptionOf(const Scenario& scenario, const RunConfigs& configs);
+/// The obstacle memory Perception keeps for `config`.
+control::ObstacleMemoryConfig MemoryOf(const PerceptionConfig& config);
+
 /// Allocates at construction; Update never does.
 class Perception {
  public:
