@@ -210,6 +210,9 @@ if(MMSIM_BUILD_ROS)
                                              ${MM_ROS_AMENT_INCLUDE_DIRS})
   target_link_libraries(mm_ros PUBLIC mm::scenario PkgConfig::ROSCPP ${ROSBAG_LIBRARY}
                                       ${ROSBAG_STORAGE_LIBRARY})
+  # tf_tree.cc reads the URDF's tree (each link's parent, fixed or moving) for /tf.
+  target_include_directories(mm_ros SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(mm_ros PRIVATE urdfdom::urdfdom_model)
   target_link_libraries(mmsim PRIVATE mm_ros)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
   # /tf's tf2_msgs/TFMessage (libtf2-msgs-dev, not in ros-core-dev): its header when installed,

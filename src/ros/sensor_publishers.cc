@@ -17,7 +17,7 @@ constexpr uint32_t kQueueSize = 1000;
 
 SensorPublishers::SensorPublishers(::ros::NodeHandle& nh, const control::RobotModel& model,
                                    BagWriter* bag)
-    : names_(ArmJointNamesOf(model)), bag_(bag), tf_tree_(model) {
+    : names_(ArmJointNamesOf(model)), bag_(bag), tf_tree_(model, model.source()) {
   clock_ = nh.advertise<rosgraph_msgs::Clock>(kClockTopic, kQueueSize);
   joints_ = nh.advertise<sensor_msgs::JointState>(kJointStatesTopic, kQueueSize);
   mocap_ = nh.advertise<geometry_msgs::TransformStamped>(kMocapTopic, kQueueSize);
@@ -25,6 +25,7 @@ SensorPublishers::SensorPublishers(::ros::NodeHandle& nh, const control::RobotMo
   wrench_ = nh.advertise<geometry_msgs::WrenchStamped>(kWrenchTopic, kQueueSize);
   scan_ = nh.advertise<sensor_msgs::LaserScan>(kScanTopic, kQueueSize);
   tf_ = nh.advertise<TfMessage>(kTfTopic, kQueueSize);
+  tf_static_ = nh.advertise<TfMessage>(kTfStaticTopic, 1, /*latch=*/true);
 }
 
 template <typename Msg>
@@ -44,6 +45,10 @@ void SensorPublishers::Publish(const scenario::Experiment& experiment,
   Send(wrench_, t, wrench_msg_);
   tf_tree_.Update(in.q, odom_pose_, in.stamp.joints);  // odom_pose_ before this tick's step
   Send(tf_, t, tf_tree_.message());
+  if (!static_sent_) {
+    Send(tf_static_, t, tf_tree_.static_message());
+    static_sent_ = true;
+  }
   PublishOdometry(experiment, t);
   const sim::LidarScan* scan = experiment.scan();
   // Every tick, the latest scan (a new stamp at the lidar's rate), as the wrench: a lock-step
@@ -94,7 +99,8 @@ TopicTypes SensorPublishers::Types() const {
           {odom_.getTopic(), datatype<nav_msgs::Odometry>()},
           {wrench_.getTopic(), datatype<geometry_msgs::WrenchStamped>()},
           {scan_.getTopic(), datatype<sensor_msgs::LaserScan>()},
-          {tf_.getTopic(), datatype<TfMessage>()}};
+          {tf_.getTopic(), datatype<TfMessage>()},
+          {tf_static_.getTopic(), datatype<TfMessage>()}};
 }
 
 }  // namespace mm::ros

@@ -45,7 +45,7 @@ class SensorPublishers {
 
   ArmJointNames names_;
   BagWriter* bag_;
-  ::ros::Publisher clock_, joints_, mocap_, odom_, wrench_, scan_, tf_;
+  ::ros::Publisher clock_, joints_, mocap_, odom_, wrench_, scan_, tf_, tf_static_;
   rosgraph_msgs::Clock clock_msg_;
   sensor_msgs::JointState joints_msg_;
   geometry_msgs::TransformStamped mocap_msg_;
@@ -53,6 +53,7 @@ class SensorPublishers {
   geometry_msgs::WrenchStamped wrench_msg_;
   sensor_msgs::LaserScan scan_msg_;
   TfTree tf_tree_;
+  bool static_sent_ = false;
   control::Vector3d odom_pose_ = control::Vector3d::Zero();  // dead reckoning from the start
 };
 

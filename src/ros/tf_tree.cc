@@ -1,6 +1,10 @@
 #include "ros/tf_tree.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include "mm/control/obstacle_extraction.h"
 #include "ros/messages.h"
@@ -11,7 +15,7 @@ namespace {
 
 // The URDF link that carries the front lidar (models/ur10_ridgeback.urdf's laser_joint).
 constexpr const char* kLaserLink = "laser";
-constexpr int kFixedFrames = 3;  // world -> odom, odom -> base_link, base_link -> front_laser
+constexpr int kBaseFrames = 2;  // world -> odom, odom -> base_link
 
 control::Transform Compose(const control::Transform& a, const control::Transform& b) {
   return {a.R * b.R, a.R * b.p + a.p};
@@ -51,31 +55,66 @@ geometry_msgs::TransformStamped Named(const std::string& parent, const std::stri
   return t;
 }
 
+int IndexOf(const std::vector<control::LinkFrame>& links, const std::string& name) {
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    if (links[i].link == name) return i;
+  }
+  return -1;
+}
+
 }  // namespace
 
-TfTree::TfTree(const control::RobotModel& model)
+TfTree::TfTree(const control::RobotModel& model, const std::string& urdf_path)
     : model_(model), q_arm_only_(control::VectorNd::Zero(model.n_q())) {
   const control::LinkFrame& base = model.link(kBaseFrame);
   base_joint_ = base.joint;
-  X_JB_ = base.X_JL;
+  base_link_ = IndexOf(model.links(), kBaseFrame);
   msg_.transforms.push_back(Named(kWorldFrame, kOdomFrame));
   msg_.transforms.push_back(Named(kOdomFrame, kBaseFrame));
-  msg_.transforms.push_back(Named(kBaseFrame, kLaserFrame));
-  const std::vector<control::LinkFrame>& links = model.links();
-  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
-    if (links[i].joint < base_joint_ || links[i].link == kBaseFrame) continue;
-    links_.push_back(i);
-    msg_.transforms.push_back(Named(kBaseFrame, links[i].link));
-  }
-  // The scan's frame sits on the URDF's laser link when there is one, else where the
-  // controller's obstacle extraction assumes the lidar (obstacle_extraction.h).
-  X_BL_laser_.p = control::Vector3d(control::kFrontLaserX_B, 0.0, 0.0);
   control::ComputeLinkFrames(model_, q_arm_only_, &frames_);
-  for (const control::LinkFrame& l : links) {
-    if (l.link != kLaserLink || l.joint != base_joint_) continue;
-    X_BL_laser_ = Compose(Inverse(X_JB_), l.X_JL);
+  AddLinks(urdf_path);
+}
+
+// Every link the base or the arm moves, below its URDF parent: across a fixed joint into the
+// static message (its transform now), else into the per-tick one.
+void TfTree::AddLinks(const std::string& urdf_path) {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_path);
+  if (!urdf) throw std::runtime_error(urdf_path + ": not a URDF that parses (for /tf)");
+  const std::vector<control::LinkFrame>& links = model_.links();
+  for (int i = 0; i < static_cast<int>(links.size()); ++i) {
+    if (links[i].joint < base_joint_ || i == base_link_) continue;
+    const urdf::LinkConstSharedPtr link = urdf->getLink(links[i].link);
+    int parent = -1;
+    bool fixed = true;
+    if (link && link->getParent() && link->parent_joint) {
+      parent = IndexOf(links, link->getParent()->name);
+      fixed = link->parent_joint->type == urdf::Joint::FIXED;
+    }
+    if (parent < 0 || links[parent].joint < base_joint_) parent = base_link_;
+    geometry_msgs::TransformStamped t = Named(links[parent].link, links[i].link);
+    if (fixed) {
+      SetTransform(Compose(Inverse(LinkInBase(parent)), LinkInBase(i)), &t.transform);
+      static_msg_.transforms.push_back(t);
+    } else {
+      moving_.push_back({parent, i});
+      msg_.transforms.push_back(t);
+    }
   }
-  SetTransform(X_BL_laser_, &msg_.transforms[2].transform);
+  // The scan's frame on the URDF's laser link when there is one, else where the controller's
+  // obstacle extraction assumes the lidar (obstacle_extraction.h).
+  const int laser = IndexOf(links, kLaserLink);
+  const bool on_base = laser >= 0 && links[laser].joint == base_joint_;
+  geometry_msgs::TransformStamped t = Named(on_base ? kLaserLink : kBaseFrame, kLaserFrame);
+  if (!on_base) t.transform.translation.x = control::kFrontLaserX_B;
+  static_msg_.transforms.push_back(t);
+}
+
+control::Transform TfTree::LinkInBase(int link) const {
+  const auto in_world = [this](int i) {
+    const control::LinkFrame& l = model_.links()[i];
+    return Compose(control::Transform{frames_.R_WJ[l.joint], frames_.p_WJ[l.joint]}, l.X_JL);
+  };
+  return Compose(Inverse(in_world(base_link_)), in_world(link));
 }
 
 void TfTree::Update(const control::VectorNd& q, const control::Vector3d& odom_pose,
@@ -92,15 +131,10 @@ void TfTree::Update(const control::VectorNd& q, const control::Vector3d& odom_po
   const int n_base = model_.n_q_base();
   q_arm_only_.tail(model_.n_q() - n_base) = q.tail(model_.n_q() - n_base);
   control::ComputeLinkFrames(model_, q_arm_only_, &frames_);
-  const auto joint_frame = [this](int j) {
-    return control::Transform{frames_.R_WJ[j], frames_.p_WJ[j]};
-  };
-  const control::Transform X_BW = Inverse(Compose(joint_frame(base_joint_), X_JB_));
-  const std::vector<control::LinkFrame>& links = model_.links();
-  for (std::size_t k = 0; k < links_.size(); ++k) {
-    const control::LinkFrame& l = links[links_[k]];
-    SetTransform(Compose(X_BW, Compose(joint_frame(l.joint), l.X_JL)),
-                 &msg_.transforms[kFixedFrames + k].transform);
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    const control::Transform X_BP = LinkInBase(moving_[k].parent);
+    SetTransform(Compose(Inverse(X_BP), LinkInBase(moving_[k].child)),
+                 &msg_.transforms[kBaseFrames + k].transform);
   }
 }
 

@@ -17,6 +17,8 @@ inline constexpr const char* kWrenchTopic = "robotiq_ft_wrench";
 inline constexpr const char* kScanTopic = "front/scan";  // sensor_msgs/LaserScan, per new scan
 /// tf2_msgs/TFMessage (tf_tree.h). Absolute, as tf2's listeners expect it.
 inline constexpr const char* kTfTopic = "/tf";
+/// tf2_msgs/TFMessage, latched, once: the transforms across fixed joints.
+inline constexpr const char* kTfStaticTopic = "/tf_static";
 
 // Published by the controller (ours, or anyone's), subscribed by the sim.
 inline constexpr const char* kCmdVelTopic = "cmd_vel";  // geometry_msgs/Twist, base frame

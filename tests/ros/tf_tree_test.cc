@@ -1,6 +1,7 @@
-// /tf's transforms against MuJoCo's forward kinematics of the simulated robot: the EE, the FT
-// sensor and the lidar where the sim has them, world -> base_link the base pose whatever the
-// odometry says, and no allocation per tick.
+// /tf and /tf_static against MuJoCo's forward kinematics of the simulated robot: the EE, the
+// FT sensor and the lidar where the sim has them, world -> base_link the base pose whatever the
+// odometry says, the URDF's tree with only the moving joints per tick, and no allocation per
+// tick.
 #include "ros/tf_tree.h"
 
 #include <gtest/gtest.h>
@@ -28,12 +29,15 @@ control::Transform FromMsg(const geometry_msgs::Transform& tf) {
   return X;
 }
 
-// Every frame's pose in `world`, composed up the message's tree as a tf listener would.
-std::map<std::string, control::Transform> InWorld(const TfMessage& msg) {
+// Every frame's pose in `world`, composed up the tree of /tf and /tf_static as a tf listener
+// would.
+std::map<std::string, control::Transform> InWorld(const TfTree& tree) {
   std::map<std::string, Edge> edges;
-  for (const geometry_msgs::TransformStamped& t : msg.transforms) {
-    EXPECT_EQ(edges.count(t.child_frame_id), 0u) << t.child_frame_id << " has two parents";
-    edges[t.child_frame_id] = {t.header.frame_id, FromMsg(t.transform)};
+  for (const TfMessage* msg : {&tree.message(), &tree.static_message()}) {
+    for (const geometry_msgs::TransformStamped& t : msg->transforms) {
+      EXPECT_EQ(edges.count(t.child_frame_id), 0u) << t.child_frame_id << " has two parents";
+      edges[t.child_frame_id] = {t.header.frame_id, FromMsg(t.transform)};
+    }
   }
   std::map<std::string, control::Transform> world;
   for (const auto& [child, edge] : edges) {
@@ -62,7 +66,7 @@ void ExpectSamePose(const control::Transform& X, const control::Pose& pose, doub
 }
 
 void ExpectMatchesSim(const scenario::Experiment& e, const TfTree& tree) {
-  const auto world = InWorld(tree.message());
+  const auto world = InWorld(tree);
   const control::Vector9d q = e.world().TrueQ();
   // The foam's slide moves the MuJoCo tool tip along the tool axis; the URDF's is rigid.
   ExpectSamePose(world.at("tool_tip"), e.world().TrueEePose(),
@@ -86,7 +90,7 @@ TEST(TfTree, MatchesTheSimsForwardKinematics) {
   scenario::Experiment e(s, "");
   const control::RobotModel model = control::RobotModel::FromUrdfFile(
       control::RobotModel::DefaultUrdfPath(), control::RobotModel::kDefaultEeFrame);
-  TfTree tree(model);
+  TfTree tree(model, model.source());
   // The odometry drifts from the motion capture: world -> odom absorbs it.
   const control::Vector3d odom(0.3, -0.2, 0.4);
   tree.Update(e.world().TrueQ(), odom, 0.0);
@@ -96,10 +100,22 @@ TEST(TfTree, MatchesTheSimsForwardKinematics) {
   tree.Update(e.world().TrueQ(), odom, 1.0);
   EXPECT_EQ(test::AllocationCount() - before, 0) << "TfTree::Update allocated";
   ExpectMatchesSim(e, tree);
-  const auto world = InWorld(tree.message());
+  const auto world = InWorld(tree);
   for (const char* link : {"shoulder_link", "wrist_3_link", "ur10_base_link", "tool0"}) {
     EXPECT_EQ(world.count(link), 1u) << link;
   }
+  // Per tick: the base's two frames and one per arm joint, each below its URDF parent.
+  std::map<std::string, std::string> moving;
+  for (const auto& t : tree.message().transforms) moving[t.child_frame_id] = t.header.frame_id;
+  EXPECT_EQ(moving.size(), 8u);
+  EXPECT_EQ(moving["shoulder_link"], "ur10_base_link");
+  EXPECT_EQ(moving["wrist_3_link"], "wrist_2_link");
+  std::map<std::string, std::string> fixed;
+  for (const auto& t : tree.static_message().transforms) fixed[t.child_frame_id] = t.header.frame_id;
+  EXPECT_EQ(fixed["tool_tip"], "tool0");
+  EXPECT_EQ(fixed["ft_sensor"], "tool0");
+  EXPECT_EQ(fixed["ur10_base_link"], kBaseFrame);
+  EXPECT_EQ(fixed[kLaserFrame], "laser");
   for (const geometry_msgs::TransformStamped& t : tree.message().transforms) {
     EXPECT_EQ(t.header.stamp, ::ros::Time(1.0)) << t.child_frame_id;
   }
