@@ -6,9 +6,11 @@
 // Each iteration is one whole run; its time is the sim's tick loop (after the controller has
 // connected). Counters: ticks per wall second, the real-time factor (target >= 10 for Table I
 // with the C++ node), the per-tick round trip (the sim publishes tick k -> its answer is in),
-// and with --bag the bag's size per simulated second. Built only with ROS (MMSIM_BUILD_ROS).
+// each node's CPU time per tick (the figure a loaded machine does not move), and with --bag
+// the bag's size per simulated second. Built only with ROS (MMSIM_BUILD_ROS).
 #include <benchmark/benchmark.h>
 #include <ros/ros.h>
+#include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +64,14 @@ struct Ros {
   bool up = false;
 };
 
+// CPU seconds (user + system) of this process, or of its reaped children.
+double CpuSeconds(int who) {
+  rusage u{};
+  ::getrusage(who, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec +
+         1e-6 * u.ru_stime.tv_usec;
+}
+
 Ros& TheRos() {
   static Ros ros;
   return ros;
@@ -77,7 +87,9 @@ void LockStep(benchmark::State& state, const char* rel, bool bag) {
   const mm::scenario::Scenario scenario = mm::scenario::LoadScenarioFile(file);
   const std::string mmsim = std::string(MMSIM_BINARY_DIR) + "/mmsim";
   double ticks = 0.0, wall = 0.0, trip_sum = 0.0, trip_max = 0.0, bag_bytes = 0.0;
+  double sim_cpu = 0.0, controller_cpu = 0.0;
   for (auto _ : state) {
+    const double self0 = CpuSeconds(RUSAGE_SELF), children0 = CpuSeconds(RUSAGE_CHILDREN);
     mm::ros::SimNodeOptions options;
     if (bag) options.bag_path = (ros.dir / "run.bag").string();
     ChildProcess controller({mmsim, "ros", "controller", file}, ros.dir, ros.env,
@@ -88,6 +100,9 @@ void LockStep(benchmark::State& state, const char* rel, bool bag) {
       state.SkipWithError(("the controller node failed: " + controller.Err()).c_str());
       return;
     }
+    // Whole runs, start-up and connection included: the machine's load does not change them.
+    sim_cpu += CpuSeconds(RUSAGE_SELF) - self0;
+    controller_cpu += CpuSeconds(RUSAGE_CHILDREN) - children0;
     state.SetIterationTime(r.summary.wall_time_s);
     const double n = scenario.duration_s / 0.008;
     ticks += n;
@@ -101,6 +116,8 @@ void LockStep(benchmark::State& state, const char* rel, bool bag) {
   state.counters["x_real_time"] = ticks * 0.008 / wall;
   state.counters["round_trip_mean_ms"] = 1e3 * trip_sum / ticks;
   state.counters["round_trip_max_ms"] = 1e3 * trip_max;
+  state.counters["sim_cpu_us_per_tick"] = 1e6 * sim_cpu / ticks;
+  state.counters["controller_cpu_us_per_tick"] = 1e6 * controller_cpu / ticks;
   if (bag) state.counters["bag_kB_per_sim_s"] = bag_bytes / runs / scenario.duration_s / 1e3;
 }
 
