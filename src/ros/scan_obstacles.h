@@ -5,10 +5,10 @@
 // obstacles extracted, inflated and kept in the short-term memory.
 #pragma once
 
-#include <vector>
-
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
+
+#include <vector>
 
 #include "mm/control/controller_input.h"
 #include "mm/control/obstacle_extraction.h"

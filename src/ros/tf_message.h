@@ -16,13 +16,13 @@ using TfMessage = tf2_msgs::TFMessage;
 
 #else
 
-#include <string>
-#include <vector>
-
-#include <boost/shared_ptr.hpp>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
+
+#include <boost/shared_ptr.hpp>
+#include <string>
+#include <vector>
 
 namespace mm::ros {
 
@@ -66,10 +66,10 @@ template <>
 struct Definition<mm::ros::TfMessage> {
   // The field, then the full text of the message it holds, as genmsg concatenates them.
   static const char* value() {
-    static const std::string text =
-        std::string("geometry_msgs/TransformStamped[] transforms\n\n") +
-        std::string(80, '=') + "\nMSG: geometry_msgs/TransformStamped\n" +
-        Definition<geometry_msgs::TransformStamped>::value();
+    static const std::string text = std::string("geometry_msgs/TransformStamped[] transforms\n\n") +
+                                    std::string(80, '=') +
+                                    "\nMSG: geometry_msgs/TransformStamped\n" +
+                                    Definition<geometry_msgs::TransformStamped>::value();
     return text.c_str();
   }
   static const char* value(const mm::ros::TfMessage&) { return value(); }

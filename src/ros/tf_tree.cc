@@ -1,10 +1,10 @@
 #include "ros/tf_tree.h"
 
-#include <cmath>
-#include <stdexcept>
-
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <stdexcept>
 
 #include "mm/control/obstacle_extraction.h"
 #include "ros/messages.h"
@@ -117,8 +117,7 @@ control::Transform TfTree::LinkInBase(int link) const {
   return Compose(Inverse(in_world(base_link_)), in_world(link));
 }
 
-void TfTree::Update(const control::VectorNd& q, const control::Vector3d& odom_pose,
-                    double stamp) {
+void TfTree::Update(const control::VectorNd& q, const control::Vector3d& odom_pose, double stamp) {
   const ::ros::Time time = RosTime(stamp);
   for (geometry_msgs::TransformStamped& t : msg_.transforms) t.header.stamp = time;
   // world -> odom = X_WB * X_OB^-1, in the plane.

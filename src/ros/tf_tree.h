@@ -35,7 +35,7 @@ class TfTree {
   /// odom. Allocates nothing.
   void Update(const control::VectorNd& q, const control::Vector3d& odom_pose, double stamp);
 
-  const TfMessage& message() const { return msg_; }          ///< /tf, after Update
+  const TfMessage& message() const { return msg_; }                ///< /tf, after Update
   const TfMessage& static_message() const { return static_msg_; }  ///< /tf_static, stamped 0
 
  private:
@@ -46,8 +46,8 @@ class TfTree {
   void AddLinks(const std::string& urdf_path);
 
   const control::RobotModel& model_;
-  int base_joint_ = 0;       // the joint that moves base_link (the base's yaw)
-  int base_link_ = -1;       // base_link's index in model.links()
+  int base_joint_ = 0;        // the joint that moves base_link (the base's yaw)
+  int base_link_ = -1;        // base_link's index in model.links()
   std::vector<Edge> moving_;  // msg_.transforms[2 + i]
   control::LinkFrames frames_;
   control::VectorNd q_arm_only_;  // q with the base at the origin

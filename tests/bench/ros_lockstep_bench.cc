@@ -40,8 +40,8 @@ struct Ros {
            "ROS_HOME=" + (dir / "home").string(), "ROS_LOG_DIR=" + (dir / "log").string()};
     for (const std::string& e : env) ::putenv(const_cast<char*>(e.c_str()));
     master = std::make_unique<ChildProcess>(
-        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port)},
-        dir, std::vector<std::string>{}, dir / "master.out", dir / "master.err");
+        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port)}, dir,
+        std::vector<std::string>{}, dir / "master.out", dir / "master.err");
     up = master->started() &&
          mm::test::WaitFor([&] { return mm::test::Accepts(port) || master->Exited(); }, 30.0) &&
          !master->Exited();

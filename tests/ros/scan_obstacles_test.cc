@@ -16,8 +16,8 @@ namespace mm::ros {
 namespace {
 
 TEST(ScanObstacles, MatchTheExperimentsPerception) {
-  scenario::Scenario s = scenario::LoadScenarioFile(
-      std::string(MMSIM_SOURCE_DIR) + "/scenarios/paper/fig8_slalom_wide_gates.yaml");
+  scenario::Scenario s = scenario::LoadScenarioFile(std::string(MMSIM_SOURCE_DIR) +
+                                                    "/scenarios/paper/fig8_slalom_wide_gates.yaml");
   s.duration_s = 4.0;  // the first two posts in view
   const scenario::RunConfigs configs = scenario::DeriveRunConfigs(s);
   scenario::Experiment e(s, "");

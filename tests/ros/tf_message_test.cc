@@ -3,12 +3,11 @@
 #include "ros/tf_message.h"
 
 #include <gtest/gtest.h>
+#include <ros/serialization.h>
 
 #include <cstring>
 #include <string>
 #include <vector>
-
-#include <ros/serialization.h>
 
 namespace mm::ros {
 namespace {

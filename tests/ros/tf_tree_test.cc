@@ -60,8 +60,8 @@ std::map<std::string, control::Transform> InWorld(const TfTree& tree) {
 
 void ExpectSamePose(const control::Transform& X, const control::Pose& pose, double tol,
                     const std::string& what) {
-  EXPECT_LT((X.p - pose.p).norm(), tol) << what << ": " << X.p.transpose() << " against "
-                                        << pose.p.transpose();
+  EXPECT_LT((X.p - pose.p).norm(), tol)
+      << what << ": " << X.p.transpose() << " against " << pose.p.transpose();
   EXPECT_LT((X.R - pose.q.toRotationMatrix()).norm(), 1e-9) << what;
 }
 
@@ -111,7 +111,8 @@ TEST(TfTree, MatchesTheSimsForwardKinematics) {
   EXPECT_EQ(moving["shoulder_link"], "ur10_base_link");
   EXPECT_EQ(moving["wrist_3_link"], "wrist_2_link");
   std::map<std::string, std::string> fixed;
-  for (const auto& t : tree.static_message().transforms) fixed[t.child_frame_id] = t.header.frame_id;
+  for (const auto& t : tree.static_message().transforms)
+    fixed[t.child_frame_id] = t.header.frame_id;
   EXPECT_EQ(fixed["tool_tip"], "tool0");
   EXPECT_EQ(fixed["ft_sensor"], "tool0");
   EXPECT_EQ(fixed["ur10_base_link"], kBaseFrame);
