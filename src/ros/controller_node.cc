@@ -47,12 +47,13 @@ control::Pose StartPose(const control::RobotModel& model, const control::Vector9
 // different controller.
 void CheckSupported(const scenario::Scenario& s, const scenario::RunConfigs& configs) {
   const std::string where = s.source + ": " + kNode + ": ";
-  for (const scenario::FaultSpec& f : s.faults) {
-    const scenario::FaultType type = f.type();
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const scenario::FaultType type = s.faults[i].type();
     if (configs.lidar_enabled && (type == scenario::FaultType::kLidarBlackout ||
                                   type == scenario::FaultType::kLidarGhosts ||
                                   type == scenario::FaultType::kLidarOcclusion)) {
-      throw std::runtime_error(where + "fault " + std::string(scenario::ToString(type)) +
+      throw std::runtime_error(where + "faults[" + std::to_string(i) + "].type " +
+                               std::string(scenario::ToString(type)) +
                                ": the sim publishes the scan as the sensor took it, so the "
                                "node would not see the fault (run it with `mmsim run`)");
     }

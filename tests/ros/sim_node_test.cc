@@ -234,6 +234,18 @@ TEST_F(SimNodeTest, AnotherControllerIsScored) {
   EXPECT_EQ(m.at("mean_manipulability"), "0");  // it sends no diagnostics
 }
 
+// A lidar fault acts on the scan inside `mmsim run`'s perception; the sim publishes the scan
+// as the sensor took it, so the node refuses the scenario rather than score another run.
+TEST_F(SimNodeTest, ControllerRefusesLidarFaults) {
+  const std::string file = Scenario("faults/lidar_blackout.yaml");
+  auto controller = StartRos("controller", {"ros", "controller", file});
+  ASSERT_TRUE(controller->Wait(60.0)) << Describe(*controller);
+  EXPECT_NE(controller->code(), 0) << Describe(*controller);
+  EXPECT_THAT(controller->Err(), HasSubstr("lidar_blackout.yaml"));
+  EXPECT_THAT(controller->Err(), HasSubstr("faults[0].type lidar_blackout"));
+  EXPECT_THAT(controller->Err(), HasSubstr("publishes the scan as the sensor took it"));
+}
+
 // A publisher of the wrong type on cmd_vel: exit 2, naming the topic and both types.
 TEST_F(SimNodeTest, WrongTopicTypeIsAClearError) {
   auto wrong = StartProgram("rostopic", {"/usr/bin/rostopic", "pub", "-r", "10", "/cmd_vel",
