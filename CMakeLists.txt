@@ -210,8 +210,21 @@ if(MMSIM_BUILD_ROS)
                                              ${MM_ROS_AMENT_INCLUDE_DIRS})
   target_link_libraries(mm_ros PUBLIC mm::scenario PkgConfig::ROSCPP ${ROSBAG_LIBRARY}
                                       ${ROSBAG_STORAGE_LIBRARY})
+  # tf_tree.cc reads the URDF's tree (each link's parent, fixed or moving) for /tf.
+  target_include_directories(mm_ros SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(mm_ros PRIVATE urdfdom::urdfdom_model)
   target_link_libraries(mmsim PRIVATE mm_ros)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
+  # /tf's tf2_msgs/TFMessage (libtf2-msgs-dev, not in ros-core-dev): its header when installed,
+  # else src/ros/tf_message.h declares the same message.
+  find_path(TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
+  if(TF2_MSGS_INCLUDE_DIR)
+    target_include_directories(mm_ros SYSTEM PUBLIC ${TF2_MSGS_INCLUDE_DIR})
+    target_compile_definitions(mm_ros PUBLIC MMSIM_HAVE_TF2_MSGS=1)
+  else()
+    message(STATUS "tf2_msgs/TFMessage.h not found (libtf2-msgs-dev): /tf's message declared "
+                   "in src/ros/tf_message.h")
+  endif()
   # examples/ros: another controller (resolved rate, no QP) for `mmsim ros sim` to score; it
   # uses mm::control and roscpp only, as a project outside this one would.
   add_executable(ros_resolved_rate_example examples/ros/resolved_rate_controller.cc)
@@ -377,7 +390,13 @@ if(MMSIM_BUILD_BENCHMARKS)
       target_link_libraries(${bench_name} PRIVATE mm::sim)
     elseif(bench_name MATCHES "^scenario_" AND MMSIM_HAVE_SCENARIO)
       target_link_libraries(${bench_name} PRIVATE mm::scenario)
-    elseif(bench_name MATCHES "^(sim|scenario)_")
+    elseif(bench_name MATCHES "^ros_" AND MMSIM_BUILD_ROS)
+      # ros_*: the ROS nodes against a rosmaster of their own (tests/ros's helpers, gtest's
+      # headers) and the mmsim binary as the other node.
+      target_link_libraries(${bench_name} PRIVATE mm_ros GTest::gtest)
+      target_compile_definitions(${bench_name} PRIVATE MMSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      add_dependencies(${bench_name} mmsim)
+    elseif(bench_name MATCHES "^(sim|scenario|ros)_")
       set_target_properties(${bench_name} PROPERTIES EXCLUDE_FROM_ALL ON)
     endif()
   endforeach()

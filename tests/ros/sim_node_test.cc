@@ -53,8 +53,13 @@ class SimNodeTest : public RosTest {
 // The whole run through ROS against `mmsim run`: every metric to the last digit. (On
 // Table I's figure 8 timeseries.csv differs in the 9th digit on some ticks: the base yaw's
 // trip through the motion capture's quaternion, measured in docs/ros.md.)
+//
+// rel_tol > 0 (a scenario with a lidar): sensor_msgs/LaserScan carries the ranges as float32,
+// so the ROS controller extracts its obstacles from ranges rounded to 7 digits; a metric may
+// then differ by rel_tol of its value, a count not at all. (Measured in docs/ros.md: with
+// `mmsim run`'s extraction also taking float32 ranges, a test build, every metric is equal.)
 void ExpectSameMetrics(SimNodeTest* test, const std::string& rel, const std::string& name,
-                       const std::string& ticks) {
+                       const std::string& ticks, double rel_tol = 0.0) {
   const std::string file = test->Scenario(rel);
   auto sim = test->StartRos("sim", {"ros", "sim", file, "--out", "ros_out"});
   auto controller = test->StartRos("controller", {"ros", "controller", file});
@@ -70,7 +75,14 @@ void ExpectSameMetrics(SimNodeTest* test, const std::string& rel, const std::str
   ASSERT_FALSE(ours.empty());
   for (const auto& [metric, value] : ours) {
     ASSERT_TRUE(theirs.count(metric)) << metric << " missing from the ROS run's metrics.csv";
-    EXPECT_EQ(theirs.at(metric), value) << metric;
+    const bool count = value.find_first_of(".en") == std::string::npos;  // nan, 1e-05, 0.5
+    if (rel_tol == 0.0 || count) {
+      EXPECT_EQ(theirs.at(metric), value) << metric;
+    } else {
+      EXPECT_NEAR(std::stod(theirs.at(metric)), std::stod(value),
+                  rel_tol * std::abs(std::stod(value)))
+          << metric;
+    }
   }
   EXPECT_EQ(theirs.at("ros_missing_ticks"), "0");
   EXPECT_EQ(theirs.at("ros_late_answers"), "0");
@@ -84,6 +96,13 @@ TEST_F(SimNodeTest, LockStepFigure8MatchesMmsimRun) {
 // With contact: the table, the FT sensor's 100 Hz samples and their stamps, the force steps.
 TEST_F(SimNodeTest, LockStepForceRegulationMatchesMmsimRun) {
   ExpectSameMetrics(this, "paper/fig6_force_regulation.yaml", "fig6_force_regulation", "5000");
+}
+
+// With the lidar: the controller node turns the published scan into obstacles (extraction,
+// memory, dampers) as `mmsim run` does; measured, 5 of 36 columns differ in the 9th digit.
+TEST_F(SimNodeTest, LockStepWideGatesSlalomMatchesMmsimRun) {
+  ExpectSameMetrics(this, "paper/fig8_slalom_wide_gates.yaml", "fig8_slalom_wide_gates", "2125",
+                    1e-7);
 }
 
 // The controller SIGKILLed mid-run: after one tick's timeout (0.5 s wall) the sim holds its
@@ -173,7 +192,8 @@ TEST_F(SimNodeTest, FreeRunningControllerTracksInRealTime) {
   EXPECT_LT(std::stod(m.at("rms_pos_err_mm")), 10.0);
 }
 
-// --bag: every topic, sensors and commands, once per tick, read back by `rosbag info`.
+// --bag: every topic, sensors, /tf and commands, once per tick, read back by `rosbag info`
+// (which also checks that /tf is a tf2_msgs/TFMessage it can index).
 TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   const std::string file = Scenario("paper/table1/line_pose.yaml");
   auto sim = StartRos("sim", {"ros", "sim", file, "--set", "duration_s=2", "--bag", "run.bag",
@@ -187,8 +207,8 @@ TEST_F(SimNodeTest, BagRecordsEveryTopicEveryTick) {
   ASSERT_EQ(info->code(), 0) << Describe(*info);
   const std::string text = info->Out();
   for (const char* topic : {"/clock", "/joint_states", "/vicon/ridgeback/ridgeback", "/odom",
-                            "/robotiq_ft_wrench", "/cmd_vel", "/joint_group_vel_controller/command",
-                            "/mmsim/controller_status"}) {
+                            "/robotiq_ft_wrench", "/tf", "/cmd_vel",
+                            "/joint_group_vel_controller/command", "/mmsim/controller_status"}) {
     const std::size_t at = text.find(std::string(topic) + " ");
     ASSERT_NE(at, std::string::npos) << topic << " not in the bag:\n" << text;
     EXPECT_NE(text.substr(at, 80).find(" 250 msgs"), std::string::npos)
@@ -212,6 +232,18 @@ TEST_F(SimNodeTest, AnotherControllerIsScored) {
   EXPECT_EQ(m.at("ros_missing_ticks"), "0");
   EXPECT_LT(std::stod(m.at("max_pos_err_mm")), 5.0);
   EXPECT_EQ(m.at("mean_manipulability"), "0");  // it sends no diagnostics
+}
+
+// A lidar fault acts on the scan inside `mmsim run`'s perception; the sim publishes the scan
+// as the sensor took it, so the node refuses the scenario rather than score another run.
+TEST_F(SimNodeTest, ControllerRefusesLidarFaults) {
+  const std::string file = Scenario("faults/lidar_blackout.yaml");
+  auto controller = StartRos("controller", {"ros", "controller", file});
+  ASSERT_TRUE(controller->Wait(60.0)) << Describe(*controller);
+  EXPECT_NE(controller->code(), 0) << Describe(*controller);
+  EXPECT_THAT(controller->Err(), HasSubstr("lidar_blackout.yaml"));
+  EXPECT_THAT(controller->Err(), HasSubstr("faults[0].type lidar_blackout"));
+  EXPECT_THAT(controller->Err(), HasSubstr("publishes the scan as the sensor took it"));
 }
 
 // A publisher of the wrong type on cmd_vel: exit 2, naming the topic and both types.
