@@ -8,6 +8,8 @@
 
 #include "mm/scenario/output/csv.h"
 #include "mm/scenario/experiment/run_configs.h"
+#include "mm/scenario/experiment/runner.h"
+#include "mm/scenario/output/state_record.h"
 #include "mm/scenario/output/timeseries.h"
 
 namespace mm::scenario {
@@ -38,6 +40,21 @@ std::uint64_t CsvBytes(const std::vector<TimeseriesColumn>& columns, std::uint64
   return header + rows * row;
 }
 
+// states.bin: every tick, not every Nth; at most the perception's memory of circles (twice
+// lidar.capacity, perception.cc) and every kScanStride-th beam of a scan, with the lidar on.
+std::uint64_t StatesBytes(const Scenario& s, double ticks) {
+  const RunConfigs configs = DeriveRunConfigs(s);
+  const sim::World world = MakeWorld(s);
+  int obstacles = 0, points = 0;
+  if (configs.lidar_enabled) {
+    obstacles = 2 * s.lidar.capacity;
+    const int beams = world.MakeLidar(configs.lidar).num_beams();
+    points = (beams + TickOverlay::kScanStride - 1) / TickOverlay::kScanStride;
+  }
+  return StateRecordBytesBound(static_cast<std::uint64_t>(std::min(ticks, 1e15)),
+                               world.model()->nq, world.model()->nmocap, obstacles, points);
+}
+
 }  // namespace
 
 OutputEstimate EstimateOutputBytes(const Scenario& s) {
@@ -62,6 +79,7 @@ OutputEstimate EstimateOutputBytes(const Scenario& s) {
         CsvBytes(TimeseriesColumns(PartsOf(s)), e.timeseries_rows, time_chars, int_chars);
     e.timing_csv = CsvBytes(TimingColumns(), e.timeseries_rows, time_chars, int_chars);
   }
+  if (s.outputs.states) e.states_bin = StatesBytes(s, ticks);
   if (s.outputs.metrics) {
     // About 40 metrics of names under 40 chars, plus one per obstacle post (obstacle_metrics.h):
     // 8 kB and 3 x (name + value) per post hold them with room to spare.

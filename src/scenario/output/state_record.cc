@@ -130,6 +130,15 @@ void StateRecordWriter::Commit() {
   }
 }
 
+std::uint64_t StateRecordBytesBound(std::uint64_t ticks, int nq, int nmocap, int max_obstacles,
+                                    int max_scan_points) {
+  // A row: t, qpos, the mocap poses, the fixed part, then each variable part after its count.
+  const std::uint64_t doubles = static_cast<std::uint64_t>(nq + 7 * nmocap + kFixedDoubles) +
+                                1 + 5 * static_cast<std::uint64_t>(max_obstacles) + 1 +
+                                3 * static_cast<std::uint64_t>(max_scan_points);
+  return sizeof kMagic + 2 * sizeof(std::int32_t) + ticks * doubles * sizeof(double);
+}
+
 std::vector<StateTick> ReadStateRecord(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) {

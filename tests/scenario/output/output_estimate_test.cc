@@ -82,6 +82,37 @@ TEST(OutputEstimate, GrowsWithTheRowsWritten) {
   EXPECT_LT(none.Total(), 100000u);
 }
 
+// outputs.states: states.bin is counted, and its bound holds: exactly the bytes written for a
+// run without lidar (no variable parts), above them for the slalom's obstacles and returns.
+// The lidar's part is the worst any scene can give (every 4th beam returning, the obstacle
+// memory full: 1179 doubles a tick against the 144 of the slalom's first 2 s), so it is loose
+// there, but it is a disk-space check, and states.bin is off by default.
+TEST(OutputEstimate, CountsTheStatesRecord) {
+  for (const char* file : {"table1/figure8_pose.yaml", "fig8_slalom.yaml"}) {
+    SCOPED_TRACE(file);
+    const Scenario s = LoadScenarioFile(Paper(file), {"duration_s=2", "outputs.states=true"});
+    const fs::path dir = ::mm::test::CleanTempPath("mmsim_estimate_states_",
+                                                   fs::path(file).stem().string());
+    RunScenario(s, {dir.string(), {}});
+    const OutputEstimate e = EstimateOutputBytes(s);
+    const auto written = fs::file_size(dir / "states.bin");
+    if (std::string(file) == "fig8_slalom.yaml") {
+      EXPECT_GE(e.states_bin, written);
+      EXPECT_LE(e.states_bin, 10 * written);
+    } else {
+      EXPECT_EQ(e.states_bin, written);
+    }
+    EXPECT_EQ(e.Total(), e.scenario_yaml + e.timeseries_csv + e.timing_csv + e.metrics_csv +
+                             e.states_bin);
+    std::uintmax_t all = 0;
+    for (const auto& f : fs::directory_iterator(dir)) all += f.file_size();
+    EXPECT_GE(e.Total(), all);
+    const OutputEstimate off = EstimateOutputBytes(LoadScenarioFile(Paper(file), {"duration_s=2"}));
+    EXPECT_EQ(off.states_bin, 0u);
+    fs::remove_all(dir);
+  }
+}
+
 TEST(OutputEstimate, FormatsBytesInDecimalUnits) {
   EXPECT_EQ(FormatBytes(0), "0 B");
   EXPECT_EQ(FormatBytes(999), "999 B");

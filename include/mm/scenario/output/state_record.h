@@ -106,6 +106,12 @@ class StateRecordWriter {
   std::vector<double> row_;
 };
 
+/// Bytes of a states.bin of `ticks` ticks of a model with `nq` positions and `nmocap` mocap
+/// bodies, each tick with at most `max_obstacles` circles and `max_scan_points` returns: an
+/// upper bound, exact when every tick has that many (the output estimate's).
+std::uint64_t StateRecordBytesBound(std::uint64_t ticks, int nq, int nmocap, int max_obstacles,
+                                    int max_scan_points);
+
 /// Reads a whole states.bin. Throws std::runtime_error naming the file and what is wrong.
 std::vector<StateTick> ReadStateRecord(const std::string& path);
 
