@@ -73,12 +73,15 @@ struct Input {
 class Controller {
  public:
   Controller(const control::RobotModel& model, const scenario::Scenario& s);
+  /// The paper's defaults sized for `model` (ControllerConfigFor): any robot's sizes.
+  explicit Controller(const control::RobotModel& model);
   control::ControllerOutput Update(Input& input);
   void Reset() { controller_.Reset(); }
   double dt() const { return controller_.config().dt; }
 
  private:
   control::WholeBodyController controller_;
+  Eigen::Index n_q_;  // the model's: an input of another size is a ValueError
 };
 
 /// What mmsim.run and World.finish return.

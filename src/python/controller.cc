@@ -69,10 +69,18 @@ py::array_t<double> ObstacleArray(const std::vector<control::CircleObstacle>& ob
 }
 
 Controller::Controller(const control::RobotModel& model, const scenario::Scenario& s)
-    : controller_(model, scenario::DeriveRunConfigs(s).controller) {}
+    : controller_(model, scenario::DeriveRunConfigs(s).controller), n_q_(model.n_q()) {}
+
+Controller::Controller(const control::RobotModel& model)
+    : controller_(model, control::ControllerConfigFor(model)), n_q_(model.n_q()) {}
 
 control::ControllerOutput Controller::Update(Input& input) {
   const control::ControllerInput& in = input.Bound();
+  if (in.q.size() != n_q_) {
+    throw py::value_error("input.q has " + std::to_string(in.q.size()) +
+                          " entries; this controller's robot has n_q = " + std::to_string(n_q_) +
+                          " (ControllerInput(model))");
+  }
   py::gil_scoped_release release;
   return controller_.Update(in);
 }
@@ -90,9 +98,19 @@ void BindInput(py::module_& m) {
                   "measurement.")
       .def_property("t", [](const Input& in) { return in.in.t; },
                     [](Input& in, double t) { in.in.t = t; }, "s, the controller's clock")
-      .def_property("q", [](const Input& in) { return in.in.q; },
-                    Setter<9>("q", [](control::ControllerInput& in) -> auto& { return in.q; }),
-                    "(9,) [x_b, y_b, theta_b, q_arm] m, rad")
+      .def(py::init([](const control::RobotModel& model) {
+             Input input;
+             input.in.q.setZero(model.n_q());
+             return input;
+           }),
+           py::arg("model"), "An input for `model`'s robot: q (n_q,) zero.")
+      .def_property(
+          "q", [](const Input& in) { return in.in.q; },
+          [](Input& in, py::handle v) {
+            in.in.q = ToVector(v, "q", static_cast<int>(in.in.q.size()));
+          },
+          "(n_q,) [x_b, y_b, theta_b (a moving base), q_arm] m, rad; n_q is the robot's "
+          "(ControllerInput(model)), 9 for ControllerInput() and from_measurement")
       .def_property("w_ee", [](const Input& in) { return in.in.w_ee; },
                     Setter<6>("w_ee", [](control::ControllerInput& in) -> auto& { return in.w_ee; }),
                     "(6,) measured wrench, world frame")
@@ -132,7 +150,9 @@ void BindInput(py::module_& m) {
 
 void BindOutput(py::module_& m) {
   py::class_<ControllerOutput>(m, "ControllerOutput", "u and the diagnostics of one Update.")
-      .def_readonly("u", &ControllerOutput::u, "(9,) base (vx, vy, wz) in the base frame, arm rates")
+      .def_readonly("u", &ControllerOutput::u,
+                    "(n_u,) the base's inputs in the base frame ((vx, vy, wz) omni, (v, wz) "
+                    "diff drive, none fixed), then the arm's rates")
       .def_readonly("V_ref", &ControllerOutput::V_ref, "(6,) the reference twist of (4)")
       .def_readonly("pose_error", &ControllerOutput::pose_error, "(6,) dP of (5)")
       .def_readonly("manipulability", &ControllerOutput::manipulability)
@@ -170,6 +190,10 @@ void BindController(py::module_& m) {
                          "section (the scenario's task, weights, limits, control period).")
       .def(py::init<const control::RobotModel&, const scenario::Scenario&>(), py::arg("model"),
            py::arg("scenario"))
+      .def(py::init<const control::RobotModel&>(), py::arg("model"),
+           "The paper's defaults sized for `model`'s robot (n_u inputs): pose tracking, R = I, "
+           "the velocity bounds per input. A scenario's controller section is sized for the "
+           "default robot.")
       .def(py::init([](const scenario::Scenario& s) {
              return std::make_unique<Controller>(control::RobotModel::FromUrdfFile(
                                    control::RobotModel::DefaultUrdfPath(),

@@ -7,11 +7,28 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/manipulability.h"
 #include "mm/control/robot_model.h"
+#include "mm/scenario/robot/robot_file.h"
 
 namespace mm::python {
 namespace {
 
 using control::RobotModel;
+
+// The controller's model of models/robots/<name>/: the base type, the URDF, the arm's mount
+// link and the EE frame its robot file names (the file checked as `mmsim robots` does).
+RobotModel FromRobot(const std::string& name) {
+  const scenario::RobotFile robot = scenario::LoadRobot(name);
+  control::RobotDescription d;
+  switch (robot.spec.base.type) {
+    case sim::BaseType::kOmni: d.base = control::BaseType::kOmni; break;
+    case sim::BaseType::kDiffDrive: d.base = control::BaseType::kDiffDrive; break;
+    case sim::BaseType::kFixed: d.base = control::BaseType::kFixed; break;
+  }
+  d.urdf_path = robot.spec.arm.urdf;
+  d.ee_frame = robot.spec.tool.ee_frame;
+  d.base_link = robot.spec.arm.base_link;
+  return RobotModel::FromDescription(d);
+}
 
 control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
   control::KinematicsData kin;
@@ -31,6 +48,10 @@ void BindModel(py::module_& m) {
       .def_static("from_urdf_string", &RobotModel::FromUrdfString, py::arg("urdf_xml"),
                   py::arg("ee_frame") = RobotModel::kDefaultEeFrame,
                   py::arg("source_name") = "<urdf string>")
+      .def_static("from_robot", &FromRobot, py::arg("name"),
+                  "A shipped robot (models/robots/<name>/, `mmsim robots` lists them) from its "
+                  "robot file; its arrays are (n_q,) and (n_u,). An unknown name or a bad file "
+                  "raises ScenarioError.")
       .def_static(
           "default",
           [] { return RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(),
