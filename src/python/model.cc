@@ -37,9 +37,7 @@ control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
   return kin;
 }
 
-}  // namespace
-
-void BindModel(py::module_& m) {
+void BindRobotModel(py::module_& m) {
   py::class_<RobotModel>(m, "RobotModel",
                          "The controller's immutable robot model, built from a URDF: the base's "
                          "coordinates (x, y, yaw; none for a fixed base) then the arm's joints.")
@@ -72,6 +70,12 @@ void BindModel(py::module_& m) {
         return Eigen::VectorXd(model.lower_limits()); }, "(n_q,)")
       .def_property_readonly("upper_limits", [](const RobotModel& model) {
         return Eigen::VectorXd(model.upper_limits()); }, "(n_q,)");
+}
+
+}  // namespace
+
+void BindModel(py::module_& m) {
+  BindRobotModel(m);
 
   m.def(
       "ee_pose",
