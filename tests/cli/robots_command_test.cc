@@ -88,6 +88,23 @@ TEST_F(RobotsCommandTest, CycleIsRefused) {
   ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf", "closes a loop");
 }
 
+// More arm joints than the controller's capacity (12 coordinates, 3 of them the base's):
+// refused here, not later by the controller's model.
+TEST_F(RobotsCommandTest, ArmOfTenJointsIsRefused) {
+  const std::string limit = "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>";
+  std::string chain = "<child link=\"extra_link1\"/>" + limit + "</joint>";
+  for (int k = 1; k <= 4; ++k) {
+    const std::string next = k < 4 ? "extra_link" + std::to_string(k + 1) : "wrist_3_link";
+    chain += "<link name=\"extra_link" + std::to_string(k) + "\"/><joint name=\"extra_joint" +
+             std::to_string(k) + "\" type=\"revolute\"><parent link=\"extra_link" +
+             std::to_string(k) + "\"/><child link=\"" + next + "\"/>" +
+             (k < 4 ? "<axis xyz=\"0 0 1\"/>" + limit + "</joint>" : "");
+  }
+  Robot("", "", "<child link=\"wrist_3_link\"/>", chain);
+  ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf",
+            "has 10 movable joints; expected at most 9 for base type 'omni'");
+}
+
 TEST_F(RobotsCommandTest, ArmOfTwoJointsIsRefused) {
   Robot("ee_frame: tool_tip", "ee_frame: upper_arm_link");
   ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf",

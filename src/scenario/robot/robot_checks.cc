@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mm/control/dims.h"
 #include "mm/sim/mjcf_robot.h"
 
 namespace mm::scenario::detail {
@@ -124,6 +125,16 @@ std::vector<int> CheckAgainstUrdf(const RobotReader& r, const sim::RobotSpec& s,
                              " movable joints [" + Names(t, arm) +
                              "]; expected at least 6 "
                              "(the controller tracks a 6-D pose)");
+  }
+  // The controller's fixed capacity (mm/control/dims.h): the base's coordinates and the arm's.
+  const std::size_t max_arm = control::kMaxDofs - sim::BaseCoordinates(s.base.type);
+  if (arm.size() > max_arm) {
+    r.FailAt("arm.urdf", "the chain from '" + s.arm.base_link + "' to '" + s.tool.ee_frame +
+                             "' in " + t.source + " has " + std::to_string(arm.size()) +
+                             " movable joints; expected at most " + std::to_string(max_arm) +
+                             " for base type '" + std::string(sim::ToString(s.base.type)) + "'" +
+                             " (the controller's capacity is " +
+                             std::to_string(control::kMaxDofs) + " coordinates)");
   }
   CheckLimits(r, t, arm);
   const std::size_t na = s.arm.acceleration_limit.size();
