@@ -8,8 +8,9 @@
 // Checked: unknown, duplicate and missing keys, ranges, the footprint enclosing the chassis, one
 // limit per base input; the URDF's shape (links defined, no loop, one root, limits present); the
 // frames (arm.base_link, tool.ee_frame below it, the FT frame and body, the foam link); at least
-// 6 arm joints; one acceleration limit or one per joint; the homes' sizes and limits; the
-// mount against the URDF's own base_link, where the URDF has one.
+// 6 arm joints, and no more than the controller holds (12 coordinates with the base's); one
+// acceleration limit or one per joint; the homes' sizes and limits; the mount against the
+// URDF's own base_link, where the URDF has one.
 #pragma once
 
 #include <string>
