@@ -1,6 +1,7 @@
 // Frames per second of `mmsim view` in its window, and whether the simulation keeps real time
-// while it draws: the slalom (Fig. 8 with lidar) at real time, standard quality, at 960x540 and
-// 1280x720, with the overlays on at the start or with every overlay and the plots on. The
+// while it draws: the slalom (Fig. 8 with lidar) at real time at 960x540 and 1280x720, at
+// standard quality with the overlays on at the start or with every overlay and the plots on,
+// and at high quality (shadows, 4x anti-aliasing). The
 // window is on an Xvfb server the benchmark starts on a free display and stops by its pid
 // (tests/view/xvfb_server.h); the renderer rasterises on the window's thread (LP_NUM_THREADS=0),
 // so a frame costs one core.
@@ -72,7 +73,8 @@ double SimulatedSeconds() {
   return s != nullptr ? std::atof(s) : 8.0;
 }
 
-// Arguments: the window's height (16:9), and 1 for every overlay and the plots on.
+// Arguments: the window's height (16:9), 1 for every overlay and the plots on, the quality
+// (1 standard, 2 high: sim::RenderQuality).
 void BM_ViewWindow(benchmark::State& state) {
   if (!Server().running()) {
     state.SkipWithError(Server().error().c_str());
@@ -93,7 +95,7 @@ void BM_ViewWindow(benchmark::State& state) {
   const std::vector<std::string> argv = {
       Mmsim(), "view", MMSIM_SOURCE_DIR "/scenarios/paper/fig8_slalom.yaml",
       "--set", "duration_s=" + std::to_string(SimulatedSeconds()), "--size", size,
-      "--quality", "standard", "--script", (dir / "script.txt").string(), "--exit-after", "600"};
+      "--quality", state.range(2) == 2 ? "high" : "standard", "--script", (dir / "script.txt").string(), "--exit-after", "600"};
   std::vector<std::string> env = Server().env();
   env.push_back("LP_NUM_THREADS=0");
   Report first, last;
@@ -119,11 +121,14 @@ void BM_ViewWindow(benchmark::State& state) {
   state.counters["draw_cpu_ms"] = last.draw_cpu_ms;
   state.counters["core_frames_per_s"] = last.draw_cpu_ms > 0 ? 1e3 / last.draw_cpu_ms : 0.0;
   state.counters["sim_s_per_wall_s"] = (last.t - first.t) / wall;
-  state.SetLabel(size + (state.range(1) == 1 ? " every overlay and the plots" : " overlays at start"));
+  state.SetLabel(size + (state.range(2) == 2 ? " high" : " standard") +
+                 (state.range(1) == 1 ? ", every overlay and the plots" : ", overlays at start"));
 }
 BENCHMARK(BM_ViewWindow)
-    ->ArgNames({"height", "all_overlays"})
-    ->ArgsProduct({{540, 720}, {0, 1}})
+    ->ArgNames({"height", "all_overlays", "quality"})
+    ->ArgsProduct({{540, 720}, {0, 1}, {1}})
+    ->Args({540, 0, 2})
+    ->Args({720, 0, 2})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);
