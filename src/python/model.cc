@@ -17,17 +17,7 @@ using control::RobotModel;
 // The controller's model of models/robots/<name>/: the base type, the URDF, the arm's mount
 // link and the EE frame its robot file names (the file checked as `mmsim robots` does).
 RobotModel FromRobot(const std::string& name) {
-  const scenario::RobotFile robot = scenario::LoadRobot(name);
-  control::RobotDescription d;
-  switch (robot.spec.base.type) {
-    case sim::BaseType::kOmni: d.base = control::BaseType::kOmni; break;
-    case sim::BaseType::kDiffDrive: d.base = control::BaseType::kDiffDrive; break;
-    case sim::BaseType::kFixed: d.base = control::BaseType::kFixed; break;
-  }
-  d.urdf_path = robot.spec.arm.urdf;
-  d.ee_frame = robot.spec.tool.ee_frame;
-  d.base_link = robot.spec.arm.base_link;
-  return RobotModel::FromDescription(d);
+  return RobotModel::FromDescription(scenario::ControllerDescription(scenario::LoadRobot(name)));
 }
 
 control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {

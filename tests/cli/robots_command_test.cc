@@ -105,6 +105,14 @@ TEST_F(RobotsCommandTest, ArmOfTenJointsIsRefused) {
             "has 10 movable joints; expected at most 9 for base type 'omni'");
 }
 
+// The controller's URDF parser refuses a text that is not UTF-8 (the MJCF generator's reads
+// it): the robot file's check names it (a finding of urdf_loader_fuzz).
+TEST_F(RobotsCommandTest, UrdfThatIsNotUtf8IsRefused) {
+  Robot("", "", "<robot name=", "<!-- \xff --><robot name=");
+  ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf", "the controller's model");
+  ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf", "UTF-8");
+}
+
 TEST_F(RobotsCommandTest, ArmOfTwoJointsIsRefused) {
   Robot("ee_frame: tool_tip", "ee_frame: upper_arm_link");
   ExpectBad(At("urdf: ur5e_ridgeback.urdf"), "arm.urdf",

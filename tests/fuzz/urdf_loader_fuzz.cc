@@ -76,15 +76,6 @@ const std::filesystem::path& ScratchDir() {
   return dir;
 }
 
-mm::control::BaseType ControlBase(mm::sim::BaseType t) {
-  switch (t) {
-    case mm::sim::BaseType::kOmni: return mm::control::BaseType::kOmni;
-    case mm::sim::BaseType::kDiffDrive: return mm::control::BaseType::kDiffDrive;
-    case mm::sim::BaseType::kFixed: break;
-  }
-  return mm::control::BaseType::kFixed;
-}
-
 void FuzzRobotFile(const std::string& yaml, const std::string& urdf) {
   const std::filesystem::path dir = ScratchDir();
   std::ofstream(dir / "fuzz.urdf", std::ios::binary | std::ios::trunc) << urdf;
@@ -99,13 +90,9 @@ void FuzzRobotFile(const std::string& yaml, const std::string& urdf) {
   for (const mm::sim::ArmHome& home : robot.spec.homes) {
     MM_FUZZ_CHECK(static_cast<int>(home.q.size()) == robot.n_arm());
   }
-  mm::control::RobotDescription d;
-  d.base = ControlBase(robot.spec.base.type);
-  d.urdf_path = robot.spec.arm.urdf;
-  d.ee_frame = robot.spec.tool.ee_frame;
-  d.base_link = robot.spec.arm.base_link;
   try {
-    const RobotModel model = RobotModel::FromDescription(d);
+    const RobotModel model =
+        RobotModel::FromDescription(mm::scenario::ControllerDescription(robot));
     CheckUsable(model);
     MM_FUZZ_CHECK(model.n_q() == robot.n_q());
     MM_FUZZ_CHECK(model.n_u() == robot.n_u());

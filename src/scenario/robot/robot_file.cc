@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "mm/control/data_dir.h"
+#include "mm/control/robot_model.h"
 #include "mm/scenario/scenario.h"
 #include "mm/sim/mjcf_robot.h"
 #include "scenario/robot/robot_checks.h"
@@ -26,6 +27,19 @@ const sim::ArmHome& RobotFile::Home(const std::string& name) const {
   }
   throw std::invalid_argument("robot '" + spec.name + "' has no home '" + name +
                               "'; homes: " + detail::Join(names));
+}
+
+control::RobotDescription ControllerDescription(const RobotFile& robot) {
+  control::RobotDescription d;
+  switch (robot.spec.base.type) {
+    case sim::BaseType::kOmni: d.base = control::BaseType::kOmni; break;
+    case sim::BaseType::kDiffDrive: d.base = control::BaseType::kDiffDrive; break;
+    case sim::BaseType::kFixed: d.base = control::BaseType::kFixed; break;
+  }
+  d.urdf_path = robot.spec.arm.urdf;
+  d.ee_frame = robot.spec.tool.ee_frame;
+  d.base_link = robot.spec.arm.base_link;
+  return d;
 }
 
 namespace {
@@ -49,6 +63,13 @@ RobotFile Load(const std::string& yaml, const std::string& source, const std::st
     reader.FailAt("arm.urdf", e.what());
   }
   robot.arm_joints = detail::CheckAgainstUrdf(reader, robot.spec, robot.urdf);
+  // The controller reads the URDF with its own parser (urdfdom): what it refuses (a text that
+  // is not UTF-8, say), the robot file's check refuses too, rather than the first run.
+  try {
+    (void)control::RobotModel::FromDescription(ControllerDescription(robot));
+  } catch (const std::runtime_error& e) {
+    reader.FailAt("arm.urdf", std::string("the controller's model: ") + e.what());
+  }
   return robot;
 }
 

@@ -10,12 +10,13 @@
 // frames (arm.base_link, tool.ee_frame below it, the FT frame and body, the foam link); at least
 // 6 arm joints, and no more than the controller holds (12 coordinates with the base's); one
 // acceleration limit or one per joint; the homes' sizes and limits; the mount against the
-// URDF's own base_link, where the URDF has one.
+// URDF's own base_link, where the URDF has one; and the controller's model of it builds.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "mm/control/robot_model.h"
 #include "mm/sim/mjcf_robot_spec.h"
 #include "mm/sim/mjcf_urdf.h"
 
@@ -33,6 +34,10 @@ struct RobotFile {
   /// The home named `name`; throws std::invalid_argument listing the homes.
   const sim::ArmHome& Home(const std::string& name) const;
 };
+
+/// What the controller's model is built from (control::RobotModel::FromDescription): the base
+/// type, the URDF, the arm's mount link and the EE frame. A loaded robot file's always builds.
+control::RobotDescription ControllerDescription(const RobotFile& robot);
 
 /// Reads `path`: a robot.yaml, or a folder holding one. Throws ScenarioError.
 RobotFile LoadRobotFile(const std::string& path);
