@@ -7,11 +7,18 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/manipulability.h"
 #include "mm/control/robot_model.h"
+#include "mm/scenario/robot/robot_file.h"
 
 namespace mm::python {
 namespace {
 
 using control::RobotModel;
+
+// The controller's model of models/robots/<name>/: the base type, the URDF, the arm's mount
+// link and the EE frame its robot file names (the file checked as `mmsim robots` does).
+RobotModel FromRobot(const std::string& name) {
+  return RobotModel::FromDescription(scenario::ControllerDescription(scenario::LoadRobot(name)));
+}
 
 control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
   control::KinematicsData kin;
@@ -20,9 +27,7 @@ control::KinematicsData Kinematics(const RobotModel& model, py::handle q) {
   return kin;
 }
 
-}  // namespace
-
-void BindModel(py::module_& m) {
+void BindRobotModel(py::module_& m) {
   py::class_<RobotModel>(m, "RobotModel",
                          "The controller's immutable robot model, built from a URDF: the base's "
                          "coordinates (x, y, yaw; none for a fixed base) then the arm's joints.")
@@ -31,6 +36,10 @@ void BindModel(py::module_& m) {
       .def_static("from_urdf_string", &RobotModel::FromUrdfString, py::arg("urdf_xml"),
                   py::arg("ee_frame") = RobotModel::kDefaultEeFrame,
                   py::arg("source_name") = "<urdf string>")
+      .def_static("from_robot", &FromRobot, py::arg("name"),
+                  "A shipped robot (models/robots/<name>/, `mmsim robots` lists them) from its "
+                  "robot file; its arrays are (n_q,) and (n_u,). An unknown name or a bad file "
+                  "raises ScenarioError.")
       .def_static(
           "default",
           [] { return RobotModel::FromUrdfFile(RobotModel::DefaultUrdfPath(),
@@ -51,6 +60,12 @@ void BindModel(py::module_& m) {
         return Eigen::VectorXd(model.lower_limits()); }, "(n_q,)")
       .def_property_readonly("upper_limits", [](const RobotModel& model) {
         return Eigen::VectorXd(model.upper_limits()); }, "(n_q,)");
+}
+
+}  // namespace
+
+void BindModel(py::module_& m) {
+  BindRobotModel(m);
 
   m.def(
       "ee_pose",
