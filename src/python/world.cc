@@ -66,13 +66,13 @@ class World {
     return r;
   }
 
-  // A ControllerOutput of ours (recorded whole) or a plain u (9,).
+  // A ControllerOutput of ours (recorded whole) or a plain u (n_u,).
   void Apply(py::handle u) {
     if (py::isinstance<control::ControllerOutput>(u)) {
       command_ = u.cast<control::ControllerOutput>();
       return;
     }
-    const Eigen::VectorXd v = ToVector(u, "u", control::kNumJoints);
+    const Eigen::VectorXd v = ToVector(u, "u", run_->world().n_u());
     command_ = control::ControllerOutput{};
     command_.qp1_status = control::QpStatus::kOptimal;
     command_.u = v;
@@ -110,7 +110,7 @@ class World {
       renderer_ = std::make_unique<sim::Renderer>(world.model(), config);
     }
     sim::SceneBounds bounds;
-    const control::Vector9d q = world.TrueQ();
+    const control::VectorNd q = world.TrueQ();
     bounds.Extend(Eigen::Vector3d(q[0], q[1], 0.0));
     bounds.Extend(world.TrueEePose().p);
     const sim::CameraView view = sim::ResolveCamera(camera, world.model(), bounds, q.head<3>(),
@@ -226,7 +226,7 @@ void BindWorldClass(py::module_& m) {
       .def("finish", &World::Finish,
            "The Result of the ticks so far (metrics, timeseries), as mmsim.run gives it; once, "
            "then reset().")
-      .def("true_q", [](const World& w) { return w.world().TrueQ(); }, "(9,) exact joint positions")
+      .def("true_q", [](const World& w) { return Eigen::VectorXd(w.world().TrueQ()); }, "(n_q,) exact joint positions")
       .def(
           "true_ee_pose",
           [](const World& w) {

@@ -24,18 +24,15 @@
 namespace mm::sim {
 namespace {
 
-using control::kNumJoints;
+using control::BaseType;
+using control::VectorNd;
 using control::Vector6d;
-using control::Vector9d;
 
-// The robot's joints in the controller's order; the MJCF's actuators carry the same names.
-constexpr std::array<const char*, kNumJoints> kJointNames = {
-    "base_x_joint", "base_y_joint",  "base_yaw_joint", "shoulder_pan_joint", "shoulder_lift_joint",
-    "elbow_joint",  "wrist_1_joint", "wrist_2_joint",  "wrist_3_joint"};
+// A moving base's joints, first in the controller's order (mjcf_robot.cc writes them); the
+// MJCF's actuators carry the joints' names.
+constexpr std::array<const char*, 3> kBaseJointNames = {"base_x_joint", "base_y_joint",
+                                                        "base_yaw_joint"};
 constexpr const char* kFoamJoint = "foam_joint";  // optional: a rigid tool has none
-constexpr const char* kEeSite = "tool_tip";
-constexpr const char* kFtSite = "ft_sensor";
-constexpr const char* kLidarSite = "lidar";
 constexpr const char* kForceSensor = "ft_force";
 constexpr const char* kTorqueSensor = "ft_torque";
 constexpr const char* kVelocityLimit = "mm_velocity_limit";
@@ -105,7 +102,8 @@ mjModel* CompileText(const std::string& path, const std::string& text, char* err
 // The model file, with `scene_xml` inserted before its last </worldbody>; then compiled once
 // more with its collision pairs listed explicitly (contact_pairs.h), where that reproduces
 // MuJoCo's dynamic detection.
-mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std::string text) {
+mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std::string text,
+                      bool from_text) {
   char error[1024] = "";
   if (!scene_xml.empty()) {
     const size_t at = text.rfind("</worldbody>");
@@ -115,8 +113,9 @@ mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std
     }
     text.insert(at, scene_xml + "\n");
   }
-  mjModel* model = scene_xml.empty() ? mj_loadXML(path.c_str(), nullptr, error, sizeof error)
-                                     : CompileText(path, text, error, sizeof error);
+  mjModel* model = scene_xml.empty() && !from_text
+                       ? mj_loadXML(path.c_str(), nullptr, error, sizeof error)
+                       : CompileText(path, text, error, sizeof error);
   if (model == nullptr) {
     throw std::runtime_error("mujoco model '" + path + "'" +
                              (scene_xml.empty() ? "" : " (with WorldConfig::scene_xml inserted)") +
@@ -139,11 +138,16 @@ mjModel* CompileModel(const std::string& path, const std::string& scene_xml, std
   return listed;
 }
 
-// The model file with the scene inserted, compiled once per process (model_cache.h).
-mjModel* LoadModel(const std::string& path, const std::string& scene_xml) {
-  std::string text = ReadFile(path);  // also gives a clear message for a missing file
+// The model file (or `model_xml`, named `path`) with the scene inserted, compiled once per
+// process (model_cache.h).
+mjModel* LoadModel(const std::string& path, const std::string& model_xml,
+                   const std::string& scene_xml) {
+  const bool from_text = !model_xml.empty();
+  // Reading the file also gives a clear message for a missing one.
+  std::string text = from_text ? model_xml : ReadFile(path);
   const std::string key = text + '\0' + scene_xml;
-  return detail::CachedModelCopy(path, key, [&] { return CompileModel(path, scene_xml, text); });
+  return detail::CachedModelCopy(
+      path, key, [&] { return CompileModel(path, scene_xml, text, from_text); });
 }
 
 bool OnlyForceTorqueSensors(const mjModel* m) {
@@ -177,13 +181,21 @@ World::World(const WorldConfig& config) : config_(config) {
   InstallHandlers();
   ValidateWorldConfig(config_);
   const std::string path = config_.model_path.empty() ? DefaultModelPath() : config_.model_path;
-  model_.reset(LoadModel(path, config_.scene_xml));
+  model_.reset(LoadModel(path, config_.model_xml, config_.scene_xml));
   model_->opt.timestep = config_.timestep_s;
   // The FT sensors, read only at the FT rate (SampleFt), are evaluated then (ComputeFtSensors):
   // the acceleration stage they need (mj_rnePostConstraint) would otherwise run in every physics
   // step. Only where they are the model's only sensors (ours): no other state depends on them.
   if (OnlyForceTorqueSensors(model_.get())) model_->opt.disableflags |= mjDSBL_SENSOR;
   substeps_ = static_cast<int>(std::lround(config_.control_period_s / config_.timestep_s));
+  dims_ = config_.robot.dims();
+  if (dims_.n_q() > control::kMaxDofs || dims_.n_u() > control::kMaxDofs) {
+    throw std::invalid_argument("WorldConfig.robot: expected at most " +
+                                std::to_string(control::kMaxDofs) + " joints, found " +
+                                std::to_string(dims_.n_q()));
+  }
+  for (int i = 0; i < dims_.n_q_base(); ++i) joint_names_.push_back(kBaseJointNames[i]);
+  for (const std::string& j : config_.robot.arm_joints) joint_names_.push_back(j);
   ResolveIds(path);
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw std::runtime_error("mujoco model '" + path + "': mj_makeData failed");
@@ -191,11 +203,36 @@ World::World(const WorldConfig& config) : config_(config) {
   inertial_scratch_.assign(model_->nv, 0.0);
   qvel_scratch_.assign(model_->nv, 0.0);
 
-  const ActuationConfig& a = config_.actuation;
-  accel_limit_.head<3>() = a.base_accel_limit;
-  accel_limit_.tail<6>().setConstant(a.arm_accel_limit);
-  Reset(Vector9d::Zero());
+  SetAccelerationLimits();
+  Reset(VectorNd::Zero(dims_.n_q()));
   ValidateStability();
+}
+
+// The robot file's limits where config.robot has them, else the scenario's actuation section
+// (the default robot's).
+void World::SetAccelerationLimits() {
+  const ActuationConfig& a = config_.actuation;
+  const WorldRobot& r = config_.robot;
+  const int n_ub = dims_.n_u_base(), n_arm = dims_.n_arm;
+  auto check = [](const char* key, std::size_t found, int expected) {
+    if (found == 0 || found == static_cast<std::size_t>(expected)) return;
+    throw std::invalid_argument("WorldConfig.robot." + std::string(key) + ": expected " +
+                                std::to_string(expected) + " values, found " +
+                                std::to_string(found));
+  };
+  check("base_accel_limit", r.base_accel_limit.size(), n_ub);
+  check("arm_accel_limit", r.arm_accel_limit.size(), n_arm);
+  accel_limit_.resize(dims_.n_u());
+  if (!r.base_accel_limit.empty()) {
+    for (int i = 0; i < n_ub; ++i) accel_limit_[i] = r.base_accel_limit[i];
+  } else if (dims_.base == BaseType::kOmni) {
+    accel_limit_.head<3>() = a.base_accel_limit;
+  } else if (dims_.base == BaseType::kDiffDrive) {
+    accel_limit_.head<2>() << a.base_accel_limit[0], a.base_accel_limit[2];
+  }
+  for (int j = 0; j < n_arm; ++j) {
+    accel_limit_[n_ub + j] = r.arm_accel_limit.empty() ? a.arm_accel_limit : r.arm_accel_limit[j];
+  }
 }
 
 World::~World() = default;
@@ -216,50 +253,59 @@ void CheckMotor(const mjModel* m, int act, int j, const char* joint, const std::
 }
 
 [[noreturn]] void ThrowMissing(const std::vector<std::string>& missing,
-                               const std::string& source) {
+                               const std::string& source, const WorldRobot& r, int n_q, int n_u) {
   std::string list;
   for (size_t i = 0; i < missing.size(); ++i) list += (i ? ", " : "") + missing[i];
+  const std::string ft = r.ft_site.empty() ? "" : ", sensors ft_force (force) and ft_torque "
+                                                  "(torque) at site " + r.ft_site;
   throw std::runtime_error(
-      "mujoco model '" + source + "': missing " + list +
-      "; mm::sim needs the 9 joints of the URDF, a unit-gear <motor> named like each joint, "
-      "sites tool_tip, ft_sensor and lidar, sensors ft_force (force) and ft_torque (torque) "
-      "at site ft_sensor, and <numeric name=\"mm_velocity_limit\"> with 9 values");
+      "mujoco model '" + source + "': missing " + list + "; mm::sim needs the robot's " +
+      std::to_string(n_q) + " joints, a unit-gear <motor> named like each joint, the sites of "
+      "WorldConfig::robot" + ft + ", and <numeric name=\"mm_velocity_limit\"> with " +
+      std::to_string(n_u) + " values");
 }
 
 void CheckFtSensors(const mjModel* m, int force, int torque, int site_ft,
-                    const std::string& source) {
+                    const std::string& source, const std::string& site) {
   if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
       m->sensor_objid[force] != site_ft || m->sensor_objid[torque] != site_ft) {
     throw std::runtime_error("mujoco model '" + source +
-                             "': ft_force / ft_torque must be force / torque sensors at site "
-                             "ft_sensor");
+                             "': ft_force / ft_torque must be force / torque sensors at site " +
+                             site);
   }
 }
 
 }  // namespace
 
 void World::ResolveIds(const std::string& source) {
-  const mjModel* m = model_.get();
   std::vector<std::string> missing;
-  for (int i = 0; i < kNumJoints; ++i) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, kJointNames[i]);
+  ResolveJoints(source, &missing);
+  ResolveSensors(source, &missing);
+}
+
+void World::ResolveJoints(const std::string& source, std::vector<std::string>* missing) {
+  const mjModel* m = model_.get();
+  effort_.resize(dims_.n_q());
+  for (int i = 0; i < dims_.n_q(); ++i) {
+    const char* name = joint_names_[i].c_str();
+    const int j = mj_name2id(m, mjOBJ_JOINT, name);
     if (j < 0) {
-      missing.push_back(std::string("joint '") + kJointNames[i] + "'");
+      missing->push_back(std::string("joint '") + name + "'");
       continue;
     }
     if (m->jnt_type[j] != mjJNT_SLIDE && m->jnt_type[j] != mjJNT_HINGE) {
-      throw std::runtime_error("mujoco model '" + source + "': joint '" + kJointNames[i] +
+      throw std::runtime_error("mujoco model '" + source + "': joint '" + name +
                                "' must be a slide or hinge joint");
     }
     qpos_adr_[i] = m->jnt_qposadr[j];
     dof_adr_[i] = m->jnt_dofadr[j];
     model_damping_[i] = m->dof_damping[dof_adr_[i]];
-    const int act = mj_name2id(m, mjOBJ_ACTUATOR, kJointNames[i]);
+    const int act = mj_name2id(m, mjOBJ_ACTUATOR, name);
     if (act < 0) {
-      missing.push_back(std::string("actuator '") + kJointNames[i] + "'");
+      missing->push_back(std::string("actuator '") + name + "'");
       continue;
     }
-    CheckMotor(m, act, j, kJointNames[i], source);
+    CheckMotor(m, act, j, name, source);
     actuator_[i] = act;
     // The MJCF's ctrlrange is the joint's effort. World saturates the servo torque itself (see
     // Step: ctrl also carries the kd v term that cancels the implicit damping), so MuJoCo must
@@ -269,27 +315,39 @@ void World::ResolveIds(const std::string& source) {
                      : std::numeric_limits<double>::infinity();
     model_->actuator_ctrllimited[act] = 0;
   }
-  auto find = [&](int type, const char* name, const char* kind) {
-    const int id = mj_name2id(m, type, name);
-    if (id < 0) missing.push_back(std::string(kind) + " '" + name + "'");
+}
+
+void World::ResolveSensors(const std::string& source, std::vector<std::string>* missing) {
+  const mjModel* m = model_.get();
+  const WorldRobot& r = config_.robot;
+  auto find = [&](int type, const std::string& name, const char* kind) {
+    const int id = mj_name2id(m, type, name.c_str());
+    if (id < 0) missing->push_back(std::string(kind) + " '" + name + "'");
     return id;
   };
-  site_tool_tip_ = find(mjOBJ_SITE, kEeSite, "site");
-  site_ft_ = find(mjOBJ_SITE, kFtSite, "site");
-  site_lidar_ = find(mjOBJ_SITE, kLidarSite, "site");
-  const int force = find(mjOBJ_SENSOR, kForceSensor, "force sensor");
-  const int torque = find(mjOBJ_SENSOR, kTorqueSensor, "torque sensor");
-  const int limit = find(mjOBJ_NUMERIC, kVelocityLimit, "custom numeric");
-  if (!missing.empty()) ThrowMissing(missing, source);
-  CheckFtSensors(m, force, torque, site_ft_, source);
-  force_adr_ = m->sensor_adr[force];
-  torque_adr_ = m->sensor_adr[torque];
-  if (m->numeric_size[limit] != kNumJoints) {
-    throw std::runtime_error("mujoco model '" + source + "': mm_velocity_limit has " +
-                             std::to_string(m->numeric_size[limit]) + " values, expected 9");
+  site_tool_tip_ = find(mjOBJ_SITE, r.ee_site, "site");
+  int force = -1, torque = -1;
+  if (!r.ft_site.empty()) {
+    site_ft_ = find(mjOBJ_SITE, r.ft_site, "site");
+    force = find(mjOBJ_SENSOR, kForceSensor, "force sensor");
+    torque = find(mjOBJ_SENSOR, kTorqueSensor, "torque sensor");
   }
-  for (int i = 0; i < kNumJoints; ++i)
-    velocity_limit_[i] = m->numeric_data[m->numeric_adr[limit] + i];
+  if (!r.lidar_site.empty()) site_lidar_ = find(mjOBJ_SITE, r.lidar_site, "site");
+  const int limit = find(mjOBJ_NUMERIC, kVelocityLimit, "custom numeric");
+  if (!missing->empty()) ThrowMissing(*missing, source, r, dims_.n_q(), dims_.n_u());
+  if (site_ft_ >= 0) {
+    CheckFtSensors(m, force, torque, site_ft_, source, r.ft_site);
+    force_adr_ = m->sensor_adr[force];
+    torque_adr_ = m->sensor_adr[torque];
+  }
+  const int n_u = dims_.n_u();
+  if (m->numeric_size[limit] != n_u) {
+    throw std::runtime_error("mujoco model '" + source + "': mm_velocity_limit has " +
+                             std::to_string(m->numeric_size[limit]) + " values, expected " +
+                             std::to_string(n_u) + " (the robot's inputs)");
+  }
+  velocity_limit_.resize(n_u);
+  for (int i = 0; i < n_u; ++i) velocity_limit_[i] = m->numeric_data[m->numeric_adr[limit] + i];
 
   const int foam = mj_name2id(m, mjOBJ_JOINT, kFoamJoint);
   if (foam >= 0) {
@@ -328,12 +386,17 @@ void World::ValidateStability() const {
   }
 }
 
-void World::Reset(const Vector9d& q0) {
+void World::Reset(const VectorNd& q0) {
+  const int n_q = dims_.n_q();
+  if (q0.size() != n_q) {
+    throw std::invalid_argument("World::Reset: expected q0 of " + std::to_string(n_q) +
+                                " entries (the robot's n_q), found " + std::to_string(q0.size()));
+  }
   const mjModel* m = model_.get();
   mjModel* mutable_model = model_.get();  // World owns it: gains live in dof_damping
   mjData* d = data_.get();
   mj_resetData(m, d);
-  for (int i = 0; i < kNumJoints; ++i) d->qpos[qpos_adr_[i]] = q0[i];
+  for (int i = 0; i < n_q; ++i) d->qpos[qpos_adr_[i]] = q0[i];
   mj_forward(m, d);
 
   // Foam at its static deflection under its own weight: gravity on a slide is independent of
@@ -355,7 +418,10 @@ void World::Reset(const Vector9d& q0) {
   // of the servo torque (stiffness, velocity error, feed-forward) through ctrl.
   const double w = 2.0 * M_PI * config_.actuation.servo_frequency_hz;
   const double zeta = config_.actuation.servo_damping_ratio;
-  for (int i = 0; i < kNumJoints; ++i) {
+  kp_.resize(n_q);
+  kd_.resize(n_q);
+  max_error_.resize(n_q);
+  for (int i = 0; i < n_q; ++i) {
     const int dof = dof_adr_[i];
     const double inertia = d->qM[m->dof_Madr[dof]];
     kp_[i] = inertia * w * w;
@@ -368,13 +434,15 @@ void World::Reset(const Vector9d& q0) {
   ComputeFtSensors();
 
   tick_ = 0;
-  for (auto& u : pending_) u.setZero();
+  const int n_u = dims_.n_u();
+  for (auto& u : pending_) u.setZero(n_u);
   latency_ = config_.actuation.latency_ticks;
   pending_latency_.fill(latency_);
-  command_.setZero();
-  v_follow_.setZero();
-  qdot_ref_.setZero();
-  for (int i = 0; i < kNumJoints; ++i) q_target_[i] = d->qpos[qpos_adr_[i]];
+  command_.setZero(n_u);
+  v_follow_.setZero(n_u);
+  qdot_ref_.setZero(n_q);
+  q_target_.resize(n_q);
+  for (int i = 0; i < n_q; ++i) q_target_[i] = d->qpos[qpos_adr_[i]];
   measured_tick_ = -1;
 
   mocap_noise_.Seed(config_.seed, 1);
@@ -402,11 +470,11 @@ void World::Reset(const Vector9d& q0) {
   SampleFt(0.0);
 }
 
-void World::SetCommand(const Vector9d& u) {
-  for (int i = 0; i < kNumJoints; ++i) {
+void World::SetCommand(const VectorNd& u) {
+  for (int i = 0; i < dims_.n_u(); ++i) {
     // A non-finite command would poison the physics state for good; the real drivers reject it
     // too. Treat it as a stop on that axis.
-    const double v = std::isfinite(u[i]) ? u[i] : 0.0;
+    const double v = i < u.size() && std::isfinite(u[i]) ? u[i] : 0.0;
     command_[i] = std::clamp(v, -velocity_limit_[i], velocity_limit_[i]);
   }
 }
@@ -421,13 +489,13 @@ constexpr int kCommandRing = World::kMaxLatencyTicks + 1;
 
 // The newest command that has arrived: set `age` ticks ago with a delay <= age. With one
 // constant delay L that is the command of tick - L (zero before it).
-Vector9d ArrivedCommand(const std::array<Vector9d, kCommandRing>& pending,
-                        const std::array<int, kCommandRing>& delays, long tick) {
+VectorNd ArrivedCommand(const std::array<VectorNd, kCommandRing>& pending,
+                        const std::array<int, kCommandRing>& delays, long tick, int n_u) {
   for (long age = kMinLatencyTicks; age <= World::kMaxLatencyTicks && age <= tick; ++age) {
     const long slot = (tick - age) % kCommandRing;
     if (delays[slot] <= age) return pending[slot];
   }
-  return Vector9d::Zero();
+  return VectorNd::Zero(n_u);
 }
 
 // mj_step2 computed the acceleration-stage sensors with the explicit qacc, before Euler's
@@ -446,7 +514,10 @@ void World::Step() {
   mjData* d = data_.get();
   pending_[tick_ % kCommandRing] = command_;
   pending_latency_[tick_ % kCommandRing] = latency_;
-  const Vector9d u = ArrivedCommand(pending_, pending_latency_, tick_);
+  const int n_q = dims_.n_q(), n_u = dims_.n_u();
+  const VectorNd u = ArrivedCommand(pending_, pending_latency_, tick_, n_u);
+  // The base's yaw for B(q); a fixed base has none (its map ignores the rotation).
+  const int yaw = dims_.n_q_base() == 3 ? qpos_adr_[2] : -1;
 
   const double h = m->opt.timestep;
   const double ft_period = 1.0 / config_.ft_rate_hz;
@@ -456,16 +527,16 @@ void World::Step() {
 
     // Followed velocity: toward the delayed command, at most at the acceleration limits (the
     // base's in its own frame).
-    for (int i = 0; i < kNumJoints; ++i) {
+    for (int i = 0; i < n_u; ++i) {
       const double dv_max = accel_limit_[i] * h;
       v_follow_[i] += std::clamp(u[i] - v_follow_[i], -dv_max, dv_max);
     }
     // qdot_ref(t0 + h) = B(yaw) v, (1), with the yaw the base really has, and the reference
-    // acceleration that takes qdot_ref(t0) there in this step.
-    const Vector9d qdot_next =
-        control::ApplyInputMap(control::BaseType::kOmni, control::PlanarRotation(d->qpos[qpos_adr_[2]]),
-                               v_follow_);
-    const Vector9d qddot_ref = (qdot_next - qdot_ref_) / h;
+    // acceleration that takes qdot_ref(t0) there in this step. A diff-drive base's B has no
+    // sideways column: its reference never slides sideways, and the stiff servo holds it there.
+    const VectorNd qdot_next = control::ApplyInputMap(
+        dims_.base, control::PlanarRotation(yaw >= 0 ? d->qpos[yaw] : 0.0), v_follow_);
+    const VectorNd qddot_ref = (qdot_next - qdot_ref_) / h;
 
     // Inertial feed-forward M(q) qddot_ref (robot dofs only; the passive foam and any free
     // objects get zero): like the model-based feed-forward of the UR controller, it cancels
@@ -473,10 +544,10 @@ void World::Step() {
     // wrists, whose own diag(M) gains are small), so in free motion the joints follow the
     // acceleration-limited command exactly and the PD only rejects disturbances (contact,
     // foam, saturation).
-    for (int i = 0; i < kNumJoints; ++i) accel_scratch_[dof_adr_[i]] = qddot_ref[i];
+    for (int i = 0; i < n_q; ++i) accel_scratch_[dof_adr_[i]] = qddot_ref[i];
     mj_mulM(m, d, inertial_scratch_.data(), accel_scratch_.data());
 
-    for (int i = 0; i < kNumJoints; ++i) {
+    for (int i = 0; i < n_q; ++i) {
       const int dof = dof_adr_[i];
       const double q = d->qpos[qpos_adr_[i]], v = d->qvel[dof];
       // Stiff PD on the reference at t0, feed-forward, bias compensation; saturated at the
@@ -531,6 +602,7 @@ void World::ComputeFtSensors() {
 }
 
 Vector6d World::RawFtReading() const {
+  if (site_ft_ < 0) return Vector6d::Zero();
   // MuJoCo reads the wrench the parent applies to the tool; the FT 300 (and the convention the
   // authors' wrench.py negates) reports the wrench the tool side receives from outside, i.e.
   // the opposite. At rest both include the tool's weight.
@@ -553,7 +625,9 @@ void World::SampleFt(double t) {
     }
   }
   // Rotate to the world and negate: the wrench the EE applies to the environment (tasks.h).
-  const Eigen::Matrix3d R_WS = SiteRotation(data_.get(), site_ft_);
+  // Without an FT sensor the reading is zero in any frame.
+  const Eigen::Matrix3d R_WS = site_ft_ >= 0 ? SiteRotation(data_.get(), site_ft_)
+                                             : Eigen::Matrix3d::Identity().eval();
   ft_held_.head<3>() = -(R_WS * w_S.head<3>());
   ft_held_.tail<3>() = -(R_WS * w_S.tail<3>());
   ft_held_t_ = t;
@@ -569,7 +643,7 @@ const Measurement& World::Measure() {
   measurement_.t = time();
   measurement_.q = TrueQ();
   const NoiseConfig& z = config_.noise;
-  if (z.enabled) {
+  if (z.enabled && dims_.n_q_base() == 3) {
     measurement_.q[0] += z.mocap_position_m * mocap_noise_();
     measurement_.q[1] += z.mocap_position_m * mocap_noise_();
     measurement_.q[2] += z.mocap_yaw_rad * mocap_noise_();
@@ -580,17 +654,19 @@ const Measurement& World::Measure() {
 }
 
 control::Pose World::TrueEePose() const { return SitePose(data_.get(), site_tool_tip_); }
-control::Pose World::TrueFtPose() const { return SitePose(data_.get(), site_ft_); }
+control::Pose World::TrueFtPose() const {
+  return SitePose(data_.get(), site_ft_ >= 0 ? site_ft_ : site_tool_tip_);
+}
 
-Vector9d World::TrueQ() const {
-  Vector9d q;
-  for (int i = 0; i < kNumJoints; ++i) q[i] = data_->qpos[qpos_adr_[i]];
+VectorNd World::TrueQ() const {
+  VectorNd q(dims_.n_q());
+  for (int i = 0; i < dims_.n_q(); ++i) q[i] = data_->qpos[qpos_adr_[i]];
   return q;
 }
 
-Vector9d World::TrueQdot() const {
-  Vector9d v;
-  for (int i = 0; i < kNumJoints; ++i) v[i] = data_->qvel[dof_adr_[i]];
+VectorNd World::TrueQdot() const {
+  VectorNd v(dims_.n_q());
+  for (int i = 0; i < dims_.n_q(); ++i) v[i] = data_->qvel[dof_adr_[i]];
   return v;
 }
 
@@ -637,6 +713,7 @@ const LidarScan& World::UpdateLidar(Lidar* lidar, double t) {
 }
 
 Eigen::Vector3d World::LidarSitePosition() const {
+  if (site_lidar_ < 0) return Eigen::Vector3d::Zero();
   const mjtNum* p = data_->site_xpos + 3 * site_lidar_;
   return Eigen::Vector3d(p[0], p[1], p[2]);
 }

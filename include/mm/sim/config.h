@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "mm/control/dims.h"
 #include "mm/control/fields.h"
 
 namespace mm::sim {
@@ -130,8 +132,41 @@ inline const control::NumberSpec kFtRateSpec{control::kPositive, "Hz", "FT senso
 inline const control::NumberSpec kFoamStiffnessSpec{
     control::kNonNegative, "N/m", "the foam tip's spring; 0: the model's (3000 N/m)"};
 
+/// The robot in the MJCF, as World drives it: its base type and the names of its joints, motors
+/// and sites (the generated MJCF's, mm/sim/mjcf_robot.h). The base's joints are always
+/// base_x_joint, base_y_joint and base_yaw_joint (none for a fixed base); every joint has a
+/// unit-gear <motor> of its own name. The default is the curated UR10 on the Ridgeback
+/// (models/ur10_ridgeback.xml). n_q = base coordinates + arm joints, n_u = base inputs + arm
+/// joints (control::Dims): a differential-drive base has 3 joints and 2 inputs (v, wz).
+struct WorldRobot {
+  control::BaseType base = control::BaseType::kOmni;
+  /// The arm's joints, in the controller's (the URDF chain's) order; at most
+  /// control::kMaxDofs together with the base's coordinates.
+  std::vector<std::string> arm_joints = {"shoulder_pan_joint", "shoulder_lift_joint",
+                                         "elbow_joint",        "wrist_1_joint",
+                                         "wrist_2_joint",      "wrist_3_joint"};
+  std::string ee_site = "tool_tip";
+  /// The FT sensor's site, with force/torque sensors ft_force and ft_torque on it; "": none
+  /// (Measurement::w_ee stays zero).
+  std::string ft_site = "ft_sensor";
+  std::string lidar_site = "lidar";  ///< "": no lidar
+  /// Acceleration limits of the base's inputs (m/s^2, rad/s^2; n_u_base entries); empty:
+  /// ActuationConfig::base_accel_limit (a diff-drive base takes its vx and wz entries).
+  std::vector<double> base_accel_limit;
+  /// Acceleration limits of the arm's joints (one per joint); empty: ActuationConfig's
+  /// arm_accel_limit for each.
+  std::vector<double> arm_accel_limit;
+
+  control::Dims dims() const { return {base, static_cast<int>(arm_joints.size())}; }
+};
+
 struct WorldConfig {
   std::string model_path;  ///< MJCF file; empty: models/ur10_ridgeback.xml
+  /// The MJCF's text (a generated robot model), compiled as if it were the file model_path
+  /// (which then need not exist); empty: read model_path.
+  std::string model_xml;
+  /// The robot in the model (the default: the curated UR10's names).
+  WorldRobot robot;
   /// Extra MJCF inserted just before the model's closing </worldbody> (obstacles, tables,
   /// barrels); empty: the robot alone. Default-class geoms (contype = conaffinity = 1) collide
   /// with the robot and the floor.

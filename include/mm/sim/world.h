@@ -1,5 +1,5 @@
 // The MuJoCo testbed: the simulated robot behind the same interface as the real one. It takes
-// velocity commands u (9) once per control period, follows them like the real robot (latency,
+// velocity commands u (n_u, the robot's inputs) once per control period, follows them like the real robot (latency,
 // acceleration limits, a stiff joint servo with gravity compensation), and returns measurements
 // (encoders, motion capture, FT 300) with the sensors' noise and rates.
 #pragma once
@@ -27,9 +27,9 @@ struct LidarScan;
 /// What the controller sees at one control tick.
 struct Measurement {
   double t = 0.0;  ///< s, simulated time of the tick
-  /// Joint positions [x_b, y_b, theta_b (m, m, rad, world frame, from motion capture, noisy);
-  /// 6 arm joints (rad, encoders, exact)].
-  control::Vector9d q = control::Vector9d::Zero();
+  /// Joint positions, n_q: [x_b, y_b, theta_b (m, m, rad, world frame, from motion capture,
+  /// noisy; none for a fixed base); the arm's joints (rad, encoders, exact)].
+  control::VectorNd q = control::VectorNd::Zero(control::kNumJoints);
   /// Wrench [f; tau] (N, N m) that the end effector applies to the environment, world frame
   /// (the convention of mm/control/tasks.h): the FT 300 reading, bias-zeroed at Reset, rotated to
   /// the world frame and negated. tau is about the FT frame origin (0.02 m past the flange), not
@@ -51,8 +51,9 @@ void ValidateWorldConfig(const WorldConfig& config);
 class World {
  public:
   /// Loads the MJCF (config.model_path, or models/ur10_ridgeback.xml) plus config.scene_xml and
-  /// resets to q = 0. Throws std::runtime_error naming the file and MuJoCo's message when the
-  /// model does not load, listing the joints/sites/sensors/actuators it misses, and
+  /// resets to q = 0. The robot's joints, motors and sites are config.robot's names. Throws
+  /// std::runtime_error naming the file and MuJoCo's message when the model does not load,
+  /// listing the joints/sites/sensors/actuators it misses, and
   /// std::invalid_argument for a bad config (e.g. a timestep that does not divide the control
   /// period). Installs process-wide MuJoCo error/warning handlers on first use.
   explicit World(const WorldConfig& config);
@@ -66,12 +67,15 @@ class World {
   /// RNG streams reseeded from config.seed (so a reset episode repeats exactly), servo gains
   /// recomputed from the mass matrix at q0, and the FT sensor zeroed there (its bias estimated
   /// from 100 samples at rest, like the authors' wrench.py).
-  void Reset(const control::Vector9d& q0);
+  /// q0 has n_q entries (std::invalid_argument otherwise).
+  void Reset(const control::VectorNd& q0);
 
-  /// u = [vx, vy (m/s), wz (rad/s) in the BASE frame; 6 arm joint rates (rad/s)], clamped to the
-  /// hardware velocity limits. Held (zero-order hold) until the next call; takes effect
-  /// actuation.latency_ticks control periods after the tick at which it is set.
-  void SetCommand(const control::Vector9d& u);
+  /// u (n_u) = [the base's inputs in the BASE frame: vx, vy (m/s), wz (rad/s) for an omni base,
+  /// v (m/s), wz for a diff-drive one, none for a fixed one; the arm's joint rates (rad/s)],
+  /// clamped to the hardware velocity limits. Held (zero-order hold) until the next call; takes
+  /// effect actuation.latency_ticks control periods after the tick at which it is set. Entries
+  /// past n_u are ignored; missing ones count as 0.
+  void SetCommand(const control::VectorNd& u);
 
   /// The delay (control periods, clamped into [kMinLatencyTicks, kMaxLatencyTicks]) of the
   /// commands the coming Steps store, until changed again; Reset restores
@@ -89,12 +93,17 @@ class World {
 
   // ---- ground truth, for metrics and later layers -------------------------------------------
   control::Pose TrueEePose() const;  ///< site tool_tip (the foam's surface, moves as it deflects)
-  control::Pose TrueFtPose() const;  ///< site ft_sensor (the FT 300 measurement frame)
-  control::Vector9d TrueQ() const;   ///< exact [x_b, y_b, theta_b, q_arm]
-  control::Vector9d TrueQdot() const;
-  /// The velocity the actuation currently follows (input space: base frame for the base), after
-  /// latency and acceleration limits.
-  const control::Vector9d& FollowedVelocity() const { return v_follow_; }
+  /// The FT sensor's site (the FT 300 measurement frame); the EE's pose without an FT sensor.
+  control::Pose TrueFtPose() const;
+  control::VectorNd TrueQ() const;  ///< exact [x_b, y_b, theta_b, q_arm], n_q
+  control::VectorNd TrueQdot() const;  ///< n_q
+  /// The velocity the actuation currently follows (input space, n_u: base frame for the base),
+  /// after latency and acceleration limits.
+  const control::VectorNd& FollowedVelocity() const { return v_follow_; }
+  control::Dims dims() const { return dims_; }  ///< the robot's sizes (config.robot)
+  int n_q() const { return dims_.n_q(); }
+  int n_u() const { return dims_.n_u(); }
+  bool has_ft_sensor() const { return site_ft_ >= 0; }
   double foam_deflection() const;  ///< m, foam slide position (< 0: compressed)
   double time() const { return data_->time; }
   long tick() const { return tick_; }
@@ -116,7 +125,7 @@ class World {
   void SetAppliedWrench(int body, const Eigen::Vector3d& force_N, const Eigen::Vector3d& torque_Nm);
   int ee_site_id() const { return site_tool_tip_; }
   int ft_site_id() const { return site_ft_; }
-  int lidar_site_id() const { return site_lidar_; }
+  int lidar_site_id() const { return site_lidar_; }  ///< -1: the robot has no lidar
 
   /// MuJoCo warnings reported (through mju_user_warning) in this process since start-up.
   static long warning_count();
@@ -147,7 +156,7 @@ class World {
   /// The MuJoCo library's version, e.g. "2.2.2" (for provenance records).
   static std::string MujocoVersion();
 
-  /// Servo gains of joint i computed at the last Reset (N/m or N m/rad, N s/m or N m s/rad).
+  /// Servo gains of joint i (0 <= i < n_q) computed at the last Reset (N/m or N m/rad, N s/m or N m s/rad).
   double servo_kp(int i) const { return kp_[i]; }
   double servo_kd(int i) const { return kd_[i]; }
 
@@ -176,27 +185,36 @@ class World {
   std::unique_ptr<mjData, DataDeleter> data_;
   int substeps_ = 0;
 
+  void ResolveJoints(const std::string& source, std::vector<std::string>* missing);
+  void ResolveSensors(const std::string& source, std::vector<std::string>* missing);
+  void SetAccelerationLimits();
+
+  // The robot's sizes, and its state in fixed-capacity vectors (control::VectorNd: no heap,
+  // so Step, Measure and SetCommand allocate nothing for any robot). Joint-space vectors have
+  // n_q entries, input-space ones n_u.
+  control::Dims dims_;
+  std::vector<std::string> joint_names_;  // n_q, the controller's order (set-up only)
   // MuJoCo ids and addresses, robot joints in the controller's order.
-  std::array<int, control::kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
-  std::array<double, control::kNumJoints> model_damping_{};  // the MJCF's own joint damping
+  std::array<int, control::kMaxDofs> qpos_adr_{}, dof_adr_{}, actuator_{};
+  std::array<double, control::kMaxDofs> model_damping_{};  // the MJCF's own joint damping
   int foam_qpos_adr_ = -1, foam_dof_adr_ = -1;
   int site_tool_tip_ = -1, site_ft_ = -1, site_lidar_ = -1;
   int force_adr_ = -1, torque_adr_ = -1;
-  control::Vector9d velocity_limit_ = control::Vector9d::Zero();
+  control::VectorNd velocity_limit_;  // n_u
 
   // Actuation state.
-  std::array<control::Vector9d, kMaxLatencyTicks + 1> pending_{};  // ring, indexed by tick
+  std::array<control::VectorNd, kMaxLatencyTicks + 1> pending_{};  // ring (n_u), by tick
   std::array<int, kMaxLatencyTicks + 1> pending_latency_{};        // each pending command's delay
   int latency_ = 1;                                         // delay of the next stored command
-  control::Vector9d command_ = control::Vector9d::Zero();   // the latest SetCommand
-  control::Vector9d v_follow_ = control::Vector9d::Zero();  // followed input velocity
-  control::Vector9d q_target_ = control::Vector9d::Zero();  // servo reference position
-  control::Vector9d qdot_ref_ = control::Vector9d::Zero();  // servo reference velocity
+  control::VectorNd command_;   // n_u, the latest SetCommand
+  control::VectorNd v_follow_;  // n_u, followed input velocity
+  control::VectorNd q_target_;  // n_q, servo reference position
+  control::VectorNd qdot_ref_;  // n_q, servo reference velocity
   std::vector<double> accel_scratch_, inertial_scratch_, qvel_scratch_;  // nv, sized once
-  control::Vector9d accel_limit_ = control::Vector9d::Zero();
-  control::Vector9d kp_ = control::Vector9d::Zero(), kd_ = control::Vector9d::Zero();
-  control::Vector9d effort_ = control::Vector9d::Zero();     // N, N m (the MJCF's ctrlrange)
-  control::Vector9d max_error_ = control::Vector9d::Zero();  // anti-windup, effort / kp
+  control::VectorNd accel_limit_;  // n_u
+  control::VectorNd kp_, kd_;      // n_q
+  control::VectorNd effort_;       // n_q: N, N m (the MJCF's ctrlrange)
+  control::VectorNd max_error_;    // n_q: anti-windup, effort / kp
   long tick_ = 0;
 
   // Sensors. One RNG stream per sensor, so that enabling one leaves the others unchanged.

@@ -128,7 +128,7 @@ class Experiment {
   // fed the same inputs and commands as the controller's, so that it is the same estimate
   // for our controller and a sensible one for any other (the Python World).
   control::InputWatchdog base_estimator_;
-  control::Vector9d last_u_ = control::Vector9d::Zero();  // the command of the last Act
+  control::VectorNd last_u_;  // n_u, the command of the last Act
   long sensed_tick_ = -1;          // the tick Sense last ran for
   sim::Measurement measured_;  // what the controller sees: the measurement after the faults
   TickRecord record_;

@@ -63,7 +63,7 @@ class FaultInjector {
   std::uint64_t blackout_mask_ = 0, scan_mask_ = 0;
   // What the previous tick delivered, for the holds.
   bool delivered_ = false;
-  control::Vector9d last_q_ = control::Vector9d::Zero();
+  control::VectorNd last_q_ = control::VectorNd::Zero(control::kNumJoints);  // n_q
   control::Vector6d last_w_ = control::Vector6d::Zero();
   double last_base_stamp_ = 0.0;
 };

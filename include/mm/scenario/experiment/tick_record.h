@@ -16,7 +16,7 @@ namespace mm::scenario {
 /// and did. Fields of a part the scenario lacks (barrel, posts, human, lidar) keep their defaults.
 struct TickRecord {
   double t = 0.0;                                   ///< s, k dt at tick k
-  control::Vector9d q = control::Vector9d::Zero();  ///< true [x_b, y_b, theta_b, q_arm]
+  control::VectorNd q = control::VectorNd::Zero(control::kNumJoints);  ///< true [x_b, y_b, theta_b, q_arm], n_q
   /// This tick's command and diagnostics (never null in a record given to Add or a column).
   const control::ControllerOutput* output = nullptr;
   control::Pose ee_desired;  ///< the reference pose at t (world)
@@ -65,7 +65,7 @@ struct TickRecord {
 /// The state after the last step, for the metrics taken at the end of a run.
 struct EndRecord {
   double t = 0.0;                                   ///< s, the run's simulated length
-  control::Vector9d q = control::Vector9d::Zero();  ///< true joint positions
+  control::VectorNd q = control::VectorNd::Zero(control::kNumJoints);  ///< true joint positions, n_q
   control::Pose ee;                                 ///< true EE pose
   control::Pose ee_desired;                         ///< the reference pose at t
   long mujoco_warnings = 0;  ///< warnings MuJoCo counted in this run's mjData

@@ -36,7 +36,7 @@ class FaultMetrics : public MetricAccumulator {
  private:
   double t0_ = 0.0, t1_ = 0.0;
   double t_settled_ = 0.0;                 // max over faults of end + recovery_s
-  control::Vector9d bound_hi_, bound_lo_;  // |u_max|, |u_min|
+  control::VectorNd bound_hi_, bound_lo_;  // n_u: |u_max|, |u_min|
   double detect_s_, safe_s_, resume_s_;    // NaN until found
   double max_force_N_ = 0.0, max_ratio_ = 0.0;
   long nan_ticks_ = 0;
@@ -44,7 +44,7 @@ class FaultMetrics : public MetricAccumulator {
   long n_post_ = 0;
   bool has_previous_ = false;
   double t_previous_ = 0.0;
-  control::Vector9d q_previous_ = control::Vector9d::Zero();
+  control::VectorNd q_previous_ = control::VectorNd::Zero(control::kNumJoints);  // n_q
 };
 
 }  // namespace mm::scenario
