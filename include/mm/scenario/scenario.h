@@ -45,11 +45,17 @@ const std::vector<std::string>& HomeNames();
 /// listing HomeNames() for an unknown name.
 control::Vector6d HomeArm(std::string_view name);
 
-/// Where the robot starts.
+/// The robot and where it starts.
 struct RobotStart {
+  /// A folder of models/robots (mm/scenario/robot/robot_file.h): the controller's model and
+  /// the testbed's MJCF both come from its robot.yaml and URDF. "": the default, the UR10 on
+  /// the Ridgeback with its curated MJCF (models/ur10_ridgeback.xml).
+  std::string model;
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  ///< x (m), y (m), yaw (rad), world frame
-  control::Vector6d arm = HomeArm("standard");     ///< arm joint angles (rad)
-  /// The home `arm` came from, or "" when the file gave explicit angles.
+  /// The arm's joint angles (rad), one per arm joint of the robot (6 for the default).
+  control::VectorNd arm = HomeArm("standard");
+  /// The home `arm` came from (the robot file's homes, or HomeNames() for the default), or ""
+  /// when the file gave explicit angles.
   std::string arm_name = "standard";
 };
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "mm/control/kinematics.h"
+#include "mm/scenario/robot/robot_runtime.h"
 #include "mm/scenario/output/csv.h"
 #include "mm/scenario/metrics/contact_metrics.h"
 #include "mm/scenario/metrics/fault_metrics.h"
@@ -19,21 +20,33 @@ namespace mm::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-using control::Vector9d;
+using control::VectorNd;
 
-Vector9d StartQ(const Scenario& scenario) {
-  Vector9d q0;
-  q0 << scenario.robot.base, scenario.robot.arm;
+// The start of a robot of sizes `dims`: the base's pose (none for a fixed base), the arm's.
+VectorNd StartQ(const Scenario& scenario, const control::Dims& dims) {
+  VectorNd q0(dims.n_q());
+  q0.head(dims.n_q_base()) = scenario.robot.base.head(dims.n_q_base());
+  q0.tail(dims.n_arm) = scenario.robot.arm;
   return q0;
 }
 
 sim::World StartedWorld(const Scenario& scenario) {
   sim::World world = MakeWorld(scenario);
-  world.Reset(StartQ(scenario));
+  world.Reset(StartQ(scenario, world.dims()));
   return world;
 }
 
-control::Pose StartPose(const control::RobotModel& model, const Vector9d& q0) {
+// The controller's model: the default robot's URDF, or the robot file's (the same URDF its
+// generated MJCF comes from).
+control::RobotModel ScenarioModel(const Scenario& scenario) {
+  if (scenario.robot.model.empty()) {
+    return control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
+                                             control::RobotModel::kDefaultEeFrame);
+  }
+  return control::RobotModel::FromDescription(ControlDescription(LoadRobot(scenario.robot.model)));
+}
+
+control::Pose StartPose(const control::RobotModel& model, const VectorNd& q0) {
   control::KinematicsData kin;
   control::ComputeKinematics(model, q0, &kin);
   return kin.X_WE;
@@ -95,16 +108,16 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
     : scenario_(scenario),
       parts_(PartsOf(scenario_)),
       out_dir_(out_dir),
-      model_(control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
-                                               control::RobotModel::kDefaultEeFrame)),
+      model_(ScenarioModel(scenario_)),
       world_(StartedWorld(scenario_)),
       configs_(DeriveRunConfigs(scenario_)),
       scene_(scenario_.environment, world_),
       controller_(model_, configs_.controller),
-      trajectory_(scenario_.task.trajectory, StartPose(model_, StartQ(scenario_))),
+      trajectory_(scenario_.task.trajectory, StartPose(model_, StartQ(scenario_, model_.dims()))),
       dt_(configs_.world.control_period_s),
       num_ticks_(std::lround(scenario_.duration_s / dt_)),
-      base_estimator_(configs_.controller.watchdog) {
+      base_estimator_(configs_.controller.watchdog, model_.dims()),
+      last_u_(VectorNd::Zero(model_.n_u())) {
   if (parts_.human) human_.emplace(scenario_.human, world_, scenario_.seed);
   if (parts_.lidar) perception_.emplace(PerceptionOf(scenario_, configs_), world_);
   if (parts_.contacts()) contacts_.emplace(world_);

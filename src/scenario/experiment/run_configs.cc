@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
+#include "mm/scenario/robot/robot_runtime.h"
 #include "mm/scenario/run_parts.h"
 #include "mm/sim/scene.h"
 
@@ -15,7 +17,39 @@ double AtLeastSamples(double max_age_s, double rate_hz) {
   return std::max(max_age_s, 2.5 / rate_hz);
 }
 
-control::ControllerConfig DeriveController(const Scenario& s) {
+// A scenario setting of the default robot's 9 inputs (base vx, vy, wz; 6 arm joints) at
+// another robot's n_u: the base's inputs (a diff drive: vx's and wz's entries, vy's is unused),
+// the arm's 6 entries as they are for 6 joints, else their common value for each joint (the
+// loader checks that they are equal).
+control::VectorNd AtRobotSize(const Eigen::Vector3d& base, const control::Vector6d& arm,
+                              const control::Dims& d) {
+  control::VectorNd v(d.n_u());
+  if (d.base == control::BaseType::kOmni) v.head<3>() = base;
+  if (d.base == control::BaseType::kDiffDrive) v.head<2>() << base[0], base[2];
+  if (d.n_arm == 6) {
+    v.tail<6>() = arm;
+  } else {
+    v.tail(d.n_arm).setConstant(arm[0]);
+  }
+  return v;
+}
+
+// The robot-sized vectors of a robot other than the default: R and the bounds from the
+// scenario, the safe stop's brake at the robot file's acceleration limits (as the world's).
+void SizeForRobot(const Scenario& s, const sim::WorldRobot& robot, control::ControllerConfig* c) {
+  const control::Dims d = robot.dims();
+  const ControllerSettings& in = s.controller;
+  c->R_diag = AtRobotSize(in.R_diag.head<3>(), in.R_diag.tail<6>(), d);
+  c->bounds.u_max = AtRobotSize(in.bounds.base, in.bounds.arm, d);
+  c->bounds.u_min = control::Negated(c->bounds.u_max);
+  c->watchdog.brake_accel.resize(d.n_u());
+  for (int i = 0; i < d.n_u_base(); ++i) c->watchdog.brake_accel[i] = robot.base_accel_limit[i];
+  for (int j = 0; j < d.n_arm; ++j) {
+    c->watchdog.brake_accel[d.n_u_base() + j] = robot.arm_accel_limit[j];
+  }
+}
+
+control::ControllerConfig DeriveController(const Scenario& s, const sim::WorldRobot* robot) {
   const ControllerSettings& in = s.controller;
   control::ControllerConfig c;
   c.dt = ControlPeriodS(s);
@@ -55,12 +89,22 @@ control::ControllerConfig DeriveController(const Scenario& s) {
   // A noise-free sensor repeats its value legitimately: identical samples prove nothing.
   if (!s.noise.enabled) c.watchdog.freeze_samples = 0;
   c.watchdog.max_age_wrench_s = AtLeastSamples(c.watchdog.max_age_wrench_s, s.sim.ft_rate_hz);
+  if (robot) SizeForRobot(s, *robot, &c);
   return c;
 }
 
-sim::WorldConfig DeriveWorld(const Scenario& s) {
+sim::WorldConfig DeriveWorld(const Scenario& s, const RobotFile* robot) {
   sim::WorldConfig w;
   w.model_path = s.sim.model_path;
+  if (robot) {
+    // sim.model_path, when given, replaces the robot's MJCF (it must have the same names).
+    if (w.model_path.empty()) {
+      const RobotMjcfSource mjcf = MjcfSourceOf(*robot);
+      w.model_path = mjcf.path;
+      w.model_xml = mjcf.text;
+    }
+    w.robot = WorldRobotOf(*robot);
+  }
   w.scene_xml = s.sim.scene_xml + sim::SceneXml(s.environment);
   w.timestep_s = s.sim.timestep_s;
   w.control_period_s = ControlPeriodS(s);
@@ -76,8 +120,10 @@ sim::WorldConfig DeriveWorld(const Scenario& s) {
 
 RunConfigs DeriveRunConfigs(const Scenario& scenario) {
   RunConfigs c;
-  c.controller = DeriveController(scenario);
-  c.world = DeriveWorld(scenario);
+  std::optional<RobotFile> robot;
+  if (!scenario.robot.model.empty()) robot.emplace(LoadRobot(scenario.robot.model));
+  c.world = DeriveWorld(scenario, robot ? &*robot : nullptr);
+  c.controller = DeriveController(scenario, robot ? &c.world.robot : nullptr);
   c.lidar.rate_hz = scenario.lidar.sensor.rate_hz;
   c.lidar.noise_std_m = scenario.lidar.sensor.noise_std_m;
   c.lidar.range_max_m = scenario.lidar.sensor.range_max_m;

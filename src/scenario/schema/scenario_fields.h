@@ -33,8 +33,13 @@ RuleError ScheduleTimesIncrease(const std::vector<WrenchStep>& schedule);
 template <class A>
 void RobotFields(A& a, RobotStart& r) {
   // 10 km is far beyond any scene; at 1e12 m MuJoCo found the inertia singular.
+  a.String("model", &r.model,
+           "a robot of models/robots (mmsim robots lists them); \"\": the UR10 on the Ridgeback "
+           "with its curated MJCF");
   a.template Vector<3>("base", &r.base, {Between(-1e4, 1e4), "m, m, rad", "x, y, yaw of the base"});
-  a.Arm("arm", &r, "a home name or six joint angles (rad, DH convention)");
+  a.Arm("arm", &r,
+        "a home name of the robot or one joint angle per arm joint (rad; the default robot: "
+        "six, DH convention)");
 }
 
 // The sections of mm::control's configs: each config declares its own keys next to its struct

@@ -104,32 +104,6 @@ void Loader::Path(const char* key, std::string* out, const char*) {
   *out = file;
 }
 
-void Loader::Arm(const char* key, RobotStart* robot, const char*) {
-  if (!Mine(key)) return;
-  const YAML::Node& v = Value();
-  const std::string path = Here();
-  if (v.IsSequence()) {
-    robot->arm = r_.Vector<6>(v, path, kAny);
-    robot->arm_name.clear();
-    return;
-  }
-  const Keys names(HomeNames().begin(), HomeNames().end());
-  if (v.IsScalar()) {
-    for (const std::string& home : HomeNames()) {
-      if (v.Scalar() != home) continue;
-      robot->arm_name = home;
-      robot->arm = HomeArm(home);
-      return;
-    }
-  }
-  std::string msg = "expected a home name or a list of 6 joint angles (rad), found " + Describe(v);
-  if (v.IsScalar()) {
-    const std::string hint = Suggest(v.Scalar(), names);
-    if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
-  }
-  r_.Fail(v, path, msg + " [valid: " + Join(names) + "]");
-}
-
 void Loader::CheckList(const YAML::Node& n, const std::string& path, const ListSpec& spec) const {
   if (!n.IsSequence()) r_.Expected(n, path, spec.expected);
   r_.CheckListLength(n, path, spec.max_items, spec.item_what, kListWhy);
@@ -152,7 +126,9 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name) {
   Scenario s;
   s.source = r_.source();
   s.name = default_name;
+  PeekRobot(root);
   ReadMap(root, "", [&](auto& a) { ScenarioFields(a, s); });
+  CheckRobotSizedKeys(s);
   CheckName(s, root.IsMap() && root["name"]);
   RunValidators(s, root);
   CheckArm(s);
@@ -199,26 +175,6 @@ void Loader::RunValidators(const Scenario& s, const YAML::Node& root) const {
               [&] { sim::ValidateWorldConfig(run.world); });
   r_.Validate("human", [&] { sim::ValidateHumanConfig(s.human); });
   r_.Validate("lidar", [&] { control::Validate(s.lidar.extraction); });
-}
-
-// The start must be inside the controller's position limits: the joint dampers assume it,
-// and a start outside them is a typo (degrees for radians, a sign) far more often than intent.
-void Loader::CheckArm(const Scenario& s) const {
-  const control::JointLimitDamperConfig& lim = s.controller.joint_limits;
-  for (int j = 0; j < 6; ++j) {
-    const double q = s.robot.arm[j];
-    if (q >= lim.q_min[j] && q <= lim.q_max[j]) continue;
-    std::ostringstream msg;
-    msg << "expected " << control::InputName(3 + j) << " within the controller's position limits ["
-        << FormatNumber(lim.q_min[j]) << ", " << FormatNumber(lim.q_max[j]) << "] rad, found "
-        << FormatNumber(q);
-    if (!s.robot.arm_name.empty()) {
-      msg << " (home '" << s.robot.arm_name << "')";
-      r_.FailAt(r_.KeyMark("robot.arm"), "robot.arm", msg.str());
-    }
-    const std::string path = IndexPath("robot.arm", j);
-    r_.FailAt(r_.KeyMark(path), path, msg.str());
-  }
 }
 
 Scenario LoadFromText(const std::string& yaml, const std::string& source,

@@ -17,6 +17,7 @@
 
 #include "scenario/schema/field_spec.h"
 #include "scenario/schema/key_collector.h"
+#include "mm/scenario/robot/robot_file.h"
 #include "mm/scenario/scenario.h"
 #include "scenario/schema/scenario_loader_limits.h"
 #include "scenario/schema/scenario_overrides.h"
@@ -149,11 +150,18 @@ class Loader {
   void CheckList(const YAML::Node& n, const std::string& path, const ListSpec& spec) const;
   void RequireAll(const YAML::Node& item, const std::string& path, const Keys& keys) const;
   void CheckName(const Scenario& s, bool name_given) const;
+  // The robot section (scenario_robot_checks.cc): the robot the file names is loaded before
+  // its keys are read, as robot.arm's size and homes are the robot's.
+  void PeekRobot(const YAML::Node& root);
+  void ReadArmList(const YAML::Node& v, const std::string& path, RobotStart* robot);
   void CheckArm(const Scenario& s) const;
+  void CheckArmInUrdf(const Scenario& s) const;
+  void CheckRobotSizedKeys(const Scenario& s) const;
   void RunValidators(const Scenario& s, const YAML::Node& root) const;
 
   YamlReader r_;
   std::filesystem::path base_dir_;
+  std::optional<RobotFile> robot_;  // robot.model's file; none: the default robot
   Frame frame_;
 };
 

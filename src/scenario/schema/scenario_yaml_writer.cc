@@ -46,9 +46,12 @@ class YamlWriter {
   }
   void Arm(const char* k, RobotStart* r, const char*) {
     const std::vector<std::string>& homes = HomeNames();
-    const bool named = std::find(homes.begin(), homes.end(), r->arm_name) != homes.end() &&
-                       HomeArm(r->arm_name) == r->arm;
-    Put(k, named ? r->arm_name : FormatList<6>(r->arm));
+    // Another robot's home is written as its angles: the effective file repeats the run
+    // exactly without the robot file's homes.
+    const bool named = r->model.empty() &&
+                       std::find(homes.begin(), homes.end(), r->arm_name) != homes.end() &&
+                       r->arm.size() == 6 && HomeArm(r->arm_name) == r->arm;
+    Put(k, named ? r->arm_name : FormatDynamicList(r->arm));
   }
   template <typename F>
   void Section(const char* k, const char*, F fields) {

@@ -107,11 +107,10 @@ class SchemaWriter {
     Add(k, Described(VectorSchema<N>(s), WithUnit(s.doc, s.unit)));
   }
   void Arm(const char* k, RobotStart*, const char* doc) {
-    Json homes = Json::Array();
-    for (const std::string& h : HomeNames()) homes.Push(Json::String(h));
+    // A robot file's homes are checked when the scenario is loaded (any name here).
     Json any = Json::Array()
-                   .Push(Json::Object().Set("type", Json::String("string")).Set("enum", homes))
-                   .Push(ListOf(NumberSchema(kAny), 6, 6));
+                   .Push(Json::Object().Set("type", Json::String("string")))
+                   .Push(ListOf(NumberSchema(kAny), 6, control::kMaxDofs - 3));
     Add(k, Described(Json::Object().Set("anyOf", std::move(any)), doc));
   }
   template <typename F>

@@ -79,7 +79,9 @@ class DocWriter {
   void Arm(const char* k, RobotStart* r, const char* doc) {
     std::string homes;
     for (const std::string& h : HomeNames()) homes += (homes.empty() ? "" : ", ") + Code(h);
-    Put(k, "name or list of 6 numbers", homes + ", or angles within the joint limits",
+    Put(k, "name or list of numbers",
+        homes + " (the default robot; another robot: its file's homes), or one angle per arm "
+                "joint within the joint limits",
         Code(r->arm_name), doc);
   }
   template <typename F>

@@ -34,6 +34,17 @@ std::string FormatList(const Eigen::Matrix<double, N, 1>& v) {
   return out + "]";
 }
 
+// A list of any length (a robot's arm joints).
+template <class V>
+std::string FormatDynamicList(const V& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) out += ", ";
+    out += FormatNumber(v[i]);
+  }
+  return out + "]";
+}
+
 // `s` as a double-quoted YAML string.
 std::string Quote(const std::string& s);
 

@@ -1,0 +1,32 @@
+// A robot file as a run uses it: the controller's model and the testbed's world come from the
+// same robot.yaml and URDF (the MJCF is generated from them, mm/sim/mjcf_robot.h, unless the
+// robot has a curated one).
+#pragma once
+
+#include <string>
+
+#include "mm/control/robot_model.h"
+#include "mm/scenario/robot/robot_file.h"
+#include "mm/sim/config.h"
+
+namespace mm::scenario {
+
+/// mm::control's base type of a robot file's base.
+control::BaseType ControlBaseType(sim::BaseType base);
+
+/// The controller's model: the robot's base type, its URDF and EE frame.
+control::RobotDescription ControlDescription(const RobotFile& robot);
+
+/// The world's view of the robot: the joint and site names of its (generated or curated) MJCF
+/// and the robot file's acceleration limits.
+sim::WorldRobot WorldRobotOf(const RobotFile& robot);
+
+/// The MJCF the world loads for `robot`: the curated file (`text` left empty) or the generated
+/// text, named by a virtual file in the robot's folder.
+struct RobotMjcfSource {
+  std::string path;
+  std::string text;  ///< "": read `path`
+};
+RobotMjcfSource MjcfSourceOf(const RobotFile& robot);
+
+}  // namespace mm::scenario

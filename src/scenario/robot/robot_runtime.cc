@@ -1,0 +1,48 @@
+#include "mm/scenario/robot/robot_runtime.h"
+
+#include <filesystem>
+
+namespace mm::scenario {
+
+control::BaseType ControlBaseType(sim::BaseType base) {
+  switch (base) {
+    case sim::BaseType::kOmni:
+      return control::BaseType::kOmni;
+    case sim::BaseType::kDiffDrive:
+      return control::BaseType::kDiffDrive;
+    case sim::BaseType::kFixed:
+      return control::BaseType::kFixed;
+  }
+  return control::BaseType::kOmni;
+}
+
+control::RobotDescription ControlDescription(const RobotFile& robot) {
+  control::RobotDescription d;
+  d.base = ControlBaseType(robot.spec.base.type);
+  d.urdf_path = robot.spec.arm.urdf;
+  d.ee_frame = robot.spec.tool.ee_frame;
+  return d;
+}
+
+sim::WorldRobot WorldRobotOf(const RobotFile& robot) {
+  const sim::RobotSpec& s = robot.spec;
+  sim::WorldRobot w;
+  w.base = ControlBaseType(s.base.type);
+  w.arm_joints.clear();
+  for (int k : robot.arm_joints) w.arm_joints.push_back(robot.urdf.joints[k].name);
+  w.ee_site = s.tool.ee_frame;
+  w.ft_site = s.ft_sensor.frame;
+  w.lidar_site = s.lidar.frame;
+  w.base_accel_limit = s.base.acceleration_limit;
+  const std::vector<double>& arm = s.arm.acceleration_limit;
+  w.arm_accel_limit = arm.size() == 1 ? std::vector<double>(robot.n_arm(), arm[0]) : arm;
+  return w;
+}
+
+RobotMjcfSource MjcfSourceOf(const RobotFile& robot) {
+  if (!robot.spec.curated_mjcf.empty()) return {robot.spec.curated_mjcf, ""};
+  const std::filesystem::path folder = std::filesystem::path(robot.spec.source).parent_path();
+  return {(folder / (robot.spec.name + ".generated.xml")).string(), GeneratedMjcf(robot)};
+}
+
+}  // namespace mm::scenario
