@@ -1,0 +1,11 @@
+# Table I (Section IV-B), Figure 8, full pose, on the Franka Panda (7 DOF) on the Ridgeback:
+# the paper's file (scenarios/paper/table1/figure8_pose.yaml) with robot.model set. Q = 100,
+# Kp = I6, R = I, 30 s.
+description: "Table I on panda_ridgeback: Figure 8, full pose"
+robot: {model: panda_ridgeback, base: [0, 0, 0], arm: standard}
+controller:
+  Q: 100
+task:
+  trajectory: {type: figure8}
+# Free motion: a 4 ms physics step, as the paper's Table I files (scenarios/paper/table1/).
+sim: {timestep_s: 0.004}

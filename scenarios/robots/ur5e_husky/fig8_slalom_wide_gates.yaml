@@ -1,0 +1,28 @@
+# Fig. 8 variant with passable gates (scenarios/paper/fig8_slalom_wide_gates.yaml says why the
+# posts are at |y| = 0.6 m) on the UR5e on a Husky-class differential-drive base: the same
+# course, base radius and dampers.
+#
+# Measured: the differential-drive base does not pass. It drives to x = -1.38 m, 0.11 m from
+# the first post (d_s = 0.1 m kept: no contact), and holds there for the rest of the run: the
+# dampers (8) forbid the forward motion that brings its chassis nearer the post, and unlike
+# the omnidirectional base it cannot step sideways round it (a reactive controller has no plan
+# to back off and turn). The path error grows to 2 m RMS as the reference runs on.
+description: "Fig. 8 wide gates on ur5e_husky"
+duration_s: 17
+robot:
+  model: ur5e_husky
+  base: [-2, 0, 0]
+  arm: standard
+controller:
+  Q: [10, 10, 10, 0, 0, 0]
+  Kp: 1
+  obstacles: {enabled: true, influence_m: 1, safety_m: 0.1, xi_mps: 1, base_radius_m: 0.5}
+task:
+  trajectory: {type: line, duration_s: 15, line: {offset_m: [4, 0, 0], segments: 1}}
+environment:
+  obstacles:
+    - {position_m: [-1, -0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [0, 0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [1, -0.6], radius_m: 0.1, height_m: 1}
+    - {position_m: [2, 0.6], radius_m: 0.1, height_m: 1}
+lidar: {method: clusters, inflation_m: 0.01}
