@@ -332,6 +332,10 @@ if(MMSIM_BUILD_TESTS)
   add_test(NAME tools.fault_report
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_report_test.py)
   set_tests_properties(tools.fault_report PROPERTIES LABELS unit TIMEOUT 60)
+  # The report's Every robot section (tools/robot_report.py) on hand-written runs.
+  add_test(NAME tools.robot_report
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/robot_report_test.py)
+  set_tests_properties(tools.robot_report PROPERTIES LABELS unit TIMEOUT 60)
   # The before/after comparer of every shipped scenario's CSVs (tools/compare_outputs.py).
   add_test(NAME tools.compare_outputs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_outputs_test.py)

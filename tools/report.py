@@ -15,7 +15,8 @@ fig10/objective_w1.yaml); otherwise the section says it is not reproduced yet. W
 --readme-figures DIR the slalom plot and a frame of the pushing video are copied to DIR (the
 README's figures; each must stay under 300 KB). When runs.csv has fault runs (group `faults`:
 each fault scenario and its fault-free twin), a section "Faults" follows the figures
-(tools/fault_report.py).
+(tools/fault_report.py); with robot runs (group `robots`: scenarios/robots/), a section "Every
+robot" (tools/robot_report.py).
 
 The tables need only the standard library; plots need python3-matplotlib/-numpy/-yaml (use
 Debian's /usr/bin/python3), and are skipped with a note when they are missing.
@@ -33,6 +34,7 @@ import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fault_report  # noqa: E402  (the Faults section)
+import robot_report  # noqa: E402  (the Every robot section)
 import mmsim_results  # noqa: E402  (readers of runs.csv and metrics.csv)
 import paper_tables  # noqa: E402  (the paper's Table I and II numbers)
 
@@ -442,6 +444,7 @@ class Report:
         self.table2()
         self.figures()
         fault_report.section(self, metric_value_or_dash)
+        robot_report.section(self, metric_value_or_dash)
         self.contacts()
         self.video_list()
         self.failures()

@@ -228,6 +228,16 @@ std::string FaultsDir(const ReproduceArgs& args, const std::string& scen_dir) {
   return "";
 }
 
+// The robots' plan beside the scenarios folder (scenarios/robots beside scenarios/paper: the
+// paper's experiments on every shipped robot), or "" when there is none.
+std::string RobotsDir(const std::string& scen_dir) {
+  fs::path scen = fs::absolute(scen_dir).lexically_normal();
+  if (!scen.has_filename()) scen = scen.parent_path();
+  const fs::path sibling = scen.parent_path() / "robots";
+  std::error_code ec;
+  return fs::is_regular_file(sibling / kPlanFileName, ec) ? sibling.string() : "";
+}
+
 // The runs of the plan of `dir` (its reproduce.yaml over its scenario files) into `batch`.
 void AddPlanRuns(const std::string& dir, const ReproduceArgs& args, Batch* batch) {
   const std::vector<std::string> files = FindScenarioFiles(dir, /*recursive=*/true);
@@ -249,6 +259,8 @@ int ReproduceCommand(const ReproduceArgs& args, const VideoOptions& video_option
   AddPlanRuns(scen_dir, args, &batch);
   const std::string faults_dir = FaultsDir(args, scen_dir);
   if (!faults_dir.empty()) AddPlanRuns(faults_dir, args, &batch);
+  const std::string robots_dir = RobotsDir(scen_dir);
+  if (!robots_dir.empty()) AddPlanRuns(robots_dir, args, &batch);
 
   if (args.video) CheckCameraOfFirstScenario(video_options.camera, batch.jobs);
   CheckBatchSpace("reproduce", batch.jobs, video_options, args.out_dir);

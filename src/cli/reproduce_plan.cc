@@ -20,7 +20,7 @@ const std::vector<std::string> kTopKeys = {"runs"};
 const std::vector<std::string> kEntryKeys = {"files", "group", "seeds",          "out",
                                              "video", "grid",  "fault_free_twin"};
 const std::vector<std::string> kEntryRequired = {"files", "group", "seeds", "out"};
-const std::vector<std::string> kGroups = {"table", "figure", "faults"};
+const std::vector<std::string> kGroups = {"table", "figure", "faults", "robots"};
 const std::vector<std::string> kBools = {"true", "false"};
 const std::vector<std::string> kSeeds = {"command_line", "scenario"};
 const std::vector<std::string> kVideos = {"all", "first_seed", "none"};

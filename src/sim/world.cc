@@ -576,6 +576,7 @@ void World::Step() {
     const bool sample_ft = t0 >= ft_next_sample_ * ft_period - 1e-9;
     if (sample_ft) std::copy(d->qvel, d->qvel + m->nv, qvel_scratch_.begin());
     mj_step2(m, d);  // integrate to t0 + h
+    if (dims_.base == BaseType::kDiffDrive) HoldWheelsSideways();
     if (sample_ft) {
       SetIntegratedAcceleration(m, d, qvel_scratch_.data(), h);
       ComputeFtSensors();
@@ -588,6 +589,27 @@ void World::Step() {
   d->time = tick_ * config_.control_period_s;
   mj_kinematics(m, d);
   mj_comPos(m, d);
+}
+
+// The servo's reference never moves a differential-drive base sideways (B(q) has no sideways
+// column), but its x-y feedback corrects errors in any direction and the arm's reactions push
+// the base: left alone it slid at up to 1.3e-5 m/s on a figure 8. Real wheels do not slip
+// sideways: their no-slip constraint's impulse removes the base's sideways velocity, which this
+// applies after each physics step (MuJoCo 2.2 has no nonholonomic constraint), and the servo's
+// target drops the sideways offset the wheels will not let it reach.
+void World::HoldWheelsSideways() {
+  mjData* d = data_.get();
+  const double yaw = d->qpos[qpos_adr_[2]];
+  const double c = std::cos(yaw), s = std::sin(yaw);  // sideways axis n = (-s, c)
+  double& vx = d->qvel[dof_adr_[0]];
+  double& vy = d->qvel[dof_adr_[1]];
+  const double v_side = -s * vx + c * vy;
+  vx += s * v_side;
+  vy -= c * v_side;
+  const double e_side = -s * (q_target_[0] - d->qpos[qpos_adr_[0]]) +
+                        c * (q_target_[1] - d->qpos[qpos_adr_[1]]);
+  q_target_[0] += s * e_side;
+  q_target_[1] -= c * e_side;
 }
 
 void World::ComputeFtSensors() {

@@ -326,7 +326,7 @@ void ScenarioFields(A& a, Scenario& s) {
   a.String("description", &s.description, "free text");
   a.Number("duration_s", &s.duration_s, {kPositive, "s", "simulated time", kRunDuration});
   a.Seed("seed", &s.seed, "noise seed of the world, the lidar and the human");
-  a.Section("robot", "where the robot starts", [&](auto& r) { RobotFields(r, s.robot); });
+  a.Section("robot", "the robot and where it starts", [&](auto& r) { RobotFields(r, s.robot); });
   a.Section("controller", "the whole-body controller",
             [&](auto& c) { ControllerFields(c, s.controller); });
   a.Section("task", "what the end effector does", [&](auto& t) { TaskFields(t, s.task); });

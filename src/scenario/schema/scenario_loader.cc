@@ -128,6 +128,7 @@ Scenario Loader::Load(const YAML::Node& root, const std::string& default_name) {
   s.name = default_name;
   PeekRobot(root);
   ReadMap(root, "", [&](auto& a) { ScenarioFields(a, s); });
+  DefaultArm(&s.robot);
   CheckRobotSizedKeys(s);
   CheckName(s, root.IsMap() && root["name"]);
   RunValidators(s, root);

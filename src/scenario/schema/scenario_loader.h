@@ -153,6 +153,7 @@ class Loader {
   // The robot section (scenario_robot_checks.cc): the robot the file names is loaded before
   // its keys are read, as robot.arm's size and homes are the robot's.
   void PeekRobot(const YAML::Node& root);
+  void DefaultArm(RobotStart* robot) const;
   void ReadArmList(const YAML::Node& v, const std::string& path, RobotStart* robot);
   void CheckArm(const Scenario& s) const;
   void CheckArmInUrdf(const Scenario& s) const;
@@ -162,6 +163,7 @@ class Loader {
   YamlReader r_;
   std::filesystem::path base_dir_;
   std::optional<RobotFile> robot_;  // robot.model's file; none: the default robot
+  bool arm_given_ = false;          // robot.arm is in the file (or an override)
   Frame frame_;
 };
 

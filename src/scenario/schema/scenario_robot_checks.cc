@@ -14,6 +14,7 @@ void Loader::PeekRobot(const YAML::Node& root) {
   if (!root.IsMap()) return;
   const YAML::Node robot = root["robot"];
   if (!robot || !robot.IsMap()) return;  // the section's reader reports the wrong type
+  arm_given_ = static_cast<bool>(robot["arm"]);
   const YAML::Node model = robot["model"];
   if (!model || !model.IsScalar() || model.Scalar().empty()) return;
   const std::string name = model.Scalar();
@@ -26,6 +27,22 @@ void Loader::PeekRobot(const YAML::Node& root) {
     r_.Fail(model, "robot.model", msg + " [valid: " + Join(valid) + "]");
   }
   robot_.emplace(LoadRobot(name));  // a bad robot file: its own file, line and key
+}
+
+// A robot named without robot.arm starts at its `standard` home, else at its first.
+void Loader::DefaultArm(RobotStart* robot) const {
+  if (!robot_ || arm_given_) return;
+  const std::vector<sim::ArmHome>& homes = robot_->spec.homes;
+  if (homes.empty()) {
+    r_.FailAt(r_.KeyMark("robot.model"), "robot.model",
+              "expected robot.arm: " + robot_->spec.name + " has no homes to start at");
+  }
+  const auto standard = std::find_if(homes.begin(), homes.end(),
+                                     [](const sim::ArmHome& h) { return h.name == "standard"; });
+  const sim::ArmHome& home = standard != homes.end() ? *standard : homes.front();
+  robot->arm_name = home.name;
+  robot->arm = Eigen::Map<const Eigen::VectorXd>(home.q.data(),
+                                                 static_cast<Eigen::Index>(home.q.size()));
 }
 
 void Loader::ReadArmList(const YAML::Node& v, const std::string& path, RobotStart* robot) {
