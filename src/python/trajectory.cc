@@ -5,6 +5,7 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/robot_model.h"
 #include "mm/control/trajectory.h"
+#include "mm/scenario/robot/robot_runtime.h"
 #include "mm/scenario/scenario.h"
 
 namespace mm::python {
@@ -13,12 +14,9 @@ namespace {
 using control::Trajectory;
 
 Trajectory FromScenario(const scenario::Scenario& s) {
-  const control::RobotModel model = control::RobotModel::FromUrdfFile(
-      control::RobotModel::DefaultUrdfPath(), control::RobotModel::kDefaultEeFrame);
-  control::Vector9d q0;
-  q0 << s.robot.base, s.robot.arm;
+  const control::RobotModel model = scenario::ScenarioRobotModel(s);
   control::KinematicsData kin;
-  control::ComputeKinematics(model, q0, &kin);
+  control::ComputeKinematics(model, scenario::StartConfiguration(s, model.dims()), &kin);
   return Trajectory(s.task.trajectory, kin.X_WE);
 }
 

@@ -18,6 +18,7 @@
 #include "mm/control/kinematics.h"
 #include "mm/control/trajectory.h"
 #include "mm/scenario/experiment/run_configs.h"
+#include "mm/scenario/robot/robot_runtime.h"
 #include "ros/controller_inputs.h"
 #include "ros/controller_status.h"
 #include "ros/messages.h"
@@ -30,13 +31,11 @@ namespace {
 constexpr const char* kNode = "mmsim ros controller";
 constexpr uint32_t kQueueSize = 10000;
 
-control::Vector9d StartQ(const scenario::Scenario& s) {
-  control::Vector9d q0;
-  q0 << s.robot.base, s.robot.arm;
-  return q0;
+control::VectorNd StartQ(const scenario::Scenario& s, const control::RobotModel& model) {
+  return scenario::StartConfiguration(s, model.dims());
 }
 
-control::Pose StartPose(const control::RobotModel& model, const control::Vector9d& q0) {
+control::Pose StartPose(const control::RobotModel& model, const control::VectorNd& q0) {
   control::KinematicsData kin;
   control::ComputeKinematics(model, q0, &kin);
   return kin.X_WE;
@@ -76,10 +75,9 @@ struct Node {
   explicit Node(const scenario::Scenario& s)
       : scenario(s),
         configs(scenario::DeriveRunConfigs(s)),
-        model(control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
-                                                control::RobotModel::kDefaultEeFrame)),
+        model(scenario::ScenarioRobotModel(s)),
         controller(model, configs.controller),
-        trajectory(s.task.trajectory, StartPose(model, StartQ(s))),
+        trajectory(s.task.trajectory, StartPose(model, StartQ(s, model))),
         solids(Solids(s)) {
     CheckSupported(s, configs);
     nh.setCallbackQueue(&queue);

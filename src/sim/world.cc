@@ -449,8 +449,12 @@ void World::Reset(const VectorNd& q0) {
   ft_noise_.Seed(config_.seed, 2);
   ft_bias_noise_.Seed(config_.seed, 3);
 
-  // FT zeroing, as on the real robot: the sensor has an unknown constant bias; at rest, the mean
-  // of kBiasSamples readings (weight + bias + noise) is subtracted from every later reading.
+  ZeroFt();
+}
+
+// FT zeroing, as on the real robot: the sensor has an unknown constant bias; at rest, the mean
+// of kBiasSamples readings (weight + bias + noise) is subtracted from every later reading.
+void World::ZeroFt() {
   const NoiseConfig& z = config_.noise;
   ft_zero_ = RawFtReading();
   ft_bias_.setZero();
@@ -469,6 +473,9 @@ void World::Reset(const VectorNd& q0) {
   ft_next_sample_ = 0;
   SampleFt(0.0);
 }
+
+// The base's yaw for B(q); a fixed base has none (its map ignores the rotation).
+double World::BaseYaw() const { return dims_.n_q_base() == 3 ? data_->qpos[qpos_adr_[2]] : 0.0; }
 
 void World::SetCommand(const VectorNd& u) {
   for (int i = 0; i < dims_.n_u(); ++i) {
@@ -516,8 +523,6 @@ void World::Step() {
   pending_latency_[tick_ % kCommandRing] = latency_;
   const int n_q = dims_.n_q(), n_u = dims_.n_u();
   const VectorNd u = ArrivedCommand(pending_, pending_latency_, tick_, n_u);
-  // The base's yaw for B(q); a fixed base has none (its map ignores the rotation).
-  const int yaw = dims_.n_q_base() == 3 ? qpos_adr_[2] : -1;
 
   const double h = m->opt.timestep;
   const double ft_period = 1.0 / config_.ft_rate_hz;
@@ -534,8 +539,8 @@ void World::Step() {
     // qdot_ref(t0 + h) = B(yaw) v, (1), with the yaw the base really has, and the reference
     // acceleration that takes qdot_ref(t0) there in this step. A diff-drive base's B has no
     // sideways column: its reference never slides sideways, and the stiff servo holds it there.
-    const VectorNd qdot_next = control::ApplyInputMap(
-        dims_.base, control::PlanarRotation(yaw >= 0 ? d->qpos[yaw] : 0.0), v_follow_);
+    const VectorNd qdot_next =
+        control::ApplyInputMap(dims_.base, control::PlanarRotation(BaseYaw()), v_follow_);
     const VectorNd qddot_ref = (qdot_next - qdot_ref_) / h;
 
     // Inertial feed-forward M(q) qddot_ref (robot dofs only; the passive foam and any free

@@ -188,7 +188,9 @@ class World {
   void ResolveJoints(const std::string& source, std::vector<std::string>* missing);
   void ResolveSensors(const std::string& source, std::vector<std::string>* missing);
   void SetAccelerationLimits();
-  void HoldWheelsSideways();  // a diff-drive base's no-slip wheels, after each physics step
+  void HoldWheelsSideways();
+  void ZeroFt();           // the FT sensor's bias estimated at rest (Reset)
+  double BaseYaw() const;  // rad, 0 for a fixed base  // a diff-drive base's no-slip wheels, after each physics step
 
   // The robot's sizes, and its state in fixed-capacity vectors (control::VectorNd: no heap,
   // so Step, Measure and SetCommand allocate nothing for any robot). Joint-space vectors have

@@ -22,28 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 using control::VectorNd;
 
-// The start of a robot of sizes `dims`: the base's pose (none for a fixed base), the arm's.
-VectorNd StartQ(const Scenario& scenario, const control::Dims& dims) {
-  VectorNd q0(dims.n_q());
-  q0.head(dims.n_q_base()) = scenario.robot.base.head(dims.n_q_base());
-  q0.tail(dims.n_arm) = scenario.robot.arm;
-  return q0;
-}
-
 sim::World StartedWorld(const Scenario& scenario) {
   sim::World world = MakeWorld(scenario);
-  world.Reset(StartQ(scenario, world.dims()));
+  world.Reset(StartConfiguration(scenario, world.dims()));
   return world;
-}
-
-// The controller's model: the default robot's URDF, or the robot file's (the same URDF its
-// generated MJCF comes from).
-control::RobotModel ScenarioModel(const Scenario& scenario) {
-  if (scenario.robot.model.empty()) {
-    return control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
-                                             control::RobotModel::kDefaultEeFrame);
-  }
-  return control::RobotModel::FromDescription(ControlDescription(LoadRobot(scenario.robot.model)));
 }
 
 control::Pose StartPose(const control::RobotModel& model, const VectorNd& q0) {
@@ -108,12 +90,12 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
     : scenario_(scenario),
       parts_(PartsOf(scenario_)),
       out_dir_(out_dir),
-      model_(ScenarioModel(scenario_)),
+      model_(ScenarioRobotModel(scenario_)),
       world_(StartedWorld(scenario_)),
       configs_(DeriveRunConfigs(scenario_)),
       scene_(scenario_.environment, world_),
       controller_(model_, configs_.controller),
-      trajectory_(scenario_.task.trajectory, StartPose(model_, StartQ(scenario_, model_.dims()))),
+      trajectory_(scenario_.task.trajectory, StartPose(model_, StartConfiguration(scenario_, model_.dims()))),
       dt_(configs_.world.control_period_s),
       num_ticks_(std::lround(scenario_.duration_s / dt_)),
       base_estimator_(configs_.controller.watchdog, model_.dims()),

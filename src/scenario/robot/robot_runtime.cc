@@ -1,6 +1,8 @@
 #include "mm/scenario/robot/robot_runtime.h"
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 namespace mm::scenario {
 
@@ -43,6 +45,27 @@ RobotMjcfSource MjcfSourceOf(const RobotFile& robot) {
   if (!robot.spec.curated_mjcf.empty()) return {robot.spec.curated_mjcf, ""};
   const std::filesystem::path folder = std::filesystem::path(robot.spec.source).parent_path();
   return {(folder / (robot.spec.name + ".generated.xml")).string(), GeneratedMjcf(robot)};
+}
+
+control::RobotModel ScenarioRobotModel(const Scenario& scenario) {
+  if (scenario.robot.model.empty()) {
+    return control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
+                                             control::RobotModel::kDefaultEeFrame);
+  }
+  return control::RobotModel::FromDescription(ControlDescription(LoadRobot(scenario.robot.model)));
+}
+
+control::VectorNd StartConfiguration(const Scenario& scenario, const control::Dims& dims) {
+  if (scenario.robot.arm.size() != dims.n_arm) {
+    throw std::invalid_argument("the scenario's robot.arm has " +
+                                std::to_string(scenario.robot.arm.size()) +
+                                " angles; the robot has " + std::to_string(dims.n_arm) +
+                                " arm joints");
+  }
+  control::VectorNd q0(dims.n_q());
+  q0.head(dims.n_q_base()) = scenario.robot.base.head(dims.n_q_base());
+  q0.tail(dims.n_arm) = scenario.robot.arm;
+  return q0;
 }
 
 }  // namespace mm::scenario

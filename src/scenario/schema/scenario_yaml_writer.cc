@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mm/scenario/robot/robot_file.h"
 #include "mm/scenario/scenario.h"
 #include "scenario/schema/scenario_fields.h"
 #include "scenario/schema/yaml_text.h"
@@ -14,6 +15,22 @@
 namespace mm::scenario {
 namespace detail {
 namespace {
+
+// Whether the start's arm is the home it is named after, exactly: the default robot's homes,
+// or those of the robot file robot.model names.
+bool IsNamedHome(const RobotStart& r, const std::vector<std::string>& default_homes) {
+  if (r.arm_name.empty()) return false;
+  if (r.model.empty()) {
+    return std::find(default_homes.begin(), default_homes.end(), r.arm_name) !=
+               default_homes.end() &&
+           r.arm.size() == 6 && HomeArm(r.arm_name) == r.arm;
+  }
+  for (const sim::ArmHome& h : LoadRobot(r.model).spec.homes) {
+    if (h.name != r.arm_name || h.q.size() != static_cast<std::size_t>(r.arm.size())) continue;
+    return std::equal(h.q.begin(), h.q.end(), r.arm.data());
+  }
+  return false;
+}
 
 class YamlWriter {
  public:
@@ -46,12 +63,7 @@ class YamlWriter {
   }
   void Arm(const char* k, RobotStart* r, const char*) {
     const std::vector<std::string>& homes = HomeNames();
-    // Another robot's home is written as its angles: the effective file repeats the run
-    // exactly without the robot file's homes.
-    const bool named = r->model.empty() &&
-                       std::find(homes.begin(), homes.end(), r->arm_name) != homes.end() &&
-                       r->arm.size() == 6 && HomeArm(r->arm_name) == r->arm;
-    Put(k, named ? r->arm_name : FormatDynamicList(r->arm));
+    Put(k, IsNamedHome(*r, homes) ? r->arm_name : FormatDynamicList(r->arm));
   }
   template <typename F>
   void Section(const char* k, const char*, F fields) {

@@ -28,6 +28,7 @@ void ExpectSame(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.description, b.description);
   EXPECT_EQ(a.duration_s, b.duration_s);
   EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.robot.model, b.robot.model);
   EXPECT_EQ(a.robot.base, b.robot.base);
   EXPECT_EQ(a.robot.arm, b.robot.arm);
   EXPECT_EQ(a.robot.arm_name, b.robot.arm_name);

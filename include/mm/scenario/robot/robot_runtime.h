@@ -7,6 +7,7 @@
 
 #include "mm/control/robot_model.h"
 #include "mm/scenario/robot/robot_file.h"
+#include "mm/scenario/scenario.h"
 #include "mm/sim/config.h"
 
 namespace mm::scenario {
@@ -28,5 +29,12 @@ struct RobotMjcfSource {
   std::string text;  ///< "": read `path`
 };
 RobotMjcfSource MjcfSourceOf(const RobotFile& robot);
+
+/// The controller's model of the scenario's robot: the default robot's URDF and EE frame
+/// (RobotModel::DefaultUrdfPath), or those of the robot file robot.model names.
+control::RobotModel ScenarioRobotModel(const Scenario& scenario);
+
+/// The scenario's start (n_q of `dims`): the base's pose (none for a fixed base), the arm's.
+control::VectorNd StartConfiguration(const Scenario& scenario, const control::Dims& dims);
 
 }  // namespace mm::scenario
