@@ -88,7 +88,8 @@ TEST_F(ReproducePlanTest, BadValuesNameTheChoices) {
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figure\n    seeds: each\n    out: f\n",
                 "4:12: runs[0].seeds: expected one of [command_line, scenario], found 'each'");
   ExpectRefused("runs:\n  - files: \"*\"\n    group: figures\n    seeds: scenario\n    out: f\n",
-                "3:12: runs[0].group: expected one of [table, figure, faults], found 'figures'");
+                "3:12: runs[0].group: expected one of [table, figure, faults, robots], found "
+                "'figures'");
   ExpectRefused("runs:\n" + kFigures + "    out: f\n    fault_free_twin: yes\n",
                 "6:22: runs[0].fault_free_twin: expected one of [true, false], found 'yes'");
   ExpectRefused("runs:\n" + kFigures + "    out: f\n    video: yes\n",
@@ -203,13 +204,18 @@ TEST_F(ReproducePlanTest, ThePaperPlanCoversEveryPaperScenario) {
   const int fault_files = static_cast<int>(
       ScenarioFilesUnder(fs::path(MMSIM_SOURCE_DIR) / "scenarios" / "faults").size());
   ASSERT_GE(fault_files, 11);  // one per fault type at least
-  const std::string runs = std::to_string(40 + 2 * fault_files);
+  // And every file of scenarios/robots/ once (its plan beside the paper's).
+  const int robot_files = static_cast<int>(
+      ScenarioFilesUnder(fs::path(MMSIM_SOURCE_DIR) / "scenarios" / "robots").size());
+  ASSERT_GE(robot_files, 20);  // 5 on each of the 4 robots, and the force steps
+  const std::string runs = std::to_string(40 + 2 * fault_files + robot_files);
   EXPECT_THAT(r.out, HasSubstr(runs + " runs: " + runs + " ok"));
   const Result no_faults = Mmsim(
       "reproduce --out out2 --seeds 1 --no-progress --python /bin/true --set duration_s=0.008 "
       "--no-faults");
   ASSERT_EQ(no_faults.code, 0) << no_faults.err;
-  EXPECT_THAT(no_faults.out, HasSubstr("40 runs: 40 ok"));
+  const std::string no_fault_runs = std::to_string(40 + robot_files);
+  EXPECT_THAT(no_faults.out, HasSubstr(no_fault_runs + " runs: " + no_fault_runs + " ok"));
 }
 
 // fault_free_twin: each run again with faults=[], named <name>_fault_free, beside it.

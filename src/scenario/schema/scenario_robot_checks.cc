@@ -76,7 +76,8 @@ void Loader::Arm(const char* key, RobotStart* robot, const char*) {
       robot->arm_name = std::string(home);
       if (robot_) {
         const std::vector<double>& q = robot_->Home(robot->arm_name).q;
-        robot->arm = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+        robot->arm =
+            Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
       } else {
         robot->arm = HomeArm(robot->arm_name);
       }
@@ -131,9 +132,10 @@ void Loader::CheckArmInUrdf(const Scenario& s) const {
   }
 }
 
-// The controller's keys of the default robot's 9 inputs (controller.R; bounds.base, bounds.arm_radps)
-// apply to another robot input by input (run_configs.cc): its base's inputs, and the 6 arm
-// entries as they are for a 6-joint arm, else their one common value for every joint.
+// The controller's keys of the default robot's 9 inputs (controller.R; bounds.base and
+// bounds.arm_radps) apply to another robot input by input (run_configs.cc): its base's inputs,
+// and the 6 arm entries as they are for a 6-joint arm, else their one common value for every
+// joint.
 void Loader::CheckRobotSizedKeys(const Scenario& s) const {
   if (!robot_ || robot_->n_arm() == 6) return;
   auto check = [&](const std::string& path, const control::Vector6d& arm, int offset) {

@@ -5,10 +5,13 @@
 // rules are in the sections' descriptions (JSON Schema cannot compare two fields).
 #include "mm/scenario/schema/schema.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "mm/scenario/robot/robot_file.h"
 #include "scenario/schema/json_value.h"
 #include "scenario/schema/scenario_fields.h"
 #include "scenario/schema/schema_describe.h"
@@ -107,9 +110,18 @@ class SchemaWriter {
     Add(k, Described(VectorSchema<N>(s), WithUnit(s.doc, s.unit)));
   }
   void Arm(const char* k, RobotStart*, const char* doc) {
-    // A robot file's homes are checked when the scenario is loaded (any name here).
+    // The homes of the default robot and of every shipped robot file: which of them the
+    // scenario's robot.model has is checked when the scenario is loaded.
+    std::vector<std::string> names = HomeNames();
+    for (const std::string& robot : RobotNames()) {
+      for (const sim::ArmHome& h : LoadRobot(robot).spec.homes) {
+        if (std::find(names.begin(), names.end(), h.name) == names.end()) names.push_back(h.name);
+      }
+    }
+    Json homes = Json::Array();
+    for (const std::string& h : names) homes.Push(Json::String(h));
     Json any = Json::Array()
-                   .Push(Json::Object().Set("type", Json::String("string")))
+                   .Push(Json::Object().Set("type", Json::String("string")).Set("enum", homes))
                    .Push(ListOf(NumberSchema(kAny), 6, control::kMaxDofs - 3));
     Add(k, Described(Json::Object().Set("anyOf", std::move(any)), doc));
   }

@@ -96,11 +96,13 @@ TEST(RobotScenario, StartOutsideTheUrdfsLimitsIsRefused) {
 }
 
 TEST(RobotScenario, ArmEntriesOfTheDefaultRobotsKeysMustBeEqualForAnotherArm) {
-  EXPECT_THAT(Error("robot: {model: panda_ridgeback}\ncontroller:\n  R: [1, 1, 1, 1, 2, 1, 1, 1, 1]\n"),
+  EXPECT_THAT(
+      Error("robot: {model: panda_ridgeback}\ncontroller:\n  R: [1, 1, 1, 1, 2, 1, 1, 1, 1]\n"),
               HasSubstr("test.yaml:3:3: controller.R: expected one value for every arm joint: "
                         "panda_ridgeback has 7 arm joints"));
   EXPECT_THAT(
-      Error("robot: {model: panda_ridgeback}\ncontroller:\n  bounds: {arm_radps: [1, 2, 1, 1, 1, 1]}\n"),
+      Error("robot: {model: panda_ridgeback}\ncontroller:\n"
+            "  bounds: {arm_radps: [1, 2, 1, 1, 1, 1]}\n"),
       HasSubstr("controller.bounds.arm_radps: expected one value for every arm joint"));
   // A 6-joint arm takes them as they are.
   EXPECT_NO_THROW(LoadScenarioString(
