@@ -193,13 +193,15 @@ if(MMSIM_HAVE_CLI)
     endif()
   endforeach()
 endif()
+# /tf's tf2_msgs/TFMessage: libtf2-msgs-dev, which ros-core-dev does not pull in.
+find_path(TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
 if(ROSCPP_FOUND AND ROSBAG_INCLUDE_DIR AND ROSBAG_LIBRARY AND ROSBAG_STORAGE_LIBRARY
-   AND ROS_MSGS_INCLUDE_DIR AND MM_ROS_AMENT_FOUND)
+   AND ROS_MSGS_INCLUDE_DIR AND MM_ROS_AMENT_FOUND AND TF2_MSGS_INCLUDE_DIR)
   option(MMSIM_BUILD_ROS "Build `mmsim ros sim|controller`, the ROS 1 nodes" ON)
 else()
   set(MMSIM_BUILD_ROS OFF)
   message(STATUS "roscpp, librosbag or the ROS messages not found (ros-core-dev, "
-                 "librosbag-dev): mmsim without `ros`")
+                 "librosbag-dev, libtf2-msgs-dev): mmsim without `ros`")
 endif()
 if(MMSIM_BUILD_ROS)
   file(GLOB MM_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cc)
@@ -215,16 +217,7 @@ if(MMSIM_BUILD_ROS)
   target_link_libraries(mm_ros PRIVATE urdfdom::urdfdom_model)
   target_link_libraries(mmsim PRIVATE mm_ros)
   target_compile_definitions(mmsim PRIVATE MMSIM_HAVE_ROS=1)
-  # /tf's tf2_msgs/TFMessage (libtf2-msgs-dev, not in ros-core-dev): its header when installed,
-  # else src/ros/tf_message.h declares the same message.
-  find_path(TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
-  if(TF2_MSGS_INCLUDE_DIR)
-    target_include_directories(mm_ros SYSTEM PUBLIC ${TF2_MSGS_INCLUDE_DIR})
-    target_compile_definitions(mm_ros PUBLIC MMSIM_HAVE_TF2_MSGS=1)
-  else()
-    message(STATUS "tf2_msgs/TFMessage.h not found (libtf2-msgs-dev): /tf's message declared "
-                   "in src/ros/tf_message.h")
-  endif()
+  target_include_directories(mm_ros SYSTEM PUBLIC ${TF2_MSGS_INCLUDE_DIR})
   # examples/ros: another controller (resolved rate, no QP) for `mmsim ros sim` to score; it
   # uses mm::control and roscpp only, as a project outside this one would.
   add_executable(ros_resolved_rate_example examples/ros/resolved_rate_controller.cc)

@@ -13,14 +13,18 @@
 // base pose.
 #pragma once
 
+#include <tf2_msgs/TFMessage.h>
+
 #include <string>
 #include <vector>
 
 #include "mm/control/link_kinematics.h"
 #include "mm/control/robot_model.h"
-#include "ros/tf_message.h"
 
 namespace mm::ros {
+
+/// /tf's and /tf_static's message.
+using TfMessage = tf2_msgs::TFMessage;
 
 class TfTree {
  public:

@@ -29,13 +29,21 @@ const sim::ArmHome& RobotFile::Home(const std::string& name) const {
                               "'; homes: " + detail::Join(names));
 }
 
+control::BaseType ControlBaseType(sim::BaseType base) {
+  switch (base) {
+    case sim::BaseType::kOmni:
+      return control::BaseType::kOmni;
+    case sim::BaseType::kDiffDrive:
+      return control::BaseType::kDiffDrive;
+    case sim::BaseType::kFixed:
+      return control::BaseType::kFixed;
+  }
+  return control::BaseType::kOmni;
+}
+
 control::RobotDescription ControllerDescription(const RobotFile& robot) {
   control::RobotDescription d;
-  switch (robot.spec.base.type) {
-    case sim::BaseType::kOmni: d.base = control::BaseType::kOmni; break;
-    case sim::BaseType::kDiffDrive: d.base = control::BaseType::kDiffDrive; break;
-    case sim::BaseType::kFixed: d.base = control::BaseType::kFixed; break;
-  }
+  d.base = ControlBaseType(robot.spec.base.type);
   d.urdf_path = robot.spec.arm.urdf;
   d.ee_frame = robot.spec.tool.ee_frame;
   d.base_link = robot.spec.arm.base_link;

@@ -6,26 +6,6 @@
 
 namespace mm::scenario {
 
-control::BaseType ControlBaseType(sim::BaseType base) {
-  switch (base) {
-    case sim::BaseType::kOmni:
-      return control::BaseType::kOmni;
-    case sim::BaseType::kDiffDrive:
-      return control::BaseType::kDiffDrive;
-    case sim::BaseType::kFixed:
-      return control::BaseType::kFixed;
-  }
-  return control::BaseType::kOmni;
-}
-
-control::RobotDescription ControlDescription(const RobotFile& robot) {
-  control::RobotDescription d;
-  d.base = ControlBaseType(robot.spec.base.type);
-  d.urdf_path = robot.spec.arm.urdf;
-  d.ee_frame = robot.spec.tool.ee_frame;
-  return d;
-}
-
 sim::WorldRobot WorldRobotOf(const RobotFile& robot) {
   const sim::RobotSpec& s = robot.spec;
   sim::WorldRobot w;
@@ -52,7 +32,7 @@ control::RobotModel ScenarioRobotModel(const Scenario& scenario) {
     return control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
                                              control::RobotModel::kDefaultEeFrame);
   }
-  return control::RobotModel::FromDescription(ControlDescription(LoadRobot(scenario.robot.model)));
+  return control::RobotModel::FromDescription(ControllerDescription(LoadRobot(scenario.robot.model)));
 }
 
 control::VectorNd StartConfiguration(const Scenario& scenario, const control::Dims& dims) {

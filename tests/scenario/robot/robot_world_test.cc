@@ -82,7 +82,7 @@ TEST_P(RobotWorld, ResetRefusesAStartOfAnotherSize) {
 TEST_P(RobotWorld, EeSiteIsTheControllersEeFrameAtRandomConfigurations) {
   sim::World world(WorldOf(robot_));
   const control::RobotModel model =
-      control::RobotModel::FromDescription(ControlDescription(robot_));
+      control::RobotModel::FromDescription(ControllerDescription(robot_));
   ASSERT_EQ(model.n_q(), world.n_q());
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> angle(-1.0, 1.0);

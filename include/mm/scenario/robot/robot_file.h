@@ -39,6 +39,9 @@ struct RobotFile {
 /// type, the URDF, the arm's mount link and the EE frame. A loaded robot file's always builds.
 control::RobotDescription ControllerDescription(const RobotFile& robot);
 
+/// mm::control's base type of a robot file's base.
+control::BaseType ControlBaseType(sim::BaseType base);
+
 /// Reads `path`: a robot.yaml, or a folder holding one. Throws ScenarioError.
 RobotFile LoadRobotFile(const std::string& path);
 /// Same, from YAML text; `source` names it in messages, `dir` resolves its relative paths.

@@ -12,12 +12,6 @@
 
 namespace mm::scenario {
 
-/// mm::control's base type of a robot file's base.
-control::BaseType ControlBaseType(sim::BaseType base);
-
-/// The controller's model: the robot's base type, its URDF and EE frame.
-control::RobotDescription ControlDescription(const RobotFile& robot);
-
 /// The world's view of the robot: the joint and site names of its (generated or curated) MJCF
 /// and the robot file's acceleration limits.
 sim::WorldRobot WorldRobotOf(const RobotFile& robot);
