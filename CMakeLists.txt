@@ -263,6 +263,10 @@ if(MMSIM_BUILD_TESTS)
       if(test_name STREQUAL "random_course_experiments_test")
         set(test_label figures_no_sanitize)
       endif()
+      # A sanitized build neither compiles nor registers what its stage never runs.
+      if(MMSIM_SANITIZE AND test_label MATCHES "no_sanitize")
+        continue()
+      endif()
       if(test_name IN_LIST MMSIM_THREAD_TESTS)
         set(test_label ${test_label}_threads)
         add_dependencies(thread_tests ${test_name})
@@ -322,7 +326,9 @@ if(MMSIM_BUILD_TESTS)
     add_test(NAME install.package
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600)
+    # COST: the longest test (70 s on the 2-core machine) starts first, so that `ctest -j2`
+    # does not end with it running alone (a clean CI checkout has no CTestCostData.txt).
+    set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600 COST 1000)
   endif()
   # The tools' shared results readers (tools/mmsim_results.py), with Debian's python3.
   add_test(NAME tools.mmsim_results

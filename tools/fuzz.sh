@@ -22,7 +22,9 @@ JOBS=${JOBS:-2}
 CXX_FUZZ=${CXX_FUZZ:-clang++-14}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$CXX_FUZZ" \
   -DMMSIM_BUILD_FUZZERS=ON -DMMSIM_BUILD_TESTS=OFF -DMMSIM_BUILD_BENCHMARKS=OFF >/dev/null
+start=$SECONDS
 cmake --build "$BUILD_DIR" -j "$JOBS" --target fuzzers
+echo "fuzz.sh: fuzz build took $((SECONDS - start)) s"
 
 targets=${FUZZ_TARGETS:-}
 if [[ -z $targets ]]; then
@@ -36,24 +38,24 @@ fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
-failed=0
-summary=()
-for target in $targets; do
-  run_dir=$BUILD_DIR/fuzz-run/$target
+# run_target TARGET: one fuzz run and its summary line (in $BUILD_DIR/fuzz-run/TARGET/summary);
+# exits non-zero on a finding.
+run_target() {
+  local target=$1
+  local run_dir=$BUILD_DIR/fuzz-run/$target
   rm -rf "$run_dir"
   mkdir -p "$run_dir/corpus" "$run_dir/artifacts"
   cp tests/fuzz/corpus/"$target"/* "$run_dir/corpus/"
-  dict=()
+  local dict=()
   [[ -f tests/fuzz/$target.dict ]] && dict=(-dict="tests/fuzz/$target.dict")
   echo "== $target: ${seconds} s${FUZZ_RUNS:+, at most $FUZZ_RUNS runs}, log in $run_dir/log"
-  set +e
+  local status=0
   "$BUILD_DIR/$target" "$run_dir/corpus" "${dict[@]}" -max_total_time="$seconds" \
     -runs="${FUZZ_RUNS:--1}" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -detect_leaks=1 -print_final_stats=1 -artifact_prefix="$run_dir/artifacts/" \
-    >"$run_dir/log" 2>&1
-  status=$?
-  set -e
+    >"$run_dir/log" 2>&1 || status=$?
   stat() { grep -m1 "^stat::$1:" "$run_dir/log" | awk '{print $2}'; }
+  local execs rate slowest corpus findings
   execs=$(stat number_of_executed_units)
   rate=$(stat average_exec_per_sec)
   # libFuzzer's own slowest_unit_time_sec is in whole seconds: time every input of the final
@@ -64,15 +66,39 @@ for target in $targets; do
          END { if (f != "") printf "%d ms (%s)", max, f; else print "?" }' | sed "s|$run_dir/corpus/||")
   corpus=$(ls "$run_dir/corpus" | wc -l)
   findings=$(ls "$run_dir/artifacts" | wc -l)
-  line="$target: ${execs:-?} executions, ${rate:-?} exec/s, corpus $corpus inputs, slowest input ${slowest:-?}, findings $findings"
-  echo "$line"
-  summary+=("$line")
+  echo "$target: ${execs:-?} executions, ${rate:-?} exec/s, corpus $corpus inputs, slowest input ${slowest:-?}, findings $findings" |
+    tee "$run_dir/summary"
   if ((status != 0 || findings != 0)); then
-    failed=1
     echo "!! $target failed (exit $status); artifacts: $run_dir/artifacts/" >&2
     grep -E "ERROR: |SUMMARY: |fuzz invariant failed|ALARM|Test unit written" "$run_dir/log" | head -20 >&2
+    return 1
   fi
+}
+
+# FUZZ_JOBS targets at a time (default JOBS, 2): each libFuzzer process is single-threaded, so
+# on the 2-core machine two run side by side with a core each, and every target still gets its
+# full SECONDS of wall time (-max_total_time) at the exec/s it has alone.
+FUZZ_JOBS=${FUZZ_JOBS:-$JOBS}
+[[ $FUZZ_JOBS =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_JOBS must be a positive number" >&2; exit 2; }
+start=$SECONDS
+mkdir -p "$BUILD_DIR/fuzz-run"
+for target in $targets; do
+  while (($(jobs -rp | wc -l) >= FUZZ_JOBS)); do
+    wait -n || true
+  done
+  rm -f "$BUILD_DIR/fuzz-run/$target.status"
+  { run_target "$target" && rc=0 || rc=$?; echo "$rc" >"$BUILD_DIR/fuzz-run/$target.status"; } &
 done
+wait
+failed=0
+for target in $targets; do
+  [[ $(cat "$BUILD_DIR/fuzz-run/$target.status" 2>/dev/null) == 0 ]] || failed=1
+done
+summary=()
+for target in $targets; do
+  summary+=("$(cat "$BUILD_DIR/fuzz-run/$target/summary" 2>/dev/null || echo "$target: no summary")")
+done
+echo "fuzz.sh: fuzz runs took $((SECONDS - start)) s ($FUZZ_JOBS at a time)"
 
 echo
 echo "fuzz summary (${seconds} s per target${FUZZ_RUNS:+, at most $FUZZ_RUNS runs}):"

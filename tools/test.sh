@@ -18,7 +18,15 @@ for arg in "$@"; do
   esac
 done
 
-bash tools/setup.sh
+# timed STAGE CMD...: runs CMD, then prints its wall time and the CPU time of every process it
+# started (bash's `time`), so that a CI log shows where its budget goes.
+timed() {
+  local TIMEFORMAT="test.sh: $mode $1 took %0R s wall, %0U s user + %0S s system CPU"
+  shift
+  time "$@"
+}
+
+timed setup bash tools/setup.sh
 
 JOBS=${JOBS:-2}
 case "$mode" in
@@ -32,14 +40,10 @@ case "$mode" in
     # Benchmarks are not tests: leaving them out saves build time. The ROS nodes stay out as
     # well: a sanitized mmsim linking Debian's unsanitized roscpp has never been checked under
     # LeakSanitizer, and the normal stage runs every ROS test.
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_SANITIZE=ON \
+    timed configure cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_SANITIZE=ON \
       -DMMSIM_BUILD_BENCHMARKS=OFF -DMMSIM_BUILD_ROS=OFF
-    start=$SECONDS
-    cmake --build "$BUILD_DIR" -j "$JOBS"
-    echo "test.sh: sanitize build took $((SECONDS - start)) s"
-    start=$SECONDS
-    ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --label-exclude no_sanitize
-    echo "test.sh: sanitize ctest took $((SECONDS - start)) s"
+    timed build cmake --build "$BUILD_DIR" -j "$JOBS"
+    timed ctest ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --label-exclude no_sanitize
     ;;
   tsan)
     BUILD_DIR=${BUILD_DIR:-build-tsan}
@@ -53,16 +57,12 @@ case "$mode" in
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp:log_path=$reports/report}
     # Only the libraries, mmsim, the Python module and the tests labelled *threads (target
     # thread_tests): no benchmarks, no fuzzers, no other tests.
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_TSAN=ON \
+    timed configure cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMMSIM_TSAN=ON \
       -DMMSIM_BUILD_BENCHMARKS=OFF -DMMSIM_BUILD_ROS=OFF
-    start=$SECONDS
-    cmake --build "$BUILD_DIR" -j "$JOBS" --target thread_tests
-    echo "test.sh: tsan build took $((SECONDS - start)) s"
-    start=$SECONDS
+    timed build cmake --build "$BUILD_DIR" -j "$JOBS" --target thread_tests
     status=0
-    ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --label-regex threads \
+    timed ctest ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --label-regex threads \
       --no-tests=error || status=$?
-    echo "test.sh: tsan ctest took $((SECONDS - start)) s"
     if compgen -G "$reports/report.*" >/dev/null; then
       for report in "$reports"/report.*; do
         echo "---- $report"
@@ -75,8 +75,8 @@ case "$mode" in
     ;;
   plain)
     BUILD_DIR=${BUILD_DIR:-build}
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
-    cmake --build "$BUILD_DIR" -j "$JOBS"
-    ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure
+    timed configure cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+    timed build cmake --build "$BUILD_DIR" -j "$JOBS"
+    timed ctest ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure
     ;;
 esac
