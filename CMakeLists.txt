@@ -326,7 +326,7 @@ if(MMSIM_BUILD_TESTS)
     add_test(NAME install.package
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-    # COST: the longest test (70 s on the 2-core machine) starts first, so that `ctest -j2`
+    # COST: the longest test (1 to 4.5 min, docs/install.md) starts first, so that `ctest -j2`
     # does not end with it running alone (a clean CI checkout has no CTestCostData.txt).
     set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600 COST 1000)
   endif()

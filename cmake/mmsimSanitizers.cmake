@@ -11,8 +11,8 @@
 option(MMSIM_SANITIZE "Build with -fsanitize=address,undefined (no recovery)" OFF)
 option(MMSIM_TSAN "Build with -fsanitize=thread (tools/test.sh --tsan)" OFF)
 # Their optimisation level, after (so in place of) the build type's -O3. Instrumented code at
-# -O3 is what makes these builds expensive: a test file takes 30 CPU-s with ASan and UBSan at
-# -O3, 18 at -O1 (8 without sanitizers). The sanitizers' documentation asks for -O1 or higher,
+# -O3 is what makes these builds expensive: a test file takes 32 CPU-s with ASan and UBSan at
+# -O3, 20 at -O1 (9 without sanitizers). The sanitizers' documentation asks for -O1 or higher,
 # and the tests stay fast: MuJoCo, where the simulations spend their time, is Debian's
 # uninstrumented library either way.
 set(MMSIM_SANITIZER_OPT -O1 CACHE STRING
