@@ -7,7 +7,10 @@
   The planar base is three joints as in models/ur10_ridgeback.urdf: prismatic x, prismatic y
   (world axes), continuous yaw; base_link on the floor under the base centre. The tool is
   the UR10's: rod and foam ball, the foam tip 0.29 m past the flange is the EE (tool_tip).
-  Every number and its source: docs/sources.md §7; robot.yaml holds the rest.
+  Every number and its source: docs/sources.md §7; robot.yaml holds the rest. The links'
+  collision cylinders are ours, not Franka's (it publishes meshes only): each covers its
+  link's segment of the DH chain, radius 0.06 m (0.05 and 0.045 at the wrist and the flange),
+  an estimate of the size of the UR arms' primitives, not a measurement of the Panda.
 -->
 <robot name="panda_ridgeback">
   <link name="world"/>
@@ -52,6 +55,7 @@
   </joint>
   <link name="panda_link1">
     <inertial><origin xyz="0.003875 0.002081 -0.04762" rpy="0 0 0"/><mass value="4.970684"/><inertia ixx="0.70337" ixy="-0.000139" ixz="0.006772" iyy="0.70661" iyz="0.019169" izz="0.009117"/></inertial>
+    <collision><origin xyz="0 0 -0.0965" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.193"/></geometry></collision>
   </link>
   <joint name="panda_joint2" type="revolute">
     <parent link="panda_link1"/><child link="panda_link2"/>
@@ -60,6 +64,7 @@
   </joint>
   <link name="panda_link2">
     <inertial><origin xyz="-0.003141 -0.02872 0.003495" rpy="0 0 0"/><mass value="0.646926"/><inertia ixx="0.007962" ixy="-0.003925" ixz="0.010254" iyy="0.02811" iyz="0.000704" izz="0.025995"/></inertial>
+    <collision><origin xyz="0 -0.158 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.06" length="0.316"/></geometry></collision>
   </link>
   <joint name="panda_joint3" type="revolute">
     <parent link="panda_link2"/><child link="panda_link3"/>
@@ -68,6 +73,7 @@
   </joint>
   <link name="panda_link3">
     <inertial><origin xyz="0.027518 0.039252 -0.066502" rpy="0 0 0"/><mass value="3.228604"/><inertia ixx="0.037242" ixy="-0.004761" ixz="-0.011396" iyy="0.036155" iyz="-0.012805" izz="0.01083"/></inertial>
+    <collision><origin xyz="0.04125 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.06" length="0.0825"/></geometry></collision>
   </link>
   <joint name="panda_joint4" type="revolute">
     <parent link="panda_link3"/><child link="panda_link4"/>
@@ -76,6 +82,7 @@
   </joint>
   <link name="panda_link4">
     <inertial><origin xyz="-0.05317 0.104419 0.027454" rpy="0 0 0"/><mass value="3.587895"/><inertia ixx="0.025853" ixy="0.007796" ixz="-0.001332" iyy="0.019552" iyz="0.008641" izz="0.028323"/></inertial>
+    <collision><origin xyz="-0.0825 0.192 0" rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.06" length="0.384"/></geometry></collision>
   </link>
   <joint name="panda_joint5" type="revolute">
     <parent link="panda_link4"/><child link="panda_link5"/>
@@ -84,6 +91,7 @@
   </joint>
   <link name="panda_link5">
     <inertial><origin xyz="-0.011953 0.041065 -0.038437" rpy="0 0 0"/><mass value="1.225946"/><inertia ixx="0.035549" ixy="-0.002117" ixz="-0.004037" iyy="0.029474" iyz="0.000229" izz="0.008627"/></inertial>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.06"/></geometry></collision>
   </link>
   <joint name="panda_joint6" type="revolute">
     <parent link="panda_link5"/><child link="panda_link6"/>
@@ -92,6 +100,7 @@
   </joint>
   <link name="panda_link6">
     <inertial><origin xyz="0.060149 -0.014117 -0.010517" rpy="0 0 0"/><mass value="1.666555"/><inertia ixx="0.001964" ixy="0.000109" ixz="-0.001158" iyy="0.004354" iyz="0.000341" izz="0.005433"/></inertial>
+    <collision><origin xyz="0.044 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.05" length="0.088"/></geometry></collision>
   </link>
   <joint name="panda_joint7" type="revolute">
     <parent link="panda_link6"/><child link="panda_link7"/>
@@ -100,6 +109,7 @@
   </joint>
   <link name="panda_link7">
     <inertial><origin xyz="0.010517 -0.004252 0.061597" rpy="0 0 0"/><mass value="0.735522"/><inertia ixx="0.012516" ixy="-0.000428" ixz="-0.001196" iyy="0.010027" iyz="-0.000741" izz="0.004815"/></inertial>
+    <collision><origin xyz="0 0 0.0535" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.107"/></geometry></collision>
   </link>
   <joint name="panda_joint8" type="fixed">
     <parent link="panda_link7"/><child link="panda_link8"/>
