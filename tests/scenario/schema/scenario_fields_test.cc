@@ -73,8 +73,10 @@ class Perturber {
                     const char*) {
     if (Mine(k)) *v = !resolved;
   }
+  // robot.model must name a robot folder: the default UR10 named explicitly is another value.
   void String(const char* k, std::string* v, const char*) {
-    if (Mine(k)) *v += "x";
+    if (!Mine(k)) return;
+    *v = std::string(k) == "model" && v->empty() ? "ur10_ridgeback" : *v + "x";
   }
   // A file path must exist: the one declared path (the model) keeps its value, and the walk
   // still compares it.
