@@ -22,8 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using control::VectorNd;
 
-sim::World StartedWorld(const Scenario& scenario) {
-  sim::World world = MakeWorld(scenario);
+sim::World StartedWorld(const Scenario& scenario, const RunConfigs& configs) {
+  sim::World world = MakeWorld(scenario, configs.world);
   world.Reset(StartConfiguration(scenario, world.dims()));
   return world;
 }
@@ -91,11 +91,12 @@ Experiment::Experiment(const Scenario& scenario, const std::string& out_dir)
       parts_(PartsOf(scenario_)),
       out_dir_(out_dir),
       model_(ScenarioRobotModel(scenario_)),
-      world_(StartedWorld(scenario_)),
       configs_(DeriveRunConfigs(scenario_)),
+      world_(StartedWorld(scenario_, configs_)),
       scene_(scenario_.environment, world_),
       controller_(model_, configs_.controller),
-      trajectory_(scenario_.task.trajectory, StartPose(model_, StartConfiguration(scenario_, model_.dims()))),
+      trajectory_(scenario_.task.trajectory,
+                  StartPose(model_, StartConfiguration(scenario_, model_.dims()))),
       dt_(configs_.world.control_period_s),
       num_ticks_(std::lround(scenario_.duration_s / dt_)),
       base_estimator_(configs_.controller.watchdog, model_.dims()),

@@ -31,8 +31,12 @@ std::vector<std::string> TimeseriesColumnNames(const Scenario& scenario) {
 }
 
 sim::World MakeWorld(const Scenario& scenario) {
+  return MakeWorld(scenario, DeriveRunConfigs(scenario).world);
+}
+
+sim::World MakeWorld(const Scenario& scenario, const sim::WorldConfig& config) {
   try {
-    return sim::World(DeriveRunConfigs(scenario).world);
+    return sim::World(config);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(scenario.source + ": sim: " + e.what(), scenario.source, 0, 0, "sim");
   } catch (const std::runtime_error& e) {

@@ -32,7 +32,8 @@ control::RobotModel ScenarioRobotModel(const Scenario& scenario) {
     return control::RobotModel::FromUrdfFile(control::RobotModel::DefaultUrdfPath(),
                                              control::RobotModel::kDefaultEeFrame);
   }
-  return control::RobotModel::FromDescription(ControllerDescription(LoadRobot(scenario.robot.model)));
+  const RobotFile robot = LoadRobot(scenario.robot.model);
+  return control::RobotModel::FromDescription(ControllerDescription(robot));
 }
 
 control::VectorNd StartConfiguration(const Scenario& scenario, const control::Dims& dims) {

@@ -99,8 +99,8 @@ class Experiment {
   const RunParts parts_;  // what the run has: every part below follows it
   const std::string out_dir_;
   const control::RobotModel model_;
-  sim::World world_;  // reset to the robot's start
   const RunConfigs configs_;
+  sim::World world_;  // reset to the robot's start
   const sim::Scene scene_;
   std::optional<sim::VirtualHuman> human_;
   control::WholeBodyController controller_;

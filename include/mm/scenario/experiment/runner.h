@@ -89,6 +89,9 @@ struct RunSummary {
 /// (sim.model_path, sim.scene_xml, a scene part such as a barrel too small to have a mass)
 /// or a sim section World refuses is the scenario's ScenarioError, not the program's.
 sim::World MakeWorld(const Scenario& scenario);
+/// The same from the scenario's configs derived already (DeriveRunConfigs): a named robot's
+/// file is then read once for the run, not once more for its world.
+sim::World MakeWorld(const Scenario& scenario, const sim::WorldConfig& config);
 
 /// The names of the timeseries.csv columns a run of `scenario` writes (its optional groups
 /// follow the parts the scenario enables: table, barrel, human, obstacles).
